@@ -1,0 +1,7 @@
+//! The pyo3 bridge: one embedded interpreter per process, pinned at build time.
+
+mod error;
+mod runtime;
+
+pub use error::{PyToolError, py_error};
+pub use runtime::{PythonInfo, ensure_initialized, project_root, python_info, venv_site_packages};

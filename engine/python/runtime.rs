@@ -1,0 +1,105 @@
+use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
+
+use pyo3::prelude::*;
+use pyo3::types::PyList;
+
+use super::{PyToolError, py_error};
+
+/// The project root: `HARNESSVLN_ROOT` if set, else the source tree the binary was built
+/// from (so `target/debug/harnessvln` works from any working directory).
+pub fn project_root() -> PathBuf {
+    if let Ok(root) = std::env::var("HARNESSVLN_ROOT") {
+        return PathBuf::from(root);
+    }
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// `<root>/.venv/lib/python3.X/site-packages` for the interpreter we embed.
+pub fn venv_site_packages(root: &Path, major: u8, minor: u8) -> PathBuf {
+    root.join(".venv").join("lib").join(format!("python{major}.{minor}")).join("site-packages")
+}
+
+static INIT: OnceLock<Result<(), PyToolError>> = OnceLock::new();
+
+/// Start the interpreter once and put `python_tools/` and the venv's site-packages first on
+/// `sys.path` by absolute path. Safe to call many times.
+pub fn ensure_initialized() -> Result<(), PyToolError> {
+    INIT.get_or_init(|| {
+        Python::initialize();
+        Python::attach(|py| setup_sys_path(py).map_err(|e| py_error(py, e)))
+    })
+    .clone()
+}
+
+fn setup_sys_path(py: Python<'_>) -> PyResult<()> {
+    let root = project_root();
+    let sys = py.import("sys")?;
+    let version = sys.getattr("version_info")?;
+    let major: u8 = version.getattr("major")?.extract()?;
+    let minor: u8 = version.getattr("minor")?.extract()?;
+    let path = sys.getattr("path")?.cast_into::<PyList>()?;
+    let site = venv_site_packages(&root, major, minor);
+    let tools = root.join("python_tools");
+    // site-packages goes in through `site.addsitedir` so .pth files are honoured.
+    py.import("site")?.call_method1("addsitedir", (site.to_string_lossy().to_string(),))?;
+    let site_str = site.to_string_lossy().to_string();
+    // addsitedir appends; move venv entries to the front so they win over pyenv's.
+    let entries: Vec<String> = path.extract()?;
+    let (venv, rest): (Vec<String>, Vec<String>) =
+        entries.into_iter().partition(|p| p.starts_with(&site_str));
+    let mut ordered = vec![tools.to_string_lossy().to_string()];
+    ordered.extend(venv);
+    ordered.extend(rest);
+    ordered.dedup();
+    sys.setattr("path", PyList::new(py, ordered)?)?;
+    // pybullet prints a banner on import; keep our stdout for progress and JSON.
+    Ok(())
+}
+
+/// What `harnessvln doctor` reports.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct PythonInfo {
+    pub executable: String,
+    pub version: String,
+    pub build_interpreter: String,
+    pub sys_path: Vec<String>,
+    /// (package, version or the import error)
+    pub packages: Vec<(String, Result<String, String>)>,
+}
+
+pub fn python_info() -> Result<PythonInfo, PyToolError> {
+    ensure_initialized()?;
+    Python::attach(|py| {
+        let inner = || -> PyResult<PythonInfo> {
+            let sys = py.import("sys")?;
+            let mut packages = Vec::new();
+            for (name, module) in [("numpy", "numpy"), ("pybullet", "pybullet"), ("opencv", "cv2")] {
+                let version = match py.import(module) {
+                    Ok(m) => version_of(py, module, &m),
+                    Err(e) => Err(e.to_string()),
+                };
+                packages.push((name.to_string(), version));
+            }
+            Ok(PythonInfo {
+                executable: sys.getattr("executable")?.extract()?,
+                version: sys.getattr("version")?.extract()?,
+                build_interpreter: option_env!("HARNESSVLN_PYTHON_EXE").unwrap_or("?").to_string(),
+                sys_path: sys.getattr("path")?.extract()?,
+                packages,
+            })
+        };
+        inner().map_err(|e| py_error(py, e))
+    })
+}
+
+fn version_of(py: Python<'_>, module: &str, m: &Bound<'_, PyModule>) -> Result<String, String> {
+    if let Ok(v) = m.getattr("__version__").and_then(|v| v.extract::<String>()) {
+        return Ok(v);
+    }
+    // pybullet has no __version__; ask the installed distribution.
+    py.import("importlib.metadata")
+        .and_then(|md| md.call_method1("version", (module,)))
+        .and_then(|v| v.extract::<String>())
+        .map_err(|e| e.to_string())
+}

@@ -1,0 +1,191 @@
+//! Every fixed number of the paper's configuration table, as config values with the
+//! paper's defaults. Nothing else in the engine should hard-code these.
+
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema, PartialEq)]
+#[serde(default, deny_unknown_fields)]
+pub struct HarnessConfig {
+    pub sim: SimConfig,
+    pub map: MapConfig,
+    pub memory: MemoryConfig,
+    pub graph: GraphConfig,
+    pub stop: StopConfig,
+    pub executor: ExecutorConfig,
+    pub context: ContextConfig,
+}
+
+impl Default for HarnessConfig {
+    fn default() -> Self {
+        Self {
+            sim: SimConfig::default(),
+            map: MapConfig::default(),
+            memory: MemoryConfig::default(),
+            graph: GraphConfig::default(),
+            stop: StopConfig::default(),
+            executor: ExecutorConfig::default(),
+            context: ContextConfig::default(),
+        }
+    }
+}
+
+/// Simulator and sensor (paper: "Simulation and Harness configuration").
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema, PartialEq)]
+#[serde(default, deny_unknown_fields)]
+pub struct SimConfig {
+    pub max_steps: u32,
+    pub forward_step_m: f64,
+    pub turn_deg: f64,
+    pub sensor_height_m: f64,
+    pub agent_radius_m: f64,
+    pub image_width: u32,
+    pub image_height: u32,
+    pub hfov_deg: f64,
+    pub depth_min_m: f64,
+    pub depth_max_m: f64,
+}
+
+impl Default for SimConfig {
+    fn default() -> Self {
+        Self {
+            max_steps: 500,
+            forward_step_m: 0.25,
+            turn_deg: 30.0,
+            sensor_height_m: 0.88,
+            agent_radius_m: 0.10,
+            image_width: 640,
+            image_height: 480,
+            hfov_deg: 79.0,
+            depth_min_m: 0.1,
+            depth_max_m: 5.0,
+        }
+    }
+}
+
+/// The agent's own occupancy map.
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema, PartialEq)]
+#[serde(default, deny_unknown_fields)]
+pub struct MapConfig {
+    pub cell_m: f64,
+    /// Extra clearance added to the agent radius when inflating obstacles.
+    pub inflation_margin_m: f64,
+    /// Depth points between these heights above the floor count as obstacles.
+    pub obstacle_min_height_m: f64,
+    pub obstacle_max_height_m: f64,
+}
+
+impl Default for MapConfig {
+    fn default() -> Self {
+        Self { cell_m: 0.05, inflation_margin_m: 0.05, obstacle_min_height_m: 0.1, obstacle_max_height_m: 1.8 }
+    }
+}
+
+/// Working memory bounds (sizes are config, not trajectory length).
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema, PartialEq)]
+#[serde(default, deny_unknown_fields)]
+pub struct MemoryConfig {
+    pub panorama_history: usize,
+    pub feedback_history: usize,
+}
+
+impl Default for MemoryConfig {
+    fn default() -> Self {
+        Self { panorama_history: 3, feedback_history: 6 }
+    }
+}
+
+/// ST graph consolidation and retrieval (paper Appendix "Memory retrieval").
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema, PartialEq)]
+#[serde(default, deny_unknown_fields)]
+pub struct GraphConfig {
+    pub place_merge_m: f64,
+    pub entity_merge_m: f64,
+    pub retrieval_seeds: usize,
+    pub retrieval_place_limit: usize,
+    pub recency_weight: f64,
+    pub salience_weight: f64,
+    pub failure_penalty: f64,
+    pub penalty_cap: f64,
+    /// Multiplier applied to a failure annotation's weight when the subgoal changes
+    /// or newer evidence contradicts it.
+    pub failure_decay: f64,
+    /// Added to the weight when the same failure recurs (capped at 1.0).
+    pub failure_reinforce: f64,
+    /// Recency half-life in decision steps.
+    pub recency_half_life_steps: f64,
+}
+
+impl Default for GraphConfig {
+    fn default() -> Self {
+        Self {
+            place_merge_m: 0.75,
+            entity_merge_m: 1.0,
+            retrieval_seeds: 3,
+            retrieval_place_limit: 5,
+            recency_weight: 0.3,
+            salience_weight: 0.3,
+            failure_penalty: 0.5,
+            penalty_cap: 1.0,
+            failure_decay: 0.5,
+            failure_reinforce: 0.5,
+            recency_half_life_steps: 20.0,
+        }
+    }
+}
+
+/// Evidence-based stop (paper Appendix "Geometric stop validation").
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema, PartialEq)]
+#[serde(default, deny_unknown_fields)]
+pub struct StopConfig {
+    pub depth_patch_px: u32,
+    pub depth_std_max_m: f64,
+    pub depth_pass_m: f64,
+    pub projected_target_pass_m: f64,
+}
+
+impl Default for StopConfig {
+    fn default() -> Self {
+        Self { depth_patch_px: 5, depth_std_max_m: 0.5, depth_pass_m: 2.5, projected_target_pass_m: 1.0 }
+    }
+}
+
+/// Navigation Executor thresholds.
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema, PartialEq)]
+#[serde(default, deny_unknown_fields)]
+pub struct ExecutorConfig {
+    pub arrive_tolerance_m: f64,
+    /// Give up with `no_progress` after this many actions without getting closer.
+    pub no_progress_actions: u32,
+    pub max_actions_per_call: u32,
+    pub max_replans: u32,
+    pub backtrack_tolerance_m: f64,
+}
+
+impl Default for ExecutorConfig {
+    fn default() -> Self {
+        Self {
+            arrive_tolerance_m: 0.3,
+            no_progress_actions: 12,
+            max_actions_per_call: 60,
+            max_replans: 5,
+            backtrack_tolerance_m: 0.5,
+        }
+    }
+}
+
+/// Planner context budget (paper: history every 2 steps, at most 50 images a request).
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema, PartialEq)]
+#[serde(default, deny_unknown_fields)]
+pub struct ContextConfig {
+    pub history_interval_steps: u32,
+    pub max_images: usize,
+    pub max_request_bytes: usize,
+    pub image_max_side_px: u32,
+}
+
+impl Default for ContextConfig {
+    fn default() -> Self {
+        Self { history_interval_steps: 2, max_images: 50, max_request_bytes: 8 * 1024 * 1024, image_max_side_px: 320 }
+    }
+}

@@ -1,0 +1,14 @@
+//! Shared value types of the harness state: poses, actions, ids, observations, config.
+
+mod config;
+mod ids;
+mod observation;
+mod pose;
+
+pub use config::{
+    ContextConfig, ExecutorConfig, GraphConfig, HarnessConfig, MapConfig, MemoryConfig, SimConfig,
+    StopConfig,
+};
+pub use ids::IdGen;
+pub use observation::{Frame, Observation, ViewLabel};
+pub use pose::{Action, Pose2, normalize_angle};
