@@ -1,7 +1,11 @@
 //! The pyo3 bridge: one embedded interpreter per process, pinned at build time.
 
 mod error;
+mod perception;
 mod runtime;
+mod world;
 
 pub use error::{PyToolError, py_error};
+pub use perception::{DepthStats, Detection, PyDetector};
 pub use runtime::{PythonInfo, ensure_initialized, project_root, python_info, venv_site_packages};
+pub use world::{GtOccupancy, PyTimers, PyWorld, StepResult};

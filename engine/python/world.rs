@@ -1,0 +1,180 @@
+use std::time::{Duration, Instant};
+
+use pyo3::prelude::*;
+use pyo3::types::{PyBytes, PyDict};
+use serde_json::Value;
+
+use super::{PyToolError, ensure_initialized, py_error};
+use crate::state::{Action, Frame, Pose2};
+
+/// Result of one environment action.
+#[derive(Debug, Clone, Copy)]
+pub struct StepResult {
+    pub collided: bool,
+    pub pose: Pose2,
+}
+
+/// Ground-truth occupancy from the world (evaluation only).
+#[derive(Debug, Clone)]
+pub struct GtOccupancy {
+    pub width: usize,
+    pub height: usize,
+    pub origin_xy: [f64; 2],
+    pub cell_m: f64,
+    pub occupied: Vec<bool>,
+}
+
+/// Time spent inside Python, split so a run can report where the time goes.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct PyTimers {
+    pub render: Duration,
+    pub other: Duration,
+}
+
+/// Handle on `python_tools/world.py:World`. Ground-truth accessors live here but are only
+/// called by the evaluator; the script API never holds a `PyWorld`.
+pub struct PyWorld {
+    world: Py<PyAny>,
+    pub timers: PyTimers,
+}
+
+fn json_to_py<'py>(py: Python<'py>, value: &Value) -> PyResult<Bound<'py, PyAny>> {
+    py.import("json")?.call_method1("loads", (value.to_string(),))
+}
+
+fn py_to_json(py: Python<'_>, obj: &Bound<'_, PyAny>) -> PyResult<Value> {
+    let text: String = py.import("json")?.call_method1("dumps", (obj,))?.extract()?;
+    serde_json::from_str(&text).map_err(|e| pyo3::exceptions::PyValueError::new_err(e.to_string()))
+}
+
+impl PyWorld {
+    pub fn new(spec: &Value, start: &Value, sim: &Value) -> Result<Self, PyToolError> {
+        ensure_initialized()?;
+        Python::attach(|py| {
+            let build = || -> PyResult<Py<PyAny>> {
+                let module = py.import("world")?;
+                let world = module.getattr("World")?.call1((
+                    json_to_py(py, spec)?,
+                    json_to_py(py, start)?,
+                    json_to_py(py, sim)?,
+                ))?;
+                Ok(world.unbind())
+            };
+            build().map(|world| Self { world, timers: PyTimers::default() }).map_err(|e| py_error(py, e))
+        })
+    }
+
+    pub fn step(&mut self, action: Action) -> Result<StepResult, PyToolError> {
+        let started = Instant::now();
+        let result = Python::attach(|py| {
+            let run = || -> PyResult<StepResult> {
+                let out = self.world.bind(py).call_method1("step", (action.as_str(),))?;
+                let collided: bool = out.get_item("collided")?.extract()?;
+                let pose: [f64; 3] = out.get_item("pose")?.extract()?;
+                Ok(StepResult { collided, pose: Pose2::new(pose[0], pose[1], pose[2]) })
+            };
+            run().map_err(|e| py_error(py, e))
+        });
+        self.timers.other += started.elapsed();
+        result
+    }
+
+    pub fn pose(&mut self) -> Result<Pose2, PyToolError> {
+        Python::attach(|py| {
+            let p: PyResult<[f64; 3]> = self.world.bind(py).call_method0("pose").and_then(|p| p.extract());
+            p.map(|p| Pose2::new(p[0], p[1], p[2])).map_err(|e| py_error(py, e))
+        })
+    }
+
+    pub fn render(&mut self) -> Result<Frame, PyToolError> {
+        let started = Instant::now();
+        let result = Python::attach(|py| {
+            let run = || -> PyResult<Frame> {
+                let out = self.world.bind(py).call_method0("render")?;
+                let width: u32 = out.get_item("width")?.extract()?;
+                let height: u32 = out.get_item("height")?.extract()?;
+                let rgb = out.get_item("rgb")?.cast_into::<PyBytes>()?.as_bytes().to_vec();
+                let depth_bytes = out.get_item("depth")?.cast_into::<PyBytes>()?;
+                let seg_bytes = out.get_item("seg")?.cast_into::<PyBytes>()?;
+                let n = (width * height) as usize;
+                if rgb.len() != n * 3 || depth_bytes.as_bytes().len() != n * 4 || seg_bytes.as_bytes().len() != n * 4
+                {
+                    return Err(pyo3::exceptions::PyValueError::new_err(format!(
+                        "render returned buffers of the wrong size for {width}x{height}"
+                    )));
+                }
+                let depth_m = depth_bytes
+                    .as_bytes()
+                    .chunks_exact(4)
+                    .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+                    .collect();
+                let seg = seg_bytes
+                    .as_bytes()
+                    .chunks_exact(4)
+                    .map(|b| i32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+                    .collect();
+                Ok(Frame { width, height, rgb, depth_m, seg })
+            };
+            run().map_err(|e| py_error(py, e))
+        });
+        self.timers.render += started.elapsed();
+        result
+    }
+
+    /// The detector's sensor model (body id -> category), handed to perception only.
+    pub fn labels(&self) -> Result<Value, PyToolError> {
+        Python::attach(|py| {
+            self.world.bind(py).call_method0("labels").and_then(|l| py_to_json(py, &l)).map_err(|e| py_error(py, e))
+        })
+    }
+
+    pub(crate) fn labels_object(&self) -> Py<PyAny> {
+        Python::attach(|py| {
+            self.world.bind(py).call_method0("labels").map(|l| l.unbind()).unwrap_or_else(|_| PyDict::new(py).into_any().unbind())
+        })
+    }
+
+    /// Evaluation only: the object list.
+    pub fn gt_objects(&self) -> Result<Value, PyToolError> {
+        Python::attach(|py| {
+            self.world.bind(py).call_method0("gt_objects").and_then(|l| py_to_json(py, &l)).map_err(|e| py_error(py, e))
+        })
+    }
+
+    /// Evaluation only: top-down occupancy.
+    pub fn gt_occupancy(&self, cell_m: f64) -> Result<GtOccupancy, PyToolError> {
+        Python::attach(|py| {
+            let run = || -> PyResult<GtOccupancy> {
+                let out = self.world.bind(py).call_method1("gt_occupancy", (cell_m,))?;
+                let width: usize = out.get_item("width")?.extract()?;
+                let height: usize = out.get_item("height")?.extract()?;
+                let origin: [f64; 2] = out.get_item("origin")?.extract()?;
+                let cell: f64 = out.get_item("cell_m")?.extract()?;
+                let data = out.get_item("data")?.cast_into::<PyBytes>()?;
+                if data.as_bytes().len() != width * height {
+                    return Err(pyo3::exceptions::PyValueError::new_err("gt_occupancy size mismatch"));
+                }
+                Ok(GtOccupancy {
+                    width,
+                    height,
+                    origin_xy: origin,
+                    cell_m: cell,
+                    occupied: data.as_bytes().iter().map(|&b| b != 0).collect(),
+                })
+            };
+            run().map_err(|e| py_error(py, e))
+        })
+    }
+
+    pub fn close(&mut self) {
+        Python::attach(|py| {
+            let _ = self.world.bind(py).call_method0("close");
+        });
+    }
+}
+
+impl Drop for PyWorld {
+    fn drop(&mut self) {
+        self.close();
+    }
+}
