@@ -1,0 +1,324 @@
+"""The pybullet test world: rooms, walls, doors and objects from a scenario's `world:` dict,
+a kinematic disk agent, and an RGB-D + segmentation camera.
+
+Contract (ARCH.md "Python world"): World(spec, start, sim) with step/render/pose/labels/
+gt_objects/gt_occupancy/close. Each World owns one p.DIRECT client, so several worlds can
+live in one interpreter. The agent never steps physics: motion is a footprint test (see
+footprint.py), which is deterministic and cannot tunnel through thin walls.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pybullet as p
+import pybullet_data
+
+from footprint import Circle, Rect, rasterize
+from world_layout import EPS_M, parse_layout
+
+SIM_DEFAULTS = {
+    "forward_step_m": 0.25,
+    "turn_deg": 30.0,
+    "sensor_height_m": 0.88,
+    "agent_radius_m": 0.10,
+    "image_width": 640,
+    "image_height": 480,
+    "hfov_deg": 79.0,
+    "depth_min_m": 0.1,
+    "depth_max_m": 5.0,
+}
+
+# Collision is sampled along a forward move at this spacing; with a 0.10 m agent radius and
+# walls >= a few cm thick nothing can be skipped between samples (the brief asks for <= 0.05).
+SWEEP_STEP_M = 0.02
+
+ACTIONS = ("MOVE_FORWARD", "TURN_LEFT", "TURN_RIGHT", "STOP")
+
+# Floor slabs sit just below z = 0 so their top face is the floor the camera sees.
+FLOOR_SLAB_M = 0.02
+
+
+def _wrap_deg(deg):
+    # Headings are kept in degrees so 12 turns of 30 deg land exactly on the start heading.
+    w = math.fmod(deg + 180.0, 360.0)
+    if w < 0.0:
+        w += 360.0
+    return w - 180.0
+
+
+def _quat(yaw_rad):
+    return p.getQuaternionFromEuler([0.0, 0.0, yaw_rad])
+
+
+class World:
+    def __init__(self, spec, start, sim):
+        self._client = None
+        self.sim = dict(SIM_DEFAULTS)
+        if sim:
+            self.sim.update({k: v for k, v in dict(sim).items() if k in SIM_DEFAULTS})
+        self._check_sim()
+        self.layout = parse_layout(spec, pybullet_data.getDataPath())
+        x, y, yaw_deg = self._parse_start(start)
+
+        self._client = p.connect(p.DIRECT)
+        self._labels = {}
+        self._gt = []
+        self._obstacles = []  # (footprint, description) for collision and occupancy
+        try:
+            self._build()
+        except Exception:
+            self.close()
+            raise
+
+        hit = self._collides(x, y)
+        if hit is not None:
+            self.close()
+            raise ValueError(f"agent.start: {[x, y]} collides with {hit}")
+        self._x, self._y, self._yaw_deg = x, y, _wrap_deg(yaw_deg)
+
+    # ---- construction -------------------------------------------------------------------
+
+    def _check_sim(self):
+        s = self.sim
+        for key in ("forward_step_m", "agent_radius_m", "sensor_height_m", "hfov_deg", "depth_max_m"):
+            if not isinstance(s[key], (int, float)) or s[key] <= 0:
+                raise ValueError(f"sim.{key}: must be a positive number, got {s[key]!r}")
+        for key in ("image_width", "image_height"):
+            if not isinstance(s[key], int) or s[key] <= 0:
+                raise ValueError(f"sim.{key}: must be a positive integer, got {s[key]!r}")
+        if not 0.0 < s["hfov_deg"] < 180.0:
+            raise ValueError(f"sim.hfov_deg: must be in (0, 180), got {s['hfov_deg']}")
+        if not 0.0 <= s["depth_min_m"] < s["depth_max_m"]:
+            raise ValueError(
+                f"sim.depth_min_m/depth_max_m: need 0 <= min < max, got {s['depth_min_m']}, {s['depth_max_m']}"
+            )
+
+    def _parse_start(self, start):
+        if not isinstance(start, dict) or "at" not in start:
+            raise ValueError(f"agent.start: expected {{at: [x, y], yaw: deg}}, got {start!r}")
+        at = start["at"]
+        if not isinstance(at, (list, tuple)) or len(at) != 2:
+            raise ValueError(f"agent.start.at: expected [x, y], got {at!r}")
+        try:
+            x, y = float(at[0]), float(at[1])
+            yaw = float(start.get("yaw", 0.0))
+        except (TypeError, ValueError) as err:
+            raise ValueError(f"agent.start: not a number: {err}") from None
+        if self.layout.room_at(x, y) is None:
+            raise ValueError(f"agent.start: {[x, y]} is not inside any room")
+        return x, y, yaw
+
+    def _body(self, col, vis, pos, yaw_rad=0.0):
+        return p.createMultiBody(
+            baseMass=0.0,
+            baseCollisionShapeIndex=col,
+            baseVisualShapeIndex=vis,
+            basePosition=pos,
+            baseOrientation=_quat(yaw_rad),
+            physicsClientId=self._client,
+        )
+
+    def _box(self, half, rgb, pos, yaw_rad=0.0):
+        c = self._client
+        col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=c)
+        vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=[*rgb, 1.0], physicsClientId=c)
+        return self._body(col, vis, pos, yaw_rad)
+
+    def _build(self):
+        lay = self.layout
+        for room in lay.rooms:
+            hx, hy = (room.x1 - room.x0) / 2.0, (room.y1 - room.y0) / 2.0
+            centre = [room.x0 + hx, room.y0 + hy, -FLOOR_SLAB_M / 2.0]
+            self._box([hx, hy, FLOOR_SLAB_M / 2.0], room.floor_color, centre)
+        h = lay.wall_height
+        for w in lay.walls:
+            hx, hy = (w.x1 - w.x0) / 2.0, (w.y1 - w.y0) / 2.0
+            self._box([hx, hy, h / 2.0], lay.wall_color, [w.x0 + hx, w.y0 + hy, h / 2.0])
+            self._obstacles.append((Rect(w.x0 + hx, w.y0 + hy, hx, hy), f"a wall at x {w.x0:.2f}..{w.x1:.2f}, y {w.y0:.2f}..{w.y1:.2f}"))
+        for obj in lay.objects:
+            body, footprint = self._object(obj)
+            self._labels[body] = obj.category
+            self._obstacles.append((footprint, f"object '{obj.category}' (world.objects[{obj.index}])"))
+            ex, ey = footprint.world_half_extents()
+            self._gt.append(
+                {"id": body, "category": obj.category, "at": [footprint.cx, footprint.cy], "half_extents": [ex, ey]}
+            )
+
+    def _object(self, obj):
+        c = self._client
+        if obj.kind == "box":
+            sx, sy, sz = obj.size
+            body = self._box([sx / 2.0, sy / 2.0, sz / 2.0], obj.color, [obj.x, obj.y, sz / 2.0], obj.yaw_rad)
+            return body, Rect(obj.x, obj.y, sx / 2.0, sy / 2.0, obj.yaw_rad)
+        if obj.kind == "cylinder":
+            col = p.createCollisionShape(p.GEOM_CYLINDER, radius=obj.radius, height=obj.height, physicsClientId=c)
+            vis = p.createVisualShape(
+                p.GEOM_CYLINDER, radius=obj.radius, length=obj.height, rgbaColor=[*obj.color, 1.0], physicsClientId=c
+            )
+            body = self._body(col, vis, [obj.x, obj.y, obj.height / 2.0])
+            return body, Circle(obj.x, obj.y, obj.radius)
+        return self._mesh(obj)
+
+    def _mesh(self, obj):
+        """Load at the origin with no rotation to read the local AABB, then place it."""
+        c = self._client
+        where = f"world.objects[{obj.index}].mesh"
+        lift = 0.0
+        try:
+            if obj.mesh_path.endswith(".urdf"):
+                # URDFs are authored with their origin on the floor (pybullet_data's table is).
+                body = p.loadURDF(obj.mesh_path, [0, 0, 0], useFixedBase=True, globalScaling=obj.scale, physicsClientId=c)
+            else:
+                scale = [obj.scale] * 3
+                col = p.createCollisionShape(p.GEOM_MESH, fileName=obj.mesh_path, meshScale=scale, physicsClientId=c)
+                kw = {"rgbaColor": [*obj.color, 1.0]} if obj.color else {}
+                vis = p.createVisualShape(p.GEOM_MESH, fileName=obj.mesh_path, meshScale=scale, physicsClientId=c, **kw)
+                body = self._body(col, vis, [0, 0, 0])
+        except p.error as err:
+            raise ValueError(f"{where}: pybullet could not load {obj.mesh_path}: {err}") from None
+        links = range(-1, p.getNumJoints(body, physicsClientId=c))
+        boxes = [p.getAABB(body, link, physicsClientId=c) for link in links]
+        lo = np.min([b[0] for b in boxes], axis=0)
+        hi = np.max([b[1] for b in boxes], axis=0)
+        if np.any(hi - lo <= 0.0):
+            raise ValueError(f"{where}: {obj.mesh_path} has no collision geometry to block the agent")
+        if not obj.mesh_path.endswith(".urdf"):
+            lift = -float(lo[2])  # bare meshes are often centred; rest them on the floor
+        if obj.color and obj.mesh_path.endswith(".urdf"):
+            for link in links:
+                p.changeVisualShape(body, link, rgbaColor=[*obj.color, 1.0], physicsClientId=c)
+        p.resetBasePositionAndOrientation(body, [obj.x, obj.y, lift], _quat(obj.yaw_rad), physicsClientId=c)
+        lcx, lcy = (lo[0] + hi[0]) / 2.0, (lo[1] + hi[1]) / 2.0
+        cs, sn = math.cos(obj.yaw_rad), math.sin(obj.yaw_rad)
+        cx, cy = obj.x + cs * lcx - sn * lcy, obj.y + sn * lcx + cs * lcy
+        return body, Rect(cx, cy, (hi[0] - lo[0]) / 2.0, (hi[1] - lo[1]) / 2.0, obj.yaw_rad)
+
+    # ---- agent --------------------------------------------------------------------------
+
+    def _alive(self):
+        if self._client is None:
+            raise RuntimeError("World is closed")
+
+    def _collides(self, x, y):
+        r = float(self.sim["agent_radius_m"])
+        for fp, what in self._obstacles:
+            if fp.disk_hits(x, y, r):
+                return what
+        return None
+
+    def pose(self):
+        self._alive()
+        return [self._x, self._y, math.radians(self._yaw_deg)]
+
+    def step(self, action):
+        self._alive()
+        if action not in ACTIONS:
+            raise ValueError(f"unknown action {action!r} (expected one of {', '.join(ACTIONS)})")
+        collided = False
+        if action == "TURN_LEFT":
+            self._yaw_deg = _wrap_deg(self._yaw_deg + float(self.sim["turn_deg"]))
+        elif action == "TURN_RIGHT":
+            self._yaw_deg = _wrap_deg(self._yaw_deg - float(self.sim["turn_deg"]))
+        elif action == "MOVE_FORWARD":
+            yaw = math.radians(self._yaw_deg)
+            step = float(self.sim["forward_step_m"])
+            dx, dy = step * math.cos(yaw), step * math.sin(yaw)
+            n = max(1, math.ceil(step / SWEEP_STEP_M))
+            for k in range(1, n + 1):
+                if self._collides(self._x + dx * k / n, self._y + dy * k / n) is not None:
+                    collided = True
+                    break
+            if not collided:
+                self._x, self._y = self._x + dx, self._y + dy
+        return {"collided": collided, "pose": self.pose()}
+
+    # ---- sensors ------------------------------------------------------------------------
+
+    def _camera(self):
+        s = self.sim
+        w, h = s["image_width"], s["image_height"]
+        yaw = math.radians(self._yaw_deg)
+        eye = [self._x, self._y, float(s["sensor_height_m"])]
+        target = [eye[0] + math.cos(yaw), eye[1] + math.sin(yaw), eye[2]]
+        view = p.computeViewMatrix(eye, target, [0, 0, 1], physicsClientId=self._client)
+        # pybullet takes the *vertical* fov; square pixels fix it from the horizontal one.
+        vfov = math.degrees(2.0 * math.atan(math.tan(math.radians(s["hfov_deg"]) / 2.0) * h / w))
+        near, far = self._clip_planes()
+        proj = p.computeProjectionMatrixFOV(vfov, w / h, near, far, physicsClientId=self._client)
+        return view, proj
+
+    def _clip_planes(self):
+        s = self.sim
+        # Near below depth_min so surfaces at the minimum range still render; far beyond
+        # depth_max so "no return" is a clip, not a hole in the geometry.
+        near = min(0.05, float(s["depth_min_m"]) / 2.0) if s["depth_min_m"] > 0 else 0.01
+        far = 2.0 * float(s["depth_max_m"]) + 1.0
+        return near, far
+
+    def render(self):
+        self._alive()
+        s = self.sim
+        w, h = s["image_width"], s["image_height"]
+        view, proj = self._camera()
+        _, _, rgba, zbuf, seg = p.getCameraImage(
+            w,
+            h,
+            view,
+            proj,
+            lightDirection=[0.4, 0.6, 1.0],
+            renderer=p.ER_TINY_RENDERER,
+            physicsClientId=self._client,
+        )
+        rgb = np.ascontiguousarray(np.asarray(rgba, dtype=np.uint8).reshape(h, w, 4)[:, :, :3])
+        near, far = self._clip_planes()
+        zb = np.asarray(zbuf, dtype=np.float64).reshape(h, w)
+        depth = far * near / (far - (far - near) * zb)
+        depth = np.clip(depth, s["depth_min_m"], s["depth_max_m"]).astype("<f4")
+        seg = np.asarray(seg, dtype=np.int64).reshape(h, w)
+        # Without the link flag pybullet already returns body ids, but mask the link bits in
+        # case a caller's pybullet build packs (link + 1) << 24 into the value.
+        seg = np.where(seg >= 0, seg & ((1 << 24) - 1), -1).astype("<i4")
+        return {"width": w, "height": h, "rgb": rgb.tobytes(), "depth": depth.tobytes(), "seg": seg.tobytes()}
+
+    def labels(self):
+        self._alive()
+        return dict(self._labels)
+
+    # ---- ground truth (evaluation only) -------------------------------------------------
+
+    def gt_objects(self):
+        self._alive()
+        return [dict(o, at=list(o["at"]), half_extents=list(o["half_extents"])) for o in self._gt]
+
+    def gt_occupancy(self, cell_m):
+        self._alive()
+        if isinstance(cell_m, bool) or not isinstance(cell_m, (int, float)) or not cell_m > 0:
+            raise ValueError(f"gt_occupancy: cell_m must be a positive number, got {cell_m!r}")
+        cell = float(cell_m)
+        bx0, by0, bx1, by1 = self.layout.bounds()
+        width = math.ceil((bx1 - bx0) / cell - EPS_M) + 2
+        height = math.ceil((by1 - by0) / cell - EPS_M) + 2
+        origin = [bx0 - cell, by0 - cell]
+        grid = rasterize([fp for fp, _ in self._obstacles], origin, cell, width, height)
+        return {"width": width, "height": height, "origin": origin, "cell_m": cell, "data": grid.tobytes()}
+
+    def close(self):
+        if self._client is not None:
+            try:
+                p.disconnect(physicsClientId=self._client)
+            finally:
+                self._client = None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def __del__(self):
+        try:
+            self.close()
+        except Exception:
+            pass
