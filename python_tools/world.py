@@ -41,11 +41,14 @@ FLOOR_SLAB_M = 0.02
 
 
 def _wrap_deg(deg):
-    # Headings are kept in degrees so 12 turns of 30 deg land exactly on the start heading.
-    w = math.fmod(deg + 180.0, 360.0)
-    if w < 0.0:
+    """Wrap to (-180, 180], the range of atan2. Headings are kept in degrees so 12 turns of
+    30 deg land exactly on the start heading."""
+    w = math.fmod(deg, 360.0)
+    if w > 180.0:
+        w -= 360.0
+    elif w <= -180.0:
         w += 360.0
-    return w - 180.0
+    return w
 
 
 def _quat(yaw_rad):
