@@ -1,0 +1,94 @@
+"""Camera: metric z-depth, the ARCH.md pinhole model, segmentation ids and the frame format."""
+
+import numpy as np
+import pytest
+
+from conftest import EMPTY_ROOM
+from frames import decode, intrinsics
+
+
+def test_frame_format(make_world, example_spec):
+    w = make_world(example_spec, [6.0, 3.0], yaw=0)
+    f = w.render()
+    assert (f["width"], f["height"]) == (640, 480)
+    assert len(f["rgb"]) == 640 * 480 * 3 and len(f["depth"]) == 640 * 480 * 4 and len(f["seg"]) == 640 * 480 * 4
+    rgb, depth, seg = decode(f)
+    assert depth.min() >= 0.1 and depth.max() <= 5.0
+    # Looking over the 2.5 m walls: sky is background (-1) with no return (5.0).
+    assert seg[0, 320] == -1 and depth[0, 320] == pytest.approx(5.0)
+    assert rgb.std() > 5  # not a blank image
+
+
+def test_depth_to_a_wall_two_metres_away(make_world):
+    w = make_world(EMPTY_ROOM, [2.05, 2.0], yaw=180)  # inner face of the x = 0 wall is at 0.05
+    _, depth, _ = decode(w.render())
+    assert depth[240, 320] == pytest.approx(2.0, abs=0.02)
+    # z-depth, not ray length: off-axis pixels on the same flat wall read the same distance
+    # (ray length at column 80 would be ~2.33 m).
+    assert depth[100, 80] == pytest.approx(2.0, abs=0.02)
+    assert depth[380, 560] == pytest.approx(2.0, abs=0.02)
+
+
+def test_projection_matches_the_pinhole_contract(make_world):
+    # A thin 0.4 x 0.4 panel facing the camera, its front face 2.0 m ahead, 0.3..0.7 m left.
+    panel = {"category": "panel", "shape": "box", "size": [0.02, 0.4, 0.4], "at": [3.01, 2.5], "color": [0.9, 0.1, 0.1]}
+    w = make_world(dict(EMPTY_ROOM, objects=[panel]), [1.0, 2.0], yaw=0)
+    _, depth, seg = decode(w.render())
+    (body,) = w.labels()
+    vs, us = np.nonzero(seg == body)
+    f, cx, cy = intrinsics()
+    z = 2.0
+    expect_u = (cx + f * (-0.7) / z, cx + f * (-0.3) / z)  # x_c = -(lateral left offset)
+    expect_v = (cy + f * (0.88 - 0.4) / z, cy + f * (0.88 - 0.0) / z)  # y_c = 0.88 - height
+    assert us.min() == pytest.approx(expect_u[0], abs=2) and us.max() + 1 == pytest.approx(expect_u[1], abs=2)
+    assert vs.min() == pytest.approx(expect_v[0], abs=2) and vs.max() + 1 == pytest.approx(expect_v[1], abs=2)
+    # Back-projecting the panel's pixels lands on its front face x = 3.0.
+    d = depth[vs, us]
+    assert np.median(1.0 + d) == pytest.approx(3.0, abs=0.02)
+
+
+def test_segmentation_ids_map_to_labels(make_world, example_spec):
+    w = make_world(example_spec, [6.0, 3.0], yaw=0)
+    labels = w.labels()
+    assert sorted(labels.values()) == ["chair", "plant", "table"]
+    _, _, seg = decode(w.render())
+    # Pixel (320, 300) looks at the chair's front face (height ~0.69 m, 1.25 m ahead).
+    assert labels[int(seg[300, 320])] == "chair"
+    visible = set(np.unique(seg).tolist())
+    structure = visible - set(labels) - {-1}
+    assert structure, "walls and floor must appear with their own (unlabelled) ids"
+    assert all(i not in labels for i in structure)
+
+
+def test_gt_objects(make_world, example_spec):
+    w = make_world(example_spec, [1.0, 1.0])
+    objs = {o["category"]: o for o in w.gt_objects()}
+    assert {o["id"]: o["category"] for o in objs.values()} == w.labels()
+    assert objs["chair"]["at"] == pytest.approx([7.5, 3.0]) and objs["chair"]["half_extents"] == pytest.approx([0.25, 0.25])
+    assert objs["plant"]["half_extents"] == pytest.approx([0.2, 0.2])
+    # The table is 1.5 x 1.0, turned 90 deg: long side along y.
+    assert objs["table"]["at"] == pytest.approx([2.0, 2.0], abs=0.01)
+    assert objs["table"]["half_extents"] == pytest.approx([0.5, 0.75], abs=0.01)
+
+
+def test_gt_occupancy_marks_walls_objects_and_free_space(make_world, example_spec):
+    w = make_world(example_spec, [1.0, 1.0])
+    occ = w.gt_occupancy(0.05)
+    assert (occ["width"], occ["height"]) == (184, 84)  # 9.1 x 4.1 m of walls + one cell each side
+    assert occ["origin"] == pytest.approx([-0.1, -0.1])
+    grid = np.frombuffer(occ["data"], dtype=np.uint8).reshape(occ["height"], occ["width"])
+
+    def at(x, y):
+        return int(grid[int((y - occ["origin"][1]) // 0.05), int((x - occ["origin"][0]) // 0.05)])
+
+    assert at(4.97, 1.0) == 1 and at(5.03, 1.0) == 1  # the shared wall x 4.95..5.05
+    assert at(4.93, 1.0) == 0 and at(5.07, 1.0) == 0  # cells that only touch it are free
+    assert at(5.0, 2.0) == 0  # the door
+    assert at(0.0, 2.0) == 1 and at(2.0, 4.0) == 1  # outer walls
+    assert at(3.5, 0.5) == 0  # open floor
+    assert at(7.5, 3.0) == 1 and at(7.17, 3.0) == 0  # chair x 7.25..7.75
+    assert at(2.0, 2.7) == 1 and at(2.62, 2.0) == 0  # rotated table: y 1.25..2.75, x 1.5..2.5
+    assert at(1.0, 3.5) == 1  # plant
+    assert grid[0].sum() == 0 and grid[:, 0].sum() == 0  # the margin is outside every wall
+    with pytest.raises(ValueError, match="cell_m must be a positive number"):
+        w.gt_occupancy(0)
