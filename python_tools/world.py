@@ -196,7 +196,8 @@ class World:
         lcx, lcy = (lo[0] + hi[0]) / 2.0, (lo[1] + hi[1]) / 2.0
         cs, sn = math.cos(obj.yaw_rad), math.sin(obj.yaw_rad)
         cx, cy = obj.x + cs * lcx - sn * lcy, obj.y + sn * lcx + cs * lcy
-        return body, Rect(cx, cy, (hi[0] - lo[0]) / 2.0, (hi[1] - lo[1]) / 2.0, obj.yaw_rad)
+        hx, hy = float(hi[0] - lo[0]) / 2.0, float(hi[1] - lo[1]) / 2.0
+        return body, Rect(float(cx), float(cy), hx, hy, obj.yaw_rad)
 
     # ---- agent --------------------------------------------------------------------------
 
@@ -274,16 +275,18 @@ class World:
             renderer=p.ER_TINY_RENDERER,
             physicsClientId=self._client,
         )
-        rgb = np.ascontiguousarray(np.asarray(rgba, dtype=np.uint8).reshape(h, w, 4)[:, :, :3])
+        rgb = np.asarray(rgba, dtype=np.uint8).reshape(h, w, 4)[:, :, :3]
+        # Linearise the [0, 1] depth buffer to metric z-depth (float32 keeps the render cheap
+        # and is far below a millimetre of error inside the 5 m range).
         near, far = self._clip_planes()
-        zb = np.asarray(zbuf, dtype=np.float64).reshape(h, w)
-        depth = far * near / (far - (far - near) * zb)
-        depth = np.clip(depth, s["depth_min_m"], s["depth_max_m"]).astype("<f4")
-        seg = np.asarray(seg, dtype=np.int64).reshape(h, w)
+        zb = np.asarray(zbuf, dtype=np.float32).reshape(h, w)
+        depth = np.float32(far * near) / (np.float32(far) - np.float32(far - near) * zb)
+        np.clip(depth, np.float32(s["depth_min_m"]), np.float32(s["depth_max_m"]), out=depth)
+        seg = np.asarray(seg, dtype=np.int32).reshape(h, w)
         # Without the link flag pybullet already returns body ids, but mask the link bits in
         # case a caller's pybullet build packs (link + 1) << 24 into the value.
-        seg = np.where(seg >= 0, seg & ((1 << 24) - 1), -1).astype("<i4")
-        return {"width": w, "height": h, "rgb": rgb.tobytes(), "depth": depth.tobytes(), "seg": seg.tobytes()}
+        seg = np.where(seg >= 0, seg & 0xFFFFFF, -1).astype("<i4", copy=False)
+        return {"width": w, "height": h, "rgb": rgb.tobytes(), "depth": depth.astype("<f4", copy=False).tobytes(), "seg": seg.tobytes()}
 
     def labels(self):
         self._alive()

@@ -305,6 +305,8 @@ def _parse_objects(raw, data_dir):
         color = _color(o["color"], f"{where}.color") if "color" in o else None
         common = dict(index=i, category=category.strip(), x=x, y=y, yaw_rad=yaw)
         if "mesh" in o:
+            if o.get("shape", "mesh") != "mesh":
+                raise ValueError(f"{where}: give either shape: {o['shape']} or mesh: {o['mesh']}, not both")
             full = _resolve_mesh(o["mesh"], where, data_dir)
             scale = _positive(o.get("scale", 1.0), f"{where}.scale")
             out.append(ObjectSpec(kind="mesh", color=color, mesh_path=full, scale=scale, **common))

@@ -82,6 +82,7 @@ def test_door_between_rooms_that_do_not_touch():
         (lambda s: s["objects"][1].pop("radius"), r"world\.objects\[1\]: missing required key 'radius'"),
         (lambda s: s.update(rooms=[]), "world.rooms: expected a non-empty list"),
         (lambda s: s["wall"].update(thickness=0), r"world\.wall\.thickness: must be > 0"),
+        (lambda s: s["objects"][2].update(shape="box"), r"world\.objects\[2\]: give either shape: box or mesh"),
     ],
 )
 def test_bad_specs_say_what_and_where(example_spec, mutate, message):

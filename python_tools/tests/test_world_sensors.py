@@ -92,3 +92,13 @@ def test_gt_occupancy_marks_walls_objects_and_free_space(make_world, example_spe
     assert grid[0].sum() == 0 and grid[:, 0].sum() == 0  # the margin is outside every wall
     with pytest.raises(ValueError, match="cell_m must be a positive number"):
         w.gt_occupancy(0)
+
+
+def test_worlds_are_independent_and_deterministic(make_world, example_spec):
+    a = make_world(example_spec, [1.0, 1.0], yaw=30)
+    b = make_world(example_spec, [1.0, 1.0], yaw=30)
+    first = a.render()
+    assert b.render() == first
+    b.close()
+    assert a.render() == first  # closing one client leaves the other intact
+    assert all(type(v) is float for o in a.gt_objects() for v in o["at"] + o["half_extents"])
