@@ -85,6 +85,9 @@ class World:
 
     def _check_sim(self):
         s = self.sim
+        for key, value in s.items():
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+                raise ValueError(f"sim.{key}: expected a finite number, got {value!r}")
         for key in ("forward_step_m", "agent_radius_m", "sensor_height_m", "hfov_deg", "depth_max_m"):
             if not isinstance(s[key], (int, float)) or s[key] <= 0:
                 raise ValueError(f"sim.{key}: must be a positive number, got {s[key]!r}")

@@ -126,3 +126,12 @@ def test_bad_start_and_actions(make_world, example_spec):
     w.close()
     with pytest.raises(RuntimeError, match="closed"):
         w.pose()
+
+
+def test_bad_sim_values(example_spec):
+    from world import World
+
+    with pytest.raises(ValueError, match=r"sim\.turn_deg: expected a finite number"):
+        World(example_spec, {"at": [1, 1], "yaw": 0}, {"turn_deg": "30"})
+    with pytest.raises(ValueError, match=r"sim\.image_width: must be a positive integer"):
+        World(example_spec, {"at": [1, 1], "yaw": 0}, {"image_width": 640.5})
