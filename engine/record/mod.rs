@@ -1,1 +1,7 @@
-//! record subsystem.
+//! Run folders: provenance, the append-only JSONL event log flushed every step, frames.
+
+mod event_log;
+mod run_dir;
+
+pub use event_log::JsonlWriter;
+pub use run_dir::{RunDir, git_revision, new_run_id, sha256_hex};
