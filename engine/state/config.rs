@@ -114,6 +114,19 @@ pub struct GraphConfig {
     pub failure_reinforce: f64,
     /// Recency half-life in decision steps.
     pub recency_half_life_steps: f64,
+    /// Weight a fresh failure annotation starts with (in (0, 1]).
+    pub failure_initial_weight: f64,
+    /// An annotation counts against a place only while its weight is at least this.
+    pub failure_applicable_min: f64,
+    /// Traversable waypoints kept per place (observation positions at least
+    /// `waypoint_spacing_m` apart); bounds the node, not the trajectory.
+    pub max_waypoints_per_place: usize,
+    pub waypoint_spacing_m: f64,
+    /// Prompt-size bounds of one retrieved place (independent of graph size).
+    pub retrieval_tokens_per_place: usize,
+    pub retrieval_entities_per_place: usize,
+    pub retrieval_evidence_per_place: usize,
+    pub retrieval_failures_per_place: usize,
 }
 
 impl Default for GraphConfig {
@@ -130,6 +143,14 @@ impl Default for GraphConfig {
             failure_decay: 0.5,
             failure_reinforce: 0.5,
             recency_half_life_steps: 20.0,
+            failure_initial_weight: 1.0,
+            failure_applicable_min: 0.5,
+            max_waypoints_per_place: 4,
+            waypoint_spacing_m: 0.25,
+            retrieval_tokens_per_place: 8,
+            retrieval_entities_per_place: 4,
+            retrieval_evidence_per_place: 3,
+            retrieval_failures_per_place: 3,
         }
     }
 }
