@@ -103,3 +103,15 @@ fn version_of(py: Python<'_>, module: &str, m: &Bound<'_, PyModule>) -> Result<S
         .and_then(|v| v.extract::<String>())
         .map_err(|e| e.to_string())
 }
+
+/// Fault injection: raise a real exception inside the interpreter (python_tools/faults.py)
+/// so the failure path sees a genuine traceback.
+pub fn raise_injected_fault(tool: &str) -> Result<(), PyToolError> {
+    ensure_initialized()?;
+    Python::attach(|py| {
+        py.import("faults")
+            .and_then(|m| m.call_method1("raise_injected", (tool,)))
+            .map(|_| ())
+            .map_err(|e| py_error(py, e))
+    })
+}
