@@ -1,1 +1,34 @@
-//! planner subsystem.
+//! planner subsystem: the MLLM client (OpenAI-compatible chat completions), reply parsing
+//! and per-role schemas, the request budget, request hashing, transcripts and replay.
+//!
+//! Flow of one decision: the prompt flow builds a `ChatRequest` (images via
+//! `images::jpeg_data_url`, history via `budget::select_history`), `budget::enforce`
+//! trims it, `reask::plan_with_reask` sends it through a `ChatBackend` (`LlmClient` or
+//! `ReplayPlanner`), writing each call to the run's `Transcript`.
+
+pub mod budget;
+pub mod cache;
+pub mod call;
+pub mod images;
+pub mod llm;
+pub mod reask;
+pub mod replay;
+pub mod reply;
+pub mod request;
+pub mod roles;
+pub mod schema;
+pub mod transcript;
+pub mod wire;
+
+pub use budget::{BudgetError, RequestBudget, TrimReport, enforce, select_history};
+pub use cache::request_hash;
+pub use call::{Attempt, CallOutcome, CallRecord, CallSource, ChatBackend, LlmError, LlmFailure};
+pub use images::{ImageError, jpeg_data_url};
+pub use llm::{LlmClient, LlmConfig};
+pub use reask::{PlannerOutcome, plan_with_reask};
+pub use replay::{ReplayPlanner, ReplayReport};
+pub use reply::{ReplyError, parse_reply};
+pub use request::{ChatMessage, ChatRequest, ContentPart, ImageSlot, MessageRole};
+pub use roles::{Role, RoleSettings, RoleTable, fallback_for};
+pub use schema::SchemaError;
+pub use transcript::{Transcript, TranscriptEntry, TranscriptError};

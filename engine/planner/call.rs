@@ -1,0 +1,170 @@
+//! What one planner call leaves behind (the `CallRecord`, serialised into transcripts and
+//! events) and how it fails. Nothing here ever holds an API key.
+
+use super::request::ChatRequest;
+use super::roles::Role;
+use serde::{Deserialize, Serialize};
+
+/// One HTTP attempt inside a call.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Attempt {
+    /// HTTP status, if a response head arrived.
+    pub status: Option<u16>,
+    pub error: Option<String>,
+    pub latency_ms: u64,
+    /// Wait before the next attempt (backoff or Retry-After), if one followed.
+    pub retry_wait_ms: Option<u64>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CallOutcome {
+    Ok,
+    /// A 4xx (not 429) or a status still failing after the last retry.
+    HttpError,
+    Timeout,
+    ConnectError,
+    /// The response body was cut short or unreadable.
+    BodyError,
+    /// A 200 whose JSON has no usable `choices[0].message`.
+    BadResponse,
+    /// The request never left: missing key, bad URL, over budget, async context.
+    NotSent,
+}
+
+/// Where the reply came from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CallSource {
+    Network,
+    /// Replayed from a transcript entry with the same request hash.
+    ReplayHash,
+    /// Replayed by call order (nth call of this role) because no hash matched.
+    ReplayOrder,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CallRecord {
+    pub request_hash: String,
+    pub role: Role,
+    pub model: String,
+    pub source: CallSource,
+    pub attempts: Vec<Attempt>,
+    /// Wall time of the whole call, waits included.
+    pub latency_ms: u64,
+    pub prompt_tokens: Option<u64>,
+    pub completion_tokens: Option<u64>,
+    pub request_bytes: usize,
+    pub response_bytes: usize,
+    pub image_count: usize,
+    /// Message content, or the function arguments of a native tool call.
+    pub reply_text: Option<String>,
+    /// Function name when the model answered with a native tool call.
+    pub tool_name: Option<String>,
+    pub finish_reason: Option<String>,
+    pub outcome: CallOutcome,
+    pub error: Option<String>,
+}
+
+impl CallRecord {
+    /// A record for a call about to be made; the client fills in the rest.
+    pub fn start(
+        request_hash: String,
+        req: &ChatRequest,
+        model: &str,
+        request_bytes: usize,
+    ) -> Self {
+        Self {
+            request_hash,
+            role: req.role,
+            model: model.to_string(),
+            source: CallSource::Network,
+            attempts: Vec::new(),
+            latency_ms: 0,
+            prompt_tokens: None,
+            completion_tokens: None,
+            request_bytes,
+            response_bytes: 0,
+            image_count: req.image_count(),
+            reply_text: None,
+            tool_name: None,
+            finish_reason: None,
+            outcome: CallOutcome::NotSent,
+            error: None,
+        }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum LlmError {
+    #[error("the API key variable `{var}` is not set or empty in the environment")]
+    MissingKey { var: String },
+    #[error("the API key in `{var}` has characters not allowed in an HTTP header")]
+    BadKey { var: String },
+    #[error("bad base URL `{url}`: {reason}")]
+    BadUrl { url: String, reason: String },
+    #[error("cannot start the HTTP client: {0}")]
+    Client(String),
+    #[error("complete() was called inside an async runtime; call it from a plain thread")]
+    InsideAsyncRuntime,
+    #[error("cannot connect to {endpoint} after {attempts} attempts: {message}")]
+    Connect {
+        endpoint: String,
+        attempts: usize,
+        message: String,
+    },
+    #[error("no reply from {endpoint} within {timeout_s} s after {attempts} attempts")]
+    Timeout {
+        endpoint: String,
+        attempts: usize,
+        timeout_s: f64,
+    },
+    #[error("HTTP {status} from {endpoint} after {attempts} attempts: {body}")]
+    Http {
+        endpoint: String,
+        status: u16,
+        attempts: usize,
+        body: String,
+    },
+    #[error("response body from {endpoint} unreadable after {attempts} attempts: {message}")]
+    Body {
+        endpoint: String,
+        attempts: usize,
+        message: String,
+    },
+    #[error("response from {endpoint} is not a chat completion: {message}")]
+    BadResponse { endpoint: String, message: String },
+    #[error("request over budget: {0}")]
+    Budget(String),
+    #[error("replay: {0}")]
+    Replay(String),
+}
+
+impl LlmError {
+    pub fn outcome(&self) -> CallOutcome {
+        match self {
+            LlmError::Connect { .. } => CallOutcome::ConnectError,
+            LlmError::Timeout { .. } => CallOutcome::Timeout,
+            LlmError::Http { .. } => CallOutcome::HttpError,
+            LlmError::Body { .. } => CallOutcome::BodyError,
+            LlmError::BadResponse { .. } => CallOutcome::BadResponse,
+            _ => CallOutcome::NotSent,
+        }
+    }
+}
+
+/// A failed call: the error plus the record of every attempt (kept for the transcript).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{error}")]
+pub struct LlmFailure {
+    #[source]
+    pub error: LlmError,
+    pub record: Box<CallRecord>,
+}
+
+/// Anything that answers chat requests: the network client or a replayed transcript.
+/// The re-ask loop and the host talk to this, so replay runs through the same path.
+pub trait ChatBackend {
+    fn model(&self) -> &str;
+    fn complete(&mut self, req: &ChatRequest) -> Result<CallRecord, LlmFailure>;
+}

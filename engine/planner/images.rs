@@ -1,0 +1,125 @@
+//! Observation frames as JPEG data URLs for the model: downscaled (aspect kept) so a
+//! 50-image request stays within the byte budget.
+
+use base64::Engine;
+use image::codecs::jpeg::JpegEncoder;
+use image::imageops::FilterType;
+use image::{ExtendedColorType, RgbImage};
+
+/// JPEG quality: small files with detail enough for grounding boxes.
+pub const JPEG_QUALITY: u8 = 80;
+
+#[derive(Debug, thiserror::Error)]
+pub enum ImageError {
+    #[error("rgb buffer has {got} bytes, expected {want} for {w}x{h}x3")]
+    BadBuffer {
+        got: usize,
+        want: usize,
+        w: u32,
+        h: u32,
+    },
+    #[error("image has zero size ({w}x{h})")]
+    Empty { w: u32, h: u32 },
+    #[error("jpeg encoding failed: {0}")]
+    Encode(#[from] image::ImageError),
+}
+
+/// Output size with the longer side at most `max_side_px` (never upscaled, never 0).
+pub fn fit_within(w: u32, h: u32, max_side_px: u32) -> (u32, u32) {
+    let longest = w.max(h);
+    if max_side_px == 0 || longest <= max_side_px {
+        return (w, h);
+    }
+    let scale = max_side_px as f64 / longest as f64;
+    let nw = ((w as f64 * scale).round() as u32).max(1);
+    let nh = ((h as f64 * scale).round() as u32).max(1);
+    (nw, nh)
+}
+
+/// JPEG bytes of an HxWx3 RGB buffer, downscaled to fit `max_side_px` (0 = keep size).
+pub fn jpeg_bytes(rgb: &[u8], w: u32, h: u32, max_side_px: u32) -> Result<Vec<u8>, ImageError> {
+    if w == 0 || h == 0 {
+        return Err(ImageError::Empty { w, h });
+    }
+    let want = w as usize * h as usize * 3;
+    if rgb.len() != want {
+        return Err(ImageError::BadBuffer {
+            got: rgb.len(),
+            want,
+            w,
+            h,
+        });
+    }
+    let img = RgbImage::from_raw(w, h, rgb.to_vec()).ok_or(ImageError::BadBuffer {
+        got: rgb.len(),
+        want,
+        w,
+        h,
+    })?;
+    let (nw, nh) = fit_within(w, h, max_side_px);
+    let img = if (nw, nh) == (w, h) {
+        img
+    } else {
+        image::imageops::resize(&img, nw, nh, FilterType::Triangle)
+    };
+    let mut out = Vec::new();
+    JpegEncoder::new_with_quality(&mut out, JPEG_QUALITY).encode(
+        img.as_raw(),
+        nw,
+        nh,
+        ExtendedColorType::Rgb8,
+    )?;
+    Ok(out)
+}
+
+/// `data:image/jpeg;base64,...` of an RGB frame.
+pub fn jpeg_data_url(rgb: &[u8], w: u32, h: u32, max_side_px: u32) -> Result<String, ImageError> {
+    let bytes = jpeg_bytes(rgb, w, h, max_side_px)?;
+    Ok(data_url_from_jpeg(&bytes))
+}
+
+pub fn data_url_from_jpeg(jpeg: &[u8]) -> String {
+    format!(
+        "data:image/jpeg;base64,{}",
+        base64::engine::general_purpose::STANDARD.encode(jpeg)
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn downscale_keeps_aspect() {
+        assert_eq!(fit_within(640, 480, 320), (320, 240));
+        assert_eq!(fit_within(480, 640, 320), (240, 320));
+        assert_eq!(fit_within(100, 50, 320), (100, 50));
+        assert_eq!(fit_within(1000, 1, 10), (10, 1));
+    }
+
+    #[test]
+    fn encodes_a_decodable_jpeg_of_the_fitted_size() {
+        let (w, h) = (64u32, 48u32);
+        let rgb: Vec<u8> = (0..w * h * 3).map(|i| (i % 251) as u8).collect();
+        let url = jpeg_data_url(&rgb, w, h, 32).expect("encode");
+        let b64 = url.strip_prefix("data:image/jpeg;base64,").expect("prefix");
+        let bytes = base64::engine::general_purpose::STANDARD
+            .decode(b64)
+            .expect("base64");
+        let img =
+            image::load_from_memory_with_format(&bytes, image::ImageFormat::Jpeg).expect("decode");
+        assert_eq!((img.width(), img.height()), (32, 24));
+    }
+
+    #[test]
+    fn bad_buffers_are_errors() {
+        assert!(matches!(
+            jpeg_data_url(&[0; 10], 4, 4, 0),
+            Err(ImageError::BadBuffer { .. })
+        ));
+        assert!(matches!(
+            jpeg_data_url(&[], 0, 4, 0),
+            Err(ImageError::Empty { .. })
+        ));
+    }
+}

@@ -1,0 +1,193 @@
+//! `transcripts.jsonl`: one JSON line per planner call, flushed as it is written so a
+//! killed run keeps every call made so far. Lines hold a request summary (text, image
+//! hashes, settings), the reply and the call record; replay reads them back.
+
+use super::cache::image_hash;
+use super::call::CallRecord;
+use super::request::{ChatRequest, ImageSlot};
+use super::roles::Role;
+use serde::{Deserialize, Serialize};
+use std::fs::{File, OpenOptions};
+use std::io::{BufRead, BufReader, Write};
+use std::path::{Path, PathBuf};
+
+pub const TRANSCRIPT_FILE: &str = "transcripts.jsonl";
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RequestSummary {
+    /// Every text part and image caption, in order (the prompt as the model reads it).
+    pub text_parts: Vec<String>,
+    pub image_count: usize,
+    pub image_hashes: Vec<String>,
+    pub image_slots: Vec<ImageSlot>,
+    pub temperature: f64,
+    pub max_tokens: u32,
+    /// Names of the offered function tools, if any.
+    pub tools: Vec<String>,
+    pub message_count: usize,
+}
+
+impl RequestSummary {
+    pub fn of(req: &ChatRequest) -> Self {
+        let tools = req
+            .tools
+            .iter()
+            .flatten()
+            .filter_map(|t| {
+                t.pointer("/function/name")
+                    .or_else(|| t.get("name"))
+                    .and_then(|n| n.as_str())
+                    .map(str::to_string)
+            })
+            .collect();
+        Self {
+            text_parts: req.text_parts().into_iter().map(str::to_string).collect(),
+            image_count: req.image_count(),
+            image_hashes: req.images().map(|(u, _)| image_hash(u)).collect(),
+            image_slots: req.images().map(|(_, s)| s).collect(),
+            temperature: req.temperature,
+            max_tokens: req.max_tokens,
+            tools,
+            message_count: req.messages.len(),
+        }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TranscriptEntry {
+    /// 0-based index of the call in the run.
+    pub call: u64,
+    pub role: Role,
+    pub request_hash: String,
+    pub model: String,
+    pub request: RequestSummary,
+    pub reply_text: Option<String>,
+    pub record: CallRecord,
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum TranscriptError {
+    #[error("cannot open transcript: {source}: {path}")]
+    Open {
+        path: PathBuf,
+        source: std::io::Error,
+    },
+    #[error("cannot write transcript: {source}: {path}")]
+    Write {
+        path: PathBuf,
+        source: std::io::Error,
+    },
+    #[error("cannot read transcript line {line}: {message}: {path}")]
+    Read {
+        path: PathBuf,
+        line: usize,
+        message: String,
+    },
+}
+
+/// Append-only writer. Reopening an existing file continues its call numbering.
+#[derive(Debug)]
+pub struct Transcript {
+    path: PathBuf,
+    file: File,
+    next_call: u64,
+}
+
+impl Transcript {
+    pub fn open(path: impl Into<PathBuf>) -> Result<Self, TranscriptError> {
+        let path = path.into();
+        let existing = match File::open(&path) {
+            Ok(f) => BufReader::new(f)
+                .lines()
+                .map_while(Result::ok)
+                .filter(|l| !l.trim().is_empty())
+                .count() as u64,
+            Err(_) => 0,
+        };
+        let file = OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(&path)
+            .map_err(|source| TranscriptError::Open {
+                path: path.clone(),
+                source,
+            })?;
+        Ok(Self {
+            path,
+            file,
+            next_call: existing,
+        })
+    }
+
+    /// `<run_dir>/transcripts.jsonl`.
+    pub fn in_run_dir(run_dir: &Path) -> Result<Self, TranscriptError> {
+        Self::open(run_dir.join(TRANSCRIPT_FILE))
+    }
+
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    pub fn calls_written(&self) -> u64 {
+        self.next_call
+    }
+
+    /// Writes one line for the call `record` made with `req`, and flushes it.
+    pub fn append(
+        &mut self,
+        req: &ChatRequest,
+        record: &CallRecord,
+    ) -> Result<TranscriptEntry, TranscriptError> {
+        let entry = TranscriptEntry {
+            call: self.next_call,
+            role: record.role,
+            request_hash: record.request_hash.clone(),
+            model: record.model.clone(),
+            request: RequestSummary::of(req),
+            reply_text: record.reply_text.clone(),
+            record: record.clone(),
+        };
+        let mut line = serde_json::to_string(&entry).map_err(|e| TranscriptError::Write {
+            path: self.path.clone(),
+            source: std::io::Error::other(e),
+        })?;
+        line.push('\n');
+        let werr = |source| TranscriptError::Write {
+            path: self.path.clone(),
+            source,
+        };
+        self.file.write_all(line.as_bytes()).map_err(werr)?;
+        self.file.flush().map_err(|source| TranscriptError::Write {
+            path: self.path.clone(),
+            source,
+        })?;
+        self.next_call += 1;
+        Ok(entry)
+    }
+}
+
+/// Reads every entry of a transcript file; a bad line is an error naming it.
+pub fn read_transcript(path: &Path) -> Result<Vec<TranscriptEntry>, TranscriptError> {
+    let f = File::open(path).map_err(|source| TranscriptError::Open {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    let mut out = Vec::new();
+    for (i, line) in BufReader::new(f).lines().enumerate() {
+        let line = line.map_err(|e| TranscriptError::Read {
+            path: path.to_path_buf(),
+            line: i + 1,
+            message: e.to_string(),
+        })?;
+        if line.trim().is_empty() {
+            continue;
+        }
+        let entry = serde_json::from_str(&line).map_err(|e| TranscriptError::Read {
+            path: path.to_path_buf(),
+            line: i + 1,
+            message: e.to_string(),
+        })?;
+        out.push(entry);
+    }
+    Ok(out)
+}

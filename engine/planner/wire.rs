@@ -1,0 +1,206 @@
+//! The OpenAI-compatible wire edges: where to POST and how to read a completion.
+//! Servers differ (OpenAI, vLLM, Ollama, llama.cpp, DashScope compatible mode), so both
+//! are lenient in the ways those servers actually differ.
+
+use serde_json::Value;
+
+/// `.../chat/completions` for a base URL given with or without its version segment:
+/// `http://h:8000` and `http://h:8000/v1` both give `http://h:8000/v1/chat/completions`;
+/// a base ending in another version (`/api/paas/v4`) or in `/chat/completions` is kept.
+pub fn chat_endpoint(base_url: &str) -> Result<String, String> {
+    let base = base_url.trim().trim_end_matches('/');
+    if base.is_empty() {
+        return Err("empty".into());
+    }
+    let url = reqwest::Url::parse(base).map_err(|e| e.to_string())?;
+    if url.scheme() != "http" && url.scheme() != "https" {
+        return Err(format!("scheme `{}` is not http or https", url.scheme()));
+    }
+    if url.host_str().is_none() {
+        return Err("no host".into());
+    }
+    if base.ends_with("/chat/completions") {
+        return Ok(base.to_string());
+    }
+    let last = base.rsplit('/').next().unwrap_or("");
+    let is_version =
+        last.len() > 1 && last.starts_with('v') && last[1..].chars().all(|c| c.is_ascii_digit());
+    Ok(if is_version {
+        format!("{base}/chat/completions")
+    } else {
+        format!("{base}/v1/chat/completions")
+    })
+}
+
+/// The endpoint without query or credentials, for error messages.
+pub fn display_endpoint(endpoint: &str) -> String {
+    match reqwest::Url::parse(endpoint) {
+        Ok(mut u) => {
+            u.set_query(None);
+            let _ = u.set_username("");
+            let _ = u.set_password(None);
+            u.to_string()
+        }
+        Err(_) => "<endpoint>".into(),
+    }
+}
+
+/// Loopback servers (local vLLM, Ollama, llama.cpp, tests) must not go through a proxy.
+pub fn is_loopback(endpoint: &str) -> bool {
+    let Ok(url) = reqwest::Url::parse(endpoint) else {
+        return false;
+    };
+    let Some(host) = url.host_str() else {
+        return false;
+    };
+    let host = host.trim_start_matches('[').trim_end_matches(']');
+    host.eq_ignore_ascii_case("localhost")
+        || host
+            .parse::<std::net::IpAddr>()
+            .is_ok_and(|ip| ip.is_loopback())
+}
+
+/// What a completion carried.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Completion {
+    pub text: String,
+    pub tool_name: Option<String>,
+    pub finish_reason: Option<String>,
+    pub prompt_tokens: Option<u64>,
+    pub completion_tokens: Option<u64>,
+}
+
+/// Reads `choices[0].message`: the first tool call's arguments when `native_tools` is on
+/// and the model made one, else the content (a string, or an array of text parts).
+pub fn parse_completion(body: &[u8], native_tools: bool) -> Result<Completion, String> {
+    let v: Value = serde_json::from_slice(body).map_err(|e| format!("body is not JSON: {e}"))?;
+    if let Some(err) = v.get("error") {
+        return Err(format!(
+            "server reported an error: {}",
+            truncate(&err.to_string(), 300)
+        ));
+    }
+    let choice = v
+        .get("choices")
+        .and_then(Value::as_array)
+        .and_then(|c| c.first())
+        .ok_or("no choices[0] in the response")?;
+    let message = choice
+        .get("message")
+        .ok_or("no choices[0].message in the response")?;
+    let finish_reason = choice
+        .get("finish_reason")
+        .and_then(Value::as_str)
+        .map(str::to_string);
+    let usage = v.get("usage");
+    let tokens = |k: &str| usage.and_then(|u| u.get(k)).and_then(Value::as_u64);
+    let mut out = Completion {
+        text: String::new(),
+        tool_name: None,
+        finish_reason,
+        prompt_tokens: tokens("prompt_tokens"),
+        completion_tokens: tokens("completion_tokens"),
+    };
+    if native_tools
+        && let Some(call) = message
+            .get("tool_calls")
+            .and_then(Value::as_array)
+            .and_then(|c| c.first())
+    {
+        let function = call
+            .get("function")
+            .ok_or("tool_calls[0] has no function")?;
+        out.tool_name = function
+            .get("name")
+            .and_then(Value::as_str)
+            .map(str::to_string);
+        out.text = match function.get("arguments") {
+            Some(Value::String(s)) => s.clone(),
+            // Some servers send the arguments as an object rather than a JSON string.
+            Some(other) => other.to_string(),
+            None => "{}".to_string(),
+        };
+        return Ok(out);
+    }
+    out.text = match message.get("content") {
+        Some(Value::String(s)) => s.clone(),
+        Some(Value::Array(parts)) => parts
+            .iter()
+            .filter_map(|p| p.get("text").and_then(Value::as_str))
+            .collect::<Vec<_>>()
+            .join(""),
+        Some(Value::Null) | None => return Err("choices[0].message has no content".into()),
+        Some(other) => return Err(format!("choices[0].message.content is {other}, not text")),
+    };
+    Ok(out)
+}
+
+pub fn truncate(s: &str, max_chars: usize) -> String {
+    if s.chars().count() <= max_chars {
+        return s.to_string();
+    }
+    let mut t: String = s.chars().take(max_chars).collect();
+    t.push_str("...");
+    t
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn endpoints() {
+        let want = "http://h:8000/v1/chat/completions";
+        assert_eq!(chat_endpoint("http://h:8000").as_deref(), Ok(want));
+        assert_eq!(chat_endpoint("http://h:8000/").as_deref(), Ok(want));
+        assert_eq!(chat_endpoint("http://h:8000/v1").as_deref(), Ok(want));
+        assert_eq!(chat_endpoint("http://h:8000/v1/").as_deref(), Ok(want));
+        assert_eq!(chat_endpoint(want).as_deref(), Ok(want));
+        assert_eq!(
+            chat_endpoint("https://dashscope.aliyuncs.com/compatible-mode/v1").as_deref(),
+            Ok("https://dashscope.aliyuncs.com/compatible-mode/v1/chat/completions")
+        );
+        assert_eq!(
+            chat_endpoint("http://localhost:11434").as_deref(),
+            Ok("http://localhost:11434/v1/chat/completions")
+        );
+        assert!(chat_endpoint("").is_err());
+        assert!(chat_endpoint("ftp://x").is_err());
+        assert!(chat_endpoint("not a url").is_err());
+    }
+
+    #[test]
+    fn loopback_detection() {
+        assert!(is_loopback("http://127.0.0.1:9/v1"));
+        assert!(is_loopback("http://localhost/v1"));
+        assert!(is_loopback("http://[::1]:80/"));
+        assert!(!is_loopback("https://api.openai.com/v1"));
+    }
+
+    #[test]
+    fn parses_content_usage_and_tool_calls() {
+        let body = br#"{"choices":[{"message":{"role":"assistant","content":"hi"},"finish_reason":"stop"}],
+                        "usage":{"prompt_tokens":12,"completion_tokens":3}}"#;
+        let c = parse_completion(body, false).expect("parse");
+        assert_eq!(
+            (c.text.as_str(), c.prompt_tokens, c.completion_tokens),
+            ("hi", Some(12), Some(3))
+        );
+        let body = br#"{"choices":[{"message":{"content":null,"tool_calls":[{"type":"function",
+                        "function":{"name":"observe","arguments":"{\"a\":1}"}}]}}]}"#;
+        let c = parse_completion(body, true).expect("parse");
+        assert_eq!(
+            (c.text.as_str(), c.tool_name.as_deref()),
+            (r#"{"a":1}"#, Some("observe"))
+        );
+        assert!(
+            parse_completion(body, false).is_err(),
+            "tool calls ignored when native tools are off"
+        );
+        let parts = br#"{"choices":[{"message":{"content":[{"type":"text","text":"a"},{"type":"text","text":"b"}]}}]}"#;
+        assert_eq!(parse_completion(parts, false).expect("parts").text, "ab");
+        assert!(parse_completion(b"<html>", false).is_err());
+        assert!(parse_completion(br#"{"choices":[]}"#, false).is_err());
+        assert!(parse_completion(br#"{"error":{"message":"bad"}}"#, false).is_err());
+    }
+}
