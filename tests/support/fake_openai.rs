@@ -1,0 +1,258 @@
+//! A real HTTP/1.1 server on 127.0.0.1:0 speaking the OpenAI chat-completions wire format
+//! with scripted replies. Raw sockets (std::net) so a test can also send a lying
+//! Content-Length, sleep past the client's timeout, or echo headers back.
+#![allow(dead_code)]
+
+use serde_json::{Value, json};
+use std::io::{BufRead, BufReader, Read, Write};
+use std::net::{SocketAddr, TcpListener, TcpStream};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex};
+use std::thread;
+use std::time::Duration;
+
+/// What the server does with one request, in arrival order.
+#[derive(Debug, Clone)]
+pub enum Scripted {
+    /// A full response.
+    Reply { status: u16, headers: Vec<(String, String)>, body: String },
+    /// Sleep, then answer as the inner step (the client has usually given up by then).
+    Sleep { ms: u64, then: Box<Scripted> },
+    /// Declare `declared_len` bytes, send `body`, close.
+    Truncated { declared_len: usize, body: String },
+    /// 500 whose body echoes the request's Authorization header (a leaky server).
+    EchoAuth500,
+}
+
+impl Scripted {
+    pub fn ok(content: &str) -> Self {
+        Scripted::Reply { status: 200, headers: vec![], body: completion(content) }
+    }
+    pub fn status(status: u16, body: &str) -> Self {
+        Scripted::Reply { status, headers: vec![], body: body.to_string() }
+    }
+    pub fn with_header(self, name: &str, value: &str) -> Self {
+        match self {
+            Scripted::Reply { status, mut headers, body } => {
+                headers.push((name.to_string(), value.to_string()));
+                Scripted::Reply { status, headers, body }
+            }
+            other => other,
+        }
+    }
+}
+
+/// A chat completion body carrying `content`, with usage.
+pub fn completion(content: &str) -> String {
+    json!({
+        "id": "chatcmpl-test", "object": "chat.completion", "model": "fake",
+        "choices": [{"index": 0, "message": {"role": "assistant", "content": content}, "finish_reason": "stop"}],
+        "usage": {"prompt_tokens": 100 + content.len(), "completion_tokens": 7, "total_tokens": 107 + content.len()}
+    })
+    .to_string()
+}
+
+/// A completion answering with a native tool call.
+pub fn tool_call_completion(name: &str, arguments: &Value) -> String {
+    json!({
+        "choices": [{"index": 0, "finish_reason": "tool_calls", "message": {"role": "assistant", "content": null,
+            "tool_calls": [{"id": "call_1", "type": "function",
+                            "function": {"name": name, "arguments": arguments.to_string()}}]}}],
+        "usage": {"prompt_tokens": 50, "completion_tokens": 5}
+    })
+    .to_string()
+}
+
+/// One request as the server saw it.
+#[derive(Debug, Clone)]
+pub struct Captured {
+    pub method: String,
+    pub path: String,
+    pub headers: Vec<(String, String)>,
+    pub body: Vec<u8>,
+}
+
+impl Captured {
+    pub fn header(&self, name: &str) -> Option<&str> {
+        self.headers.iter().find(|(k, _)| k.eq_ignore_ascii_case(name)).map(|(_, v)| v.as_str())
+    }
+    pub fn json(&self) -> Value {
+        serde_json::from_slice(&self.body).unwrap_or(Value::Null)
+    }
+    /// Number of `image_url` parts in the request's messages.
+    pub fn image_count(&self) -> usize {
+        let v = self.json();
+        v["messages"]
+            .as_array()
+            .map(|ms| {
+                ms.iter()
+                    .filter_map(|m| m["content"].as_array())
+                    .flatten()
+                    .filter(|p| p["type"] == "image_url")
+                    .count()
+            })
+            .unwrap_or(0)
+    }
+}
+
+pub struct FakeOpenAi {
+    pub addr: SocketAddr,
+    captured: Arc<Mutex<Vec<Captured>>>,
+    stop: Arc<AtomicBool>,
+}
+
+impl FakeOpenAi {
+    /// Starts the server; requests beyond the script get a 500 naming the exhaustion.
+    pub fn start(script: Vec<Scripted>) -> Self {
+        let listener = TcpListener::bind("127.0.0.1:0").expect("bind loopback");
+        let addr = listener.local_addr().expect("local addr");
+        let captured = Arc::new(Mutex::new(Vec::new()));
+        let stop = Arc::new(AtomicBool::new(false));
+        let script = Arc::new(Mutex::new(script.into_iter()));
+        let (cap, st) = (captured.clone(), stop.clone());
+        thread::spawn(move || {
+            for stream in listener.incoming() {
+                if st.load(Ordering::SeqCst) {
+                    break;
+                }
+                let Ok(stream) = stream else { continue };
+                let (cap, script) = (cap.clone(), script.clone());
+                // One thread per connection so a sleeping reply does not stall retries.
+                thread::spawn(move || serve(stream, &cap, &script));
+            }
+        });
+        Self { addr, captured, stop }
+    }
+
+    /// `http://127.0.0.1:PORT/v1`.
+    pub fn base_url(&self) -> String {
+        format!("http://{}/v1", self.addr)
+    }
+
+    pub fn requests(&self) -> Vec<Captured> {
+        self.captured.lock().map(|c| c.clone()).unwrap_or_default()
+    }
+}
+
+impl Drop for FakeOpenAi {
+    fn drop(&mut self) {
+        self.stop.store(true, Ordering::SeqCst);
+        // Wake the accept loop so it sees the flag.
+        let _ = TcpStream::connect_timeout(&self.addr, Duration::from_millis(50));
+    }
+}
+
+type Script = Mutex<std::vec::IntoIter<Scripted>>;
+
+fn serve(stream: TcpStream, captured: &Mutex<Vec<Captured>>, script: &Script) {
+    let Some(req) = read_request(&stream) else { return };
+    // Take the step in arrival order, before recording, so order matches the script.
+    let step = script.lock().ok().and_then(|mut s| s.next());
+    let auth = req.header("authorization").unwrap_or("").to_string();
+    if let Ok(mut c) = captured.lock() {
+        c.push(req);
+    }
+    let step = step.unwrap_or_else(|| Scripted::status(500, "fake server: script exhausted"));
+    respond(stream, step, &auth);
+}
+
+fn respond(mut stream: TcpStream, step: Scripted, auth: &str) {
+    match step {
+        Scripted::Reply { status, headers, body } => {
+            let mut head = format!(
+                "HTTP/1.1 {status} {}\r\nContent-Type: application/json\r\nContent-Length: {}\r\nConnection: close\r\n",
+                reason(status),
+                body.len()
+            );
+            for (k, v) in headers {
+                head.push_str(&format!("{k}: {v}\r\n"));
+            }
+            head.push_str("\r\n");
+            let _ = stream.write_all(head.as_bytes());
+            let _ = stream.write_all(body.as_bytes());
+            let _ = stream.flush();
+        }
+        Scripted::Sleep { ms, then } => {
+            thread::sleep(Duration::from_millis(ms));
+            respond(stream, *then, auth);
+        }
+        Scripted::Truncated { declared_len, body } => {
+            let head = format!(
+                "HTTP/1.1 200 OK\r\nContent-Type: application/json\r\nContent-Length: {declared_len}\r\nConnection: close\r\n\r\n"
+            );
+            let _ = stream.write_all(head.as_bytes());
+            let _ = stream.write_all(body.as_bytes());
+            let _ = stream.flush();
+            let _ = stream.shutdown(std::net::Shutdown::Both);
+        }
+        Scripted::EchoAuth500 => {
+            let body = format!("{{\"error\": \"upstream failed for header {auth}\"}}");
+            respond(stream, Scripted::Reply { status: 500, headers: vec![], body }, auth);
+        }
+    }
+}
+
+fn reason(status: u16) -> &'static str {
+    match status {
+        200 => "OK",
+        400 => "Bad Request",
+        401 => "Unauthorized",
+        429 => "Too Many Requests",
+        500 => "Internal Server Error",
+        503 => "Service Unavailable",
+        _ => "Status",
+    }
+}
+
+fn read_request(stream: &TcpStream) -> Option<Captured> {
+    let _ = stream.set_read_timeout(Some(Duration::from_secs(5)));
+    let mut reader = BufReader::new(stream);
+    let mut line = String::new();
+    reader.read_line(&mut line).ok()?;
+    let mut it = line.split_whitespace();
+    let method = it.next()?.to_string();
+    let path = it.next()?.to_string();
+    let mut headers = Vec::new();
+    loop {
+        let mut h = String::new();
+        if reader.read_line(&mut h).ok()? == 0 {
+            return None;
+        }
+        let h = h.trim_end();
+        if h.is_empty() {
+            break;
+        }
+        if let Some((k, v)) = h.split_once(':') {
+            headers.push((k.trim().to_string(), v.trim().to_string()));
+        }
+    }
+    let len = headers
+        .iter()
+        .find(|(k, _)| k.eq_ignore_ascii_case("content-length"))
+        .and_then(|(_, v)| v.parse::<usize>().ok())
+        .unwrap_or(0);
+    let mut body = vec![0u8; len];
+    reader.read_exact(&mut body).ok()?;
+    Some(Captured { method, path, headers, body })
+}
+
+/// A fresh directory under the system temp dir (removed by the caller if it wants).
+pub fn temp_dir(tag: &str) -> std::path::PathBuf {
+    static COUNTER: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+    let n = COUNTER.fetch_add(1, Ordering::SeqCst);
+    let nanos = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map(|d| d.subsec_nanos())
+        .unwrap_or(0);
+    let dir = std::env::temp_dir().join(format!("hvln-{tag}-{}-{n}-{nanos}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("create temp dir");
+    dir
+}
+
+/// A loopback port with nothing listening (bound, then released).
+pub fn refused_port() -> u16 {
+    let l = TcpListener::bind("127.0.0.1:0").expect("bind");
+    let port = l.local_addr().expect("addr").port();
+    drop(l);
+    port
+}
