@@ -112,6 +112,31 @@ impl Harness {
         self.on_subgoal_maybe_changed();
     }
 
+    /// The init role's reply `{todos: [{text, kind}]}` becomes the TODO list; the first
+    /// item starts active. Returns how many items were added.
+    pub fn init_todos(&mut self, reply: &Value) -> usize {
+        if !self.switches.memory {
+            return 0;
+        }
+        let items = reply.get("todos").and_then(Value::as_array).cloned().unwrap_or_default();
+        let mut added = Vec::new();
+        for item in items.iter().take(32) {
+            let text = item.get("text").and_then(Value::as_str).unwrap_or("").trim();
+            if text.is_empty() {
+                continue;
+            }
+            let kind = item.get("kind").and_then(Value::as_str).unwrap_or("route");
+            added.push(self.progress.add(&text.chars().take(300).collect::<String>(), kind));
+        }
+        if let Some(first) = added.first() {
+            let update = json!([{"todo_id": first, "status": "active"}]);
+            let evidence = self.evidence.clone();
+            let _ = self.progress.apply_parsed(parse_updates(&update), &evidence);
+        }
+        self.on_subgoal_maybe_changed();
+        added.len()
+    }
+
     /// Failure annotations lose weight when the subgoal they were made under is left.
     pub fn on_subgoal_maybe_changed(&mut self) {
         let key = self.subgoal_key();
@@ -331,9 +356,8 @@ impl Harness {
     /// UpdateHarnessState: feedback into working memory, failures into reflection memory
     /// and graph annotations, then the decision's line in events.jsonl.
     pub fn update(&mut self, fb: &Feedback) -> Result<(), HarnessError> {
-        if self.switches.memory {
-            self.working.push_feedback(&fb.tool, self.steps, fb.to_json());
-        }
+        // Even the base agent sees its last feedback; the history beyond it is event memory.
+        self.working.push_feedback(&fb.tool, self.steps, fb.to_json());
         if fb.status == Status::Failed {
             let kind = match fb.failure_kind() {
                 Some("unreachable") => Some(FailureKind::UnreachableTarget),

@@ -69,6 +69,7 @@ pub const API_FUNCTIONS: &[&str] = &[
     "frontiers",
     "last_grounding",
     "last_feedback",
+    "recent_feedback",
     "target_hypothesis",
     "latest_views",
     "decision",
@@ -191,6 +192,15 @@ pub fn register_api(engine: &mut Engine) {
     });
     engine.register_fn("last_feedback", |h: &mut HarnessHandle| {
         h.harness.borrow().working.last_feedback().map(|f| to_dyn(&f.feedback)).unwrap_or(Dynamic::UNIT)
+    });
+    engine.register_fn("recent_feedback", |h: &mut HarnessHandle| {
+        let hb = h.harness.borrow();
+        let mut list: Vec<Value> = hb.working.feedback().map(|f| json!({"tool": f.tool, "step": f.step, "feedback": f.feedback})).collect();
+        if !hb.switches.memory {
+            // Without event memory only the last feedback is known.
+            list = list.split_off(list.len().saturating_sub(1));
+        }
+        to_dyn(&Value::Array(list))
     });
     engine.register_fn("target_hypothesis", |h: &mut HarnessHandle| {
         h.harness.borrow().working.target().map(|t| to_dyn(&serde_json::to_value(t).unwrap_or(Value::Null))).unwrap_or(Dynamic::UNIT)

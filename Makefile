@@ -1,0 +1,49 @@
+# Two commands set everything up on a fresh machine:
+#   make demo   venv from the pinned requirements, release build, one ObjectNav episode
+#   make test   the same set-up (plus Chromium for the viewer test), then every test
+SHELL := /bin/bash
+PYTHON ?= python3
+# The interpreter pyo3 builds against (and the binary's rpath points at): the real one,
+# not a pyenv shim and not the venv.
+PYO3_PYTHON ?= $(shell $(PYTHON) -c 'import sys; print(getattr(sys, "_base_executable", sys.executable))')
+export PYO3_PYTHON
+VENV := .venv
+VENV_STAMP := $(VENV)/.requirements-installed
+BIN := target/release/harnessvln
+DEMO ?= scenarios/smoke/objectnav-next-room.yaml
+CARGO_FLAGS := --release --locked
+
+.PHONY: setup build demo test test-deps lint rust-tests python-tests doctor
+
+$(VENV_STAMP): python_tools/requirements.txt
+	$(PYO3_PYTHON) -m venv $(VENV)
+	$(VENV)/bin/pip install --disable-pip-version-check -q -r python_tools/requirements.txt
+	touch $@
+
+setup: $(VENV_STAMP)
+
+build: setup
+	cargo build $(CARGO_FLAGS)
+
+doctor: build
+	$(BIN) doctor
+
+demo: build
+	$(BIN) doctor
+	$(BIN) run $(DEMO) --dashboard
+
+# Debian's Chromium drives the episode-viewer browser test.
+test-deps:
+	@command -v chromium >/dev/null 2>&1 || { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null; }
+
+lint:
+	cargo fmt --check
+	cargo clippy $(CARGO_FLAGS) --all-targets -- -D warnings
+
+rust-tests: build test-deps
+	cargo nextest run $(CARGO_FLAGS) --no-fail-fast
+
+python-tests: setup
+	$(VENV)/bin/python -m pytest -q python_tools/tests
+
+test: build test-deps lint rust-tests python-tests

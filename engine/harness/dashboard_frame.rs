@@ -1,0 +1,116 @@
+use serde_json::Value;
+
+use super::core::Harness;
+use crate::eval::Oracle;
+use crate::record::RunDir;
+use crate::report::{
+    CheckResult, DashboardInput, HarnessView, MapGrid, NavMapView, RgbView, RunStatus, StopCheckView, TaskView, TodoView,
+    render_dashboard,
+};
+
+fn check(name: &str, v: Option<&Value>, value: String) -> StopCheckView {
+    let result = match v.and_then(Value::as_bool) {
+        Some(true) => CheckResult::Pass,
+        Some(false) => CheckResult::Fail,
+        None => CheckResult::NotRun,
+    };
+    StopCheckView { name: name.into(), result, value }
+}
+
+fn fmt_m(v: Option<&Value>) -> String {
+    v.and_then(Value::as_f64).map(|d| format!("{d:.2} m")).unwrap_or_else(|| "-".into())
+}
+
+/// Fill the dashboard from the harness after a decision (the goal distance comes from the
+/// evaluator and is drawn as a diagnostic).
+pub fn dashboard_input(h: &Harness, oracle: &Oracle) -> DashboardInput {
+    let line = h.last_line.clone().unwrap_or(Value::Null);
+    let tool = line.get("tool").and_then(Value::as_str).unwrap_or("-").to_string();
+    let args = line.get("args").map(|a| a.to_string()).unwrap_or_default();
+    let action = format!("{tool} {args}");
+    let frame_id = h.latest_views.first().cloned();
+    let rgb = frame_id.as_ref().and_then(|id| h.frame(id)).map(|f| RgbView {
+        width: f.width,
+        height: f.height,
+        rgb: f.rgb.clone(),
+        box_px: h.last_grounding.as_ref().filter(|g| Some(&g.observation_id) == frame_id.as_ref()).map(|g| g.box_px),
+        box_label: h.last_grounding.as_ref().map(|g| g.query.clone()).unwrap_or_default(),
+    });
+    let spec = h.map.spec();
+    let grid = MapGrid {
+        width: spec.width as u32,
+        height: spec.height as u32,
+        cell_m: spec.cell_m,
+        origin: spec.min_xy(),
+        cells: h.map.cells().iter().map(|c| *c as u8).collect(),
+    };
+    let stop = line.get("stop_checks");
+    let stop_checks = match stop {
+        Some(s) if s.is_object() => vec![
+            check("semantic", s.get("semantic"), String::new()),
+            check(
+                "geometric",
+                s.get("geometric"),
+                format!("{} depth {} std {} proj {}", s.get("mode").and_then(Value::as_str).unwrap_or("-"), fmt_m(s.get("depth_median_m")), fmt_m(s.get("depth_std_m")), fmt_m(s.get("projected_dist_m"))),
+            ),
+            check("progress", s.get("progress"), String::new()),
+        ],
+        _ => Vec::new(),
+    };
+    let counts = h.graph.counts();
+    let validation = line
+        .get("validation")
+        .map(|v| format!("{} {}", v.get("reason").and_then(Value::as_str).unwrap_or(""), v.get("detail").and_then(Value::as_str).unwrap_or("")))
+        .unwrap_or_default();
+    let feedback = line.pointer("/feedback/status").and_then(Value::as_str).unwrap_or("-");
+    DashboardInput {
+        status: RunStatus {
+            planner: h.last_line.as_ref().and_then(|l| l.pointer("/planner/kind")).and_then(Value::as_str).unwrap_or("heuristic").to_string(),
+            episode_id: h.run_dir.as_ref().and_then(|d| d.root.file_name()).map(|n| n.to_string_lossy().to_string()).unwrap_or_default(),
+            decision: h.decision,
+            step: h.steps,
+            max_steps: h.max_steps,
+            action: action.clone(),
+            goal_distance_m: Some(oracle.goal_distance(h.pose)),
+        },
+        rgb: rgb.unwrap_or_default(),
+        map: NavMapView {
+            grid,
+            trajectory: h.trajectory.iter().map(|p| [p[0], p[1]]).collect(),
+            current_target: h.nav_target,
+            past_targets: h.past_targets.clone(),
+            path: h.planned_path.clone(),
+            frontiers: h.frontiers().into_iter().map(|f| f.0).collect(),
+            agent: Some(h.pose),
+        },
+        harness: HarnessView {
+            decision: format!("{tool} -> {feedback}"),
+            validation,
+            stop_checks,
+            places: counts.places as u32,
+            entities: counts.entities as u32,
+            edges: counts.edges as u32,
+            failure_annotations: counts.failure_annotations as u32,
+            executor_actions: h.executor_counters.actions,
+            executor_replans: h.executor_counters.replans,
+            executor_collisions: h.executor_counters.collisions,
+        },
+        task: TaskView { kind: h.task.kind.clone(), text: h.task.summary(), action },
+        todos: h
+            .progress
+            .items()
+            .iter()
+            .map(|t| TodoView { id: t.todo_id.clone(), text: t.text.clone(), status: t.status.as_str().to_string(), evidence_ids: t.evidence_ids.clone() })
+            .collect(),
+    }
+}
+
+/// Write `dashboard/step-NNNN.png` for the decision just recorded.
+pub fn write_dashboard(h: &Harness, oracle: &Oracle, run_dir: &RunDir) -> Result<(), String> {
+    let img = render_dashboard(&dashboard_input(h, oracle));
+    let path = run_dir.file(&format!("dashboard/step-{:04}.png", h.decision));
+    if let Some(parent) = path.parent() {
+        std::fs::create_dir_all(parent).map_err(|e| e.to_string())?;
+    }
+    img.save(&path).map_err(|e| format!("{}: {e}", path.display()))
+}

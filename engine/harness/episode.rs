@@ -1,0 +1,355 @@
+use std::cell::RefCell;
+use std::path::{Path, PathBuf};
+use std::rc::Rc;
+use std::time::Instant;
+
+use serde_json::{Value, json};
+
+use super::core::{Harness, HarnessError, HarnessInit, Switches, Terminal};
+use super::faults::{FaultPlan, FaultRule};
+use super::planner_host::{PlannerBackend, PlannerHost};
+use super::task::TaskView;
+use crate::eval::Oracle;
+use crate::planner::{LlmClient, LlmConfig, ReplayPlanner, Transcript};
+use crate::python::{PyDetector, PyWorld, project_root};
+use crate::record::{RunDir, git_revision, new_run_id, sha256_hex};
+use crate::scenario::{PerceptionProfile, PlannerKind, Scenario};
+use crate::script::{HarnessHandle, ScriptError, ScriptLimits, ScriptSet, describe_eval_error, new_engine, register_api};
+
+/// Command-line overrides of a scenario (the ablation and planner switches).
+#[derive(Debug, Clone, Default)]
+pub struct EpisodeOptions {
+    pub out_dir: Option<PathBuf>,
+    pub planner: Option<String>,
+    pub base_url: Option<String>,
+    pub model: Option<String>,
+    pub api_key_env: Option<String>,
+    pub replay_from: Option<PathBuf>,
+    pub memory: Option<bool>,
+    pub graph: Option<bool>,
+    pub stop_validation: Option<bool>,
+    pub profile: Option<String>,
+    pub max_steps: Option<u32>,
+    pub seed: Option<u64>,
+    pub dashboard: bool,
+    pub watch: bool,
+    pub quiet: bool,
+    pub scripts_dir: Option<PathBuf>,
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum RunError {
+    #[error("{0}")]
+    Scenario(#[from] crate::scenario::ScenarioError),
+    #[error("{0}")]
+    Harness(#[from] HarnessError),
+    #[error("{0}")]
+    Script(#[from] ScriptError),
+    #[error("planner: {0}")]
+    Planner(String),
+    #[error("run folder {path}: {source}")]
+    Io { path: String, source: std::io::Error },
+    #[error("{0}")]
+    Python(#[from] crate::python::PyToolError),
+}
+
+/// What a finished episode reports.
+#[derive(Debug, Clone)]
+pub struct EpisodeOutcome {
+    pub run_dir: PathBuf,
+    pub metrics: Value,
+}
+
+fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> RunError + '_ {
+    move |source| RunError::Io { path: path.display().to_string(), source }
+}
+
+/// Apply command-line overrides to the loaded scenario.
+pub fn apply_overrides(s: &mut Scenario, o: &EpisodeOptions) -> Result<(), RunError> {
+    if let Some(m) = o.memory {
+        s.harness.memory = m;
+    }
+    if let Some(g) = o.graph {
+        s.harness.graph = g;
+    }
+    if let Some(v) = o.stop_validation {
+        s.harness.stop_validation = v;
+    }
+    if let Some(p) = &o.profile {
+        s.perception.profile = match p.as_str() {
+            "clean" => PerceptionProfile::Clean,
+            "noisy" => PerceptionProfile::Noisy,
+            other => return Err(RunError::Planner(format!("unknown perception profile `{other}` (clean | noisy)"))),
+        };
+    }
+    if let Some(n) = o.max_steps {
+        s.limits.max_steps = Some(n);
+    }
+    if let Some(seed) = o.seed {
+        s.seed = seed;
+    }
+    if let Some(kind) = &o.planner {
+        s.planner.kind = match kind.as_str() {
+            "heuristic" => PlannerKind::Heuristic,
+            "llm" => PlannerKind::Llm,
+            "replay" => PlannerKind::Replay,
+            other => return Err(RunError::Planner(format!("unknown planner `{other}` (heuristic | llm | replay)"))),
+        };
+    }
+    if o.base_url.is_some() {
+        s.planner.base_url = o.base_url.clone();
+    }
+    if o.model.is_some() {
+        s.planner.model = o.model.clone();
+    }
+    if o.api_key_env.is_some() {
+        s.planner.api_key_env = o.api_key_env.clone();
+    }
+    if let Some(from) = &o.replay_from {
+        s.planner.from = Some(from.display().to_string());
+    }
+    Ok(())
+}
+
+fn task_view(s: &Scenario) -> TaskView {
+    TaskView {
+        kind: s.task.kind.as_str().to_string(),
+        target: s.task.target.clone(),
+        aliases: s.task.aliases.clone(),
+        instruction: s.task.instruction.clone(),
+    }
+}
+
+fn perception_json(s: &Scenario) -> Value {
+    let p = &s.perception;
+    let noisy = p.profile == PerceptionProfile::Noisy;
+    json!({
+        "profile": if noisy { "noisy" } else { "clean" },
+        "miss_rate": p.miss_rate.unwrap_or(if noisy { 0.25 } else { 0.0 }),
+        "false_positive_rate": p.false_positive_rate.unwrap_or(if noisy { 0.15 } else { 0.0 }),
+        "lookalike_rate": p.lookalike_rate.unwrap_or(if noisy { 0.3 } else { 0.0 }),
+        "depth_noise_m": p.depth_noise_m.unwrap_or(if noisy { 0.05 } else { 0.0 }),
+    })
+}
+
+fn fault_plan(s: &Scenario) -> FaultPlan {
+    FaultPlan {
+        rules: s
+            .faults
+            .iter()
+            .map(|f| FaultRule {
+                tool: f.tool.clone(),
+                call: f.call,
+                at_step: f.at_step,
+                inject: serde_json::to_value(f.inject).ok().and_then(|v| v.as_str().map(str::to_string)).unwrap_or_default(),
+                magnitude: f.magnitude,
+                fired: false,
+            })
+            .collect(),
+    }
+}
+
+/// The script files of a run, by role name.
+pub fn script_entries(scripts_dir: &Path, planner_script: Option<&str>) -> Vec<(&'static str, PathBuf)> {
+    let planner = planner_script.map(PathBuf::from).unwrap_or_else(|| scripts_dir.join("planners/heuristic.rhai"));
+    vec![
+        ("loop", scripts_dir.join("loop.rhai")),
+        ("planner", planner),
+        ("prompts/init", scripts_dir.join("prompts/init.rhai")),
+        ("prompts/plan", scripts_dir.join("prompts/plan.rhai")),
+        ("prompts/verify", scripts_dir.join("prompts/verify.rhai")),
+        ("prompts/ground", scripts_dir.join("prompts/ground.rhai")),
+        ("prompts/recover", scripts_dir.join("prompts/recover.rhai")),
+    ]
+}
+
+fn planner_backend(s: &Scenario) -> Result<(PlannerBackend, String, Option<String>), RunError> {
+    match s.planner.kind {
+        PlannerKind::Heuristic => Ok((PlannerBackend::Heuristic, "heuristic".into(), None)),
+        PlannerKind::Llm => {
+            let mut cfg = LlmConfig::default();
+            if let Some(u) = &s.planner.base_url {
+                cfg.base_url = u.clone();
+            }
+            if let Some(m) = &s.planner.model {
+                cfg.model = m.clone();
+            }
+            if s.planner.api_key_env.is_some() {
+                cfg.api_key_env = s.planner.api_key_env.clone();
+            }
+            if let Some(t) = s.planner.timeout_s {
+                cfg.timeout_s = t;
+            }
+            if let Some(r) = s.planner.max_retries {
+                cfg.max_retries = r;
+            }
+            let model = cfg.model.clone();
+            let (reask_limit, native_tools, roles) = (cfg.reask_limit, cfg.native_tools, cfg.roles.clone());
+            let client = LlmClient::new(cfg).map_err(|e| RunError::Planner(e.to_string()))?;
+            Ok((PlannerBackend::Chat { backend: Box::new(client), reask_limit, native_tools, roles }, "llm".into(), Some(model)))
+        }
+        PlannerKind::Replay => {
+            let from = s.planner.from.clone().ok_or_else(|| RunError::Planner("replay needs --from runs/<id>".into()))?;
+            let replay = ReplayPlanner::from_run_dir(Path::new(&from)).map_err(|e| RunError::Planner(format!("replay from {from}: {e}")))?;
+            let cfg = LlmConfig::default();
+            Ok((
+                PlannerBackend::Chat { backend: Box::new(replay), reask_limit: cfg.reask_limit, native_tools: false, roles: cfg.roles },
+                "replay".into(),
+                Some(from),
+            ))
+        }
+    }
+}
+
+/// Run one episode end to end and write its run folder.
+pub fn run_episode(scenario_path: &Path, opts: &EpisodeOptions) -> Result<EpisodeOutcome, RunError> {
+    let started = Instant::now();
+    let mut scenario = crate::scenario::load(scenario_path)?;
+    apply_overrides(&mut scenario, opts)?;
+    let root = project_root();
+    let run_root = opts.out_dir.clone().unwrap_or_else(|| root.join("runs").join(new_run_id(&scenario.name)));
+    let run_dir = RunDir::create(&run_root).map_err(io_err(&run_root))?;
+    let scenario_text = std::fs::read(scenario_path).map_err(io_err(scenario_path))?;
+    run_dir.write_atomic("scenario.yaml", &scenario_text).map_err(io_err(&run_root))?;
+    let mut cfg = scenario.config.clone();
+    cfg.sim.max_steps = scenario.max_steps();
+    run_dir.write_json("config.json", &cfg).map_err(io_err(&run_root))?;
+
+    let scripts_dir = opts.scripts_dir.clone().unwrap_or_else(|| root.join("scripts"));
+    let limits = ScriptLimits::default();
+    let mut engine = new_engine(&limits);
+    register_api(&mut engine);
+    let scripts = ScriptSet::load(&engine, &root, &script_entries(&scripts_dir, scenario.planner.script.as_deref()))?;
+    let (backend, planner_kind, model) = planner_backend(&scenario)?;
+
+    let provenance = json!({
+        "run_id": run_root.file_name().map(|n| n.to_string_lossy().to_string()),
+        "created_unix": std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map(|d| d.as_secs()).unwrap_or(0),
+        "git_rev": git_revision(&root),
+        "scenario_path": scenario_path.display().to_string(),
+        "scenario_name": scenario.name,
+        "task_kind": scenario.task.kind.as_str(),
+        "scenario_sha256": sha256_hex(&scenario_text),
+        "script_sha256": scripts.hashes(),
+        "planner": {"kind": planner_kind, "model": model},
+        "seed": scenario.seed,
+        "success_distance_m": scenario.success_distance_m(),
+        "max_steps": scenario.max_steps(),
+        "harness": scenario.harness,
+        "perception": perception_json(&scenario),
+    });
+    run_dir.write_json("run.json", &provenance).map_err(io_err(&run_root))?;
+
+    let sim = serde_json::to_value(&cfg.sim).unwrap_or(Value::Null);
+    let world_json = scenario.world_json().map_err(|e| RunError::Planner(e.to_string()))?;
+    let world = PyWorld::new(&world_json, &scenario.start_json(), &sim)?;
+    let oracle = Oracle::new(&world, &scenario, &cfg)?;
+    let detector = PyDetector::new(&world, &perception_json(&scenario), scenario.perception.seed.unwrap_or(scenario.seed))?;
+    let switches = Switches {
+        memory: scenario.harness.memory,
+        graph: scenario.harness.graph,
+        stop_validation: scenario.harness.stop_validation,
+    };
+    let transcript = match planner_kind.as_str() {
+        "llm" | "replay" => Some(Transcript::in_run_dir(&run_root).map_err(|e| RunError::Planner(e.to_string()))?),
+        _ => None,
+    };
+    let harness = Harness::new(HarnessInit {
+        cfg: cfg.clone(),
+        switches,
+        task: task_view(&scenario),
+        world,
+        detector,
+        seed: scenario.seed,
+        faults: fault_plan(&scenario),
+        registry: super::catalog::builtin_registry(),
+        run_dir: Some(run_dir.clone()),
+    })?;
+    let handle = HarnessHandle {
+        harness: Rc::new(RefCell::new(harness)),
+        planner: Rc::new(RefCell::new(PlannerHost { scripts, backend, transcript, kind: planner_kind.clone(), model: model.clone() })),
+    };
+    if !opts.quiet {
+        eprintln!(
+            "harnessvln: {} [{}] planner={} seed={} success_distance={} m max_steps={} -> {}",
+            scenario.name,
+            scenario.task.kind.as_str(),
+            planner_kind,
+            scenario.seed,
+            scenario.success_distance_m(),
+            scenario.max_steps(),
+            run_root.display()
+        );
+    }
+    let mut progress = super::progress::Progress::new(scenario.max_steps(), opts.quiet);
+    drive_loop(&engine, &handle, &oracle, opts, &mut progress, &run_dir);
+    progress.finish();
+
+    let h = handle.harness.borrow();
+    let metrics = oracle.episode_metrics(&h, &scenario, started.elapsed().as_secs_f64());
+    run_dir.write_json("metrics.json", &metrics).map_err(io_err(&run_root))?;
+    Ok(EpisodeOutcome { run_dir: run_root, metrics })
+}
+
+/// Algorithm 1: call the loop script's `decide(h)` until the state is terminal. Script
+/// errors end the episode as failed with the error recorded; the process goes on.
+fn drive_loop(
+    engine: &rhai::Engine,
+    handle: &HarnessHandle,
+    oracle: &Oracle,
+    opts: &EpisodeOptions,
+    progress: &mut super::progress::Progress,
+    run_dir: &RunDir,
+) {
+    let loop_display = handle.planner.borrow().scripts.display("loop");
+    if handle.planner.borrow().scripts.has_fn("loop", "init", 1) {
+        let ast = handle.planner.borrow().scripts.ast("loop").cloned();
+        if let Some(ast) = ast {
+            if let Err(e) = engine.call_fn::<rhai::Dynamic>(&mut rhai::Scope::new(), &ast, "init", (handle.clone(),)) {
+                let err = describe_eval_error(&loop_display, &e);
+                let _ = handle.harness.borrow_mut().record_script_error(&err.to_string());
+                progress.note(&format!("script error: {err}"));
+                return;
+            }
+        }
+    }
+    // A planner that never spends steps (e.g. only retrieves) would loop forever.
+    let max_decisions = handle.harness.borrow().max_steps.saturating_mul(2).max(50);
+    while handle.harness.borrow().terminal.is_none() {
+        if opts.watch {
+            let (reloaded, errors) = handle.planner.borrow_mut().scripts.reload_changed(engine);
+            for name in reloaded {
+                progress.note(&format!("reloaded {name}"));
+            }
+            for e in errors {
+                progress.note(&format!("script not reloaded, keeping the last good one: {e}"));
+            }
+        }
+        let ast = handle.planner.borrow().scripts.ast("loop").cloned();
+        let Some(ast) = ast else { break };
+        let decision_before = handle.harness.borrow().decision;
+        let result = engine.call_fn::<rhai::Dynamic>(&mut rhai::Scope::new(), &ast, "decide", (handle.clone(),));
+        if let Err(e) = result {
+            let err = describe_eval_error(&loop_display, &e);
+            progress.note(&format!("script error: {err}"));
+            let _ = handle.harness.borrow_mut().record_script_error(&err.to_string());
+            break;
+        }
+        let mut h = handle.harness.borrow_mut();
+        if h.decision == decision_before {
+            // decide() must end with h.update(feedback); without it nothing is recorded.
+            let _ = h.record_script_error(&format!("{loop_display}: decide(h) returned without calling h.update(feedback)"));
+            break;
+        }
+        let goal_dist = oracle.goal_distance(h.pose);
+        progress.update(&h, goal_dist);
+        if opts.dashboard {
+            if let Err(e) = super::dashboard_frame::write_dashboard(&h, oracle, run_dir) {
+                progress.note(&format!("dashboard frame not written: {e}"));
+            }
+        }
+        if h.decision >= max_decisions && h.terminal.is_none() {
+            h.terminal = Some(Terminal { stopped: false, reason: "decision_limit".into() });
+        }
+    }
+}

@@ -1,0 +1,26 @@
+//! The Agent Harness of one episode: state S_t, the decision API scripts call, the tools'
+//! executors, and the episode runner that drives Algorithm 1.
+
+mod catalog;
+mod core;
+mod dashboard_frame;
+mod decision;
+mod episode;
+mod faults;
+mod ground;
+mod navigate;
+mod observe;
+mod planner_host;
+mod progress;
+mod stop_tool;
+mod task;
+
+pub use catalog::{builtin_registry, builtin_tools};
+pub use core::{Grounding, Harness, HarnessError, HarnessInit, ObservationMeta, Switches, Terminal, same_pose};
+pub use decision::{Checked, OfferedAction};
+pub use episode::{EpisodeOptions, EpisodeOutcome, RunError, apply_overrides, run_episode, script_entries};
+pub use faults::{FaultPlan, FaultRule};
+pub use ground::{anchor, to_normalized, to_pixels};
+pub use observe::ViewSet;
+pub use planner_host::{PlannerBackend, PlannerHost};
+pub use task::TaskView;

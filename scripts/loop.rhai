@@ -1,0 +1,35 @@
+// The decision loop of the paper's Algorithm 1, one decision per call.
+// The engine calls init(h) once, then decide(h) until the harness state is terminal.
+// Every h.* call goes through the engine, which records it and enforces the invariants:
+// a proposal reaches dispatch only through validate, and STOP exists only in request_stop.
+
+fn init(h) {
+    let context = h.prompt("init", #{});
+    let reply = h.plan("init", context);
+    h.init_todos(reply);
+}
+
+fn decide(h) {
+    if h.observation_stale() {
+        h.call("observe", #{ views: "four" });
+    }
+    h.record_event();                        // event memory
+    h.consolidate_graph();                   // ST graph
+    let goal = h.active_subgoal();           // progress memory
+    let memory = h.retrieve(goal);           // retrieval set R_t
+    let context = h.prompt("plan", memory);  // prompt flow (scripts/prompts/plan.rhai)
+    let proposal = h.plan("plan", context);  // LLM, heuristic.rhai or replay: same JSON
+    if proposal.stop == true {
+        // Stop verification (prompts/verify.rhai): identify and localise before asking.
+        let verify = h.plan("verify", h.prompt("verify", memory));
+        if verify.decision == "STOP" {
+            proposal.bbox_2d = verify.bbox_2d;
+            proposal.target_view = verify.target_view;
+        } else {
+            proposal = #{ todo_updates: proposal.todo_updates, action: "observe", stop: false };
+        }
+    }
+    let checked = h.validate(proposal);      // reason-coded accept / reject
+    let feedback = h.dispatch(checked);      // tool call through the registry
+    h.update(feedback);                      // state, memory, graph, failure annotations
+}

@@ -1,0 +1,264 @@
+// The offline planner (the embedded default, no API key). It answers every role with the
+// same JSON an MLLM would, so its proposals go through the same validation.
+//   ObjectNav: look around, ground the target, approach it, request a stop; explore frontiers
+//   otherwise.
+//   Instruction following: a rule-based parser turns the instruction into TODO subgoals
+//   (motion, turns, rooms, landmarks), each followed and completed with evidence.
+
+fn plan(role, ctx) {
+    if role == "init" { return init_reply(ctx.state.task); }
+    if role == "verify" { return verify_reply(ctx.state); }
+    if role == "ground" { return #{ target_view: (), bbox_2d: [] }; }
+    if role == "recover" { return #{ action: "observe", reason: "look again after a failure" }; }
+    plan_reply(ctx.state)
+}
+
+// ---------------------------------------------------------------- init: task -> TODOs
+
+fn init_reply(task) {
+    let todos = [];
+    if task.instruction != () {
+        for seg in split_instruction(task.instruction) {
+            todos.push(#{ text: seg, kind: "route" });
+        }
+    }
+    if task.target != () {
+        todos.push(#{ text: "find a " + task.target, kind: "object" });
+    }
+    #{ todos: todos }
+}
+
+// Split on the connectives route instructions use between segments.
+fn split_instruction(text) {
+    let t = " " + text.to_lower() + " ";
+    for sep in [" and then ", ", then ", " then ", ". ", "; ", ", and ", " and "] {
+        t.replace(sep, "|");
+    }
+    t.replace(".", "");
+    let out = [];
+    for part in t.split("|") {
+        let p = part.trim();
+        if p.len() > 0 { out.push(p); }
+    }
+    out
+}
+
+// ---------------------------------------------------------------- verify
+
+fn verify_reply(state) {
+    let g = state.grounding;
+    if g != () && g.fresh {
+        return #{ analysis: "the " + g.query + " is grounded on the fresh " + g.view + " view",
+                  decision: "STOP", target_view: g.view, bbox_2d: g.bbox_2d };
+    }
+    #{ analysis: "no fresh grounding of the target", decision: "CONTINUE", target_view: (), bbox_2d: [] }
+}
+
+// ---------------------------------------------------------------- plan
+
+fn plan_reply(s) {
+    let active = s.active;
+    if active.kind == "route" { return route_step(s, active); }
+    object_step(s, s.task.target)
+}
+
+fn action(tool, args) { #{ tool: tool, args: args } }
+
+fn reply(updates, act) { #{ todo_updates: updates, action: act, stop: false } }
+
+fn feedback_tool(s) {
+    if s.last_feedback == () { return ""; }
+    s.last_feedback.tool
+}
+
+fn activate_if_pending(s) {
+    let a = s.active;
+    if a.todo_id != "task" && a.status == "pending" {
+        return [#{ todo_id: a.todo_id, status: "active" }];
+    }
+    []
+}
+
+// ObjectNav policy.
+fn object_step(s, target) {
+    let updates = activate_if_pending(s);
+    let g = s.grounding;
+    let fb = s.last_feedback;
+    let last = feedback_tool(s);
+    let have_fresh = g != () && g.fresh && g.query == target;
+
+    // A fresh grounding of the target: stop when close, else approach it.
+    if have_fresh && last != "request_stop" {
+        let close = g.depth_m != () && g.depth_m <= 0.9;
+        let arrived = last == "ground_target" && last_nav_arrived(s);
+        if close || arrived {
+            if s.active.todo_id != "task" {
+                updates.push(#{ todo_id: s.active.todo_id, status: "completed",
+                                result: "the " + target + " is in view on " + g.view,
+                                evidence_ids: [g.observation_id] });
+            }
+            return #{ todo_updates: updates, action: "request_stop", stop: true,
+                      bbox_2d: g.bbox_2d, target_view: g.view };
+        }
+        if g.projected_xy != () {
+            return reply(updates, action("navigate_to", #{ target: g.projected_xy, standoff_m: 0.6 }));
+        }
+    }
+    // Views are fresh but not yet searched for the target (or a stop was just refused).
+    if last != "ground_target" {
+        return reply(updates, action("ground_target", #{ query: target }));
+    }
+    // A remembered hypothesis that is not in view any more: go back to it.
+    if s.target != () && fb.measurements.found == false && last_nav_failed(s) == false {
+        return reply(updates, action("navigate_to", #{ target: s.target.position, standoff_m: 0.6 }));
+    }
+    explore(s, updates)
+}
+
+// The most recent navigate_to feedback in working memory, or ().
+fn last_nav(s) {
+    let n = s.recent.len();
+    for i in 0..n {
+        let f = s.recent[n - 1 - i];
+        if f.tool == "navigate_to" { return f.feedback; }
+    }
+    ()
+}
+
+// The last navigation was an approach to a grounded target and it arrived.
+fn last_nav_arrived(s) {
+    let nav = last_nav(s);
+    nav != () && nav.status == "ok" && nav.measurements.standoff_m != ()
+}
+
+fn last_nav_failed(s) {
+    s.last_feedback != () && s.last_feedback.tool == "navigate_to" && s.last_feedback.status != "ok"
+}
+
+fn distance(pose, xy) {
+    let dx = pose.x - xy[0];
+    let dy = pose.y - xy[1];
+    (dx * dx + dy * dy).sqrt()
+}
+
+// Frontier exploration: the largest frontier not too close, weighted by distance.
+fn explore(s, updates) {
+    let best = ();
+    let best_score = -1.0e9;
+    for f in s.frontiers {
+        if f.dist_m < 0.6 { continue; }
+        let score = f.cells.to_float() / (1.0 + f.dist_m);
+        if score > best_score { best_score = score; best = f; }
+    }
+    if best != () {
+        return reply(updates, action("navigate_to", #{ frontier: best.index }));
+    }
+    // No frontier: walk along the widest free direction, turning away from repeated failures.
+    let dirs = ["forward", "left", "right", "behind"];
+    let k = s.decision % 4;
+    reply(updates, action("navigate_to", #{ direction: dirs[k] }))
+}
+
+// Instruction following: one route segment at a time.
+fn route_step(s, active) {
+    let updates = activate_if_pending(s);
+    let seg = active.text;
+    let landmark = landmark_of(seg);
+    let fb = s.last_feedback;
+    let last = feedback_tool(s);
+    let final_segment = is_last_route(s, active);
+
+    // Landmark segments: ground the landmark, approach it, complete with the observation.
+    if landmark != "" {
+        let g = s.grounding;
+        if g != () && g.fresh && g.query == landmark {
+            let near = g.depth_m != () && g.depth_m <= 1.5;
+            if near {
+                let done = #{ todo_id: active.todo_id, status: "completed",
+                              result: "reached the " + landmark, evidence_ids: [g.observation_id] };
+                if final_segment {
+                    updates.push(done);
+                    return #{ todo_updates: updates, action: "request_stop", stop: true,
+                              bbox_2d: g.bbox_2d, target_view: g.view };
+                }
+                updates.push(done);
+                return reply(updates, "observe");
+            }
+            if g.projected_xy != () && last != "navigate_to" {
+                return reply(updates, action("navigate_to", #{ target: g.projected_xy, standoff_m: 0.8 }));
+            }
+        }
+        if last != "ground_target" {
+            return reply(updates, action("ground_target", #{ query: landmark }));
+        }
+        return explore(s, updates);
+    }
+    // Motion and turn segments: one executor call, completed with the arrival's evidence.
+    if last == "navigate_to" && fb.status == "ok" && s.views.len() > 0 {
+        let done = #{ todo_id: active.todo_id, status: "completed", result: "did: " + seg,
+                      evidence_ids: [s.views[0].observation_id] };
+        updates.push(done);
+        if final_segment {
+            return #{ todo_updates: updates, action: "request_stop", stop: true };
+        }
+        return reply(updates, "observe");
+    }
+    let dir = direction_of(seg);
+    let dist = distance_of(seg);
+    reply(updates, action("navigate_to", #{ direction: dir, distance_m: dist }))
+}
+
+fn is_last_route(s, active) {
+    let seen = false;
+    let last_route = "";
+    for t in s.todos { if t.kind == "route" { last_route = t.todo_id; } }
+    last_route == active.todo_id && s.task.target == ()
+}
+
+fn direction_of(seg) {
+    if seg.contains("left") { return "left"; }
+    if seg.contains("right") { return "right"; }
+    if seg.contains("turn around") || seg.contains("back") { return "behind"; }
+    "forward"
+}
+
+// "walk forward 3 meters" -> 3.0; otherwise a default step along the corridor.
+fn distance_of(seg) {
+    let words = seg.split(" ");
+    for i in 0..words.len() {
+        let w = words[i];
+        let n = parse_float(w);
+        if n > 0.0 && n < 20.0 { return n; }
+    }
+    if seg.contains("corridor") || seg.contains("hallway") || seg.contains("straight") { return 4.0; }
+    2.0
+}
+
+fn parse_float(w) {
+    let digits = "0123456789.";
+    if w.len() == 0 { return -1.0; }
+    for c in w.chars() { if !digits.contains(c) { return -1.0; } }
+    parse_float_checked(w)
+}
+
+fn parse_float_checked(w) {
+    let v = -1.0;
+    try { v = w.parse_float(); } catch { v = -1.0; }
+    v
+}
+
+// The landmark a segment refers to, from the test world's object vocabulary.
+fn landmark_of(seg) {
+    let words = ["chair", "table", "plant", "sofa", "couch", "bed", "tv", "television", "toilet",
+                 "sink", "refrigerator", "fridge", "cabinet", "lamp", "desk", "bookshelf", "shelf",
+                 "picture", "painting", "trash can", "bin", "door", "counter", "stool", "bench",
+                 "teddy", "teddy bear", "armchair", "wardrobe", "dresser", "oven", "bathtub"];
+    let found = "";
+    let pos = 100000;
+    for w in words {
+        let i = seg.index_of(w);
+        // The last landmark named is where the segment ends ("past the sofa to the plant").
+        if i >= 0 && (found == "" || i >= pos) { found = w; pos = i; }
+    }
+    found
+}

@@ -1,0 +1,148 @@
+//! No function reachable from a Rhai script returns ground truth. The scenario carries
+//! sentinel coordinates for the goal and the target object; a probing loop calls every
+//! function of the script API each decision and logs what it returned; none of the
+//! sentinels may appear in what the scripts saw.
+
+mod common_run;
+
+use std::collections::BTreeSet;
+use std::process::Command;
+
+const SENTINELS: &[&str] = &["3.14159", "2.71828", "6.54321", "1.23987"];
+
+const PROBE_LOOP: &str = r#"
+fn probe(h) {
+    let seen = [];
+    seen.push(h.observation_stale());
+    seen.push(h.active_subgoal());
+    seen.push(h.retrieve("find the chair"));
+    seen.push(h.task());
+    seen.push(h.pose());
+    seen.push(h.steps());
+    seen.push(h.max_steps());
+    seen.push(h.budget_left());
+    seen.push(h.todos());
+    seen.push(h.offered_actions());
+    seen.push(h.frontiers());
+    seen.push(h.last_grounding());
+    seen.push(h.last_feedback());
+    seen.push(h.recent_feedback());
+    seen.push(h.target_hypothesis());
+    seen.push(h.latest_views());
+    seen.push(h.decision());
+    seen.push(h.places());
+    seen.push(h.entities());
+    seen.push(h.failures());
+    seen.push(h.tools());
+    seen.push(h.terminal());
+    seen.push(h.prompt("plan", h.retrieve("chair")));
+    seen.push(h.prompt("verify", #{}));
+    seen.push(h.prompt("init", #{}));
+    seen.push(h.prompt("ground", #{}));
+    seen.push(h.prompt("recover", #{}));
+    h.log(#{ seen: seen }.to_json());
+}
+
+fn init(h) {
+    let context = h.prompt("init", #{});
+    let reply = h.plan("init", context);
+    h.log(reply.to_json());
+    h.log("" + h.init_todos(reply));
+    h.log(h.add_todo("probe item", "object"));
+}
+
+fn decide(h) {
+    if h.observation_stale() {
+        h.log(h.call("observe", #{ views: "four" }).to_json());
+    }
+    h.record_event();
+    h.log("" + h.consolidate_graph());
+    probe(h);
+    let goal = h.active_subgoal();
+    let memory = h.retrieve(goal);
+    let context = h.prompt("plan", memory);
+    let proposal = h.plan("plan", context);
+    h.log(proposal.to_json());
+    let checked = h.validate(proposal);
+    h.log(checked.accepted + " " + checked.reason + " " + checked.detail + " " + checked.tool);
+    let feedback = h.dispatch(checked);
+    h.log(feedback.to_json());
+    h.update(feedback);
+}
+"#;
+
+const SCENARIO: &str = r#"
+name: no-ground-truth-probe
+world:
+  rooms:
+    - {name: room, type: living_room, min: [0, 0], max: [7, 5]}
+  objects:
+    - {category: chair, shape: box, size: [0.5, 0.5, 0.9], at: [3.14159, 2.71828], color: [0.6, 0.3, 0.1]}
+    - {category: plant, shape: cylinder, radius: 0.2, height: 0.8, at: [6.54321, 1.23987], color: [0.1, 0.6, 0.2]}
+agent:
+  start: {at: [1.0, 1.0], yaw: 30}
+task: {kind: objectnav, target: chair}
+limits: {max_steps: 60}
+"#;
+
+#[test]
+fn nothing_a_script_can_call_returns_ground_truth() {
+    let root = common_run::root();
+    let dir = common_run::temp_dir("no-gt");
+    let scripts = dir.join("scripts");
+    copy_dir(&root.join("scripts"), &scripts);
+    std::fs::write(scripts.join("loop.rhai"), PROBE_LOOP).unwrap();
+    let scenario = dir.join("probe.yaml");
+    std::fs::write(&scenario, SCENARIO).unwrap();
+    let out_dir = dir.join("run");
+    let out = Command::new(env!("CARGO_BIN_EXE_harnessvln"))
+        .args(["run"])
+        .arg(&scenario)
+        .arg("--out")
+        .arg(&out_dir)
+        .arg("--scripts")
+        .arg(&scripts)
+        .arg("--quiet")
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let events = std::fs::read_to_string(out_dir.join("events.jsonl")).unwrap();
+    let probes = events.matches("script_log").count();
+    assert!(probes > 10, "the probe loop ran only {probes} logs");
+    for s in SENTINELS {
+        assert!(!events.contains(s), "ground-truth sentinel {s} reached a script:\n{}", &events[..events.len().min(2000)]);
+    }
+    // The sentinels are real ground truth: the evaluator does see them.
+    let scenario_copy = std::fs::read_to_string(out_dir.join("scenario.yaml")).unwrap();
+    assert!(scenario_copy.contains("3.14159"));
+}
+
+#[test]
+fn the_probe_covers_every_registered_harness_function() {
+    let mut engine = harnessvln::script::new_engine(&Default::default());
+    harnessvln::script::register_api(&mut engine);
+    let registered: BTreeSet<String> = engine
+        .gen_fn_signatures(false)
+        .into_iter()
+        .filter(|sig| sig.contains("Harness"))
+        .filter_map(|sig| sig.split('(').next().map(|n| n.trim_start_matches("fn ").trim().to_string()))
+        .collect();
+    let listed: BTreeSet<String> = harnessvln::script::API_FUNCTIONS.iter().map(|s| s.to_string()).collect();
+    assert_eq!(registered, listed, "script API changed: update API_FUNCTIONS and the probe loop");
+    for f in &listed {
+        assert!(PROBE_LOOP.contains(&format!("h.{f}(")), "the probe loop does not call h.{f}()");
+    }
+}
+
+fn copy_dir(from: &std::path::Path, to: &std::path::Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for entry in std::fs::read_dir(from).unwrap() {
+        let entry = entry.unwrap();
+        let target = to.join(entry.file_name());
+        if entry.file_type().unwrap().is_dir() {
+            copy_dir(&entry.path(), &target);
+        } else {
+            std::fs::copy(entry.path(), target).unwrap();
+        }
+    }
+}
