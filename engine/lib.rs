@@ -9,6 +9,7 @@ pub mod geometry;
 pub mod memory;
 pub mod graph;
 pub mod tools;
+pub mod harness;
 pub mod validate;
 pub mod executor;
 pub mod stop;

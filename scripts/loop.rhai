@@ -11,7 +11,7 @@ fn init(h) {
 
 fn decide(h) {
     if h.observation_stale() {
-        h.call("observe", #{ views: "four" });
+        h.invoke("observe", #{ views: "four" });
     }
     h.record_event();                        // event memory
     h.consolidate_graph();                   // ST graph

@@ -53,7 +53,7 @@ fn init(h) {
 
 fn decide(h) {
     if h.observation_stale() {
-        h.log(h.call("observe", #{ views: "four" }).to_json());
+        h.log(h.invoke("observe", #{ views: "four" }).to_json());
     }
     h.record_event();
     h.log("" + h.consolidate_graph());

@@ -289,7 +289,7 @@ impl Harness {
         if let Some(a) = annotations.iter().find(|a| self.graph.is_applicable(a, &key)) {
             return Err(Rejection::new(
                 "failure_history",
-                format!("{tool} target carries an applicable `{}` failure (event {}); gather new evidence first", a.failure_type, a.event_id),
+                format!("{tool} target carries an applicable `{}` failure (event {}); gather new evidence first", a.failure_type, a.event_ids.join(", ")),
             ));
         }
         Ok(())

@@ -46,7 +46,7 @@ fn feedback_dyn(fb: &Feedback) -> Dynamic {
 /// ground-truth test can prove it covers the whole surface.
 pub const API_FUNCTIONS: &[&str] = &[
     "observation_stale",
-    "call",
+    "invoke",
     "record_event",
     "consolidate_graph",
     "active_subgoal",
@@ -89,7 +89,7 @@ pub fn register_api(engine: &mut Engine) {
     engine.register_get("tool", |c: &mut Checked| c.tool().to_string());
 
     engine.register_fn("observation_stale", |h: &mut HarnessHandle| h.harness.borrow().observation_stale());
-    engine.register_fn("call", |h: &mut HarnessHandle, tool: &str, args: rhai::Map| -> Fallible<Dynamic> {
+    engine.register_fn("invoke", |h: &mut HarnessHandle, tool: &str, args: rhai::Map| -> Fallible<Dynamic> {
         let args = from_dyn(&Dynamic::from_map(args))?;
         let mut hb = h.harness.borrow_mut();
         let checked = hb.validate(&json!({"action": {"tool": tool, "args": args}}));
@@ -97,7 +97,8 @@ pub fn register_api(engine: &mut Engine) {
         // A direct call (e.g. the loop's observe) is not the decision's proposal.
         hb.record.proposal = None;
         if fb.status != crate::tools::Status::Ok {
-            hb.working.push_feedback(&fb.tool, hb.steps, fb.to_json());
+            let steps = hb.steps;
+            hb.working.push_feedback(&fb.tool, steps, fb.to_json());
         }
         Ok(feedback_dyn(&fb))
     });
