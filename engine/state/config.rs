@@ -35,6 +35,10 @@ impl Default for HarnessConfig {
 #[serde(default, deny_unknown_fields)]
 pub struct SimConfig {
     pub max_steps: u32,
+    /// Success radius for ObjectNav (and the object stage of combined tasks), metres.
+    pub success_distance_objectnav_m: f64,
+    /// Success radius for instruction following, metres.
+    pub success_distance_instruction_m: f64,
     pub forward_step_m: f64,
     pub turn_deg: f64,
     pub sensor_height_m: f64,
@@ -50,6 +54,8 @@ impl Default for SimConfig {
     fn default() -> Self {
         Self {
             max_steps: 500,
+            success_distance_objectnav_m: 1.0,
+            success_distance_instruction_m: 3.0,
             forward_step_m: 0.25,
             turn_deg: 30.0,
             sensor_height_m: 0.88,
