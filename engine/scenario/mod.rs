@@ -1,1 +1,31 @@
-//! scenario subsystem.
+//! Scenario subsystem: the YAML format of DESIGN.md §9 (worlds, episodes, expectations,
+//! injected faults) as typed, schema-checked Rust values.
+//!
+//! ```no_run
+//! let scenario = harnessvln::scenario::load("scenarios/smoke/objectnav-next-room.yaml")?;
+//! assert_eq!(scenario.success_distance_m(), 1.0);
+//! # Ok::<(), harnessvln::scenario::ScenarioError>(())
+//! ```
+
+mod error;
+mod load;
+mod locate;
+mod options;
+mod schema;
+mod spec;
+mod task;
+mod validate;
+mod world;
+
+pub use error::{Diagnostic, ScenarioError};
+pub use load::{from_str, load};
+pub use locate::locate;
+pub use options::{
+    ExpectEvent, ExpectSpec, FaultKind, FaultSpec, HarnessSwitches, PerceptionProfile,
+    PerceptionSpec, PlannerKind, PlannerSpec,
+};
+pub use schema::json_schema;
+pub use spec::{Scenario, default_success_distance_m};
+pub use task::{AgentSpec, LimitsSpec, StartSpec, TaskKind, TaskSpec};
+pub use validate::{Issue, KNOWN_TOOLS};
+pub use world::{DoorSpec, ObjectSpec, RoomSpec, Shape, WallSpec, WorldSpec};

@@ -1,0 +1,160 @@
+//! The optional run sections: `planner:`, `perception:`, `harness:`, `faults:`, `expect:`.
+//! Each has a default so a scenario can omit it.
+
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "lowercase")]
+pub enum PlannerKind {
+    /// The offline default (`scripts/planners/heuristic.rhai`); needs no API key.
+    #[default]
+    Heuristic,
+    /// An OpenAI-compatible chat-completions endpoint.
+    Llm,
+    /// Replays a recorded transcript (`from`).
+    Replay,
+}
+
+/// Which planner proposes the next tool call, and its options.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(default, deny_unknown_fields)]
+pub struct PlannerSpec {
+    pub kind: PlannerKind,
+    /// llm: endpoint, e.g. `https://api.openai.com/v1`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub base_url: Option<String>,
+    /// llm: model name.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub model: Option<String>,
+    /// llm: name of the environment variable holding the key (never the key itself).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub api_key_env: Option<String>,
+    /// replay: a recorded `transcripts.jsonl` or run folder.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub from: Option<String>,
+    /// heuristic: a planner script replacing `scripts/planners/heuristic.rhai`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub script: Option<String>,
+    /// llm: sampling temperature.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub temperature: Option<f64>,
+    /// llm: reply token budget.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub max_tokens: Option<u32>,
+    /// llm: seconds per request.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub timeout_s: Option<f64>,
+    /// llm: retries on 429/5xx and malformed replies.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub max_retries: Option<u32>,
+}
+
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "lowercase")]
+pub enum PerceptionProfile {
+    /// Detections straight from segmentation; exact depth.
+    #[default]
+    Clean,
+    /// Misses, false positives, look-alikes and depth noise at the given rates.
+    Noisy,
+}
+
+/// Detector model handed to `python_tools/perception.py`.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(default, deny_unknown_fields)]
+pub struct PerceptionSpec {
+    pub profile: PerceptionProfile,
+    /// Probability in 0..1 that a visible target is not reported.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub miss_rate: Option<f64>,
+    /// Probability in 0..1 of a spurious detection per query.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub false_positive_rate: Option<f64>,
+    /// Probability in 0..1 that a different object is reported as the target.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lookalike_rate: Option<f64>,
+    /// Standard deviation of depth noise, metres.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub depth_noise_m: Option<f64>,
+    /// Detector seed; default the scenario seed.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub seed: Option<u64>,
+}
+
+/// Ablation switches for the harness components (paper's ablation table).
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(default, deny_unknown_fields)]
+pub struct HarnessSwitches {
+    pub memory: bool,
+    pub graph: bool,
+    pub stop_validation: bool,
+}
+
+impl Default for HarnessSwitches {
+    fn default() -> Self {
+        Self {
+            memory: true,
+            graph: true,
+            stop_validation: true,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum FaultKind {
+    Collision,
+    Unreachable,
+    FalsePositive,
+    Miss,
+    DepthNoise,
+    PythonException,
+    DepthUnavailable,
+}
+
+/// One injected fault. Trigger: the `call`-th call (1-based) of `tool`, or the first matching
+/// tool call at or after environment step `at_step` (any tool when `tool` is absent).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct FaultSpec {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tool: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub call: Option<u32>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub at_step: Option<u32>,
+    pub inject: FaultKind,
+    /// Fault strength where it has one (e.g. depth noise in metres).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub magnitude: Option<f64>,
+}
+
+/// What a scenario test checks after the episode.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(default, deny_unknown_fields)]
+pub struct ExpectSpec {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub success: Option<bool>,
+    /// The episode uses at most this many environment steps.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub max_steps: Option<u32>,
+    /// The episode uses at least this many environment steps.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub min_steps: Option<u32>,
+    /// Events that must appear in the event log.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub events: Vec<ExpectEvent>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub failure_category: Option<String>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ExpectEvent {
+    /// Event kind, e.g. `stop_rejected`.
+    pub kind: String,
+    /// Reason code the event must carry, when given.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reason: Option<String>,
+}

@@ -1,0 +1,570 @@
+//! Semantic checks that serde cannot express: geometry that must make sense, fields that
+//! depend on the task kind, one trigger per fault. Each issue names the field path in the
+//! same `a.b[0].c` form serde_path_to_error uses, so the loader can point at its line.
+
+use super::options::{FaultSpec, PerceptionProfile, PlannerKind};
+use super::spec::Scenario;
+use super::task::TaskKind;
+use super::world::{DoorSpec, ObjectSpec, RoomSpec, Shape};
+
+/// Tool names a fault may target; must match the tool registry (DESIGN.md §3).
+pub const KNOWN_TOOLS: [&str; 8] = [
+    "observe",
+    "observe_panorama",
+    "retrieve_memory",
+    "ground_target",
+    "query_depth",
+    "navigate_to",
+    "backtrack",
+    "request_stop",
+];
+
+/// Two coordinates closer than this are the same wall line (YAML decimals typed by hand).
+const EDGE_TOL_M: f64 = 1e-6;
+
+/// One semantic problem: the field path and what is wrong with it.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Issue {
+    pub path: String,
+    pub message: String,
+}
+
+/// All semantic problems of a parsed scenario, in document order; empty means valid.
+pub fn check(scenario: &Scenario) -> Vec<Issue> {
+    let mut c = Checker::default();
+    c.world(scenario);
+    c.agent_and_task(scenario);
+    c.limits(scenario);
+    c.planner(scenario);
+    c.perception(scenario);
+    c.faults(&scenario.faults);
+    c.expect(scenario);
+    c.issues
+}
+
+#[derive(Default)]
+struct Checker {
+    issues: Vec<Issue>,
+}
+
+impl Checker {
+    fn issue(&mut self, path: impl Into<String>, message: impl Into<String>) {
+        self.issues.push(Issue {
+            path: path.into(),
+            message: message.into(),
+        });
+    }
+
+    fn positive(&mut self, path: &str, value: f64) {
+        if !(value.is_finite() && value > 0.0) {
+            self.issue(
+                path,
+                format!("must be a positive number of metres, got {value}"),
+            );
+        }
+    }
+
+    fn point(&mut self, path: &str, p: [f64; 2]) -> bool {
+        let finite = p.iter().all(|v| v.is_finite());
+        if !finite {
+            self.issue(path, format!("coordinates must be finite, got {p:?}"));
+        }
+        finite
+    }
+
+    fn color(&mut self, path: &str, rgb: [f64; 3]) {
+        if rgb.iter().any(|v| !(0.0..=1.0).contains(v)) {
+            self.issue(
+                path,
+                format!("RGB components must lie in 0..1, got {rgb:?}"),
+            );
+        }
+    }
+
+    fn probability(&mut self, path: &str, value: Option<f64>) {
+        if let Some(v) = value
+            && !(0.0..=1.0).contains(&v)
+        {
+            self.issue(path, format!("must be a probability in 0..1, got {v}"));
+        }
+    }
+
+    fn non_empty(&mut self, path: &str, text: &str) {
+        if text.trim().is_empty() {
+            self.issue(path, "must not be empty");
+        }
+    }
+
+    /// Checks `p` lies inside some room; `what` names the thing for the message.
+    fn inside_rooms(&mut self, path: &str, p: [f64; 2], rooms: &[RoomSpec], what: &str) {
+        if self.point(path, p) && !rooms.is_empty() && !rooms.iter().any(|r| r.contains(p)) {
+            self.issue(path, format!("{what} at {p:?} is not inside any room"));
+        }
+    }
+
+    fn world(&mut self, s: &Scenario) {
+        let wall = &s.world.wall;
+        self.positive("world.wall.height", wall.height);
+        self.positive("world.wall.thickness", wall.thickness);
+        self.color("world.wall.color", wall.color);
+        self.rooms(&s.world.rooms);
+        for (i, door) in s.world.doors.iter().enumerate() {
+            self.door(i, door, &s.world.rooms);
+        }
+        for (i, object) in s.world.objects.iter().enumerate() {
+            self.object(i, object, &s.world.rooms);
+        }
+    }
+
+    fn rooms(&mut self, rooms: &[RoomSpec]) {
+        if rooms.is_empty() {
+            self.issue("world.rooms", "a world needs at least one room");
+        }
+        for (i, room) in rooms.iter().enumerate() {
+            let path = format!("world.rooms[{i}]");
+            self.non_empty(&format!("{path}.name"), &room.name);
+            self.non_empty(&format!("{path}.type"), &room.room_type);
+            if rooms[..i].iter().any(|other| other.name == room.name) {
+                self.issue(
+                    format!("{path}.name"),
+                    format!("room name `{}` is used twice", room.name),
+                );
+            }
+            let finite = self.point(&format!("{path}.min"), room.min)
+                & self.point(&format!("{path}.max"), room.max);
+            if finite && !(room.max[0] > room.min[0] && room.max[1] > room.min[1]) {
+                self.issue(
+                    format!("{path}.max"),
+                    format!(
+                        "must exceed min {:?} on both axes, got {:?} (degenerate room)",
+                        room.min, room.max
+                    ),
+                );
+                continue;
+            }
+            for other in &rooms[..i] {
+                let dx = room.max[0].min(other.max[0]) - room.min[0].max(other.min[0]);
+                let dy = room.max[1].min(other.max[1]) - room.min[1].max(other.min[1]);
+                if dx > EDGE_TOL_M && dy > EDGE_TOL_M {
+                    self.issue(
+                        &path,
+                        format!("overlaps room `{}`; rooms may only share edges", other.name),
+                    );
+                }
+            }
+        }
+    }
+
+    fn door(&mut self, i: usize, door: &DoorSpec, rooms: &[RoomSpec]) {
+        let path = format!("world.doors[{i}]");
+        self.positive(&format!("{path}.width"), door.width);
+        if !self.point(&format!("{path}.at"), door.at) {
+            return;
+        }
+        let mut found = Vec::new();
+        for (k, name) in door.between.iter().enumerate() {
+            match rooms.iter().find(|r| &r.name == name) {
+                Some(room) => found.push(room),
+                None => self.issue(
+                    format!("{path}.between[{k}]"),
+                    format!("no room named `{name}` in world.rooms"),
+                ),
+            }
+        }
+        let [a, b] = found[..] else { return };
+        if a.name == b.name {
+            self.issue(
+                format!("{path}.between"),
+                "a door connects two different rooms",
+            );
+            return;
+        }
+        match shared_edge(a, b) {
+            None => self.issue(
+                format!("{path}.between"),
+                format!("rooms `{}` and `{}` share no wall edge", a.name, b.name),
+            ),
+            Some(edge) => {
+                let (along, across) = if edge.vertical {
+                    (door.at[1], door.at[0])
+                } else {
+                    (door.at[0], door.at[1])
+                };
+                let axis = if edge.vertical {
+                    ('x', 'y')
+                } else {
+                    ('y', 'x')
+                };
+                if (across - edge.line).abs() > EDGE_TOL_M {
+                    self.issue(
+                        format!("{path}.at"),
+                        format!(
+                            "door centre {:?} is not on the wall {} = {} shared by `{}` and `{}`",
+                            door.at, axis.0, edge.line, a.name, b.name
+                        ),
+                    );
+                } else if along - door.width / 2.0 < edge.lo - EDGE_TOL_M
+                    || along + door.width / 2.0 > edge.hi + EDGE_TOL_M
+                {
+                    self.issue(
+                        format!("{path}.at"),
+                        format!(
+                            "an opening {} m wide at {} = {along} does not fit the shared wall segment {} in [{}, {}]",
+                            door.width, axis.1, axis.1, edge.lo, edge.hi
+                        ),
+                    );
+                }
+            }
+        }
+    }
+
+    fn object(&mut self, i: usize, object: &ObjectSpec, rooms: &[RoomSpec]) {
+        let path = format!("world.objects[{i}]");
+        self.non_empty(&format!("{path}.category"), &object.category);
+        for (k, alias) in object.aliases.iter().enumerate() {
+            self.non_empty(&format!("{path}.aliases[{k}]"), alias);
+        }
+        match (object.shape, &object.mesh) {
+            (Some(_), Some(_)) => self.issue(
+                format!("{path}.mesh"),
+                "give either shape or mesh, not both",
+            ),
+            (None, None) => self.issue(
+                format!("{path}.shape"),
+                "needs a shape (box or cylinder) or a mesh",
+            ),
+            (None, Some(mesh)) => {
+                self.non_empty(&format!("{path}.mesh"), mesh);
+                self.forbid_size_fields(
+                    &path,
+                    object,
+                    "a mesh object (use scale)",
+                    [true, true, true],
+                );
+            }
+            (Some(Shape::Box), None) => {
+                match object.size {
+                    None => self.issue(
+                        format!("{path}.size"),
+                        "a box needs size: [sx, sy, sz] in metres",
+                    ),
+                    Some(size) if size.iter().any(|v| !(v.is_finite() && *v > 0.0)) => self.issue(
+                        format!("{path}.size"),
+                        format!("extents must be positive metres, got {size:?}"),
+                    ),
+                    Some(_) => {}
+                }
+                self.forbid_size_fields(&path, object, "a box (use size)", [false, true, true]);
+            }
+            (Some(Shape::Cylinder), None) => {
+                match object.radius {
+                    None => self.issue(
+                        format!("{path}.radius"),
+                        "a cylinder needs radius in metres",
+                    ),
+                    Some(r) => self.positive(&format!("{path}.radius"), r),
+                }
+                match object.height {
+                    None => self.issue(
+                        format!("{path}.height"),
+                        "a cylinder needs height in metres",
+                    ),
+                    Some(h) => self.positive(&format!("{path}.height"), h),
+                }
+                self.forbid_size_fields(
+                    &path,
+                    object,
+                    "a cylinder (use radius and height)",
+                    [true, false, false],
+                );
+            }
+        }
+        if !(object.scale.is_finite() && object.scale > 0.0) {
+            self.issue(
+                format!("{path}.scale"),
+                format!("must be positive, got {}", object.scale),
+            );
+        }
+        if !object.yaw.is_finite() {
+            self.issue(format!("{path}.yaw"), "must be a finite angle in degrees");
+        }
+        if let Some(rgb) = object.color {
+            self.color(&format!("{path}.color"), rgb);
+        }
+        self.inside_rooms(&format!("{path}.at"), object.at, rooms, "object");
+    }
+
+    /// Size fields that do not apply to a shape would be silently ignored; reject them.
+    fn forbid_size_fields(
+        &mut self,
+        path: &str,
+        object: &ObjectSpec,
+        what: &str,
+        forbid: [bool; 3],
+    ) {
+        let present = [
+            object.size.is_some(),
+            object.radius.is_some(),
+            object.height.is_some(),
+        ];
+        for (k, name) in ["size", "radius", "height"].iter().enumerate() {
+            if forbid[k] && present[k] {
+                self.issue(
+                    format!("{path}.{name}"),
+                    format!("does not apply to {what}"),
+                );
+            }
+        }
+    }
+
+    fn agent_and_task(&mut self, s: &Scenario) {
+        let rooms = &s.world.rooms;
+        self.inside_rooms("agent.start.at", s.agent.start.at, rooms, "the start");
+        if !s.agent.start.yaw.is_finite() {
+            self.issue("agent.start.yaw", "must be a finite angle in degrees");
+        }
+        let task = &s.task;
+        let kind = task.kind.as_str();
+        let wants_target = matches!(task.kind, TaskKind::Objectnav | TaskKind::Combined);
+        let wants_route = matches!(task.kind, TaskKind::Instruction | TaskKind::Combined);
+        match (&task.target, wants_target) {
+            (None, true) => self.issue(
+                "task.target",
+                format!("task kind {kind} needs a target category"),
+            ),
+            (Some(_), false) => self.issue(
+                "task.target",
+                "applies to kinds objectnav and combined; use combined",
+            ),
+            (Some(target), true) => {
+                self.non_empty("task.target", target);
+                if !target.trim().is_empty() && s.goal_objects().is_empty() {
+                    self.issue(
+                        "task.target",
+                        format!("no object in world.objects answers to `{target}` (category or aliases), so success cannot be measured"),
+                    );
+                }
+            }
+            (None, false) => {}
+        }
+        if !task.aliases.is_empty() && !wants_target {
+            self.issue(
+                "task.aliases",
+                "applies only with a target (objectnav, combined)",
+            );
+        }
+        match (&task.instruction, wants_route) {
+            (None, true) => self.issue(
+                "task.instruction",
+                format!("task kind {kind} needs an instruction"),
+            ),
+            (Some(_), false) => self.issue(
+                "task.instruction",
+                "applies to kinds instruction and combined",
+            ),
+            (Some(text), true) => self.non_empty("task.instruction", text),
+            (None, false) => {}
+        }
+        match (task.goal, wants_route) {
+            (None, true) => {
+                self.issue("task.goal", format!("task kind {kind} needs a goal [x, y]"))
+            }
+            (Some(_), false) => {
+                self.issue("task.goal", "applies to kinds instruction and combined")
+            }
+            (Some(goal), true) => self.inside_rooms("task.goal", goal, rooms, "the goal"),
+            (None, false) => {}
+        }
+        if let Some(route) = &task.reference_path {
+            if route.len() < 2 {
+                self.issue(
+                    "task.reference_path",
+                    "needs at least two points [[x, y], ...]",
+                );
+            }
+            for (i, p) in route.iter().enumerate() {
+                self.point(&format!("task.reference_path[{i}]"), *p);
+            }
+        }
+    }
+
+    fn limits(&mut self, s: &Scenario) {
+        if s.limits.max_steps == Some(0) {
+            self.issue("limits.max_steps", "must be at least 1");
+        }
+        if let Some(d) = s.limits.success_distance {
+            self.positive("limits.success_distance", d);
+        }
+    }
+
+    fn planner(&mut self, s: &Scenario) {
+        let p = &s.planner;
+        if p.kind == PlannerKind::Replay && p.from.is_none() {
+            self.issue(
+                "planner.from",
+                "the replay planner needs `from`: a transcripts.jsonl or run folder",
+            );
+        }
+        if p.kind == PlannerKind::Llm && p.model.is_none() {
+            self.issue("planner.model", "the llm planner needs a model name");
+        }
+        if let Some(var) = &p.api_key_env
+            && !is_env_var_name(var)
+        {
+            // Keys must come from the environment only; a value that is not a variable name
+            // is most likely a pasted key, which must never land in a recorded scenario.
+            self.issue(
+                "planner.api_key_env",
+                "must be the NAME of an environment variable (A-Z, 0-9, _), not a key",
+            );
+        }
+        if let Some(url) = &p.base_url
+            && !(url.starts_with("http://") || url.starts_with("https://"))
+        {
+            self.issue(
+                "planner.base_url",
+                format!("must start with http:// or https://, got `{url}`"),
+            );
+        }
+        if let Some(t) = p.temperature
+            && !(0.0..=2.0).contains(&t)
+        {
+            self.issue("planner.temperature", format!("must lie in 0..2, got {t}"));
+        }
+        if let Some(t) = p.timeout_s {
+            self.positive("planner.timeout_s", t);
+        }
+    }
+
+    fn perception(&mut self, s: &Scenario) {
+        let p = &s.perception;
+        self.probability("perception.miss_rate", p.miss_rate);
+        self.probability("perception.false_positive_rate", p.false_positive_rate);
+        self.probability("perception.lookalike_rate", p.lookalike_rate);
+        if let Some(noise) = p.depth_noise_m
+            && !(noise.is_finite() && noise >= 0.0)
+        {
+            self.issue(
+                "perception.depth_noise_m",
+                format!("must be non-negative metres, got {noise}"),
+            );
+        }
+        if p.profile == PerceptionProfile::Clean {
+            let rates = [
+                ("miss_rate", p.miss_rate.is_some()),
+                ("false_positive_rate", p.false_positive_rate.is_some()),
+                ("lookalike_rate", p.lookalike_rate.is_some()),
+                ("depth_noise_m", p.depth_noise_m.is_some()),
+            ];
+            for (name, _) in rates.iter().filter(|(_, set)| *set) {
+                self.issue(
+                    format!("perception.{name}"),
+                    "applies to profile noisy; the clean profile has no noise",
+                );
+            }
+        }
+    }
+
+    fn faults(&mut self, faults: &[FaultSpec]) {
+        for (i, fault) in faults.iter().enumerate() {
+            let path = format!("faults[{i}]");
+            match (fault.call, fault.at_step) {
+                (Some(_), Some(_)) => {
+                    self.issue(&path, "give exactly one trigger: tool + call, or at_step")
+                }
+                (None, None) => {
+                    self.issue(&path, "needs a trigger: tool + call (1-based), or at_step")
+                }
+                (Some(0), None) => self.issue(format!("{path}.call"), "calls count from 1"),
+                (Some(_), None) if fault.tool.is_none() => self.issue(
+                    format!("{path}.tool"),
+                    "a call trigger needs the tool whose call it counts",
+                ),
+                _ => {}
+            }
+            if let Some(tool) = &fault.tool
+                && !KNOWN_TOOLS.contains(&tool.as_str())
+            {
+                self.issue(
+                    format!("{path}.tool"),
+                    format!(
+                        "unknown tool `{tool}`, expected one of {}",
+                        KNOWN_TOOLS.join(", ")
+                    ),
+                );
+            }
+            if let Some(m) = fault.magnitude
+                && !(m.is_finite() && m >= 0.0)
+            {
+                self.issue(
+                    format!("{path}.magnitude"),
+                    format!("must be a non-negative number, got {m}"),
+                );
+            }
+        }
+    }
+
+    fn expect(&mut self, s: &Scenario) {
+        let e = &s.expect;
+        if let (Some(lo), Some(hi)) = (e.min_steps, e.max_steps)
+            && lo > hi
+        {
+            self.issue(
+                "expect.min_steps",
+                format!("{lo} exceeds expect.max_steps {hi}"),
+            );
+        }
+        if let Some(hi) = e.max_steps
+            && hi > s.max_steps()
+        {
+            self.issue(
+                "expect.max_steps",
+                format!("{hi} exceeds the episode budget of {} steps", s.max_steps()),
+            );
+        }
+        for (i, event) in e.events.iter().enumerate() {
+            self.non_empty(&format!("expect.events[{i}].kind"), &event.kind);
+        }
+    }
+}
+
+fn is_env_var_name(name: &str) -> bool {
+    let mut chars = name.chars();
+    matches!(chars.next(), Some(c) if c.is_ascii_uppercase() || c == '_')
+        && chars.all(|c| c.is_ascii_uppercase() || c.is_ascii_digit() || c == '_')
+}
+
+/// A wall segment two rooms have in common: the line `x = line` (vertical) or `y = line`,
+/// spanning `lo..hi` along the other axis.
+struct SharedEdge {
+    vertical: bool,
+    line: f64,
+    lo: f64,
+    hi: f64,
+}
+
+fn shared_edge(a: &RoomSpec, b: &RoomSpec) -> Option<SharedEdge> {
+    for vertical in [true, false] {
+        let (ax, ay) = if vertical { (0, 1) } else { (1, 0) };
+        let touching = if (a.max[ax] - b.min[ax]).abs() <= EDGE_TOL_M {
+            Some(a.max[ax])
+        } else if (b.max[ax] - a.min[ax]).abs() <= EDGE_TOL_M {
+            Some(a.min[ax])
+        } else {
+            None
+        };
+        let lo = a.min[ay].max(b.min[ay]);
+        let hi = a.max[ay].min(b.max[ay]);
+        if let Some(line) = touching
+            && hi - lo > EDGE_TOL_M
+        {
+            return Some(SharedEdge {
+                vertical,
+                line,
+                lo,
+                hi,
+            });
+        }
+    }
+    None
+}

@@ -1,0 +1,133 @@
+//! The `world:` section: rooms, doors, walls and objects that `python_tools/world.py` builds.
+//! Positions are `[x, y]` metres on the floor plane; angles are degrees (this is the YAML edge).
+
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+
+/// Everything the pybullet test world is built from.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct WorldSpec {
+    #[serde(default)]
+    pub wall: WallSpec,
+    /// Axis-aligned rectangles; an edge shared by two rooms becomes one wall.
+    pub rooms: Vec<RoomSpec>,
+    /// Openings in the wall between two rooms.
+    #[serde(default)]
+    pub doors: Vec<DoorSpec>,
+    #[serde(default)]
+    pub objects: Vec<ObjectSpec>,
+}
+
+/// Wall geometry and colour shared by all rooms.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(default, deny_unknown_fields)]
+pub struct WallSpec {
+    /// Metres.
+    pub height: f64,
+    /// Metres.
+    pub thickness: f64,
+    /// RGB in 0..1.
+    pub color: [f64; 3],
+}
+
+impl Default for WallSpec {
+    fn default() -> Self {
+        Self {
+            height: 2.5,
+            thickness: 0.1,
+            color: [0.85, 0.85, 0.8],
+        }
+    }
+}
+
+/// One axis-aligned room.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct RoomSpec {
+    /// Unique name; doors refer to rooms by it.
+    pub name: String,
+    /// Room type, e.g. `living_room`, `kitchen` (what a planner may reason about).
+    #[serde(rename = "type")]
+    pub room_type: String,
+    /// Lower-left corner `[x, y]`, metres.
+    pub min: [f64; 2],
+    /// Upper-right corner `[x, y]`, metres.
+    pub max: [f64; 2],
+}
+
+impl RoomSpec {
+    /// Whether `p` lies strictly inside the room (walls excluded).
+    pub fn contains(&self, p: [f64; 2]) -> bool {
+        p[0] > self.min[0] && p[0] < self.max[0] && p[1] > self.min[1] && p[1] < self.max[1]
+    }
+}
+
+/// An opening of `width` metres centred at `at` in the wall shared by two rooms.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct DoorSpec {
+    /// Names of the two rooms the door connects.
+    pub between: [String; 2],
+    /// Centre of the opening `[x, y]`, metres; must lie on the shared edge.
+    pub at: [f64; 2],
+    /// Metres.
+    pub width: f64,
+}
+
+/// Primitive shapes the test world can build without a mesh.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "lowercase")]
+pub enum Shape {
+    /// Needs `size: [sx, sy, sz]` (full extents, metres).
+    Box,
+    /// Needs `radius` and `height` (metres).
+    Cylinder,
+}
+
+/// One object; `category` is what detectors and tasks refer to.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ObjectSpec {
+    pub category: String,
+    /// Required unless `mesh` is given.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shape: Option<Shape>,
+    /// Box full extents `[sx, sy, sz]`, metres.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub size: Option<[f64; 3]>,
+    /// Cylinder radius, metres.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub radius: Option<f64>,
+    /// Cylinder height, metres.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub height: Option<f64>,
+    /// A URDF from pybullet_data, e.g. `table/table.urdf`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mesh: Option<String>,
+    /// Centre on the floor plane `[x, y]`, metres.
+    pub at: [f64; 2],
+    /// Degrees, CCW from +x.
+    #[serde(default)]
+    pub yaw: f64,
+    /// Uniform scale for meshes (and primitives).
+    #[serde(default = "one")]
+    pub scale: f64,
+    /// RGB in 0..1.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub color: Option<[f64; 3]>,
+    /// Extra names this object also answers to (e.g. `armchair` for a `chair`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub aliases: Vec<String>,
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+impl ObjectSpec {
+    /// Whether this object answers to `name` (its category or one of its aliases).
+    pub fn answers_to(&self, name: &str) -> bool {
+        self.category == name || self.aliases.iter().any(|a| a == name)
+    }
+}
