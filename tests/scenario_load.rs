@@ -1,0 +1,365 @@
+//! Scenario-per-file tests: every YAML under `scenarios/` loads (except `bad-*`, which must
+//! fail), errors point at file, line, column and field path, semantic checks fire, and the
+//! committed JSON Schema matches the Rust types.
+
+use std::path::{Path, PathBuf};
+
+use harnessvln::scenario::{self, ScenarioError, TaskKind};
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn yaml_files(dir: &Path, out: &mut Vec<PathBuf>) {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    for entry in entries.flatten() {
+        let path = entry.path();
+        if path.is_dir() {
+            yaml_files(&path, out);
+        } else if path.extension().is_some_and(|e| e == "yaml" || e == "yml") {
+            out.push(path);
+        }
+    }
+}
+
+fn is_bad(path: &Path) -> bool {
+    path.file_name()
+        .is_some_and(|n| n.to_string_lossy().starts_with("bad-"))
+}
+
+#[test]
+fn every_scenario_loads_and_every_bad_one_fails() {
+    let mut files = Vec::new();
+    yaml_files(&root().join("scenarios"), &mut files);
+    files.sort();
+    let good: Vec<_> = files.iter().filter(|p| !is_bad(p)).collect();
+    assert!(
+        good.len() >= 3,
+        "expected the smoke scenarios, found {files:?}"
+    );
+    let mut failures = Vec::new();
+    for path in &files {
+        match (scenario::load(path), is_bad(path)) {
+            (Ok(s), false) => assert!(!s.name.is_empty(), "{}", path.display()),
+            (Err(e), false) => failures.push(e.to_string()),
+            (Ok(_), true) => failures.push(format!("{}: bad-* scenario loaded", path.display())),
+            (Err(_), true) => {}
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn misspelled_field_gives_file_line_column_and_path() {
+    let path = root().join("scenarios/smoke/bad-misspelled-field.yaml");
+    let err = scenario::load(&path).expect_err("the misspelled field must be rejected");
+    let ScenarioError::Parse(d) = &err else {
+        panic!("expected a parse error, got {err}")
+    };
+    // Line 17 of the file is `  targte: chair`; the key starts at column 3.
+    assert_eq!((d.line, d.column), (Some(17), Some(3)), "{err}");
+    assert_eq!(d.field, "task.targte");
+    let text = err.to_string();
+    let expected_start = format!(
+        "{}:17:3: task.targte: unknown field `targte`, expected one of ",
+        path.display()
+    );
+    assert!(text.starts_with(&expected_start), "{text}");
+    assert!(text.contains("`target`"), "lists the valid fields: {text}");
+    assert!(!text.contains(" at line "), "location printed once: {text}");
+}
+
+const MINIMAL: &str = "\
+world:
+  rooms:
+    - {name: living room, type: living_room, min: [0, 0], max: [5, 4]}
+    - {name: kitchen, type: kitchen, min: [5, 0], max: [9, 4]}
+  doors:
+    - {between: [living room, kitchen], at: [5, 2], width: 0.9}
+  objects:
+    - {category: chair, shape: box, size: [0.5, 0.5, 0.9], at: [7.5, 3.0]}
+agent:
+  start: {at: [1.0, 1.0], yaw: 90}
+task:
+  kind: objectnav
+  target: chair
+";
+
+#[test]
+fn defaults_fill_everything_but_world_agent_task() {
+    let s =
+        scenario::from_str(MINIMAL, "scenarios/x/minimal.yaml").expect("minimal scenario loads");
+    assert_eq!(s.name, "minimal", "name defaults to the file stem");
+    assert_eq!(s.world.wall.height, 2.5);
+    assert_eq!(s.world.wall.thickness, 0.1);
+    assert_eq!(s.world.wall.color, [0.85, 0.85, 0.8]);
+    assert_eq!(s.world.objects[0].scale, 1.0);
+    assert_eq!(s.world.objects[0].yaw, 0.0);
+    assert_eq!(s.max_steps(), 500);
+    assert_eq!(s.success_distance_m(), 1.0);
+    assert!(s.harness.memory && s.harness.graph && s.harness.stop_validation);
+    assert_eq!(s.seed, 0);
+    assert!(s.reference_path().is_none());
+    assert_eq!(s.goal_positions(), vec![[7.5, 3.0]]);
+    // Degrees stay degrees at the Python edge, radians inside.
+    assert_eq!(
+        s.start_json(),
+        serde_json::json!({"at": [1.0, 1.0], "yaw": 90.0})
+    );
+    assert!((s.start_pose().yaw_rad - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+    let world = s.world_json().expect("world serializes");
+    assert_eq!(world["rooms"][1]["type"], "kitchen");
+    assert_eq!(world["doors"][0]["between"][1], "kitchen");
+    assert_eq!(
+        world["objects"][0]["size"],
+        serde_json::json!([0.5, 0.5, 0.9])
+    );
+}
+
+#[test]
+fn success_distance_by_kind_and_override() {
+    let instruction = MINIMAL.replace(
+        "  kind: objectnav\n  target: chair\n",
+        "  kind: instruction\n  instruction: Go to the kitchen.\n  goal: [7.5, 2.0]\n",
+    );
+    let s = scenario::from_str(&instruction, "i.yaml").expect("instruction scenario loads");
+    assert_eq!(s.task.kind, TaskKind::Instruction);
+    assert_eq!(s.success_distance_m(), 3.0);
+    assert_eq!(s.goal_positions(), vec![[7.5, 2.0]]);
+    let overridden = format!("{instruction}limits: {{success_distance: 2.0, max_steps: 80}}\n");
+    let s = scenario::from_str(&overridden, "i.yaml").expect("override loads");
+    assert_eq!((s.success_distance_m(), s.max_steps()), (2.0, 80));
+    let configured = format!(
+        "{MINIMAL}config: {{sim: {{max_steps: 300, success_distance_objectnav_m: 0.5}}}}\n"
+    );
+    let s = scenario::from_str(&configured, "c.yaml").expect("config override loads");
+    assert_eq!((s.success_distance_m(), s.max_steps()), (0.5, 300));
+}
+
+/// Loads `text`, expects semantic errors, and returns them as printed lines.
+fn invalid(text: &str) -> Vec<String> {
+    match scenario::from_str(text, "t.yaml") {
+        Err(e @ ScenarioError::Invalid(_)) => {
+            e.diagnostics().iter().map(|d| d.to_string()).collect()
+        }
+        other => panic!("expected semantic errors, got {other:?}"),
+    }
+}
+
+#[test]
+fn door_must_join_existing_rooms_on_their_shared_edge() {
+    let unknown = MINIMAL.replace(
+        "between: [living room, kitchen]",
+        "between: [living room, kitchn]",
+    );
+    // The flow sequence `[living room, kitchn]` is on line 6; `kitchn` starts at column 31.
+    assert_eq!(
+        invalid(&unknown),
+        vec!["t.yaml:6:31: world.doors[0].between[1]: no room named `kitchn` in world.rooms"]
+    );
+    let off_wall = MINIMAL.replace("at: [5, 2], width", "at: [4.5, 2], width");
+    let errors = invalid(&off_wall);
+    assert_eq!(errors.len(), 1, "{errors:?}");
+    assert!(
+        errors[0].starts_with(
+            "t.yaml:6:45: world.doors[0].at: door centre [4.5, 2.0] is not on the wall x = 5"
+        ),
+        "{errors:?}"
+    );
+    let too_wide = MINIMAL.replace("width: 0.9", "width: 4.5");
+    let errors = invalid(&too_wide);
+    assert!(
+        errors[0].contains("world.doors[0].at: an opening 4.5 m wide"),
+        "{errors:?}"
+    );
+    let apart = MINIMAL
+        .replace("min: [5, 0], max: [9, 4]", "min: [6, 0], max: [9, 4]")
+        .replace("at: [7.5, 3.0]", "at: [7.5, 3.0]");
+    let errors = invalid(&apart);
+    assert!(
+        errors.iter().any(|e| e.contains(
+            "world.doors[0].between: rooms `living room` and `kitchen` share no wall edge"
+        )),
+        "{errors:?}"
+    );
+}
+
+#[test]
+fn rooms_must_be_proper_rectangles_that_do_not_overlap() {
+    let degenerate = MINIMAL.replace("min: [0, 0], max: [5, 4]", "min: [0, 0], max: [5, 0]");
+    let errors = invalid(&degenerate);
+    assert!(
+        errors
+            .iter()
+            .any(|e| e.contains("world.rooms[0].max: must exceed min")),
+        "{errors:?}"
+    );
+    let overlapping = MINIMAL.replace("min: [5, 0], max: [9, 4]", "min: [4, 0], max: [9, 4]");
+    let errors = invalid(&overlapping);
+    assert!(
+        errors
+            .iter()
+            .any(|e| e.contains("world.rooms[1]: overlaps room `living room`")),
+        "{errors:?}"
+    );
+}
+
+#[test]
+fn task_fields_depend_on_the_kind() {
+    let no_target = MINIMAL.replace("  target: chair\n", "");
+    // Absent `task.target` points at its parent, the `task:` mapping (line 12, column 3).
+    assert_eq!(
+        invalid(&no_target),
+        vec!["t.yaml:12:3: task.target: task kind objectnav needs a target category"]
+    );
+    let unknown_target = MINIMAL.replace("target: chair", "target: sofa");
+    assert!(invalid(&unknown_target)[0].contains("no object in world.objects answers to `sofa`"));
+    let alias = MINIMAL
+        .replace("at: [7.5, 3.0]}", "at: [7.5, 3.0], aliases: [seat]}")
+        .replace("target: chair", "target: seat");
+    scenario::from_str(&alias, "t.yaml").expect("an object alias satisfies the target");
+    let instruction = MINIMAL.replace("kind: objectnav\n  target: chair", "kind: instruction");
+    let errors = invalid(&instruction);
+    assert!(
+        errors
+            .iter()
+            .any(|e| e.contains("task.instruction: task kind instruction needs an instruction")),
+        "{errors:?}"
+    );
+    assert!(
+        errors
+            .iter()
+            .any(|e| e.contains("task.goal: task kind instruction needs a goal")),
+        "{errors:?}"
+    );
+}
+
+#[test]
+fn objects_need_their_shape_fields() {
+    let no_size = MINIMAL.replace("shape: box, size: [0.5, 0.5, 0.9], ", "shape: box, ");
+    assert!(invalid(&no_size)[0].contains("world.objects[0].size: a box needs size"));
+    let cylinder = MINIMAL.replace(
+        "shape: box, size: [0.5, 0.5, 0.9]",
+        "shape: cylinder, radius: 0.2",
+    );
+    let errors = invalid(&cylinder);
+    assert!(
+        errors
+            .iter()
+            .any(|e| e.contains("world.objects[0].height: a cylinder needs height")),
+        "{errors:?}"
+    );
+    let neither = MINIMAL.replace("shape: box, size: [0.5, 0.5, 0.9], ", "");
+    assert!(
+        invalid(&neither)[0]
+            .contains("world.objects[0].shape: needs a shape (box or cylinder) or a mesh")
+    );
+    let outside = MINIMAL.replace("at: [7.5, 3.0]", "at: [12, 3.0]");
+    let errors = invalid(&outside);
+    assert!(
+        errors.iter().any(
+            |e| e.contains("world.objects[0].at: object at [12.0, 3.0] is not inside any room")
+        ),
+        "{errors:?}"
+    );
+}
+
+#[test]
+fn faults_need_exactly_one_trigger() {
+    let both = format!(
+        "{MINIMAL}faults:\n  - {{tool: navigate_to, call: 2, at_step: 3, inject: unreachable}}\n"
+    );
+    assert!(invalid(&both)[0].contains("faults[0]: give exactly one trigger"));
+    let none = format!("{MINIMAL}faults:\n  - {{tool: navigate_to, inject: unreachable}}\n");
+    assert!(invalid(&none)[0].contains("faults[0]: needs a trigger"));
+    let call_without_tool = format!("{MINIMAL}faults:\n  - {{call: 1, inject: collision}}\n");
+    assert!(
+        invalid(&call_without_tool)[0].contains("faults[0].tool: a call trigger needs the tool")
+    );
+    let unknown_tool = format!(
+        "{MINIMAL}faults:\n  - {{at_step: 30, tool: teleport, inject: python_exception}}\n"
+    );
+    assert!(invalid(&unknown_tool)[0].contains("faults[0].tool: unknown tool `teleport`"));
+    // The DESIGN.md §9 forms load.
+    let ok = format!(
+        "{MINIMAL}faults:\n  - {{tool: navigate_to, call: 2, inject: unreachable}}\n  - {{at_step: 30, tool: observe, inject: python_exception}}\n"
+    );
+    let s = scenario::from_str(&ok, "t.yaml").expect("DESIGN fault forms load");
+    assert_eq!(s.faults.len(), 2);
+}
+
+#[test]
+fn unknown_enum_value_and_wrong_type_are_located() {
+    let bad_kind = MINIMAL.replace("kind: objectnav", "kind: objnav");
+    let err = scenario::from_str(&bad_kind, "t.yaml").expect_err("unknown kind");
+    let text = err.to_string();
+    assert!(
+        text.starts_with("t.yaml:12:9: task.kind: unknown variant `objnav`"),
+        "{text}"
+    );
+    let bad_type = MINIMAL.replace("width: 0.9", "width: wide");
+    let text = scenario::from_str(&bad_type, "t.yaml")
+        .expect_err("wrong type")
+        .to_string();
+    assert!(
+        text.starts_with(
+            "t.yaml:6:60: world.doors[0].width: invalid type: string \"wide\", expected f64"
+        ),
+        "{text}"
+    );
+    let missing = "world: {rooms: []}\n";
+    let text = scenario::from_str(missing, "t.yaml")
+        .expect_err("missing agent")
+        .to_string();
+    assert!(text.contains("missing field `agent`"), "{text}");
+}
+
+#[test]
+fn api_key_must_be_a_variable_name_not_a_key() {
+    let pasted =
+        format!("{MINIMAL}planner: {{kind: llm, model: gpt-4o, api_key_env: sk-abc123}}\n");
+    assert!(
+        invalid(&pasted)[0]
+            .contains("planner.api_key_env: must be the NAME of an environment variable")
+    );
+    let ok =
+        format!("{MINIMAL}planner: {{kind: llm, model: gpt-4o, api_key_env: OPENAI_API_KEY}}\n");
+    scenario::from_str(&ok, "t.yaml").expect("a variable name is fine");
+}
+
+#[test]
+fn missing_file_names_the_path() {
+    let err = scenario::load("scenarios/does-not-exist.yaml").expect_err("no such file");
+    assert!(
+        err.to_string()
+            .starts_with("cannot read scenario scenarios/does-not-exist.yaml: "),
+        "{err}"
+    );
+}
+
+#[test]
+fn committed_schema_is_current() {
+    let path = root().join("scenarios/scenario.schema.json");
+    let generated = scenario::json_schema();
+    if std::env::var_os("UPDATE_SCHEMA").is_some() {
+        let text = serde_json::to_string_pretty(&generated).expect("a JSON value serializes");
+        std::fs::write(&path, text + "\n").expect("write the schema file");
+    }
+    let committed: serde_json::Value = std::fs::read_to_string(&path)
+        .ok()
+        .and_then(|t| serde_json::from_str(&t).ok())
+        .unwrap_or(serde_json::Value::Null);
+    assert!(
+        committed == generated,
+        "{} is stale or missing; regenerate it with `cargo run -- schema > scenarios/scenario.schema.json` \
+         (or `UPDATE_SCHEMA=1 cargo test --test scenario_load committed_schema_is_current`)",
+        path.display()
+    );
+    // The schema carries the contract's required top-level keys.
+    assert_eq!(
+        generated["required"],
+        serde_json::json!(["world", "agent", "task"])
+    );
+}
