@@ -1,1 +1,3 @@
-//! eval subsystem.
+//! eval subsystem: metrics (and, later, the episode runner and generator).
+
+pub mod metrics;
