@@ -350,3 +350,51 @@ fn parse_rejects_duplicate_ids_and_empty_trajectories() {
         "f.json: trajectory: needs at least the start position"
     );
 }
+
+mod never_panics {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn number() -> impl Strategy<Value = f64> {
+        prop_oneof![
+            -1e3..1e3f64,
+            Just(0.0),
+            Just(f64::NAN),
+            Just(f64::INFINITY),
+            any::<f64>()
+        ]
+    }
+
+    fn point() -> impl Strategy<Value = Point> {
+        [number(), number(), number()]
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+
+        #[test]
+        fn arbitrary_episodes(
+            trajectory in prop::collection::vec(point(), 0..12),
+            reference in prop::collection::vec(point(), 0..6),
+            goals in prop::collection::vec(point(), 0..3),
+            l in number(), d in number(), stopped in any::<bool>(),
+        ) {
+            let input = EpisodeInput {
+                episode_id: "p".into(), trajectory, reference_path: reference, goals,
+                shortest_path_length: l, success_distance: d, stopped, steps: None,
+            };
+            let m = run(&input);
+            // SR implies OSR; finite SPL and nDTW stay within [0, 1].
+            prop_assert!(!m.success || m.oracle_success);
+            if m.spl.is_finite() { prop_assert!((0.0..=1.0).contains(&m.spl) || l < 0.0, "spl {}", m.spl); }
+            if m.ndtw.is_finite() { prop_assert!((0.0..=1.0).contains(&m.ndtw), "ndtw {}", m.ndtw); }
+            let s = metrics::summarize(&[m]);
+            prop_assert_eq!(s.num_episodes, 1);
+        }
+
+        #[test]
+        fn arbitrary_json_text(text in ".{0,300}") {
+            let _ = metrics::parse_episodes(&text, "fuzz.json");
+        }
+    }
+}

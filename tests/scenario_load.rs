@@ -174,9 +174,7 @@ fn door_must_join_existing_rooms_on_their_shared_edge() {
         errors[0].contains("world.doors[0].at: an opening 4.5 m wide"),
         "{errors:?}"
     );
-    let apart = MINIMAL
-        .replace("min: [5, 0], max: [9, 4]", "min: [6, 0], max: [9, 4]")
-        .replace("at: [7.5, 3.0]", "at: [7.5, 3.0]");
+    let apart = MINIMAL.replace("min: [5, 0], max: [9, 4]", "min: [6, 0], max: [9, 4]");
     let errors = invalid(&apart);
     assert!(
         errors.iter().any(|e| e.contains(
@@ -362,4 +360,72 @@ fn committed_schema_is_current() {
         generated["required"],
         serde_json::json!(["world", "agent", "task"])
     );
+}
+
+mod never_panics {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// Applies byte-level edits (insert, delete, replace) at char boundaries of `base`.
+    fn mutate(base: &str, edits: &[(usize, u8, char)]) -> String {
+        let mut text: Vec<char> = base.chars().collect();
+        for &(at, op, c) in edits {
+            let at = if text.is_empty() {
+                0
+            } else {
+                at % (text.len() + 1)
+            };
+            match op % 3 {
+                0 => text.insert(at, c),
+                1 if at < text.len() => {
+                    text.remove(at);
+                }
+                _ if at < text.len() => text[at] = c,
+                _ => text.push(c),
+            }
+        }
+        text.into_iter().collect()
+    }
+
+    fn yaml_char() -> impl Strategy<Value = char> {
+        prop_oneof![
+            prop::sample::select(vec![
+                ':', '-', '[', ']', '{', '}', ',', ' ', '\n', '#', '&', '*', '!', '"', '\'', '.',
+                '0', '9'
+            ]),
+            any::<char>(),
+        ]
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+
+        #[test]
+        fn arbitrary_text(text in ".{0,400}") {
+            let _ = scenario::from_str(&text, "fuzz.yaml");
+        }
+
+        #[test]
+        fn mutated_valid_scenario(edits in prop::collection::vec((any::<usize>(), any::<u8>(), yaml_char()), 1..8)) {
+            let text = mutate(MINIMAL, &edits);
+            if let Err(err) = scenario::from_str(&text, "fuzz.yaml") {
+                // Every error names the file it came from.
+                prop_assert!(err.to_string().starts_with("fuzz.yaml"), "{}", err);
+            }
+        }
+
+        #[test]
+        fn arbitrary_numbers_in_a_valid_shape(
+            coords in prop::collection::vec(prop_oneof![any::<f64>(), Just(f64::NAN), Just(f64::INFINITY), -20.0..20.0f64], 12),
+        ) {
+            // Numbers YAML can carry, including .nan and .inf, through geometry checks.
+            let y = |v: f64| if v.is_nan() { ".nan".to_string() } else if v.is_infinite() { if v > 0.0 { ".inf".into() } else { "-.inf".into() } } else { format!("{v:?}") };
+            let c: Vec<String> = coords.iter().map(|v| y(*v)).collect();
+            let text = format!(
+                "world:\n  rooms:\n    - {{name: a, type: t, min: [{}, {}], max: [{}, {}]}}\n    - {{name: b, type: t, min: [{}, {}], max: [{}, {}]}}\n  doors:\n    - {{between: [a, b], at: [{}, {}], width: {}}}\n  objects:\n    - {{category: chair, shape: box, size: [0.5, 0.5, {}], at: [1, 1]}}\nagent: {{start: {{at: [1, 1]}}}}\ntask: {{kind: objectnav, target: chair}}\n",
+                c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8], c[9], c[10], c[11]
+            );
+            let _ = scenario::from_str(&text, "fuzz.yaml");
+        }
+    }
 }
