@@ -71,6 +71,59 @@ fn misspelled_field_gives_file_line_column_and_path() {
     assert!(!text.contains(" at line "), "location printed once: {text}");
 }
 
+/// The example of DESIGN.md §9, verbatim: the format is a contract, so it must load as is.
+const DESIGN_EXAMPLE: &str = r#"name: objectnav-next-room
+description: The chair is in the kitchen, through the door on the right.
+world:
+  wall: {height: 2.5, thickness: 0.1, color: [0.85, 0.85, 0.8]}
+  rooms:                               # axis-aligned rectangles; shared edges become walls
+    - {name: living room, type: living_room, min: [0, 0], max: [5, 4]}
+    - {name: kitchen, type: kitchen, min: [5, 0], max: [9, 4]}
+  doors:                               # an opening in the wall between two rooms
+    - {between: [living room, kitchen], at: [5, 2], width: 0.9}
+  objects:                             # category is what detectors and tasks refer to
+    - {category: chair, shape: box, size: [0.5, 0.5, 0.9], at: [7.5, 3.0], yaw: 0, color: [0.6, 0.3, 0.1]}
+    - {category: plant, shape: cylinder, radius: 0.2, height: 0.8, at: [1, 3.5], color: [0.1, 0.6, 0.2]}
+    - {category: table, mesh: table/table.urdf, at: [2, 2], yaw: 90, scale: 1.0}
+agent:
+  start: {at: [1.0, 1.0], yaw: 0}
+task:                                  # kind: objectnav | instruction | combined
+  kind: objectnav
+  target: chair                        # objectnav: a category (open vocabulary allowed)
+  # instruction: "Leave the living room through the door, stop next to the chair."
+  # goal: [7.5, 2.0]                   # instruction: the endpoint
+  # reference_path: [[1, 1], [5, 2], [7.5, 2]]   # optional; else the shortest path
+  # combined: instruction + goal for the route, then target for the object search
+limits: {max_steps: 500}
+planner: {kind: heuristic}             # heuristic | llm | replay (+ their options)
+perception: {profile: clean}           # clean | noisy (+ miss_rate, false_positive_rate, depth_noise_m, seed)
+harness: {memory: true, graph: true, stop_validation: true}
+faults:                                # optional
+  - {tool: navigate_to, call: 2, inject: unreachable}
+  - {at_step: 30, tool: observe, inject: python_exception}
+expect:                                # optional; scenario tests check it
+  success: true
+  max_steps: 200
+  events: [{kind: stop_rejected}]
+"#;
+
+#[test]
+fn design_example_loads_verbatim() {
+    let s = scenario::from_str(DESIGN_EXAMPLE, "DESIGN.md").expect("the contract example loads");
+    assert_eq!(s.name, "objectnav-next-room");
+    assert_eq!(
+        s.world.doors[0].between,
+        ["living room".to_string(), "kitchen".to_string()]
+    );
+    assert_eq!(s.world.objects[2].mesh.as_deref(), Some("table/table.urdf"));
+    assert_eq!(s.world.objects[2].yaw, 90.0);
+    assert_eq!(s.faults.len(), 2);
+    assert_eq!(s.faults[1].at_step, Some(30));
+    assert_eq!(s.expect.events[0].kind, "stop_rejected");
+    assert_eq!(s.expect.max_steps, Some(200));
+    assert_eq!(s.success_distance_m(), 1.0);
+}
+
 const MINIMAL: &str = "\
 world:
   rooms:
