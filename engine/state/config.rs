@@ -4,7 +4,7 @@
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
-#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema, PartialEq)]
+#[derive(Debug, Clone, Default, Serialize, Deserialize, JsonSchema, PartialEq)]
 #[serde(default, deny_unknown_fields)]
 pub struct HarnessConfig {
     pub sim: SimConfig,
@@ -16,19 +16,6 @@ pub struct HarnessConfig {
     pub context: ContextConfig,
 }
 
-impl Default for HarnessConfig {
-    fn default() -> Self {
-        Self {
-            sim: SimConfig::default(),
-            map: MapConfig::default(),
-            memory: MemoryConfig::default(),
-            graph: GraphConfig::default(),
-            stop: StopConfig::default(),
-            executor: ExecutorConfig::default(),
-            context: ContextConfig::default(),
-        }
-    }
-}
 
 /// Simulator and sensor (paper: "Simulation and Harness configuration").
 #[derive(Debug, Clone, Serialize, Deserialize, JsonSchema, PartialEq)]
