@@ -105,6 +105,8 @@ pub struct Harness {
     pub latest_views_pose: Option<Pose2>,
     pub last_grounding: Option<Grounding>,
     pub nav_target: Option<[f64; 2]>,
+    /// The point the last navigation was aimed at (e.g. the grounded object), before standoff.
+    pub nav_requested: Option<[f64; 2]>,
     pub past_targets: Vec<[f64; 2]>,
     pub planned_path: Vec<[f64; 2]>,
     pub working: WorkingMemory,
@@ -198,6 +200,7 @@ impl Harness {
             latest_views_pose: None,
             last_grounding: None,
             nav_target: None,
+            nav_requested: None,
             past_targets: Vec::new(),
             planned_path: Vec::new(),
             progress: ProgressMemory::new(),

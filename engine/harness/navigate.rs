@@ -153,7 +153,8 @@ impl Harness {
         } else if faults.iter().any(|f| f.inject == "python_exception") {
             self.python_fault(tool)
         } else {
-            let collide = faults.iter().any(|f| f.inject == "collision");
+            // magnitude = how many forward moves are reported blocked (default one).
+            let collide = faults.iter().filter(|f| f.inject == "collision").map(|f| f.magnitude.unwrap_or(1.0).max(1.0) as u32).sum();
             self.drive(tool, target.goal_xy, collide)?
         };
         fb = fb.with("kind", target.kind).with("target_xy", json!(target.goal_xy)).with("requested_xy", json!(target.requested_xy));
@@ -166,6 +167,7 @@ impl Harness {
         fb = fb.with("line_of_sight", line_of_sight(&self.map, self.pose.xy(), target.requested_xy));
         self.past_targets.extend(self.nav_target.take());
         self.nav_target = Some(target.goal_xy);
+        self.nav_requested = Some(target.requested_xy);
         if self.switches.graph && fb.is_ok() {
             if let Some(entity_id) = &target.entity_id {
                 // Arriving at an entity is newer evidence against old failures there.
@@ -183,7 +185,7 @@ impl Harness {
         let Some(place) = self.graph.place_by_id(&place_id).cloned() else {
             return Ok(Feedback::rejected(tool, "unknown_place", format!("no place `{place_id}`")));
         };
-        let drive = self.drive(tool, place.position, false)?;
+        let drive = self.drive(tool, place.position, 0)?;
         let dist = self.pose.dist_to(place.position);
         let observed = self.observe_views(ViewSet::Forward)?;
         let fresh = observed.evidence_ids.first().cloned();
@@ -208,7 +210,7 @@ impl Harness {
 
     /// Drive the executor to `goal`, applying its actions to the world and mapping each new
     /// forward view so replanning sees new obstacles.
-    fn drive(&mut self, tool: &str, goal: [f64; 2], inject_collision: bool) -> Result<Feedback, HarnessError> {
+    fn drive(&mut self, tool: &str, goal: [f64; 2], inject_collisions: u32) -> Result<Feedback, HarnessError> {
         let mut exec = FmmExecutor::new(&self.cfg);
         let steps_before = self.steps;
         let start_pose = self.pose;
@@ -218,7 +220,7 @@ impl Harness {
         };
         self.planned_path = exec.path().to_vec();
         let mut last_collided = false;
-        let mut injected = inject_collision;
+        let mut injected = inject_collisions;
         let max_actions = self.cfg.executor.max_actions_per_call;
         let mut actions = 0u32;
         let outcome = loop {
@@ -232,9 +234,9 @@ impl Harness {
                         break ExecOutcome::NoProgress { actions_without_progress: actions, best_dist_m: self.pose.dist_to(goal), detail: format!("{max_actions} actions without arriving") };
                     }
                     actions += 1;
-                    last_collided = if injected && action == Action::MoveForward {
+                    last_collided = if injected > 0 && action == Action::MoveForward {
                         // Injected: the move is reported as blocked and does not happen.
-                        injected = false;
+                        injected -= 1;
                         self.steps += 1;
                         self.collisions += 1;
                         self.trajectory.push([self.pose.x_m, self.pose.y_m, 0.0]);

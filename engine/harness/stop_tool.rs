@@ -35,6 +35,8 @@ impl Harness {
         let checks_json = serde_json::to_value(&checks).unwrap_or(Value::Null);
         self.record.stop_checks = Some(checks_json.clone());
         if checks.accepted {
+            let mode = serde_json::to_value(checks.mode).unwrap_or(Value::Null);
+            self.record.events.push(json!({"kind": "stop_accepted", "reason": mode, "detail": checks.detail}));
             self.env_step(Action::Stop, false)?;
             self.terminal = Some(Terminal { stopped: true, reason: "stop_accepted".into() });
             let mut fb = Feedback::ok(tool).with("accepted", true).with("checks", checks_json).steps(1);
@@ -46,6 +48,9 @@ impl Harness {
         let fb = Feedback::rejected(tool, &checks.reason, checks.detail.clone()).with("checks", checks_json);
         let obs = self.last_grounding.as_ref().map(|g| g.observation_id.clone());
         let event_id = self.record_failure(FailureKind::StopRejected, fb.to_json(), obs, &checks.detail);
+        if let Some(ev) = self.record.events.last_mut() {
+            ev["reason"] = json!(checks.reason);
+        }
         if let Some(entity_id) = self.last_grounding.as_ref().and_then(|g| g.entity_id.clone()) {
             if self.switches.graph {
                 let target = FailureTarget::Entity { entity_id };
@@ -102,8 +107,10 @@ impl Harness {
         Ok((true, format!("{} visible on fresh view {} ({})", g.query, g.observation_id, g.view), depth))
     }
 
+    /// Distance to the projected navigation target: the grounded point the agent last
+    /// navigated toward (before standoff), else the current grounding's projection.
     fn projected_distance(&self) -> Option<f64> {
-        let target = self.last_grounding.as_ref().and_then(|g| g.projected_xy).or(self.nav_target)?;
+        let target = self.nav_requested.or_else(|| self.last_grounding.as_ref().and_then(|g| g.projected_xy))?;
         Some(self.pose.dist_to(target))
     }
 
@@ -139,6 +146,6 @@ impl Harness {
             // No landmark in view: the endpoint is supported by arriving at the projected target.
             (self.nav_target.is_some(), "endpoint supported by the projected navigation target".to_string(), None)
         };
-        Ok(StopInputs { semantic, semantic_detail, depth, projected_dist_m: self.nav_target.map(|t| self.pose.dist_to(t)), progress, progress_detail })
+        Ok(StopInputs { semantic, semantic_detail, depth, projected_dist_m: self.projected_distance(), progress, progress_detail })
     }
 }
