@@ -1,0 +1,387 @@
+//! Dashboard panel 3 (navigation map) and panel 4 (its key). World frame: x right,
+//! y up on screen; one scale for both axes so that distances read true.
+
+use image::{Rgb, RgbImage};
+
+use super::dashboard::{CELL_FREE, CELL_OCCUPIED, MapGrid, NavMapView};
+use super::draw::{Color, fill_circle, fill_rect, fill_triangle, line, put, ring, stroke_rect};
+use super::layout::{INK, MUTED, Rect, frame};
+use super::text::{Style, draw_line};
+
+const UNKNOWN: Color = Rgb([206, 209, 214]);
+const FREE: Color = Rgb([252, 252, 250]);
+const OCCUPIED: Color = Rgb([52, 56, 64]);
+const TRAJECTORY: Color = Rgb([30, 110, 230]);
+const PLAN: Color = Rgb([245, 140, 0]);
+const FRONTIER: Color = Rgb([20, 170, 90]);
+const PAST_TARGET: Color = Rgb([150, 60, 190]);
+const TARGET: Color = Rgb([220, 20, 60]);
+const AGENT: Color = Rgb([20, 24, 30]);
+const AGENT_EDGE: Color = Rgb([255, 220, 0]);
+
+/// World-to-pixel transform of the map body.
+struct View {
+    min: [f64; 2],
+    scale: f64,
+    body: Rect,
+    offset: [f64; 2],
+}
+
+impl View {
+    fn px(&self, p: [f64; 2]) -> [f64; 2] {
+        [
+            self.body.x as f64 + self.offset[0] + (p[0] - self.min[0]) * self.scale,
+            (self.body.y + self.body.h) as f64 - self.offset[1] - (p[1] - self.min[1]) * self.scale,
+        ]
+    }
+    fn world(&self, x: f64, y: f64) -> [f64; 2] {
+        [
+            self.min[0] + (x - self.body.x as f64 - self.offset[0]) / self.scale,
+            self.min[1] + ((self.body.y + self.body.h) as f64 - self.offset[1] - y) / self.scale,
+        ]
+    }
+}
+
+fn grid_valid(g: &MapGrid) -> bool {
+    g.width > 0
+        && g.height > 0
+        && g.cell_m.is_finite()
+        && g.cell_m > 0.0
+        && g.origin.iter().all(|c| c.is_finite())
+        && g.cells.len() as u64 == u64::from(g.width) * u64::from(g.height)
+}
+
+fn finite(p: &[f64; 2]) -> bool {
+    p[0].is_finite() && p[1].is_finite()
+}
+
+/// The world rectangle to show: the grid's extent plus every drawn point.
+fn bounds(m: &NavMapView) -> Option<([f64; 2], [f64; 2])> {
+    let mut lo = [f64::INFINITY; 2];
+    let mut hi = [f64::NEG_INFINITY; 2];
+    let mut add = |p: [f64; 2]| {
+        if finite(&p) {
+            for k in 0..2 {
+                lo[k] = lo[k].min(p[k]);
+                hi[k] = hi[k].max(p[k]);
+            }
+        }
+    };
+    if grid_valid(&m.grid) {
+        let g = &m.grid;
+        add(g.origin);
+        add([
+            g.origin[0] + f64::from(g.width) * g.cell_m,
+            g.origin[1] + f64::from(g.height) * g.cell_m,
+        ]);
+    }
+    let points = m
+        .trajectory
+        .iter()
+        .chain(&m.past_targets)
+        .chain(&m.path)
+        .chain(&m.frontiers);
+    for p in points.chain(m.current_target.iter()) {
+        add(*p);
+    }
+    if let Some(a) = m.agent {
+        add(a.xy());
+    }
+    if !lo[0].is_finite() || !hi[0].is_finite() {
+        return None;
+    }
+    // At least a 4 m window so a lone agent is not drawn at infinite zoom.
+    for k in 0..2 {
+        let c = (lo[k] + hi[k]) / 2.0;
+        let half = ((hi[k] - lo[k]) / 2.0).max(2.0) + 0.5;
+        lo[k] = c - half;
+        hi[k] = c + half;
+    }
+    Some((lo, hi))
+}
+
+pub fn map(img: &mut RgbImage, r: Rect, m: &NavMapView) {
+    frame(img, r, 3, "Navigation map");
+    let body = r.body();
+    fill_rect(img, body.x, body.y, body.w, body.h, UNKNOWN);
+    let Some((lo, hi)) = bounds(m) else {
+        draw_line(
+            img,
+            body.x + 12,
+            body.y + 12,
+            "no map yet",
+            &Style::body(INK),
+            20,
+        );
+        return;
+    };
+    let span = [hi[0] - lo[0], hi[1] - lo[1]];
+    let scale = (body.w as f64 / span[0]).min(body.h as f64 / span[1]);
+    if !(scale.is_finite() && scale > 0.0) {
+        draw_line(
+            img,
+            body.x + 12,
+            body.y + 12,
+            "map extent too large",
+            &Style::body(INK),
+            30,
+        );
+        return;
+    }
+    let offset = [
+        (body.w as f64 - span[0] * scale) / 2.0,
+        (body.h as f64 - span[1] * scale) / 2.0,
+    ];
+    let view = View {
+        min: lo,
+        scale,
+        body,
+        offset,
+    };
+    let mut sub = img.clone();
+    draw_grid(&mut sub, &view, &m.grid);
+    // Draw overlays into the clipped body only: copy the body back afterwards.
+    for w in m.trajectory.windows(2) {
+        line(
+            &mut sub,
+            view.px(w[0]),
+            view.px(w[1]),
+            2.5,
+            TRAJECTORY,
+            None,
+        );
+    }
+    for w in m.path.windows(2) {
+        line(
+            &mut sub,
+            view.px(w[0]),
+            view.px(w[1]),
+            2.5,
+            PLAN,
+            Some((7.0, 5.0)),
+        );
+    }
+    for f in &m.frontiers {
+        let p = view.px(*f);
+        fill_circle(&mut sub, p[0], p[1], 4.0, FRONTIER);
+    }
+    for t in &m.past_targets {
+        let p = view.px(*t);
+        ring(&mut sub, p[0], p[1], 6.0, 2.0, PAST_TARGET);
+    }
+    if let Some(t) = m.current_target {
+        let p = view.px(t);
+        target_marker(&mut sub, p);
+    }
+    if let Some(a) = m.agent {
+        agent_arrow(&mut sub, view.px(a.xy()), a.yaw_rad);
+    }
+    scale_bar(&mut sub, &view);
+    for y in body.y.max(0)..(body.y + body.h).min(i64::from(img.height())) {
+        for x in body.x.max(0)..(body.x + body.w).min(i64::from(img.width())) {
+            img.put_pixel(x as u32, y as u32, *sub.get_pixel(x as u32, y as u32));
+        }
+    }
+    stroke_rect(img, body.x, body.y, body.w, body.h, 1, MUTED);
+}
+
+fn draw_grid(img: &mut RgbImage, v: &View, g: &MapGrid) {
+    if !grid_valid(g) {
+        return;
+    }
+    for y in v.body.y..v.body.y + v.body.h {
+        for x in v.body.x..v.body.x + v.body.w {
+            let w = v.world(x as f64 + 0.5, y as f64 + 0.5);
+            let i = ((w[0] - g.origin[0]) / g.cell_m).floor();
+            let j = ((w[1] - g.origin[1]) / g.cell_m).floor();
+            if i < 0.0 || j < 0.0 || i >= f64::from(g.width) || j >= f64::from(g.height) {
+                continue;
+            }
+            let idx = j as usize * g.width as usize + i as usize;
+            let c = match g.cells.get(idx).copied() {
+                Some(CELL_FREE) => FREE,
+                Some(CELL_OCCUPIED) => OCCUPIED,
+                _ => continue,
+            };
+            put(img, x, y, c);
+        }
+    }
+}
+
+fn target_marker(img: &mut RgbImage, p: [f64; 2]) {
+    fill_circle(img, p[0], p[1], 8.0, Rgb([255, 255, 255]));
+    fill_circle(img, p[0], p[1], 6.0, TARGET);
+    line(
+        img,
+        [p[0] - 12.0, p[1]],
+        [p[0] + 12.0, p[1]],
+        2.0,
+        TARGET,
+        None,
+    );
+    line(
+        img,
+        [p[0], p[1] - 12.0],
+        [p[0], p[1] + 12.0],
+        2.0,
+        TARGET,
+        None,
+    );
+}
+
+/// The agent as an arrow pointing along its heading (yaw CCW from +x; screen y is flipped).
+fn agent_arrow(img: &mut RgbImage, p: [f64; 2], yaw: f64) {
+    let yaw = if yaw.is_finite() { yaw } else { 0.0 };
+    let (s, c) = yaw.sin_cos();
+    let dir = [c, -s];
+    let side = [s, c];
+    let tip = [p[0] + 16.0 * dir[0], p[1] + 16.0 * dir[1]];
+    let back = |k: f64| {
+        [
+            p[0] - 8.0 * dir[0] + k * 6.5 * side[0],
+            p[1] - 8.0 * dir[1] + k * 6.5 * side[1],
+        ]
+    };
+    let grow = |q: [f64; 2], by: f64| [p[0] + (q[0] - p[0]) * by, p[1] + (q[1] - p[1]) * by];
+    fill_triangle(
+        img,
+        [
+            grow(tip, 1.25),
+            grow(back(1.0), 1.25),
+            grow(back(-1.0), 1.25),
+        ],
+        AGENT_EDGE,
+    );
+    fill_triangle(img, [tip, back(1.0), back(-1.0)], AGENT);
+}
+
+/// A bar of a round length (0.5, 1, 2, 5 ... m) about 80 px long.
+fn scale_bar(img: &mut RgbImage, v: &View) {
+    let want_m = 80.0 / v.scale;
+    let mut len_m = 0.5;
+    for cand in [
+        0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1000.0,
+    ] {
+        if cand <= want_m {
+            len_m = cand;
+        }
+    }
+    let px = len_m * v.scale;
+    let x0 = (v.body.x + 10) as f64;
+    let y0 = (v.body.y + v.body.h - 14) as f64;
+    fill_rect(
+        img,
+        x0 as i64 - 4,
+        y0 as i64 - 20,
+        px as i64 + 8,
+        28,
+        Rgb([255, 255, 255]),
+    );
+    line(img, [x0, y0], [x0 + px, y0], 3.0, INK, None);
+    line(img, [x0, y0 - 5.0], [x0, y0 + 3.0], 2.0, INK, None);
+    line(
+        img,
+        [x0 + px, y0 - 5.0],
+        [x0 + px, y0 + 3.0],
+        2.0,
+        INK,
+        None,
+    );
+    draw_line(
+        img,
+        x0 as i64,
+        y0 as i64 - 20,
+        &format!("{len_m} m"),
+        &Style::body(INK),
+        10,
+    );
+}
+
+pub fn legend(img: &mut RgbImage, r: Rect) {
+    frame(img, r, 4, "Map key");
+    let b = r.body();
+    let s = Style::body(INK);
+    let row_h = 26;
+    let col_w = b.w / 2;
+    let items: [(&str, Swatch); 9] = [
+        ("agent (heading arrow)", Swatch::Agent),
+        ("current target", Swatch::Target),
+        ("past targets", Swatch::PastTarget),
+        ("trajectory (path taken)", Swatch::Line(TRAJECTORY, false)),
+        ("planned path", Swatch::Line(PLAN, true)),
+        ("frontiers", Swatch::Dot(FRONTIER)),
+        ("obstacles (occupied)", Swatch::Cell(OCCUPIED)),
+        ("explored free space", Swatch::Cell(FREE)),
+        ("unexplored", Swatch::Cell(UNKNOWN)),
+    ];
+    for (i, (label, sw)) in items.iter().enumerate() {
+        let col = (i % 2) as i64;
+        let row = (i / 2) as i64;
+        let x = b.x + col * col_w;
+        let y = b.y + row * row_h;
+        if y + row_h > b.y + b.h {
+            break;
+        }
+        swatch(img, x, y, *sw);
+        draw_line(
+            img,
+            x + 40,
+            y + 3,
+            label,
+            &s,
+            ((col_w - 44) / s.char_w()).max(0) as usize,
+        );
+    }
+    let y = b.y + 5 * row_h + 6;
+    if y + 2 * s.line_h() <= b.y + b.h {
+        let note = Style::body(MUTED);
+        draw_line(
+            img,
+            b.x,
+            y,
+            "Geometric navigation map; the ST graph is",
+            &note,
+            70,
+        );
+        draw_line(
+            img,
+            b.x,
+            y + s.line_h(),
+            "summarised by counts in panel 5.",
+            &note,
+            70,
+        );
+    }
+}
+
+#[derive(Clone, Copy)]
+enum Swatch {
+    Agent,
+    Target,
+    PastTarget,
+    Line(Color, bool),
+    Dot(Color),
+    Cell(Color),
+}
+
+fn swatch(img: &mut RgbImage, x: i64, y: i64, sw: Swatch) {
+    let (cx, cy) = (x as f64 + 16.0, y as f64 + 11.0);
+    match sw {
+        Swatch::Agent => agent_arrow(img, [cx - 2.0, cy], 0.0),
+        Swatch::Target => target_marker(img, [cx, cy]),
+        Swatch::PastTarget => ring(img, cx, cy, 6.0, 2.0, PAST_TARGET),
+        Swatch::Line(c, dashed) => line(
+            img,
+            [cx - 14.0, cy],
+            [cx + 14.0, cy],
+            2.5,
+            c,
+            dashed.then_some((7.0, 5.0)),
+        ),
+        Swatch::Dot(c) => fill_circle(img, cx, cy, 4.0, c),
+        Swatch::Cell(c) => {
+            fill_rect(img, x + 4, y + 2, 24, 18, c);
+            stroke_rect(img, x + 4, y + 2, 24, 18, 1, MUTED);
+        }
+    }
+}

@@ -1,0 +1,145 @@
+//! The dashboard renders all seven panels with content, survives degenerate
+//! input, and its frames turn into a GIF.
+
+mod report_support;
+
+use harnessvln::report::{
+    DASHBOARD_HEIGHT, DASHBOARD_WIDTH, DashboardInput, MapGrid, RgbView, TodoView,
+    render_dashboard, write_gif,
+};
+use image::RgbImage;
+use report_support::dashboard_fixture::dashboard_input;
+
+/// Share of distinct colours in a region, as a crude "something is drawn here" test.
+fn distinct_colors(img: &RgbImage, x: u32, y: u32, w: u32, h: u32) -> usize {
+    let mut seen = std::collections::HashSet::new();
+    for yy in y..y + h {
+        for xx in x..x + w {
+            seen.insert(img.get_pixel(xx, yy).0);
+        }
+    }
+    seen.len()
+}
+
+#[test]
+fn fixture_dashboard_has_content_in_every_panel() {
+    let img = render_dashboard(&dashboard_input());
+    assert_eq!(img.dimensions(), (DASHBOARD_WIDTH, DASHBOARD_HEIGHT));
+    let out = std::env::temp_dir().join("harnessvln-dashboard-fixture.png");
+    img.save(&out).expect("save dashboard PNG");
+    let reread = image::open(&out).expect("reopen PNG").to_rgb8();
+    assert_eq!(reread.dimensions(), (DASHBOARD_WIDTH, DASHBOARD_HEIGHT));
+    // Panel bodies (below their title bars): status, rgb, task, map, legend, harness, todos.
+    let regions = [
+        ("run status", 40, 12, 800, 40),
+        ("rgb", 20, 110, 480, 330),
+        ("task", 20, 540, 480, 100),
+        ("map", 550, 110, 460, 440),
+        ("legend", 550, 640, 460, 120),
+        ("harness", 1050, 110, 480, 300),
+        ("todos", 1050, 540, 480, 300),
+    ];
+    for (name, x, y, w, h) in regions {
+        let n = distinct_colors(&reread, x, y, w, h);
+        assert!(n > 8, "panel {name} looks empty: {n} colours");
+    }
+}
+
+#[test]
+fn map_panel_shows_the_grid_and_the_agent() {
+    let input = dashboard_input();
+    let with = render_dashboard(&input);
+    let mut no_map = input.clone();
+    no_map.map = Default::default();
+    let without = render_dashboard(&no_map);
+    let differing = (550..1010)
+        .flat_map(|x| (110..550).map(move |y| (x, y)))
+        .filter(|&(x, y)| with.get_pixel(x, y) != without.get_pixel(x, y))
+        .count();
+    assert!(
+        differing > 20_000,
+        "map panel barely changed: {differing} px"
+    );
+}
+
+#[test]
+fn degenerate_inputs_do_not_panic() {
+    let empty = render_dashboard(&DashboardInput::default());
+    assert_eq!(empty.dimensions(), (DASHBOARD_WIDTH, DASHBOARD_HEIGHT));
+
+    let mut bad = dashboard_input();
+    bad.rgb = RgbView {
+        width: 640,
+        height: 480,
+        rgb: vec![0; 10],
+        box_px: Some([f64::NAN, 0.0, 1e30, -5.0]),
+        box_label: String::new(),
+    };
+    bad.map.grid = MapGrid {
+        width: 10,
+        height: 10,
+        cell_m: 0.0,
+        origin: [f64::NAN, 0.0],
+        cells: vec![1; 3],
+    };
+    bad.map.trajectory = (0..10_000)
+        .map(|k| [f64::from(k) * 0.01, (f64::from(k) * 0.1).sin()])
+        .collect();
+    bad.map.trajectory.push([f64::INFINITY, f64::NAN]);
+    bad.map.path = vec![[1e300, -1e300], [0.0, 0.0]];
+    bad.harness.decision = "x".repeat(50_000);
+    bad.task.text = "word ".repeat(10_000);
+    bad.todos = (0..500)
+        .map(|k| TodoView {
+            id: format!("todo-{k}"),
+            text: "\u{1F600} emoji and\ttabs\n".repeat(20),
+            status: "weird".into(),
+            evidence_ids: vec!["ob-1".into(); 300],
+        })
+        .collect();
+    let img = render_dashboard(&bad);
+    assert_eq!(img.dimensions(), (DASHBOARD_WIDTH, DASHBOARD_HEIGHT));
+
+    let mut zero = dashboard_input();
+    zero.rgb = RgbView {
+        width: 0,
+        height: 0,
+        rgb: vec![],
+        box_px: Some([0.0, 0.0, 10.0, 10.0]),
+        box_label: String::new(),
+    };
+    zero.map.grid = MapGrid::default();
+    let _ = render_dashboard(&zero);
+}
+
+#[test]
+fn dashboard_frames_become_a_gif() {
+    let dir = std::env::temp_dir().join(format!("harnessvln-gif-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("tmp dir");
+    let mut paths = Vec::new();
+    for k in 0..3u32 {
+        let mut input = dashboard_input();
+        input.status.step = 10 * k;
+        input.map.agent = Some(harnessvln::state::Pose2::new(
+            2.0 + f64::from(k),
+            2.0,
+            0.3 * f64::from(k),
+        ));
+        let p = dir.join(format!("step-{k:04}.png"));
+        render_dashboard(&input).save(&p).expect("save frame");
+        paths.push(p);
+    }
+    let out = dir.join("dashboard.gif");
+    write_gif(&paths, &out).expect("gif");
+    let dec = image::codecs::gif::GifDecoder::new(std::io::BufReader::new(
+        std::fs::File::open(&out).expect("open gif"),
+    ))
+    .expect("decode gif");
+    use image::AnimationDecoder;
+    let frames = dec.into_frames().collect_frames().expect("frames");
+    assert_eq!(frames.len(), 3);
+    assert!(frames[0].buffer().width() <= harnessvln::report::GIF_MAX_WIDTH);
+    assert!(write_gif(&[], &out).is_err());
+    assert!(write_gif(&[dir.join("missing.png")], &out).is_err());
+    let _ = std::fs::remove_dir_all(&dir);
+}
