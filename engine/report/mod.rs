@@ -5,10 +5,13 @@ mod dashboard;
 mod draw;
 mod error;
 mod gif;
+mod html;
 mod layout;
 mod map_panel;
 mod panels;
+mod run_folder;
 mod text;
+mod viewer;
 
 pub use dashboard::{
     CELL_FREE, CELL_OCCUPIED, CELL_UNKNOWN, CheckResult, DashboardInput, HarnessView, MapGrid,
@@ -16,4 +19,6 @@ pub use dashboard::{
 };
 pub use error::ReportError;
 pub use gif::{GIF_MAX_WIDTH, write_gif};
+pub use html::{escape as escape_html, json_for_script};
 pub use layout::{HEIGHT as DASHBOARD_HEIGHT, WIDTH as DASHBOARD_WIDTH};
+pub use viewer::write_episode_viewer;

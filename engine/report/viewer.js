@@ -1,0 +1,265 @@
+// HarnessVLN episode viewer. All recorded text is shown with textContent only:
+// planner replies and scenario names are data, never markup.
+(function () {
+  "use strict";
+  var data = JSON.parse(document.getElementById("viewer-data").textContent);
+  var images = JSON.parse(document.getElementById("viewer-images").textContent);
+  var steps = data.steps || [];
+  var app = document.getElementById("app");
+
+  function el(tag, cls, text) {
+    var e = document.createElement(tag);
+    if (cls) e.className = cls;
+    if (text !== undefined && text !== null) e.textContent = String(text);
+    return e;
+  }
+  function add(parent, child) { parent.appendChild(child); return child; }
+  function fmt(v) {
+    if (v === undefined || v === null) return "-";
+    if (typeof v === "number") return Number.isInteger(v) ? String(v) : v.toFixed(3);
+    if (typeof v === "string") return v;
+    return JSON.stringify(v);
+  }
+  function pretty(v) {
+    if (v === undefined || v === null) return "-";
+    if (typeof v === "string") return v;
+    return JSON.stringify(v, null, 2);
+  }
+  function kvTable(obj, keys) {
+    var t = el("table", "kv");
+    (keys || Object.keys(obj || {})).forEach(function (k) {
+      if (!obj || !(k in obj)) return;
+      var tr = add(t, el("tr"));
+      add(tr, el("th", null, k));
+      add(tr, el("td", null, fmt(obj[k])));
+    });
+    return t;
+  }
+  function section(parent, title, id) {
+    var s = add(parent, el("section", "card"));
+    if (id) s.id = id;
+    add(s, el("h2", null, title));
+    return s;
+  }
+
+  // Header: run provenance, metrics, notes.
+  var header = add(app, el("header"));
+  var run = data.run || {};
+  add(header, el("h1", null, "Episode " + (run.run_id || "(no run.json)")));
+  var meta = add(header, el("div", "meta"));
+  var planner = run.planner ? (run.planner.kind || "") + (run.planner.model ? " / " + run.planner.model : "") : "-";
+  add(meta, kvTable({
+    scenario: run.scenario_path, planner: planner, seed: run.seed, git_rev: run.git_rev,
+    max_steps: run.max_steps, success_distance_m: run.success_distance_m,
+    harness: run.harness
+  }));
+  if (data.metrics) {
+    add(meta, kvTable(data.metrics, ["episode_id", "task_kind", "success", "oracle_success", "spl", "ne",
+      "ndtw", "steps", "stopped", "failure_category"]));
+  }
+  if (data.notes && data.notes.length) {
+    var notes = add(header, el("ul", "notes"));
+    notes.id = "notes";
+    data.notes.forEach(function (n) { add(notes, el("li", null, n)); });
+  }
+
+  // Controls.
+  var controls = add(app, el("div", "controls"));
+  var prev = add(controls, el("button", null, "\u2190 prev"));
+  var slider = add(controls, el("input"));
+  slider.type = "range"; slider.id = "slider"; slider.min = "0";
+  slider.max = String(Math.max(steps.length - 1, 0)); slider.value = "0";
+  slider.disabled = steps.length === 0;
+  var next = add(controls, el("button", null, "next \u2192"));
+  var label = add(controls, el("span", "label"));
+  add(label, el("span", null, "decision "));
+  var decisionNum = add(label, el("b"));
+  decisionNum.id = "decision-num";
+  var position = add(label, el("span"));
+  add(label, el("span", null, "  \u00b7  env step "));
+  var stepNum = add(label, el("b"));
+  stepNum.id = "step-num";
+  var terminal = add(label, el("span", "terminal"));
+
+  var main = add(app, el("div", "main"));
+  var left = add(main, el("div", "left"));
+  var right = add(main, el("div", "right"));
+
+  var dashCard = section(left, "Dashboard", "dashboard-card");
+  var dashImg = add(dashCard, el("img", "dashboard"));
+  dashImg.id = "dashboard";
+  dashImg.alt = "dashboard frame";
+  var frameCard = section(left, "RGB frame", "frame-card");
+  var frameImg = add(frameCard, el("img", "frame"));
+  frameImg.id = "frame";
+  frameImg.alt = "RGB frame of this decision";
+  var frameCaption = add(frameCard, el("div", "caption"));
+  var mapCard = section(left, "Trajectory (poses of the recorded decisions)");
+  var svgNS = "http://www.w3.org/2000/svg";
+  var svg = document.createElementNS(svgNS, "svg");
+  svg.setAttribute("class", "traj");
+  mapCard.appendChild(svg);
+
+  var toolCard = section(right, "Tool call and feedback", "tool-card");
+  var planCard = section(right, "Planner", "planner-card");
+  var valCard = section(right, "Validation", "validation-card");
+  var todoCard = section(right, "Subgoal and TODO memory", "todo-card");
+  var graphCard = section(right, "ST graph, retrieval, executor", "graph-card");
+  var stopCard = section(right, "Stop checks", "stop-card");
+  var eventsCard = section(right, "Events", "events-card");
+  var rawCard = section(right, "Raw event", "raw-card");
+
+  function clear(node) {
+    while (node.childNodes.length > 1) node.removeChild(node.lastChild);
+  }
+  function pre(parent, text, id) {
+    var p = add(parent, el("pre", null, text));
+    if (id) p.id = id;
+    return p;
+  }
+
+  function drawTrajectory(upTo) {
+    while (svg.firstChild) svg.removeChild(svg.firstChild);
+    var pts = steps.map(function (s) { return s.event.pose; }).filter(function (p) {
+      return p && isFinite(p.x_m) && isFinite(p.y_m);
+    });
+    var goals = [];
+    ((data.metrics && data.metrics.goals) || []).forEach(function (g) {
+      var p = Array.isArray(g) ? g : (g && (g.at || g.position));
+      if (Array.isArray(p) && isFinite(p[0]) && isFinite(p[1])) goals.push(p);
+    });
+    if (!pts.length) return;
+    var xs = pts.map(function (p) { return p.x_m; }).concat(goals.map(function (g) { return g[0]; }));
+    var ys = pts.map(function (p) { return p.y_m; }).concat(goals.map(function (g) { return g[1]; }));
+    var minx = Math.min.apply(null, xs) - 1, maxx = Math.max.apply(null, xs) + 1;
+    var miny = Math.min.apply(null, ys) - 1, maxy = Math.max.apply(null, ys) + 1;
+    svg.setAttribute("viewBox", minx + " " + (-maxy) + " " + (maxx - minx) + " " + (maxy - miny));
+    function line(a, b, cls) {
+      var l = document.createElementNS(svgNS, "line");
+      l.setAttribute("x1", a.x_m); l.setAttribute("y1", -a.y_m);
+      l.setAttribute("x2", b.x_m); l.setAttribute("y2", -b.y_m);
+      l.setAttribute("class", cls);
+      svg.appendChild(l);
+    }
+    function dot(x, y, r, cls) {
+      var c = document.createElementNS(svgNS, "circle");
+      c.setAttribute("cx", x); c.setAttribute("cy", -y); c.setAttribute("r", r);
+      c.setAttribute("class", cls);
+      svg.appendChild(c);
+    }
+    goals.forEach(function (g) { dot(g[0], g[1], 0.25, "goal"); });
+    for (var i = 1; i < pts.length; i++) line(pts[i - 1], pts[i], i <= upTo ? "done" : "todo");
+    var cur = steps[upTo] && steps[upTo].event.pose;
+    if (cur && isFinite(cur.x_m)) {
+      dot(cur.x_m, cur.y_m, 0.18, "agent");
+      var yaw = cur.yaw_rad || 0;
+      line(cur, { x_m: cur.x_m + 0.5 * Math.cos(yaw), y_m: cur.y_m + 0.5 * Math.sin(yaw) }, "heading");
+    }
+  }
+
+  function show(i) {
+    if (!steps.length) { decisionNum.textContent = "-"; stepNum.textContent = "-"; return; }
+    i = Math.max(0, Math.min(steps.length - 1, i | 0));
+    slider.value = String(i);
+    var s = steps[i], ev = s.event || {};
+    decisionNum.textContent = fmt(ev.decision !== undefined ? ev.decision : i);
+    stepNum.textContent = fmt(ev.step);
+    position.textContent = "  (" + (i + 1) + " of " + steps.length + ")";
+    terminal.textContent = ev.terminal ? "  \u00b7  terminal" : "";
+    try { history.replaceState(null, "", "#step=" + i); } catch (e) { /* file: URLs may refuse */ }
+
+    var dash = s.dashboard_key && images[s.dashboard_key];
+    dashCard.style.display = dash ? "" : "none";
+    if (dash) dashImg.src = dash; else dashImg.removeAttribute("src");
+    var frame = s.frame_key && images[s.frame_key];
+    if (frame) { frameImg.src = frame; frameImg.style.display = ""; }
+    else { frameImg.removeAttribute("src"); frameImg.style.display = "none"; }
+    frameCaption.textContent = (ev.frame || "no frame") + "  \u00b7  observations: " + fmt(ev.observation_ids) +
+      (ev.box ? "  \u00b7  box " + fmt(ev.box) : "") +
+      (ev.goal_distance_m !== undefined ? "  \u00b7  goal distance " + fmt(ev.goal_distance_m) + " m (evaluator diagnostic)" : "");
+    drawTrajectory(i);
+
+    clear(toolCard);
+    add(toolCard, el("div", "tool", fmt(ev.tool)));
+    pre(toolCard, pretty(ev.args), "tool-args");
+    var fb = ev.feedback || {};
+    var st = add(toolCard, el("div", "status " + (fb.status || ""), "feedback: " + fmt(fb.status)));
+    st.id = "feedback-status";
+    pre(toolCard, pretty(fb), "feedback");
+
+    clear(planCard);
+    var pl = ev.planner || {};
+    add(planCard, kvTable(pl, ["kind", "role", "latency_ms"]));
+    if (pl.images) add(planCard, el("div", "caption", "images: " + fmt(pl.images)));
+    add(planCard, el("h3", null, "prompt"));
+    pre(planCard, pretty(pl.prompt), "planner-prompt");
+    add(planCard, el("h3", null, "reply"));
+    pre(planCard, pretty(pl.reply), "planner-reply");
+    add(planCard, el("h3", null, "proposal"));
+    pre(planCard, pretty(ev.proposal), "proposal");
+
+    clear(valCard);
+    var v = ev.validation || {};
+    add(valCard, el("div", "status " + (v.accepted ? "ok" : "rejected"),
+      (v.accepted ? "accepted" : "rejected") + " (" + fmt(v.reason) + ")"));
+    if (v.detail) add(valCard, el("div", null, v.detail));
+
+    clear(todoCard);
+    var sg = ev.subgoal;
+    add(todoCard, el("div", "subgoal", "active subgoal: " + (sg ? (sg.todo_id + " " + sg.text) : "none")));
+    var t = add(todoCard, el("table", "todos"));
+    var hr = add(t, el("tr"));
+    ["id", "status", "text", "result", "evidence"].forEach(function (h) { add(hr, el("th", null, h)); });
+    (ev.todos || []).forEach(function (td) {
+      var tr = add(t, el("tr"));
+      add(tr, el("td", null, td.todo_id));
+      add(tr, el("td", "st " + String(td.status || "").toLowerCase(), td.status));
+      add(tr, el("td", null, td.text));
+      add(tr, el("td", null, fmt(td.result)));
+      add(tr, el("td", null, (td.evidence_ids || []).join(", ")));
+    });
+
+    clear(graphCard);
+    add(graphCard, kvTable(ev.graph || {}));
+    var r = ev.retrieval || {};
+    add(graphCard, el("div", "caption", "retrieved places: " + fmt(r.place_ids)));
+    if (r.text) pre(graphCard, r.text);
+    add(graphCard, kvTable(Object.assign({}, ev.executor || {}, ev.map || {})));
+
+    clear(stopCard);
+    if (ev.stop_checks) add(stopCard, kvTable(ev.stop_checks));
+    else add(stopCard, el("div", "caption", "no stop request this decision"));
+
+    clear(eventsCard);
+    var ul = add(eventsCard, el("ul", "events"));
+    (ev.events || []).forEach(function (e) {
+      add(ul, el("li", null, fmt(e.event_id) + "  " + fmt(e.kind) + "  " + fmt(e.detail)));
+    });
+    if (!(ev.events || []).length) add(eventsCard, el("div", "caption", "none"));
+
+    clear(rawCard);
+    var det = add(rawCard, el("details"));
+    add(det, el("summary", null, "event JSON"));
+    pre(det, JSON.stringify(ev, null, 2));
+  }
+
+  slider.addEventListener("input", function () { show(+slider.value); });
+  prev.addEventListener("click", function () { show(+slider.value - 1); });
+  next.addEventListener("click", function () { show(+slider.value + 1); });
+  document.addEventListener("keydown", function (e) {
+    if (e.target && (e.target.tagName === "TEXTAREA" || (e.target.tagName === "INPUT" && e.target !== slider))) return;
+    if (e.key === "ArrowRight") { show(+slider.value + 1); e.preventDefault(); }
+    if (e.key === "ArrowLeft") { show(+slider.value - 1); e.preventDefault(); }
+  });
+  function fromHash() {
+    var m = /step=(\d+)/.exec(location.hash || "");
+    return m ? +m[1] : null;
+  }
+  window.addEventListener("hashchange", function () {
+    var i = fromHash();
+    if (i !== null && i !== +slider.value) show(i);
+  });
+  var initial = fromHash();
+  show(initial === null ? 0 : initial);
+  window.__viewerReady = true;
+})();

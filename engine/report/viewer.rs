@@ -1,0 +1,189 @@
+//! The episode viewer: one self-contained HTML file per run folder (`viewer.html`)
+//! with every image embedded, so it can be mailed or archived and opened offline.
+
+use std::collections::BTreeMap;
+use std::io::Cursor;
+use std::path::{Path, PathBuf};
+
+use base64::Engine;
+use serde_json::{Value, json};
+
+use super::ReportError;
+use super::html::{escape, json_for_script};
+use super::run_folder::{read_events, read_json_opt, resolve_inside};
+
+const CSS: &str = include_str!("viewer.css");
+const JS: &str = include_str!("viewer.js");
+/// Dashboards are embedded as JPEG: PNGs of 500 decisions would make a page of
+/// hundreds of megabytes, and this quality keeps the panel text readable.
+const DASHBOARD_JPEG_QUALITY: u8 = 85;
+
+/// Write `<run_dir>/viewer.html` and return its path.
+pub fn write_episode_viewer(run_dir: &Path) -> Result<PathBuf, ReportError> {
+    let page = build_page(run_dir)?;
+    let out = run_dir.join("viewer.html");
+    std::fs::write(&out, page).map_err(|source| ReportError::Write {
+        what: "episode viewer",
+        path: out.clone(),
+        source,
+    })?;
+    Ok(out)
+}
+
+fn build_page(run_dir: &Path) -> Result<String, ReportError> {
+    let events_path = run_dir.join("events.jsonl");
+    let (events, mut notes) = read_events(&events_path)?;
+    let run = read_json_opt(&run_dir.join("run.json"), "run.json")?;
+    let metrics = read_json_opt(&run_dir.join("metrics.json"), "metrics.json")?;
+    if run.is_none() {
+        notes.push("run.json is missing".into());
+    }
+    if metrics.is_none() {
+        notes.push("metrics.json is missing (the episode did not finish?)".into());
+    }
+    if events.is_empty() {
+        notes.push("events.jsonl has no decisions".into());
+    }
+    let mut images: BTreeMap<String, String> = BTreeMap::new();
+    let mut steps = Vec::with_capacity(events.len());
+    for (i, ev) in events.into_iter().enumerate() {
+        let decision = ev
+            .get("decision")
+            .and_then(Value::as_u64)
+            .unwrap_or(i as u64);
+        let frame_key = match ev.get("frame").and_then(Value::as_str) {
+            Some(rel) => embed(run_dir, rel, false, &mut images, &mut notes),
+            None => None,
+        };
+        let dash_rel = format!("dashboard/step-{decision:04}.png");
+        let dash_key = if run_dir.join(&dash_rel).is_file() {
+            embed(run_dir, &dash_rel, true, &mut images, &mut notes)
+        } else {
+            None
+        };
+        steps.push(json!({"event": ev, "frame_key": frame_key, "dashboard_key": dash_key}));
+    }
+    let title = run
+        .as_ref()
+        .and_then(|r| r.get("run_id"))
+        .and_then(Value::as_str)
+        .map(str::to_string)
+        .unwrap_or_else(|| {
+            run_dir
+                .file_name()
+                .map(|n| n.to_string_lossy().into_owned())
+                .unwrap_or_default()
+        });
+    let data = json!({"run": run, "metrics": metrics, "notes": notes, "steps": steps});
+    let json_err = |source| ReportError::Json {
+        what: "viewer data",
+        path: run_dir.to_path_buf(),
+        source,
+    };
+    let data_json = json_for_script(&data).map_err(json_err)?;
+    let images_json = json_for_script(&images).map_err(json_err)?;
+    Ok(format!(
+        concat!(
+            "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n",
+            "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; img-src data:; style-src 'unsafe-inline'; script-src 'sha256-{js_hash}'\">\n",
+            "<title>HarnessVLN episode {title}</title>\n<style>{css}</style></head>\n<body>\n",
+            "<script type=\"application/json\" id=\"viewer-data\">{data}</script>\n",
+            "<script type=\"application/json\" id=\"viewer-images\">{images}</script>\n",
+            "<div id=\"app\"></div>\n<script>{js}</script>\n</body></html>\n"
+        ),
+        title = escape(&title),
+        css = CSS,
+        data = data_json,
+        images = images_json,
+        js = JS,
+        js_hash = script_hash(JS),
+    ))
+}
+
+/// CSP hash of the viewer script: only that exact script may run, so even a
+/// hypothetical escaping bug could not execute a script smuggled in through data.
+fn script_hash(js: &str) -> String {
+    use sha2::Digest;
+    base64::engine::general_purpose::STANDARD.encode(sha2::Sha256::digest(js.as_bytes()))
+}
+
+/// Embed one image file as a data URL under `rel`; a missing or unreadable file
+/// becomes a note in the page instead of failing the whole viewer.
+fn embed(
+    run_dir: &Path,
+    rel: &str,
+    reencode: bool,
+    images: &mut BTreeMap<String, String>,
+    notes: &mut Vec<String>,
+) -> Option<String> {
+    if images.contains_key(rel) {
+        return Some(rel.to_string());
+    }
+    let Some(path) = resolve_inside(run_dir, rel) else {
+        notes.push(format!(
+            "image path {rel:?} points outside the run folder; not embedded"
+        ));
+        return None;
+    };
+    let url = if reencode {
+        dashboard_as_jpeg(&path)
+    } else {
+        data_url(&path)
+    };
+    match url {
+        Ok(url) => {
+            images.insert(rel.to_string(), url);
+            Some(rel.to_string())
+        }
+        Err(e) => {
+            notes.push(format!("image {rel} not embedded: {e}"));
+            None
+        }
+    }
+}
+
+fn data_url(path: &Path) -> Result<String, ReportError> {
+    let bytes = std::fs::read(path).map_err(|source| ReportError::Read {
+        what: "frame",
+        path: path.to_path_buf(),
+        source,
+    })?;
+    let mime = match path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase)
+        .as_deref()
+    {
+        Some("jpg" | "jpeg") => "image/jpeg",
+        Some("png") => "image/png",
+        Some("gif") => "image/gif",
+        _ => {
+            return Err(ReportError::Invalid {
+                what: "frame",
+                detail: "not a .jpg/.png/.gif image".into(),
+                path: path.to_path_buf(),
+            });
+        }
+    };
+    Ok(format!(
+        "data:{mime};base64,{}",
+        base64::engine::general_purpose::STANDARD.encode(bytes)
+    ))
+}
+
+fn dashboard_as_jpeg(path: &Path) -> Result<String, ReportError> {
+    let img_err = |source| ReportError::Image {
+        what: "dashboard",
+        path: path.to_path_buf(),
+        source,
+    };
+    let img = image::open(path).map_err(img_err)?.to_rgb8();
+    let mut buf = Cursor::new(Vec::new());
+    image::codecs::jpeg::JpegEncoder::new_with_quality(&mut buf, DASHBOARD_JPEG_QUALITY)
+        .encode_image(&img)
+        .map_err(img_err)?;
+    Ok(format!(
+        "data:image/jpeg;base64,{}",
+        base64::engine::general_purpose::STANDARD.encode(buf.into_inner())
+    ))
+}
