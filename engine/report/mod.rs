@@ -4,12 +4,15 @@
 mod dashboard;
 mod draw;
 mod error;
+mod eval_report;
+mod eval_stats;
 mod gif;
 mod html;
 mod layout;
 mod map_panel;
 mod panels;
 mod run_folder;
+mod svg;
 mod text;
 mod viewer;
 
@@ -18,6 +21,7 @@ pub use dashboard::{
     NavMapView, RgbView, RunStatus, StopCheckView, TaskView, TodoView, render_dashboard,
 };
 pub use error::ReportError;
+pub use eval_report::write_eval_report;
 pub use gif::{GIF_MAX_WIDTH, write_gif};
 pub use html::{escape as escape_html, json_for_script};
 pub use layout::{HEIGHT as DASHBOARD_HEIGHT, WIDTH as DASHBOARD_WIDTH};
