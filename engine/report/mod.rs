@@ -1,1 +1,28 @@
-//! report subsystem.
+//! report subsystem: the per-decision dashboard image (and GIF), the self-contained
+//! episode viewer HTML and the evaluation report HTML.
+
+mod dashboard;
+mod draw;
+mod error;
+mod eval_report;
+mod eval_stats;
+mod gif;
+mod html;
+mod layout;
+mod map_panel;
+mod panels;
+mod run_folder;
+mod svg;
+mod text;
+mod viewer;
+
+pub use dashboard::{
+    CELL_FREE, CELL_OCCUPIED, CELL_UNKNOWN, CheckResult, DashboardInput, HarnessView, MapGrid,
+    NavMapView, RgbView, RunStatus, StopCheckView, TaskView, TodoView, render_dashboard,
+};
+pub use error::ReportError;
+pub use eval_report::write_eval_report;
+pub use gif::{GIF_MAX_WIDTH, write_gif};
+pub use html::{escape as escape_html, json_for_script};
+pub use layout::{HEIGHT as DASHBOARD_HEIGHT, WIDTH as DASHBOARD_WIDTH};
+pub use viewer::write_episode_viewer;
