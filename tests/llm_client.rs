@@ -3,8 +3,8 @@
 mod support;
 
 use harnessvln::planner::{
-    CallOutcome, ChatBackend, ChatRequest, ContentPart, ImageSlot, LlmClient, LlmConfig, LlmError, Role, RoleTable,
-    fallback_for, plan_with_reask,
+    CallOutcome, ChatBackend, ChatRequest, ContentPart, ImageSlot, LlmClient, LlmConfig, LlmError,
+    Role, RoleTable, fallback_for, plan_with_reask,
 };
 use serde_json::json;
 use std::time::Instant;
@@ -31,7 +31,11 @@ fn config(base_url: String) -> LlmConfig {
 fn text_of(msg: &serde_json::Value) -> String {
     match &msg["content"] {
         serde_json::Value::String(s) => s.clone(),
-        serde_json::Value::Array(parts) => parts.iter().filter_map(|p| p["text"].as_str()).collect::<Vec<_>>().join(""),
+        serde_json::Value::Array(parts) => parts
+            .iter()
+            .filter_map(|p| p["text"].as_str())
+            .collect::<Vec<_>>()
+            .join(""),
         _ => String::new(),
     }
 }
@@ -47,8 +51,14 @@ fn plan_request() -> ChatRequest {
         RoleTable::default().plan,
         "You are the navigation planner.",
         vec![
-            ContentPart::Text { text: "Instruction: walk to the kitchen.".into() },
-            ContentPart::Image { data_url: tiny_jpeg(), caption: Some("[forward]".into()), slot: ImageSlot::Current },
+            ContentPart::Text {
+                text: "Instruction: walk to the kitchen.".into(),
+            },
+            ContentPart::Image {
+                data_url: tiny_jpeg(),
+                caption: Some("[forward]".into()),
+                slot: ImageSlot::Current,
+            },
         ],
     )
 }
@@ -70,16 +80,24 @@ fn normal_reply_is_parsed_with_usage_and_bytes() {
 
     let reqs = server.requests();
     assert_eq!(reqs.len(), 1);
-    assert_eq!((reqs[0].method.as_str(), reqs[0].path.as_str()), ("POST", "/v1/chat/completions"));
+    assert_eq!(
+        (reqs[0].method.as_str(), reqs[0].path.as_str()),
+        ("POST", "/v1/chat/completions")
+    );
     assert_eq!(rec.request_bytes, reqs[0].body.len());
     let body = reqs[0].json();
     assert_eq!(body["model"], "fake-model");
     assert_eq!(body["temperature"], 0.7);
     assert_eq!(body["max_tokens"], 8192);
     assert_eq!(body["messages"][0]["role"], "system");
-    let url = body["messages"][1]["content"][2]["image_url"]["url"].as_str().expect("image part");
+    let url = body["messages"][1]["content"][2]["image_url"]["url"]
+        .as_str()
+        .expect("image part");
     assert!(url.starts_with("data:image/jpeg;base64,"));
-    assert!(reqs[0].header("authorization").is_none(), "no key configured, no header");
+    assert!(
+        reqs[0].header("authorization").is_none(),
+        "no key configured, no header"
+    );
 }
 
 #[test]
@@ -97,30 +115,65 @@ fn malformed_reply_then_recovery_via_reask() {
         Scripted::ok(&format!("```json\n{PLAN_OK}\n```")),
     ]);
     let mut client = LlmClient::new(config(server.base_url())).expect("client");
-    let out = plan_with_reask(&mut client, &plan_request(), 2, Some(fallback_for(Role::Plan)), None);
+    let out = plan_with_reask(
+        &mut client,
+        &plan_request(),
+        2,
+        Some(fallback_for(Role::Plan)),
+        None,
+    );
     assert!(!out.fallback_used);
     assert_eq!(out.reasks, 1);
     assert_eq!(out.records.len(), 2);
-    assert_eq!(out.value.expect("value")["todo_updates"][0]["status"], "active");
+    assert_eq!(
+        out.value.expect("value")["todo_updates"][0]["status"],
+        "active"
+    );
     let second = server.requests()[1].json();
     let msgs = second["messages"].as_array().expect("messages");
-    assert_eq!(msgs.len(), 4, "system, user, assistant (bad reply), user (re-ask)");
+    assert_eq!(
+        msgs.len(),
+        4,
+        "system, user, assistant (bad reply), user (re-ask)"
+    );
     assert_eq!(msgs[2]["role"], "assistant");
-    assert!(msgs[2]["content"].as_str().unwrap_or("").contains("no JSON"));
+    assert!(
+        msgs[2]["content"]
+            .as_str()
+            .unwrap_or("")
+            .contains("no JSON")
+    );
     let reask = text_of(&msgs[3]);
-    assert!(reask.contains("no JSON object") && reask.contains("todo_updates"), "re-ask says what is wrong: {reask}");
+    assert!(
+        reask.contains("no JSON object") && reask.contains("todo_updates"),
+        "re-ask says what is wrong: {reask}"
+    );
 }
 
 #[test]
 fn schema_error_reask_then_fallback() {
     let bad = r#"{"todo_updates": [], "action": "observe", "stop": "maybe"}"#;
-    let server = FakeOpenAi::start(vec![Scripted::ok(bad), Scripted::ok(bad), Scripted::ok(bad)]);
+    let server = FakeOpenAi::start(vec![
+        Scripted::ok(bad),
+        Scripted::ok(bad),
+        Scripted::ok(bad),
+    ]);
     let mut client = LlmClient::new(config(server.base_url())).expect("client");
-    let out = plan_with_reask(&mut client, &plan_request(), 2, Some(fallback_for(Role::Plan)), None);
+    let out = plan_with_reask(
+        &mut client,
+        &plan_request(),
+        2,
+        Some(fallback_for(Role::Plan)),
+        None,
+    );
     assert!(out.fallback_used);
     assert_eq!(out.records.len(), 3);
     assert_eq!(out.value, Some(fallback_for(Role::Plan)));
-    assert!(out.error.as_deref().unwrap_or("").contains("field `stop`"), "{:?}", out.error);
+    assert!(
+        out.error.as_deref().unwrap_or("").contains("field `stop`"),
+        "{:?}",
+        out.error
+    );
     let last = server.requests()[2].json();
     assert!(text_of(&last["messages"][5]).contains("field `stop`: expected boolean"));
 }
@@ -137,31 +190,60 @@ fn rate_limited_then_success_honours_retry_after_capped() {
     let client = LlmClient::new(cfg).expect("client");
     let t0 = Instant::now();
     let rec = client.complete(&plan_request()).expect("reply after retry");
-    assert!(t0.elapsed().as_millis() >= 110, "waited for Retry-After (capped)");
+    assert!(
+        t0.elapsed().as_millis() >= 110,
+        "waited for Retry-After (capped)"
+    );
     assert_eq!(rec.attempts.len(), 2);
     assert_eq!(rec.attempts[0].status, Some(429));
-    assert_eq!(rec.attempts[0].retry_wait_ms, Some(120), "Retry-After 1 s capped at 120 ms, not the 1 ms backoff");
+    assert_eq!(
+        rec.attempts[0].retry_wait_ms,
+        Some(120),
+        "Retry-After 1 s capped at 120 ms, not the 1 ms backoff"
+    );
     assert_eq!(rec.attempts[1].status, Some(200));
     assert_eq!(rec.outcome, CallOutcome::Ok);
 }
 
 #[test]
 fn server_error_then_success() {
-    let server = FakeOpenAi::start(vec![Scripted::status(500, "oops"), Scripted::status(503, "busy"), Scripted::ok(PLAN_OK)]);
+    let server = FakeOpenAi::start(vec![
+        Scripted::status(500, "oops"),
+        Scripted::status(503, "busy"),
+        Scripted::ok(PLAN_OK),
+    ]);
     let client = LlmClient::new(config(server.base_url())).expect("client");
     let rec = client.complete(&plan_request()).expect("reply");
     let statuses: Vec<_> = rec.attempts.iter().map(|a| a.status).collect();
     assert_eq!(statuses, vec![Some(500), Some(503), Some(200)]);
     assert_eq!(rec.attempts[0].retry_wait_ms, Some(5));
-    assert_eq!(rec.attempts[1].retry_wait_ms, Some(10), "exponential backoff");
+    assert_eq!(
+        rec.attempts[1].retry_wait_ms,
+        Some(10),
+        "exponential backoff"
+    );
 }
 
 #[test]
 fn client_error_is_not_retried() {
-    let server = FakeOpenAi::start(vec![Scripted::status(400, r#"{"error": "bad model"}"#), Scripted::ok(PLAN_OK)]);
+    let server = FakeOpenAi::start(vec![
+        Scripted::status(400, r#"{"error": "bad model"}"#),
+        Scripted::ok(PLAN_OK),
+    ]);
     let client = LlmClient::new(config(server.base_url())).expect("client");
     let fail = client.complete(&plan_request()).expect_err("400");
-    assert!(matches!(fail.error, LlmError::Http { status: 400, attempts: 1, .. }), "{:?}", fail.error);
+    assert!(
+        matches!(
+            fail.error,
+            LlmError::Http {
+                status: 400,
+                attempts: 1,
+                ..
+            }
+        ),
+        "{:?}",
+        fail.error
+    );
     assert_eq!(fail.record.attempts.len(), 1);
     assert_eq!(fail.record.outcome, CallOutcome::HttpError);
     assert_eq!(server.requests().len(), 1);
@@ -174,7 +256,14 @@ fn retries_exhausted_on_persistent_5xx() {
     cfg.max_retries = 2;
     let client = LlmClient::new(cfg).expect("client");
     let fail = client.complete(&plan_request()).expect_err("502s");
-    assert!(matches!(fail.error, LlmError::Http { status: 502, attempts: 3, .. }));
+    assert!(matches!(
+        fail.error,
+        LlmError::Http {
+            status: 502,
+            attempts: 3,
+            ..
+        }
+    ));
     assert_eq!(fail.record.attempts.len(), 3);
     assert_eq!(fail.record.attempts[2].retry_wait_ms, None);
     assert_eq!(server.requests().len(), 3);
@@ -182,21 +271,41 @@ fn retries_exhausted_on_persistent_5xx() {
 
 #[test]
 fn timeout_errors_after_retries_and_is_recorded() {
-    let slow = || Scripted::Sleep { ms: 800, then: Box::new(Scripted::ok(PLAN_OK)) };
+    let slow = || Scripted::Sleep {
+        ms: 800,
+        then: Box::new(Scripted::ok(PLAN_OK)),
+    };
     let server = FakeOpenAi::start(vec![slow(), slow(), slow()]);
     let mut cfg = config(server.base_url());
     cfg.max_retries = 2;
     let mut client = LlmClient::new(cfg).expect("client");
     let t0 = Instant::now();
-    let out = plan_with_reask(&mut client, &plan_request(), 2, Some(fallback_for(Role::Plan)), None);
-    assert!(t0.elapsed().as_millis() < 2000, "three 200 ms attempts, not the server's 800 ms");
+    let out = plan_with_reask(
+        &mut client,
+        &plan_request(),
+        2,
+        Some(fallback_for(Role::Plan)),
+        None,
+    );
+    assert!(
+        t0.elapsed().as_millis() < 2000,
+        "three 200 ms attempts, not the server's 800 ms"
+    );
     assert!(out.fallback_used);
     assert_eq!(out.records.len(), 1, "a transport failure is not re-asked");
     let rec = &out.records[0];
     assert_eq!(rec.outcome, CallOutcome::Timeout);
     assert_eq!(rec.attempts.len(), 3);
-    assert!(rec.attempts.iter().all(|a| a.status.is_none() && a.error.is_some()));
-    assert!(out.error.as_deref().unwrap_or("").contains("within 0.2 s"), "{:?}", out.error);
+    assert!(
+        rec.attempts
+            .iter()
+            .all(|a| a.status.is_none() && a.error.is_some())
+    );
+    assert!(
+        out.error.as_deref().unwrap_or("").contains("within 0.2 s"),
+        "{:?}",
+        out.error
+    );
 }
 
 #[test]
@@ -206,21 +315,38 @@ fn refused_connection_is_a_connect_error_with_retries() {
     cfg.max_retries = 2;
     let client = LlmClient::new(cfg).expect("client");
     let fail = client.complete(&plan_request()).expect_err("refused");
-    assert!(matches!(fail.error, LlmError::Connect { attempts: 3, .. }), "{:?}", fail.error);
+    assert!(
+        matches!(fail.error, LlmError::Connect { attempts: 3, .. }),
+        "{:?}",
+        fail.error
+    );
     assert_eq!(fail.record.outcome, CallOutcome::ConnectError);
     assert_eq!(fail.record.attempts.len(), 3);
-    assert!(fail.record.error.as_deref().unwrap_or("").contains("cannot connect"));
+    assert!(
+        fail.record
+            .error
+            .as_deref()
+            .unwrap_or("")
+            .contains("cannot connect")
+    );
 }
 
 #[test]
 fn truncated_body_is_an_error_recorded() {
-    let cut = || Scripted::Truncated { declared_len: 5000, body: completion(PLAN_OK)[..40].to_string() };
+    let cut = || Scripted::Truncated {
+        declared_len: 5000,
+        body: completion(PLAN_OK)[..40].to_string(),
+    };
     let server = FakeOpenAi::start(vec![cut(), cut()]);
     let mut cfg = config(server.base_url());
     cfg.max_retries = 1;
     let client = LlmClient::new(cfg).expect("client");
     let fail = client.complete(&plan_request()).expect_err("truncated");
-    assert!(matches!(fail.error, LlmError::Body { attempts: 2, .. }), "{:?}", fail.error);
+    assert!(
+        matches!(fail.error, LlmError::Body { attempts: 2, .. }),
+        "{:?}",
+        fail.error
+    );
     assert_eq!(fail.record.outcome, CallOutcome::BodyError);
     assert_eq!(fail.record.attempts.len(), 2);
 }
@@ -228,7 +354,10 @@ fn truncated_body_is_an_error_recorded() {
 #[test]
 fn truncated_then_success_recovers() {
     let server = FakeOpenAi::start(vec![
-        Scripted::Truncated { declared_len: 999, body: "{\"choices\": [".into() },
+        Scripted::Truncated {
+            declared_len: 999,
+            body: "{\"choices\": [".into(),
+        },
         Scripted::ok(PLAN_OK),
     ]);
     let client = LlmClient::new(config(server.base_url())).expect("client");
@@ -253,7 +382,12 @@ fn missing_key_variable_is_an_error_before_sending() {
     cfg.api_key_env = Some("HARNESSVLN_TEST_SURELY_UNSET_VAR".into());
     let client = LlmClient::new(cfg).expect("client");
     let fail = client.complete(&plan_request()).expect_err("no key");
-    assert_eq!(fail.error, LlmError::MissingKey { var: "HARNESSVLN_TEST_SURELY_UNSET_VAR".into() });
+    assert_eq!(
+        fail.error,
+        LlmError::MissingKey {
+            var: "HARNESSVLN_TEST_SURELY_UNSET_VAR".into()
+        }
+    );
     assert_eq!(fail.record.outcome, CallOutcome::NotSent);
     assert!(server.requests().is_empty());
 }
@@ -271,14 +405,22 @@ fn native_tool_calls_send_tools_and_read_arguments() {
     cfg.native_tools = true;
     let mut client = LlmClient::new(cfg).expect("client");
     let mut req = plan_request();
-    req.tools = Some(vec![json!({"type": "function", "function": {"name": "navigate_to",
-        "parameters": {"type": "object", "properties": {"place_id": {"type": "string"}}}}})]);
+    req.tools = Some(vec![
+        json!({"type": "function", "function": {"name": "navigate_to",
+        "parameters": {"type": "object", "properties": {"place_id": {"type": "string"}}}}}),
+    ]);
     let out = plan_with_reask(&mut client, &req, 2, None, None);
     let v = out.value.expect("tool call accepted");
-    assert_eq!(v["action"], json!({"tool": "navigate_to", "args": {"place_id": "pl-0003"}}));
+    assert_eq!(
+        v["action"],
+        json!({"tool": "navigate_to", "args": {"place_id": "pl-0003"}})
+    );
     assert_eq!(v["todo_updates"][0]["status"], "completed");
     assert_eq!(out.records[0].tool_name.as_deref(), Some("navigate_to"));
-    assert_eq!(server.requests()[0].json()["tools"][0]["function"]["name"], "navigate_to");
+    assert_eq!(
+        server.requests()[0].json()["tools"][0]["function"]["name"],
+        "navigate_to"
+    );
 }
 
 #[test]
@@ -286,7 +428,9 @@ fn tools_are_not_sent_unless_native_tools_is_on() {
     let server = FakeOpenAi::start(vec![Scripted::ok(PLAN_OK)]);
     let client = LlmClient::new(config(server.base_url())).expect("client");
     let mut req = plan_request();
-    req.tools = Some(vec![json!({"type": "function", "function": {"name": "observe"}})]);
+    req.tools = Some(vec![
+        json!({"type": "function", "function": {"name": "observe"}}),
+    ]);
     client.complete(&req).expect("reply");
     assert!(server.requests()[0].json().get("tools").is_none());
 }
@@ -294,19 +438,53 @@ fn tools_are_not_sent_unless_native_tools_is_on() {
 #[test]
 fn client_works_through_the_backend_trait_for_every_role() {
     let replies = [
-        (Role::Init, r#"{"todos": [{"text": "exit the bedroom", "kind": "room"}]}"#),
-        (Role::Ground, r#"{"target_view": "left", "bbox_2d": [10, 20, 300, 400]}"#),
-        (Role::Verify, r#"{"analysis": "a chair", "decision": "STOP", "target_view": "forward", "bbox_2d": [350, 200, 600, 800]}"#),
-        (Role::Recover, r#"{"action": "backtrack", "reason": "blocked corridor"}"#),
+        (
+            Role::Init,
+            r#"{"todos": [{"text": "exit the bedroom", "kind": "room"}]}"#,
+        ),
+        (
+            Role::Ground,
+            r#"{"target_view": "left", "bbox_2d": [10, 20, 300, 400]}"#,
+        ),
+        (
+            Role::Verify,
+            r#"{"analysis": "a chair", "decision": "STOP", "target_view": "forward", "bbox_2d": [350, 200, 600, 800]}"#,
+        ),
+        (
+            Role::Recover,
+            r#"{"action": "backtrack", "reason": "blocked corridor"}"#,
+        ),
     ];
     let server = FakeOpenAi::start(replies.iter().map(|(_, r)| Scripted::ok(r)).collect());
     let mut client = LlmClient::new(config(server.base_url())).expect("client");
     let table = RoleTable::default();
     for (role, _) in replies {
-        let req = ChatRequest::new(role, table.get(role), "sys", vec![ContentPart::Text { text: "ctx".into() }]);
+        let req = ChatRequest::new(
+            role,
+            table.get(role),
+            "sys",
+            vec![ContentPart::Text { text: "ctx".into() }],
+        );
         let out = plan_with_reask(&mut client as &mut dyn ChatBackend, &req, 0, None, None);
         assert!(out.value.is_some(), "{role}: {:?}", out.error);
     }
-    let temps: Vec<_> = server.requests().iter().map(|r| (r.json()["temperature"].clone(), r.json()["max_tokens"].clone())).collect();
-    assert_eq!(temps, vec![(json!(0.7), json!(4096)), (json!(0.0), json!(10240)), (json!(0.7), json!(8192)), (json!(0.7), json!(2048))]);
+    let temps: Vec<_> = server
+        .requests()
+        .iter()
+        .map(|r| {
+            (
+                r.json()["temperature"].clone(),
+                r.json()["max_tokens"].clone(),
+            )
+        })
+        .collect();
+    assert_eq!(
+        temps,
+        vec![
+            (json!(0.7), json!(4096)),
+            (json!(0.0), json!(10240)),
+            (json!(0.7), json!(8192)),
+            (json!(0.7), json!(2048))
+        ]
+    );
 }

@@ -281,7 +281,7 @@ mod tests {
             (0..14).map(|s| s * 2).collect::<Vec<_>>()
         );
         assert!(
-            !r.text_parts().iter().any(|t| *t == "[history step 0]"),
+            !r.text_parts().contains(&"[history step 0]"),
             "caption dropped with image"
         );
     }

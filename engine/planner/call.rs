@@ -99,6 +99,11 @@ impl CallRecord {
 pub enum LlmError {
     #[error("the API key variable `{var}` is not set or empty in the environment")]
     MissingKey { var: String },
+    /// Deliberately does not echo the value: it is often the key itself pasted by mistake.
+    #[error(
+        "api_key_env must be the NAME of an environment variable (letters, digits, `_`), not the key itself"
+    )]
+    BadKeyVarName,
     #[error("the API key in `{var}` has characters not allowed in an HTTP header")]
     BadKey { var: String },
     #[error("bad base URL `{url}`: {reason}")]

@@ -88,6 +88,11 @@ enum AttemptEnd {
 
 impl LlmClient {
     pub fn new(config: LlmConfig) -> Result<Self, LlmError> {
+        if let Some(var) = &config.api_key_env
+            && !is_env_var_name(var)
+        {
+            return Err(LlmError::BadKeyVarName);
+        }
         let endpoint =
             wire::chat_endpoint(&config.base_url).map_err(|reason| LlmError::BadUrl {
                 url: config.base_url.clone(),
@@ -353,6 +358,14 @@ impl ChatBackend for LlmClient {
     }
 }
 
+/// `[A-Za-z_][A-Za-z0-9_]*`: what a shell can export, and never what a key looks like
+/// (keys carry `-`), so a key pasted into `--api-key-env` is refused, not echoed.
+pub fn is_env_var_name(s: &str) -> bool {
+    let mut chars = s.chars();
+    matches!(chars.next(), Some(c) if c.is_ascii_alphabetic() || c == '_')
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
+}
+
 fn elapsed_ms(t: Instant) -> u64 {
     t.elapsed().as_millis().min(u64::MAX as u128) as u64
 }
@@ -480,6 +493,19 @@ mod tests {
             })
             .is_err()
         );
+    }
+
+    #[test]
+    fn a_key_pasted_as_the_variable_name_is_refused_without_echo() {
+        let cfg = LlmConfig {
+            api_key_env: Some("sk-proj-abc123".into()),
+            ..LlmConfig::default()
+        };
+        let err = LlmClient::new(cfg).expect_err("not a name");
+        assert_eq!(err, LlmError::BadKeyVarName);
+        assert!(!err.to_string().contains("sk-proj"));
+        assert!(is_env_var_name("OPENAI_API_KEY") && is_env_var_name("_K1"));
+        assert!(!is_env_var_name("") && !is_env_var_name("1A") && !is_env_var_name("A B"));
     }
 
     #[test]

@@ -15,7 +15,11 @@ use std::time::Duration;
 #[derive(Debug, Clone)]
 pub enum Scripted {
     /// A full response.
-    Reply { status: u16, headers: Vec<(String, String)>, body: String },
+    Reply {
+        status: u16,
+        headers: Vec<(String, String)>,
+        body: String,
+    },
     /// Sleep, then answer as the inner step (the client has usually given up by then).
     Sleep { ms: u64, then: Box<Scripted> },
     /// Declare `declared_len` bytes, send `body`, close.
@@ -26,16 +30,32 @@ pub enum Scripted {
 
 impl Scripted {
     pub fn ok(content: &str) -> Self {
-        Scripted::Reply { status: 200, headers: vec![], body: completion(content) }
+        Scripted::Reply {
+            status: 200,
+            headers: vec![],
+            body: completion(content),
+        }
     }
     pub fn status(status: u16, body: &str) -> Self {
-        Scripted::Reply { status, headers: vec![], body: body.to_string() }
+        Scripted::Reply {
+            status,
+            headers: vec![],
+            body: body.to_string(),
+        }
     }
     pub fn with_header(self, name: &str, value: &str) -> Self {
         match self {
-            Scripted::Reply { status, mut headers, body } => {
+            Scripted::Reply {
+                status,
+                mut headers,
+                body,
+            } => {
                 headers.push((name.to_string(), value.to_string()));
-                Scripted::Reply { status, headers, body }
+                Scripted::Reply {
+                    status,
+                    headers,
+                    body,
+                }
             }
             other => other,
         }
@@ -74,7 +94,10 @@ pub struct Captured {
 
 impl Captured {
     pub fn header(&self, name: &str) -> Option<&str> {
-        self.headers.iter().find(|(k, _)| k.eq_ignore_ascii_case(name)).map(|(_, v)| v.as_str())
+        self.headers
+            .iter()
+            .find(|(k, _)| k.eq_ignore_ascii_case(name))
+            .map(|(_, v)| v.as_str())
     }
     pub fn json(&self) -> Value {
         serde_json::from_slice(&self.body).unwrap_or(Value::Null)
@@ -121,7 +144,11 @@ impl FakeOpenAi {
                 thread::spawn(move || serve(stream, &cap, &script));
             }
         });
-        Self { addr, captured, stop }
+        Self {
+            addr,
+            captured,
+            stop,
+        }
     }
 
     /// `http://127.0.0.1:PORT/v1`.
@@ -145,7 +172,9 @@ impl Drop for FakeOpenAi {
 type Script = Mutex<std::vec::IntoIter<Scripted>>;
 
 fn serve(stream: TcpStream, captured: &Mutex<Vec<Captured>>, script: &Script) {
-    let Some(req) = read_request(&stream) else { return };
+    let Some(req) = read_request(&stream) else {
+        return;
+    };
     // Take the step in arrival order, before recording, so order matches the script.
     let step = script.lock().ok().and_then(|mut s| s.next());
     let auth = req.header("authorization").unwrap_or("").to_string();
@@ -158,7 +187,11 @@ fn serve(stream: TcpStream, captured: &Mutex<Vec<Captured>>, script: &Script) {
 
 fn respond(mut stream: TcpStream, step: Scripted, auth: &str) {
     match step {
-        Scripted::Reply { status, headers, body } => {
+        Scripted::Reply {
+            status,
+            headers,
+            body,
+        } => {
             let mut head = format!(
                 "HTTP/1.1 {status} {}\r\nContent-Type: application/json\r\nContent-Length: {}\r\nConnection: close\r\n",
                 reason(status),
@@ -187,7 +220,15 @@ fn respond(mut stream: TcpStream, step: Scripted, auth: &str) {
         }
         Scripted::EchoAuth500 => {
             let body = format!("{{\"error\": \"upstream failed for header {auth}\"}}");
-            respond(stream, Scripted::Reply { status: 500, headers: vec![], body }, auth);
+            respond(
+                stream,
+                Scripted::Reply {
+                    status: 500,
+                    headers: vec![],
+                    body,
+                },
+                auth,
+            );
         }
     }
 }
@@ -233,7 +274,12 @@ fn read_request(stream: &TcpStream) -> Option<Captured> {
         .unwrap_or(0);
     let mut body = vec![0u8; len];
     reader.read_exact(&mut body).ok()?;
-    Some(Captured { method, path, headers, body })
+    Some(Captured {
+        method,
+        path,
+        headers,
+        body,
+    })
 }
 
 /// A fresh directory under the system temp dir (removed by the caller if it wants).
