@@ -172,4 +172,8 @@ pub struct LlmFailure {
 pub trait ChatBackend {
     fn model(&self) -> &str;
     fn complete(&mut self, req: &ChatRequest) -> Result<CallRecord, LlmFailure>;
+    /// How replayed calls were matched; None for backends that do not replay.
+    fn replay_report(&self) -> Option<super::replay::ReplayReport> {
+        None
+    }
 }

@@ -4,7 +4,8 @@
 //! Flow of one decision: the prompt flow builds a `ChatRequest` (images via
 //! `images::jpeg_data_url`, history via `budget::select_history`), `budget::enforce`
 //! trims it, `reask::plan_with_reask` sends it through a `ChatBackend` (`LlmClient` or
-//! `ReplayPlanner`), writing each call to the run's `Transcript`.
+//! `ReplayPlanner`), writing each call to the run's `Transcript`. `PlannerSession`
+//! bundles these for the host: `decide(request) -> Decision`.
 
 pub mod budget;
 pub mod cache;
@@ -17,6 +18,7 @@ pub mod reply;
 pub mod request;
 pub mod roles;
 pub mod schema;
+pub mod session;
 pub mod transcript;
 pub mod wire;
 
@@ -31,4 +33,5 @@ pub use reply::{ReplyError, parse_reply};
 pub use request::{ChatMessage, ChatRequest, ContentPart, ImageSlot, MessageRole};
 pub use roles::{Role, RoleSettings, RoleTable, fallback_for};
 pub use schema::SchemaError;
+pub use session::{Decision, PlannerSession, SessionError};
 pub use transcript::{Transcript, TranscriptEntry, TranscriptError};

@@ -107,6 +107,10 @@ impl ChatBackend for ReplayPlanner {
         &self.model
     }
 
+    fn replay_report(&self) -> Option<ReplayReport> {
+        Some(self.report())
+    }
+
     fn complete(&mut self, req: &ChatRequest) -> Result<CallRecord, LlmFailure> {
         let (hash, found) = self.lookup(req);
         let Some((i, source)) = found else {
