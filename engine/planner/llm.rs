@@ -18,6 +18,9 @@ use std::time::{Duration, Instant};
 /// Characters of an error body kept in records.
 const ERROR_BODY_CHARS: usize = 300;
 
+/// One day; a longer per-attempt timeout is a configuration mistake.
+const MAX_TIMEOUT_S: f64 = 86_400.0;
+
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct LlmConfig {
@@ -98,10 +101,11 @@ impl LlmClient {
                 url: config.base_url.clone(),
                 reason,
             })?;
-        if !(config.timeout_s.is_finite() && config.timeout_s > 0.0) {
+        // Bounded above too: Duration::from_secs_f64 panics on overflow.
+        let t = config.timeout_s;
+        if !(t.is_finite() && t > 0.0 && t <= MAX_TIMEOUT_S) {
             return Err(LlmError::Client(format!(
-                "timeout_s must be positive, got {}",
-                config.timeout_s
+                "timeout_s must be in (0, {MAX_TIMEOUT_S}], got {t}"
             )));
         }
         let timeout = Duration::from_secs_f64(config.timeout_s);
@@ -486,13 +490,13 @@ mod tests {
             }),
             Err(LlmError::BadUrl { .. })
         ));
-        assert!(
-            LlmClient::new(LlmConfig {
-                timeout_s: 0.0,
+        for t in [0.0, -1.0, f64::NAN, f64::INFINITY, 1e30] {
+            let cfg = LlmConfig {
+                timeout_s: t,
                 ..LlmConfig::default()
-            })
-            .is_err()
-        );
+            };
+            assert!(LlmClient::new(cfg).is_err(), "{t}");
+        }
     }
 
     #[test]
