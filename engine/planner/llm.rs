@@ -18,6 +18,9 @@ use std::time::{Duration, Instant};
 /// Characters of an error body kept in records.
 const ERROR_BODY_CHARS: usize = 300;
 
+/// A chat completion is text; anything this large is not one.
+const MAX_RESPONSE_BYTES: usize = 32 * 1024 * 1024;
+
 /// One day; a longer per-attempt timeout is a configuration mistake.
 const MAX_TIMEOUT_S: f64 = 86_400.0;
 
@@ -319,15 +322,27 @@ impl LlmClient {
             .and_then(|s| s.trim().parse::<f64>().ok())
             .filter(|s| s.is_finite() && *s >= 0.0)
             .map(|s| (s * 1000.0) as u64);
-        let bytes = match resp.bytes().await {
-            Ok(b) => b,
-            Err(e) => {
-                return AttemptEnd::Retry {
-                    error: transport(e),
-                    retry_after_ms: None,
-                };
+        // Read in chunks so a runaway server cannot make us buffer without bound.
+        let mut resp = resp;
+        let mut bytes: Vec<u8> = Vec::new();
+        loop {
+            match resp.chunk().await {
+                Ok(Some(chunk)) => {
+                    if bytes.len() + chunk.len() > MAX_RESPONSE_BYTES {
+                        let message = format!("response larger than {MAX_RESPONSE_BYTES} bytes");
+                        return AttemptEnd::Fatal(LlmError::BadResponse { endpoint, message });
+                    }
+                    bytes.extend_from_slice(&chunk);
+                }
+                Ok(None) => break,
+                Err(e) => {
+                    return AttemptEnd::Retry {
+                        error: transport(e),
+                        retry_after_ms: None,
+                    };
+                }
             }
-        };
+        }
         if !(200..300).contains(&status) {
             let text = wire::truncate(&String::from_utf8_lossy(&bytes), ERROR_BODY_CHARS);
             let error = LlmError::Http {
