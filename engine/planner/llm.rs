@@ -18,6 +18,12 @@ use std::time::{Duration, Instant};
 /// Characters of an error body kept in records.
 const ERROR_BODY_CHARS: usize = 300;
 
+/// A chat completion is text; anything this large is not one.
+const MAX_RESPONSE_BYTES: usize = 32 * 1024 * 1024;
+
+/// One day; a longer per-attempt timeout is a configuration mistake.
+const MAX_TIMEOUT_S: f64 = 86_400.0;
+
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct LlmConfig {
@@ -88,15 +94,21 @@ enum AttemptEnd {
 
 impl LlmClient {
     pub fn new(config: LlmConfig) -> Result<Self, LlmError> {
+        if let Some(var) = &config.api_key_env
+            && !is_env_var_name(var)
+        {
+            return Err(LlmError::BadKeyVarName);
+        }
         let endpoint =
             wire::chat_endpoint(&config.base_url).map_err(|reason| LlmError::BadUrl {
                 url: config.base_url.clone(),
                 reason,
             })?;
-        if !(config.timeout_s.is_finite() && config.timeout_s > 0.0) {
+        // Bounded above too: Duration::from_secs_f64 panics on overflow.
+        let t = config.timeout_s;
+        if !(t.is_finite() && t > 0.0 && t <= MAX_TIMEOUT_S) {
             return Err(LlmError::Client(format!(
-                "timeout_s must be positive, got {}",
-                config.timeout_s
+                "timeout_s must be in (0, {MAX_TIMEOUT_S}], got {t}"
             )));
         }
         let timeout = Duration::from_secs_f64(config.timeout_s);
@@ -310,15 +322,27 @@ impl LlmClient {
             .and_then(|s| s.trim().parse::<f64>().ok())
             .filter(|s| s.is_finite() && *s >= 0.0)
             .map(|s| (s * 1000.0) as u64);
-        let bytes = match resp.bytes().await {
-            Ok(b) => b,
-            Err(e) => {
-                return AttemptEnd::Retry {
-                    error: transport(e),
-                    retry_after_ms: None,
-                };
+        // Read in chunks so a runaway server cannot make us buffer without bound.
+        let mut resp = resp;
+        let mut bytes: Vec<u8> = Vec::new();
+        loop {
+            match resp.chunk().await {
+                Ok(Some(chunk)) => {
+                    if bytes.len() + chunk.len() > MAX_RESPONSE_BYTES {
+                        let message = format!("response larger than {MAX_RESPONSE_BYTES} bytes");
+                        return AttemptEnd::Fatal(LlmError::BadResponse { endpoint, message });
+                    }
+                    bytes.extend_from_slice(&chunk);
+                }
+                Ok(None) => break,
+                Err(e) => {
+                    return AttemptEnd::Retry {
+                        error: transport(e),
+                        retry_after_ms: None,
+                    };
+                }
             }
-        };
+        }
         if !(200..300).contains(&status) {
             let text = wire::truncate(&String::from_utf8_lossy(&bytes), ERROR_BODY_CHARS);
             let error = LlmError::Http {
@@ -351,6 +375,14 @@ impl ChatBackend for LlmClient {
     fn complete(&mut self, req: &ChatRequest) -> Result<CallRecord, LlmFailure> {
         LlmClient::complete(self, req)
     }
+}
+
+/// `[A-Za-z_][A-Za-z0-9_]*`: what a shell can export, and never what a key looks like
+/// (keys carry `-`), so a key pasted into `--api-key-env` is refused, not echoed.
+pub fn is_env_var_name(s: &str) -> bool {
+    let mut chars = s.chars();
+    matches!(chars.next(), Some(c) if c.is_ascii_alphabetic() || c == '_')
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
 }
 
 fn elapsed_ms(t: Instant) -> u64 {
@@ -473,13 +505,26 @@ mod tests {
             }),
             Err(LlmError::BadUrl { .. })
         ));
-        assert!(
-            LlmClient::new(LlmConfig {
-                timeout_s: 0.0,
+        for t in [0.0, -1.0, f64::NAN, f64::INFINITY, 1e30] {
+            let cfg = LlmConfig {
+                timeout_s: t,
                 ..LlmConfig::default()
-            })
-            .is_err()
-        );
+            };
+            assert!(LlmClient::new(cfg).is_err(), "{t}");
+        }
+    }
+
+    #[test]
+    fn a_key_pasted_as_the_variable_name_is_refused_without_echo() {
+        let cfg = LlmConfig {
+            api_key_env: Some("sk-proj-abc123".into()),
+            ..LlmConfig::default()
+        };
+        let err = LlmClient::new(cfg).expect_err("not a name");
+        assert_eq!(err, LlmError::BadKeyVarName);
+        assert!(!err.to_string().contains("sk-proj"));
+        assert!(is_env_var_name("OPENAI_API_KEY") && is_env_var_name("_K1"));
+        assert!(!is_env_var_name("") && !is_env_var_name("1A") && !is_env_var_name("A B"));
     }
 
     #[test]
