@@ -19,7 +19,7 @@ fn decide(h) {
     let memory = h.retrieve(goal);           // retrieval set R_t
     let context = h.prompt("plan", memory);  // prompt flow (scripts/prompts/plan.rhai)
     let proposal = h.plan("plan", context);  // LLM, heuristic.rhai or replay: same JSON
-    if proposal.stop == true {
+    if type_of(proposal) == "map" && proposal.stop == true {
         // Stop verification (prompts/verify.rhai): identify and localise before asking.
         let verify = h.plan("verify", h.prompt("verify", memory));
         if verify.decision == "STOP" {

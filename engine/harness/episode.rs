@@ -150,8 +150,8 @@ fn fault_plan(s: &Scenario) -> FaultPlan {
 }
 
 /// The script files of a run, by role name.
-pub fn script_entries(scripts_dir: &Path, planner_script: Option<&str>) -> Vec<(&'static str, PathBuf)> {
-    let planner = planner_script.map(PathBuf::from).unwrap_or_else(|| scripts_dir.join("planners/heuristic.rhai"));
+pub fn script_entries(scripts_dir: &Path, planner_script: Option<&Path>) -> Vec<(&'static str, PathBuf)> {
+    let planner = planner_script.map(Path::to_path_buf).unwrap_or_else(|| scripts_dir.join("planners/heuristic.rhai"));
     vec![
         ("loop", scripts_dir.join("loop.rhai")),
         ("planner", planner),
@@ -208,7 +208,21 @@ pub fn run_episode(scenario_path: &Path, opts: &EpisodeOptions) -> Result<Episod
     apply_overrides(&mut scenario, opts)?;
     let root = project_root();
     let run_root = opts.out_dir.clone().unwrap_or_else(|| root.join("runs").join(new_run_id(&scenario.name)));
+    if let Some(from) = &opts.replay_from {
+        let same = std::fs::canonicalize(from).ok().zip(std::fs::canonicalize(&run_root).ok()).is_some_and(|(a, b)| a == b);
+        if same {
+            return Err(RunError::Planner(format!("replay source {} and --out must be different folders", from.display())));
+        }
+    }
     let run_dir = RunDir::create(&run_root).map_err(io_err(&run_root))?;
+    // A run folder holds one episode: a re-run into the same folder starts clean.
+    for stale in ["events.jsonl", "transcripts.jsonl", "metrics.json", "viewer.html", "dashboard.gif"] {
+        let _ = std::fs::remove_file(run_root.join(stale));
+    }
+    for stale in ["dashboard", "frames"] {
+        let _ = std::fs::remove_dir_all(run_root.join(stale));
+    }
+    std::fs::create_dir_all(run_root.join("frames")).map_err(io_err(&run_root))?;
     let scenario_text = std::fs::read(scenario_path).map_err(io_err(scenario_path))?;
     run_dir.write_atomic("scenario.yaml", &scenario_text).map_err(io_err(&run_root))?;
     let mut cfg = scenario.config.clone();
@@ -219,7 +233,12 @@ pub fn run_episode(scenario_path: &Path, opts: &EpisodeOptions) -> Result<Episod
     let limits = ScriptLimits::default();
     let mut engine = new_engine(&limits);
     register_api(&mut engine);
-    let scripts = ScriptSet::load(&engine, &root, &script_entries(&scripts_dir, scenario.planner.script.as_deref()))?;
+    // A scenario's own planner script is found next to the scenario file.
+    let planner_script = scenario.planner.script.as_ref().map(|p| {
+        let p = PathBuf::from(p);
+        if p.is_absolute() { p } else { scenario_path.parent().unwrap_or(Path::new(".")).join(p) }
+    });
+    let scripts = ScriptSet::load(&engine, &root, &script_entries(&scripts_dir, planner_script.as_deref()))?;
     let (backend, planner_kind, model) = planner_backend(&scenario)?;
 
     let provenance = json!({

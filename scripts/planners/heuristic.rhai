@@ -251,7 +251,7 @@ fn parse_float_checked(w) {
 fn landmark_of(seg) {
     let words = ["chair", "table", "plant", "sofa", "couch", "bed", "tv", "television", "toilet",
                  "sink", "refrigerator", "fridge", "cabinet", "lamp", "desk", "bookshelf", "shelf",
-                 "picture", "painting", "trash can", "bin", "door", "counter", "stool", "bench",
+                 "picture", "painting", "trash can", "bin", "counter", "stool", "bench",
                  "teddy", "teddy bear", "armchair", "wardrobe", "dresser", "oven", "bathtub"];
     let found = "";
     let pos = 100000;
