@@ -154,9 +154,8 @@ fn seed_exact(
                 continue;
             }
             let i = r as usize * width + c as usize;
-            if !(speed[i].is_finite() && speed[i] > 0.0)
-                || !clear_line(width, speed, [sc, sr], [c, r])
-            {
+            let passable = speed[i].is_finite() && speed[i] > 0.0;
+            if !passable || !clear_line(width, speed, [sc, sr], [c, r]) {
                 continue;
             }
             // Mean slowness of the two ends: exact for uniform speed, a fair guess otherwise.

@@ -49,9 +49,9 @@ pub fn frontiers_in(
                 .any(|(dc, dr)| state(c + dc, r + dr) == CellState::Unknown)
     };
     let mut mark = vec![false; spec.len()];
-    for i in 0..spec.len() {
+    for (i, m) in mark.iter_mut().enumerate() {
         let [c, r] = spec.cell_at(i);
-        mark[i] = is_frontier(c, r);
+        *m = is_frontier(c, r);
     }
     let mut seen = vec![false; spec.len()];
     let mut out = Vec::new();

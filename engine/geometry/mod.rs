@@ -1,24 +1,31 @@
 //! geometry subsystem: grids on a fixed lattice, the pinhole camera, the agent's occupancy
 //! map, fast marching distance fields, frontiers and collision queries.
 
+mod bench_fmm;
 mod camera;
 mod collision;
 mod error;
 mod fmm;
 mod frontier;
 mod grid;
+mod inflate;
 mod occupancy;
 mod path;
 mod raster;
 #[cfg(test)]
 pub(crate) mod testworld;
 
+pub use bench_fmm::{
+    BENCH_CELL_M, BenchError, DEFAULT_REPS, FmmBenchReport, R0_CELLS, bench_grid, run_fmm_bench,
+    run_fmm_bench_with,
+};
 pub use camera::{Camera, PixelDepth};
 pub use collision::{OccupancyView, disk_free, line_of_sight, sweep_free};
 pub use error::GeometryError;
 pub use fmm::{EXACT_INIT_RADIUS_CELLS, FmmOrder, distance_field, fast_march};
 pub use frontier::{Frontier, frontiers, frontiers_in};
 pub use grid::GridSpec;
+pub use inflate::{InflatedGrid, Traversability};
 pub use occupancy::{
     AgentMap, CellState, DEFAULT_PIXEL_STRIDE, GROW_BLOCK_CELLS, INITIAL_SIDE_M, IntegrateStats,
     MAX_CELLS,

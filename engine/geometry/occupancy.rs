@@ -94,7 +94,9 @@ impl AgentMap {
                 spec.cell_m, map.cell_m
             )));
         }
-        if !(map.obstacle_min_height_m < map.obstacle_max_height_m) {
+        // Written so NaN heights fail too.
+        let ordered = map.obstacle_min_height_m < map.obstacle_max_height_m;
+        if !ordered {
             return Err(GeometryError::InvalidMap(format!(
                 "obstacle heights must satisfy min < max, got [{}, {}]",
                 map.obstacle_min_height_m, map.obstacle_max_height_m
@@ -211,7 +213,7 @@ impl AgentMap {
         }
         let width = self.spec.width + (left + right) as usize;
         let height = self.spec.height + (down + up) as usize;
-        let cells = width.checked_mul(height).unwrap_or(usize::MAX);
+        let cells = width.saturating_mul(height);
         if cells > MAX_CELLS {
             return Err(GeometryError::MapTooLarge {
                 cells,

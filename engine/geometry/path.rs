@@ -224,7 +224,7 @@ mod tests {
         let mask: Vec<bool> = (0..spec.len())
             .map(|i| {
                 let [c, r] = spec.cell_at(i);
-                !(c == 50 && !(70..75).contains(&r))
+                c != 50 || (70..75).contains(&r)
             })
             .collect();
         let field = distance_field(

@@ -160,6 +160,19 @@ pub struct ExecutorConfig {
     pub max_actions_per_call: u32,
     pub max_replans: u32,
     pub backtrack_tolerance_m: f64,
+    /// The local controller steers toward the farthest path point up to this far ahead that
+    /// the agent can reach in a straight line.
+    pub lookahead_m: f64,
+    /// Turn (one `turn_deg` step) while the heading error exceeds this, else move forward.
+    pub heading_tolerance_deg: f64,
+    /// Give up with `collision` after this many collisions in one call.
+    pub max_collisions: u32,
+    /// A target inside an obstacle is moved to the nearest traversable cell within this.
+    pub target_snap_m: f64,
+    /// FMM speed through unknown cells relative to known free ones (1.0 = optimistic).
+    pub unknown_speed: f64,
+    /// The FMM distance must drop by at least this to count as progress.
+    pub progress_epsilon_m: f64,
 }
 
 impl Default for ExecutorConfig {
@@ -170,6 +183,12 @@ impl Default for ExecutorConfig {
             max_actions_per_call: 60,
             max_replans: 5,
             backtrack_tolerance_m: 0.5,
+            lookahead_m: 0.75,
+            heading_tolerance_deg: 15.0,
+            max_collisions: 3,
+            target_snap_m: 0.5,
+            unknown_speed: 1.0,
+            progress_epsilon_m: 0.02,
         }
     }
 }
