@@ -17,52 +17,110 @@ fn script_json(html: &str, id: &str) -> Value {
 #[test]
 fn planner_and_scenario_text_cannot_break_out_of_the_page() {
     let dir = temp_dir("viewer-escape");
-    write_run(&dir, &RunOptions { decisions: 3, truncated_tail: false, dashboards: false });
+    write_run(
+        &dir,
+        &RunOptions {
+            decisions: 3,
+            truncated_tail: false,
+            dashboards: false,
+        },
+    );
     let out = write_episode_viewer(&dir).expect("viewer");
     assert_eq!(out, dir.join("viewer.html"));
     let html = std::fs::read_to_string(&out).expect("read viewer");
     let lower = html.to_ascii_lowercase();
-    assert!(!lower.contains("<script>alert"), "unescaped script payload in the page");
-    assert!(!lower.contains("onerror=\"alert"), "unescaped img payload in the page");
+    assert!(
+        !lower.contains("<script>alert"),
+        "unescaped script payload in the page"
+    );
+    assert!(
+        !lower.contains("onerror=\"alert"),
+        "unescaped img payload in the page"
+    );
     assert!(!lower.contains("</title><script"), "title not escaped");
     // Exactly the page's own script blocks: two JSON data blocks and the viewer code.
-    assert_eq!(lower.matches("<script").count(), 3, "unexpected script elements");
+    assert_eq!(
+        lower.matches("<script").count(),
+        3,
+        "unexpected script elements"
+    );
     assert_eq!(lower.matches("</script>").count(), 3);
     // The text survives as data, byte for byte.
     let data = script_json(&html, "viewer-data");
-    assert_eq!(data["steps"][1]["event"]["planner"]["reply"], Value::String(EVIL_REPLY.into()));
-    assert_eq!(data["run"]["scenario_path"], Value::String(EVIL_SCENARIO.into()));
+    assert_eq!(
+        data["steps"][1]["event"]["planner"]["reply"],
+        Value::String(EVIL_REPLY.into())
+    );
+    assert_eq!(
+        data["run"]["scenario_path"],
+        Value::String(EVIL_SCENARIO.into())
+    );
     // No external resources: nothing fetched over the network or from disk.
     for needle in ["src=\"http", "href=\"http", "src=\"file", "@import", "url("] {
         assert!(!lower.contains(needle), "external reference {needle}");
     }
     let images = script_json(&html, "viewer-images");
-    let frame = images["frames/ob-000001.jpg"].as_str().expect("frame embedded");
-    assert!(frame.starts_with("data:image/jpeg;base64,/9j/"), "{}", &frame[..40]);
+    let frame = images["frames/ob-000001.jpg"]
+        .as_str()
+        .expect("frame embedded");
+    assert!(
+        frame.starts_with("data:image/jpeg;base64,/9j/"),
+        "{}",
+        &frame[..40]
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
 fn truncated_last_line_is_skipped_with_a_note() {
     let dir = temp_dir("viewer-truncated");
-    write_run(&dir, &RunOptions { decisions: 4, truncated_tail: true, dashboards: true });
+    write_run(
+        &dir,
+        &RunOptions {
+            decisions: 4,
+            truncated_tail: true,
+            dashboards: true,
+        },
+    );
     let html = std::fs::read_to_string(write_episode_viewer(&dir).expect("viewer")).expect("read");
     let data = script_json(&html, "viewer-data");
     assert_eq!(data["steps"].as_array().map(Vec::len), Some(4));
     let notes = data["notes"].as_array().expect("notes");
-    assert!(notes.iter().any(|n| n.as_str().is_some_and(|s| s.contains("line 5") && s.contains("truncated"))), "{notes:?}");
+    assert!(
+        notes.iter().any(|n| n
+            .as_str()
+            .is_some_and(|s| s.contains("line 5") && s.contains("truncated"))),
+        "{notes:?}"
+    );
     // Dashboards are found by decision number and embedded.
-    assert_eq!(data["steps"][2]["dashboard_key"], Value::String("dashboard/step-0002.png".into()));
+    assert_eq!(
+        data["steps"][2]["dashboard_key"],
+        Value::String("dashboard/step-0002.png".into())
+    );
     let images = script_json(&html, "viewer-images");
-    assert!(images["dashboard/step-0002.png"].as_str().is_some_and(|s| s.starts_with("data:image/jpeg;base64,")));
+    assert!(
+        images["dashboard/step-0002.png"]
+            .as_str()
+            .is_some_and(|s| s.starts_with("data:image/jpeg;base64,"))
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
 fn frames_outside_the_run_folder_are_not_embedded() {
     let dir = temp_dir("viewer-traversal");
-    write_run(&dir, &RunOptions { decisions: 2, truncated_tail: false, dashboards: false });
-    let secret = dir.parent().expect("parent").join(format!("secret-{}.jpg", std::process::id()));
+    write_run(
+        &dir,
+        &RunOptions {
+            decisions: 2,
+            truncated_tail: false,
+            dashboards: false,
+        },
+    );
+    let secret = dir
+        .parent()
+        .expect("parent")
+        .join(format!("secret-{}.jpg", std::process::id()));
     report_support::run_fixture::write_frame(&secret, 9);
     let log = std::fs::read_to_string(dir.join("events.jsonl")).expect("log");
     let name = secret.file_name().and_then(|n| n.to_str()).expect("name");

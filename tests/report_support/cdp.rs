@@ -27,7 +27,9 @@ pub struct Browser {
 
 /// The browser binary: `$HARNESSVLN_CHROMIUM` or Debian's `/usr/bin/chromium`.
 pub fn chromium_path() -> PathBuf {
-    std::env::var_os("HARNESSVLN_CHROMIUM").map(PathBuf::from).unwrap_or_else(|| PathBuf::from(DEFAULT_CHROMIUM))
+    std::env::var_os("HARNESSVLN_CHROMIUM")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(DEFAULT_CHROMIUM))
 }
 
 impl Browser {
@@ -85,15 +87,34 @@ impl Browser {
                 Err(_) => {
                     let _ = child.kill();
                     let _ = child.wait();
-                    return Err(format!("Chromium printed no DevTools URL; stderr:\n{}", seen.join("\n")));
+                    return Err(format!(
+                        "Chromium printed no DevTools URL; stderr:\n{}",
+                        seen.join("\n")
+                    ));
                 }
             }
         };
-        let hostport = url.trim_start_matches("ws://").split('/').next().unwrap_or_default().to_string();
-        let stream = TcpStream::connect(&hostport).map_err(|e| format!("connect {hostport}: {e}"))?;
-        let (ws, _) = tungstenite::client(url.as_str(), stream).map_err(|e| format!("websocket handshake: {e}"))?;
-        ws.get_ref().set_read_timeout(Some(Duration::from_millis(500))).map_err(|e| e.to_string())?;
-        let mut b = Browser { child, ws, next_id: 0, session: String::new(), profile: profile.to_path_buf(), events: Vec::new() };
+        let hostport = url
+            .trim_start_matches("ws://")
+            .split('/')
+            .next()
+            .unwrap_or_default()
+            .to_string();
+        let stream =
+            TcpStream::connect(&hostport).map_err(|e| format!("connect {hostport}: {e}"))?;
+        let (ws, _) = tungstenite::client(url.as_str(), stream)
+            .map_err(|e| format!("websocket handshake: {e}"))?;
+        ws.get_ref()
+            .set_read_timeout(Some(Duration::from_millis(500)))
+            .map_err(|e| e.to_string())?;
+        let mut b = Browser {
+            child,
+            ws,
+            next_id: 0,
+            session: String::new(),
+            profile: profile.to_path_buf(),
+            events: Vec::new(),
+        };
         let targets = b.call_browser("Target.getTargets", json!({}))?;
         let page = targets["targetInfos"]
             .as_array()
@@ -101,8 +122,14 @@ impl Browser {
             .and_then(|t| t["targetId"].as_str())
             .map(str::to_string)
             .ok_or_else(|| format!("no page target: {targets}"))?;
-        let attached = b.call_browser("Target.attachToTarget", json!({"targetId": page, "flatten": true}))?;
-        b.session = attached["sessionId"].as_str().ok_or("no sessionId")?.to_string();
+        let attached = b.call_browser(
+            "Target.attachToTarget",
+            json!({"targetId": page, "flatten": true}),
+        )?;
+        b.session = attached["sessionId"]
+            .as_str()
+            .ok_or("no sessionId")?
+            .to_string();
         b.call("Page.enable", json!({}))?;
         b.call("Runtime.enable", json!({}))?;
         Ok(b)
@@ -118,27 +145,38 @@ impl Browser {
         self.send(method, params, Some(s))
     }
 
-    fn send(&mut self, method: &str, params: Value, session: Option<String>) -> Result<Value, String> {
+    fn send(
+        &mut self,
+        method: &str,
+        params: Value,
+        session: Option<String>,
+    ) -> Result<Value, String> {
         self.next_id += 1;
         let id = self.next_id;
         let mut msg = json!({"id": id, "method": method, "params": params});
         if let Some(s) = session {
             msg["sessionId"] = Value::String(s);
         }
-        self.ws.send(Message::text(msg.to_string())).map_err(|e| format!("{method}: send: {e}"))?;
+        self.ws
+            .send(Message::text(msg.to_string()))
+            .map_err(|e| format!("{method}: send: {e}"))?;
         let deadline = Instant::now() + TIMEOUT;
         while Instant::now() < deadline {
             let m = match self.ws.read() {
                 Ok(m) => m,
                 Err(tungstenite::Error::Io(e))
-                    if matches!(e.kind(), std::io::ErrorKind::WouldBlock | std::io::ErrorKind::TimedOut) =>
+                    if matches!(
+                        e.kind(),
+                        std::io::ErrorKind::WouldBlock | std::io::ErrorKind::TimedOut
+                    ) =>
                 {
                     continue;
                 }
                 Err(e) => return Err(format!("{method}: read: {e}")),
             };
             let Message::Text(text) = m else { continue };
-            let v: Value = serde_json::from_str(text.as_str()).map_err(|e| format!("{method}: bad CDP JSON: {e}"))?;
+            let v: Value = serde_json::from_str(text.as_str())
+                .map_err(|e| format!("{method}: bad CDP JSON: {e}"))?;
             if v["id"].as_u64() == Some(id) {
                 if let Some(err) = v.get("error") {
                     return Err(format!("{method}: {err}"));
@@ -154,7 +192,10 @@ impl Browser {
 
     /// Evaluate an expression in the page and return its JSON value.
     pub fn eval(&mut self, expr: &str) -> Result<Value, String> {
-        let r = self.call("Runtime.evaluate", json!({"expression": expr, "returnByValue": true, "awaitPromise": true}))?;
+        let r = self.call(
+            "Runtime.evaluate",
+            json!({"expression": expr, "returnByValue": true, "awaitPromise": true}),
+        )?;
         if let Some(ex) = r.get("exceptionDetails") {
             return Err(format!("exception in {expr:?}: {ex}"));
         }
@@ -187,7 +228,9 @@ impl Browser {
         use base64::Engine;
         let r = self.call("Page.captureScreenshot", json!({"format": "png"}))?;
         let data = r["data"].as_str().ok_or("no screenshot data")?;
-        base64::engine::general_purpose::STANDARD.decode(data).map_err(|e| e.to_string())
+        base64::engine::general_purpose::STANDARD
+            .decode(data)
+            .map_err(|e| e.to_string())
     }
 }
 

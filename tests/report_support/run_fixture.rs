@@ -13,20 +13,31 @@ pub const EVIL_SCENARIO: &str = "scenarios/smoke/</script><script>alert(3)</scri
 
 /// A fresh empty directory under the system temp dir, unique per test.
 pub fn temp_dir(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("harnessvln-{tag}-{}-{}", std::process::id(), nanos()));
+    let d = std::env::temp_dir().join(format!(
+        "harnessvln-{tag}-{}-{}",
+        std::process::id(),
+        nanos()
+    ));
     std::fs::create_dir_all(&d).expect("create temp dir");
     d
 }
 
 fn nanos() -> u128 {
-    std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map(|d| d.as_nanos()).unwrap_or(0)
+    std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map(|d| d.as_nanos())
+        .unwrap_or(0)
 }
 
 /// A 64x48 frame whose colour encodes the decision, so frames differ per step.
 pub fn write_frame(path: &Path, decision: u32) {
     let img = RgbImage::from_fn(64, 48, |u, v| {
         let k = (decision * 40 % 256) as u8;
-        if v > 24 { Rgb([k, 90, 60]) } else { Rgb([200, k, (u * 3) as u8]) }
+        if v > 24 {
+            Rgb([k, 90, 60])
+        } else {
+            Rgb([200, k, (u * 3) as u8])
+        }
     });
     img.save(path).expect("write JPEG frame");
 }
@@ -70,9 +81,18 @@ pub fn write_run(dir: &Path, opts: &RunOptions) {
     std::fs::create_dir_all(dir.join("frames")).expect("frames dir");
     let mut log = std::fs::File::create(dir.join("events.jsonl")).expect("events.jsonl");
     for d in 0..opts.decisions {
-        let reply = if d == 1 { EVIL_REPLY.to_string() } else { format!("{{\"tool\":\"navigate_to\",\"step\":{d}}}") };
+        let reply = if d == 1 {
+            EVIL_REPLY.to_string()
+        } else {
+            format!("{{\"tool\":\"navigate_to\",\"step\":{d}}}")
+        };
         let ev = event(d, &reply);
-        writeln!(log, "{}", serde_json::to_string(&ev).expect("serialise event")).expect("write event");
+        writeln!(
+            log,
+            "{}",
+            serde_json::to_string(&ev).expect("serialise event")
+        )
+        .expect("write event");
         write_frame(&dir.join(format!("frames/ob-{:06}.jpg", d + 1)), d);
     }
     if opts.truncated_tail {
@@ -83,7 +103,8 @@ pub fn write_run(dir: &Path, opts: &RunOptions) {
         std::fs::create_dir_all(dir.join("dashboard")).expect("dashboard dir");
         for d in 0..opts.decisions {
             let img = RgbImage::from_pixel(120, 70, Rgb([(d * 50 % 256) as u8, 200, 40]));
-            img.save(dir.join(format!("dashboard/step-{d:04}.png"))).expect("dashboard png");
+            img.save(dir.join(format!("dashboard/step-{d:04}.png")))
+                .expect("dashboard png");
         }
     }
     let run = json!({
@@ -99,7 +120,9 @@ pub fn write_run(dir: &Path, opts: &RunOptions) {
 }
 
 pub fn metrics(id: &str, kind: &str, success: bool, steps: u32) -> Value {
-    let traj: Vec<Value> = (0..=steps).map(|k| json!([1.0 + 0.05 * f64::from(k), 1.0, 0.0])).collect();
+    let traj: Vec<Value> = (0..=steps)
+        .map(|k| json!([1.0 + 0.05 * f64::from(k), 1.0, 0.0]))
+        .collect();
     let end = 1.0 + 0.05 * f64::from(steps);
     json!({
         "episode_id": id, "task_kind": kind, "success": success, "oracle_success": true,
