@@ -143,3 +143,43 @@ fn dashboard_frames_become_a_gif() {
     assert!(write_gif(&[dir.join("missing.png")], &out).is_err());
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn long_texts_are_wrapped_and_clipped_inside_their_panels() {
+    let mut input = dashboard_input();
+    input.task.kind = "instruction".into();
+    input.task.text = "Walk out of the bedroom, turn left and go down the hallway past the bathroom. \
+        Enter the kitchen, pass the island on its right side and stop in front of the fridge next to \
+        the glass door. "
+        .repeat(6);
+    input.harness.decision =
+        "the planner re-proposed navigate_to after a rejected stop; ".repeat(12);
+    input.todos = (1..=12)
+        .map(|k| TodoView {
+            id: format!("todo-{k}"),
+            text: format!("subgoal number {k} with a fairly long description of where to go next"),
+            status: ["completed", "active", "pending", "failed"][k % 4].into(),
+            evidence_ids: vec![format!("ob-{k:06}"), format!("ev-{k:06}")],
+        })
+        .collect();
+    let img = render_dashboard(&input);
+    let out = std::env::temp_dir().join("harnessvln-dashboard-long.png");
+    img.save(&out).expect("save");
+    // The gaps between panels stay background: nothing spilled out of a panel.
+    let bg = *img.get_pixel(2, 450);
+    for y in 0..DASHBOARD_HEIGHT {
+        assert_eq!(*img.get_pixel(2, y), bg, "left margin drawn over at y={y}");
+        assert_eq!(
+            *img.get_pixel(DASHBOARD_WIDTH - 3, y),
+            bg,
+            "right margin drawn over at y={y}"
+        );
+    }
+    for x in 0..DASHBOARD_WIDTH {
+        assert_eq!(
+            *img.get_pixel(x, DASHBOARD_HEIGHT - 3),
+            bg,
+            "bottom margin drawn over at x={x}"
+        );
+    }
+}

@@ -6,7 +6,7 @@ use image::RgbImage;
 
 use super::layout::{self, Layout};
 use super::{map_panel, panels};
-use crate::state::Pose2;
+use crate::state::{Frame, Pose2};
 
 /// Everything one dashboard frame shows. Plain data so that the loop, a replay or a
 /// test can fill it without the engine's live objects.
@@ -41,6 +41,19 @@ pub struct RgbView {
     pub rgb: Vec<u8>,
     pub box_px: Option<[f64; 4]>,
     pub box_label: String,
+}
+
+impl RgbView {
+    /// The RGB of an observation frame, with the grounding box of this step in pixels.
+    pub fn from_frame(frame: &Frame, box_px: Option<[f64; 4]>, box_label: &str) -> Self {
+        Self {
+            width: frame.width,
+            height: frame.height,
+            rgb: frame.rgb.clone(),
+            box_px,
+            box_label: box_label.to_string(),
+        }
+    }
 }
 
 /// Occupancy grid: row-major, row = y index, cell (i, j) covers

@@ -61,7 +61,7 @@ impl Layout {
         // The RGB panel keeps the camera's 4:3 aspect across its column.
         let rgb_h = (col_w[0] - 2 * PAD) * 3 / 4 + TITLE_H + PAD + PAD / 2;
         let map_h = col_w[1] - 2 * PAD + TITLE_H + PAD + PAD / 2;
-        let harness_h = 430;
+        let harness_h = 380;
         Layout {
             status: Rect {
                 x: GAP,

@@ -273,9 +273,18 @@ pub fn todos(img: &mut RgbImage, r: Rect, todos: &[TodoView]) {
     }
     let chip_w = 11 * body.char_w();
     for (i, t) in todos.iter().enumerate() {
-        if c.remaining() < 3 * body.line_h() {
+        // Keep a line for the "N more" note unless this is the last item.
+        let needed = if i + 1 == todos.len() { 2 } else { 4 } * body.line_h();
+        if c.remaining() < needed {
             let more = format!("... {} more", todos.len() - i);
-            c.line(img, &more, &Style::body(MUTED));
+            draw_line(
+                img,
+                c.x,
+                c.y,
+                &more,
+                &Style::body(MUTED),
+                chars_fitting(&body, c.width),
+            );
             break;
         }
         let color = status_color(&t.status);
