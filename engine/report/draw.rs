@@ -12,9 +12,16 @@ pub fn fill_rect(img: &mut RgbImage, x: i64, y: i64, w: i64, h: i64, c: Color) {
     let y0 = y.clamp(0, ih);
     let x1 = x.saturating_add(w).clamp(0, iw);
     let y1 = y.saturating_add(h).clamp(0, ih);
+    if x0 >= x1 {
+        return;
+    }
+    // Row slices instead of put_pixel: panels fill most of the canvas every frame.
+    let stride = iw as usize * 3;
+    let buf: &mut [u8] = img;
     for yy in y0..y1 {
-        for xx in x0..x1 {
-            img.put_pixel(xx as u32, yy as u32, c);
+        let row = &mut buf[yy as usize * stride..(yy as usize + 1) * stride];
+        for px in row[x0 as usize * 3..x1 as usize * 3].chunks_exact_mut(3) {
+            px.copy_from_slice(&c.0);
         }
     }
 }
@@ -214,6 +221,61 @@ pub fn fill_triangle(img: &mut RgbImage, v: [[f64; 2]; 3], c: Color) {
     }
 }
 
+/// Copy `src` onto `dst` with its top-left at (x, y), clipped. Row copies: the
+/// generic `imageops::overlay` is monomorphised into this crate and far slower in
+/// unoptimised builds.
+pub fn blit(dst: &mut RgbImage, src: &RgbImage, x: i64, y: i64) {
+    let (dw, dh) = (i64::from(dst.width()), i64::from(dst.height()));
+    let (sw, sh) = (i64::from(src.width()), i64::from(src.height()));
+    let x0 = x.clamp(0, dw);
+    let x1 = x.saturating_add(sw).clamp(0, dw);
+    if x0 >= x1 {
+        return;
+    }
+    let (dstride, sstride) = (dw as usize * 3, sw as usize * 3);
+    let sx0 = (x0 - x) as usize * 3;
+    let n = (x1 - x0) as usize * 3;
+    let sbuf: &[u8] = src;
+    let dbuf: &mut [u8] = dst;
+    for yy in y.clamp(0, dh)..y.saturating_add(sh).clamp(0, dh) {
+        let sy = (yy - y) as usize;
+        let d = yy as usize * dstride + x0 as usize * 3;
+        let s = sy * sstride + sx0;
+        dbuf[d..d + n].copy_from_slice(&sbuf[s..s + n]);
+    }
+}
+
+/// Bilinear resample of an RGB buffer (row-major, `w x h x 3`, length checked by the
+/// caller) to `dw x dh`.
+pub fn resize_bilinear(rgb: &[u8], w: u32, h: u32, dw: u32, dh: u32) -> RgbImage {
+    let mut out = RgbImage::new(dw.max(1), dh.max(1));
+    if w == 0 || h == 0 || rgb.len() < w as usize * h as usize * 3 {
+        return out;
+    }
+    let (w, h) = (w as usize, h as usize);
+    let sx = w as f64 / f64::from(dw.max(1));
+    let sy = h as f64 / f64::from(dh.max(1));
+    let ow = out.width() as usize;
+    let buf: &mut [u8] = &mut out;
+    for (oy, row) in buf.chunks_exact_mut(ow * 3).enumerate() {
+        let fy = ((oy as f64 + 0.5) * sy - 0.5).clamp(0.0, (h - 1) as f64);
+        let (y0, ty) = (fy.floor() as usize, fy - fy.floor());
+        let y1 = (y0 + 1).min(h - 1);
+        for (ox, px) in row.chunks_exact_mut(3).enumerate() {
+            let fx = ((ox as f64 + 0.5) * sx - 0.5).clamp(0.0, (w - 1) as f64);
+            let (x0, tx) = (fx.floor() as usize, fx - fx.floor());
+            let x1 = (x0 + 1).min(w - 1);
+            for k in 0..3 {
+                let at = |x: usize, y: usize| f64::from(rgb[(y * w + x) * 3 + k]);
+                let top = at(x0, y0) * (1.0 - tx) + at(x1, y0) * tx;
+                let bot = at(x0, y1) * (1.0 - tx) + at(x1, y1) * tx;
+                px[k] = (top * (1.0 - ty) + bot * ty).round() as u8;
+            }
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -232,6 +294,19 @@ mod tests {
         );
         fill_rect(&mut img, i64::MIN, i64::MIN, i64::MAX, i64::MAX, white);
         assert_eq!(*img.get_pixel(19, 19), white);
+    }
+
+    #[test]
+    fn blit_clips_and_resize_keeps_flat_colour() {
+        let src = resize_bilinear(&[10, 20, 30].repeat(16), 4, 4, 7, 3);
+        assert_eq!(src.dimensions(), (7, 3));
+        assert!(src.pixels().all(|p| p.0 == [10, 20, 30]));
+        let mut dst = RgbImage::new(5, 5);
+        blit(&mut dst, &src, 3, -1);
+        assert_eq!(dst.get_pixel(4, 0).0, [10, 20, 30]);
+        assert_eq!(dst.get_pixel(2, 0).0, [0, 0, 0]);
+        assert_eq!(dst.get_pixel(4, 2).0, [0, 0, 0]);
+        blit(&mut dst, &src, -100, 100);
     }
 
     #[test]

@@ -4,7 +4,7 @@
 use image::{Rgb, RgbImage};
 
 use super::dashboard::{CELL_FREE, CELL_OCCUPIED, MapGrid, NavMapView};
-use super::draw::{Color, fill_circle, fill_rect, fill_triangle, line, put, ring, stroke_rect};
+use super::draw::{Color, blit, fill_circle, fill_rect, fill_triangle, line, ring, stroke_rect};
 use super::layout::{INK, MUTED, Rect, frame};
 use super::text::{Style, draw_line};
 
@@ -132,15 +132,21 @@ pub fn map(img: &mut RgbImage, r: Rect, m: &NavMapView) {
         (body.w as f64 - span[0] * scale) / 2.0,
         (body.h as f64 - span[1] * scale) / 2.0,
     ];
+    // Draw into an image of the body's size, so overlays are clipped to the panel.
+    let local = Rect {
+        x: 0,
+        y: 0,
+        w: body.w,
+        h: body.h,
+    };
     let view = View {
         min: lo,
         scale,
-        body,
+        body: local,
         offset,
     };
-    let mut sub = img.clone();
+    let mut sub = RgbImage::from_pixel(body.w.max(1) as u32, body.h.max(1) as u32, UNKNOWN);
     draw_grid(&mut sub, &view, &m.grid);
-    // Draw overlays into the clipped body only: copy the body back afterwards.
     for w in m.trajectory.windows(2) {
         line(
             &mut sub,
@@ -170,18 +176,13 @@ pub fn map(img: &mut RgbImage, r: Rect, m: &NavMapView) {
         ring(&mut sub, p[0], p[1], 6.0, 2.0, PAST_TARGET);
     }
     if let Some(t) = m.current_target {
-        let p = view.px(t);
-        target_marker(&mut sub, p);
+        target_marker(&mut sub, view.px(t));
     }
     if let Some(a) = m.agent {
         agent_arrow(&mut sub, view.px(a.xy()), a.yaw_rad);
     }
     scale_bar(&mut sub, &view);
-    for y in body.y.max(0)..(body.y + body.h).min(i64::from(img.height())) {
-        for x in body.x.max(0)..(body.x + body.w).min(i64::from(img.width())) {
-            img.put_pixel(x as u32, y as u32, *sub.get_pixel(x as u32, y as u32));
-        }
-    }
+    blit(img, &sub, body.x, body.y);
     stroke_rect(img, body.x, body.y, body.w, body.h, 1, MUTED);
 }
 
@@ -189,21 +190,31 @@ fn draw_grid(img: &mut RgbImage, v: &View, g: &MapGrid) {
     if !grid_valid(g) {
         return;
     }
-    for y in v.body.y..v.body.y + v.body.h {
-        for x in v.body.x..v.body.x + v.body.w {
-            let w = v.world(x as f64 + 0.5, y as f64 + 0.5);
-            let i = ((w[0] - g.origin[0]) / g.cell_m).floor();
-            let j = ((w[1] - g.origin[1]) / g.cell_m).floor();
-            if i < 0.0 || j < 0.0 || i >= f64::from(g.width) || j >= f64::from(g.height) {
-                continue;
-            }
-            let idx = j as usize * g.width as usize + i as usize;
-            let c = match g.cells.get(idx).copied() {
-                Some(CELL_FREE) => FREE,
-                Some(CELL_OCCUPIED) => OCCUPIED,
+    // The grid is axis-aligned with the view, so the cell column depends only on the
+    // pixel column and the cell row only on the pixel row.
+    let cell_of = |w: f64, o: f64, n: u32| {
+        let k = ((w - o) / g.cell_m).floor();
+        (k >= 0.0 && k < f64::from(n)).then_some(k as usize)
+    };
+    let (iw, ih) = (img.width() as usize, img.height() as usize);
+    let cols: Vec<Option<usize>> = (0..iw)
+        .map(|x| cell_of(v.world(x as f64 + 0.5, 0.0)[0], g.origin[0], g.width))
+        .collect();
+    let gw = g.width as usize;
+    let buf: &mut [u8] = img;
+    for y in 0..ih {
+        let Some(j) = cell_of(v.world(0.0, y as f64 + 0.5)[1], g.origin[1], g.height) else {
+            continue;
+        };
+        let row = &g.cells[j * gw..(j + 1) * gw];
+        for (x, col) in cols.iter().enumerate() {
+            let Some(i) = col else { continue };
+            let c = match row[*i] {
+                CELL_FREE => FREE,
+                CELL_OCCUPIED => OCCUPIED,
                 _ => continue,
             };
-            put(img, x, y, c);
+            buf[(y * iw + x) * 3..(y * iw + x) * 3 + 3].copy_from_slice(&c.0);
         }
     }
 }

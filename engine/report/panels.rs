@@ -1,9 +1,9 @@
 //! Dashboard panels 1, 2, 5, 6 and 7 (the map and its key are in `map_panel`).
 
-use image::{Rgb, RgbImage, imageops};
+use image::{Rgb, RgbImage};
 
 use super::dashboard::{CheckResult, HarnessView, RgbView, RunStatus, TaskView, TodoView};
-use super::draw::{Color, fill_rect, stroke_rect};
+use super::draw::{Color, blit, fill_rect, resize_bilinear, stroke_rect};
 use super::layout::{self, ACCENT, BORDER, INK, MUTED, PAD, Rect, frame};
 use super::text::{Style, TextCursor, chars_fitting, draw_line};
 
@@ -102,11 +102,10 @@ pub fn rgb(img: &mut RgbImage, r: Rect, v: &RgbView) {
             v.height
         ))
     } else {
-        RgbImage::from_raw(v.width, v.height, v.rgb.clone())
-            .ok_or_else(|| "invalid frame".to_string())
+        Ok(())
     };
-    let frame_img = match src {
-        Ok(f) => f,
+    match src {
+        Ok(()) => {}
         Err(msg) => {
             fill_rect(img, b.x, b.y, b.w, b.h, Rgb([40, 40, 44]));
             draw_line(
@@ -119,16 +118,16 @@ pub fn rgb(img: &mut RgbImage, r: Rect, v: &RgbView) {
             );
             return;
         }
-    };
+    }
     // Fit inside the body keeping the aspect ratio.
     let scale = (b.w as f64 / f64::from(v.width)).min(b.h as f64 / f64::from(v.height));
     let dw = ((f64::from(v.width) * scale).round() as u32).max(1);
     let dh = ((f64::from(v.height) * scale).round() as u32).max(1);
-    let scaled = imageops::resize(&frame_img, dw, dh, imageops::FilterType::Triangle);
+    let scaled = resize_bilinear(&v.rgb, v.width, v.height, dw, dh);
     let ox = b.x + (b.w - i64::from(dw)) / 2;
     let oy = b.y + (b.h - i64::from(dh)) / 2;
     fill_rect(img, b.x, b.y, b.w, b.h, Rgb([20, 20, 22]));
-    imageops::overlay(img, &scaled, ox, oy);
+    blit(img, &scaled, ox, oy);
     if let Some([x1, y1, x2, y2]) = v.box_px
         && [x1, y1, x2, y2].iter().all(|c| c.is_finite())
     {
