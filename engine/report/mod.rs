@@ -6,6 +6,7 @@ mod draw;
 mod error;
 mod eval_report;
 mod eval_stats;
+mod files;
 mod gif;
 mod html;
 mod layout;
@@ -22,6 +23,7 @@ pub use dashboard::{
 };
 pub use error::ReportError;
 pub use eval_report::write_eval_report;
+pub use files::{dashboard_frames, dashboard_path, save_dashboard, write_report};
 pub use gif::{GIF_MAX_WIDTH, write_gif};
 pub use html::{escape as escape_html, json_for_script};
 pub use layout::{HEIGHT as DASHBOARD_HEIGHT, WIDTH as DASHBOARD_WIDTH};
