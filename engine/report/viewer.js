@@ -81,11 +81,13 @@
   stepNum.id = "step-num";
   var terminal = add(label, el("span", "terminal"));
 
+  // The dashboard, when recorded, gets the full width: its panel text is small.
+  var dashCard = section(app, "Dashboard", "dashboard-card");
+  dashCard.className = "card wide";
   var main = add(app, el("div", "main"));
   var left = add(main, el("div", "left"));
   var right = add(main, el("div", "right"));
 
-  var dashCard = section(left, "Dashboard", "dashboard-card");
   var dashImg = add(dashCard, el("img", "dashboard"));
   dashImg.id = "dashboard";
   dashImg.alt = "dashboard frame";
