@@ -11,11 +11,14 @@ use super::ReportError;
 /// The decisions of `events.jsonl`, plus a note for each line that could not be parsed.
 /// An unparsable last line is what a crash mid-write leaves behind; it is skipped.
 pub fn read_events(path: &Path) -> Result<(Vec<Value>, Vec<String>), ReportError> {
-    let text = std::fs::read_to_string(path).map_err(|source| ReportError::Read {
+    // Lossy: a crash mid-write can cut a multi-byte character, which must cost only
+    // the last line, not the whole log.
+    let bytes = std::fs::read(path).map_err(|source| ReportError::Read {
         what: "event log",
         path: path.to_path_buf(),
         source,
     })?;
+    let text = String::from_utf8_lossy(&bytes);
     let lines: Vec<&str> = text.lines().collect();
     let last_nonempty = lines.iter().rposition(|l| !l.trim().is_empty());
     let mut events = Vec::new();
@@ -73,6 +76,25 @@ pub fn resolve_inside(run_dir: &Path, rel: &str) -> Option<PathBuf> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_line_cut_inside_a_multibyte_character_costs_only_that_line() {
+        let dir = std::env::temp_dir().join(format!("harnessvln-utf8-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("events.jsonl");
+        let mut bytes = b"{\"decision\": 0, \"planner\": {\"reply\": \"caf\xc3\xa9\"}}\n".to_vec();
+        bytes.extend_from_slice(b"{\"decision\": 1, \"planner\": {\"reply\": \"caf\xc3");
+        std::fs::write(&path, bytes).unwrap();
+        let (events, notes) = read_events(&path).unwrap();
+        assert_eq!(events.len(), 1);
+        assert_eq!(events[0]["planner"]["reply"], "caf\u{e9}");
+        assert_eq!(notes.len(), 1);
+        assert!(
+            notes[0].contains("line 2") && notes[0].contains("truncated"),
+            "{notes:?}"
+        );
+        let _ = std::fs::remove_dir_all(&dir);
+    }
 
     #[test]
     fn paths_outside_the_run_are_refused() {
