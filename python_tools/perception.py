@@ -66,13 +66,19 @@ def _score_for_area(area_px, frame_px):
 
 
 def _components(mask, min_area):
-    """[(box [x1,y1,x2,y2) exclusive end, area)] of the 8-connected components of mask."""
-    n, _, stats, _ = cv2.connectedComponentsWithStats(mask.astype(np.uint8), connectivity=8)
+    """[(box [x1,y1,x2,y2) exclusive end, area, anchor [u, v])] of the 8-connected
+    components of mask. The anchor is the component's most interior pixel, so a depth patch
+    there reads the object and not what shows through it (a box centre can fall between a
+    teddy's arms or a chair's legs), as a segmentation mask would give."""
+    n, lab, stats, _ = cv2.connectedComponentsWithStats(mask.astype(np.uint8), connectivity=8)
     out = []
     for i in range(1, n):
         x, y, w, h, area = (int(v) for v in stats[i])
         if area >= min_area:
-            out.append(([x, y, x + w, y + h], area))
+            comp = (lab[y : y + h, x : x + w] == i).astype(np.uint8)
+            dist = cv2.distanceTransform(np.pad(comp, 1), cv2.DIST_L2, 5)[1:-1, 1:-1]
+            v, u = np.unravel_index(int(np.argmax(dist)), dist.shape)
+            out.append(([x, y, x + w, y + h], area, [x + int(u), y + int(v)]))
     return out
 
 
@@ -130,9 +136,9 @@ class Detector:
     def _boxes(self, seg, body, query, score=None):
         frame_px = seg.size
         out = []
-        for box, area in _components(seg == body, self.min_area_px):
+        for box, area, anchor in _components(seg == body, self.min_area_px):
             s = _score_for_area(area, frame_px) if score is None else score
-            out.append({"category": query, "score": s, "box": box, "area_px": area})
+            out.append({"category": query, "score": s, "box": box, "area_px": area, "anchor": anchor})
         return out
 
     def _jitter(self, score, lo=0.05, hi=0.99):
@@ -175,7 +181,8 @@ class Detector:
         area = int(structure[box[1] : box[3], box[0] : box[2]].sum())
         if area < self.min_area_px:
             return None
-        return {"category": query, "score": self._jitter(0.4), "box": box, "area_px": area}
+        anchor = [(box[0] + box[2]) // 2, (box[1] + box[3]) // 2]
+        return {"category": query, "score": self._jitter(0.4), "box": box, "area_px": area, "anchor": anchor}
 
     def _far_false_positive(self, seg, depth, targets, query):
         """One confident box on the farthest surface in view, never on the target.
@@ -205,7 +212,7 @@ class Detector:
         half = int(np.clip(int(dist[v, u]) - 1, *PATCH_HALF_PX))
         box = _patch_box(int(u), int(v), half, w, h)
         area = int(comp[box[1] : box[3], box[0] : box[2]].sum())
-        return {"category": query, "score": 0.9, "box": box, "area_px": area}
+        return {"category": query, "score": 0.9, "box": box, "area_px": area, "anchor": [int(u), int(v)]}
 
 
 def depth_stats(depth, width, height, u, v, k=5, noise_m=0.0, seed=0, depth_min=DEPTH_RANGE_M[0], depth_max=DEPTH_RANGE_M[1]):

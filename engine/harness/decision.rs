@@ -211,6 +211,8 @@ impl Harness {
     }
 
     fn reject(&mut self, tool: &str, args: Value, rejection: Rejection) -> Checked {
+        self.record.tool = Some(tool.to_string());
+        self.record.args = Some(args.clone());
         self.record.validation = Some(json!({"accepted": false, "reason": rejection.code, "detail": rejection.detail}));
         let fb = Feedback::rejected(tool, &rejection.code, rejection.detail.clone());
         self.record_failure(FailureKind::ProposalRejected, fb.to_json(), None, &format!("{}: {}", rejection.code, rejection.detail));

@@ -332,8 +332,12 @@ fn drive_loop(
             }
         }
     }
-    // A planner that never spends steps (e.g. only retrieves) would loop forever.
+    // A planner that never spends steps (only rejected proposals, only retrievals) would
+    // loop forever: after this many idle decisions the episode ends as stuck.
+    const MAX_IDLE_DECISIONS: u32 = 30;
     let max_decisions = handle.harness.borrow().max_steps.saturating_mul(2).max(50);
+    let mut idle = 0u32;
+    let mut last_steps = 0u32;
     while handle.harness.borrow().terminal.is_none() {
         if opts.watch {
             let (reloaded, errors) = handle.planner.borrow_mut().scripts.reload_changed(engine);
@@ -367,8 +371,10 @@ fn drive_loop(
                 progress.note(&format!("dashboard frame not written: {e}"));
             }
         }
-        if h.decision >= max_decisions && h.terminal.is_none() {
-            h.terminal = Some(Terminal { stopped: false, reason: "decision_limit".into() });
+        idle = if h.steps == last_steps { idle + 1 } else { 0 };
+        last_steps = h.steps;
+        if (h.decision >= max_decisions || idle >= MAX_IDLE_DECISIONS) && h.terminal.is_none() {
+            h.terminal = Some(Terminal { stopped: false, reason: "no_progress".into() });
         }
     }
 }

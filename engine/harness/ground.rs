@@ -76,7 +76,10 @@ impl Harness {
         };
         let frame = self.frame(&obs_id).expect("frame was just read");
         let meta = self.observations.get(&obs_id).cloned().expect("observation exists");
-        let anchor_px = anchor(det.bbox_px, frame.width, frame.height);
+        let anchor_px = match det.anchor {
+            Some([u, v]) => [(u.max(0.0) as u32).min(frame.width - 1), (v.max(0.0) as u32).min(frame.height - 1)],
+            None => anchor(det.bbox_px, frame.width, frame.height),
+        };
         let mut timers = self.world.timers;
         let stats = self.detector.depth_stats(&frame, anchor_px[0], anchor_px[1], self.cfg.stop.depth_patch_px, 0.0, self.seed, &mut timers);
         self.world.timers = timers;

@@ -81,13 +81,14 @@ impl Harness {
         let Some(frame) = self.frame(&g.observation_id) else {
             return Ok((false, "grounded frame no longer in memory".into(), None));
         };
-        let box_px = match args.get("bbox_2d").and_then(|b| serde_json::from_value::<[f64; 4]>(b.clone()).ok()) {
-            Some(b) if b.iter().all(|v| (0.0..=1000.0).contains(v)) && b[2] > b[0] && b[3] > b[1] => {
-                to_pixels(b, frame.width, frame.height)
+        // The planner's box (0..1000) is measured at its centre; the harness's own grounding
+        // at the detector's mask anchor.
+        let [u, v] = match args.get("bbox_2d").and_then(|b| serde_json::from_value::<[f64; 4]>(b.clone()).ok()) {
+            Some(b) if b.iter().all(|v| (0.0..=1000.0).contains(v)) && b[2] > b[0] && b[3] > b[1] && b != g.bbox_2d => {
+                anchor(to_pixels(b, frame.width, frame.height), frame.width, frame.height)
             }
-            _ => g.box_px,
+            _ => g.anchor_px,
         };
-        let [u, v] = anchor(box_px, frame.width, frame.height);
         let depth_faults = self.faults.take("query_depth", u32::MAX, self.steps);
         if depth_faults.iter().any(|f| f.inject == "depth_unavailable") {
             self.record.events.push(json!({"kind": "fault", "detail": "depth unavailable (injected)"}));

@@ -17,6 +17,9 @@ pub struct Detection {
     #[serde(rename = "box")]
     pub bbox_px: [f64; 4],
     pub area_px: u64,
+    /// A pixel on the object itself (from its mask), where depth is read for projection.
+    #[serde(default)]
+    pub anchor: Option<[f64; 2]>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

@@ -37,7 +37,8 @@ fn split_instruction(text) {
     t.replace(".", "");
     let out = [];
     for part in t.split("|") {
-        let p = part.trim();
+        let p = part;
+        p.trim();  // Rhai trims in place
         if p.len() > 0 { out.push(p); }
     }
     out
@@ -100,12 +101,12 @@ fn object_step(s, target) {
             return #{ todo_updates: updates, action: "request_stop", stop: true,
                       bbox_2d: g.bbox_2d, target_view: g.view };
         }
-        if g.projected_xy != () {
+        if g.projected_xy != () && !(last_failed(s) && feedback_tool(s) == "navigate_to") {
             return reply(updates, action("navigate_to", #{ target: g.projected_xy, standoff_m: 0.6 }));
         }
     }
     // Views are fresh but not yet searched for the target (or a stop was just refused).
-    if last != "ground_target" {
+    if last != "ground_target" && !(last == "navigate_to" && last_failed(s) && have_fresh) {
         return reply(updates, action("ground_target", #{ query: target }));
     }
     // A remembered hypothesis that is not in view any more: go back to it.
@@ -125,10 +126,21 @@ fn last_nav(s) {
     ()
 }
 
-// The last navigation was an approach to a grounded target and it arrived.
+// The last navigation was an approach to this grounded target and it arrived.
 fn last_nav_arrived(s) {
     let nav = last_nav(s);
-    nav != () && nav.status == "ok" && nav.measurements.standoff_m != ()
+    if nav == () || nav.status != "ok" || nav.measurements.standoff_m == () { return false; }
+    let g = s.grounding;
+    if g == () || g.projected_xy == () { return false; }
+    let r = nav.measurements.requested_xy;
+    let dx = r[0] - g.projected_xy[0];
+    let dy = r[1] - g.projected_xy[1];
+    (dx * dx + dy * dy).sqrt() < 1.0
+}
+
+// The last proposal was refused or its navigation failed: do not repeat it.
+fn last_failed(s) {
+    s.last_feedback != () && s.last_feedback.status != "ok"
 }
 
 fn last_nav_failed(s) {
