@@ -102,6 +102,9 @@ const QUERIES: &[&str] = &[
     "the sofa in the living room by the fireplace",
 ];
 
+/// Timings are on-CPU time of the benchmarking thread when the OS reports it (Linux),
+/// so a loaded machine does not inflate them with time spent waiting for a core; the
+/// wall-clock figures are kept alongside. `clock` says which one the main fields hold.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct RetrievalBenchRow {
     pub places: usize,
@@ -110,6 +113,32 @@ pub struct RetrievalBenchRow {
     pub retrieve_us: f64,
     /// Longest rendered retrieval text over the query set.
     pub rendered_chars: usize,
+    pub consolidate_wall_us_per_place: f64,
+    pub retrieve_wall_us: f64,
+    /// "thread_cpu" or "wall".
+    pub clock: &'static str,
+}
+
+/// On-CPU nanoseconds of the calling thread (first field of Linux's schedstat).
+fn thread_cpu_ns() -> Option<u64> {
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()?
+        .split_whitespace()
+        .next()?
+        .parse()
+        .ok()
+}
+
+/// Wall and CPU time of `f`, in microseconds.
+fn timed<T>(f: impl FnOnce() -> T) -> (T, f64, Option<f64>) {
+    let cpu0 = thread_cpu_ns();
+    let t0 = Instant::now();
+    let out = f();
+    let wall = t0.elapsed().as_secs_f64() * 1e6;
+    let cpu = cpu0
+        .zip(thread_cpu_ns())
+        .map(|(a, b)| b.saturating_sub(a) as f64 / 1e3);
+    (out, wall, cpu)
 }
 
 /// xorshift64*: fixed seed, no dependency, same sequence on every machine.
@@ -130,15 +159,17 @@ impl Rng {
     }
 }
 
-/// Builds the synthetic graph with `places` places; returns it and the consolidation
-/// time in microseconds per consolidated observation.
-pub fn synthetic_graph(places: usize, config: &GraphConfig) -> Result<(StGraph, f64), GraphError> {
+/// Builds the synthetic graph with `places` places; returns it and the number of
+/// `consolidate` calls it took.
+pub fn synthetic_graph(
+    places: usize,
+    config: &GraphConfig,
+) -> Result<(StGraph, usize), GraphError> {
     let mut g = StGraph::new(config)?;
     let side = ((places as f64).sqrt().ceil() as usize).max(1);
     let mut rng = Rng(0x9E37_79B9_7F4A_7C15);
     let mut step = 0u32;
     let mut calls = 0usize;
-    let start = Instant::now();
     let mut i = 0usize;
     while g.counts().places < places {
         let (row, col) = (i / side, i % side);
@@ -178,8 +209,7 @@ pub fn synthetic_graph(places: usize, config: &GraphConfig) -> Result<(StGraph, 
         }
         i += 1;
     }
-    let us = start.elapsed().as_secs_f64() * 1e6 / calls.max(1) as f64;
-    Ok((g, us))
+    Ok((g, calls))
 }
 
 /// One row per size: consolidation cost per observation, mean retrieval latency and the
@@ -188,11 +218,13 @@ pub fn run_retrieval_bench(sizes: &[usize]) -> Result<Vec<RetrievalBenchRow>, Gr
     let config = GraphConfig::default();
     let mut rows = Vec::with_capacity(sizes.len());
     for &n in sizes {
-        let (g, consolidate_us_per_place) = synthetic_graph(n, &config)?;
+        let (built, build_wall, build_cpu) = timed(|| synthetic_graph(n, &config));
+        let (g, calls) = built?;
+        let per_call = |us: f64| us / calls.max(1) as f64;
         let now = g.places().map(|p| p.last_seen).max().unwrap_or(0);
-        let mut total = 0.0;
-        let mut rendered_chars = 0;
         let reps = 20;
+        let (mut wall, mut cpu) = (0.0, Some(0.0));
+        let mut rendered_chars = 0;
         for q in QUERIES {
             let query = RetrievalQuery {
                 subgoal_key: "todo-1",
@@ -200,19 +232,31 @@ pub fn run_retrieval_bench(sizes: &[usize]) -> Result<Vec<RetrievalBenchRow>, Gr
                 now_step: now,
                 agent_xy: Some([0.0, 0.0]),
             };
-            let start = Instant::now();
-            let mut set = g.retrieve(&query);
-            for _ in 1..reps {
-                set = g.retrieve(&query);
-            }
-            total += start.elapsed().as_secs_f64() * 1e6 / reps as f64;
+            let (set, w, c) = timed(|| {
+                let mut set = g.retrieve(&query);
+                for _ in 1..reps {
+                    set = std::hint::black_box(g.retrieve(&query));
+                }
+                set
+            });
+            wall += w / reps as f64;
+            cpu = cpu.zip(c).map(|(a, b)| a + b / reps as f64);
             rendered_chars = rendered_chars.max(set.render_text().chars().count());
         }
+        let nq = QUERIES.len() as f64;
+        let (retrieve_wall_us, consolidate_wall_us_per_place) = (wall / nq, per_call(build_wall));
         rows.push(RetrievalBenchRow {
             places: g.counts().places,
-            consolidate_us_per_place,
-            retrieve_us: total / QUERIES.len() as f64,
+            consolidate_us_per_place: build_cpu.map_or(consolidate_wall_us_per_place, per_call),
+            retrieve_us: cpu.map_or(retrieve_wall_us, |c| c / nq),
             rendered_chars,
+            consolidate_wall_us_per_place,
+            retrieve_wall_us,
+            clock: if cpu.is_some() && build_cpu.is_some() {
+                "thread_cpu"
+            } else {
+                "wall"
+            },
         });
     }
     Ok(rows)

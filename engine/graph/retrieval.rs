@@ -187,13 +187,17 @@ impl<'g> Scorer<'g> {
     }
 
     pub(super) fn score(&self, k: u32) -> ScoreBreakdown {
-        let p = self.g.place(k);
+        let hot = self.g.hot[k as usize];
         let cfg = &self.g.config;
         let relevance = self.relevance(k);
-        let recency = self.recency(p.last_seen);
-        let e = p.entity_count as f64;
+        let recency = self.recency(hot.last_seen);
+        let e = hot.entity_count as f64;
         let salience = e / (1.0 + e);
-        let n = self.failures.get(&k).map_or(0, Vec::len) as u32;
+        let n = if self.failures.is_empty() {
+            0
+        } else {
+            self.failures.get(&k).map_or(0, Vec::len) as u32
+        };
         let penalty = (cfg.failure_penalty * n as f64).min(cfg.penalty_cap);
         let total =
             relevance + cfg.recency_weight * recency + cfg.salience_weight * salience - penalty;
@@ -244,16 +248,16 @@ impl StGraph {
         let n_seeds = cfg.retrieval_seeds.min(limit);
         let scorer = Scorer::new(self, q);
 
-        let mut candidates: Vec<u32> = scorer
-            .weights
-            .iter()
-            .flat_map(|&(t, _)| self.postings[t as usize].iter().copied())
-            .collect();
-        candidates.sort_unstable();
-        candidates.dedup();
+        // Places sharing a word with the subgoal, each scored once (the mark dedups
+        // places that share several words).
+        let mut is_candidate = vec![false; self.places.len()];
         let mut top: Vec<(f64, u32)> = Vec::with_capacity(n_seeds + 1);
-        for &k in &candidates {
-            push_top(&mut top, n_seeds, (scorer.score(k).total, k));
+        for &(t, _) in &scorer.weights {
+            for &k in &self.postings[t as usize] {
+                if !std::mem::replace(&mut is_candidate[k as usize], true) {
+                    push_top(&mut top, n_seeds, (scorer.score(k).total, k));
+                }
+            }
         }
         let m = self.max_entity_count as f64;
         let salience_bound = cfg.salience_weight * m / (1.0 + m);
@@ -267,7 +271,7 @@ impl StGraph {
                     break;
                 }
             }
-            if candidates.binary_search(&k).is_err() {
+            if !is_candidate[k as usize] {
                 push_top(&mut top, n_seeds, (scorer.score(k).total, k));
             }
         }

@@ -7,7 +7,8 @@
 //!   structure below stores.
 //! - `place_tokens[k]` is the sorted, duplicate-free token set of place k, and
 //!   `postings[t]` lists place k exactly once iff `place_tokens[k]` holds t.
-//! - `recency` holds exactly one `(last_seen, k)` per place.
+//! - `recency` holds exactly one `(last_seen, k)` per place, and `hot[k]` mirrors place
+//!   k's `last_seen` and `entity_count` (a compact copy so ranking does not chase nodes).
 //! - `place_grid` holds each place once, in the cell of its current position;
 //!   `entity_grid` each entity once, keyed by its category id.
 //! - `dense[n.index()]` is the dense index of node n within `places` or `entities`.
@@ -26,6 +27,13 @@ use super::types::*;
 
 /// Aliases kept per entity; bounds node size under a noisy detector.
 const MAX_ALIASES: usize = 8;
+
+/// The per-place numbers ranking reads for every candidate.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct PlaceHot {
+    pub last_seen: u32,
+    pub entity_count: u32,
+}
 
 /// Where an annotation hangs; ordered so iteration (and output) is deterministic.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -50,6 +58,7 @@ pub struct StGraph {
     pub(super) place_tokens: Vec<Vec<u32>>,
     pub(super) postings: Vec<Vec<u32>>,
     pub(super) recency: BTreeSet<(u32, u32)>,
+    pub(super) hot: Vec<PlaceHot>,
     /// Largest `entity_count` of any place: the salience upper bound retrieval prunes with.
     pub(super) max_entity_count: u32,
     pub(super) annotations: BTreeMap<AnnotKey, Vec<FailureAnnotation>>,
@@ -95,6 +104,7 @@ impl StGraph {
             place_tokens: Vec::new(),
             postings: Vec::new(),
             recency: BTreeSet::new(),
+            hot: Vec::new(),
             max_entity_count: 0,
             annotations: BTreeMap::new(),
             current_subgoal: None,
@@ -209,6 +219,10 @@ impl StGraph {
         self.place_tokens.push(Vec::new());
         self.place_grid.insert((), pos, k);
         self.recency.insert((obs.step, k));
+        self.hot.push(PlaceHot {
+            last_seen: obs.step,
+            entity_count: 0,
+        });
         k
     }
 
@@ -245,6 +259,7 @@ impl StGraph {
         if new_seen != old_seen {
             self.recency.remove(&(old_seen, k));
             self.recency.insert((new_seen, k));
+            self.hot[k as usize].last_seen = new_seen;
         }
     }
 
@@ -345,6 +360,7 @@ impl StGraph {
                 if let StNode::Place(p) = &mut self.graph[place_node] {
                     p.entity_count += 1;
                     self.max_entity_count = self.max_entity_count.max(p.entity_count);
+                    self.hot[place_k as usize].entity_count = p.entity_count;
                 }
                 (ek, true)
             }
