@@ -7,7 +7,9 @@
 use std::collections::HashMap;
 
 use super::stgraph::{AnnotKey, StGraph};
-use super::types::{AnnotationOutcome, FailureAnnotation, FailureTarget, GraphError, RelationKind};
+use super::types::{
+    AnnotationOutcome, FailureAnnotation, FailureTarget, GraphError, RelationKind, StNode,
+};
 
 impl StGraph {
     fn resolve(&self, target: &FailureTarget) -> Result<AnnotKey, GraphError> {
@@ -126,6 +128,40 @@ impl StGraph {
             .unwrap_or_default())
     }
 
+    /// Every annotation with its target, targets in creation order.
+    pub fn all_annotations(&self) -> Vec<(FailureTarget, &FailureAnnotation)> {
+        let mut out = Vec::new();
+        for (key, list) in &self.annotations {
+            let target = match *key {
+                AnnotKey::Node(n) => {
+                    let node = petgraph::graph::NodeIndex::new(n as usize);
+                    match &self.graph[node] {
+                        StNode::Place(p) => FailureTarget::Place {
+                            place_id: p.place_id.clone(),
+                        },
+                        StNode::Entity(e) => FailureTarget::Entity {
+                            entity_id: e.entity_id.clone(),
+                        },
+                    }
+                }
+                AnnotKey::Edge(e) => {
+                    let Some((a, b)) = self
+                        .graph
+                        .edge_endpoints(petgraph::graph::EdgeIndex::new(e as usize))
+                    else {
+                        continue;
+                    };
+                    FailureTarget::Relation {
+                        from: self.node_id(a).to_string(),
+                        to: self.node_id(b).to_string(),
+                    }
+                }
+            };
+            out.extend(list.iter().map(|a| (target.clone(), a)));
+        }
+        out
+    }
+
     pub fn is_applicable(&self, a: &FailureAnnotation, subgoal: &str) -> bool {
         a.subgoal == subgoal && a.weight >= self.config.failure_applicable_min
     }
@@ -155,8 +191,8 @@ impl StGraph {
                 AnnotKey::Node(n) => {
                     let node = petgraph::graph::NodeIndex::new(n as usize);
                     match self.graph[node] {
-                        super::types::StNode::Place(_) => Some(self.dense[n as usize]),
-                        super::types::StNode::Entity(_) => self.container_of(node),
+                        StNode::Place(_) => Some(self.dense[n as usize]),
+                        StNode::Entity(_) => self.container_of(node),
                     }
                 }
                 AnnotKey::Edge(e) => self

@@ -490,6 +490,24 @@ impl StGraph {
             .map(|e| self.dense[e.source().index()])
     }
 
+    /// Every edge as (from id, to id, payload) in creation order, for dumps and dashboards.
+    pub fn relations(&self) -> impl Iterator<Item = (&str, &str, &StEdge)> {
+        self.graph.edge_references().map(|e| {
+            (
+                self.node_id(e.source()),
+                self.node_id(e.target()),
+                e.weight(),
+            )
+        })
+    }
+
+    pub(super) fn node_id(&self, n: NodeIndex) -> &str {
+        match &self.graph[n] {
+            StNode::Place(p) => &p.place_id,
+            StNode::Entity(e) => &e.entity_id,
+        }
+    }
+
     pub fn place_of_entity(&self, entity_id: &str) -> Option<&str> {
         let &ek = self.entity_index.get(entity_id)?;
         self.container_of(self.entities[ek as usize])

@@ -313,6 +313,55 @@ fn failures_penalise_and_the_penalty_caps_at_one() {
         "no such edge"
     );
     assert_eq!(g.counts().failure_annotations, 4);
+    let all = g.all_annotations();
+    assert_eq!(all.len(), 4);
+    assert!(all.iter().any(|(t, a)| *t
+        == FailureTarget::Relation {
+            from: "pl-0002".into(),
+            to: "pl-0001".into()
+        }
+        && a.failure_type == "no_progress"));
+}
+
+#[test]
+fn relations_are_typed_and_not_duplicated() {
+    let mut g = ranking_graph();
+    // Walk back to pl-0003 and see the table again: no new edges, counts updated.
+    let before = g.counts().edges;
+    g.consolidate(
+        &obs("ob-5", 4.1, 0.0, 41, &[]),
+        &[ent("table", 4.0, 0.6, "ob-5")],
+    )
+    .expect("revisit");
+    assert_eq!(g.counts().edges, before);
+    // 3 place pairs x 2 directions + 4 Contains + 4 ObservedFrom.
+    assert_eq!(before, 6 + 4 + 4);
+    let kinds = |k: RelationKind| g.relations().filter(|(_, _, e)| e.kind == k).count();
+    assert_eq!(
+        (
+            kinds(RelationKind::NavigableTo),
+            kinds(RelationKind::Contains),
+            kinds(RelationKind::ObservedFrom)
+        ),
+        (6, 4, 4)
+    );
+    let seen = g.relations().find(|(a, b, e)| {
+        *a == "en-0002" && *b == "pl-0003" && e.kind == RelationKind::ObservedFrom
+    });
+    assert_eq!(
+        seen.map(|(_, _, e)| (e.first_step, e.last_step, e.count)),
+        Some((20, 41, 2))
+    );
+    let p3 = g.place_by_id("pl-0003").expect("p3");
+    assert_eq!(
+        (p3.visits, p3.last_seen, p3.waypoints.len()),
+        (2, 41, 1),
+        "0.1 m is under the waypoint spacing"
+    );
+    assert_eq!(
+        g.entity_by_id("en-0002").map(|e| e.supporting_views.len()),
+        Some(2)
+    );
 }
 
 #[test]
