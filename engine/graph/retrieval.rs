@@ -10,11 +10,14 @@
 //! - n: applicable failure annotations of the place for this subgoal (see
 //!   [`StGraph::applicable_failures`]).
 //!
-//! Speed, independent of how many places share no word with the subgoal: an inverted
-//! index (token -> places) yields the only places with R > 0, which are scored exactly.
-//! Every other place has R = 0, so its score is at most `recency_weight * C(last_seen) +
-//! salience_weight * A_max`; those are visited newest first (a `last_seen`-ordered set)
-//! and the walk stops as soon as the current k-th best score beats that bound. Ties
+//! Speed: an inverted index (token -> places) yields the only places with R > 0. They
+//! are visited word by word, rarest word first, and a place is scored exactly only if
+//! an upper bound on its score (Cauchy-Schwarz on the words not yet visited, plus its
+//! own C and A) could beat the current k-th best (MaxScore pruning). Every other place
+//! has R = 0, so its score is at most `recency_weight * C(last_seen) + salience_weight *
+//! A_max`; those are visited newest first (a `last_seen`-ordered set) and the walk stops
+//! as soon as the k-th best score beats that bound. Both prunings only skip places that
+//! provably cannot enter the top k (a proptest checks against brute force). Ties
 //! break towards the older place id, so results are deterministic.
 
 use std::collections::HashMap;
@@ -248,15 +251,45 @@ impl StGraph {
         let n_seeds = cfg.retrieval_seeds.min(limit);
         let scorer = Scorer::new(self, q);
 
-        // Places sharing a word with the subgoal, each scored once (the mark dedups
-        // places that share several words).
+        // Places sharing a word with the subgoal, rarest word first (MaxScore): a place
+        // first met in the posting list of the j-th word holds none of the rarer words,
+        // so Cauchy-Schwarz bounds its R by |q restricted to words j..| / |q|. With its
+        // C and A read from the compact `hot` array, a place whose bound cannot beat the
+        // current k-th score is never scored exactly.
+        let mut order: Vec<(usize, f64)> = scorer
+            .weights
+            .iter()
+            .map(|&(t, w)| (t as usize, w))
+            .collect();
+        order.sort_by_key(|&(t, _)| (self.postings[t].len(), t));
+        let mut suffix = vec![0.0; order.len() + 1];
+        for j in (0..order.len()).rev() {
+            suffix[j] = suffix[j + 1] + order[j].1 * order[j].1;
+        }
         let mut is_candidate = vec![false; self.places.len()];
         let mut top: Vec<(f64, u32)> = Vec::with_capacity(n_seeds + 1);
-        for &(t, _) in &scorer.weights {
-            for &k in &self.postings[t as usize] {
-                if !std::mem::replace(&mut is_candidate[k as usize], true) {
-                    push_top(&mut top, n_seeds, (scorer.score(k).total, k));
+        for (j, &(t, _)) in order.iter().enumerate() {
+            let r_bound = if scorer.norm > 0.0 {
+                suffix[j].sqrt() / scorer.norm
+            } else {
+                0.0
+            };
+            for &k in &self.postings[t] {
+                if std::mem::replace(&mut is_candidate[k as usize], true) || n_seeds == 0 {
+                    continue;
                 }
+                if top.len() == n_seeds {
+                    let hot = self.hot[k as usize];
+                    let e = hot.entity_count as f64;
+                    let bound = r_bound
+                        + cfg.recency_weight * scorer.recency(hot.last_seen)
+                        + cfg.salience_weight * e / (1.0 + e);
+                    // The margin absorbs rounding: pruning must never drop a tie.
+                    if top[n_seeds - 1].0 > bound + 1e-9 {
+                        continue;
+                    }
+                }
+                push_top(&mut top, n_seeds, (scorer.score(k).total, k));
             }
         }
         let m = self.max_entity_count as f64;
