@@ -300,7 +300,7 @@ impl StGraph {
             }
             if top.len() == n_seeds {
                 let bound = cfg.recency_weight * scorer.recency(last_seen) + salience_bound;
-                if top[n_seeds - 1].0 > bound {
+                if top[n_seeds - 1].0 > bound + 1e-9 {
                     break;
                 }
             }
