@@ -119,6 +119,9 @@ pub struct RetrievalBenchRow {
     pub clock: &'static str,
 }
 
+const MIN_ROUNDS: usize = 20;
+const MIN_WINDOW: std::time::Duration = std::time::Duration::from_millis(300);
+
 /// On-CPU nanoseconds of the calling thread (first field of Linux's schedstat).
 fn thread_cpu_ns() -> Option<u64> {
     std::fs::read_to_string("/proc/thread-self/schedstat")
@@ -222,33 +225,39 @@ pub fn run_retrieval_bench(sizes: &[usize]) -> Result<Vec<RetrievalBenchRow>, Gr
         let (g, calls) = built?;
         let per_call = |us: f64| us / calls.max(1) as f64;
         let now = g.places().map(|p| p.last_seen).max().unwrap_or(0);
-        let reps = 20;
-        let (mut wall, mut cpu) = (0.0, Some(0.0));
-        let mut rendered_chars = 0;
-        for q in QUERIES {
-            let query = RetrievalQuery {
+        let queries: Vec<RetrievalQuery<'_>> = QUERIES
+            .iter()
+            .map(|q| RetrievalQuery {
                 subgoal_key: "todo-1",
                 text: q,
                 now_step: now,
                 agent_xy: Some([0.0, 0.0]),
-            };
-            let (set, w, c) = timed(|| {
-                let mut set = g.retrieve(&query);
-                for _ in 1..reps {
-                    set = std::hint::black_box(g.retrieve(&query));
+            })
+            .collect();
+        let rendered_chars = queries
+            .iter()
+            .map(|q| g.retrieve(q).render_text().chars().count())
+            .max()
+            .unwrap_or(0);
+        // The kernel's per-thread run time advances at scheduler ticks, so time whole
+        // rounds of the query set for at least MIN_WINDOW rather than single calls.
+        let mut rounds = 0usize;
+        let ((), wall, cpu) = timed(|| {
+            let start = Instant::now();
+            while rounds < MIN_ROUNDS || start.elapsed() < MIN_WINDOW {
+                for q in &queries {
+                    std::hint::black_box(g.retrieve(q));
                 }
-                set
-            });
-            wall += w / reps as f64;
-            cpu = cpu.zip(c).map(|(a, b)| a + b / reps as f64);
-            rendered_chars = rendered_chars.max(set.render_text().chars().count());
-        }
-        let nq = QUERIES.len() as f64;
-        let (retrieve_wall_us, consolidate_wall_us_per_place) = (wall / nq, per_call(build_wall));
+                rounds += 1;
+            }
+        });
+        let calls = (rounds * queries.len()).max(1) as f64;
+        let (wall, cpu) = (wall / calls, cpu.map(|c| c / calls));
+        let (retrieve_wall_us, consolidate_wall_us_per_place) = (wall, per_call(build_wall));
         rows.push(RetrievalBenchRow {
             places: g.counts().places,
             consolidate_us_per_place: build_cpu.map_or(consolidate_wall_us_per_place, per_call),
-            retrieve_us: cpu.map_or(retrieve_wall_us, |c| c / nq),
+            retrieve_us: cpu.unwrap_or(retrieve_wall_us),
             rendered_chars,
             consolidate_wall_us_per_place,
             retrieve_wall_us,
