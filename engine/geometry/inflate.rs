@@ -172,8 +172,8 @@ mod tests {
         let g = m.inflated(m.planning_radius_m());
         let at = |xy: [f64; 2]| g.class(g.spec().cell_of(xy).unwrap());
         assert_eq!(at([1.025, 0.025]), Traversability::Blocked);
-        assert_eq!(at([0.9, 0.025]), Traversability::Blocked);
-        assert_eq!(at([0.85, 0.025]), Traversability::Unknown);
+        assert_eq!(at([0.875, 0.025]), Traversability::Blocked);
+        assert_eq!(at([0.825, 0.025]), Traversability::Unknown);
         assert_eq!(at([0.0, 0.0]), Traversability::Free);
         assert_eq!(g.blocked_cells(), disk_kernel(0.15, 0.05).len());
         let speed = g.speed_field(0.5);
