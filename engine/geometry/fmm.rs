@@ -298,15 +298,13 @@ fn solve_local(
     state: &[u8],
 ) -> f64 {
     let rhs = (cell_m / f).powi(2);
-    let axes: Vec<Upwind> = [true, false]
-        .into_iter()
-        .filter_map(|h| axis_upwind(width, height, c, r, h, order, t, state))
-        .collect();
+    let ax = axis_upwind(width, height, c, r, true, order, t, state);
+    let ay = axis_upwind(width, height, c, r, false, order, t, state);
     let single = |u: &Upwind| u.tau + cell_m / (f * u.alpha);
-    match axes.as_slice() {
-        [] => f64::INFINITY,
-        [u] => single(u),
-        [a, b] => {
+    match (ax, ay) {
+        (None, None) => f64::INFINITY,
+        (Some(u), None) | (None, Some(u)) => single(&u),
+        (Some(a), Some(b)) => {
             let (aa, bb) = (a.alpha * a.alpha, b.alpha * b.alpha);
             let qa = aa + bb;
             let qb = -2.0 * (aa * a.tau + bb * b.tau);
@@ -320,15 +318,9 @@ fn solve_local(
                 }
             }
             let first = if a.t1 <= b.t1 { a } else { b };
-            single(first)
+            single(&first)
         }
-        _ => unreachable_axes(),
     }
-}
-
-/// Two axes at most in 2-D; kept as a function so the match stays total without a panic.
-fn unreachable_axes() -> f64 {
-    f64::INFINITY
 }
 
 #[cfg(test)]
