@@ -21,12 +21,22 @@ fn main() -> anyhow::Result<()> {
     let mut depth = vec![0.0f32; w * h];
     for v in 0..h {
         let b = (v as f64 - h as f64 / 2.0) / f;
-        let floor = if b > 0.0 { sim.sensor_height_m / b } else { f64::INFINITY };
+        let floor = if b > 0.0 {
+            sim.sensor_height_m / b
+        } else {
+            f64::INFINITY
+        };
         for u in 0..w {
             depth[v * w + u] = floor.min(3.0).clamp(sim.depth_min_m, sim.depth_max_m) as f32;
         }
     }
-    let frame = Frame { width: sim.image_width, height: sim.image_height, rgb: vec![], depth_m: depth, seg: vec![] };
+    let frame = Frame {
+        width: sim.image_width,
+        height: sim.image_height,
+        rgb: vec![],
+        depth_m: depth,
+        seg: vec![],
+    };
     let mut map = AgentMap::new(&MapConfig::default(), &sim, [0.0, 0.0])?;
     let n = 36;
     let t0 = Instant::now();
