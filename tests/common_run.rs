@@ -27,7 +27,11 @@ pub fn temp_dir(name: &str) -> PathBuf {
 
 /// `harnessvln run SCENARIO --out DIR --quiet EXTRA...`, asserting it exits 0.
 pub fn run_scenario(rel: &str, extra: &[&str]) -> RunResult {
-    let name = Path::new(rel).file_stem().unwrap().to_string_lossy().to_string();
+    let name = Path::new(rel)
+        .file_stem()
+        .unwrap()
+        .to_string_lossy()
+        .to_string();
     let dir = temp_dir(&name).join("run");
     let out = Command::new(env!("CARGO_BIN_EXE_harnessvln"))
         .arg("run")
@@ -39,16 +43,30 @@ pub fn run_scenario(rel: &str, extra: &[&str]) -> RunResult {
         .output()
         .expect("spawn harnessvln");
     let stderr = String::from_utf8_lossy(&out.stderr).to_string();
-    assert!(out.status.success(), "harnessvln run {rel} failed:\n{stderr}\n{}", String::from_utf8_lossy(&out.stdout));
-    let metrics: Value = serde_json::from_str(&std::fs::read_to_string(dir.join("metrics.json")).expect("metrics.json")).expect("metrics json");
+    assert!(
+        out.status.success(),
+        "harnessvln run {rel} failed:\n{stderr}\n{}",
+        String::from_utf8_lossy(&out.stdout)
+    );
+    let metrics: Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.join("metrics.json")).expect("metrics.json"),
+    )
+    .expect("metrics json");
     let events = harnessvln::eval::read_events(&dir.join("events.jsonl")).expect("events.jsonl");
-    RunResult { dir, metrics, events, stderr }
+    RunResult {
+        dir,
+        metrics,
+        events,
+        stderr,
+    }
 }
 
 /// Check the scenario's own `expect:` block against the run.
 pub fn assert_expectations(rel: &str, run: &RunResult) {
-    let scenario = harnessvln::scenario::load(root().join("scenarios").join(rel)).expect("scenario loads");
-    let failures = harnessvln::eval::check_expectations(&scenario.expect, &run.metrics, &run.events);
+    let scenario =
+        harnessvln::scenario::load(root().join("scenarios").join(rel)).expect("scenario loads");
+    let failures =
+        harnessvln::eval::check_expectations(&scenario.expect, &run.metrics, &run.events);
     assert!(
         failures.is_empty(),
         "{rel}: {}\nrun folder: {}\nmetrics: {}",

@@ -105,12 +105,20 @@ fn nothing_a_script_can_call_returns_ground_truth() {
         .arg("--quiet")
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let events = std::fs::read_to_string(out_dir.join("events.jsonl")).unwrap();
     let probes = events.matches("script_log").count();
     assert!(probes > 10, "the probe loop ran only {probes} logs");
     for s in SENTINELS {
-        assert!(!events.contains(s), "ground-truth sentinel {s} reached a script:\n{}", &events[..events.len().min(2000)]);
+        assert!(
+            !events.contains(s),
+            "ground-truth sentinel {s} reached a script:\n{}",
+            &events[..events.len().min(2000)]
+        );
     }
     // The sentinels are real ground truth: the evaluator does see them.
     let scenario_copy = std::fs::read_to_string(out_dir.join("scenario.yaml")).unwrap();
@@ -125,12 +133,25 @@ fn the_probe_covers_every_registered_harness_function() {
         .gen_fn_signatures(false)
         .into_iter()
         .filter(|sig| sig.contains("Harness"))
-        .filter_map(|sig| sig.split('(').next().map(|n| n.trim_start_matches("fn ").trim().to_string()))
+        .filter_map(|sig| {
+            sig.split('(')
+                .next()
+                .map(|n| n.trim_start_matches("fn ").trim().to_string())
+        })
         .collect();
-    let listed: BTreeSet<String> = harnessvln::script::API_FUNCTIONS.iter().map(|s| s.to_string()).collect();
-    assert_eq!(registered, listed, "script API changed: update API_FUNCTIONS and the probe loop");
+    let listed: BTreeSet<String> = harnessvln::script::API_FUNCTIONS
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    assert_eq!(
+        registered, listed,
+        "script API changed: update API_FUNCTIONS and the probe loop"
+    );
     for f in &listed {
-        assert!(PROBE_LOOP.contains(&format!("h.{f}(")), "the probe loop does not call h.{f}()");
+        assert!(
+            PROBE_LOOP.contains(&format!("h.{f}(")),
+            "the probe loop does not call h.{f}()"
+        );
     }
 }
 

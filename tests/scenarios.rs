@@ -16,19 +16,37 @@ macro_rules! scenario_test {
 
 scenario_test!(smoke_objectnav_in_view, "smoke/objectnav-in-view.yaml");
 scenario_test!(smoke_objectnav_next_room, "smoke/objectnav-next-room.yaml");
-scenario_test!(smoke_objectnav_facing_wall, "smoke/objectnav-facing-wall.yaml");
+scenario_test!(
+    smoke_objectnav_facing_wall,
+    "smoke/objectnav-facing-wall.yaml"
+);
 
-scenario_test!(fault_ovon1297_false_positive, "faults/ovon1297-false-positive.yaml");
+scenario_test!(
+    fault_ovon1297_false_positive,
+    "faults/ovon1297-false-positive.yaml"
+);
 scenario_test!(fault_depth_unavailable, "faults/depth-unavailable.yaml");
 scenario_test!(fault_python_exception, "faults/python-exception.yaml");
 scenario_test!(fault_unreachable, "faults/unreachable.yaml");
 scenario_test!(fault_collision, "faults/collision.yaml");
 scenario_test!(fault_no_progress, "faults/no-progress.yaml");
 
-scenario_test!(instruction_corridor_to_landmark, "instruction/corridor-to-landmark.yaml");
-scenario_test!(instruction_enter_kitchen, "instruction/enter-kitchen-stop-by-fridge.yaml");
-scenario_test!(instruction_two_segment_route, "instruction/two-segment-route.yaml");
-scenario_test!(combined_route_then_teddy, "instruction/combined-route-then-teddy.yaml");
+scenario_test!(
+    instruction_corridor_to_landmark,
+    "instruction/corridor-to-landmark.yaml"
+);
+scenario_test!(
+    instruction_enter_kitchen,
+    "instruction/enter-kitchen-stop-by-fridge.yaml"
+);
+scenario_test!(
+    instruction_two_segment_route,
+    "instruction/two-segment-route.yaml"
+);
+scenario_test!(
+    combined_route_then_teddy,
+    "instruction/combined-route-then-teddy.yaml"
+);
 
 #[test]
 fn the_false_positive_stop_is_refused_on_fresh_depth_near_4_6_m() {
@@ -42,7 +60,10 @@ fn the_false_positive_stop_is_refused_on_fresh_depth_near_4_6_m() {
     assert!((depth - 4.6).abs() < 0.15, "fresh depth {depth}");
     assert_eq!(refused["stop_checks"]["mode"], "depth");
     // The projected navigation target was close: only fresh depth caught the false positive.
-    assert!(refused["stop_checks"]["projected_dist_m"].as_f64().unwrap() <= 1.0, "{refused}");
+    assert!(
+        refused["stop_checks"]["projected_dist_m"].as_f64().unwrap() <= 1.0,
+        "{refused}"
+    );
     assert_eq!(run.metrics["success"], 1);
 }
 
@@ -55,15 +76,24 @@ fn a_python_exception_is_failed_feedback_with_its_traceback() {
         .find(|l| l["feedback"]["failure"]["type"] == "python_exception")
         .expect("a failed tool call");
     assert_eq!(failed["feedback"]["status"], "failed");
-    let tb = failed["feedback"]["measurements"]["traceback"].as_str().unwrap();
-    assert!(tb.contains("Traceback") && tb.contains("faults.py") && tb.contains("InjectedFault"), "{tb}");
+    let tb = failed["feedback"]["measurements"]["traceback"]
+        .as_str()
+        .unwrap();
+    assert!(
+        tb.contains("Traceback") && tb.contains("faults.py") && tb.contains("InjectedFault"),
+        "{tb}"
+    );
     assert_eq!(run.metrics["success"], 1, "the episode went on");
 }
 
 #[test]
 fn depth_unavailable_lets_the_projected_target_decide() {
     let run = run_scenario("faults/depth-unavailable.yaml", &[]);
-    let stop = run.events.iter().find(|l| l["stop_checks"]["accepted"] == true).expect("an accepted stop");
+    let stop = run
+        .events
+        .iter()
+        .find(|l| l["stop_checks"]["accepted"] == true)
+        .expect("an accepted stop");
     assert_eq!(stop["stop_checks"]["mode"], "projected");
     assert!(stop["stop_checks"]["depth_median_m"].is_null());
     assert!(stop["stop_checks"]["projected_dist_m"].as_f64().unwrap() <= 1.0);

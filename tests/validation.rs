@@ -71,7 +71,9 @@ fn plan(role, ctx) {
 "#;
 
 fn reason_of(line: &Value) -> Option<String> {
-    line.pointer("/validation/reason").and_then(Value::as_str).map(str::to_string)
+    line.pointer("/validation/reason")
+        .and_then(Value::as_str)
+        .map(str::to_string)
 }
 
 fn update_reasons(line: &Value) -> Vec<String> {
@@ -93,7 +95,14 @@ fn each_bad_proposal_is_rejected_with_its_reason_and_the_episode_recovers() {
     let planner = dir.join("planner.rhai");
     std::fs::write(&planner, PLANNER).unwrap();
     let scenario = dir.join("validation.yaml");
-    std::fs::write(&scenario, SCENARIO.replace("limits:", &format!("planner: {{script: {}}}\nlimits:", planner.display()))).unwrap();
+    std::fs::write(
+        &scenario,
+        SCENARIO.replace(
+            "limits:",
+            &format!("planner: {{script: {}}}\nlimits:", planner.display()),
+        ),
+    )
+    .unwrap();
     let out_dir = dir.join("run");
     let out = Command::new(env!("CARGO_BIN_EXE_harnessvln"))
         .arg("run")
@@ -104,7 +113,11 @@ fn each_bad_proposal_is_rejected_with_its_reason_and_the_episode_recovers() {
         .current_dir(&root)
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let events = harnessvln::eval::read_events(&out_dir.join("events.jsonl")).unwrap();
     let expect = [
         (0, "unknown_action"),
@@ -121,15 +134,48 @@ fn each_bad_proposal_is_rejected_with_its_reason_and_the_episode_recovers() {
     ];
     for (i, code) in expect {
         let line = &events[i];
-        assert_eq!(reason_of(line).as_deref(), Some(code), "decision {}: {line}", i + 1);
-        assert_eq!(line["feedback"]["status"], "rejected", "decision {}: {line}", i + 1);
+        assert_eq!(
+            reason_of(line).as_deref(),
+            Some(code),
+            "decision {}: {line}",
+            i + 1
+        );
+        assert_eq!(
+            line["feedback"]["status"],
+            "rejected",
+            "decision {}: {line}",
+            i + 1
+        );
         // The rejection reached reflection memory, so the planner sees it next time.
-        assert!(line["events"].as_array().unwrap().iter().any(|e| e["kind"] == "proposal_rejected"), "{line}");
+        assert!(
+            line["events"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .any(|e| e["kind"] == "proposal_rejected"),
+            "{line}"
+        );
     }
-    assert_eq!(update_reasons(&events[3]), ["unknown_evidence"], "{}", events[3]);
-    assert_eq!(update_reasons(&events[4]), ["unknown_todo", "unknown_status"], "{}", events[4]);
+    assert_eq!(
+        update_reasons(&events[3]),
+        ["unknown_evidence"],
+        "{}",
+        events[3]
+    );
+    assert_eq!(
+        update_reasons(&events[4]),
+        ["unknown_todo", "unknown_status"],
+        "{}",
+        events[4]
+    );
     // The far stop (depth 3.25 m > 2.5 m) was refused and annotated the entity.
-    assert_eq!(events[4]["feedback"]["failure"]["type"], "stop_geometric_failed", "{}", events[4]);
-    let metrics: Value = serde_json::from_str(&std::fs::read_to_string(out_dir.join("metrics.json")).unwrap()).unwrap();
+    assert_eq!(
+        events[4]["feedback"]["failure"]["type"], "stop_geometric_failed",
+        "{}",
+        events[4]
+    );
+    let metrics: Value =
+        serde_json::from_str(&std::fs::read_to_string(out_dir.join("metrics.json")).unwrap())
+            .unwrap();
     assert_eq!(metrics["success"], 1, "{metrics}");
 }

@@ -9,7 +9,11 @@ use clap::{Args, Parser, Subcommand};
 use crate::harness::{EpisodeOptions, run_episode};
 
 #[derive(Parser)]
-#[command(name = "harnessvln", version, about = "Agent Harness runtime for training-free embodied navigation")]
+#[command(
+    name = "harnessvln",
+    version,
+    about = "Agent Harness runtime for training-free embodied navigation"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -150,7 +154,10 @@ fn dispatch(command: Command) -> Result<ExitCode> {
             Ok(ExitCode::SUCCESS)
         }
         Command::Schema => {
-            println!("{}", serde_json::to_string_pretty(&crate::scenario::json_schema())?);
+            println!(
+                "{}",
+                serde_json::to_string_pretty(&crate::scenario::json_schema())?
+            );
             Ok(ExitCode::SUCCESS)
         }
         Command::Bench { which } => bench(which),
@@ -167,7 +174,8 @@ fn dispatch(command: Command) -> Result<ExitCode> {
 }
 
 fn run(args: &RunArgs) -> Result<ExitCode> {
-    let outcome = run_episode(&args.scenario, &args.options()).with_context(|| format!("running {}", args.scenario.display()))?;
+    let outcome = run_episode(&args.scenario, &args.options())
+        .with_context(|| format!("running {}", args.scenario.display()))?;
     if args.gif {
         let mut frames: Vec<PathBuf> = std::fs::read_dir(outcome.run_dir.join("dashboard"))
             .map(|d| d.filter_map(|e| e.ok().map(|e| e.path())).collect())
@@ -199,7 +207,10 @@ fn doctor() -> Result<ExitCode> {
     let info = match crate::python::python_info() {
         Ok(i) => i,
         Err(e) => {
-            eprintln!("embedded Python failed to start: {e}\n{}\nfix: run `make demo` (creates .venv from python_tools/requirements.txt)", e.traceback);
+            eprintln!(
+                "embedded Python failed to start: {e}\n{}\nfix: run `make demo` (creates .venv from python_tools/requirements.txt)",
+                e.traceback
+            );
             return Ok(ExitCode::from(1));
         }
     };
@@ -224,7 +235,10 @@ fn doctor() -> Result<ExitCode> {
         println!("ok: the embedded interpreter sees the project venv's packages");
         Ok(ExitCode::SUCCESS)
     } else {
-        eprintln!("missing: {}. fix: run `make demo` (it creates .venv from python_tools/requirements.txt)", missing.join(", "));
+        eprintln!(
+            "missing: {}. fix: run `make demo` (it creates .venv from python_tools/requirements.txt)",
+            missing.join(", ")
+        );
         Ok(ExitCode::from(1))
     }
 }
@@ -233,9 +247,15 @@ fn bench(which: BenchCommand) -> Result<ExitCode> {
     match which {
         BenchCommand::Retrieval { sizes } => {
             let rows = crate::graph::bench::run_retrieval_bench(&sizes)?;
-            println!("{:>8} {:>22} {:>14} {:>14}", "places", "consolidate us/place", "retrieve us", "rendered chars");
+            println!(
+                "{:>8} {:>22} {:>14} {:>14}",
+                "places", "consolidate us/place", "retrieve us", "rendered chars"
+            );
             for r in &rows {
-                println!("{:>8} {:>22.2} {:>14.1} {:>14}", r.places, r.consolidate_us_per_place, r.retrieve_us, r.rendered_chars);
+                println!(
+                    "{:>8} {:>22.2} {:>14.1} {:>14}",
+                    r.places, r.consolidate_us_per_place, r.retrieve_us, r.rendered_chars
+                );
             }
             Ok(ExitCode::SUCCESS)
         }

@@ -30,17 +30,24 @@ impl GoalField {
     }
 
     fn at(&self, xy: [f64; 2]) -> Option<f64> {
-        self.cell(xy).map(|i| self.dist[i]).filter(|d| d.is_finite())
+        self.cell(xy)
+            .map(|i| self.dist[i])
+            .filter(|d| d.is_finite())
     }
 
     fn center(&self, i: usize) -> [f64; 2] {
         let (r, c) = (i / self.width, i % self.width);
-        [self.origin[0] + (c as f64 + 0.5) * self.cell_m, self.origin[1] + (r as f64 + 0.5) * self.cell_m]
+        [
+            self.origin[0] + (c as f64 + 0.5) * self.cell_m,
+            self.origin[1] + (r as f64 + 0.5) * self.cell_m,
+        ]
     }
 
     /// Steepest descent from `start` to the goal region, one waypoint per cell.
     fn descend(&self, start: [f64; 2]) -> Vec<[f64; 2]> {
-        let Some(mut i) = self.cell(start) else { return vec![start] };
+        let Some(mut i) = self.cell(start) else {
+            return vec![start];
+        };
         let mut path = vec![start];
         for _ in 0..(self.width * self.height) {
             if self.dist[i] <= 0.0 || !self.dist[i].is_finite() {
@@ -75,7 +82,6 @@ pub struct Oracle {
     kind: TaskKind,
     goals: Vec<[f64; 2]>,
     field: Option<GoalField>,
-    start: [f64; 2],
     reference_path: Vec<[f64; 2]>,
     shortest_path_length: f64,
     success_distance: f64,
@@ -92,13 +98,28 @@ impl GoalDistance for FieldDistance<'_> {
 }
 
 impl Oracle {
-    pub fn new(world: &PyWorld, scenario: &Scenario, cfg: &HarnessConfig) -> Result<Self, PyToolError> {
+    pub fn new(
+        world: &PyWorld,
+        scenario: &Scenario,
+        cfg: &HarnessConfig,
+    ) -> Result<Self, PyToolError> {
         let occ = world.gt_occupancy(cfg.map.cell_m)?;
         let objects = world.gt_objects()?;
-        let names: Vec<String> = scenario.target_names().iter().map(|s| s.to_lowercase()).collect();
-        let object_list: Vec<&Value> = objects.as_array().map(|a| a.iter().collect()).unwrap_or_default();
+        let names: Vec<String> = scenario
+            .target_names()
+            .iter()
+            .map(|s| s.to_lowercase())
+            .collect();
+        let object_list: Vec<&Value> = objects
+            .as_array()
+            .map(|a| a.iter().collect())
+            .unwrap_or_default();
         let is_goal = |o: &Value| {
-            let cat = o.get("category").and_then(Value::as_str).unwrap_or("").to_lowercase();
+            let cat = o
+                .get("category")
+                .and_then(Value::as_str)
+                .unwrap_or("")
+                .to_lowercase();
             names.iter().any(|n| *n == cat)
         };
         let footprint = |o: &Value| -> Option<([f64; 2], [f64; 2])> {
@@ -107,11 +128,24 @@ impl Oracle {
             Some((at, he))
         };
         let goal_boxes: Vec<([f64; 2], [f64; 2])> = match scenario.task.kind {
-            TaskKind::Instruction => scenario.task.goal.iter().map(|g| (*g, [0.0, 0.0])).collect(),
-            _ => object_list.iter().filter(|o| is_goal(o)).filter_map(|o| footprint(o)).collect(),
+            TaskKind::Instruction => scenario
+                .task
+                .goal
+                .iter()
+                .map(|g| (*g, [0.0, 0.0]))
+                .collect(),
+            _ => object_list
+                .iter()
+                .filter(|o| is_goal(o))
+                .filter_map(|o| footprint(o))
+                .collect(),
         };
         let goals: Vec<[f64; 2]> = goal_boxes.iter().map(|(at, _)| *at).collect();
-        let lookalikes = object_list.iter().filter(|o| !is_goal(o)).filter_map(|o| footprint(o).map(|f| f.0)).collect();
+        let lookalikes = object_list
+            .iter()
+            .filter(|o| !is_goal(o))
+            .filter_map(|o| footprint(o).map(|f| f.0))
+            .collect();
 
         // Passable: free cells at least an agent radius from any obstacle that is not a goal.
         let (w, hgt) = (occ.width, occ.height);
@@ -119,7 +153,10 @@ impl Oracle {
             (xy[0] - at[0]).abs() <= he[0] + pad && (xy[1] - at[1]).abs() <= he[1] + pad
         };
         let center = |i: usize| {
-            [occ.origin_xy[0] + ((i % w) as f64 + 0.5) * occ.cell_m, occ.origin_xy[1] + ((i / w) as f64 + 0.5) * occ.cell_m]
+            [
+                occ.origin_xy[0] + ((i % w) as f64 + 0.5) * occ.cell_m,
+                occ.origin_xy[1] + ((i / w) as f64 + 0.5) * occ.cell_m,
+            ]
         };
         let r_cells = (cfg.sim.agent_radius_m / occ.cell_m).ceil() as i64;
         let mut blocked = vec![false; w * hgt];
@@ -130,7 +167,9 @@ impl Oracle {
             let (r, c) = ((i / w) as i64, (i % w) as i64);
             for dr in -r_cells..=r_cells {
                 for dc in -r_cells..=r_cells {
-                    if (dr * dr + dc * dc) as f64 * occ.cell_m * occ.cell_m > cfg.sim.agent_radius_m.powi(2) + 1e-9 {
+                    if (dr * dr + dc * dc) as f64 * occ.cell_m * occ.cell_m
+                        > cfg.sim.agent_radius_m.powi(2) + 1e-9
+                    {
                         continue;
                     }
                     let (nr, nc) = (r + dr, c + dc);
@@ -140,7 +179,13 @@ impl Oracle {
                 }
             }
         }
-        let sources: Vec<usize> = (0..w * hgt).filter(|&i| goal_boxes.iter().any(|b| in_box(center(i), b, occ.cell_m * 0.5))).collect();
+        let sources: Vec<usize> = (0..w * hgt)
+            .filter(|&i| {
+                goal_boxes
+                    .iter()
+                    .any(|b| in_box(center(i), b, occ.cell_m * 0.5))
+            })
+            .collect();
         for &s in &sources {
             blocked[s] = false;
         }
@@ -150,14 +195,19 @@ impl Oracle {
         } else {
             fast_march(w, hgt, occ.cell_m, &speed, &sources, FmmOrder::Second)
                 .ok()
-                .map(|dist| GoalField { origin: occ.origin_xy, cell_m: occ.cell_m, width: w, height: hgt, dist })
+                .map(|dist| GoalField {
+                    origin: occ.origin_xy,
+                    cell_m: occ.cell_m,
+                    width: w,
+                    height: hgt,
+                    dist,
+                })
         };
         let start = [scenario.agent.start.at[0], scenario.agent.start.at[1]];
         let mut oracle = Self {
             kind: scenario.task.kind,
             goals,
             field,
-            start,
             reference_path: Vec::new(),
             shortest_path_length: 0.0,
             success_distance: scenario.success_distance_m(),
@@ -166,7 +216,11 @@ impl Oracle {
         oracle.shortest_path_length = oracle.goal_distance(Pose2::new(start[0], start[1], 0.0));
         oracle.reference_path = match scenario.reference_path() {
             Some(p) => p.to_vec(),
-            None => oracle.field.as_ref().map(|f| f.descend(start)).unwrap_or_else(|| vec![start]),
+            None => oracle
+                .field
+                .as_ref()
+                .map(|f| f.descend(start))
+                .unwrap_or_else(|| vec![start]),
         };
         Ok(oracle)
     }
@@ -178,7 +232,10 @@ impl Oracle {
         if let Some(d) = self.field.as_ref().and_then(|f| f.at(xy)) {
             return d;
         }
-        self.goals.iter().map(|g| pose.dist_to(*g)).fold(f64::INFINITY, f64::min)
+        self.goals
+            .iter()
+            .map(|g| pose.dist_to(*g))
+            .fold(f64::INFINITY, f64::min)
     }
 
     /// metrics.json of the episode, with the failure category and the time split.
@@ -187,7 +244,11 @@ impl Oracle {
         let input = EpisodeInput {
             episode_id: scenario.name.clone(),
             trajectory: h.trajectory.clone(),
-            reference_path: self.reference_path.iter().map(|p| [p[0], p[1], 0.0]).collect(),
+            reference_path: self
+                .reference_path
+                .iter()
+                .map(|p| [p[0], p[1], 0.0])
+                .collect(),
             goals: self.goals.iter().map(|g| [g[0], g[1], 0.0]).collect(),
             shortest_path_length: self.shortest_path_length,
             success_distance: self.success_distance,
@@ -240,9 +301,16 @@ impl Oracle {
         }
         if stopped {
             let near_lookalike = self.kind != TaskKind::Instruction
-                && self.lookalikes.iter().any(|o| h.pose.dist_to(*o) < self.success_distance + 0.5)
+                && self
+                    .lookalikes
+                    .iter()
+                    .any(|o| h.pose.dist_to(*o) < self.success_distance + 0.5)
                 && self.goal_distance(h.pose) >= self.success_distance;
-            return if near_lookalike { "stopped_at_lookalike" } else { "stopped_early" };
+            return if near_lookalike {
+                "stopped_at_lookalike"
+            } else {
+                "stopped_early"
+            };
         }
         if reason == "step_budget" || h.steps >= h.max_steps {
             return "step_budget";

@@ -3,7 +3,11 @@ use serde_json::json;
 use crate::tools::{ToolOrigin, ToolRegistry, ToolSpec};
 
 fn spec(name: &str, description: &str, parameters: serde_json::Value) -> ToolSpec {
-    ToolSpec { name: name.into(), description: description.into(), parameters }
+    ToolSpec {
+        name: name.into(),
+        description: description.into(),
+        parameters,
+    }
 }
 
 /// The eight tools of the paper's Table 1, with their argument schemas.
@@ -79,7 +83,9 @@ pub fn builtin_tools() -> Vec<ToolSpec> {
 pub fn builtin_registry() -> ToolRegistry {
     let mut registry = ToolRegistry::default();
     for spec in builtin_tools() {
-        registry.register(spec, ToolOrigin::Rust).expect("built-in tool schemas are valid");
+        registry
+            .register(spec, ToolOrigin::Rust)
+            .expect("built-in tool schemas are valid");
     }
     registry
 }
@@ -91,10 +97,24 @@ mod tests {
     #[test]
     fn the_registry_exports_all_eight_tools_as_openai_functions() {
         let tools = builtin_registry().openai_tools();
-        let names: Vec<&str> = tools.as_array().unwrap().iter().map(|t| t["function"]["name"].as_str().unwrap()).collect();
+        let names: Vec<&str> = tools
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|t| t["function"]["name"].as_str().unwrap())
+            .collect();
         assert_eq!(
             names,
-            ["observe", "observe_panorama", "retrieve_memory", "ground_target", "query_depth", "navigate_to", "backtrack", "request_stop"]
+            [
+                "observe",
+                "observe_panorama",
+                "retrieve_memory",
+                "ground_target",
+                "query_depth",
+                "navigate_to",
+                "backtrack",
+                "request_stop"
+            ]
         );
         assert_eq!(tools[0]["type"], "function");
     }
@@ -102,8 +122,13 @@ mod tests {
     #[test]
     fn arguments_are_checked_against_the_schema_with_a_reason() {
         let r = builtin_registry();
-        assert!(r.check_args("navigate_to", &json!({"target": [1.0, 2.0]})).is_ok());
-        let e = r.check_args("navigate_to", &json!({"target": [1.0]})).unwrap_err();
+        assert!(
+            r.check_args("navigate_to", &json!({"target": [1.0, 2.0]}))
+                .is_ok()
+        );
+        let e = r
+            .check_args("navigate_to", &json!({"target": [1.0]}))
+            .unwrap_err();
         assert_eq!(e.code, "invalid_arguments");
         let e = r.check_args("teleport", &json!({})).unwrap_err();
         assert_eq!(e.code, "unknown_tool");

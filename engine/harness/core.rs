@@ -8,7 +8,9 @@ use super::faults::FaultPlan;
 use super::task::TaskView;
 use crate::geometry::AgentMap;
 use crate::graph::{EntityObservation, StGraph};
-use crate::memory::{FailureKind, NewFailure, ProgressMemory, ReflectionMemory, SubgoalRef, WorkingMemory};
+use crate::memory::{
+    FailureKind, NewFailure, ProgressMemory, ReflectionMemory, SubgoalRef, WorkingMemory,
+};
 use crate::python::{PyDetector, PyTimers, PyToolError, PyWorld};
 use crate::record::{JsonlWriter, RunDir};
 use crate::state::{Action, Frame, HarnessConfig, IdGen, Observation, Pose2, ViewLabel};
@@ -171,7 +173,17 @@ pub enum HarnessError {
 
 impl Harness {
     pub fn new(init: HarnessInit) -> Result<Self, HarnessError> {
-        let HarnessInit { cfg, switches, task, mut world, detector, seed, faults, registry, run_dir } = init;
+        let HarnessInit {
+            cfg,
+            switches,
+            task,
+            mut world,
+            detector,
+            seed,
+            faults,
+            registry,
+            run_dir,
+        } = init;
         let pose = world.pose()?;
         let map = AgentMap::new(&cfg.map, &cfg.sim, pose.xy())?;
         let graph = StGraph::new(&cfg.graph)?;
@@ -254,13 +266,21 @@ impl Harness {
         self.pose = result.pose;
         self.trajectory.push([self.pose.x_m, self.pose.y_m, 0.0]);
         if self.steps >= self.max_steps && self.terminal.is_none() && action != Action::Stop {
-            self.terminal = Some(Terminal { stopped: false, reason: "step_budget".into() });
+            self.terminal = Some(Terminal {
+                stopped: false,
+                reason: "step_budget".into(),
+            });
         }
         Ok(result.collided)
     }
 
     /// Render at the current pose and register it as an observation.
-    pub fn capture(&mut self, view: ViewLabel, agent_pose: Pose2, save_frame: bool) -> Result<Observation, HarnessError> {
+    pub fn capture(
+        &mut self,
+        view: ViewLabel,
+        agent_pose: Pose2,
+        save_frame: bool,
+    ) -> Result<Observation, HarnessError> {
         let frame = Arc::new(self.world.render()?);
         let id = self.ids.observation();
         let obs = Observation {
@@ -273,7 +293,9 @@ impl Harness {
         };
         self.map.integrate_observation(&obs)?;
         let frame_file = match (&self.run_dir, save_frame) {
-            (Some(dir), true) => Some(dir.write_frame_jpeg(&id, frame.width, frame.height, &frame.rgb)?),
+            (Some(dir), true) => {
+                Some(dir.write_frame_jpeg(&id, frame.width, frame.height, &frame.rgb)?)
+            }
             _ => None,
         };
         self.observations.insert(
@@ -296,12 +318,18 @@ impl Harness {
     }
 
     pub fn frame(&self, id: &str) -> Option<Arc<Frame>> {
-        self.frames.iter().rev().find(|(fid, _)| fid == id).map(|(_, f)| f.clone())
+        self.frames
+            .iter()
+            .rev()
+            .find(|(fid, _)| fid == id)
+            .map(|(_, f)| f.clone())
     }
 
     /// The observation is pose-aligned with the agent now (same place, same heading).
     pub fn is_fresh(&self, observation_id: &str) -> bool {
-        self.observations.get(observation_id).is_some_and(|o| same_pose(o.agent_pose, self.pose))
+        self.observations
+            .get(observation_id)
+            .is_some_and(|o| same_pose(o.agent_pose, self.pose))
     }
 
     pub fn observation_stale(&self) -> bool {
@@ -312,23 +340,34 @@ impl Harness {
     }
 
     pub fn active_subgoal_ref(&self) -> Option<SubgoalRef> {
-        self.progress
-            .active_or_next()
-            .map(|t| SubgoalRef { todo_id: t.todo_id.clone(), text: t.text.clone() })
+        self.progress.active_or_next().map(|t| SubgoalRef {
+            todo_id: t.todo_id.clone(),
+            text: t.text.clone(),
+        })
     }
 
     /// Subgoal text for retrieval and failure annotations (the task when there are no TODOs).
     pub fn subgoal_text(&self) -> String {
-        self.active_subgoal_ref().map(|s| s.text).unwrap_or_else(|| self.task.summary())
+        self.active_subgoal_ref()
+            .map(|s| s.text)
+            .unwrap_or_else(|| self.task.summary())
     }
 
     pub fn subgoal_key(&self) -> String {
-        self.active_subgoal_ref().map(|s| s.todo_id).unwrap_or_else(|| "task".into())
+        self.active_subgoal_ref()
+            .map(|s| s.todo_id)
+            .unwrap_or_else(|| "task".into())
     }
 
     /// Record a failure in reflection memory (always: it is the authoritative trace) and
     /// note it in this decision's events.
-    pub fn record_failure(&mut self, kind: FailureKind, feedback: Value, observation_id: Option<String>, detail: &str) -> String {
+    pub fn record_failure(
+        &mut self,
+        kind: FailureKind,
+        feedback: Value,
+        observation_id: Option<String>,
+        detail: &str,
+    ) -> String {
         let failure = NewFailure {
             kind,
             subgoal: self.active_subgoal_ref(),
@@ -339,8 +378,14 @@ impl Harness {
             observation_id,
             detail: detail.to_string(),
         };
-        let event_id = self.reflection.record(&mut self.ids, failure).event_id.clone();
-        self.record.events.push(json!({"kind": kind.as_str(), "event_id": event_id, "detail": detail}));
+        let event_id = self
+            .reflection
+            .record(&mut self.ids, failure)
+            .event_id
+            .clone();
+        self.record
+            .events
+            .push(json!({"kind": kind.as_str(), "event_id": event_id, "detail": detail}));
         event_id
     }
 

@@ -4,8 +4,8 @@ use super::core::Harness;
 use crate::eval::Oracle;
 use crate::record::RunDir;
 use crate::report::{
-    CheckResult, DashboardInput, HarnessView, MapGrid, NavMapView, RgbView, RunStatus, StopCheckView, TaskView, TodoView,
-    render_dashboard,
+    CheckResult, DashboardInput, HarnessView, MapGrid, NavMapView, RgbView, RunStatus,
+    StopCheckView, TaskView, TodoView, render_dashboard,
 };
 
 fn check(name: &str, v: Option<&Value>, value: String) -> StopCheckView {
@@ -14,28 +14,49 @@ fn check(name: &str, v: Option<&Value>, value: String) -> StopCheckView {
         Some(false) => CheckResult::Fail,
         None => CheckResult::NotRun,
     };
-    StopCheckView { name: name.into(), result, value }
+    StopCheckView {
+        name: name.into(),
+        result,
+        value,
+    }
 }
 
 fn fmt_m(v: Option<&Value>) -> String {
-    v.and_then(Value::as_f64).map(|d| format!("{d:.2} m")).unwrap_or_else(|| "-".into())
+    v.and_then(Value::as_f64)
+        .map(|d| format!("{d:.2} m"))
+        .unwrap_or_else(|| "-".into())
 }
 
 /// Fill the dashboard from the harness after a decision (the goal distance comes from the
 /// evaluator and is drawn as a diagnostic).
 pub fn dashboard_input(h: &Harness, oracle: &Oracle) -> DashboardInput {
     let line = h.last_line.clone().unwrap_or(Value::Null);
-    let tool = line.get("tool").and_then(Value::as_str).unwrap_or("-").to_string();
+    let tool = line
+        .get("tool")
+        .and_then(Value::as_str)
+        .unwrap_or("-")
+        .to_string();
     let args = line.get("args").map(|a| a.to_string()).unwrap_or_default();
     let action = format!("{tool} {args}");
     let frame_id = h.latest_views.first().cloned();
-    let rgb = frame_id.as_ref().and_then(|id| h.frame(id)).map(|f| RgbView {
-        width: f.width,
-        height: f.height,
-        rgb: f.rgb.clone(),
-        box_px: h.last_grounding.as_ref().filter(|g| Some(&g.observation_id) == frame_id.as_ref()).map(|g| g.box_px),
-        box_label: h.last_grounding.as_ref().map(|g| g.query.clone()).unwrap_or_default(),
-    });
+    let rgb = frame_id
+        .as_ref()
+        .and_then(|id| h.frame(id))
+        .map(|f| RgbView {
+            width: f.width,
+            height: f.height,
+            rgb: f.rgb.clone(),
+            box_px: h
+                .last_grounding
+                .as_ref()
+                .filter(|g| Some(&g.observation_id) == frame_id.as_ref())
+                .map(|g| g.box_px),
+            box_label: h
+                .last_grounding
+                .as_ref()
+                .map(|g| g.query.clone())
+                .unwrap_or_default(),
+        });
     let spec = h.map.spec();
     let grid = MapGrid {
         width: spec.width as u32,
@@ -51,7 +72,13 @@ pub fn dashboard_input(h: &Harness, oracle: &Oracle) -> DashboardInput {
             check(
                 "geometric",
                 s.get("geometric"),
-                format!("{} depth {} std {} proj {}", s.get("mode").and_then(Value::as_str).unwrap_or("-"), fmt_m(s.get("depth_median_m")), fmt_m(s.get("depth_std_m")), fmt_m(s.get("projected_dist_m"))),
+                format!(
+                    "{} depth {} std {} proj {}",
+                    s.get("mode").and_then(Value::as_str).unwrap_or("-"),
+                    fmt_m(s.get("depth_median_m")),
+                    fmt_m(s.get("depth_std_m")),
+                    fmt_m(s.get("projected_dist_m"))
+                ),
             ),
             check("progress", s.get("progress"), String::new()),
         ],
@@ -60,13 +87,33 @@ pub fn dashboard_input(h: &Harness, oracle: &Oracle) -> DashboardInput {
     let counts = h.graph.counts();
     let validation = line
         .get("validation")
-        .map(|v| format!("{} {}", v.get("reason").and_then(Value::as_str).unwrap_or(""), v.get("detail").and_then(Value::as_str).unwrap_or("")))
+        .map(|v| {
+            format!(
+                "{} {}",
+                v.get("reason").and_then(Value::as_str).unwrap_or(""),
+                v.get("detail").and_then(Value::as_str).unwrap_or("")
+            )
+        })
         .unwrap_or_default();
-    let feedback = line.pointer("/feedback/status").and_then(Value::as_str).unwrap_or("-");
+    let feedback = line
+        .pointer("/feedback/status")
+        .and_then(Value::as_str)
+        .unwrap_or("-");
     DashboardInput {
         status: RunStatus {
-            planner: h.last_line.as_ref().and_then(|l| l.pointer("/planner/kind")).and_then(Value::as_str).unwrap_or("heuristic").to_string(),
-            episode_id: h.run_dir.as_ref().and_then(|d| d.root.file_name()).map(|n| n.to_string_lossy().to_string()).unwrap_or_default(),
+            planner: h
+                .last_line
+                .as_ref()
+                .and_then(|l| l.pointer("/planner/kind"))
+                .and_then(Value::as_str)
+                .unwrap_or("heuristic")
+                .to_string(),
+            episode_id: h
+                .run_dir
+                .as_ref()
+                .and_then(|d| d.root.file_name())
+                .map(|n| n.to_string_lossy().to_string())
+                .unwrap_or_default(),
             decision: h.decision,
             step: h.steps,
             max_steps: h.max_steps,
@@ -95,12 +142,21 @@ pub fn dashboard_input(h: &Harness, oracle: &Oracle) -> DashboardInput {
             executor_replans: h.executor_counters.replans,
             executor_collisions: h.executor_counters.collisions,
         },
-        task: TaskView { kind: h.task.kind.clone(), text: h.task.summary(), action },
+        task: TaskView {
+            kind: h.task.kind.clone(),
+            text: h.task.summary(),
+            action,
+        },
         todos: h
             .progress
             .items()
             .iter()
-            .map(|t| TodoView { id: t.todo_id.clone(), text: t.text.clone(), status: t.status.as_str().to_string(), evidence_ids: t.evidence_ids.clone() })
+            .map(|t| TodoView {
+                id: t.todo_id.clone(),
+                text: t.text.clone(),
+                status: t.status.as_str().to_string(),
+                evidence_ids: t.evidence_ids.clone(),
+            })
             .collect(),
     }
 }
@@ -112,5 +168,6 @@ pub fn write_dashboard(h: &Harness, oracle: &Oracle, run_dir: &RunDir) -> Result
     if let Some(parent) = path.parent() {
         std::fs::create_dir_all(parent).map_err(|e| e.to_string())?;
     }
-    img.save(&path).map_err(|e| format!("{}: {e}", path.display()))
+    img.save(&path)
+        .map_err(|e| format!("{}: {e}", path.display()))
 }

@@ -23,10 +23,16 @@ impl Checked {
         &self.tool
     }
     pub fn reason(&self) -> &str {
-        self.rejection.as_ref().map(|r| r.code.as_str()).unwrap_or("ok")
+        self.rejection
+            .as_ref()
+            .map(|r| r.code.as_str())
+            .unwrap_or("ok")
     }
     pub fn detail(&self) -> &str {
-        self.rejection.as_ref().map(|r| r.detail.as_str()).unwrap_or("")
+        self.rejection
+            .as_ref()
+            .map(|r| r.detail.as_str())
+            .unwrap_or("")
     }
 }
 
@@ -43,11 +49,26 @@ impl Harness {
     /// Actions that are legal now, named so a planner can pick one by id.
     pub fn offered_actions(&self) -> Vec<OfferedAction> {
         let mut out = vec![
-            OfferedAction { id: "observe".into(), tool: "observe".into(), args: json!({"views": "four"}), description: "look around (4 views, 12 steps)".into() },
-            OfferedAction { id: "observe_panorama".into(), tool: "observe_panorama".into(), args: json!({}), description: "12-view panorama (12 steps)".into() },
+            OfferedAction {
+                id: "observe".into(),
+                tool: "observe".into(),
+                args: json!({"views": "four"}),
+                description: "look around (4 views, 12 steps)".into(),
+            },
+            OfferedAction {
+                id: "observe_panorama".into(),
+                tool: "observe_panorama".into(),
+                args: json!({}),
+                description: "12-view panorama (12 steps)".into(),
+            },
         ];
         if let Some(t) = &self.task.target {
-            out.push(OfferedAction { id: "ground_target".into(), tool: "ground_target".into(), args: json!({"query": t}), description: format!("look for the {t} in the current views") });
+            out.push(OfferedAction {
+                id: "ground_target".into(),
+                tool: "ground_target".into(),
+                args: json!({"query": t}),
+                description: format!("look for the {t} in the current views"),
+            });
         }
         for dir in ["forward", "left", "right", "behind"] {
             out.push(OfferedAction {
@@ -62,7 +83,13 @@ impl Harness {
                 id: format!("explore frontier-{i}"),
                 tool: "navigate_to".into(),
                 args: json!({"frontier": i}),
-                description: format!("explore the frontier at ({:.1}, {:.1}), {} cells, {:.1} m away", f.0[0], f.0[1], f.1, self.pose.dist_to(f.0)),
+                description: format!(
+                    "explore the frontier at ({:.1}, {:.1}), {} cells, {:.1} m away",
+                    f.0[0],
+                    f.0[1],
+                    f.1,
+                    self.pose.dist_to(f.0)
+                ),
             });
         }
         if let Some(g) = &self.last_grounding {
@@ -71,18 +98,31 @@ impl Harness {
                     id: "approach target".into(),
                     tool: "navigate_to".into(),
                     args: json!({"target": xy, "standoff_m": 0.6}),
-                    description: format!("approach the grounded {} at ({:.1}, {:.1})", g.query, xy[0], xy[1]),
+                    description: format!(
+                        "approach the grounded {} at ({:.1}, {:.1})",
+                        g.query, xy[0], xy[1]
+                    ),
                 });
             }
         }
         if self.switches.graph {
             if let Some(here) = &self.current_place {
                 for p in self.graph.neighbors(here).into_iter().take(4) {
-                    out.push(OfferedAction { id: format!("backtrack {p}"), tool: "backtrack".into(), args: json!({"place_id": p}), description: format!("return to place {p}") });
+                    out.push(OfferedAction {
+                        id: format!("backtrack {p}"),
+                        tool: "backtrack".into(),
+                        args: json!({"place_id": p}),
+                        description: format!("return to place {p}"),
+                    });
                 }
             }
         }
-        out.push(OfferedAction { id: "request_stop".into(), tool: "request_stop".into(), args: json!({}), description: "ask the harness to stop here (validated)".into() });
+        out.push(OfferedAction {
+            id: "request_stop".into(),
+            tool: "request_stop".into(),
+            args: json!({}),
+            description: "ask the harness to stop here (validated)".into(),
+        });
         out
     }
 
@@ -92,17 +132,32 @@ impl Harness {
         if !self.switches.memory {
             return;
         }
-        let Some(updates) = proposal.get("todo_updates") else { return };
+        let Some(updates) = proposal.get("todo_updates") else {
+            return;
+        };
         let parsed = parse_updates(updates);
         let evidence = self.evidence.clone();
         let results = self.progress.apply_parsed(parsed, &evidence);
         for r in results {
             match r {
-                Ok(applied) => self.record.todo_updates.push(serde_json::to_value(&applied).unwrap_or(Value::Null)),
+                Ok(applied) => self
+                    .record
+                    .todo_updates
+                    .push(serde_json::to_value(&applied).unwrap_or(Value::Null)),
                 Err(rejection) => {
-                    let failure = NewFailure::update_rejected(&rejection, self.active_subgoal_ref(), self.pose, self.steps, self.elapsed_s());
+                    let failure = NewFailure::update_rejected(
+                        &rejection,
+                        self.active_subgoal_ref(),
+                        self.pose,
+                        self.steps,
+                        self.elapsed_s(),
+                    );
                     let detail = failure.detail.clone();
-                    let event_id = self.reflection.record(&mut self.ids, failure).event_id.clone();
+                    let event_id = self
+                        .reflection
+                        .record(&mut self.ids, failure)
+                        .event_id
+                        .clone();
                     let value = serde_json::to_value(&rejection).unwrap_or(Value::Null);
                     self.record.events.push(json!({"kind": "update_rejected", "event_id": event_id, "reason": value.get("code").cloned().unwrap_or(Value::Null), "detail": detail}));
                     self.record.todo_updates.push(json!({"rejected": value}));
@@ -118,20 +173,33 @@ impl Harness {
         if !self.switches.memory {
             return 0;
         }
-        let items = reply.get("todos").and_then(Value::as_array).cloned().unwrap_or_default();
+        let items = reply
+            .get("todos")
+            .and_then(Value::as_array)
+            .cloned()
+            .unwrap_or_default();
         let mut added = Vec::new();
         for item in items.iter().take(32) {
-            let text = item.get("text").and_then(Value::as_str).unwrap_or("").trim();
+            let text = item
+                .get("text")
+                .and_then(Value::as_str)
+                .unwrap_or("")
+                .trim();
             if text.is_empty() {
                 continue;
             }
             let kind = item.get("kind").and_then(Value::as_str).unwrap_or("route");
-            added.push(self.progress.add(&text.chars().take(300).collect::<String>(), kind));
+            added.push(
+                self.progress
+                    .add(&text.chars().take(300).collect::<String>(), kind),
+            );
         }
         if let Some(first) = added.first() {
             let update = json!([{"todo_id": first, "status": "active"}]);
             let evidence = self.evidence.clone();
-            let _ = self.progress.apply_parsed(parse_updates(&update), &evidence);
+            let _ = self
+                .progress
+                .apply_parsed(parse_updates(&update), &evidence);
         }
         self.on_subgoal_maybe_changed();
         added.len()
@@ -150,7 +218,10 @@ impl Harness {
 
     fn resolve_action(&self, proposal: &Value) -> Result<(String, Value), Rejection> {
         if !proposal.is_object() {
-            return Err(Rejection::new("malformed_proposal", format!("a proposal must be a JSON object, got {proposal}")));
+            return Err(Rejection::new(
+                "malformed_proposal",
+                format!("a proposal must be a JSON object, got {proposal}"),
+            ));
         }
         if proposal.get("stop").and_then(Value::as_bool) == Some(true) {
             let mut args = Map::new();
@@ -169,15 +240,25 @@ impl Harness {
                     .into_iter()
                     .find(|a| a.id == wanted)
                     .map(|a| (a.tool, a.args))
-                    .ok_or_else(|| Rejection::new("unknown_action", format!("`{id}` is not an offered action")))
+                    .ok_or_else(|| {
+                        Rejection::new("unknown_action", format!("`{id}` is not an offered action"))
+                    })
             }
             Some(Value::Object(call)) => {
-                let tool = call.get("tool").and_then(Value::as_str).ok_or_else(|| Rejection::new("malformed_proposal", "action object needs a `tool` string"))?;
+                let tool = call.get("tool").and_then(Value::as_str).ok_or_else(|| {
+                    Rejection::new("malformed_proposal", "action object needs a `tool` string")
+                })?;
                 let args = call.get("args").cloned().unwrap_or_else(|| json!({}));
                 Ok((tool.to_string(), args))
             }
-            Some(other) => Err(Rejection::new("malformed_proposal", format!("`action` must be an offered action id or {{tool, args}}, got {other}"))),
-            None => Err(Rejection::new("malformed_proposal", "the proposal has neither `action` nor `stop: true`")),
+            Some(other) => Err(Rejection::new(
+                "malformed_proposal",
+                format!("`action` must be an offered action id or {{tool, args}}, got {other}"),
+            )),
+            None => Err(Rejection::new(
+                "malformed_proposal",
+                "the proposal has neither `action` nor `stop: true`",
+            )),
         }
     }
 
@@ -207,19 +288,33 @@ impl Harness {
             }
         }
         self.record.validation = Some(json!({"accepted": true, "reason": "ok", "detail": ""}));
-        Checked { tool, args, rejection: None }
+        Checked {
+            tool,
+            args,
+            rejection: None,
+        }
     }
 
     fn reject(&mut self, tool: &str, args: Value, rejection: Rejection) -> Checked {
         self.record.tool = Some(tool.to_string());
         self.record.args = Some(args.clone());
-        self.record.validation = Some(json!({"accepted": false, "reason": rejection.code, "detail": rejection.detail}));
+        self.record.validation =
+            Some(json!({"accepted": false, "reason": rejection.code, "detail": rejection.detail}));
         let fb = Feedback::rejected(tool, &rejection.code, rejection.detail.clone());
-        self.record_failure(FailureKind::ProposalRejected, fb.to_json(), None, &format!("{}: {}", rejection.code, rejection.detail));
+        self.record_failure(
+            FailureKind::ProposalRejected,
+            fb.to_json(),
+            None,
+            &format!("{}: {}", rejection.code, rejection.detail),
+        );
         if let Some(ev) = self.record.events.last_mut() {
             ev["reason"] = json!(rejection.code);
         }
-        Checked { tool: tool.to_string(), args, rejection: Some(rejection) }
+        Checked {
+            tool: tool.to_string(),
+            args,
+            rejection: Some(rejection),
+        }
     }
 
     /// Evidence provenance and recency: cited ids exist; measured views are current.
@@ -227,30 +322,53 @@ impl Harness {
         if let Some(ids) = args.get("evidence_ids").and_then(Value::as_array) {
             for id in ids.iter().filter_map(Value::as_str) {
                 if !self.evidence.contains(id) {
-                    return Err(Rejection::new("unknown_evidence", format!("evidence id `{id}` does not name an observation or successful tool result")));
+                    return Err(Rejection::new(
+                        "unknown_evidence",
+                        format!(
+                            "evidence id `{id}` does not name an observation or successful tool result"
+                        ),
+                    ));
                 }
             }
         }
         if let Some(ob) = args.get("observation_id").and_then(Value::as_str) {
             if !self.observations.contains_key(ob) {
-                return Err(Rejection::new("unknown_observation", format!("no observation `{ob}`")));
+                return Err(Rejection::new(
+                    "unknown_observation",
+                    format!("no observation `{ob}`"),
+                ));
             }
             if tool == "query_depth" && !self.is_fresh(ob) {
-                return Err(Rejection::new("stale_observation", format!("`{ob}` was taken at another pose; observe again")));
+                return Err(Rejection::new(
+                    "stale_observation",
+                    format!("`{ob}` was taken at another pose; observe again"),
+                ));
             }
         }
         if let Some(entity) = args.get("entity_id").and_then(Value::as_str) {
             if self.graph.entity_by_id(entity).is_none() {
-                return Err(Rejection::new("unknown_entity", format!("no entity `{entity}` in the graph")));
+                return Err(Rejection::new(
+                    "unknown_entity",
+                    format!("no entity `{entity}` in the graph"),
+                ));
             }
         }
         if let Some(place) = args.get("place_id").and_then(Value::as_str) {
             if self.graph.place_by_id(place).is_none() {
-                return Err(Rejection::new("unknown_place", format!("no place `{place}` in the graph")));
+                return Err(Rejection::new(
+                    "unknown_place",
+                    format!("no place `{place}` in the graph"),
+                ));
             }
         }
-        if tool == "query_depth" && args.get("observation_id").is_none() && self.last_grounding.is_none() {
-            return Err(Rejection::new("missing_evidence", "query_depth needs an observation_id or a prior grounding"));
+        if tool == "query_depth"
+            && args.get("observation_id").is_none()
+            && self.last_grounding.is_none()
+        {
+            return Err(Rejection::new(
+                "missing_evidence",
+                "query_depth needs an observation_id or a prior grounding",
+            ));
         }
         Ok(())
     }
@@ -260,15 +378,33 @@ impl Harness {
         let active = self.progress.active();
         if let (Some(todo), Some(a)) = (args.get("todo_id").and_then(Value::as_str), active) {
             if todo != a.todo_id {
-                return Err(Rejection::new("subgoal_mismatch", format!("the proposal serves {todo} but the active subgoal is {}", a.todo_id)));
+                return Err(Rejection::new(
+                    "subgoal_mismatch",
+                    format!(
+                        "the proposal serves {todo} but the active subgoal is {}",
+                        a.todo_id
+                    ),
+                ));
             }
         }
         if tool == "navigate_to" {
-            if let (Some(entity), Some(target)) = (args.get("entity_id").and_then(Value::as_str), &self.task.target) {
+            if let (Some(entity), Some(target)) = (
+                args.get("entity_id").and_then(Value::as_str),
+                &self.task.target,
+            ) {
                 if let Some(e) = self.graph.entity_by_id(entity) {
                     let object_stage = active.is_none_or(|a| a.kind == "object");
-                    if object_stage && &e.category != target && !self.task.aliases.contains(&e.category) {
-                        return Err(Rejection::new("subgoal_mismatch", format!("entity {entity} is a {} but the subgoal is to find a {target}", e.category)));
+                    if object_stage
+                        && &e.category != target
+                        && !self.task.aliases.contains(&e.category)
+                    {
+                        return Err(Rejection::new(
+                            "subgoal_mismatch",
+                            format!(
+                                "entity {entity} is a {} but the subgoal is to find a {target}",
+                                e.category
+                            ),
+                        ));
                     }
                 }
             }
@@ -282,16 +418,32 @@ impl Harness {
             return Ok(());
         }
         let key = self.subgoal_key();
-        let target = match (args.get("entity_id").and_then(Value::as_str), args.get("place_id").and_then(Value::as_str)) {
-            (Some(e), _) => FailureTarget::Entity { entity_id: e.to_string() },
-            (None, Some(p)) => FailureTarget::Place { place_id: p.to_string() },
+        let target = match (
+            args.get("entity_id").and_then(Value::as_str),
+            args.get("place_id").and_then(Value::as_str),
+        ) {
+            (Some(e), _) => FailureTarget::Entity {
+                entity_id: e.to_string(),
+            },
+            (None, Some(p)) => FailureTarget::Place {
+                place_id: p.to_string(),
+            },
             _ => return Ok(()),
         };
-        let Ok(annotations) = self.graph.annotations(&target) else { return Ok(()) };
-        if let Some(a) = annotations.iter().find(|a| self.graph.is_applicable(a, &key)) {
+        let Ok(annotations) = self.graph.annotations(&target) else {
+            return Ok(());
+        };
+        if let Some(a) = annotations
+            .iter()
+            .find(|a| self.graph.is_applicable(a, &key))
+        {
             return Err(Rejection::new(
                 "failure_history",
-                format!("{tool} target carries an applicable `{}` failure (event {}); gather new evidence first", a.failure_type, a.event_ids.join(", ")),
+                format!(
+                    "{tool} target carries an applicable `{}` failure (event {}); gather new evidence first",
+                    a.failure_type,
+                    a.event_ids.join(", ")
+                ),
             ));
         }
         Ok(())
@@ -307,17 +459,28 @@ impl Harness {
         self.count_call(&checked.tool);
         let mut fb = match checked.tool.as_str() {
             "observe" => {
-                let set = checked.args.get("views").and_then(Value::as_str).and_then(ViewSet::parse).unwrap_or(ViewSet::Four);
+                let set = checked
+                    .args
+                    .get("views")
+                    .and_then(Value::as_str)
+                    .and_then(ViewSet::parse)
+                    .unwrap_or(ViewSet::Four);
                 self.observe_with_faults("observe", set)?
             }
-            "observe_panorama" => self.observe_with_faults("observe_panorama", ViewSet::Panorama)?,
+            "observe_panorama" => {
+                self.observe_with_faults("observe_panorama", ViewSet::Panorama)?
+            }
             "retrieve_memory" => self.retrieve_memory_tool(&checked.args),
             "ground_target" => self.ground_target(&checked.args)?,
             "query_depth" => self.query_depth(&checked.args)?,
             "navigate_to" => self.navigate_to(&checked.args)?,
             "backtrack" => self.backtrack(&checked.args)?,
             "request_stop" => self.request_stop(&checked.args)?,
-            other => Feedback::failed(other, "no_executor", format!("tool `{other}` has no executor")),
+            other => Feedback::failed(
+                other,
+                "no_executor",
+                format!("tool `{other}` has no executor"),
+            ),
         };
         self.register_result(&mut fb);
         Ok(fb)
@@ -325,7 +488,12 @@ impl Harness {
 
     fn observe_with_faults(&mut self, tool: &str, set: ViewSet) -> Result<Feedback, HarnessError> {
         let call = *self.tool_calls.get(tool).unwrap_or(&0);
-        if self.faults.take(tool, call, self.steps).iter().any(|f| f.inject == "python_exception") {
+        if self
+            .faults
+            .take(tool, call, self.steps)
+            .iter()
+            .any(|f| f.inject == "python_exception")
+        {
             return Ok(self.python_fault(tool));
         }
         self.observe_views(set)
@@ -333,7 +501,11 @@ impl Harness {
 
     /// retrieve_memory as a tool: the same retrieval the loop runs before planning.
     fn retrieve_memory_tool(&mut self, args: &Value) -> Feedback {
-        let text = args.get("query").and_then(Value::as_str).map(str::to_string).unwrap_or_else(|| self.subgoal_text());
+        let text = args
+            .get("query")
+            .and_then(Value::as_str)
+            .map(str::to_string)
+            .unwrap_or_else(|| self.subgoal_text());
         let set = self.retrieve(&text);
         Feedback::ok("retrieve_memory").with("retrieval", set)
     }
@@ -344,14 +516,20 @@ impl Harness {
             return json!({"place_ids": [], "text": "", "places": []});
         }
         let key = self.subgoal_key();
-        let q = RetrievalQuery { subgoal_key: &key, text, now_step: self.steps, agent_xy: Some(self.pose.xy()) };
+        let q = RetrievalQuery {
+            subgoal_key: &key,
+            text,
+            now_step: self.steps,
+            agent_xy: Some(self.pose.xy()),
+        };
         let set = self.graph.retrieve(&q);
         let value = json!({
             "place_ids": set.place_ids(),
             "text": set.render_text(),
             "places": serde_json::to_value(&set.places).unwrap_or(Value::Null),
         });
-        self.record.retrieval = Some(json!({"place_ids": value["place_ids"], "text": value["text"]}));
+        self.record.retrieval =
+            Some(json!({"place_ids": value["place_ids"], "text": value["text"]}));
         value
     }
 
@@ -359,7 +537,8 @@ impl Harness {
     /// and graph annotations, then the decision's line in events.jsonl.
     pub fn update(&mut self, fb: &Feedback) -> Result<(), HarnessError> {
         // Even the base agent sees its last feedback; the history beyond it is event memory.
-        self.working.push_feedback(&fb.tool, self.steps, fb.to_json());
+        self.working
+            .push_feedback(&fb.tool, self.steps, fb.to_json());
         if fb.status == Status::Failed {
             let kind = match fb.failure_kind() {
                 Some("unreachable") => Some(FailureKind::UnreachableTarget),
@@ -371,14 +550,26 @@ impl Harness {
                 None => None,
             };
             if let Some(kind) = kind {
-                let detail = fb.failure.as_ref().map(|f| f.detail.clone()).unwrap_or_default();
-                let event_id = self.record_failure(kind, fb.to_json(), self.latest_views.first().cloned(), &detail);
+                let detail = fb
+                    .failure
+                    .as_ref()
+                    .map(|f| f.detail.clone())
+                    .unwrap_or_default();
+                let event_id = self.record_failure(
+                    kind,
+                    fb.to_json(),
+                    self.latest_views.first().cloned(),
+                    &detail,
+                );
                 self.annotate_navigation_failure(fb, &event_id);
             }
         }
         self.record.feedback = Some(fb.to_json());
         if self.steps >= self.max_steps && self.terminal.is_none() {
-            self.terminal = Some(Terminal { stopped: false, reason: "step_budget".into() });
+            self.terminal = Some(Terminal {
+                stopped: false,
+                reason: "step_budget".into(),
+            });
         }
         self.write_decision_line()?;
         Ok(())
@@ -391,22 +582,35 @@ impl Harness {
         let key = self.subgoal_key();
         let failure = fb.failure_kind().unwrap_or("failure").to_string();
         let target = if let Some(e) = fb.measurements.get("entity_id").and_then(Value::as_str) {
-            FailureTarget::Entity { entity_id: e.to_string() }
+            FailureTarget::Entity {
+                entity_id: e.to_string(),
+            }
         } else if let Some(p) = fb.measurements.get("place_id").and_then(Value::as_str) {
-            FailureTarget::Place { place_id: p.to_string() }
+            FailureTarget::Place {
+                place_id: p.to_string(),
+            }
         } else if let Some(p) = &self.current_place {
-            FailureTarget::Place { place_id: p.clone() }
+            FailureTarget::Place {
+                place_id: p.clone(),
+            }
         } else {
             return;
         };
-        let _ = self.graph.annotate_failure(&target, &key, &failure, self.steps, event_id);
+        let _ = self
+            .graph
+            .annotate_failure(&target, &key, &failure, self.steps, event_id);
     }
 
     /// A script error ends the decision; the episode is recorded as failed, not the process.
     pub fn record_script_error(&mut self, message: &str) -> Result<(), HarnessError> {
         self.record.script_error = Some(message.to_string());
-        self.record.events.push(json!({"kind": "script_error", "detail": message}));
-        self.terminal = Some(Terminal { stopped: false, reason: "script_error".into() });
+        self.record
+            .events
+            .push(json!({"kind": "script_error", "detail": message}));
+        self.terminal = Some(Terminal {
+            stopped: false,
+            reason: "script_error".into(),
+        });
         self.write_decision_line()
     }
 

@@ -14,7 +14,10 @@ use crate::planner::{LlmClient, LlmConfig, ReplayPlanner, Transcript};
 use crate::python::{PyDetector, PyWorld, project_root};
 use crate::record::{RunDir, git_revision, new_run_id, sha256_hex};
 use crate::scenario::{PerceptionProfile, PlannerKind, Scenario};
-use crate::script::{HarnessHandle, ScriptError, ScriptLimits, ScriptSet, describe_eval_error, new_engine, register_api};
+use crate::script::{
+    HarnessHandle, ScriptError, ScriptLimits, ScriptSet, describe_eval_error, new_engine,
+    register_api,
+};
 
 /// Command-line overrides of a scenario (the ablation and planner switches).
 #[derive(Debug, Clone, Default)]
@@ -48,7 +51,10 @@ pub enum RunError {
     #[error("planner: {0}")]
     Planner(String),
     #[error("run folder {path}: {source}")]
-    Io { path: String, source: std::io::Error },
+    Io {
+        path: String,
+        source: std::io::Error,
+    },
     #[error("{0}")]
     Python(#[from] crate::python::PyToolError),
 }
@@ -61,7 +67,10 @@ pub struct EpisodeOutcome {
 }
 
 fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> RunError + '_ {
-    move |source| RunError::Io { path: path.display().to_string(), source }
+    move |source| RunError::Io {
+        path: path.display().to_string(),
+        source,
+    }
 }
 
 /// Apply command-line overrides to the loaded scenario.
@@ -79,7 +88,11 @@ pub fn apply_overrides(s: &mut Scenario, o: &EpisodeOptions) -> Result<(), RunEr
         s.perception.profile = match p.as_str() {
             "clean" => PerceptionProfile::Clean,
             "noisy" => PerceptionProfile::Noisy,
-            other => return Err(RunError::Planner(format!("unknown perception profile `{other}` (clean | noisy)"))),
+            other => {
+                return Err(RunError::Planner(format!(
+                    "unknown perception profile `{other}` (clean | noisy)"
+                )));
+            }
         };
     }
     if let Some(n) = o.max_steps {
@@ -93,7 +106,11 @@ pub fn apply_overrides(s: &mut Scenario, o: &EpisodeOptions) -> Result<(), RunEr
             "heuristic" => PlannerKind::Heuristic,
             "llm" => PlannerKind::Llm,
             "replay" => PlannerKind::Replay,
-            other => return Err(RunError::Planner(format!("unknown planner `{other}` (heuristic | llm | replay)"))),
+            other => {
+                return Err(RunError::Planner(format!(
+                    "unknown planner `{other}` (heuristic | llm | replay)"
+                )));
+            }
         };
     }
     if o.base_url.is_some() {
@@ -141,7 +158,10 @@ fn fault_plan(s: &Scenario) -> FaultPlan {
                 tool: f.tool.clone(),
                 call: f.call,
                 at_step: f.at_step,
-                inject: serde_json::to_value(f.inject).ok().and_then(|v| v.as_str().map(str::to_string)).unwrap_or_default(),
+                inject: serde_json::to_value(f.inject)
+                    .ok()
+                    .and_then(|v| v.as_str().map(str::to_string))
+                    .unwrap_or_default(),
                 magnitude: f.magnitude,
                 fired: false,
             })
@@ -150,8 +170,13 @@ fn fault_plan(s: &Scenario) -> FaultPlan {
 }
 
 /// The script files of a run, by role name.
-pub fn script_entries(scripts_dir: &Path, planner_script: Option<&Path>) -> Vec<(&'static str, PathBuf)> {
-    let planner = planner_script.map(Path::to_path_buf).unwrap_or_else(|| scripts_dir.join("planners/heuristic.rhai"));
+pub fn script_entries(
+    scripts_dir: &Path,
+    planner_script: Option<&Path>,
+) -> Vec<(&'static str, PathBuf)> {
+    let planner = planner_script
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|| scripts_dir.join("planners/heuristic.rhai"));
     vec![
         ("loop", scripts_dir.join("loop.rhai")),
         ("planner", planner),
@@ -184,16 +209,36 @@ fn planner_backend(s: &Scenario) -> Result<(PlannerBackend, String, Option<Strin
                 cfg.max_retries = r;
             }
             let model = cfg.model.clone();
-            let (reask_limit, native_tools, roles) = (cfg.reask_limit, cfg.native_tools, cfg.roles.clone());
+            let (reask_limit, native_tools, roles) =
+                (cfg.reask_limit, cfg.native_tools, cfg.roles.clone());
             let client = LlmClient::new(cfg).map_err(|e| RunError::Planner(e.to_string()))?;
-            Ok((PlannerBackend::Chat { backend: Box::new(client), reask_limit, native_tools, roles }, "llm".into(), Some(model)))
+            Ok((
+                PlannerBackend::Chat {
+                    backend: Box::new(client),
+                    reask_limit,
+                    native_tools,
+                    roles,
+                },
+                "llm".into(),
+                Some(model),
+            ))
         }
         PlannerKind::Replay => {
-            let from = s.planner.from.clone().ok_or_else(|| RunError::Planner("replay needs --from runs/<id>".into()))?;
-            let replay = ReplayPlanner::from_run_dir(Path::new(&from)).map_err(|e| RunError::Planner(format!("replay from {from}: {e}")))?;
+            let from = s
+                .planner
+                .from
+                .clone()
+                .ok_or_else(|| RunError::Planner("replay needs --from runs/<id>".into()))?;
+            let replay = ReplayPlanner::from_run_dir(Path::new(&from))
+                .map_err(|e| RunError::Planner(format!("replay from {from}: {e}")))?;
             let cfg = LlmConfig::default();
             Ok((
-                PlannerBackend::Chat { backend: Box::new(replay), reask_limit: cfg.reask_limit, native_tools: false, roles: cfg.roles },
+                PlannerBackend::Chat {
+                    backend: Box::new(replay),
+                    reask_limit: cfg.reask_limit,
+                    native_tools: false,
+                    roles: cfg.roles,
+                },
                 "replay".into(),
                 Some(from),
             ))
@@ -202,21 +247,39 @@ fn planner_backend(s: &Scenario) -> Result<(PlannerBackend, String, Option<Strin
 }
 
 /// Run one episode end to end and write its run folder.
-pub fn run_episode(scenario_path: &Path, opts: &EpisodeOptions) -> Result<EpisodeOutcome, RunError> {
+pub fn run_episode(
+    scenario_path: &Path,
+    opts: &EpisodeOptions,
+) -> Result<EpisodeOutcome, RunError> {
     let started = Instant::now();
     let mut scenario = crate::scenario::load(scenario_path)?;
     apply_overrides(&mut scenario, opts)?;
     let root = project_root();
-    let run_root = opts.out_dir.clone().unwrap_or_else(|| root.join("runs").join(new_run_id(&scenario.name)));
+    let run_root = opts
+        .out_dir
+        .clone()
+        .unwrap_or_else(|| root.join("runs").join(new_run_id(&scenario.name)));
     if let Some(from) = &opts.replay_from {
-        let same = std::fs::canonicalize(from).ok().zip(std::fs::canonicalize(&run_root).ok()).is_some_and(|(a, b)| a == b);
+        let same = std::fs::canonicalize(from)
+            .ok()
+            .zip(std::fs::canonicalize(&run_root).ok())
+            .is_some_and(|(a, b)| a == b);
         if same {
-            return Err(RunError::Planner(format!("replay source {} and --out must be different folders", from.display())));
+            return Err(RunError::Planner(format!(
+                "replay source {} and --out must be different folders",
+                from.display()
+            )));
         }
     }
     let run_dir = RunDir::create(&run_root).map_err(io_err(&run_root))?;
     // A run folder holds one episode: a re-run into the same folder starts clean.
-    for stale in ["events.jsonl", "transcripts.jsonl", "metrics.json", "viewer.html", "dashboard.gif"] {
+    for stale in [
+        "events.jsonl",
+        "transcripts.jsonl",
+        "metrics.json",
+        "viewer.html",
+        "dashboard.gif",
+    ] {
         let _ = std::fs::remove_file(run_root.join(stale));
     }
     for stale in ["dashboard", "frames"] {
@@ -224,21 +287,36 @@ pub fn run_episode(scenario_path: &Path, opts: &EpisodeOptions) -> Result<Episod
     }
     std::fs::create_dir_all(run_root.join("frames")).map_err(io_err(&run_root))?;
     let scenario_text = std::fs::read(scenario_path).map_err(io_err(scenario_path))?;
-    run_dir.write_atomic("scenario.yaml", &scenario_text).map_err(io_err(&run_root))?;
+    run_dir
+        .write_atomic("scenario.yaml", &scenario_text)
+        .map_err(io_err(&run_root))?;
     let mut cfg = scenario.config.clone();
     cfg.sim.max_steps = scenario.max_steps();
-    run_dir.write_json("config.json", &cfg).map_err(io_err(&run_root))?;
+    run_dir
+        .write_json("config.json", &cfg)
+        .map_err(io_err(&run_root))?;
 
-    let scripts_dir = opts.scripts_dir.clone().unwrap_or_else(|| root.join("scripts"));
+    let scripts_dir = opts
+        .scripts_dir
+        .clone()
+        .unwrap_or_else(|| root.join("scripts"));
     let limits = ScriptLimits::default();
     let mut engine = new_engine(&limits);
     register_api(&mut engine);
     // A scenario's own planner script is found next to the scenario file.
     let planner_script = scenario.planner.script.as_ref().map(|p| {
         let p = PathBuf::from(p);
-        if p.is_absolute() { p } else { scenario_path.parent().unwrap_or(Path::new(".")).join(p) }
+        if p.is_absolute() {
+            p
+        } else {
+            scenario_path.parent().unwrap_or(Path::new(".")).join(p)
+        }
     });
-    let scripts = ScriptSet::load(&engine, &root, &script_entries(&scripts_dir, planner_script.as_deref()))?;
+    let scripts = ScriptSet::load(
+        &engine,
+        &root,
+        &script_entries(&scripts_dir, planner_script.as_deref()),
+    )?;
     let (backend, planner_kind, model) = planner_backend(&scenario)?;
 
     let provenance = json!({
@@ -257,20 +335,30 @@ pub fn run_episode(scenario_path: &Path, opts: &EpisodeOptions) -> Result<Episod
         "harness": scenario.harness,
         "perception": perception_json(&scenario),
     });
-    run_dir.write_json("run.json", &provenance).map_err(io_err(&run_root))?;
+    run_dir
+        .write_json("run.json", &provenance)
+        .map_err(io_err(&run_root))?;
 
     let sim = serde_json::to_value(&cfg.sim).unwrap_or(Value::Null);
-    let world_json = scenario.world_json().map_err(|e| RunError::Planner(e.to_string()))?;
+    let world_json = scenario
+        .world_json()
+        .map_err(|e| RunError::Planner(e.to_string()))?;
     let world = PyWorld::new(&world_json, &scenario.start_json(), &sim)?;
     let oracle = Oracle::new(&world, &scenario, &cfg)?;
-    let detector = PyDetector::new(&world, &perception_json(&scenario), scenario.perception.seed.unwrap_or(scenario.seed))?;
+    let detector = PyDetector::new(
+        &world,
+        &perception_json(&scenario),
+        scenario.perception.seed.unwrap_or(scenario.seed),
+    )?;
     let switches = Switches {
         memory: scenario.harness.memory,
         graph: scenario.harness.graph,
         stop_validation: scenario.harness.stop_validation,
     };
     let transcript = match planner_kind.as_str() {
-        "llm" | "replay" => Some(Transcript::in_run_dir(&run_root).map_err(|e| RunError::Planner(e.to_string()))?),
+        "llm" | "replay" => {
+            Some(Transcript::in_run_dir(&run_root).map_err(|e| RunError::Planner(e.to_string()))?)
+        }
         _ => None,
     };
     let harness = Harness::new(HarnessInit {
@@ -286,7 +374,13 @@ pub fn run_episode(scenario_path: &Path, opts: &EpisodeOptions) -> Result<Episod
     })?;
     let handle = HarnessHandle {
         harness: Rc::new(RefCell::new(harness)),
-        planner: Rc::new(RefCell::new(PlannerHost { scripts, backend, transcript, kind: planner_kind.clone(), model: model.clone() })),
+        planner: Rc::new(RefCell::new(PlannerHost {
+            scripts,
+            backend,
+            transcript,
+            kind: planner_kind.clone(),
+            model: model.clone(),
+        })),
     };
     if !opts.quiet {
         eprintln!(
@@ -306,8 +400,13 @@ pub fn run_episode(scenario_path: &Path, opts: &EpisodeOptions) -> Result<Episod
 
     let h = handle.harness.borrow();
     let metrics = oracle.episode_metrics(&h, &scenario, started.elapsed().as_secs_f64());
-    run_dir.write_json("metrics.json", &metrics).map_err(io_err(&run_root))?;
-    Ok(EpisodeOutcome { run_dir: run_root, metrics })
+    run_dir
+        .write_json("metrics.json", &metrics)
+        .map_err(io_err(&run_root))?;
+    Ok(EpisodeOutcome {
+        run_dir: run_root,
+        metrics,
+    })
 }
 
 /// Algorithm 1: call the loop script's `decide(h)` until the state is terminal. Script
@@ -324,9 +423,17 @@ fn drive_loop(
     if handle.planner.borrow().scripts.has_fn("loop", "init", 1) {
         let ast = handle.planner.borrow().scripts.ast("loop").cloned();
         if let Some(ast) = ast {
-            if let Err(e) = engine.call_fn::<rhai::Dynamic>(&mut rhai::Scope::new(), &ast, "init", (handle.clone(),)) {
+            if let Err(e) = engine.call_fn::<rhai::Dynamic>(
+                &mut rhai::Scope::new(),
+                &ast,
+                "init",
+                (handle.clone(),),
+            ) {
                 let err = describe_eval_error(&loop_display, &e);
-                let _ = handle.harness.borrow_mut().record_script_error(&err.to_string());
+                let _ = handle
+                    .harness
+                    .borrow_mut()
+                    .record_script_error(&err.to_string());
                 progress.note(&format!("script error: {err}"));
                 return;
             }
@@ -345,23 +452,35 @@ fn drive_loop(
                 progress.note(&format!("reloaded {name}"));
             }
             for e in errors {
-                progress.note(&format!("script not reloaded, keeping the last good one: {e}"));
+                progress.note(&format!(
+                    "script not reloaded, keeping the last good one: {e}"
+                ));
             }
         }
         let ast = handle.planner.borrow().scripts.ast("loop").cloned();
         let Some(ast) = ast else { break };
         let decision_before = handle.harness.borrow().decision;
-        let result = engine.call_fn::<rhai::Dynamic>(&mut rhai::Scope::new(), &ast, "decide", (handle.clone(),));
+        let result = engine.call_fn::<rhai::Dynamic>(
+            &mut rhai::Scope::new(),
+            &ast,
+            "decide",
+            (handle.clone(),),
+        );
         if let Err(e) = result {
             let err = describe_eval_error(&loop_display, &e);
             progress.note(&format!("script error: {err}"));
-            let _ = handle.harness.borrow_mut().record_script_error(&err.to_string());
+            let _ = handle
+                .harness
+                .borrow_mut()
+                .record_script_error(&err.to_string());
             break;
         }
         let mut h = handle.harness.borrow_mut();
         if h.decision == decision_before {
             // decide() must end with h.update(feedback); without it nothing is recorded.
-            let _ = h.record_script_error(&format!("{loop_display}: decide(h) returned without calling h.update(feedback)"));
+            let _ = h.record_script_error(&format!(
+                "{loop_display}: decide(h) returned without calling h.update(feedback)"
+            ));
             break;
         }
         let goal_dist = oracle.goal_distance(h.pose);
@@ -374,7 +493,10 @@ fn drive_loop(
         idle = if h.steps == last_steps { idle + 1 } else { 0 };
         last_steps = h.steps;
         if (h.decision >= max_decisions || idle >= MAX_IDLE_DECISIONS) && h.terminal.is_none() {
-            h.terminal = Some(Terminal { stopped: false, reason: "no_progress".into() });
+            h.terminal = Some(Terminal {
+                stopped: false,
+                reason: "no_progress".into(),
+            });
         }
     }
 }

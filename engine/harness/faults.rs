@@ -51,7 +51,9 @@ mod tests {
 
     #[test]
     fn a_call_rule_fires_on_exactly_the_kth_call_once() {
-        let mut plan = FaultPlan { rules: vec![rule(Some("navigate_to"), Some(2), None)] };
+        let mut plan = FaultPlan {
+            rules: vec![rule(Some("navigate_to"), Some(2), None)],
+        };
         assert!(plan.take("navigate_to", 1, 0).is_empty());
         assert!(plan.take("observe", 2, 0).is_empty());
         assert_eq!(plan.take("navigate_to", 2, 0).len(), 1);
@@ -60,7 +62,9 @@ mod tests {
 
     #[test]
     fn a_step_rule_fires_on_the_first_matching_call_at_or_after_the_step() {
-        let mut plan = FaultPlan { rules: vec![rule(Some("observe"), None, Some(30))] };
+        let mut plan = FaultPlan {
+            rules: vec![rule(Some("observe"), None, Some(30))],
+        };
         assert!(plan.take("observe", 5, 29).is_empty());
         assert!(plan.take("navigate_to", 1, 31).is_empty());
         assert_eq!(plan.take("observe", 6, 31).len(), 1);

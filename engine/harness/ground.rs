@@ -10,13 +10,23 @@ use crate::tools::Feedback;
 /// Pixel box -> the planner's 0..1000 scale (paper Execution Contract).
 pub fn to_normalized(b: [f64; 4], w: u32, h: u32) -> [f64; 4] {
     let (w, h) = (w as f64, h as f64);
-    [(b[0] * 1000.0 / w).round(), (b[1] * 1000.0 / h).round(), (b[2] * 1000.0 / w).round(), (b[3] * 1000.0 / h).round()]
+    [
+        (b[0] * 1000.0 / w).round(),
+        (b[1] * 1000.0 / h).round(),
+        (b[2] * 1000.0 / w).round(),
+        (b[3] * 1000.0 / h).round(),
+    ]
 }
 
 /// 0..1000 box -> pixels: x_px = W x / 1000, y_px = H y / 1000.
 pub fn to_pixels(b: [f64; 4], w: u32, h: u32) -> [f64; 4] {
     let (w, h) = (w as f64, h as f64);
-    [b[0] * w / 1000.0, b[1] * h / 1000.0, b[2] * w / 1000.0, b[3] * h / 1000.0]
+    [
+        b[0] * w / 1000.0,
+        b[1] * h / 1000.0,
+        b[2] * w / 1000.0,
+        b[3] * h / 1000.0,
+    ]
 }
 
 /// The anchor of a box where depth is read: its centre, clamped into the image.
@@ -46,18 +56,30 @@ impl Harness {
         if faults.iter().any(|f| f.inject == "python_exception") {
             return Ok(self.python_fault(tool));
         }
-        let inject = faults.iter().find(|f| f.inject == "false_positive" || f.inject == "miss").map(|f| f.inject.clone());
+        let inject = faults
+            .iter()
+            .find(|f| f.inject == "false_positive" || f.inject == "miss")
+            .map(|f| f.inject.clone());
         let wanted_view = args.get("view").and_then(Value::as_str).map(str::to_string);
         let mut best: Option<(String, Detection, f64)> = None;
         let views = self.latest_views.clone();
         for id in &views {
-            let Some(meta) = self.observations.get(id) else { continue };
-            if wanted_view.as_deref().is_some_and(|v| v != meta.view && v != id) {
+            let Some(meta) = self.observations.get(id) else {
+                continue;
+            };
+            if wanted_view
+                .as_deref()
+                .is_some_and(|v| v != meta.view && v != id)
+            {
                 continue;
             }
-            let Some(frame) = self.frame(id) else { continue };
+            let Some(frame) = self.frame(id) else {
+                continue;
+            };
             let mut timers = self.world.timers;
-            let hits = self.detector.detect(&frame, &query, inject.as_deref(), &mut timers);
+            let hits = self
+                .detector
+                .detect(&frame, &query, inject.as_deref(), &mut timers);
             self.world.timers = timers;
             let hits = match hits {
                 Ok(h) => h,
@@ -71,17 +93,34 @@ impl Harness {
             }
         }
         let Some((obs_id, det, _)) = best else {
-            let fb = Feedback::ok(tool).with("found", false).with("query", query.clone());
+            let fb = Feedback::ok(tool)
+                .with("found", false)
+                .with("query", query.clone());
             return Ok(fb);
         };
         let frame = self.frame(&obs_id).expect("frame was just read");
-        let meta = self.observations.get(&obs_id).cloned().expect("observation exists");
+        let meta = self
+            .observations
+            .get(&obs_id)
+            .cloned()
+            .expect("observation exists");
         let anchor_px = match det.anchor {
-            Some([u, v]) => [(u.max(0.0) as u32).min(frame.width - 1), (v.max(0.0) as u32).min(frame.height - 1)],
+            Some([u, v]) => [
+                (u.max(0.0) as u32).min(frame.width - 1),
+                (v.max(0.0) as u32).min(frame.height - 1),
+            ],
             None => anchor(det.bbox_px, frame.width, frame.height),
         };
         let mut timers = self.world.timers;
-        let stats = self.detector.depth_stats(&frame, anchor_px[0], anchor_px[1], self.cfg.stop.depth_patch_px, 0.0, self.seed, &mut timers);
+        let stats = self.detector.depth_stats(
+            &frame,
+            anchor_px[0],
+            anchor_px[1],
+            self.cfg.stop.depth_patch_px,
+            0.0,
+            self.seed,
+            &mut timers,
+        );
         self.world.timers = timers;
         let stats = match stats {
             Ok(s) => s,
@@ -90,7 +129,12 @@ impl Harness {
         let camera = Camera::from_sim(&self.cfg.sim)?;
         let depth_ok = stats.valid > 0 && stats.median < self.cfg.sim.depth_max_m - 1e-3;
         let projected = depth_ok.then(|| {
-            let p = camera.pixel_to_world(anchor_px[0] as f64, anchor_px[1] as f64, stats.median, meta.camera_pose);
+            let p = camera.pixel_to_world(
+                anchor_px[0] as f64,
+                anchor_px[1] as f64,
+                stats.median,
+                meta.camera_pose,
+            );
             [p.x, p.y]
         });
         let bbox_2d = to_normalized(det.bbox_px, frame.width, frame.height);
@@ -147,7 +191,10 @@ impl Harness {
             .with("entity_id", json!(grounding.entity_id))
             .evidence(obs_id);
         if projected.is_none() {
-            fb = fb.with("note", "no depth return at the box anchor; no position hypothesis");
+            fb = fb.with(
+                "note",
+                "no depth return at the box anchor; no position hypothesis",
+            );
         }
         Ok(fb)
     }
@@ -163,31 +210,71 @@ impl Harness {
             .get("observation_id")
             .and_then(Value::as_str)
             .map(str::to_string)
-            .or_else(|| self.last_grounding.as_ref().map(|g| g.observation_id.clone()));
+            .or_else(|| {
+                self.last_grounding
+                    .as_ref()
+                    .map(|g| g.observation_id.clone())
+            });
         let Some(obs_id) = obs_id else {
-            return Ok(Feedback::failed(tool, "no_observation", "no observation to measure"));
+            return Ok(Feedback::failed(
+                tool,
+                "no_observation",
+                "no observation to measure",
+            ));
         };
         let Some(frame) = self.frame(&obs_id) else {
-            return Ok(Feedback::failed(tool, "frame_evicted", format!("{obs_id} is no longer in memory; observe again")));
+            return Ok(Feedback::failed(
+                tool,
+                "frame_evicted",
+                format!("{obs_id} is no longer in memory; observe again"),
+            ));
         };
         if faults.iter().any(|f| f.inject == "depth_unavailable") {
-            return Ok(Feedback::failed(tool, "depth_unavailable", "the depth sensor returned no data (injected)"));
+            return Ok(Feedback::failed(
+                tool,
+                "depth_unavailable",
+                "the depth sensor returned no data (injected)",
+            ));
         }
-        let noise = faults.iter().find(|f| f.inject == "depth_noise").map(|f| f.magnitude.unwrap_or(1.0)).unwrap_or(0.0);
+        let noise = faults
+            .iter()
+            .find(|f| f.inject == "depth_noise")
+            .map(|f| f.magnitude.unwrap_or(1.0))
+            .unwrap_or(0.0);
         let px = pixel_arg(args, &frame, self.last_grounding.as_ref());
         let mut timers = self.world.timers;
-        let stats = self.detector.depth_stats(&frame, px[0], px[1], self.cfg.stop.depth_patch_px, noise, self.seed + self.steps as u64, &mut timers);
+        let stats = self.detector.depth_stats(
+            &frame,
+            px[0],
+            px[1],
+            self.cfg.stop.depth_patch_px,
+            noise,
+            self.seed + self.steps as u64,
+            &mut timers,
+        );
         self.world.timers = timers;
         match stats {
-            Ok(s) => Ok(depth_feedback(tool, &obs_id, px, s, self.cfg.stop.depth_std_max_m)),
+            Ok(s) => Ok(depth_feedback(
+                tool,
+                &obs_id,
+                px,
+                s,
+                self.cfg.stop.depth_std_max_m,
+            )),
             Err(e) => Ok(self.python_failure(tool, &e)),
         }
     }
 
     /// A Python exception as `failed` feedback with its traceback, recorded in reflection.
     pub fn python_failure(&mut self, tool: &str, e: &crate::python::PyToolError) -> Feedback {
-        let fb = Feedback::failed(tool, "python_exception", e.message.clone()).with("traceback", e.traceback.clone());
-        self.record_failure(FailureKind::ToolFailed, fb.to_json(), None, &format!("{tool}: {}", e.message));
+        let fb = Feedback::failed(tool, "python_exception", e.message.clone())
+            .with("traceback", e.traceback.clone());
+        self.record_failure(
+            FailureKind::ToolFailed,
+            fb.to_json(),
+            None,
+            &format!("{tool}: {}", e.message),
+        );
         fb
     }
 
@@ -201,16 +288,36 @@ impl Harness {
 }
 
 fn pixel_arg(args: &Value, frame: &crate::state::Frame, g: Option<&Grounding>) -> [u32; 2] {
-    if let Some(b) = args.get("bbox_2d").and_then(|b| serde_json::from_value::<[f64; 4]>(b.clone()).ok()) {
-        return anchor(to_pixels(b, frame.width, frame.height), frame.width, frame.height);
+    if let Some(b) = args
+        .get("bbox_2d")
+        .and_then(|b| serde_json::from_value::<[f64; 4]>(b.clone()).ok())
+    {
+        return anchor(
+            to_pixels(b, frame.width, frame.height),
+            frame.width,
+            frame.height,
+        );
     }
-    if let Some(p) = args.get("pixel").and_then(|b| serde_json::from_value::<[u32; 2]>(b.clone()).ok()) {
-        return [p[0].min(frame.width.saturating_sub(1)), p[1].min(frame.height.saturating_sub(1))];
+    if let Some(p) = args
+        .get("pixel")
+        .and_then(|b| serde_json::from_value::<[u32; 2]>(b.clone()).ok())
+    {
+        return [
+            p[0].min(frame.width.saturating_sub(1)),
+            p[1].min(frame.height.saturating_sub(1)),
+        ];
     }
-    g.map(|g| g.anchor_px).unwrap_or([frame.width / 2, frame.height / 2])
+    g.map(|g| g.anchor_px)
+        .unwrap_or([frame.width / 2, frame.height / 2])
 }
 
-pub fn depth_feedback(tool: &str, obs_id: &str, px: [u32; 2], s: DepthStats, std_max: f64) -> Feedback {
+pub fn depth_feedback(
+    tool: &str,
+    obs_id: &str,
+    px: [u32; 2],
+    s: DepthStats,
+    std_max: f64,
+) -> Feedback {
     Feedback::ok(tool)
         .with("observation_id", obs_id.to_string())
         .with("pixel", json!(px))

@@ -16,9 +16,13 @@ mod stop_tool;
 mod task;
 
 pub use catalog::{builtin_registry, builtin_tools};
-pub use core::{Grounding, Harness, HarnessError, HarnessInit, ObservationMeta, Switches, Terminal, same_pose};
+pub use core::{
+    Grounding, Harness, HarnessError, HarnessInit, ObservationMeta, Switches, Terminal, same_pose,
+};
 pub use decision::{Checked, OfferedAction};
-pub use episode::{EpisodeOptions, EpisodeOutcome, RunError, apply_overrides, run_episode, script_entries};
+pub use episode::{
+    EpisodeOptions, EpisodeOutcome, RunError, apply_overrides, run_episode, script_entries,
+};
 pub use faults::{FaultPlan, FaultRule};
 pub use ground::{anchor, to_normalized, to_pixels};
 pub use observe::ViewSet;

@@ -28,29 +28,50 @@ struct NavTarget {
 impl Harness {
     /// Frontiers of the agent's own map: (centroid, size in cells), largest first.
     pub fn frontiers(&self) -> Vec<([f64; 2], usize)> {
-        frontiers(&self.map, MIN_FRONTIER_CELLS).into_iter().map(|f| (f.centroid_xy, f.size_cells)).collect()
+        frontiers(&self.map, MIN_FRONTIER_CELLS)
+            .into_iter()
+            .map(|f| (f.centroid_xy, f.size_cells))
+            .collect()
     }
 
     fn resolve_target(&self, args: &Value) -> Result<NavTarget, Rejection> {
         let standoff = args.get("standoff_m").and_then(Value::as_f64);
         let (requested, kind, entity_id, place_id) = if let Some(t) = args.get("target") {
-            let xy: [f64; 2] = serde_json::from_value(t.clone()).map_err(|e| Rejection::new("invalid_arguments", e.to_string()))?;
+            let xy: [f64; 2] = serde_json::from_value(t.clone())
+                .map_err(|e| Rejection::new("invalid_arguments", e.to_string()))?;
             (xy, "point", None, None)
         } else if let Some(e) = args.get("entity_id").and_then(Value::as_str) {
-            let entity = self.graph.entity_by_id(e).ok_or_else(|| Rejection::new("unknown_entity", format!("no entity `{e}`")))?;
+            let entity = self
+                .graph
+                .entity_by_id(e)
+                .ok_or_else(|| Rejection::new("unknown_entity", format!("no entity `{e}`")))?;
             (entity.position, "entity", Some(e.to_string()), None)
         } else if let Some(i) = args.get("frontier").and_then(Value::as_u64) {
             let list = self.frontiers();
-            let f = list.get(i as usize).ok_or_else(|| Rejection::new("unknown_frontier", format!("frontier {i} does not exist ({} known)", list.len())))?;
+            let f = list.get(i as usize).ok_or_else(|| {
+                Rejection::new(
+                    "unknown_frontier",
+                    format!("frontier {i} does not exist ({} known)", list.len()),
+                )
+            })?;
             (f.0, "frontier", None, None)
         } else if let Some(p) = args.get("place_id").and_then(Value::as_str) {
-            let place = self.graph.place_by_id(p).ok_or_else(|| Rejection::new("unknown_place", format!("no place `{p}`")))?;
+            let place = self
+                .graph
+                .place_by_id(p)
+                .ok_or_else(|| Rejection::new("unknown_place", format!("no place `{p}`")))?;
             (place.position, "place", None, Some(p.to_string()))
         } else if let Some(d) = args.get("direction").and_then(Value::as_str) {
-            let want = args.get("distance_m").and_then(Value::as_f64).unwrap_or(DIRECTION_DEFAULT_M);
+            let want = args
+                .get("distance_m")
+                .and_then(Value::as_f64)
+                .unwrap_or(DIRECTION_DEFAULT_M);
             (self.direction_target(d, want)?, "direction", None, None)
         } else {
-            return Err(Rejection::new("invalid_arguments", "navigate_to needs target, entity_id, frontier, place_id or direction"));
+            return Err(Rejection::new(
+                "invalid_arguments",
+                "navigate_to needs target, entity_id, frontier, place_id or direction",
+            ));
         };
         if !requested.iter().all(|v| v.is_finite()) {
             return Err(Rejection::new("invalid_arguments", "target is not finite"));
@@ -60,11 +81,22 @@ impl Harness {
             Some(s) if s > 0.0 => {
                 let (dx, dy) = (self.pose.x_m - requested[0], self.pose.y_m - requested[1]);
                 let d = dx.hypot(dy);
-                if d <= s { [self.pose.x_m, self.pose.y_m] } else { [requested[0] + dx / d * s, requested[1] + dy / d * s] }
+                if d <= s {
+                    [self.pose.x_m, self.pose.y_m]
+                } else {
+                    [requested[0] + dx / d * s, requested[1] + dy / d * s]
+                }
             }
             _ => requested,
         };
-        Ok(NavTarget { goal_xy, requested_xy: requested, kind, entity_id, place_id, standoff_m: standoff })
+        Ok(NavTarget {
+            goal_xy,
+            requested_xy: requested,
+            kind,
+            entity_id,
+            place_id,
+            standoff_m: standoff,
+        })
     }
 
     /// The farthest known-free point up to `want_m` along a direction relative to the heading.
@@ -74,7 +106,12 @@ impl Harness {
             "left" => std::f64::consts::FRAC_PI_2,
             "behind" => std::f64::consts::PI,
             "right" => -std::f64::consts::FRAC_PI_2,
-            other => return Err(Rejection::new("invalid_arguments", format!("unknown direction `{other}`"))),
+            other => {
+                return Err(Rejection::new(
+                    "invalid_arguments",
+                    format!("unknown direction `{other}`"),
+                ));
+            }
         };
         let yaw = self.pose.yaw_rad + offset;
         let (c, s) = (yaw.cos(), yaw.sin());
@@ -94,7 +131,10 @@ impl Harness {
         }
         match best {
             Some(p) if self.pose.dist_to(p) >= 0.25 => Ok(p),
-            _ => Err(Rejection::new("no_free_space", format!("no known free space {dir} of the agent"))),
+            _ => Err(Rejection::new(
+                "no_free_space",
+                format!("no known free space {dir} of the agent"),
+            )),
         }
     }
 
@@ -102,8 +142,18 @@ impl Harness {
     pub fn check_navigation_target(&self, tool: &str, args: &Value) -> Result<(), Rejection> {
         let target = if tool == "backtrack" {
             let p = args.get("place_id").and_then(Value::as_str).unwrap_or("");
-            let place = self.graph.place_by_id(p).ok_or_else(|| Rejection::new("unknown_place", format!("no place `{p}`")))?;
-            NavTarget { goal_xy: place.position, requested_xy: place.position, kind: "place", entity_id: None, place_id: Some(p.into()), standoff_m: None }
+            let place = self
+                .graph
+                .place_by_id(p)
+                .ok_or_else(|| Rejection::new("unknown_place", format!("no place `{p}`")))?;
+            NavTarget {
+                goal_xy: place.position,
+                requested_xy: place.position,
+                kind: "place",
+                entity_id: None,
+                place_id: Some(p.into()),
+                standoff_m: None,
+            }
         } else {
             self.resolve_target(args)?
         };
@@ -111,10 +161,13 @@ impl Harness {
             let known = self.map.state_at(target.requested_xy) != CellState::Unknown
                 || self.map.state_at(target.goal_xy) == CellState::Free;
             if !known {
-                return Err(Rejection::new("target_unknown_space", format!(
-                    "({:.2}, {:.2}) is outside the known map; ground it on an observation first",
-                    target.requested_xy[0], target.requested_xy[1]
-                )));
+                return Err(Rejection::new(
+                    "target_unknown_space",
+                    format!(
+                        "({:.2}, {:.2}) is outside the known map; ground it on an observation first",
+                        target.requested_xy[0], target.requested_xy[1]
+                    ),
+                ));
             }
         }
         let mut probe = FmmExecutor::new(&self.cfg);
@@ -122,9 +175,13 @@ impl Harness {
             Ok(plan) => {
                 let radius = self.cfg.sim.agent_radius_m;
                 if !disk_free(&self.map, plan.target_xy, radius) {
-                    return Err(Rejection::new("target_in_obstacle", format!(
-                        "the agent disk does not fit at ({:.2}, {:.2})", plan.target_xy[0], plan.target_xy[1]
-                    )));
+                    return Err(Rejection::new(
+                        "target_in_obstacle",
+                        format!(
+                            "the agent disk does not fit at ({:.2}, {:.2})",
+                            plan.target_xy[0], plan.target_xy[1]
+                        ),
+                    ));
                 }
                 Ok(())
             }
@@ -149,29 +206,49 @@ impl Harness {
         let call = *self.tool_calls.get(tool).unwrap_or(&0);
         let faults = self.faults.take(tool, call, self.steps);
         let mut fb = if faults.iter().any(|f| f.inject == "unreachable") {
-            Feedback::failed(tool, "unreachable", "the executor found no route (injected)").with("injected", true)
+            Feedback::failed(
+                tool,
+                "unreachable",
+                "the executor found no route (injected)",
+            )
+            .with("injected", true)
         } else if faults.iter().any(|f| f.inject == "python_exception") {
             self.python_fault(tool)
         } else {
             // magnitude = how many forward moves are reported blocked (default one).
-            let collide = faults.iter().filter(|f| f.inject == "collision").map(|f| f.magnitude.unwrap_or(1.0).max(1.0) as u32).sum();
+            let collide = faults
+                .iter()
+                .filter(|f| f.inject == "collision")
+                .map(|f| f.magnitude.unwrap_or(1.0).max(1.0) as u32)
+                .sum();
             self.drive(tool, target.goal_xy, collide)?
         };
-        fb = fb.with("kind", target.kind).with("target_xy", json!(target.goal_xy)).with("requested_xy", json!(target.requested_xy));
+        fb = fb
+            .with("kind", target.kind)
+            .with("target_xy", json!(target.goal_xy))
+            .with("requested_xy", json!(target.requested_xy));
         if let Some(e) = &target.entity_id {
             fb = fb.with("entity_id", e.clone());
+        }
+        if let Some(p) = &target.place_id {
+            fb = fb.with("place_id", p.clone());
         }
         if let Some(s) = target.standoff_m {
             fb = fb.with("standoff_m", s);
         }
-        fb = fb.with("line_of_sight", line_of_sight(&self.map, self.pose.xy(), target.requested_xy));
+        fb = fb.with(
+            "line_of_sight",
+            line_of_sight(&self.map, self.pose.xy(), target.requested_xy),
+        );
         self.past_targets.extend(self.nav_target.take());
         self.nav_target = Some(target.goal_xy);
         self.nav_requested = Some(target.requested_xy);
         if self.switches.graph && fb.is_ok() {
             if let Some(entity_id) = &target.entity_id {
                 // Arriving at an entity is newer evidence against old failures there.
-                let _ = self.graph.contradict(&crate::graph::FailureTarget::Entity { entity_id: entity_id.clone() });
+                let _ = self.graph.contradict(&crate::graph::FailureTarget::Entity {
+                    entity_id: entity_id.clone(),
+                });
             }
         }
         Ok(fb)
@@ -181,9 +258,17 @@ impl Harness {
     /// fresh observation).
     pub fn backtrack(&mut self, args: &Value) -> Result<Feedback, HarnessError> {
         let tool = "backtrack";
-        let place_id = args.get("place_id").and_then(Value::as_str).unwrap_or("").to_string();
+        let place_id = args
+            .get("place_id")
+            .and_then(Value::as_str)
+            .unwrap_or("")
+            .to_string();
         let Some(place) = self.graph.place_by_id(&place_id).cloned() else {
-            return Ok(Feedback::rejected(tool, "unknown_place", format!("no place `{place_id}`")));
+            return Ok(Feedback::rejected(
+                tool,
+                "unknown_place",
+                format!("no place `{place_id}`"),
+            ));
         };
         let drive = self.drive(tool, place.position, 0)?;
         let dist = self.pose.dist_to(place.position);
@@ -191,26 +276,47 @@ impl Harness {
         let fresh = observed.evidence_ids.first().cloned();
         let arrived = dist <= self.cfg.executor.backtrack_tolerance_m && fresh.is_some();
         let mut fb = if arrived {
-            let mut f = Feedback::ok(tool).with("place_id", place_id.clone()).with("dist_m", dist);
+            let mut f = Feedback::ok(tool)
+                .with("place_id", place_id.clone())
+                .with("dist_m", dist);
             if let Some(id) = fresh {
                 f = f.evidence(id);
             }
             f
         } else {
-            Feedback::failed(tool, "backtrack_failed", format!("{:.2} m from {place_id} after the executor: {}", dist, drive.failure.as_ref().map(|f| f.detail.clone()).unwrap_or_default()))
-                .with("place_id", place_id.clone())
-                .with("dist_m", dist)
+            Feedback::failed(
+                tool,
+                "backtrack_failed",
+                format!(
+                    "{:.2} m from {place_id} after the executor: {}",
+                    dist,
+                    drive
+                        .failure
+                        .as_ref()
+                        .map(|f| f.detail.clone())
+                        .unwrap_or_default()
+                ),
+            )
+            .with("place_id", place_id.clone())
+            .with("dist_m", dist)
         };
         fb.steps_used = drive.steps_used;
         if self.switches.graph && arrived {
-            let _ = self.graph.contradict(&crate::graph::FailureTarget::Place { place_id });
+            let _ = self
+                .graph
+                .contradict(&crate::graph::FailureTarget::Place { place_id });
         }
         Ok(fb)
     }
 
     /// Drive the executor to `goal`, applying its actions to the world and mapping each new
     /// forward view so replanning sees new obstacles.
-    fn drive(&mut self, tool: &str, goal: [f64; 2], inject_collisions: u32) -> Result<Feedback, HarnessError> {
+    fn drive(
+        &mut self,
+        tool: &str,
+        goal: [f64; 2],
+        inject_collisions: u32,
+    ) -> Result<Feedback, HarnessError> {
         let mut exec = FmmExecutor::new(&self.cfg);
         let steps_before = self.steps;
         let start_pose = self.pose;
@@ -228,10 +334,18 @@ impl Harness {
                 ExecStep::Done(outcome) => break outcome,
                 ExecStep::Act(action) => {
                     if self.budget_left() == 0 {
-                        break ExecOutcome::NoProgress { actions_without_progress: 0, best_dist_m: self.pose.dist_to(goal), detail: "step budget exhausted".into() };
+                        break ExecOutcome::NoProgress {
+                            actions_without_progress: 0,
+                            best_dist_m: self.pose.dist_to(goal),
+                            detail: "step budget exhausted".into(),
+                        };
                     }
                     if actions >= max_actions {
-                        break ExecOutcome::NoProgress { actions_without_progress: actions, best_dist_m: self.pose.dist_to(goal), detail: format!("{max_actions} actions without arriving") };
+                        break ExecOutcome::NoProgress {
+                            actions_without_progress: actions,
+                            best_dist_m: self.pose.dist_to(goal),
+                            detail: format!("{max_actions} actions without arriving"),
+                        };
                     }
                     actions += 1;
                     last_collided = if injected > 0 && action == Action::MoveForward {
@@ -274,5 +388,9 @@ fn outcome_feedback(tool: &str, outcome: &ExecOutcome, steps: u32) -> Feedback {
         None => Feedback::ok(tool).with("outcome", "arrived"),
         Some(kind) => Feedback::failed(tool, kind, outcome.detail()).with("outcome", kind),
     };
-    fb.with("executor", serde_json::to_value(outcome).unwrap_or(Value::Null)).steps(steps)
+    fb.with(
+        "executor",
+        serde_json::to_value(outcome).unwrap_or(Value::Null),
+    )
+    .steps(steps)
 }

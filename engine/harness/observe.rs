@@ -29,7 +29,11 @@ impl Harness {
     /// Take views at relative headings by turning in place. Every 30-degree turn is an
     /// environment step and the agent ends facing where it started.
     pub fn observe_views(&mut self, set: ViewSet) -> Result<Feedback, HarnessError> {
-        let tool = if set == ViewSet::Panorama { "observe_panorama" } else { "observe" };
+        let tool = if set == ViewSet::Panorama {
+            "observe_panorama"
+        } else {
+            "observe"
+        };
         let start_pose = self.pose;
         let turns_per_view = match set {
             ViewSet::Forward => 0,
@@ -38,12 +42,24 @@ impl Harness {
         };
         let labels: Vec<ViewLabel> = match set {
             ViewSet::Forward => vec![ViewLabel::Forward],
-            ViewSet::Four => vec![ViewLabel::Forward, ViewLabel::Left, ViewLabel::Behind, ViewLabel::Right],
+            ViewSet::Four => vec![
+                ViewLabel::Forward,
+                ViewLabel::Left,
+                ViewLabel::Behind,
+                ViewLabel::Right,
+            ],
             ViewSet::Panorama => (0..12).map(ViewLabel::Pano).collect(),
         };
         let needed = turns_per_view * labels.len() as u32;
         if needed > self.budget_left() {
-            return Ok(Feedback::failed(tool, "step_budget", format!("{needed} rotation steps needed, {} left", self.budget_left())));
+            return Ok(Feedback::failed(
+                tool,
+                "step_budget",
+                format!(
+                    "{needed} rotation steps needed, {} left",
+                    self.budget_left()
+                ),
+            ));
         }
         let steps_before = self.steps;
         let mut ids = Vec::new();
@@ -68,7 +84,11 @@ impl Harness {
             self.working.set_current_observation(first);
         }
         if set != ViewSet::Forward && self.switches.memory {
-            self.working.push_panorama(PanoramaRecord { observation_ids: ids.clone(), pose: start_pose, step: self.steps });
+            self.working.push_panorama(PanoramaRecord {
+                observation_ids: ids.clone(),
+                pose: start_pose,
+                step: self.steps,
+            });
         }
         let views: Vec<String> = labels.iter().map(|l| l.name()).collect();
         let mut fb = Feedback::ok(tool)
@@ -95,13 +115,20 @@ impl Harness {
             self.pending_entities.clear();
             return Ok(None);
         }
-        let Some(obs_id) = self.latest_views.first().cloned() else { return Ok(None) };
+        let Some(obs_id) = self.latest_views.first().cloned() else {
+            return Ok(None);
+        };
         let mut tokens: Vec<String> = Vec::new();
         for e in &self.pending_entities {
             tokens.push(e.category.clone());
             tokens.extend(e.aliases.iter().cloned());
         }
-        let place = PlaceObservation { observation_id: obs_id, position: self.pose.xy(), step: self.steps, tokens };
+        let place = PlaceObservation {
+            observation_id: obs_id,
+            position: self.pose.xy(),
+            step: self.steps,
+            tokens,
+        };
         let entities = std::mem::take(&mut self.pending_entities);
         let result = self.graph.consolidate(&place, &entities)?;
         if let Some(g) = self.last_grounding.as_mut() {

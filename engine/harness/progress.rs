@@ -13,10 +13,12 @@ impl Progress {
         if quiet {
             return Self { bar: None };
         }
-        let bar = ProgressBar::with_draw_target(Some(max_steps as u64), ProgressDrawTarget::stderr());
-        let style = ProgressStyle::with_template("{elapsed_precise} [{bar:30}] {pos}/{len} steps  {msg}")
-            .unwrap_or_else(|_| ProgressStyle::default_bar())
-            .progress_chars("=> ");
+        let bar =
+            ProgressBar::with_draw_target(Some(max_steps as u64), ProgressDrawTarget::stderr());
+        let style =
+            ProgressStyle::with_template("{elapsed_precise} [{bar:30}] {pos}/{len} steps  {msg}")
+                .unwrap_or_else(|_| ProgressStyle::default_bar())
+                .progress_chars("=> ");
         bar.set_style(style);
         Self { bar: Some(bar) }
     }
@@ -24,17 +26,28 @@ impl Progress {
     pub fn update(&mut self, h: &Harness, goal_distance_m: f64) {
         let Some(bar) = &self.bar else { return };
         bar.set_position(h.steps as u64);
-        let tool = h.last_line.as_ref().and_then(|l| l.get("tool")).and_then(|t| t.as_str()).unwrap_or("-");
+        let tool = h
+            .last_line
+            .as_ref()
+            .and_then(|l| l.get("tool"))
+            .and_then(|t| t.as_str())
+            .unwrap_or("-");
         let status = h
             .last_line
             .as_ref()
             .and_then(|l| l.pointer("/feedback/status"))
             .and_then(|t| t.as_str())
             .unwrap_or("-");
-        bar.set_message(format!("decision {} {tool}:{status}  goal {goal_distance_m:.2} m (diagnostic)", h.decision));
+        bar.set_message(format!(
+            "decision {} {tool}:{status}  goal {goal_distance_m:.2} m (diagnostic)",
+            h.decision
+        ));
         // Without a terminal, indicatif draws nothing; keep a plain log line every 10 decisions.
         if bar.is_hidden() && h.decision % 10 == 0 {
-            eprintln!("  step {}/{} decision {} {tool}:{status} goal {goal_distance_m:.2} m", h.steps, h.max_steps, h.decision);
+            eprintln!(
+                "  step {}/{} decision {} {tool}:{status} goal {goal_distance_m:.2} m",
+                h.steps, h.max_steps, h.decision
+            );
         }
     }
 

@@ -8,6 +8,7 @@ mod world;
 pub use error::{PyToolError, py_error};
 pub use perception::{DepthStats, Detection, PyDetector};
 pub use runtime::{
-    PythonInfo, ensure_initialized, project_root, python_info, raise_injected_fault, venv_site_packages,
+    PythonInfo, ensure_initialized, project_root, python_info, raise_injected_fault,
+    venv_site_packages,
 };
 pub use world::{GtOccupancy, PyTimers, PyWorld, StepResult};

@@ -42,11 +42,18 @@ impl PyDetector {
         Python::attach(|py| {
             let build = || -> PyResult<(Py<PyAny>, Py<PyModule>)> {
                 let module = py.import("perception")?;
-                let profile = py.import("json")?.call_method1("loads", (profile.to_string(),))?;
-                let detector = module.getattr("Detector")?.call1((labels.bind(py), profile, seed))?;
+                let profile = py
+                    .import("json")?
+                    .call_method1("loads", (profile.to_string(),))?;
+                let detector =
+                    module
+                        .getattr("Detector")?
+                        .call1((labels.bind(py), profile, seed))?;
                 Ok((detector.unbind(), module.unbind()))
             };
-            build().map(|(detector, module)| Self { detector, module }).map_err(|e| py_error(py, e))
+            build()
+                .map(|(detector, module)| Self { detector, module })
+                .map_err(|e| py_error(py, e))
         })
     }
 
@@ -74,8 +81,12 @@ impl PyDetector {
                         inject,
                     ),
                 )?;
-                let text: String = py.import("json")?.call_method1("dumps", (out,))?.extract()?;
-                serde_json::from_str(&text).map_err(|e| pyo3::exceptions::PyValueError::new_err(e.to_string()))
+                let text: String = py
+                    .import("json")?
+                    .call_method1("dumps", (out,))?
+                    .extract()?;
+                serde_json::from_str(&text)
+                    .map_err(|e| pyo3::exceptions::PyValueError::new_err(e.to_string()))
             };
             run().map_err(|e| py_error(py, e))
         });

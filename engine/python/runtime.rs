@@ -17,7 +17,10 @@ pub fn project_root() -> PathBuf {
 
 /// `<root>/.venv/lib/python3.X/site-packages` for the interpreter we embed.
 pub fn venv_site_packages(root: &Path, major: u8, minor: u8) -> PathBuf {
-    root.join(".venv").join("lib").join(format!("python{major}.{minor}")).join("site-packages")
+    root.join(".venv")
+        .join("lib")
+        .join(format!("python{major}.{minor}"))
+        .join("site-packages")
 }
 
 static INIT: OnceLock<Result<(), PyToolError>> = OnceLock::new();
@@ -42,7 +45,8 @@ fn setup_sys_path(py: Python<'_>) -> PyResult<()> {
     let site = venv_site_packages(&root, major, minor);
     let tools = root.join("python_tools");
     // site-packages goes in through `site.addsitedir` so .pth files are honoured.
-    py.import("site")?.call_method1("addsitedir", (site.to_string_lossy().to_string(),))?;
+    py.import("site")?
+        .call_method1("addsitedir", (site.to_string_lossy().to_string(),))?;
     let site_str = site.to_string_lossy().to_string();
     // addsitedir appends; move venv entries to the front so they win over pyenv's.
     let entries: Vec<String> = path.extract()?;
@@ -74,7 +78,11 @@ pub fn python_info() -> Result<PythonInfo, PyToolError> {
         let inner = || -> PyResult<PythonInfo> {
             let sys = py.import("sys")?;
             let mut packages = Vec::new();
-            for (name, module) in [("numpy", "numpy"), ("pybullet", "pybullet"), ("opencv", "cv2")] {
+            for (name, module) in [
+                ("numpy", "numpy"),
+                ("pybullet", "pybullet"),
+                ("opencv", "cv2"),
+            ] {
                 let version = match py.import(module) {
                     Ok(m) => version_of(py, module, &m),
                     Err(e) => Err(e.to_string()),
@@ -84,7 +92,9 @@ pub fn python_info() -> Result<PythonInfo, PyToolError> {
             Ok(PythonInfo {
                 executable: sys.getattr("executable")?.extract()?,
                 version: sys.getattr("version")?.extract()?,
-                build_interpreter: option_env!("HARNESSVLN_PYTHON_EXE").unwrap_or("?").to_string(),
+                build_interpreter: option_env!("HARNESSVLN_PYTHON_EXE")
+                    .unwrap_or("?")
+                    .to_string(),
                 sys_path: sys.getattr("path")?.extract()?,
                 packages,
             })

@@ -39,11 +39,15 @@ pub struct PyWorld {
 }
 
 fn json_to_py<'py>(py: Python<'py>, value: &Value) -> PyResult<Bound<'py, PyAny>> {
-    py.import("json")?.call_method1("loads", (value.to_string(),))
+    py.import("json")?
+        .call_method1("loads", (value.to_string(),))
 }
 
 fn py_to_json(py: Python<'_>, obj: &Bound<'_, PyAny>) -> PyResult<Value> {
-    let text: String = py.import("json")?.call_method1("dumps", (obj,))?.extract()?;
+    let text: String = py
+        .import("json")?
+        .call_method1("dumps", (obj,))?
+        .extract()?;
     serde_json::from_str(&text).map_err(|e| pyo3::exceptions::PyValueError::new_err(e.to_string()))
 }
 
@@ -60,7 +64,12 @@ impl PyWorld {
                 ))?;
                 Ok(world.unbind())
             };
-            build().map(|world| Self { world, timers: PyTimers::default() }).map_err(|e| py_error(py, e))
+            build()
+                .map(|world| Self {
+                    world,
+                    timers: PyTimers::default(),
+                })
+                .map_err(|e| py_error(py, e))
         })
     }
 
@@ -68,10 +77,16 @@ impl PyWorld {
         let started = Instant::now();
         let result = Python::attach(|py| {
             let run = || -> PyResult<StepResult> {
-                let out = self.world.bind(py).call_method1("step", (action.as_str(),))?;
+                let out = self
+                    .world
+                    .bind(py)
+                    .call_method1("step", (action.as_str(),))?;
                 let collided: bool = out.get_item("collided")?.extract()?;
                 let pose: [f64; 3] = out.get_item("pose")?.extract()?;
-                Ok(StepResult { collided, pose: Pose2::new(pose[0], pose[1], pose[2]) })
+                Ok(StepResult {
+                    collided,
+                    pose: Pose2::new(pose[0], pose[1], pose[2]),
+                })
             };
             run().map_err(|e| py_error(py, e))
         });
@@ -81,8 +96,13 @@ impl PyWorld {
 
     pub fn pose(&mut self) -> Result<Pose2, PyToolError> {
         Python::attach(|py| {
-            let p: PyResult<[f64; 3]> = self.world.bind(py).call_method0("pose").and_then(|p| p.extract());
-            p.map(|p| Pose2::new(p[0], p[1], p[2])).map_err(|e| py_error(py, e))
+            let p: PyResult<[f64; 3]> = self
+                .world
+                .bind(py)
+                .call_method0("pose")
+                .and_then(|p| p.extract());
+            p.map(|p| Pose2::new(p[0], p[1], p[2]))
+                .map_err(|e| py_error(py, e))
         })
     }
 
@@ -93,11 +113,17 @@ impl PyWorld {
                 let out = self.world.bind(py).call_method0("render")?;
                 let width: u32 = out.get_item("width")?.extract()?;
                 let height: u32 = out.get_item("height")?.extract()?;
-                let rgb = out.get_item("rgb")?.cast_into::<PyBytes>()?.as_bytes().to_vec();
+                let rgb = out
+                    .get_item("rgb")?
+                    .cast_into::<PyBytes>()?
+                    .as_bytes()
+                    .to_vec();
                 let depth_bytes = out.get_item("depth")?.cast_into::<PyBytes>()?;
                 let seg_bytes = out.get_item("seg")?.cast_into::<PyBytes>()?;
                 let n = (width * height) as usize;
-                if rgb.len() != n * 3 || depth_bytes.as_bytes().len() != n * 4 || seg_bytes.as_bytes().len() != n * 4
+                if rgb.len() != n * 3
+                    || depth_bytes.as_bytes().len() != n * 4
+                    || seg_bytes.as_bytes().len() != n * 4
                 {
                     return Err(pyo3::exceptions::PyValueError::new_err(format!(
                         "render returned buffers of the wrong size for {width}x{height}"
@@ -113,7 +139,13 @@ impl PyWorld {
                     .chunks_exact(4)
                     .map(|b| i32::from_le_bytes([b[0], b[1], b[2], b[3]]))
                     .collect();
-                Ok(Frame { width, height, rgb, depth_m, seg })
+                Ok(Frame {
+                    width,
+                    height,
+                    rgb,
+                    depth_m,
+                    seg,
+                })
             };
             run().map_err(|e| py_error(py, e))
         });
@@ -124,20 +156,32 @@ impl PyWorld {
     /// The detector's sensor model (body id -> category), handed to perception only.
     pub fn labels(&self) -> Result<Value, PyToolError> {
         Python::attach(|py| {
-            self.world.bind(py).call_method0("labels").and_then(|l| py_to_json(py, &l)).map_err(|e| py_error(py, e))
+            self.world
+                .bind(py)
+                .call_method0("labels")
+                .and_then(|l| py_to_json(py, &l))
+                .map_err(|e| py_error(py, e))
         })
     }
 
     pub(crate) fn labels_object(&self) -> Py<PyAny> {
         Python::attach(|py| {
-            self.world.bind(py).call_method0("labels").map(|l| l.unbind()).unwrap_or_else(|_| PyDict::new(py).into_any().unbind())
+            self.world
+                .bind(py)
+                .call_method0("labels")
+                .map(|l| l.unbind())
+                .unwrap_or_else(|_| PyDict::new(py).into_any().unbind())
         })
     }
 
     /// Evaluation only: the object list.
     pub fn gt_objects(&self) -> Result<Value, PyToolError> {
         Python::attach(|py| {
-            self.world.bind(py).call_method0("gt_objects").and_then(|l| py_to_json(py, &l)).map_err(|e| py_error(py, e))
+            self.world
+                .bind(py)
+                .call_method0("gt_objects")
+                .and_then(|l| py_to_json(py, &l))
+                .map_err(|e| py_error(py, e))
         })
     }
 
@@ -145,14 +189,19 @@ impl PyWorld {
     pub fn gt_occupancy(&self, cell_m: f64) -> Result<GtOccupancy, PyToolError> {
         Python::attach(|py| {
             let run = || -> PyResult<GtOccupancy> {
-                let out = self.world.bind(py).call_method1("gt_occupancy", (cell_m,))?;
+                let out = self
+                    .world
+                    .bind(py)
+                    .call_method1("gt_occupancy", (cell_m,))?;
                 let width: usize = out.get_item("width")?.extract()?;
                 let height: usize = out.get_item("height")?.extract()?;
                 let origin: [f64; 2] = out.get_item("origin")?.extract()?;
                 let cell: f64 = out.get_item("cell_m")?.extract()?;
                 let data = out.get_item("data")?.cast_into::<PyBytes>()?;
                 if data.as_bytes().len() != width * height {
-                    return Err(pyo3::exceptions::PyValueError::new_err("gt_occupancy size mismatch"));
+                    return Err(pyo3::exceptions::PyValueError::new_err(
+                        "gt_occupancy size mismatch",
+                    ));
                 }
                 Ok(GtOccupancy {
                     width,

@@ -14,7 +14,10 @@ pub struct JsonlWriter {
 impl JsonlWriter {
     pub fn open(path: &Path) -> std::io::Result<Self> {
         let file = OpenOptions::new().create(true).append(true).open(path)?;
-        Ok(Self { path: path.to_path_buf(), out: BufWriter::new(file) })
+        Ok(Self {
+            path: path.to_path_buf(),
+            out: BufWriter::new(file),
+        })
     }
 
     pub fn append<T: Serialize>(&mut self, value: &T) -> std::io::Result<()> {

@@ -19,7 +19,9 @@ pub fn git_revision(root: &Path) -> String {
         .ok()
         .filter(|o| o.status.success())
         .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string());
-    let Some(rev) = rev else { return "unknown".into() };
+    let Some(rev) = rev else {
+        return "unknown".into();
+    };
     let dirty = std::process::Command::new("git")
         .arg("-C")
         .arg(root)
@@ -32,14 +34,28 @@ pub fn git_revision(root: &Path) -> String {
 
 /// `<yyyymmdd-hhmmss>-<name>`, unique enough for a person's runs folder.
 pub fn new_run_id(name: &str) -> String {
-    let secs = SystemTime::now().duration_since(UNIX_EPOCH).map(|d| d.as_secs()).unwrap_or(0);
+    let secs = SystemTime::now()
+        .duration_since(UNIX_EPOCH)
+        .map(|d| d.as_secs())
+        .unwrap_or(0);
     let (days, rem) = (secs / 86_400, secs % 86_400);
     let (y, m, d) = civil_from_days(days as i64);
     let safe: String = name
         .chars()
-        .map(|c| if c.is_ascii_alphanumeric() || c == '-' || c == '_' { c } else { '-' })
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '-' || c == '_' {
+                c
+            } else {
+                '-'
+            }
+        })
         .collect();
-    format!("{y:04}{m:02}{d:02}-{:02}{:02}{:02}-{safe}", rem / 3600, (rem / 60) % 60, rem % 60)
+    format!(
+        "{y:04}{m:02}{d:02}-{:02}{:02}{:02}-{safe}",
+        rem / 3600,
+        (rem / 60) % 60,
+        rem % 60
+    )
 }
 
 // Howard Hinnant's days-to-civil; avoids a date crate for one timestamp.
@@ -65,7 +81,9 @@ pub struct RunDir {
 impl RunDir {
     pub fn create(root: &Path) -> std::io::Result<Self> {
         std::fs::create_dir_all(root.join("frames"))?;
-        Ok(Self { root: root.to_path_buf() })
+        Ok(Self {
+            root: root.to_path_buf(),
+        })
     }
 
     pub fn file(&self, name: &str) -> PathBuf {
@@ -89,7 +107,13 @@ impl RunDir {
     }
 
     /// Save an observation's RGB as JPEG under frames/.
-    pub fn write_frame_jpeg(&self, id: &str, width: u32, height: u32, rgb: &[u8]) -> std::io::Result<String> {
+    pub fn write_frame_jpeg(
+        &self,
+        id: &str,
+        width: u32,
+        height: u32,
+        rgb: &[u8],
+    ) -> std::io::Result<String> {
         let rel = format!("frames/{id}.jpg");
         let img = image::RgbImage::from_raw(width, height, rgb.to_vec())
             .ok_or_else(|| std::io::Error::other("frame buffer does not match its size"))?;
@@ -114,6 +138,9 @@ mod tests {
 
     #[test]
     fn sha256_of_empty_input_is_the_standard_digest() {
-        assert_eq!(sha256_hex(b""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+        assert_eq!(
+            sha256_hex(b""),
+            "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855"
+        );
     }
 }

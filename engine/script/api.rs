@@ -31,7 +31,8 @@ fn to_dyn(v: &Value) -> Dynamic {
 
 /// Dynamic -> JSON; a value the planner cannot express in JSON is a planner error.
 pub fn from_dyn(d: &Dynamic) -> Fallible<Value> {
-    rhai::serde::from_dynamic::<Value>(d).map_err(|e| script_err("bad_value", format!("value is not JSON-like: {e}")))
+    rhai::serde::from_dynamic::<Value>(d)
+        .map_err(|e| script_err("bad_value", format!("value is not JSON-like: {e}")))
 }
 
 fn harness_err(e: crate::harness::HarnessError) -> Box<EvalAltResult> {
@@ -88,25 +89,39 @@ pub fn register_api(engine: &mut Engine) {
     engine.register_get("detail", |c: &mut Checked| c.detail().to_string());
     engine.register_get("tool", |c: &mut Checked| c.tool().to_string());
 
-    engine.register_fn("observation_stale", |h: &mut HarnessHandle| h.harness.borrow().observation_stale());
-    engine.register_fn("invoke", |h: &mut HarnessHandle, tool: &str, args: rhai::Map| -> Fallible<Dynamic> {
-        let args = from_dyn(&Dynamic::from_map(args))?;
-        let mut hb = h.harness.borrow_mut();
-        let checked = hb.validate(&json!({"action": {"tool": tool, "args": args}}));
-        let fb = hb.dispatch(&checked).map_err(harness_err)?;
-        // A direct call (e.g. the loop's observe) is not the decision's proposal.
-        hb.record.proposal = None;
-        if fb.status != crate::tools::Status::Ok {
-            let steps = hb.steps;
-            hb.working.push_feedback(&fb.tool, steps, fb.to_json());
-        }
-        Ok(feedback_dyn(&fb))
+    engine.register_fn("observation_stale", |h: &mut HarnessHandle| {
+        h.harness.borrow().observation_stale()
     });
-    engine.register_fn("record_event", |h: &mut HarnessHandle| h.harness.borrow_mut().record_observation_event());
-    engine.register_fn("consolidate_graph", |h: &mut HarnessHandle| -> Fallible<Dynamic> {
-        let place = h.harness.borrow_mut().consolidate_graph().map_err(harness_err)?;
-        Ok(place.map(Dynamic::from).unwrap_or(Dynamic::UNIT))
+    engine.register_fn(
+        "invoke",
+        |h: &mut HarnessHandle, tool: &str, args: rhai::Map| -> Fallible<Dynamic> {
+            let args = from_dyn(&Dynamic::from_map(args))?;
+            let mut hb = h.harness.borrow_mut();
+            let checked = hb.validate(&json!({"action": {"tool": tool, "args": args}}));
+            let fb = hb.dispatch(&checked).map_err(harness_err)?;
+            // A direct call (e.g. the loop's observe) is not the decision's proposal.
+            hb.record.proposal = None;
+            if fb.status != crate::tools::Status::Ok {
+                let steps = hb.steps;
+                hb.working.push_feedback(&fb.tool, steps, fb.to_json());
+            }
+            Ok(feedback_dyn(&fb))
+        },
+    );
+    engine.register_fn("record_event", |h: &mut HarnessHandle| {
+        h.harness.borrow_mut().record_observation_event()
     });
+    engine.register_fn(
+        "consolidate_graph",
+        |h: &mut HarnessHandle| -> Fallible<Dynamic> {
+            let place = h
+                .harness
+                .borrow_mut()
+                .consolidate_graph()
+                .map_err(harness_err)?;
+            Ok(place.map(Dynamic::from).unwrap_or(Dynamic::UNIT))
+        },
+    );
     engine.register_fn("active_subgoal", |h: &mut HarnessHandle| {
         let hb = h.harness.borrow();
         match hb.progress.active_or_next() {
@@ -114,62 +129,129 @@ pub fn register_api(engine: &mut Engine) {
             None => to_dyn(&json!({"todo_id": "task", "text": hb.task.summary(), "kind": "task", "status": "active"})),
         }
     });
-    engine.register_fn("retrieve", |h: &mut HarnessHandle, goal: Dynamic| -> Fallible<Dynamic> {
-        let text = match goal.clone().try_cast::<rhai::Map>() {
-            Some(m) => m.get("text").map(|t| t.to_string()).unwrap_or_default(),
-            None => goal.to_string(),
-        };
-        Ok(to_dyn(&h.harness.borrow_mut().retrieve(&text)))
+    engine.register_fn(
+        "retrieve",
+        |h: &mut HarnessHandle, goal: Dynamic| -> Fallible<Dynamic> {
+            let text = match goal.clone().try_cast::<rhai::Map>() {
+                Some(m) => m.get("text").map(|t| t.to_string()).unwrap_or_default(),
+                None => goal.to_string(),
+            };
+            Ok(to_dyn(&h.harness.borrow_mut().retrieve(&text)))
+        },
+    );
+    engine.register_fn(
+        "prompt",
+        |ctx: NativeCallContext,
+         h: &mut HarnessHandle,
+         role: &str,
+         memory: Dynamic|
+         -> Fallible<Dynamic> {
+            let started = Instant::now();
+            let ast = h
+                .planner
+                .borrow()
+                .scripts
+                .ast(&format!("prompts/{role}"))
+                .cloned();
+            let Some(ast) = ast else {
+                return Err(script_err(
+                    "no_prompt",
+                    format!("no prompt flow scripts/prompts/{role}.rhai"),
+                ));
+            };
+            let mut scope = rhai::Scope::new();
+            let out =
+                ctx.engine()
+                    .call_fn::<Dynamic>(&mut scope, &ast, "build", (h.clone(), memory));
+            h.harness.borrow_mut().timing.script += started.elapsed();
+            out
+        },
+    );
+    engine.register_fn(
+        "plan",
+        |ctx: NativeCallContext,
+         h: &mut HarnessHandle,
+         role: &str,
+         context: Dynamic|
+         -> Fallible<Dynamic> {
+            let context_json = from_dyn(&context)?;
+            let started = Instant::now();
+            let out = PlannerHost::plan(h, ctx.engine(), role, &context_json);
+            h.harness.borrow_mut().timing.planner += started.elapsed();
+            let (proposal, record) = out.map_err(|e| script_err("planner", e))?;
+            h.harness.borrow_mut().record.planner = Some(record);
+            Ok(to_dyn(&proposal))
+        },
+    );
+    engine.register_fn(
+        "validate",
+        |h: &mut HarnessHandle, proposal: Dynamic| -> Fallible<Checked> {
+            let p = from_dyn(&proposal).unwrap_or_else(|e| json!({"malformed": e.to_string()}));
+            Ok(h.harness.borrow_mut().validate(&p))
+        },
+    );
+    engine.register_fn(
+        "dispatch",
+        |h: &mut HarnessHandle, checked: Checked| -> Fallible<Dynamic> {
+            let fb = h
+                .harness
+                .borrow_mut()
+                .dispatch(&checked)
+                .map_err(harness_err)?;
+            Ok(feedback_dyn(&fb))
+        },
+    );
+    engine.register_fn(
+        "update",
+        |h: &mut HarnessHandle, feedback: Dynamic| -> Fallible<()> {
+            let v = from_dyn(&feedback)?;
+            let fb: Feedback = serde_json::from_value(v).map_err(|e| {
+                script_err(
+                    "bad_feedback",
+                    format!("update() needs the feedback dispatch returned: {e}"),
+                )
+            })?;
+            h.harness.borrow_mut().update(&fb).map_err(harness_err)
+        },
+    );
+    engine.register_fn("terminal", |h: &mut HarnessHandle| {
+        h.harness.borrow().terminal.is_some()
     });
-    engine.register_fn("prompt", |ctx: NativeCallContext, h: &mut HarnessHandle, role: &str, memory: Dynamic| -> Fallible<Dynamic> {
-        let started = Instant::now();
-        let ast = h.planner.borrow().scripts.ast(&format!("prompts/{role}")).cloned();
-        let Some(ast) = ast else {
-            return Err(script_err("no_prompt", format!("no prompt flow scripts/prompts/{role}.rhai")));
-        };
-        let mut scope = rhai::Scope::new();
-        let out = ctx.engine().call_fn::<Dynamic>(&mut scope, &ast, "build", (h.clone(), memory));
-        h.harness.borrow_mut().timing.script += started.elapsed();
-        out
+    engine.register_fn("task", |h: &mut HarnessHandle| {
+        to_dyn(&serde_json::to_value(&h.harness.borrow().task).unwrap_or(Value::Null))
     });
-    engine.register_fn("plan", |ctx: NativeCallContext, h: &mut HarnessHandle, role: &str, context: Dynamic| -> Fallible<Dynamic> {
-        let context_json = from_dyn(&context)?;
-        let started = Instant::now();
-        let out = PlannerHost::plan(h, ctx.engine(), role, &context_json);
-        h.harness.borrow_mut().timing.planner += started.elapsed();
-        let (proposal, record) = out.map_err(|e| script_err("planner", e))?;
-        h.harness.borrow_mut().record.planner = Some(record);
-        Ok(to_dyn(&proposal))
-    });
-    engine.register_fn("validate", |h: &mut HarnessHandle, proposal: Dynamic| -> Fallible<Checked> {
-        let p = from_dyn(&proposal).unwrap_or_else(|e| json!({"malformed": e.to_string()}));
-        Ok(h.harness.borrow_mut().validate(&p))
-    });
-    engine.register_fn("dispatch", |h: &mut HarnessHandle, checked: Checked| -> Fallible<Dynamic> {
-        let fb = h.harness.borrow_mut().dispatch(&checked).map_err(harness_err)?;
-        Ok(feedback_dyn(&fb))
-    });
-    engine.register_fn("update", |h: &mut HarnessHandle, feedback: Dynamic| -> Fallible<()> {
-        let v = from_dyn(&feedback)?;
-        let fb: Feedback = serde_json::from_value(v).map_err(|e| script_err("bad_feedback", format!("update() needs the feedback dispatch returned: {e}")))?;
-        h.harness.borrow_mut().update(&fb).map_err(harness_err)
-    });
-    engine.register_fn("terminal", |h: &mut HarnessHandle| h.harness.borrow().terminal.is_some());
-    engine.register_fn("task", |h: &mut HarnessHandle| to_dyn(&serde_json::to_value(&h.harness.borrow().task).unwrap_or(Value::Null)));
     engine.register_fn("pose", |h: &mut HarnessHandle| {
         let p = h.harness.borrow().pose;
         to_dyn(&json!({"x": p.x_m, "y": p.y_m, "yaw_deg": p.yaw_rad.to_degrees()}))
     });
-    engine.register_fn("steps", |h: &mut HarnessHandle| h.harness.borrow().steps as i64);
-    engine.register_fn("max_steps", |h: &mut HarnessHandle| h.harness.borrow().max_steps as i64);
-    engine.register_fn("budget_left", |h: &mut HarnessHandle| h.harness.borrow().budget_left() as i64);
-    engine.register_fn("todos", |h: &mut HarnessHandle| to_dyn(&h.harness.borrow().progress.snapshot()));
-    engine.register_fn("add_todo", |h: &mut HarnessHandle, text: &str, kind: &str| h.harness.borrow_mut().progress.add(text, kind));
-    engine.register_fn("init_todos", |h: &mut HarnessHandle, reply: Dynamic| -> Fallible<i64> {
-        let v = from_dyn(&reply)?;
-        Ok(h.harness.borrow_mut().init_todos(&v) as i64)
+    engine.register_fn("steps", |h: &mut HarnessHandle| {
+        h.harness.borrow().steps as i64
     });
-    engine.register_fn("offered_actions", |h: &mut HarnessHandle| to_dyn(&serde_json::to_value(h.harness.borrow().offered_actions()).unwrap_or(Value::Null)));
+    engine.register_fn("max_steps", |h: &mut HarnessHandle| {
+        h.harness.borrow().max_steps as i64
+    });
+    engine.register_fn("budget_left", |h: &mut HarnessHandle| {
+        h.harness.borrow().budget_left() as i64
+    });
+    engine.register_fn("todos", |h: &mut HarnessHandle| {
+        to_dyn(&h.harness.borrow().progress.snapshot())
+    });
+    engine.register_fn(
+        "add_todo",
+        |h: &mut HarnessHandle, text: &str, kind: &str| {
+            h.harness.borrow_mut().progress.add(text, kind)
+        },
+    );
+    engine.register_fn(
+        "init_todos",
+        |h: &mut HarnessHandle, reply: Dynamic| -> Fallible<i64> {
+            let v = from_dyn(&reply)?;
+            Ok(h.harness.borrow_mut().init_todos(&v) as i64)
+        },
+    );
+    engine.register_fn("offered_actions", |h: &mut HarnessHandle| {
+        to_dyn(&serde_json::to_value(h.harness.borrow().offered_actions()).unwrap_or(Value::Null))
+    });
     engine.register_fn("frontiers", |h: &mut HarnessHandle| {
         let hb = h.harness.borrow();
         let list: Vec<Value> = hb
@@ -192,11 +274,20 @@ pub fn register_api(engine: &mut Engine) {
         }
     });
     engine.register_fn("last_feedback", |h: &mut HarnessHandle| {
-        h.harness.borrow().working.last_feedback().map(|f| to_dyn(&f.feedback)).unwrap_or(Dynamic::UNIT)
+        h.harness
+            .borrow()
+            .working
+            .last_feedback()
+            .map(|f| to_dyn(&f.feedback))
+            .unwrap_or(Dynamic::UNIT)
     });
     engine.register_fn("recent_feedback", |h: &mut HarnessHandle| {
         let hb = h.harness.borrow();
-        let mut list: Vec<Value> = hb.working.feedback().map(|f| json!({"tool": f.tool, "step": f.step, "feedback": f.feedback})).collect();
+        let mut list: Vec<Value> = hb
+            .working
+            .feedback()
+            .map(|f| json!({"tool": f.tool, "step": f.step, "feedback": f.feedback}))
+            .collect();
         if !hb.switches.memory {
             // Without event memory only the last feedback is known.
             list = list.split_off(list.len().saturating_sub(1));
@@ -204,7 +295,12 @@ pub fn register_api(engine: &mut Engine) {
         to_dyn(&Value::Array(list))
     });
     engine.register_fn("target_hypothesis", |h: &mut HarnessHandle| {
-        h.harness.borrow().working.target().map(|t| to_dyn(&serde_json::to_value(t).unwrap_or(Value::Null))).unwrap_or(Dynamic::UNIT)
+        h.harness
+            .borrow()
+            .working
+            .target()
+            .map(|t| to_dyn(&serde_json::to_value(t).unwrap_or(Value::Null)))
+            .unwrap_or(Dynamic::UNIT)
     });
     engine.register_fn("latest_views", |h: &mut HarnessHandle| {
         let hb = h.harness.borrow();
@@ -216,7 +312,9 @@ pub fn register_api(engine: &mut Engine) {
             .collect();
         to_dyn(&Value::Array(views))
     });
-    engine.register_fn("decision", |h: &mut HarnessHandle| h.harness.borrow().decision as i64);
+    engine.register_fn("decision", |h: &mut HarnessHandle| {
+        h.harness.borrow().decision as i64
+    });
     engine.register_fn("places", |h: &mut HarnessHandle| {
         let hb = h.harness.borrow();
         let list: Vec<Value> = hb.graph.places().map(|p| json!({"place_id": p.place_id, "x": p.position[0], "y": p.position[1], "last_seen": p.last_seen, "visits": p.visits})).collect();
@@ -224,16 +322,31 @@ pub fn register_api(engine: &mut Engine) {
     });
     engine.register_fn("entities", |h: &mut HarnessHandle| {
         let hb = h.harness.borrow();
-        let list: Vec<Value> = hb.graph.entities().map(|e| serde_json::to_value(e).unwrap_or(Value::Null)).collect();
+        let list: Vec<Value> = hb
+            .graph
+            .entities()
+            .map(|e| serde_json::to_value(e).unwrap_or(Value::Null))
+            .collect();
         to_dyn(&Value::Array(list))
     });
     engine.register_fn("failures", |h: &mut HarnessHandle| {
         let hb = h.harness.borrow();
-        let list: Vec<Value> = hb.reflection.recent(8).iter().map(|e| serde_json::to_value(e).unwrap_or(Value::Null)).collect();
+        let list: Vec<Value> = hb
+            .reflection
+            .recent(8)
+            .iter()
+            .map(|e| serde_json::to_value(e).unwrap_or(Value::Null))
+            .collect();
         to_dyn(&Value::Array(list))
     });
-    engine.register_fn("tools", |h: &mut HarnessHandle| to_dyn(&h.harness.borrow().registry.openai_tools()));
+    engine.register_fn("tools", |h: &mut HarnessHandle| {
+        to_dyn(&h.harness.borrow().registry.openai_tools())
+    });
     engine.register_fn("log", |h: &mut HarnessHandle, text: &str| {
-        h.harness.borrow_mut().record.events.push(json!({"kind": "script_log", "detail": text}));
+        h.harness
+            .borrow_mut()
+            .record
+            .events
+            .push(json!({"kind": "script_log", "detail": text}));
     });
 }

@@ -30,7 +30,13 @@ fn split_position(pos: Position) -> (Option<usize>, Option<usize>) {
 impl ScriptError {
     pub fn from_parse(file: &str, err: &ParseError) -> Self {
         let (line, col) = split_position(err.position());
-        Self { file: file.to_string(), line, col, message: err.err_type().to_string(), code: None }
+        Self {
+            file: file.to_string(),
+            line,
+            col,
+            message: err.err_type().to_string(),
+            code: None,
+        }
     }
 }
 
@@ -70,7 +76,10 @@ pub fn describe_eval_error(default_file: &str, err: &EvalAltResult) -> ScriptErr
     };
     let mut message = match current {
         EvalAltResult::ErrorRuntime(value, _) => match value.read_lock::<rhai::Map>() {
-            Some(m) => m.get("message").map(|v| v.to_string()).unwrap_or_else(|| value.to_string()),
+            Some(m) => m
+                .get("message")
+                .map(|v| v.to_string())
+                .unwrap_or_else(|| value.to_string()),
             None => value.to_string(),
         },
         other => {
@@ -85,5 +94,11 @@ pub fn describe_eval_error(default_file: &str, err: &EvalAltResult) -> ScriptErr
     if !prefix.is_empty() {
         message = format!("{message} ({})", prefix.join(", "));
     }
-    ScriptError { file, line, col, message, code }
+    ScriptError {
+        file,
+        line,
+        col,
+        message,
+        code,
+    }
 }

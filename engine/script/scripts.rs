@@ -30,7 +30,9 @@ fn compile(engine: &Engine, path: &Path, display: &str) -> Result<ScriptSource, 
         message: format!("cannot read script: {e}"),
         code: Some("io".into()),
     })?;
-    let mut ast = engine.compile(&text).map_err(|e| ScriptError::from_parse(display, &e))?;
+    let mut ast = engine
+        .compile(&text)
+        .map_err(|e| ScriptError::from_parse(display, &e))?;
     ast.set_source(display.to_string());
     let mtime = std::fs::metadata(path).and_then(|m| m.modified()).ok();
     Ok(ScriptSource {
@@ -44,10 +46,18 @@ fn compile(engine: &Engine, path: &Path, display: &str) -> Result<ScriptSource, 
 
 impl ScriptSet {
     /// Compile `name -> path` pairs; `root` shortens paths in messages.
-    pub fn load(engine: &Engine, root: &Path, entries: &[(&str, PathBuf)]) -> Result<Self, ScriptError> {
+    pub fn load(
+        engine: &Engine,
+        root: &Path,
+        entries: &[(&str, PathBuf)],
+    ) -> Result<Self, ScriptError> {
         let mut scripts = BTreeMap::new();
         for (name, path) in entries {
-            let display = path.strip_prefix(root).unwrap_or(path).to_string_lossy().to_string();
+            let display = path
+                .strip_prefix(root)
+                .unwrap_or(path)
+                .to_string_lossy()
+                .to_string();
             scripts.insert(name.to_string(), compile(engine, path, &display)?);
         }
         Ok(Self { scripts })
@@ -58,12 +68,18 @@ impl ScriptSet {
     }
 
     pub fn display(&self, name: &str) -> String {
-        self.scripts.get(name).map(|s| s.display.clone()).unwrap_or_else(|| name.to_string())
+        self.scripts
+            .get(name)
+            .map(|s| s.display.clone())
+            .unwrap_or_else(|| name.to_string())
     }
 
     pub fn has_fn(&self, name: &str, fn_name: &str, params: usize) -> bool {
         self.ast(name)
-            .map(|ast| ast.iter_functions().any(|f| f.name == fn_name && f.params.len() == params))
+            .map(|ast| {
+                ast.iter_functions()
+                    .any(|f| f.name == fn_name && f.params.len() == params)
+            })
             .unwrap_or(false)
     }
 
@@ -73,7 +89,9 @@ impl ScriptSet {
         let mut reloaded = Vec::new();
         let mut errors = Vec::new();
         for (name, source) in self.scripts.iter_mut() {
-            let mtime = std::fs::metadata(&source.path).and_then(|m| m.modified()).ok();
+            let mtime = std::fs::metadata(&source.path)
+                .and_then(|m| m.modified())
+                .ok();
             if mtime.is_none() || mtime == source.mtime {
                 continue;
             }
@@ -93,6 +111,9 @@ impl ScriptSet {
     }
 
     pub fn hashes(&self) -> BTreeMap<String, String> {
-        self.scripts.values().map(|s| (s.display.clone(), s.sha256.clone())).collect()
+        self.scripts
+            .values()
+            .map(|s| (s.display.clone(), s.sha256.clone()))
+            .collect()
     }
 }

@@ -16,7 +16,6 @@ pub struct HarnessConfig {
     pub context: ContextConfig,
 }
 
-
 /// Simulator and sensor (paper: "Simulation and Harness configuration").
 #[derive(Debug, Clone, Serialize, Deserialize, JsonSchema, PartialEq)]
 #[serde(default, deny_unknown_fields)]
@@ -70,7 +69,12 @@ pub struct MapConfig {
 
 impl Default for MapConfig {
     fn default() -> Self {
-        Self { cell_m: 0.05, inflation_margin_m: 0.05, obstacle_min_height_m: 0.1, obstacle_max_height_m: 1.8 }
+        Self {
+            cell_m: 0.05,
+            inflation_margin_m: 0.05,
+            obstacle_min_height_m: 0.1,
+            obstacle_max_height_m: 1.8,
+        }
     }
 }
 
@@ -84,7 +88,10 @@ pub struct MemoryConfig {
 
 impl Default for MemoryConfig {
     fn default() -> Self {
-        Self { panorama_history: 3, feedback_history: 6 }
+        Self {
+            panorama_history: 3,
+            feedback_history: 6,
+        }
     }
 }
 
@@ -160,7 +167,12 @@ pub struct StopConfig {
 
 impl Default for StopConfig {
     fn default() -> Self {
-        Self { depth_patch_px: 5, depth_std_max_m: 0.5, depth_pass_m: 2.5, projected_target_pass_m: 1.0 }
+        Self {
+            depth_patch_px: 5,
+            depth_std_max_m: 0.5,
+            depth_pass_m: 2.5,
+            projected_target_pass_m: 1.0,
+        }
     }
 }
 
@@ -195,7 +207,7 @@ impl Default for ExecutorConfig {
             arrive_tolerance_m: 0.3,
             no_progress_actions: 12,
             max_actions_per_call: 60,
-            max_replans: 5,
+            max_replans: 20,
             backtrack_tolerance_m: 0.5,
             lookahead_m: 0.75,
             heading_tolerance_deg: 15.0,
@@ -219,6 +231,11 @@ pub struct ContextConfig {
 
 impl Default for ContextConfig {
     fn default() -> Self {
-        Self { history_interval_steps: 2, max_images: 50, max_request_bytes: 8 * 1024 * 1024, image_max_side_px: 320 }
+        Self {
+            history_interval_steps: 2,
+            max_images: 50,
+            max_request_bytes: 8 * 1024 * 1024,
+            image_max_side_px: 320,
+        }
     }
 }

@@ -10,7 +10,11 @@ pub struct Pose2 {
 
 impl Pose2 {
     pub fn new(x_m: f64, y_m: f64, yaw_rad: f64) -> Self {
-        Self { x_m, y_m, yaw_rad: normalize_angle(yaw_rad) }
+        Self {
+            x_m,
+            y_m,
+            yaw_rad: normalize_angle(yaw_rad),
+        }
     }
 
     pub fn xy(&self) -> [f64; 2] {
@@ -60,6 +64,9 @@ mod tests {
     #[test]
     fn angles_wrap_into_half_open_interval() {
         assert!((normalize_angle(3.0 * std::f64::consts::PI) - std::f64::consts::PI).abs() < 1e-12);
-        assert!((normalize_angle(-std::f64::consts::FRAC_PI_2) + std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+        assert!(
+            (normalize_angle(-std::f64::consts::FRAC_PI_2) + std::f64::consts::FRAC_PI_2).abs()
+                < 1e-12
+        );
     }
 }

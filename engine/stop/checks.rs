@@ -47,19 +47,31 @@ pub struct StopChecks {
 /// at most `depth_pass_m`; unavailable or unreliable depth falls back to the distance to
 /// the projected navigation target (`projected_target_pass_m`).
 pub fn evaluate_stop(inputs: &StopInputs, cfg: &StopConfig) -> StopChecks {
-    let reliable = inputs.depth.filter(|d| d.valid > 0 && d.median.is_finite() && d.std <= cfg.depth_std_max_m);
+    let reliable = inputs
+        .depth
+        .filter(|d| d.valid > 0 && d.median.is_finite() && d.std <= cfg.depth_std_max_m);
     let (mode, geometric, geo_detail) = match (reliable, inputs.projected_dist_m) {
         (Some(d), _) => (
             GeometricMode::Depth,
             d.median <= cfg.depth_pass_m,
-            format!("fresh depth {:.2} m (std {:.2}) vs {:.2} m", d.median, d.std, cfg.depth_pass_m),
+            format!(
+                "fresh depth {:.2} m (std {:.2}) vs {:.2} m",
+                d.median, d.std, cfg.depth_pass_m
+            ),
         ),
         (None, Some(p)) => (
             GeometricMode::Projected,
             p <= cfg.projected_target_pass_m,
-            format!("depth unavailable or unreliable; projected target {:.2} m vs {:.2} m", p, cfg.projected_target_pass_m),
+            format!(
+                "depth unavailable or unreliable; projected target {:.2} m vs {:.2} m",
+                p, cfg.projected_target_pass_m
+            ),
         ),
-        (None, None) => (GeometricMode::Unavailable, false, "no reliable depth and no projected target".to_string()),
+        (None, None) => (
+            GeometricMode::Unavailable,
+            false,
+            "no reliable depth and no projected target".to_string(),
+        ),
     };
     let (reason, detail) = if !inputs.semantic {
         ("stop_semantic_failed", inputs.semantic_detail.clone())
@@ -92,7 +104,11 @@ mod tests {
         StopInputs {
             semantic: true,
             semantic_detail: String::new(),
-            depth: depth.map(|(median, std)| DepthStats { median, std, valid: 25 }),
+            depth: depth.map(|(median, std)| DepthStats {
+                median,
+                std,
+                valid: 25,
+            }),
             projected_dist_m: projected,
             progress: true,
             progress_detail: String::new(),
@@ -102,7 +118,10 @@ mod tests {
     #[test]
     fn far_fresh_depth_rejects_even_when_the_projected_target_is_close() {
         // The paper's OVON 1297 case: depth 4.65 m, projected target 0.40 m.
-        let c = evaluate_stop(&inputs(Some((4.65, 0.05)), Some(0.40)), &StopConfig::default());
+        let c = evaluate_stop(
+            &inputs(Some((4.65, 0.05)), Some(0.40)),
+            &StopConfig::default(),
+        );
         assert!(!c.accepted);
         assert_eq!(c.mode, GeometricMode::Depth);
         assert_eq!(c.reason, "stop_geometric_failed");

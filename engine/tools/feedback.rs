@@ -43,7 +43,10 @@ impl Feedback {
     pub fn failed(tool: &str, kind: &str, detail: impl Into<String>) -> Self {
         Self {
             status: Status::Failed,
-            failure: Some(Failure { kind: kind.to_string(), detail: detail.into() }),
+            failure: Some(Failure {
+                kind: kind.to_string(),
+                detail: detail.into(),
+            }),
             ..Self::ok(tool)
         }
     }
@@ -51,7 +54,10 @@ impl Feedback {
     pub fn rejected(tool: &str, reason: &str, detail: impl Into<String>) -> Self {
         Self {
             status: Status::Rejected,
-            failure: Some(Failure { kind: reason.to_string(), detail: detail.into() }),
+            failure: Some(Failure {
+                kind: reason.to_string(),
+                detail: detail.into(),
+            }),
             ..Self::ok(tool)
         }
     }

@@ -5,4 +5,6 @@ mod feedback;
 mod registry;
 
 pub use feedback::{Failure, Feedback, Status};
-pub use registry::{Rejection, RegisteredTool, ToolOrigin, ToolRegistry, ToolSpec, feedback_rejected};
+pub use registry::{
+    RegisteredTool, Rejection, ToolOrigin, ToolRegistry, ToolSpec, feedback_rejected,
+};

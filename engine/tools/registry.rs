@@ -27,7 +27,10 @@ pub struct Rejection {
 
 impl Rejection {
     pub fn new(code: &str, detail: impl Into<String>) -> Self {
-        Self { code: code.to_string(), detail: detail.into() }
+        Self {
+            code: code.to_string(),
+            detail: detail.into(),
+        }
     }
 }
 
@@ -51,7 +54,11 @@ impl ToolRegistry {
         }
         let validator = jsonschema::validator_for(&spec.parameters)
             .map_err(|e| format!("tool `{}` has an invalid argument schema: {e}", spec.name))?;
-        self.tools.push(RegisteredTool { spec, origin, validator });
+        self.tools.push(RegisteredTool {
+            spec,
+            origin,
+            validator,
+        });
         Ok(())
     }
 
@@ -66,10 +73,16 @@ impl ToolRegistry {
     /// Rule 1 of validation: the arguments match the tool's schema.
     pub fn check_args(&self, name: &str, args: &Value) -> Result<(), Rejection> {
         let tool = self.get(name).ok_or_else(|| {
-            Rejection::new("unknown_tool", format!("no tool named `{name}`; known: {}", self.names().join(", ")))
+            Rejection::new(
+                "unknown_tool",
+                format!("no tool named `{name}`; known: {}", self.names().join(", ")),
+            )
         })?;
-        let errors: Vec<String> =
-            tool.validator.iter_errors(args).map(|e| format!("{} at `{}`", e, e.instance_path)).collect();
+        let errors: Vec<String> = tool
+            .validator
+            .iter_errors(args)
+            .map(|e| format!("{} at `{}`", e, e.instance_path))
+            .collect();
         if errors.is_empty() {
             Ok(())
         } else {
