@@ -12,28 +12,28 @@ pub fn check_expectations(expect: &ExpectSpec, metrics: &Value, events: &[Value]
         .and_then(Value::as_f64)
         .map(|s| s > 0.5)
         .or_else(|| metrics.get("success").and_then(Value::as_bool));
-    if let Some(want) = expect.success {
-        if success != Some(want) {
-            failures.push(format!(
-                "expected success {want}, got {:?} (failure_category {})",
-                success,
-                metrics
-                    .get("failure_category")
-                    .and_then(Value::as_str)
-                    .unwrap_or("?")
-            ));
-        }
+    if let Some(want) = expect.success
+        && success != Some(want)
+    {
+        failures.push(format!(
+            "expected success {want}, got {:?} (failure_category {})",
+            success,
+            metrics
+                .get("failure_category")
+                .and_then(Value::as_str)
+                .unwrap_or("?")
+        ));
     }
     let steps = metrics.get("steps").and_then(Value::as_u64).unwrap_or(0);
-    if let Some(max) = expect.max_steps {
-        if steps > max as u64 {
-            failures.push(format!("expected at most {max} steps, took {steps}"));
-        }
+    if let Some(max) = expect.max_steps
+        && steps > max as u64
+    {
+        failures.push(format!("expected at most {max} steps, took {steps}"));
     }
-    if let Some(min) = expect.min_steps {
-        if steps < min as u64 {
-            failures.push(format!("expected at least {min} steps, took {steps}"));
-        }
+    if let Some(min) = expect.min_steps
+        && steps < min as u64
+    {
+        failures.push(format!("expected at least {min} steps, took {steps}"));
     }
     if let Some(cat) = &expect.failure_category {
         let got = metrics

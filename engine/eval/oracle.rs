@@ -120,7 +120,7 @@ impl Oracle {
                 .and_then(Value::as_str)
                 .unwrap_or("")
                 .to_lowercase();
-            names.iter().any(|n| *n == cat)
+            names.contains(&cat)
         };
         let footprint = |o: &Value| -> Option<([f64; 2], [f64; 2])> {
             let at: [f64; 2] = serde_json::from_value(o.get("at")?.clone()).ok()?;

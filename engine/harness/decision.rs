@@ -92,29 +92,29 @@ impl Harness {
                 ),
             });
         }
-        if let Some(g) = &self.last_grounding {
-            if let Some(xy) = g.projected_xy {
-                out.push(OfferedAction {
-                    id: "approach target".into(),
-                    tool: "navigate_to".into(),
-                    args: json!({"target": xy, "standoff_m": 0.6}),
-                    description: format!(
-                        "approach the grounded {} at ({:.1}, {:.1})",
-                        g.query, xy[0], xy[1]
-                    ),
-                });
-            }
+        if let Some(g) = &self.last_grounding
+            && let Some(xy) = g.projected_xy
+        {
+            out.push(OfferedAction {
+                id: "approach target".into(),
+                tool: "navigate_to".into(),
+                args: json!({"target": xy, "standoff_m": 0.6}),
+                description: format!(
+                    "approach the grounded {} at ({:.1}, {:.1})",
+                    g.query, xy[0], xy[1]
+                ),
+            });
         }
-        if self.switches.graph {
-            if let Some(here) = &self.current_place {
-                for p in self.graph.neighbors(here).into_iter().take(4) {
-                    out.push(OfferedAction {
-                        id: format!("backtrack {p}"),
-                        tool: "backtrack".into(),
-                        args: json!({"place_id": p}),
-                        description: format!("return to place {p}"),
-                    });
-                }
+        if self.switches.graph
+            && let Some(here) = &self.current_place
+        {
+            for p in self.graph.neighbors(here).into_iter().take(4) {
+                out.push(OfferedAction {
+                    id: format!("backtrack {p}"),
+                    tool: "backtrack".into(),
+                    args: json!({"place_id": p}),
+                    description: format!("return to place {p}"),
+                });
             }
         }
         out.push(OfferedAction {
@@ -282,10 +282,10 @@ impl Harness {
         if let Err(r) = self.check_failure_history(&tool, &args) {
             return self.reject(&tool, args, r);
         }
-        if matches!(tool.as_str(), "navigate_to" | "backtrack") {
-            if let Err(r) = self.check_navigation_target(&tool, &args) {
-                return self.reject(&tool, args, r);
-            }
+        if matches!(tool.as_str(), "navigate_to" | "backtrack")
+            && let Err(r) = self.check_navigation_target(&tool, &args)
+        {
+            return self.reject(&tool, args, r);
         }
         self.record.validation = Some(json!({"accepted": true, "reason": "ok", "detail": ""}));
         Checked {
@@ -345,21 +345,21 @@ impl Harness {
                 ));
             }
         }
-        if let Some(entity) = args.get("entity_id").and_then(Value::as_str) {
-            if self.graph.entity_by_id(entity).is_none() {
-                return Err(Rejection::new(
-                    "unknown_entity",
-                    format!("no entity `{entity}` in the graph"),
-                ));
-            }
+        if let Some(entity) = args.get("entity_id").and_then(Value::as_str)
+            && self.graph.entity_by_id(entity).is_none()
+        {
+            return Err(Rejection::new(
+                "unknown_entity",
+                format!("no entity `{entity}` in the graph"),
+            ));
         }
-        if let Some(place) = args.get("place_id").and_then(Value::as_str) {
-            if self.graph.place_by_id(place).is_none() {
-                return Err(Rejection::new(
-                    "unknown_place",
-                    format!("no place `{place}` in the graph"),
-                ));
-            }
+        if let Some(place) = args.get("place_id").and_then(Value::as_str)
+            && self.graph.place_by_id(place).is_none()
+        {
+            return Err(Rejection::new(
+                "unknown_place",
+                format!("no place `{place}` in the graph"),
+            ));
         }
         if tool == "query_depth"
             && args.get("observation_id").is_none()
@@ -376,37 +376,33 @@ impl Harness {
     /// Subgoal consistency: the proposal serves the active subgoal.
     fn check_subgoal(&self, tool: &str, args: &Value) -> Result<(), Rejection> {
         let active = self.progress.active();
-        if let (Some(todo), Some(a)) = (args.get("todo_id").and_then(Value::as_str), active) {
-            if todo != a.todo_id {
+        if let (Some(todo), Some(a)) = (args.get("todo_id").and_then(Value::as_str), active)
+            && todo != a.todo_id
+        {
+            return Err(Rejection::new(
+                "subgoal_mismatch",
+                format!(
+                    "the proposal serves {todo} but the active subgoal is {}",
+                    a.todo_id
+                ),
+            ));
+        }
+        if tool == "navigate_to"
+            && let (Some(entity), Some(target)) = (
+                args.get("entity_id").and_then(Value::as_str),
+                &self.task.target,
+            )
+            && let Some(e) = self.graph.entity_by_id(entity)
+        {
+            let object_stage = active.is_none_or(|a| a.kind == "object");
+            if object_stage && &e.category != target && !self.task.aliases.contains(&e.category) {
                 return Err(Rejection::new(
                     "subgoal_mismatch",
                     format!(
-                        "the proposal serves {todo} but the active subgoal is {}",
-                        a.todo_id
+                        "entity {entity} is a {} but the subgoal is to find a {target}",
+                        e.category
                     ),
                 ));
-            }
-        }
-        if tool == "navigate_to" {
-            if let (Some(entity), Some(target)) = (
-                args.get("entity_id").and_then(Value::as_str),
-                &self.task.target,
-            ) {
-                if let Some(e) = self.graph.entity_by_id(entity) {
-                    let object_stage = active.is_none_or(|a| a.kind == "object");
-                    if object_stage
-                        && &e.category != target
-                        && !self.task.aliases.contains(&e.category)
-                    {
-                        return Err(Rejection::new(
-                            "subgoal_mismatch",
-                            format!(
-                                "entity {entity} is a {} but the subgoal is to find a {target}",
-                                e.category
-                            ),
-                        ));
-                    }
-                }
             }
         }
         Ok(())

@@ -422,21 +422,21 @@ fn drive_loop(
     let loop_display = handle.planner.borrow().scripts.display("loop");
     if handle.planner.borrow().scripts.has_fn("loop", "init", 1) {
         let ast = handle.planner.borrow().scripts.ast("loop").cloned();
-        if let Some(ast) = ast {
-            if let Err(e) = engine.call_fn::<rhai::Dynamic>(
+        if let Some(ast) = ast
+            && let Err(e) = engine.call_fn::<rhai::Dynamic>(
                 &mut rhai::Scope::new(),
                 &ast,
                 "init",
                 (handle.clone(),),
-            ) {
-                let err = describe_eval_error(&loop_display, &e);
-                let _ = handle
-                    .harness
-                    .borrow_mut()
-                    .record_script_error(&err.to_string());
-                progress.note(&format!("script error: {err}"));
-                return;
-            }
+            )
+        {
+            let err = describe_eval_error(&loop_display, &e);
+            let _ = handle
+                .harness
+                .borrow_mut()
+                .record_script_error(&err.to_string());
+            progress.note(&format!("script error: {err}"));
+            return;
         }
     }
     // A planner that never spends steps (only rejected proposals, only retrievals) would
@@ -485,10 +485,10 @@ fn drive_loop(
         }
         let goal_dist = oracle.goal_distance(h.pose);
         progress.update(&h, goal_dist);
-        if opts.dashboard {
-            if let Err(e) = super::dashboard_frame::write_dashboard(&h, oracle, run_dir) {
-                progress.note(&format!("dashboard frame not written: {e}"));
-            }
+        if opts.dashboard
+            && let Err(e) = super::dashboard_frame::write_dashboard(&h, oracle, run_dir)
+        {
+            progress.note(&format!("dashboard frame not written: {e}"));
         }
         idle = if h.steps == last_steps { idle + 1 } else { 0 };
         last_steps = h.steps;

@@ -4,7 +4,7 @@ use super::core::{Grounding, Harness, HarnessError};
 use crate::geometry::Camera;
 use crate::graph::EntityObservation;
 use crate::memory::{FailureKind, TargetHypothesis};
-use crate::python::{DepthStats, Detection};
+use crate::python::{DepthQuery, DepthStats, Detection};
 use crate::tools::Feedback;
 
 /// Pixel box -> the planner's 0..1000 scale (paper Execution Contract).
@@ -111,17 +111,7 @@ impl Harness {
             ],
             None => anchor(det.bbox_px, frame.width, frame.height),
         };
-        let mut timers = self.world.timers;
-        let stats = self.detector.depth_stats(
-            &frame,
-            anchor_px[0],
-            anchor_px[1],
-            self.cfg.stop.depth_patch_px,
-            0.0,
-            self.seed,
-            &mut timers,
-        );
-        self.world.timers = timers;
+        let stats = self.measure_depth(&frame, [anchor_px[0], anchor_px[1]], 0.0, self.seed);
         let stats = match stats {
             Ok(s) => s,
             Err(e) => return Ok(self.python_failure(tool, &e)),
@@ -242,17 +232,8 @@ impl Harness {
             .map(|f| f.magnitude.unwrap_or(1.0))
             .unwrap_or(0.0);
         let px = pixel_arg(args, &frame, self.last_grounding.as_ref());
-        let mut timers = self.world.timers;
-        let stats = self.detector.depth_stats(
-            &frame,
-            px[0],
-            px[1],
-            self.cfg.stop.depth_patch_px,
-            noise,
-            self.seed + self.steps as u64,
-            &mut timers,
-        );
-        self.world.timers = timers;
+        let stats =
+            self.measure_depth(&frame, [px[0], px[1]], noise, self.seed + self.steps as u64);
         match stats {
             Ok(s) => Ok(depth_feedback(
                 tool,
@@ -263,6 +244,26 @@ impl Harness {
             )),
             Err(e) => Ok(self.python_failure(tool, &e)),
         }
+    }
+
+    /// The depth tool on a frame: the configured patch at `pixel`, Python time accounted.
+    pub fn measure_depth(
+        &mut self,
+        frame: &crate::state::Frame,
+        pixel: [u32; 2],
+        noise_m: f64,
+        seed: u64,
+    ) -> Result<DepthStats, crate::python::PyToolError> {
+        let q = DepthQuery {
+            pixel,
+            patch: self.cfg.stop.depth_patch_px,
+            noise_m,
+            seed,
+        };
+        let mut timers = self.world.timers;
+        let stats = self.detector.depth_stats(frame, q, &mut timers);
+        self.world.timers = timers;
+        stats
     }
 
     /// A Python exception as `failed` feedback with its traceback, recorded in reflection.

@@ -243,13 +243,14 @@ impl Harness {
         self.past_targets.extend(self.nav_target.take());
         self.nav_target = Some(target.goal_xy);
         self.nav_requested = Some(target.requested_xy);
-        if self.switches.graph && fb.is_ok() {
-            if let Some(entity_id) = &target.entity_id {
-                // Arriving at an entity is newer evidence against old failures there.
-                let _ = self.graph.contradict(&crate::graph::FailureTarget::Entity {
-                    entity_id: entity_id.clone(),
-                });
-            }
+        if self.switches.graph
+            && fb.is_ok()
+            && let Some(entity_id) = &target.entity_id
+        {
+            // Arriving at an entity is newer evidence against old failures there.
+            let _ = self.graph.contradict(&crate::graph::FailureTarget::Entity {
+                entity_id: entity_id.clone(),
+            });
         }
         Ok(fb)
     }

@@ -131,10 +131,10 @@ impl Harness {
         };
         let entities = std::mem::take(&mut self.pending_entities);
         let result = self.graph.consolidate(&place, &entities)?;
-        if let Some(g) = self.last_grounding.as_mut() {
-            if g.entity_id.is_none() {
-                g.entity_id = result.entity_ids.first().cloned();
-            }
+        if let Some(g) = self.last_grounding.as_mut()
+            && g.entity_id.is_none()
+        {
+            g.entity_id = result.entity_ids.first().cloned();
         }
         self.current_place = Some(result.place_id.clone());
         Ok(Some(result.place_id))

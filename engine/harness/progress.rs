@@ -43,7 +43,7 @@ impl Progress {
             h.decision
         ));
         // Without a terminal, indicatif draws nothing; keep a plain log line every 10 decisions.
-        if bar.is_hidden() && h.decision % 10 == 0 {
+        if bar.is_hidden() && h.decision.is_multiple_of(10) {
             eprintln!(
                 "  step {}/{} decision {} {tool}:{status} goal {goal_distance_m:.2} m",
                 h.steps, h.max_steps, h.decision

@@ -74,17 +74,16 @@ impl Harness {
             .last_grounding
             .as_ref()
             .and_then(|g| g.entity_id.clone())
+            && self.switches.graph
         {
-            if self.switches.graph {
-                let target = FailureTarget::Entity { entity_id };
-                let _ = self.graph.annotate_failure(
-                    &target,
-                    &self.subgoal_key(),
-                    "stop_rejected",
-                    self.steps,
-                    &event_id,
-                );
-            }
+            let target = FailureTarget::Entity { entity_id };
+            let _ = self.graph.annotate_failure(
+                &target,
+                &self.subgoal_key(),
+                "stop_rejected",
+                self.steps,
+                &event_id,
+            );
         }
         // The rejected hypothesis is no longer the target to stop at.
         self.working.clear_target();
@@ -152,17 +151,7 @@ impl Harness {
             .find(|f| f.inject == "depth_noise")
             .map(|f| f.magnitude.unwrap_or(1.0))
             .unwrap_or(0.0);
-        let mut timers = self.world.timers;
-        let stats = self.detector.depth_stats(
-            &frame,
-            u,
-            v,
-            self.cfg.stop.depth_patch_px,
-            noise,
-            self.seed + self.steps as u64,
-            &mut timers,
-        );
-        self.world.timers = timers;
+        let stats = self.measure_depth(&frame, [u, v], noise, self.seed + self.steps as u64);
         let depth = match stats {
             Ok(s) => Some(s),
             Err(e) => {

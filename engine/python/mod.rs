@@ -6,7 +6,7 @@ mod runtime;
 mod world;
 
 pub use error::{PyToolError, py_error};
-pub use perception::{DepthStats, Detection, PyDetector};
+pub use perception::{DepthQuery, DepthStats, Detection, PyDetector};
 pub use runtime::{
     PythonInfo, ensure_initialized, project_root, python_info, raise_injected_fault,
     venv_site_packages,

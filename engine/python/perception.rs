@@ -22,6 +22,15 @@ pub struct Detection {
     pub anchor: Option<[f64; 2]>,
 }
 
+/// Where and how to read depth: the patch around a pixel, with optional injected noise.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DepthQuery {
+    pub pixel: [u32; 2],
+    pub patch: u32,
+    pub noise_m: f64,
+    pub seed: u64,
+}
+
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct DepthStats {
     pub median: f64,
@@ -97,13 +106,15 @@ impl PyDetector {
     pub fn depth_stats(
         &self,
         frame: &Frame,
-        u: u32,
-        v: u32,
-        patch: u32,
-        noise_m: f64,
-        seed: u64,
+        q: DepthQuery,
         timers: &mut PyTimers,
     ) -> Result<DepthStats, PyToolError> {
+        let DepthQuery {
+            pixel: [u, v],
+            patch,
+            noise_m,
+            seed,
+        } = q;
         let started = Instant::now();
         let result = Python::attach(|py| {
             let run = || -> PyResult<DepthStats> {
