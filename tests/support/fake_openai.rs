@@ -127,11 +127,24 @@ pub struct FakeOpenAi {
 impl FakeOpenAi {
     /// Starts the server; requests beyond the script get a 500 naming the exhaustion.
     pub fn start(script: Vec<Scripted>) -> Self {
+        let script = Mutex::new(script.into_iter());
+        Self::start_responder(move |_req: &Captured| {
+            script
+                .lock()
+                .ok()
+                .and_then(|mut s| s.next())
+                .unwrap_or_else(|| Scripted::status(500, "fake server: script exhausted"))
+        })
+    }
+
+    /// Starts the server with a function choosing each reply from the request (e.g. by
+    /// the planner role its system prompt names). Called in arrival order, one at a time.
+    pub fn start_responder(responder: impl Fn(&Captured) -> Scripted + Send + Sync + 'static) -> Self {
         let listener = TcpListener::bind("127.0.0.1:0").expect("bind loopback");
         let addr = listener.local_addr().expect("local addr");
         let captured = Arc::new(Mutex::new(Vec::new()));
         let stop = Arc::new(AtomicBool::new(false));
-        let script = Arc::new(Mutex::new(script.into_iter()));
+        let script: Arc<Responder> = Arc::new(Mutex::new(Box::new(responder)));
         let (cap, st) = (captured.clone(), stop.clone());
         thread::spawn(move || {
             for stream in listener.incoming() {
@@ -169,19 +182,19 @@ impl Drop for FakeOpenAi {
     }
 }
 
-type Script = Mutex<std::vec::IntoIter<Scripted>>;
+type Responder = Mutex<Box<dyn Fn(&Captured) -> Scripted + Send + Sync>>;
 
-fn serve(stream: TcpStream, captured: &Mutex<Vec<Captured>>, script: &Script) {
+fn serve(stream: TcpStream, captured: &Mutex<Vec<Captured>>, script: &Responder) {
     let Some(req) = read_request(&stream) else {
         return;
     };
     // Take the step in arrival order, before recording, so order matches the script.
-    let step = script.lock().ok().and_then(|mut s| s.next());
+    let step = script.lock().ok().map(|r| r(&req));
     let auth = req.header("authorization").unwrap_or("").to_string();
     if let Ok(mut c) = captured.lock() {
         c.push(req);
     }
-    let step = step.unwrap_or_else(|| Scripted::status(500, "fake server: script exhausted"));
+    let step = step.unwrap_or_else(|| Scripted::status(500, "fake server: responder poisoned"));
     respond(stream, step, &auth);
 }
 

@@ -1,1 +1,3 @@
 pub mod fake_openai;
+pub mod episode;
+pub mod worlds;
