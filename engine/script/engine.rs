@@ -1,4 +1,6 @@
-use rhai::Engine;
+use std::cell::RefCell;
+
+use rhai::{Engine, Position};
 use serde::{Deserialize, Serialize};
 
 /// Explicit limits so a runaway script ends its decision with an error instead of
@@ -41,5 +43,43 @@ pub fn new_engine(limits: &ScriptLimits) -> Engine {
         .disable_symbol("eval");
     // Scripts may not import files: every script the engine runs is named in the ScriptSet.
     engine.set_module_resolver(rhai::module_resolvers::DummyModuleResolver::new());
+    track_positions(&mut engine);
     engine
+}
+
+thread_local! {
+    /// Source and position of the last statement or expression the engine stepped on.
+    static LAST_POSITION: RefCell<(String, Position)> = const { RefCell::new((String::new(), Position::NONE)) };
+}
+
+/// Where the engine was last (None before any step). Limit errors lose their position at
+/// function boundaries, so `describe_eval_error` reports this instead.
+pub fn last_position() -> Option<(String, Position)> {
+    LAST_POSITION.with(|l| {
+        let l = l.borrow();
+        (!l.1.is_none()).then(|| l.clone())
+    })
+}
+
+/// Rhai's step hook (the debugger interface) records every position it passes; it never
+/// pauses or changes execution.
+#[allow(deprecated)] // "volatile", not deprecated; rhai is pinned in Cargo.toml
+fn track_positions(engine: &mut Engine) {
+    engine.register_debugger(
+        |_, debugger| debugger,
+        |_, event, _, source, pos| {
+            // Only steps: function-exit events carry the end of the function body.
+            if matches!(event, rhai::debugger::DebuggerEvent::Step) && !pos.is_none() {
+                LAST_POSITION.with(|l| {
+                    let mut l = l.borrow_mut();
+                    let source = source.unwrap_or("");
+                    if l.0 != source {
+                        l.0 = source.to_string();
+                    }
+                    l.1 = pos;
+                });
+            }
+            Ok(rhai::debugger::DebuggerCommand::StepInto)
+        },
+    );
 }

@@ -58,7 +58,21 @@ pub fn describe_eval_error(default_file: &str, err: &EvalAltResult) -> ScriptErr
             _ => break,
         }
     }
-    let (line, col) = split_position(current.position());
+    let (mut line, mut col) = split_position(current.position());
+    let limit = matches!(
+        current,
+        EvalAltResult::ErrorTooManyOperations(_) | EvalAltResult::ErrorStackOverflow(_) | EvalAltResult::ErrorDataTooLarge(..)
+    );
+    if limit {
+        // Rhai moves a limit error to the call site at each function boundary (and to
+        // nowhere at `call_fn`); the statement that hit it is the last one stepped.
+        if let Some((source, pos)) = super::engine::last_position() {
+            if !source.is_empty() {
+                file = source;
+            }
+            (line, col) = split_position(pos);
+        }
+    }
     let code = match current {
         EvalAltResult::ErrorTooManyOperations(_) => Some("too_many_operations".to_string()),
         EvalAltResult::ErrorStackOverflow(_) => Some("call_depth".to_string()),
@@ -86,4 +100,32 @@ pub fn describe_eval_error(default_file: &str, err: &EvalAltResult) -> ScriptErr
         message = format!("{message} ({})", prefix.join(", "));
     }
     ScriptError { file, line, col, message, code }
+}
+
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::script::{ScriptLimits, new_engine};
+
+    fn run_plan(body: &str) -> ScriptError {
+        let limits = ScriptLimits { max_operations_per_decision: 20_000, max_string_size: 4096, ..ScriptLimits::default() };
+        let engine = new_engine(&limits);
+        let text = format!("// planner\nfn plan(role) {{\n    let i = 0;\n{body}\n}}\nfn deep(n) {{\n    deep(n + 1)\n}}\n");
+        let mut ast = engine.compile(text).expect("compile");
+        ast.set_source("runaway.rhai");
+        let err = engine.call_fn::<rhai::Dynamic>(&mut rhai::Scope::new(), &ast, "plan", ("plan".to_string(),)).expect_err("a limit");
+        describe_eval_error("fallback.rhai", &err)
+    }
+
+    #[test]
+    fn limits_inside_functions_name_the_statement_that_hit_them() {
+        let e = run_plan("    loop { i += 1; }");
+        assert_eq!((e.file.as_str(), e.line, e.code.as_deref()), ("runaway.rhai", Some(4), Some("too_many_operations")), "{e}");
+        let e = run_plan("    deep(0)");
+        assert_eq!((e.file.as_str(), e.line, e.code.as_deref()), ("runaway.rhai", Some(7), Some("call_depth")), "{e}");
+        let e = run_plan("    let s = \"xxxxxxxx\";\n    loop { s += s; }");
+        assert_eq!((e.file.as_str(), e.line, e.code.as_deref()), ("runaway.rhai", Some(5), Some("data_too_large")), "{e}");
+        assert!(e.to_string().starts_with("runaway.rhai:5:"), "{e}");
+    }
 }

@@ -1,0 +1,65 @@
+//! Rhai limits: a planner script that loops forever, recurses without end or builds a huge
+//! string ends its decision with a located error; the episode is recorded as failed
+//! (failure_category "error") and the process exits normally.
+
+mod support;
+
+use serde_json::Value;
+use support::episode::{assert_ok, events, metrics, run, scenario_with};
+use support::fake_openai::temp_dir;
+
+/// A planner whose `init` answers normally and whose `plan` runs `body`.
+fn planner_script(body: &str) -> String {
+    format!(
+        "// test planner\nfn plan(role, ctx) {{\n    if role == \"init\" {{ return #{{ todos: [] }}; }}\n{body}\n}}\n\nfn deep(n) {{ deep(n + 1) }}\n"
+    )
+}
+
+/// Runs objectnav-in-view with `script` as its planner; returns the script path, the
+/// script_error detail and the metrics.
+fn run_with_planner(tag: &str, body: &str) -> (String, String, Value) {
+    let dir = temp_dir(tag);
+    let script = dir.join("runaway.rhai");
+    std::fs::write(&script, planner_script(body)).expect("write planner");
+    let planner = serde_json::json!({"kind": "heuristic", "script": script.display().to_string()});
+    let scenario = scenario_with("scenarios/smoke/objectnav-in-view.yaml", &dir, planner, 200);
+    let out = dir.join("run");
+    let started = std::time::Instant::now();
+    let output = run(&scenario, &out, &[]);
+    assert_ok(&output);
+    assert!(started.elapsed().as_secs() < 120, "the limit must end the decision promptly");
+    let ev = events(&out);
+    let detail = ev
+        .iter()
+        .flat_map(|e| e["events"].as_array().cloned().unwrap_or_default())
+        .find(|x| x["kind"] == "script_error")
+        .and_then(|x| x["detail"].as_str().map(str::to_string))
+        .unwrap_or_else(|| panic!("no script_error event in {}", out.display()));
+    (script.display().to_string(), detail, metrics(&out))
+}
+
+#[test]
+fn infinite_loop_hits_the_operation_limit_with_file_and_line() {
+    let (path, detail, m) = run_with_planner("rhai-loop", "    let i = 0;\n    loop { i += 1; }");
+    assert_eq!(m["failure_category"], "error", "metrics: {m}");
+    assert_eq!(m["success"], 0);
+    // The loop statement is on line 5 of the planner file.
+    assert!(detail.contains(&format!("{path}:5:")), "detail must name {path}:5: {detail}");
+    assert!(detail.to_lowercase().contains("too many operations"), "{detail}");
+}
+
+#[test]
+fn deep_recursion_hits_the_call_depth_limit() {
+    let (path, detail, m) = run_with_planner("rhai-recursion", "    deep(0)");
+    assert_eq!(m["failure_category"], "error", "metrics: {m}");
+    assert!(detail.contains(&path), "detail must name the planner file: {detail}");
+    assert!(detail.to_lowercase().contains("stack overflow"), "{detail}");
+}
+
+#[test]
+fn huge_string_hits_the_size_limit() {
+    let (path, detail, m) = run_with_planner("rhai-string", "    let s = \"xxxxxxxx\";\n    loop { s += s; }");
+    assert_eq!(m["failure_category"], "error", "metrics: {m}");
+    assert!(detail.contains(&format!("{path}:5:")), "detail must name {path}:5: {detail}");
+    assert!(detail.to_lowercase().contains("too large"), "{detail}");
+}
