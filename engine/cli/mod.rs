@@ -8,6 +8,9 @@ use clap::{Args, Parser, Subcommand};
 
 use crate::harness::{EpisodeOptions, run_episode};
 
+mod prompt_cmd;
+pub use prompt_cmd::{PromptArgs, PromptError, resolve_run, run_prompt};
+
 #[derive(Parser)]
 #[command(name = "harnessvln", version, about = "Agent Harness runtime for training-free embodied navigation")]
 struct Cli {
@@ -32,6 +35,8 @@ enum Command {
     },
     /// Write the episode viewer (a run folder) or the evaluation report (an eval folder).
     Report { dir: PathBuf },
+    /// Render what the current prompt flow would send at a recorded decision (--send: and send it).
+    Prompt(PromptArgs),
 }
 
 #[derive(Subcommand)]
@@ -125,6 +130,7 @@ impl RunArgs {
             watch: self.watch,
             quiet: self.quiet,
             scripts_dir: self.scripts.clone(),
+            capture: None,
         }
     }
 }
@@ -154,6 +160,10 @@ fn dispatch(command: Command) -> Result<ExitCode> {
             Ok(ExitCode::SUCCESS)
         }
         Command::Bench { which } => bench(which),
+        Command::Prompt(args) => {
+            run_prompt(&args)?;
+            Ok(ExitCode::SUCCESS)
+        }
         Command::Report { dir } => {
             let out = if dir.join("summary.json").exists() {
                 crate::report::write_eval_report(&dir)?

@@ -132,6 +132,8 @@ pub struct Harness {
     pub last_subgoal_key: Option<String>,
     /// The last events.jsonl line, for the dashboard and progress display.
     pub last_line: Option<Value>,
+    /// Forward-view history for an MLLM planner (None for the heuristic, which reads state).
+    pub history: Option<super::history::HistoryStore>,
 }
 
 #[derive(Debug, Clone, Copy, Default, serde::Serialize)]
@@ -167,6 +169,8 @@ pub enum HarnessError {
     Graph(#[from] crate::graph::GraphError),
     #[error("run folder: {0}")]
     Io(#[from] std::io::Error),
+    #[error("history image: {0}")]
+    Image(#[from] crate::planner::ImageError),
 }
 
 impl Harness {
@@ -223,6 +227,7 @@ impl Harness {
             executor_counters: ExecutorCounters::default(),
             last_subgoal_key: None,
             last_line: None,
+            history: None,
         };
         h.map.clear_footprint(pose)?;
         Ok(h)
@@ -288,6 +293,11 @@ impl Harness {
             },
         );
         self.evidence.insert(id.clone());
+        if view == ViewLabel::Forward
+            && let Some(history) = self.history.as_mut()
+        {
+            history.offer(self.steps, &id, &frame)?;
+        }
         self.frames.push_back((id, frame));
         while self.frames.len() > FRAME_CACHE {
             self.frames.pop_front();

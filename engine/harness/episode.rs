@@ -35,6 +35,8 @@ pub struct EpisodeOptions {
     pub watch: bool,
     pub quiet: bool,
     pub scripts_dir: Option<PathBuf>,
+    /// `harnessvln prompt`: (decision, role) at which to capture the request and stop.
+    pub capture: Option<(u32, String)>,
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -58,6 +60,8 @@ pub enum RunError {
 pub struct EpisodeOutcome {
     pub run_dir: PathBuf,
     pub metrics: Value,
+    /// The request captured for `harnessvln prompt`, if one was asked for and reached.
+    pub captured: Option<super::planner_host::CapturedPrompt>,
 }
 
 fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> RunError + '_ {
@@ -163,26 +167,32 @@ pub fn script_entries(scripts_dir: &Path, planner_script: Option<&str>) -> Vec<(
     ]
 }
 
+/// The MLLM client settings of a scenario's `planner:` section (after overrides).
+pub fn llm_config(s: &Scenario) -> LlmConfig {
+    let mut cfg = LlmConfig::default();
+    if let Some(u) = &s.planner.base_url {
+        cfg.base_url = u.clone();
+    }
+    if let Some(m) = &s.planner.model {
+        cfg.model = m.clone();
+    }
+    if s.planner.api_key_env.is_some() {
+        cfg.api_key_env = s.planner.api_key_env.clone();
+    }
+    if let Some(t) = s.planner.timeout_s {
+        cfg.timeout_s = t;
+    }
+    if let Some(r) = s.planner.max_retries {
+        cfg.max_retries = r;
+    }
+    cfg
+}
+
 fn planner_backend(s: &Scenario) -> Result<(PlannerBackend, String, Option<String>), RunError> {
     match s.planner.kind {
         PlannerKind::Heuristic => Ok((PlannerBackend::Heuristic, "heuristic".into(), None)),
         PlannerKind::Llm => {
-            let mut cfg = LlmConfig::default();
-            if let Some(u) = &s.planner.base_url {
-                cfg.base_url = u.clone();
-            }
-            if let Some(m) = &s.planner.model {
-                cfg.model = m.clone();
-            }
-            if s.planner.api_key_env.is_some() {
-                cfg.api_key_env = s.planner.api_key_env.clone();
-            }
-            if let Some(t) = s.planner.timeout_s {
-                cfg.timeout_s = t;
-            }
-            if let Some(r) = s.planner.max_retries {
-                cfg.max_retries = r;
-            }
+            let cfg = llm_config(s);
             let model = cfg.model.clone();
             let (reask_limit, native_tools, roles) = (cfg.reask_limit, cfg.native_tools, cfg.roles.clone());
             let client = LlmClient::new(cfg).map_err(|e| RunError::Planner(e.to_string()))?;
@@ -254,7 +264,7 @@ pub fn run_episode(scenario_path: &Path, opts: &EpisodeOptions) -> Result<Episod
         "llm" | "replay" => Some(Transcript::in_run_dir(&run_root).map_err(|e| RunError::Planner(e.to_string()))?),
         _ => None,
     };
-    let harness = Harness::new(HarnessInit {
+    let mut harness = Harness::new(HarnessInit {
         cfg: cfg.clone(),
         switches,
         task: task_view(&scenario),
@@ -265,9 +275,20 @@ pub fn run_episode(scenario_path: &Path, opts: &EpisodeOptions) -> Result<Episod
         registry: super::catalog::builtin_registry(),
         run_dir: Some(run_dir.clone()),
     })?;
+    if transcript.is_some() || opts.capture.is_some() {
+        // Only an MLLM looks at pictures; the heuristic reads state, so it keeps no history.
+        harness.history = Some(super::history::HistoryStore::new(&cfg.context));
+    }
     let handle = HarnessHandle {
         harness: Rc::new(RefCell::new(harness)),
-        planner: Rc::new(RefCell::new(PlannerHost { scripts, backend, transcript, kind: planner_kind.clone(), model: model.clone() })),
+        planner: Rc::new(RefCell::new(PlannerHost {
+            scripts,
+            backend,
+            transcript,
+            kind: planner_kind.clone(),
+            model: model.clone(),
+            capture: opts.capture.clone().map(|(decision, role)| super::planner_host::PromptCapture { decision, role, captured: None }),
+        })),
     };
     if !opts.quiet {
         eprintln!(
@@ -288,7 +309,8 @@ pub fn run_episode(scenario_path: &Path, opts: &EpisodeOptions) -> Result<Episod
     let h = handle.harness.borrow();
     let metrics = oracle.episode_metrics(&h, &scenario, started.elapsed().as_secs_f64());
     run_dir.write_json("metrics.json", &metrics).map_err(io_err(&run_root))?;
-    Ok(EpisodeOutcome { run_dir: run_root, metrics })
+    let captured = handle.planner.borrow_mut().capture.take().and_then(|c| c.captured);
+    Ok(EpisodeOutcome { run_dir: run_root, metrics, captured })
 }
 
 /// Algorithm 1: call the loop script's `decide(h)` until the state is terminal. Script

@@ -3,8 +3,9 @@ use std::str::FromStr;
 use rhai::{Dynamic, Engine};
 use serde_json::{Value, json};
 
+use crate::planner::budget::history_cap;
 use crate::planner::{
-    ChatBackend, ChatRequest, ContentPart, ImageSlot, RequestBudget, Role, Transcript, enforce, fallback_for,
+    ChatBackend, ChatRequest, ContentPart, ImageSlot, RequestBudget, Role, Transcript, TrimReport, enforce, fallback_for,
     jpeg_data_url, plan_with_reask,
 };
 use crate::script::{HarnessHandle, ScriptSet, describe_eval_error, from_dyn};
@@ -24,7 +25,33 @@ pub struct PlannerHost {
     pub transcript: Option<Transcript>,
     pub kind: String,
     pub model: Option<String>,
+    /// Set by `harnessvln prompt`: capture one request instead of sending it.
+    pub capture: Option<PromptCapture>,
 }
+
+/// `harnessvln prompt`: stop the episode just before the planner is asked `role` during
+/// decision `decision` (numbered as in events.jsonl; init belongs to decision 1), keeping
+/// what the current prompt flow would send.
+#[derive(Debug, Clone)]
+pub struct PromptCapture {
+    pub decision: u32,
+    pub role: String,
+    pub captured: Option<CapturedPrompt>,
+}
+
+#[derive(Debug, Clone)]
+pub struct CapturedPrompt {
+    pub decision: u32,
+    pub step: u32,
+    /// The context the prompt flow built (`system`, `text`, `images`, `state`).
+    pub context: Value,
+    /// The request as it would go on the wire, after the budget.
+    pub request: ChatRequest,
+    pub trim: TrimReport,
+}
+
+/// The planner error that ends a re-run once the prompt is captured.
+pub const PROMPT_CAPTURED: &str = "prompt captured for `harnessvln prompt`; episode stopped before planning";
 
 /// Prompt context as the prompt flows build it: `#{system, text, images: [ob ids], state}`.
 fn context_text(context: &Value) -> (String, String, Vec<String>) {
@@ -38,14 +65,36 @@ fn context_text(context: &Value) -> (String, String, Vec<String>) {
     (system, text, images)
 }
 
+/// A prompt flow asks for forward-view history with `history: true` in its context.
+fn wants_history(context: &Value) -> bool {
+    context.get("history").and_then(Value::as_bool).unwrap_or(false)
+}
+
 impl PlannerHost {
     /// Ask the planner for `role`. Returns the proposal JSON and the record for events.jsonl.
     pub fn plan(handle: &HarnessHandle, engine: &Engine, role: &str, context: &Value) -> Result<(Value, Value), String> {
+        if Self::capture_due(handle, role) {
+            let (request, trim) = Self::build_request(handle, Role::from_str(role).map_err(|e| e.to_string())?, context)?;
+            let (decision, step) = {
+                let h = handle.harness.borrow();
+                (h.decision + 1, h.steps)
+            };
+            if let Some(cap) = handle.planner.borrow_mut().capture.as_mut() {
+                cap.captured = Some(CapturedPrompt { decision, step, context: context.clone(), request, trim });
+            }
+            return Err(PROMPT_CAPTURED.into());
+        }
         let is_heuristic = matches!(handle.planner.borrow().backend, PlannerBackend::Heuristic);
         if is_heuristic {
             return Self::plan_heuristic(handle, engine, role, context);
         }
         Self::plan_chat(handle, role, context)
+    }
+
+    fn capture_due(handle: &HarnessHandle, role: &str) -> bool {
+        let p = handle.planner.borrow();
+        let Some(cap) = &p.capture else { return false };
+        cap.captured.is_none() && cap.role == role && handle.harness.borrow().decision + 1 == cap.decision
     }
 
     fn plan_heuristic(handle: &HarnessHandle, engine: &Engine, role: &str, context: &Value) -> Result<(Value, Value), String> {
@@ -72,13 +121,29 @@ impl PlannerHost {
         Ok((proposal, record))
     }
 
-    fn plan_chat(handle: &HarnessHandle, role_name: &str, context: &Value) -> Result<(Value, Value), String> {
-        let role = Role::from_str(role_name).map_err(|e| e.to_string())?;
+    /// The chat request `plan_chat` would send for `context`: the prompt text, forward-view
+    /// history when the flow asks for it, the current views, trimmed to the budget.
+    pub fn build_request(handle: &HarnessHandle, role: Role, context: &Value) -> Result<(ChatRequest, TrimReport), String> {
         let (system, text, image_ids) = context_text(context);
         // Images are encoded while holding the harness; no Python is involved here.
         let (parts, budget, tools) = {
             let h = handle.harness.borrow();
-            let mut parts = vec![ContentPart::Text { text: text.clone() }];
+            let mut parts = vec![ContentPart::Text { text }];
+            let budget = RequestBudget::from(&h.cfg.context);
+            if wants_history(context) {
+                // Paper: forward-view history, subsampled so it fits the image budget
+                // together with the current views.
+                if let Some(store) = &h.history {
+                    let cap = history_cap(&budget, image_ids.len());
+                    for (step, img) in store.select(h.steps, cap) {
+                        parts.push(ContentPart::Image {
+                            data_url: img.data_url,
+                            caption: Some(format!("history step {step}")),
+                            slot: ImageSlot::History(step),
+                        });
+                    }
+                }
+            }
             for id in &image_ids {
                 let Some(frame) = h.frame(id) else { continue };
                 let Some(meta) = h.observations.get(id) else { continue };
@@ -89,19 +154,32 @@ impl PlannerHost {
                 let slot = if current { ImageSlot::Current } else { ImageSlot::History(meta.step) };
                 parts.push(ContentPart::Image { data_url: url, caption: Some(format!("{} {} (step {})", meta.id, meta.view, meta.step)), slot });
             }
-            (parts, RequestBudget::from(&h.cfg.context), h.registry.openai_tools())
+            (parts, budget, h.registry.openai_tools())
         };
-        let mut p = handle.planner.borrow_mut();
-        let PlannerHost { backend, transcript, .. } = &mut *p;
-        let PlannerBackend::Chat { backend, reask_limit, native_tools, roles } = backend else {
-            return Err("chat planner expected".into());
+        let p = handle.planner.borrow();
+        let (settings, native_tools, model) = match &p.backend {
+            PlannerBackend::Chat { backend, native_tools, roles, .. } => (roles.get(role), *native_tools, backend.model().to_string()),
+            // A heuristic run rendered for an MLLM (`harnessvln prompt`): paper defaults.
+            PlannerBackend::Heuristic => (crate::planner::RoleTable::default().get(role), false, p.model.clone().unwrap_or_default()),
         };
-        let mut request = ChatRequest::new(role, roles.get(role), system, parts);
-        if *native_tools {
+        let mut request = ChatRequest::new(role, settings, system, parts);
+        if native_tools {
             request.tools = tools.as_array().cloned();
         }
-        let model = backend.model().to_string();
         let trim = enforce(&budget, &mut request, &model).map_err(|e| format!("request over budget: {e}"))?;
+        Ok((request, trim))
+    }
+
+    fn plan_chat(handle: &HarnessHandle, role_name: &str, context: &Value) -> Result<(Value, Value), String> {
+        let role = Role::from_str(role_name).map_err(|e| e.to_string())?;
+        let (_, text, _) = context_text(context);
+        let (request, trim) = Self::build_request(handle, role, context)?;
+        let mut p = handle.planner.borrow_mut();
+        let PlannerHost { backend, transcript, .. } = &mut *p;
+        let PlannerBackend::Chat { backend, reask_limit, .. } = backend else {
+            return Err("chat planner expected".into());
+        };
+        let model = backend.model().to_string();
         let outcome = plan_with_reask(backend.as_mut(), &request, *reask_limit, Some(fallback_for(role)), transcript.as_mut());
         let latency: u64 = outcome.records.iter().map(|r| r.latency_ms).sum();
         let record = json!({
@@ -120,6 +198,9 @@ impl PlannerHost {
             "prompt_tokens": outcome.records.iter().filter_map(|r| r.prompt_tokens).sum::<u64>(),
             "completion_tokens": outcome.records.iter().filter_map(|r| r.completion_tokens).sum::<u64>(),
             "outcomes": outcome.records.iter().map(|r| serde_json::to_value(r.outcome).unwrap_or(Value::Null)).collect::<Vec<_>>(),
+            // Per call, each HTTP attempt (status or error, wait before the retry), so a
+            // 429 that a retry absorbed is still visible in events.jsonl.
+            "attempts": outcome.records.iter().map(|r| serde_json::to_value(&r.attempts).unwrap_or(Value::Null)).collect::<Vec<_>>(),
         });
         let proposal = outcome.value.unwrap_or_else(|| fallback_for(role));
         Ok((proposal, record))

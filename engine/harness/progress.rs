@@ -40,8 +40,10 @@ impl Progress {
 
     pub fn note(&self, text: &str) {
         match &self.bar {
-            Some(bar) => bar.println(text),
-            None => eprintln!("{text}"),
+            // A hidden bar (stderr not a terminal) drops println; notes such as script
+            // reload errors must still reach stderr.
+            Some(bar) if !bar.is_hidden() => bar.println(text),
+            _ => eprintln!("{text}"),
         }
     }
 

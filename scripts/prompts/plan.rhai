@@ -49,6 +49,7 @@ fn build(h, memory) {
         system: "You are the planner of an embodied navigation agent. The harness validates every proposal before it runs and only stops on evidence.",
         text: text,
         images: images,
+        history: true,                 // the host adds forward-view history for an MLLM
         state: #{
             task: task,
             pose: h.pose(),

@@ -1,0 +1,299 @@
+//! `harnessvln prompt`: what the CURRENT prompt flow would send at a recorded decision.
+//! The recorded episode is re-run from its run folder (same scenario, switches and seed;
+//! the planner replayed from its transcript, or the heuristic for heuristic runs) up to the
+//! decision, where the host captures the request instead of planning. `--send` sends it
+//! and prints the reply beside the one recorded at that decision.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::str::FromStr;
+
+use clap::Args;
+use serde_json::{Value, json};
+
+use crate::harness::{CapturedPrompt, EpisodeOptions, llm_config, run_episode};
+use crate::planner::cache::image_hash;
+use crate::planner::{ChatRequest, ContentPart, ImageSlot, LlmClient, Role, fallback_for, plan_with_reask};
+
+#[derive(Args, Clone, Debug)]
+pub struct PromptArgs {
+    /// Run folder (runs/<id>) or evaluation folder (with episodes/<id>/).
+    #[arg(long)]
+    pub run: PathBuf,
+    /// Episode id inside an evaluation folder; optional when there is one episode.
+    #[arg(long)]
+    pub episode: Option<String>,
+    /// Decision number as in events.jsonl (`decision`, from 1).
+    #[arg(long)]
+    pub step: u32,
+    /// init | plan | verify | ground | recover
+    #[arg(long, default_value = "plan")]
+    pub role: String,
+    /// Send the rendered request and print the reply beside the recorded one.
+    #[arg(long)]
+    pub send: bool,
+    /// With --send: endpoint instead of the run's.
+    #[arg(long)]
+    pub base_url: Option<String>,
+    /// With --send: model instead of the run's.
+    #[arg(long)]
+    pub model: Option<String>,
+    /// With --send: NAME of the environment variable holding the key.
+    #[arg(long)]
+    pub api_key_env: Option<String>,
+    /// Scripts folder holding the prompt flows to render (default the project's scripts/).
+    #[arg(long)]
+    pub scripts: Option<PathBuf>,
+    /// Print one JSON object instead of text.
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum PromptError {
+    #[error("{path}: {message}")]
+    RunFolder { path: String, message: String },
+    #[error("unknown role `{0}` (init | plan | verify | ground | recover)")]
+    Role(String),
+    #[error("re-running the episode: {0}")]
+    Rerun(String),
+    #[error(
+        "decision {decision} of {run} made no `{role}` planner call before the re-run ended \
+         (it has {decisions} decisions; use a decision number from events.jsonl, and --role verify only where a stop was verified)"
+    )]
+    NotReached { decision: u32, role: String, run: String, decisions: usize },
+    #[error("--send: {0}")]
+    Send(String),
+}
+
+fn folder_err(path: &Path, message: impl Into<String>) -> PromptError {
+    PromptError::RunFolder { path: path.display().to_string(), message: message.into() }
+}
+
+/// The episode run folder named by `--run` and `--episode`.
+pub fn resolve_run(run: &Path, episode: Option<&str>) -> Result<PathBuf, PromptError> {
+    let episodes = run.join("episodes");
+    let dir = if episodes.is_dir() {
+        let mut ids: Vec<String> = std::fs::read_dir(&episodes)
+            .map_err(|e| folder_err(&episodes, e.to_string()))?
+            .filter_map(|e| e.ok())
+            .filter(|e| e.path().join("run.json").is_file())
+            .map(|e| e.file_name().to_string_lossy().to_string())
+            .collect();
+        ids.sort();
+        match episode {
+            Some(id) if ids.iter().any(|i| i == id) => episodes.join(id),
+            Some(id) => return Err(folder_err(run, format!("no episode `{id}`; episodes: {}", ids.join(", ")))),
+            None if ids.len() == 1 => episodes.join(&ids[0]),
+            None => return Err(folder_err(run, format!("{} episodes; pick one with --episode ({})", ids.len(), ids.join(", ")))),
+        }
+    } else {
+        if let Some(id) = episode {
+            let name = run.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_default();
+            let recorded = read_json(&run.join("metrics.json")).ok().and_then(|m| m["episode_id"].as_str().map(str::to_string));
+            if name != id && recorded.as_deref() != Some(id) {
+                return Err(folder_err(run, format!("is a single-episode run folder whose episode is not `{id}`")));
+            }
+        }
+        run.to_path_buf()
+    };
+    for needed in ["run.json", "scenario.yaml", "events.jsonl"] {
+        if !dir.join(needed).is_file() {
+            return Err(folder_err(&dir, format!("not a run folder: {needed} is missing")));
+        }
+    }
+    Ok(dir)
+}
+
+fn read_json(path: &Path) -> Result<Value, PromptError> {
+    let text = std::fs::read_to_string(path).map_err(|e| folder_err(path, e.to_string()))?;
+    serde_json::from_str(&text).map_err(|e| folder_err(path, format!("not JSON: {e}")))
+}
+
+fn read_events(dir: &Path) -> Result<Vec<Value>, PromptError> {
+    let path = dir.join("events.jsonl");
+    let text = std::fs::read_to_string(&path).map_err(|e| folder_err(&path, e.to_string()))?;
+    text.lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty())
+        .map(|(i, l)| serde_json::from_str(l).map_err(|e| folder_err(&path, format!("line {}: {e}", i + 1))))
+        .collect()
+}
+
+/// Options that re-run the recorded episode as it was run.
+fn rerun_options(dir: &Path, run_json: &Value, args: &PromptArgs, out: PathBuf) -> EpisodeOptions {
+    let kind = run_json.pointer("/planner/kind").and_then(Value::as_str).unwrap_or("heuristic");
+    let replayed = kind != "heuristic";
+    let switch = |name: &str| run_json.pointer(&format!("/harness/{name}")).and_then(Value::as_bool);
+    EpisodeOptions {
+        out_dir: Some(out),
+        planner: Some(if replayed { "replay" } else { "heuristic" }.to_string()),
+        replay_from: replayed.then(|| dir.to_path_buf()),
+        memory: switch("memory"),
+        graph: switch("graph"),
+        stop_validation: switch("stop_validation"),
+        profile: run_json.pointer("/perception/profile").and_then(Value::as_str).map(str::to_string),
+        max_steps: run_json["max_steps"].as_u64().and_then(|n| u32::try_from(n).ok()),
+        seed: run_json["seed"].as_u64(),
+        quiet: true,
+        scripts_dir: args.scripts.clone(),
+        capture: Some((args.step, args.role.clone())),
+        ..EpisodeOptions::default()
+    }
+}
+
+/// A scratch folder for the re-run, removed when dropped.
+struct Scratch(PathBuf);
+
+impl Scratch {
+    fn new() -> Self {
+        let nanos = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map(|d| d.as_nanos()).unwrap_or(0);
+        Self(std::env::temp_dir().join(format!("harnessvln-prompt-{}-{nanos}", std::process::id())))
+    }
+}
+
+impl Drop for Scratch {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+/// The request as JSON for `--json` and the text rendering: messages, images, budget.
+fn describe(captured: &CapturedPrompt) -> Value {
+    let req = &captured.request;
+    let mut messages = Vec::new();
+    let mut images = Vec::new();
+    for m in &req.messages {
+        let mut text = Vec::new();
+        for part in &m.content {
+            match part {
+                ContentPart::Text { text: t } => text.push(t.clone()),
+                ContentPart::Image { data_url, caption, slot } => images.push(json!({
+                    "caption": caption,
+                    "slot": match slot { ImageSlot::Current => "current".to_string(), ImageSlot::History(s) => format!("history step {s}") },
+                    "bytes": data_url.len(),
+                    "sha256": image_hash(data_url),
+                })),
+            }
+        }
+        messages.push(json!({"role": m.role, "text": text.join("\n")}));
+    }
+    json!({
+        "decision": captured.decision,
+        "step": captured.step,
+        "role": req.role,
+        "temperature": req.temperature,
+        "max_tokens": req.max_tokens,
+        "messages": messages,
+        "images": images,
+        "image_ids_from_prompt_flow": captured.context.get("images").cloned().unwrap_or(Value::Null),
+        "trim": serde_json::to_value(&captured.trim).unwrap_or(Value::Null),
+    })
+}
+
+fn render_text(run: &Path, d: &Value) -> String {
+    let mut out = String::new();
+    let _ = writeln!(out, "prompt of decision {} (env step {}), role {}, run {}", d["decision"], d["step"], d["role"].as_str().unwrap_or(""), run.display());
+    let _ = writeln!(out, "temperature {}, max_tokens {}", d["temperature"], d["max_tokens"]);
+    for m in d["messages"].as_array().into_iter().flatten() {
+        let _ = writeln!(out, "\n--- {} ---\n{}", m["role"].as_str().unwrap_or("?"), m["text"].as_str().unwrap_or(""));
+    }
+    let images = d["images"].as_array().cloned().unwrap_or_default();
+    let _ = writeln!(out, "\n--- images ({}) ---", images.len());
+    for (i, im) in images.iter().enumerate() {
+        let _ = writeln!(
+            out,
+            "{:>3}. [{}] {}  {} bytes  {}",
+            i + 1,
+            im["slot"].as_str().unwrap_or(""),
+            im["caption"].as_str().unwrap_or(""),
+            im["bytes"],
+            im["sha256"].as_str().map(|h| &h[..h.len().min(12)]).unwrap_or("")
+        );
+    }
+    let dropped = d.pointer("/trim/dropped_history_steps").and_then(Value::as_array).map(Vec::len).unwrap_or(0);
+    let _ = writeln!(out, "budget: {} -> {} bytes, {dropped} history images dropped", d["trim"]["bytes_before"], d["trim"]["bytes_after"]);
+    out
+}
+
+/// The reply recorded at the decision, if its planner record is of `role`.
+fn recorded_reply(events: &[Value], decision: u32, role: &str) -> Value {
+    let Some(line) = events.iter().find(|e| e["decision"].as_u64() == Some(u64::from(decision))) else {
+        return Value::Null;
+    };
+    let planner = &line["planner"];
+    if planner["role"].as_str() == Some(role) {
+        json!({"kind": planner["kind"], "reply": planner["reply"], "tool": line["tool"], "args": line["args"]})
+    } else {
+        json!({"note": format!("the recorded planner record of decision {decision} is for role {}", planner["role"])})
+    }
+}
+
+fn send(dir: &Path, args: &PromptArgs, request: &ChatRequest, role: Role) -> Result<Value, PromptError> {
+    let scenario = crate::scenario::load(&dir.join("scenario.yaml")).map_err(|e| PromptError::Send(e.to_string()))?;
+    let mut cfg = llm_config(&scenario);
+    if let Some(u) = &args.base_url {
+        cfg.base_url = u.clone();
+    }
+    if let Some(m) = &args.model {
+        cfg.model = m.clone();
+    }
+    if args.api_key_env.is_some() {
+        cfg.api_key_env = args.api_key_env.clone();
+    }
+    let reask_limit = cfg.reask_limit;
+    let mut client = LlmClient::new(cfg).map_err(|e| PromptError::Send(e.to_string()))?;
+    let outcome = plan_with_reask(&mut client, request, reask_limit, Some(fallback_for(role)), None);
+    Ok(json!({
+        "reply": outcome.records.last().and_then(|r| r.reply_text.clone()),
+        "parsed": outcome.value,
+        "fallback_used": outcome.fallback_used,
+        "error": outcome.error,
+        "outcomes": outcome.records.iter().map(|r| serde_json::to_value(r.outcome).unwrap_or(Value::Null)).collect::<Vec<_>>(),
+        "latency_ms": outcome.records.iter().map(|r| r.latency_ms).sum::<u64>(),
+    }))
+}
+
+/// Renders (and with --send, sends) the request; prints to stdout.
+pub fn run_prompt(args: &PromptArgs) -> Result<(), PromptError> {
+    let role = Role::from_str(&args.role).map_err(|_| PromptError::Role(args.role.clone()))?;
+    let dir = resolve_run(&args.run, args.episode.as_deref())?;
+    let run_json = read_json(&dir.join("run.json"))?;
+    let events = read_events(&dir)?;
+    let scratch = Scratch::new();
+    let opts = rerun_options(&dir, &run_json, args, scratch.0.clone());
+    let outcome = run_episode(&dir.join("scenario.yaml"), &opts).map_err(|e| PromptError::Rerun(e.to_string()))?;
+    let captured = outcome.captured.ok_or_else(|| PromptError::NotReached {
+        decision: args.step,
+        role: args.role.clone(),
+        run: dir.display().to_string(),
+        decisions: events.len(),
+    })?;
+    let mut description = describe(&captured);
+    if args.send {
+        let sent = send(&dir, args, &captured.request, role)?;
+        description["sent"] = sent;
+        description["recorded"] = recorded_reply(&events, args.step, &args.role);
+    }
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&description).unwrap_or_default());
+        return Ok(());
+    }
+    print!("{}", render_text(&dir, &description));
+    if args.send {
+        let sent = &description["sent"];
+        println!("\n--- reply now ({} ms, outcomes {}) ---", sent["latency_ms"], sent["outcomes"]);
+        println!("{}", sent["reply"].as_str().unwrap_or("(no reply)"));
+        if !sent["error"].is_null() {
+            println!("error: {}", sent["error"]);
+        }
+        println!("parsed: {}{}", sent["parsed"], if sent["fallback_used"] == true { " (fallback)" } else { "" });
+        let rec = &description["recorded"];
+        println!("\n--- recorded at decision {} ---", args.step);
+        match rec.get("reply") {
+            Some(r) => println!("{}\n-> {} {}", r.as_str().unwrap_or("(no reply)"), rec["tool"], rec["args"]),
+            None => println!("{}", rec["note"].as_str().unwrap_or("(decision not in events.jsonl)")),
+        }
+    }
+    Ok(())
+}
