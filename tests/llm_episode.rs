@@ -7,17 +7,29 @@ mod support;
 
 use serde_json::Value;
 use support::episode::{
-    RoleScript, actions, assert_ok, events, llm_planner, metrics, planner_outcomes, run, scenario_with, transcripts,
+    RoleScript, actions, assert_ok, events, llm_planner, metrics, planner_outcomes, run,
+    scenario_with, transcripts,
 };
 use support::fake_openai::{FakeOpenAi, Scripted, refused_port, temp_dir};
 
 const SMOKE: &str = "scenarios/smoke/objectnav-in-view.yaml";
 
 /// Runs objectnav-in-view with the LLM planner against `script`; returns (run dir, events).
-fn episode(tag: &str, script: RoleScript, timeout_s: f64, max_retries: u32, max_steps: u32) -> (std::path::PathBuf, Vec<Value>, FakeOpenAi) {
+fn episode(
+    tag: &str,
+    script: RoleScript,
+    timeout_s: f64,
+    max_retries: u32,
+    max_steps: u32,
+) -> (std::path::PathBuf, Vec<Value>, FakeOpenAi) {
     let server = FakeOpenAi::start_responder(move |req| script.respond(req));
     let dir = temp_dir(tag);
-    let scenario = scenario_with(SMOKE, &dir, llm_planner(&server.base_url(), timeout_s, max_retries), max_steps);
+    let scenario = scenario_with(
+        SMOKE,
+        &dir,
+        llm_planner(&server.base_url(), timeout_s, max_retries),
+        max_steps,
+    );
     let out = dir.join("run");
     let output = run(&scenario, &out, &[]);
     assert_ok(&output);
@@ -32,61 +44,120 @@ fn full_objectnav_episode_succeeds_with_scripted_llm() {
     let m = metrics(&out);
     assert_eq!(m["success"], 1, "metrics: {m}");
     assert_eq!(m["failure_category"], "success");
-    let tools: Vec<String> = actions(&ev).iter().map(|(t, _)| t.as_str().unwrap_or("").to_string()).collect();
-    assert_eq!(tools, ["ground_target", "navigate_to", "ground_target", "request_stop"], "tools: {tools:?}");
+    let tools: Vec<String> = actions(&ev)
+        .iter()
+        .map(|(t, _)| t.as_str().unwrap_or("").to_string())
+        .collect();
+    assert_eq!(
+        tools,
+        [
+            "ground_target",
+            "navigate_to",
+            "ground_target",
+            "request_stop"
+        ],
+        "tools: {tools:?}"
+    );
     for e in &ev {
         assert_eq!(e["planner"]["kind"], "llm");
-        assert_eq!(e["planner"]["fallback_used"], false, "decision {}: {}", e["decision"], e["planner"]);
+        assert_eq!(
+            e["planner"]["fallback_used"], false,
+            "decision {}: {}",
+            e["decision"], e["planner"]
+        );
         assert!(e["planner"]["error"].is_null());
     }
     // The last decision was verified: its planner record is the verify call.
-    assert_eq!(ev.last().map(|e| e["planner"]["role"].clone()), Some("verify".into()));
+    assert_eq!(
+        ev.last().map(|e| e["planner"]["role"].clone()),
+        Some("verify".into())
+    );
     // init + 4 plans + 1 verify, each recorded in the transcript and seen by the server.
     assert_eq!(server.requests().len(), 6);
     assert_eq!(transcripts(&out).len(), 6);
-    assert!(server.requests().iter().all(|r| r.path == "/v1/chat/completions"));
+    assert!(
+        server
+            .requests()
+            .iter()
+            .all(|r| r.path == "/v1/chat/completions")
+    );
 }
 
 #[test]
 fn malformed_reply_is_reasked_then_recovers() {
-    let script = RoleScript::objectnav().inject("plan", vec![Scripted::ok("I think I should look for the chair {not json")]);
+    let script = RoleScript::objectnav().inject(
+        "plan",
+        vec![Scripted::ok(
+            "I think I should look for the chair {not json",
+        )],
+    );
     let (out, ev, _server) = episode("llm-malformed", script, 2.0, 1, 200);
     let first = &ev[0]["planner"];
     assert_eq!(first["reasks"], 1, "first decision: {first}");
     assert_eq!(first["outcomes"], serde_json::json!(["ok", "ok"]));
     assert_eq!(first["fallback_used"], false);
-    assert_eq!(ev[0]["tool"], "ground_target", "the re-asked reply was used");
+    assert_eq!(
+        ev[0]["tool"], "ground_target",
+        "the re-asked reply was used"
+    );
     assert_eq!(metrics(&out)["success"], 1);
     // The re-ask carries the bad reply and the parse error back to the model.
     let t = transcripts(&out);
-    let reask = t.iter().find(|e| e["request"]["message_count"].as_u64() == Some(4)).expect("a re-ask in the transcript");
+    let reask = t
+        .iter()
+        .find(|e| e["request"]["message_count"].as_u64() == Some(4))
+        .expect("a re-ask in the transcript");
     assert_eq!(reask["role"], "plan");
 }
 
 #[test]
 fn rate_limit_then_success_is_retried() {
-    let script = RoleScript::objectnav().inject("plan", vec![Scripted::status(429, r#"{"error": "slow down"}"#).with_header("Retry-After", "0")]);
+    let script = RoleScript::objectnav().inject(
+        "plan",
+        vec![Scripted::status(429, r#"{"error": "slow down"}"#).with_header("Retry-After", "0")],
+    );
     let (out, ev, server) = episode("llm-429", script, 2.0, 2, 200);
     let first = &ev[0]["planner"];
-    assert_eq!(first["outcomes"], serde_json::json!(["ok"]), "first decision: {first}");
+    assert_eq!(
+        first["outcomes"],
+        serde_json::json!(["ok"]),
+        "first decision: {first}"
+    );
     let attempts = first["attempts"][0].as_array().expect("attempts recorded");
     let statuses: Vec<Value> = attempts.iter().map(|a| a["status"].clone()).collect();
     assert_eq!(statuses, [Value::from(429), Value::from(200)]);
     assert_eq!(ev[0]["tool"], "ground_target");
     assert_eq!(metrics(&out)["success"], 1);
-    assert_eq!(server.requests().len(), 7, "one extra request for the retry");
+    assert_eq!(
+        server.requests().len(),
+        7,
+        "one extra request for the retry"
+    );
 }
 
 #[test]
 fn timeout_falls_back_to_a_safe_action() {
-    let slow = Scripted::Sleep { ms: 1500, then: Box::new(Scripted::ok(&support::episode::plan_reply("ground_target", false))) };
+    let slow = Scripted::Sleep {
+        ms: 1500,
+        then: Box::new(Scripted::ok(&support::episode::plan_reply(
+            "ground_target",
+            false,
+        ))),
+    };
     let script = RoleScript::objectnav().inject("plan", vec![slow]);
     let (out, ev, _server) = episode("llm-timeout", script, 0.3, 0, 200);
     let first = &ev[0]["planner"];
-    assert_eq!(first["outcomes"], serde_json::json!(["timeout"]), "first decision: {first}");
+    assert_eq!(
+        first["outcomes"],
+        serde_json::json!(["timeout"]),
+        "first decision: {first}"
+    );
     assert_eq!(first["fallback_used"], true);
     assert!(first["error"].as_str().is_some_and(|e| !e.is_empty()));
-    assert_eq!(ev[0]["tool"], "observe", "the plan fallback is a fresh observation");
+    assert_eq!(
+        ev[0]["tool"], "observe",
+        "the plan fallback is a fresh observation"
+    );
     // The episode goes on with the scripted replies after the fallback.
     assert!(ev.iter().skip(1).any(|e| e["tool"] == "ground_target"));
     assert!(metrics(&out)["failure_category"].is_string());
@@ -102,7 +173,10 @@ fn refused_connection_ends_in_fallbacks_not_a_crash() {
     let ev = events(&out);
     assert!(!ev.is_empty());
     let outcomes = planner_outcomes(&ev);
-    assert!(!outcomes.is_empty() && outcomes.iter().all(|o| o == "connect_error"), "outcomes: {outcomes:?}");
+    assert!(
+        !outcomes.is_empty() && outcomes.iter().all(|o| o == "connect_error"),
+        "outcomes: {outcomes:?}"
+    );
     assert!(ev.iter().all(|e| e["planner"]["fallback_used"] == true));
     let m = metrics(&out);
     assert_eq!(m["success"], 0);
@@ -111,11 +185,18 @@ fn refused_connection_ends_in_fallbacks_not_a_crash() {
 
 #[test]
 fn truncated_body_is_a_body_error_then_fallback() {
-    let cut = Scripted::Truncated { declared_len: 4000, body: r#"{"choices": [{"message": {"content": "{\"todo_upd"#.into() };
+    let cut = Scripted::Truncated {
+        declared_len: 4000,
+        body: r#"{"choices": [{"message": {"content": "{\"todo_upd"#.into(),
+    };
     let script = RoleScript::objectnav().inject("plan", vec![cut]);
     let (out, ev, _server) = episode("llm-truncated", script, 1.0, 0, 200);
     let first = &ev[0]["planner"];
-    assert_eq!(first["outcomes"], serde_json::json!(["body_error"]), "first decision: {first}");
+    assert_eq!(
+        first["outcomes"],
+        serde_json::json!(["body_error"]),
+        "first decision: {first}"
+    );
     assert_eq!(first["fallback_used"], true);
     assert_eq!(ev[0]["tool"], "observe");
     assert!(metrics(&out)["failure_category"].is_string());
@@ -161,16 +242,31 @@ fn api_key_reaches_the_server_but_no_file_of_the_run() {
     let requests = server.requests();
     assert!(!requests.is_empty());
     for r in &requests {
-        assert_eq!(r.header("authorization"), Some(format!("Bearer {SENTINEL}").as_str()));
+        assert_eq!(
+            r.header("authorization"),
+            Some(format!("Bearer {SENTINEL}").as_str())
+        );
     }
     let files = files_under(&out);
-    assert!(files.iter().any(|f| f.ends_with("transcripts.jsonl")) && files.iter().any(|f| f.ends_with("run.json")));
+    assert!(
+        files.iter().any(|f| f.ends_with("transcripts.jsonl"))
+            && files.iter().any(|f| f.ends_with("run.json"))
+    );
     for f in &files {
         let bytes = std::fs::read(f).expect("read run file");
-        assert!(!bytes.windows(SENTINEL.len()).any(|w| w == SENTINEL.as_bytes()), "{} contains the API key", f.display());
+        assert!(
+            !bytes
+                .windows(SENTINEL.len())
+                .any(|w| w == SENTINEL.as_bytes()),
+            "{} contains the API key",
+            f.display()
+        );
     }
     for stream in [&output.stdout, &output.stderr] {
-        assert!(!String::from_utf8_lossy(stream).contains(SENTINEL), "the key was printed");
+        assert!(
+            !String::from_utf8_lossy(stream).contains(SENTINEL),
+            "the key was printed"
+        );
     }
     // The run records the variable's name, which is not a secret.
     let run_json = std::fs::read_to_string(out.join("scenario.yaml")).unwrap_or_default();
@@ -188,18 +284,42 @@ fn untimed(mut m: Value) -> Value {
 #[test]
 fn replay_of_a_loopback_run_repeats_actions_and_metrics_without_network() {
     // A recorded run with a re-ask and a retry in it, so replay covers more than the happy path.
-    let script = RoleScript::objectnav()
-        .inject("plan", vec![Scripted::ok("no json here"), Scripted::status(503, "busy").with_header("Retry-After", "0")]);
+    let script = RoleScript::objectnav().inject(
+        "plan",
+        vec![
+            Scripted::ok("no json here"),
+            Scripted::status(503, "busy").with_header("Retry-After", "0"),
+        ],
+    );
     let (recorded, ev, server) = episode("llm-record", script, 2.0, 2, 200);
     drop(server);
     let dir = temp_dir("llm-replay");
     let out = dir.join("run");
-    let output = run(&recorded.join("scenario.yaml"), &out, &["--planner", "replay", "--from", recorded.to_str().expect("utf-8 path")]);
+    let output = run(
+        &recorded.join("scenario.yaml"),
+        &out,
+        &[
+            "--planner",
+            "replay",
+            "--from",
+            recorded.to_str().expect("utf-8 path"),
+        ],
+    );
     assert_ok(&output);
     let replayed = events(&out);
-    assert_eq!(actions(&replayed), actions(&ev), "replayed tool/args sequence differs");
+    assert_eq!(
+        actions(&replayed),
+        actions(&ev),
+        "replayed tool/args sequence differs"
+    );
     assert_eq!(untimed(metrics(&out)), untimed(metrics(&recorded)));
-    assert!(replayed.iter().all(|e| e["planner"]["kind"] == "llm" || e["planner"]["kind"] == "replay"));
-    let run_json: Value = serde_json::from_str(&std::fs::read_to_string(out.join("run.json")).expect("run.json")).expect("json");
+    assert!(
+        replayed
+            .iter()
+            .all(|e| e["planner"]["kind"] == "llm" || e["planner"]["kind"] == "replay")
+    );
+    let run_json: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("run.json")).expect("run.json"))
+            .expect("json");
     assert_eq!(run_json["planner"]["kind"], "replay");
 }

@@ -27,7 +27,10 @@ fn run_with_planner(tag: &str, body: &str) -> (String, String, Value) {
     let started = std::time::Instant::now();
     let output = run(&scenario, &out, &[]);
     assert_ok(&output);
-    assert!(started.elapsed().as_secs() < 120, "the limit must end the decision promptly");
+    assert!(
+        started.elapsed().as_secs() < 120,
+        "the limit must end the decision promptly"
+    );
     let ev = events(&out);
     let detail = ev
         .iter()
@@ -44,22 +47,37 @@ fn infinite_loop_hits_the_operation_limit_with_file_and_line() {
     assert_eq!(m["failure_category"], "error", "metrics: {m}");
     assert_eq!(m["success"], 0);
     // The loop statement is on line 5 of the planner file.
-    assert!(detail.contains(&format!("{path}:5:")), "detail must name {path}:5: {detail}");
-    assert!(detail.to_lowercase().contains("too many operations"), "{detail}");
+    assert!(
+        detail.contains(&format!("{path}:5:")),
+        "detail must name {path}:5: {detail}"
+    );
+    assert!(
+        detail.to_lowercase().contains("too many operations"),
+        "{detail}"
+    );
 }
 
 #[test]
 fn deep_recursion_hits_the_call_depth_limit() {
     let (path, detail, m) = run_with_planner("rhai-recursion", "    deep(0)");
     assert_eq!(m["failure_category"], "error", "metrics: {m}");
-    assert!(detail.contains(&path), "detail must name the planner file: {detail}");
+    assert!(
+        detail.contains(&path),
+        "detail must name the planner file: {detail}"
+    );
     assert!(detail.to_lowercase().contains("stack overflow"), "{detail}");
 }
 
 #[test]
 fn huge_string_hits_the_size_limit() {
-    let (path, detail, m) = run_with_planner("rhai-string", "    let s = \"xxxxxxxx\";\n    loop { s += s; }");
+    let (path, detail, m) = run_with_planner(
+        "rhai-string",
+        "    let s = \"xxxxxxxx\";\n    loop { s += s; }",
+    );
     assert_eq!(m["failure_category"], "error", "metrics: {m}");
-    assert!(detail.contains(&format!("{path}:5:")), "detail must name {path}:5: {detail}");
+    assert!(
+        detail.contains(&format!("{path}:5:")),
+        "detail must name {path}:5: {detail}"
+    );
     assert!(detail.to_lowercase().contains("too large"), "{detail}");
 }

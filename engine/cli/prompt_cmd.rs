@@ -13,7 +13,9 @@ use serde_json::{Value, json};
 
 use crate::harness::{CapturedPrompt, EpisodeOptions, llm_config, run_episode};
 use crate::planner::cache::image_hash;
-use crate::planner::{ChatRequest, ContentPart, ImageSlot, LlmClient, Role, fallback_for, plan_with_reask};
+use crate::planner::{
+    ChatRequest, ContentPart, ImageSlot, LlmClient, Role, fallback_for, plan_with_reask,
+};
 
 #[derive(Args, Clone, Debug)]
 pub struct PromptArgs {
@@ -61,13 +63,21 @@ pub enum PromptError {
         "decision {decision} of {run} made no `{role}` planner call before the re-run ended \
          (it has {decisions} decisions; use a decision number from events.jsonl, and --role verify only where a stop was verified)"
     )]
-    NotReached { decision: u32, role: String, run: String, decisions: usize },
+    NotReached {
+        decision: u32,
+        role: String,
+        run: String,
+        decisions: usize,
+    },
     #[error("--send: {0}")]
     Send(String),
 }
 
 fn folder_err(path: &Path, message: impl Into<String>) -> PromptError {
-    PromptError::RunFolder { path: path.display().to_string(), message: message.into() }
+    PromptError::RunFolder {
+        path: path.display().to_string(),
+        message: message.into(),
+    }
 }
 
 /// The episode run folder named by `--run` and `--episode`.
@@ -83,23 +93,48 @@ pub fn resolve_run(run: &Path, episode: Option<&str>) -> Result<PathBuf, PromptE
         ids.sort();
         match episode {
             Some(id) if ids.iter().any(|i| i == id) => episodes.join(id),
-            Some(id) => return Err(folder_err(run, format!("no episode `{id}`; episodes: {}", ids.join(", ")))),
+            Some(id) => {
+                return Err(folder_err(
+                    run,
+                    format!("no episode `{id}`; episodes: {}", ids.join(", ")),
+                ));
+            }
             None if ids.len() == 1 => episodes.join(&ids[0]),
-            None => return Err(folder_err(run, format!("{} episodes; pick one with --episode ({})", ids.len(), ids.join(", ")))),
+            None => {
+                return Err(folder_err(
+                    run,
+                    format!(
+                        "{} episodes; pick one with --episode ({})",
+                        ids.len(),
+                        ids.join(", ")
+                    ),
+                ));
+            }
         }
     } else {
         if let Some(id) = episode {
-            let name = run.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_default();
-            let recorded = read_json(&run.join("metrics.json")).ok().and_then(|m| m["episode_id"].as_str().map(str::to_string));
+            let name = run
+                .file_name()
+                .map(|n| n.to_string_lossy().to_string())
+                .unwrap_or_default();
+            let recorded = read_json(&run.join("metrics.json"))
+                .ok()
+                .and_then(|m| m["episode_id"].as_str().map(str::to_string));
             if name != id && recorded.as_deref() != Some(id) {
-                return Err(folder_err(run, format!("is a single-episode run folder whose episode is not `{id}`")));
+                return Err(folder_err(
+                    run,
+                    format!("is a single-episode run folder whose episode is not `{id}`"),
+                ));
             }
         }
         run.to_path_buf()
     };
     for needed in ["run.json", "scenario.yaml", "events.jsonl"] {
         if !dir.join(needed).is_file() {
-            return Err(folder_err(&dir, format!("not a run folder: {needed} is missing")));
+            return Err(folder_err(
+                &dir,
+                format!("not a run folder: {needed} is missing"),
+            ));
         }
     }
     Ok(dir)
@@ -116,15 +151,24 @@ fn read_events(dir: &Path) -> Result<Vec<Value>, PromptError> {
     text.lines()
         .enumerate()
         .filter(|(_, l)| !l.trim().is_empty())
-        .map(|(i, l)| serde_json::from_str(l).map_err(|e| folder_err(&path, format!("line {}: {e}", i + 1))))
+        .map(|(i, l)| {
+            serde_json::from_str(l).map_err(|e| folder_err(&path, format!("line {}: {e}", i + 1)))
+        })
         .collect()
 }
 
 /// Options that re-run the recorded episode as it was run.
 fn rerun_options(dir: &Path, run_json: &Value, args: &PromptArgs, out: PathBuf) -> EpisodeOptions {
-    let kind = run_json.pointer("/planner/kind").and_then(Value::as_str).unwrap_or("heuristic");
+    let kind = run_json
+        .pointer("/planner/kind")
+        .and_then(Value::as_str)
+        .unwrap_or("heuristic");
     let replayed = kind != "heuristic";
-    let switch = |name: &str| run_json.pointer(&format!("/harness/{name}")).and_then(Value::as_bool);
+    let switch = |name: &str| {
+        run_json
+            .pointer(&format!("/harness/{name}"))
+            .and_then(Value::as_bool)
+    };
     EpisodeOptions {
         out_dir: Some(out),
         planner: Some(if replayed { "replay" } else { "heuristic" }.to_string()),
@@ -132,8 +176,13 @@ fn rerun_options(dir: &Path, run_json: &Value, args: &PromptArgs, out: PathBuf) 
         memory: switch("memory"),
         graph: switch("graph"),
         stop_validation: switch("stop_validation"),
-        profile: run_json.pointer("/perception/profile").and_then(Value::as_str).map(str::to_string),
-        max_steps: run_json["max_steps"].as_u64().and_then(|n| u32::try_from(n).ok()),
+        profile: run_json
+            .pointer("/perception/profile")
+            .and_then(Value::as_str)
+            .map(str::to_string),
+        max_steps: run_json["max_steps"]
+            .as_u64()
+            .and_then(|n| u32::try_from(n).ok()),
         seed: run_json["seed"].as_u64(),
         quiet: true,
         scripts_dir: args.scripts.clone(),
@@ -147,7 +196,10 @@ struct Scratch(PathBuf);
 
 impl Scratch {
     fn new() -> Self {
-        let nanos = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map(|d| d.as_nanos()).unwrap_or(0);
+        let nanos = std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map(|d| d.as_nanos())
+            .unwrap_or(0);
         Self(std::env::temp_dir().join(format!("harnessvln-prompt-{}-{nanos}", std::process::id())))
     }
 }
@@ -193,10 +245,26 @@ fn describe(captured: &CapturedPrompt) -> Value {
 
 fn render_text(run: &Path, d: &Value) -> String {
     let mut out = String::new();
-    let _ = writeln!(out, "prompt of decision {} (env step {}), role {}, run {}", d["decision"], d["step"], d["role"].as_str().unwrap_or(""), run.display());
-    let _ = writeln!(out, "temperature {}, max_tokens {}", d["temperature"], d["max_tokens"]);
+    let _ = writeln!(
+        out,
+        "prompt of decision {} (env step {}), role {}, run {}",
+        d["decision"],
+        d["step"],
+        d["role"].as_str().unwrap_or(""),
+        run.display()
+    );
+    let _ = writeln!(
+        out,
+        "temperature {}, max_tokens {}",
+        d["temperature"], d["max_tokens"]
+    );
     for m in d["messages"].as_array().into_iter().flatten() {
-        let _ = writeln!(out, "\n--- {} ---\n{}", m["role"].as_str().unwrap_or("?"), m["text"].as_str().unwrap_or(""));
+        let _ = writeln!(
+            out,
+            "\n--- {} ---\n{}",
+            m["role"].as_str().unwrap_or("?"),
+            m["text"].as_str().unwrap_or("")
+        );
     }
     let images = d["images"].as_array().cloned().unwrap_or_default();
     let _ = writeln!(out, "\n--- images ({}) ---", images.len());
@@ -208,17 +276,31 @@ fn render_text(run: &Path, d: &Value) -> String {
             im["slot"].as_str().unwrap_or(""),
             im["caption"].as_str().unwrap_or(""),
             im["bytes"],
-            im["sha256"].as_str().map(|h| &h[..h.len().min(12)]).unwrap_or("")
+            im["sha256"]
+                .as_str()
+                .map(|h| &h[..h.len().min(12)])
+                .unwrap_or("")
         );
     }
-    let dropped = d.pointer("/trim/dropped_history_steps").and_then(Value::as_array).map(Vec::len).unwrap_or(0);
-    let _ = writeln!(out, "budget: {} -> {} bytes, {dropped} history images dropped", d["trim"]["bytes_before"], d["trim"]["bytes_after"]);
+    let dropped = d
+        .pointer("/trim/dropped_history_steps")
+        .and_then(Value::as_array)
+        .map(Vec::len)
+        .unwrap_or(0);
+    let _ = writeln!(
+        out,
+        "budget: {} -> {} bytes, {dropped} history images dropped",
+        d["trim"]["bytes_before"], d["trim"]["bytes_after"]
+    );
     out
 }
 
 /// The reply recorded at the decision, if its planner record is of `role`.
 fn recorded_reply(events: &[Value], decision: u32, role: &str) -> Value {
-    let Some(line) = events.iter().find(|e| e["decision"].as_u64() == Some(u64::from(decision))) else {
+    let Some(line) = events
+        .iter()
+        .find(|e| e["decision"].as_u64() == Some(u64::from(decision)))
+    else {
         return Value::Null;
     };
     let planner = &line["planner"];
@@ -229,8 +311,14 @@ fn recorded_reply(events: &[Value], decision: u32, role: &str) -> Value {
     }
 }
 
-fn send(dir: &Path, args: &PromptArgs, request: &ChatRequest, role: Role) -> Result<Value, PromptError> {
-    let scenario = crate::scenario::load(&dir.join("scenario.yaml")).map_err(|e| PromptError::Send(e.to_string()))?;
+fn send(
+    dir: &Path,
+    args: &PromptArgs,
+    request: &ChatRequest,
+    role: Role,
+) -> Result<Value, PromptError> {
+    let scenario = crate::scenario::load(&dir.join("scenario.yaml"))
+        .map_err(|e| PromptError::Send(e.to_string()))?;
     let mut cfg = llm_config(&scenario);
     if let Some(u) = &args.base_url {
         cfg.base_url = u.clone();
@@ -243,7 +331,13 @@ fn send(dir: &Path, args: &PromptArgs, request: &ChatRequest, role: Role) -> Res
     }
     let reask_limit = cfg.reask_limit;
     let mut client = LlmClient::new(cfg).map_err(|e| PromptError::Send(e.to_string()))?;
-    let outcome = plan_with_reask(&mut client, request, reask_limit, Some(fallback_for(role)), None);
+    let outcome = plan_with_reask(
+        &mut client,
+        request,
+        reask_limit,
+        Some(fallback_for(role)),
+        None,
+    );
     Ok(json!({
         "reply": outcome.records.last().and_then(|r| r.reply_text.clone()),
         "parsed": outcome.value,
@@ -262,7 +356,8 @@ pub fn run_prompt(args: &PromptArgs) -> Result<(), PromptError> {
     let events = read_events(&dir)?;
     let scratch = Scratch::new();
     let opts = rerun_options(&dir, &run_json, args, scratch.0.clone());
-    let outcome = run_episode(&dir.join("scenario.yaml"), &opts).map_err(|e| PromptError::Rerun(e.to_string()))?;
+    let outcome = run_episode(&dir.join("scenario.yaml"), &opts)
+        .map_err(|e| PromptError::Rerun(e.to_string()))?;
     let captured = outcome.captured.ok_or_else(|| PromptError::NotReached {
         decision: args.step,
         role: args.role.clone(),
@@ -276,23 +371,47 @@ pub fn run_prompt(args: &PromptArgs) -> Result<(), PromptError> {
         description["recorded"] = recorded_reply(&events, args.step, &args.role);
     }
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&description).unwrap_or_default());
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&description).unwrap_or_default()
+        );
         return Ok(());
     }
     print!("{}", render_text(&dir, &description));
     if args.send {
         let sent = &description["sent"];
-        println!("\n--- reply now ({} ms, outcomes {}) ---", sent["latency_ms"], sent["outcomes"]);
+        println!(
+            "\n--- reply now ({} ms, outcomes {}) ---",
+            sent["latency_ms"], sent["outcomes"]
+        );
         println!("{}", sent["reply"].as_str().unwrap_or("(no reply)"));
         if !sent["error"].is_null() {
             println!("error: {}", sent["error"]);
         }
-        println!("parsed: {}{}", sent["parsed"], if sent["fallback_used"] == true { " (fallback)" } else { "" });
+        println!(
+            "parsed: {}{}",
+            sent["parsed"],
+            if sent["fallback_used"] == true {
+                " (fallback)"
+            } else {
+                ""
+            }
+        );
         let rec = &description["recorded"];
         println!("\n--- recorded at decision {} ---", args.step);
         match rec.get("reply") {
-            Some(r) => println!("{}\n-> {} {}", r.as_str().unwrap_or("(no reply)"), rec["tool"], rec["args"]),
-            None => println!("{}", rec["note"].as_str().unwrap_or("(decision not in events.jsonl)")),
+            Some(r) => println!(
+                "{}\n-> {} {}",
+                r.as_str().unwrap_or("(no reply)"),
+                rec["tool"],
+                rec["args"]
+            ),
+            None => println!(
+                "{}",
+                rec["note"]
+                    .as_str()
+                    .unwrap_or("(decision not in events.jsonl)")
+            ),
         }
     }
     Ok(())

@@ -43,14 +43,25 @@ impl HistoryStore {
 
     /// Offer a forward view taken at `step`; stored only if `interval` steps have passed
     /// since the last stored one.
-    pub fn offer(&mut self, step: u32, observation_id: &str, frame: &Frame) -> Result<bool, ImageError> {
+    pub fn offer(
+        &mut self,
+        step: u32,
+        observation_id: &str,
+        frame: &Frame,
+    ) -> Result<bool, ImageError> {
         if let Some(last) = self.last_step
             && step < last.saturating_add(self.interval)
         {
             return Ok(false);
         }
         let data_url = jpeg_data_url(&frame.rgb, frame.width, frame.height, self.max_side_px)?;
-        self.frames.insert(step, HistoryImage { observation_id: observation_id.to_string(), data_url });
+        self.frames.insert(
+            step,
+            HistoryImage {
+                observation_id: observation_id.to_string(),
+                data_url,
+            },
+        );
         self.last_step = Some(step);
         if self.frames.len() > self.capacity {
             self.thin();
@@ -61,8 +72,12 @@ impl HistoryStore {
     /// Drop every other stored view (keeping the newest) and double the interval.
     fn thin(&mut self) {
         let n = self.frames.len();
-        let keep: BTreeMap<u32, HistoryImage> =
-            std::mem::take(&mut self.frames).into_iter().enumerate().filter(|(i, _)| (n - 1 - i) % 2 == 0).map(|(_, kv)| kv).collect();
+        let keep: BTreeMap<u32, HistoryImage> = std::mem::take(&mut self.frames)
+            .into_iter()
+            .enumerate()
+            .filter(|(i, _)| (n - 1 - i) % 2 == 0)
+            .map(|(_, kv)| kv)
+            .collect();
         self.frames = keep;
         self.interval = self.interval.saturating_mul(2);
     }
@@ -90,20 +105,36 @@ mod tests {
     use super::*;
 
     fn frame() -> Frame {
-        Frame { width: 8, height: 6, rgb: vec![100; 8 * 6 * 3], depth_m: vec![1.0; 48], seg: vec![-1; 48] }
+        Frame {
+            width: 8,
+            height: 6,
+            rgb: vec![100; 8 * 6 * 3],
+            depth_m: vec![1.0; 48],
+            seg: vec![-1; 48],
+        }
     }
 
     #[test]
     fn samples_every_interval_and_stays_bounded() {
-        let cfg = ContextConfig { max_images: 5, ..ContextConfig::default() };
+        let cfg = ContextConfig {
+            max_images: 5,
+            ..ContextConfig::default()
+        };
         let mut store = HistoryStore::new(&cfg);
         let f = frame();
         let mut stored = 0;
         for step in 0..1000 {
-            if store.offer(step, &format!("ob-{step}"), &f).expect("encode") {
+            if store
+                .offer(step, &format!("ob-{step}"), &f)
+                .expect("encode")
+            {
                 stored += 1;
             }
-            assert!(store.len() <= 10, "store grew to {} at step {step}", store.len());
+            assert!(
+                store.len() <= 10,
+                "store grew to {} at step {step}",
+                store.len()
+            );
         }
         assert!(stored > 10, "thinning must not stop sampling");
         // The first sample was every 2 steps; after thinning the interval grew.
@@ -121,6 +152,9 @@ mod tests {
         assert!(store.offer(10, "a", &f).expect("encode"));
         assert!(!store.offer(11, "b", &f).expect("encode"));
         assert!(store.offer(12, "c", &f).expect("encode"));
-        assert!(store.select(12, 10).iter().all(|(s, _)| *s == 10), "strictly before the current step");
+        assert!(
+            store.select(12, 10).iter().all(|(s, _)| *s == 10),
+            "strictly before the current step"
+        );
     }
 }

@@ -32,9 +32,26 @@ pub fn role_of(req: &Captured) -> &'static str {
 pub fn message_text(msg: &Value) -> String {
     match &msg["content"] {
         Value::String(s) => s.clone(),
-        Value::Array(parts) => parts.iter().filter_map(|p| p["text"].as_str()).collect::<Vec<_>>().join("\n"),
+        Value::Array(parts) => parts
+            .iter()
+            .filter_map(|p| p["text"].as_str())
+            .collect::<Vec<_>>()
+            .join("\n"),
         _ => String::new(),
     }
+}
+
+/// Steps left from the plan prompt's "Step N of M." line.
+fn budget_left(text: &str) -> Option<u32> {
+    let line = text.lines().find(|l| l.starts_with("Step "))?;
+    let mut it = line.trim_end_matches('.').split_whitespace();
+    let (_, n, _, m) = (
+        it.next()?,
+        it.next()?.parse::<u32>().ok()?,
+        it.next()?,
+        it.next()?.parse::<u32>().ok()?,
+    );
+    Some(m.saturating_sub(n))
 }
 
 pub fn plan_reply(action: &str, stop: bool) -> String {
@@ -70,24 +87,48 @@ impl RoleScript {
         ]
         .into_iter()
         .collect();
-        Self::new(vec![("plan", plan)], vec![
-            ("init", init_reply()),
-            ("plan", plan_reply("request_stop", true)),
-            ("verify", verify_stop()),
-        ])
+        Self::new(
+            vec![("plan", plan)],
+            vec![
+                ("init", init_reply()),
+                ("plan", plan_reply("request_stop", true)),
+                ("verify", verify_stop()),
+            ],
+        )
     }
 
     /// A planner that never finds anything: explores the first offered frontier, or
     /// observes when none is offered (so no proposal is rejected as not offered).
     pub fn explorer() -> Self {
-        let mut s = Self::new(vec![], vec![("init", init_reply()), ("plan", plan_reply("observe", false)), ("verify", verify_stop())]);
-        s.plan_policy = Some(Box::new(|text: &str| {
-            if text.contains("\"explore frontier-0\"") { plan_reply("explore frontier-0", false) } else { plan_reply("observe", false) }
+        let mut s = Self::new(
+            vec![],
+            vec![
+                ("init", init_reply()),
+                ("plan", plan_reply("observe", false)),
+                ("verify", verify_stop()),
+            ],
+        );
+        let turn = std::sync::atomic::AtomicUsize::new(0);
+        s.plan_policy = Some(Box::new(move |text: &str| {
+            if text.contains("\"explore frontier-0\"") {
+                plan_reply("explore frontier-0", false)
+            } else if budget_left(text).is_some_and(|left| left < 12) {
+                // An observation needs 12 steps; walk with what is left, trying each
+                // direction in turn so a blocked one does not repeat.
+                let dirs = ["forward", "left", "behind", "right"];
+                let k = turn.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+                plan_reply(&format!("navigate to {}", dirs[k % dirs.len()]), false)
+            } else {
+                plan_reply("observe", false)
+            }
         }));
         s
     }
 
-    pub fn new(sequences: Vec<(&'static str, VecDeque<String>)>, defaults: Vec<(&'static str, String)>) -> Self {
+    pub fn new(
+        sequences: Vec<(&'static str, VecDeque<String>)>,
+        defaults: Vec<(&'static str, String)>,
+    ) -> Self {
         Self {
             injected: Mutex::new(HashMap::new()),
             sequence: Mutex::new(sequences.into_iter().collect()),
@@ -106,20 +147,37 @@ impl RoleScript {
 
     pub fn respond(&self, req: &Captured) -> Scripted {
         let role = role_of(req);
-        if let Some(step) = self.injected.lock().ok().and_then(|mut m| m.get_mut(role).and_then(VecDeque::pop_front)) {
+        if let Some(step) = self
+            .injected
+            .lock()
+            .ok()
+            .and_then(|mut m| m.get_mut(role).and_then(VecDeque::pop_front))
+        {
             return step;
         }
-        if let Some(text) = self.sequence.lock().ok().and_then(|mut m| m.get_mut(role).and_then(VecDeque::pop_front)) {
+        if let Some(text) = self
+            .sequence
+            .lock()
+            .ok()
+            .and_then(|mut m| m.get_mut(role).and_then(VecDeque::pop_front))
+        {
             return Scripted::ok(&text);
         }
         if let (Some(policy), "plan") = (&self.plan_policy, role) {
             let v = req.json();
-            let text = v["messages"].as_array().and_then(|m| m.get(1)).map(message_text).unwrap_or_default();
+            let text = v["messages"]
+                .as_array()
+                .and_then(|m| m.get(1))
+                .map(message_text)
+                .unwrap_or_default();
             return Scripted::ok(&policy(&text));
         }
         match self.defaults.get(role) {
             Some(text) => Scripted::ok(text),
-            None => Scripted::status(500, &format!("fake server: no reply scripted for role {role}")),
+            None => Scripted::status(
+                500,
+                &format!("fake server: no reply scripted for role {role}"),
+            ),
         }
     }
 }
@@ -130,8 +188,14 @@ pub fn scenario_with(base: &str, dir: &Path, planner: Value, max_steps: u32) -> 
     let text = std::fs::read_to_string(Path::new(PROJECT).join(base)).expect("read base scenario");
     let mut doc: serde_yaml::Value = serde_yaml::from_str(&text).expect("parse base scenario");
     let map = doc.as_mapping_mut().expect("scenario is a mapping");
-    map.insert("planner".into(), serde_yaml::to_value(&planner).expect("planner yaml"));
-    map.insert("limits".into(), serde_yaml::to_value(json!({"max_steps": max_steps})).expect("limits yaml"));
+    map.insert(
+        "planner".into(),
+        serde_yaml::to_value(&planner).expect("planner yaml"),
+    );
+    map.insert(
+        "limits".into(),
+        serde_yaml::to_value(json!({"max_steps": max_steps})).expect("limits yaml"),
+    );
     map.remove("expect");
     let path = dir.join("scenario.yaml");
     std::fs::write(&path, serde_yaml::to_string(&doc).expect("yaml")).expect("write scenario");
@@ -146,14 +210,20 @@ pub fn llm_planner(base_url: &str, timeout_s: f64, max_retries: u32) -> Value {
 
 pub fn harnessvln() -> Command {
     let mut c = Command::new(env!("CARGO_BIN_EXE_harnessvln"));
-    c.current_dir(PROJECT).env("HVLN_TEST_KEY", "test-key-not-secret");
+    c.current_dir(PROJECT)
+        .env("HVLN_TEST_KEY", "test-key-not-secret");
     c
 }
 
 /// `harnessvln run SCENARIO --out OUT --quiet EXTRA...`
 pub fn run(scenario: &Path, out: &Path, extra: &[&str]) -> Output {
     let mut c = harnessvln();
-    c.arg("run").arg(scenario).arg("--out").arg(out).arg("--quiet").args(extra);
+    c.arg("run")
+        .arg(scenario)
+        .arg("--out")
+        .arg(out)
+        .arg("--quiet")
+        .args(extra);
     c.output().expect("spawn harnessvln")
 }
 
@@ -180,18 +250,25 @@ pub fn read_jsonl(path: &Path) -> Vec<Value> {
         .unwrap_or_default()
         .lines()
         .filter(|l| !l.trim().is_empty())
-        .map(|l| serde_json::from_str(l).unwrap_or_else(|e| panic!("bad JSON line in {}: {e}: {l}", path.display())))
+        .map(|l| {
+            serde_json::from_str(l)
+                .unwrap_or_else(|e| panic!("bad JSON line in {}: {e}: {l}", path.display()))
+        })
         .collect()
 }
 
 pub fn metrics(run: &Path) -> Value {
-    let text = std::fs::read_to_string(run.join("metrics.json")).unwrap_or_else(|e| panic!("metrics.json in {}: {e}", run.display()));
+    let text = std::fs::read_to_string(run.join("metrics.json"))
+        .unwrap_or_else(|e| panic!("metrics.json in {}: {e}", run.display()));
     serde_json::from_str(&text).expect("metrics.json is JSON")
 }
 
 /// `(tool, args)` of every decision, in order.
 pub fn actions(events: &[Value]) -> Vec<(Value, Value)> {
-    events.iter().map(|e| (e["tool"].clone(), e["args"].clone())).collect()
+    events
+        .iter()
+        .map(|e| (e["tool"].clone(), e["args"].clone()))
+        .collect()
 }
 
 /// The call outcomes recorded in each decision's planner field, flattened.

@@ -139,7 +139,9 @@ impl FakeOpenAi {
 
     /// Starts the server with a function choosing each reply from the request (e.g. by
     /// the planner role its system prompt names). Called in arrival order, one at a time.
-    pub fn start_responder(responder: impl Fn(&Captured) -> Scripted + Send + Sync + 'static) -> Self {
+    pub fn start_responder(
+        responder: impl Fn(&Captured) -> Scripted + Send + Sync + 'static,
+    ) -> Self {
         let listener = TcpListener::bind("127.0.0.1:0").expect("bind loopback");
         let addr = listener.local_addr().expect("local addr");
         let captured = Arc::new(Mutex::new(Vec::new()));

@@ -1,3 +1,3 @@
-pub mod fake_openai;
 pub mod episode;
+pub mod fake_openai;
 pub mod worlds;
