@@ -38,6 +38,8 @@ pub struct EpisodeOptions {
     pub watch: bool,
     pub quiet: bool,
     pub scripts_dir: Option<PathBuf>,
+    /// `harnessvln prompt`: (decision, role) at which to capture the request and stop.
+    pub capture: Option<(u32, String)>,
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -64,6 +66,8 @@ pub enum RunError {
 pub struct EpisodeOutcome {
     pub run_dir: PathBuf,
     pub metrics: Value,
+    /// The request captured for `harnessvln prompt`, if one was asked for and reached.
+    pub captured: Option<super::planner_host::CapturedPrompt>,
 }
 
 fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> RunError + '_ {
@@ -188,26 +192,32 @@ pub fn script_entries(
     ]
 }
 
+/// The MLLM client settings of a scenario's `planner:` section (after overrides).
+pub fn llm_config(s: &Scenario) -> LlmConfig {
+    let mut cfg = LlmConfig::default();
+    if let Some(u) = &s.planner.base_url {
+        cfg.base_url = u.clone();
+    }
+    if let Some(m) = &s.planner.model {
+        cfg.model = m.clone();
+    }
+    if s.planner.api_key_env.is_some() {
+        cfg.api_key_env = s.planner.api_key_env.clone();
+    }
+    if let Some(t) = s.planner.timeout_s {
+        cfg.timeout_s = t;
+    }
+    if let Some(r) = s.planner.max_retries {
+        cfg.max_retries = r;
+    }
+    cfg
+}
+
 fn planner_backend(s: &Scenario) -> Result<(PlannerBackend, String, Option<String>), RunError> {
     match s.planner.kind {
         PlannerKind::Heuristic => Ok((PlannerBackend::Heuristic, "heuristic".into(), None)),
         PlannerKind::Llm => {
-            let mut cfg = LlmConfig::default();
-            if let Some(u) = &s.planner.base_url {
-                cfg.base_url = u.clone();
-            }
-            if let Some(m) = &s.planner.model {
-                cfg.model = m.clone();
-            }
-            if s.planner.api_key_env.is_some() {
-                cfg.api_key_env = s.planner.api_key_env.clone();
-            }
-            if let Some(t) = s.planner.timeout_s {
-                cfg.timeout_s = t;
-            }
-            if let Some(r) = s.planner.max_retries {
-                cfg.max_retries = r;
-            }
+            let cfg = llm_config(s);
             let model = cfg.model.clone();
             let (reask_limit, native_tools, roles) =
                 (cfg.reask_limit, cfg.native_tools, cfg.roles.clone());
@@ -361,7 +371,7 @@ pub fn run_episode(
         }
         _ => None,
     };
-    let harness = Harness::new(HarnessInit {
+    let mut harness = Harness::new(HarnessInit {
         cfg: cfg.clone(),
         switches,
         task: task_view(&scenario),
@@ -372,6 +382,10 @@ pub fn run_episode(
         registry: super::catalog::builtin_registry(),
         run_dir: Some(run_dir.clone()),
     })?;
+    if transcript.is_some() || opts.capture.is_some() {
+        // Only an MLLM looks at pictures; the heuristic reads state, so it keeps no history.
+        harness.history = Some(super::history::HistoryStore::new(&cfg.context));
+    }
     let handle = HarnessHandle {
         harness: Rc::new(RefCell::new(harness)),
         planner: Rc::new(RefCell::new(PlannerHost {
@@ -380,6 +394,13 @@ pub fn run_episode(
             transcript,
             kind: planner_kind.clone(),
             model: model.clone(),
+            capture: opts.capture.clone().map(|(decision, role)| {
+                super::planner_host::PromptCapture {
+                    decision,
+                    role,
+                    captured: None,
+                }
+            }),
         })),
     };
     if !opts.quiet {
@@ -403,9 +424,16 @@ pub fn run_episode(
     run_dir
         .write_json("metrics.json", &metrics)
         .map_err(io_err(&run_root))?;
+    let captured = handle
+        .planner
+        .borrow_mut()
+        .capture
+        .take()
+        .and_then(|c| c.captured);
     Ok(EpisodeOutcome {
         run_dir: run_root,
         metrics,
+        captured,
     })
 }
 

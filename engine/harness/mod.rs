@@ -8,6 +8,7 @@ mod decision;
 mod episode;
 mod faults;
 mod ground;
+mod history;
 mod navigate;
 mod observe;
 mod planner_host;
@@ -21,10 +22,14 @@ pub use core::{
 };
 pub use decision::{Checked, OfferedAction};
 pub use episode::{
-    EpisodeOptions, EpisodeOutcome, RunError, apply_overrides, run_episode, script_entries,
+    EpisodeOptions, EpisodeOutcome, RunError, apply_overrides, llm_config, run_episode,
+    script_entries,
 };
 pub use faults::{FaultPlan, FaultRule};
 pub use ground::{anchor, to_normalized, to_pixels};
+pub use history::{HistoryImage, HistoryStore};
 pub use observe::ViewSet;
-pub use planner_host::{PlannerBackend, PlannerHost};
+pub use planner_host::{
+    CapturedPrompt, PROMPT_CAPTURED, PlannerBackend, PlannerHost, PromptCapture,
+};
 pub use task::TaskView;

@@ -1,1 +1,3 @@
+pub mod episode;
 pub mod fake_openai;
+pub mod worlds;
