@@ -1,0 +1,171 @@
+//! One evaluated episode as eval sees it: the run folder's `metrics.json` (ARCH.md schema),
+//! read leniently (a missing or `null` number is NaN, so aggregation stays NaN-safe), plus the
+//! family and provenance eval adds. This is also the line format of `results.jsonl`.
+
+use std::path::Path;
+
+use serde::{Deserialize, Serialize};
+use serde_json::{Map, Value};
+
+use super::error::{EvalError, Result, io};
+use super::metrics::EpisodeMetrics;
+use super::taxonomy::{self, Category};
+
+pub const METRICS_FILE: &str = "metrics.json";
+pub const RUN_FILE: &str = "run.json";
+
+/// The keys a `metrics.json` must have to count as a finished episode.
+const REQUIRED: &[&str] = &["episode_id", "success", "steps", "ne"];
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EpisodeRecord {
+    pub episode_id: String,
+    pub family: String,
+    pub task_kind: String,
+    pub scenario: String,
+    pub scenario_sha256: String,
+    pub failure_category: String,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub error: Option<String>,
+    /// The run's metrics.json without its trajectory (kept in the episode folder).
+    pub metrics: Value,
+}
+
+pub fn num(v: &Value, key: &str) -> f64 {
+    match v.get(key) {
+        Some(Value::Number(n)) => n.as_f64().unwrap_or(f64::NAN),
+        Some(Value::Bool(b)) => f64::from(u8::from(*b)),
+        _ => f64::NAN,
+    }
+}
+
+pub fn flag(v: &Value, key: &str) -> bool {
+    match v.get(key) {
+        Some(Value::Bool(b)) => *b,
+        Some(Value::Number(n)) => n.as_f64() == Some(1.0),
+        _ => false,
+    }
+}
+
+impl EpisodeRecord {
+    pub fn metrics(&self) -> EpisodeMetrics {
+        let m = &self.metrics;
+        EpisodeMetrics {
+            episode_id: self.episode_id.clone(),
+            path_length: num(m, "path_length"),
+            ne: num(m, "ne"),
+            oracle_ne: num(m, "oracle_ne"),
+            success: flag(m, "success"),
+            oracle_success: flag(m, "oracle_success"),
+            spl: num(m, "spl"),
+            steps: num(m, "steps").max(0.0) as u64,
+            ndtw: num(m, "ndtw"),
+            sdtw: num(m, "sdtw"),
+        }
+    }
+
+    pub fn steps(&self) -> f64 {
+        num(&self.metrics, "steps")
+    }
+
+    pub fn rotation_steps(&self) -> f64 {
+        num(&self.metrics, "rotation_steps")
+    }
+
+    pub fn timing(&self, key: &str) -> f64 {
+        self.metrics.get("timing").map_or(f64::NAN, |t| num(t, key))
+    }
+
+    pub fn category(&self) -> Category {
+        Category::parse(&self.failure_category)
+    }
+
+    /// What must agree for two records of one episode to be "the same result": everything
+    /// but wall-clock timing.
+    pub fn comparable(&self) -> Value {
+        let mut m = self.metrics.clone();
+        if let Some(obj) = m.as_object_mut() {
+            obj.remove("timing");
+        }
+        serde_json::json!({
+            "episode_id": self.episode_id, "family": self.family, "task_kind": self.task_kind,
+            "scenario_sha256": self.scenario_sha256, "failure_category": self.failure_category,
+            "error": self.error, "metrics": m,
+        })
+    }
+}
+
+/// Whether `dir/metrics.json` is a finished episode (parses and has the required keys).
+pub fn is_complete(dir: &Path) -> bool {
+    read_metrics(dir).is_ok()
+}
+
+pub fn read_metrics(dir: &Path) -> Result<Value> {
+    let path = dir.join(METRICS_FILE);
+    let text = std::fs::read_to_string(&path).map_err(io("read metrics", &path))?;
+    let v: Value = serde_json::from_str(&text).map_err(|source| EvalError::Json { path: path.clone(), source })?;
+    let missing: Vec<&str> = REQUIRED.iter().copied().filter(|k| v.get(k).is_none()).collect();
+    if !v.is_object() || !missing.is_empty() {
+        return Err(EvalError::RunFolder { path, detail: format!("metrics.json lacks {}", missing.join(", ")) });
+    }
+    Ok(v)
+}
+
+/// `run.json`'s step cap, if the run wrote one.
+pub fn run_max_steps(dir: &Path) -> Option<f64> {
+    let text = std::fs::read_to_string(dir.join(RUN_FILE)).ok()?;
+    let v: Value = serde_json::from_str(&text).ok()?;
+    let n = num(&v, "max_steps");
+    n.is_finite().then_some(n)
+}
+
+/// Identity of the episode as the suite knows it.
+#[derive(Debug, Clone)]
+pub struct EpisodeMeta<'a> {
+    pub id: &'a str,
+    pub family: &'a str,
+    pub task_kind: &'a str,
+    pub scenario: &'a str,
+    pub sha256: &'a str,
+}
+
+/// A record from a finished run folder; the failure category comes from the run, else is
+/// derived from the metrics (taxonomy).
+pub fn from_run_folder(dir: &Path, meta: &EpisodeMeta<'_>, max_steps_hint: Option<f64>) -> Result<EpisodeRecord> {
+    let mut metrics = read_metrics(dir)?;
+    let max_steps = run_max_steps(dir).or(max_steps_hint);
+    let category = taxonomy::classify(&metrics, max_steps);
+    if let Some(obj) = metrics.as_object_mut() {
+        obj.remove("trajectory");
+    }
+    let error = metrics.get("error").and_then(Value::as_str).map(str::to_string);
+    Ok(EpisodeRecord {
+        episode_id: meta.id.to_string(),
+        family: meta.family.to_string(),
+        task_kind: metrics.get("task_kind").and_then(Value::as_str).unwrap_or(meta.task_kind).to_string(),
+        scenario: meta.scenario.to_string(),
+        scenario_sha256: meta.sha256.to_string(),
+        failure_category: category.as_str().to_string(),
+        error,
+        metrics,
+    })
+}
+
+/// The metrics.json eval writes when the runner could not run the episode: a failed episode
+/// with category `error` and the runner's stderr tail, so it counts (as a failure) and shows.
+pub fn error_metrics(meta: &EpisodeMeta<'_>, error: &str) -> Value {
+    let mut m = Map::new();
+    m.insert("episode_id".into(), meta.id.into());
+    m.insert("task_kind".into(), meta.task_kind.into());
+    m.insert("success".into(), false.into());
+    m.insert("oracle_success".into(), false.into());
+    m.insert("spl".into(), 0.0.into());
+    for key in ["ne", "oracle_ne", "path_length", "ndtw", "sdtw"] {
+        m.insert(key.into(), Value::Null);
+    }
+    m.insert("steps".into(), 0.into());
+    m.insert("stopped".into(), false.into());
+    m.insert("failure_category".into(), Category::Error.as_str().into());
+    m.insert("error".into(), error.into());
+    Value::Object(m)
+}

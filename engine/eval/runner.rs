@@ -1,0 +1,307 @@
+//! `harnessvln eval`: run a suite's episodes as child processes of the episode runner
+//! (`harnessvln run`, one embedded interpreter each, DESIGN §7), at most `jobs` at once.
+//!
+//! Crash safety: a child writes into a private `.partial-*` folder; only a finished episode is
+//! renamed to `episodes/<id>/` (rename is atomic on one filesystem) and then appended to
+//! `results.jsonl` (one line, flushed). `--resume` skips every episode whose folder holds a
+//! complete `metrics.json` and re-runs the rest (partials and `error` results); at the end
+//! `results.jsonl` is rebuilt from the folders, so a kill between rename and append can
+//! neither lose nor duplicate an episode.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+
+use super::error::{EvalError, Result, io};
+use super::provenance::Provenance;
+use super::record::{self, EpisodeMeta, EpisodeRecord, METRICS_FILE};
+use super::suite::{Shard, Suite, SuiteEntry};
+use super::summary::EvalSummary;
+use super::tables;
+use super::taxonomy::Category;
+
+pub const EPISODES_DIR: &str = "episodes";
+pub const RESULTS_FILE: &str = "results.jsonl";
+pub const SUMMARY_FILE: &str = "summary.json";
+const STDERR_TAIL_BYTES: usize = 4000;
+
+/// The process that runs one episode: `program args... SCENARIO --out DIR [flags]`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunnerCommand {
+    pub program: PathBuf,
+    pub args: Vec<String>,
+}
+
+impl RunnerCommand {
+    /// This executable's `run` subcommand.
+    pub fn current_exe() -> Result<RunnerCommand> {
+        let program = std::env::current_exe()
+            .map_err(|source| EvalError::Spawn { program: "current executable".into(), source })?;
+        Ok(RunnerCommand { program, args: vec!["run".into()] })
+    }
+}
+
+/// Flags forwarded to every episode run (absent = the scenario's own setting).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct RunOverrides {
+    pub memory: Option<bool>,
+    pub graph: Option<bool>,
+    pub stop_validation: Option<bool>,
+    pub profile: Option<String>,
+    pub max_steps: Option<u32>,
+    pub seed: Option<u64>,
+}
+
+fn on_off(b: bool) -> String {
+    if b { "on".into() } else { "off".into() }
+}
+
+impl RunOverrides {
+    pub fn args(&self) -> Vec<String> {
+        let mut a = Vec::new();
+        for (flag, v) in [("--memory", self.memory), ("--graph", self.graph), ("--stop-validation", self.stop_validation)] {
+            if let Some(v) = v {
+                a.extend([flag.to_string(), on_off(v)]);
+            }
+        }
+        if let Some(p) = &self.profile {
+            a.extend(["--profile".into(), p.clone()]);
+        }
+        if let Some(n) = self.max_steps {
+            a.extend(["--max-steps".into(), n.to_string()]);
+        }
+        if let Some(s) = self.seed {
+            a.extend(["--seed".into(), s.to_string()]);
+        }
+        a
+    }
+}
+
+#[derive(Debug, Clone)]
+pub struct EvalOptions {
+    pub suite: PathBuf,
+    pub out: PathBuf,
+    pub jobs: usize,
+    pub shard: Option<Shard>,
+    pub resume: bool,
+    pub overrides: RunOverrides,
+    pub runner: RunnerCommand,
+    /// Draw the progress bar (stderr) and the header lines.
+    pub progress: bool,
+}
+
+#[derive(Debug)]
+pub struct EvalOutcome {
+    pub out: PathBuf,
+    pub records: Vec<EpisodeRecord>,
+    /// Episodes run by this invocation (the rest were already complete).
+    pub ran: usize,
+    pub skipped: usize,
+    pub summary: EvalSummary,
+}
+
+fn meta(e: &SuiteEntry) -> EpisodeMeta<'_> {
+    EpisodeMeta {
+        id: &e.id,
+        family: &e.family,
+        task_kind: &e.task_kind,
+        scenario: e.path.to_str().unwrap_or_default(),
+        sha256: &e.sha256,
+    }
+}
+
+/// A finished (non-error) episode folder that `--resume` may keep.
+fn reusable(dir: &Path) -> bool {
+    match record::read_metrics(dir) {
+        Ok(m) => m.get("failure_category").and_then(|v| v.as_str()) != Some(Category::Error.as_str()),
+        Err(_) => false,
+    }
+}
+
+fn tail(bytes: &[u8]) -> String {
+    let start = bytes.len().saturating_sub(STDERR_TAIL_BYTES);
+    String::from_utf8_lossy(&bytes[start..]).trim().to_string()
+}
+
+struct Shared<'a> {
+    opts: &'a EvalOptions,
+    episodes_dir: PathBuf,
+    results: Mutex<std::fs::File>,
+    bar: ProgressBar,
+    planned: &'a Provenance,
+}
+
+impl Shared<'_> {
+    fn run_one(&self, entry: &SuiteEntry) -> Result<EpisodeRecord> {
+        let partial = self.episodes_dir.join(format!(".partial-{}-{}", entry.id, std::process::id()));
+        if partial.exists() {
+            std::fs::remove_dir_all(&partial).map_err(io("remove stale partial folder", &partial))?;
+        }
+        let runner = &self.opts.runner;
+        let output = Command::new(&runner.program)
+            .args(&runner.args)
+            .arg(&entry.path)
+            .arg("--out")
+            .arg(&partial)
+            .args(self.opts.overrides.args())
+            .arg("--quiet")
+            .stdin(Stdio::null())
+            .output()
+            .map_err(|source| EvalError::Spawn { program: runner.program.display().to_string(), source })?;
+        if !record::is_complete(&partial) {
+            let status = match output.status.code() {
+                Some(c) => format!("exit status {c}"),
+                None => "killed by a signal".to_string(),
+            };
+            let detail = format!("runner {status}: {}", tail(&output.stderr));
+            std::fs::create_dir_all(&partial).map_err(io("create episode folder", &partial))?;
+            let stderr_path = partial.join("eval-runner-stderr.txt");
+            std::fs::write(&stderr_path, &output.stderr).map_err(io("write", &stderr_path))?;
+            let m = record::error_metrics(&meta(entry), &detail);
+            let path = partial.join(METRICS_FILE);
+            let text = serde_json::to_string_pretty(&m).map_err(|source| EvalError::Json { path: path.clone(), source })?;
+            std::fs::write(&path, text).map_err(io("write", &path))?;
+        }
+        let done = self.episodes_dir.join(&entry.id);
+        if done.exists() {
+            std::fs::remove_dir_all(&done).map_err(io("replace episode folder", &done))?;
+        }
+        std::fs::rename(&partial, &done).map_err(io("finish episode folder", &done))?;
+        let rec = record::from_run_folder(&done, &meta(entry), self.planned.max_steps_for(&entry.id))?;
+        let line = serde_json::to_string(&rec).map_err(|source| EvalError::Json { path: done.clone(), source })?;
+        let path = self.opts.out.join(RESULTS_FILE);
+        let mut file = self.results.lock().map_err(|_| EvalError::Invalid("results file lock poisoned".into()))?;
+        writeln!(file, "{line}").and_then(|_| file.flush()).map_err(io("append", &path))?;
+        Ok(rec)
+    }
+}
+
+fn clean_partials(dir: &Path) -> Result<()> {
+    for item in std::fs::read_dir(dir).map_err(io("list", dir))? {
+        let p = item.map_err(io("list", dir))?.path();
+        if p.file_name().and_then(|n| n.to_str()).is_some_and(|n| n.starts_with(".partial-")) {
+            // An orphaned child of a killed eval may still write here; it is never renamed,
+            // so failing to remove it only leaves litter.
+            let _ = std::fs::remove_dir_all(&p);
+        }
+    }
+    Ok(())
+}
+
+/// Read every finished episode of `entries` from `out/episodes/`, in suite order.
+pub fn collect_records(out: &Path, entries: &[SuiteEntry], planned: &Provenance) -> Result<Vec<EpisodeRecord>> {
+    let dir = out.join(EPISODES_DIR);
+    entries
+        .iter()
+        .filter(|e| record::is_complete(&dir.join(&e.id)))
+        .map(|e| record::from_run_folder(&dir.join(&e.id), &meta(e), planned.max_steps_for(&e.id)))
+        .collect()
+}
+
+/// Rewrite `results.jsonl` from records (atomically), one line per episode.
+pub fn write_results(out: &Path, records: &[EpisodeRecord]) -> Result<()> {
+    let path = out.join(RESULTS_FILE);
+    let mut text = String::new();
+    for r in records {
+        let line = serde_json::to_string(r).map_err(|source| EvalError::Json { path: path.clone(), source })?;
+        text.push_str(&line);
+        text.push('\n');
+    }
+    write_atomic(&path, text.as_bytes())
+}
+
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    let tmp = path.with_extension(format!("{}.tmp", path.extension().and_then(|e| e.to_str()).unwrap_or("")));
+    std::fs::write(&tmp, bytes).map_err(io("write", &tmp))?;
+    std::fs::rename(&tmp, path).map_err(io("rename", path))
+}
+
+/// summary.json, table.md, table.csv for a set of records.
+pub fn write_outputs(out: &Path, records: &[EpisodeRecord], provenance: Provenance) -> Result<EvalSummary> {
+    let summary = EvalSummary::build(records, provenance);
+    let path = out.join(SUMMARY_FILE);
+    let text = serde_json::to_string_pretty(&summary).map_err(|source| EvalError::Json { path: path.clone(), source })?;
+    write_atomic(&path, format!("{text}\n").as_bytes())?;
+    write_atomic(&out.join("table.md"), tables::markdown(&summary).as_bytes())?;
+    write_atomic(&out.join("table.csv"), tables::csv(&summary).as_bytes())?;
+    Ok(summary)
+}
+
+pub fn run_eval(opts: &EvalOptions) -> Result<EvalOutcome> {
+    if opts.jobs == 0 {
+        return Err(EvalError::Invalid("eval: --jobs must be at least 1".into()));
+    }
+    let suite = Suite::load(&opts.suite)?;
+    let entries = suite.shard(opts.shard);
+    let episodes_dir = opts.out.join(EPISODES_DIR);
+    let has_results = episodes_dir.is_dir()
+        && std::fs::read_dir(&episodes_dir).map_err(io("list", &episodes_dir))?.next().is_some();
+    if has_results && !opts.resume {
+        return Err(EvalError::Invalid(format!(
+            "eval: {} already holds episode results; pass --resume to continue it or choose another --out",
+            opts.out.display()
+        )));
+    }
+    std::fs::create_dir_all(&episodes_dir).map_err(io("create directory", &episodes_dir))?;
+    clean_partials(&episodes_dir)?;
+
+    let planned = Provenance::planned(&suite, &entries, opts);
+    if opts.progress {
+        eprintln!("{}", planned.header());
+    }
+    let pending: Vec<&SuiteEntry> = entries.iter().filter(|e| !(opts.resume && reusable(&episodes_dir.join(&e.id)))).collect();
+    let skipped = entries.len() - pending.len();
+
+    let results_path = opts.out.join(RESULTS_FILE);
+    let results = std::fs::OpenOptions::new()
+        .create(true)
+        .append(true)
+        .open(&results_path)
+        .map_err(io("open", &results_path))?;
+    let bar = if opts.progress {
+        ProgressBar::with_draw_target(Some(entries.len() as u64), ProgressDrawTarget::stderr())
+    } else {
+        ProgressBar::hidden()
+    };
+    bar.set_style(
+        ProgressStyle::with_template("{elapsed_precise} [{bar:30}] {pos}/{len} episodes, eta {eta} {msg}")
+            .map_err(|e| EvalError::Invalid(format!("progress template: {e}")))?
+            .progress_chars("=> "),
+    );
+    bar.set_position(skipped as u64);
+    let shared = Shared { opts, episodes_dir, results: Mutex::new(results), bar, planned: &planned };
+    let next = AtomicUsize::new(0);
+    let failures: Mutex<Vec<EvalError>> = Mutex::new(Vec::new());
+    std::thread::scope(|scope| {
+        for _ in 0..opts.jobs.min(pending.len().max(1)) {
+            scope.spawn(|| {
+                loop {
+                    let k = next.fetch_add(1, Ordering::SeqCst);
+                    let Some(entry) = pending.get(k) else { break };
+                    match shared.run_one(entry) {
+                        Ok(rec) => shared.bar.set_message(format!("{} {}", rec.episode_id, rec.failure_category)),
+                        Err(e) => {
+                            if let Ok(mut f) = failures.lock() {
+                                f.push(e);
+                            }
+                        }
+                    }
+                    shared.bar.inc(1);
+                }
+            });
+        }
+    });
+    shared.bar.finish();
+    if let Some(e) = failures.into_inner().ok().and_then(|mut f| (!f.is_empty()).then(|| f.remove(0))) {
+        return Err(e);
+    }
+    let records = collect_records(&opts.out, &entries, &planned)?;
+    write_results(&opts.out, &records)?;
+    let provenance = planned.clone().with_runs(&opts.out, &records);
+    let summary = write_outputs(&opts.out, &records, provenance)?;
+    Ok(EvalOutcome { out: opts.out.clone(), records, ran: pending.len(), skipped, summary })
+}

@@ -1,0 +1,150 @@
+//! summary.json of an evaluation: the keys of `harnessvln metrics` (`num_episodes`, `mean`,
+//! `skipped`, `episodes`) plus per-family sections, failure taxonomy counts, the share of steps
+//! spent on observation rotations, where the wall time went, and provenance. Every mean and
+//! sum skips non-finite values (NaN-safe); NaN serialises as JSON null.
+
+use std::collections::BTreeMap;
+
+use serde::Serialize;
+
+use super::metrics::{EpisodeMetrics, MeanMetrics, Summary, summarize};
+use super::provenance::Provenance;
+use super::record::EpisodeRecord;
+
+#[derive(Debug, Clone, Serialize)]
+pub struct FamilySummary {
+    pub num_episodes: usize,
+    pub mean: MeanMetrics,
+    #[serde(skip_serializing_if = "BTreeMap::is_empty")]
+    pub skipped: BTreeMap<String, usize>,
+    /// OSR - SR: episodes that reached the goal but did not stop there.
+    pub gap: f64,
+    pub failures: BTreeMap<String, usize>,
+}
+
+/// Observation rotations over all environment steps, pooled over episodes (paper appendix
+/// "Step budget and observation overhead").
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct RotationShare {
+    pub rotation_steps: f64,
+    pub steps: f64,
+    pub share_pct: f64,
+    /// Episodes that reported rotation_steps.
+    pub episodes: usize,
+}
+
+/// Wall time split, summed over episodes (seconds) and as shares of the total.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct TimingSplit {
+    pub render_s: f64,
+    /// Python tool time other than rendering.
+    pub python_s: f64,
+    pub planner_s: f64,
+    pub harness_s: f64,
+    pub total_s: f64,
+    pub render_pct: f64,
+    pub python_pct: f64,
+    pub planner_pct: f64,
+    pub harness_pct: f64,
+    pub episodes: usize,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct EvalSummary {
+    #[serde(flatten)]
+    pub summary: Summary,
+    pub episodes: Vec<EpisodeMetrics>,
+    pub families: BTreeMap<String, FamilySummary>,
+    pub failures: BTreeMap<String, usize>,
+    pub rotation: RotationShare,
+    pub timing: TimingSplit,
+    pub provenance: Provenance,
+}
+
+fn finite_sum(values: impl Iterator<Item = f64>) -> (f64, usize) {
+    values.filter(|v| v.is_finite()).fold((0.0, 0), |(s, n), v| (s + v, n + 1))
+}
+
+fn pct(part: f64, whole: f64) -> f64 {
+    if whole > 0.0 { 100.0 * part / whole } else { f64::NAN }
+}
+
+pub fn failure_counts<'a>(records: impl Iterator<Item = &'a EpisodeRecord>) -> BTreeMap<String, usize> {
+    let mut counts = BTreeMap::new();
+    for r in records {
+        *counts.entry(r.failure_category.clone()).or_insert(0) += 1;
+    }
+    counts
+}
+
+pub fn rotation_share(records: &[EpisodeRecord]) -> RotationShare {
+    let both: Vec<(f64, f64)> = records
+        .iter()
+        .map(|r| (r.rotation_steps(), r.steps()))
+        .filter(|(a, b)| a.is_finite() && b.is_finite())
+        .collect();
+    let rotation_steps: f64 = both.iter().map(|x| x.0).sum();
+    let steps: f64 = both.iter().map(|x| x.1).sum();
+    RotationShare { rotation_steps, steps, share_pct: pct(rotation_steps, steps), episodes: both.len() }
+}
+
+pub fn timing_split(records: &[EpisodeRecord]) -> TimingSplit {
+    let with: Vec<&EpisodeRecord> = records.iter().filter(|r| r.timing("total_s").is_finite()).collect();
+    let sum = |k: &str| finite_sum(with.iter().map(|r| r.timing(k))).0;
+    let (render_s, python_s, planner_s, harness_s, total_s) =
+        (sum("render_s"), sum("python_s"), sum("planner_s"), sum("harness_s"), sum("total_s"));
+    TimingSplit {
+        render_s,
+        python_s,
+        planner_s,
+        harness_s,
+        total_s,
+        render_pct: pct(render_s, total_s),
+        python_pct: pct(python_s, total_s),
+        planner_pct: pct(planner_s, total_s),
+        harness_pct: pct(harness_s, total_s),
+        episodes: with.len(),
+    }
+}
+
+fn family_summary(records: &[&EpisodeRecord]) -> FamilySummary {
+    let metrics: Vec<EpisodeMetrics> = records.iter().map(|r| r.metrics()).collect();
+    let s = summarize(&metrics);
+    FamilySummary {
+        num_episodes: s.num_episodes,
+        gap: s.mean.oracle_success - s.mean.success,
+        mean: s.mean,
+        skipped: s.skipped,
+        failures: failure_counts(records.iter().copied()),
+    }
+}
+
+impl EvalSummary {
+    pub fn build(records: &[EpisodeRecord], provenance: Provenance) -> EvalSummary {
+        let episodes: Vec<EpisodeMetrics> = records.iter().map(EpisodeRecord::metrics).collect();
+        let mut by_family: BTreeMap<&str, Vec<&EpisodeRecord>> = BTreeMap::new();
+        for r in records {
+            by_family.entry(r.family.as_str()).or_default().push(r);
+        }
+        EvalSummary {
+            summary: summarize(&episodes),
+            episodes,
+            families: by_family.iter().map(|(k, v)| (k.to_string(), family_summary(v))).collect(),
+            failures: failure_counts(records.iter()),
+            rotation: rotation_share(records),
+            timing: timing_split(records),
+            provenance,
+        }
+    }
+
+    /// The all-episodes row in the shape of a family.
+    pub fn overall(&self) -> FamilySummary {
+        FamilySummary {
+            num_episodes: self.summary.num_episodes,
+            mean: self.summary.mean.clone(),
+            skipped: self.summary.skipped.clone(),
+            gap: self.summary.mean.oracle_success - self.summary.mean.success,
+            failures: self.failures.clone(),
+        }
+    }
+}

@@ -1,0 +1,162 @@
+//! Markdown and CSV tables of an evaluation (SR, SPL, OSR, NE, nDTW, SDTW and Gap = OSR - SR
+//! per task family; percentages with one decimal), the failure taxonomy, and the cumulative
+//! ablation table shaped like the paper's Table 3. Pure functions of the summary, so the same
+//! inputs give byte-identical tables.
+
+use std::collections::BTreeSet;
+
+use super::summary::{EvalSummary, FamilySummary};
+use super::taxonomy::{ALL, Category};
+
+/// `40.0`; not-a-number (no episode defined it) prints as `-` in Markdown and empty in CSV.
+fn pct(v: f64, nan: &str) -> String {
+    if v.is_finite() { format!("{:.1}", 100.0 * v) } else { nan.to_string() }
+}
+
+fn metres(v: f64, nan: &str) -> String {
+    if v.is_finite() { format!("{v:.2}") } else { nan.to_string() }
+}
+
+fn cells(f: &FamilySummary, nan: &str) -> [String; 8] {
+    let m = &f.mean;
+    [
+        f.num_episodes.to_string(),
+        pct(m.success, nan),
+        pct(m.spl, nan),
+        pct(m.oracle_success, nan),
+        metres(m.ne, nan),
+        pct(m.ndtw, nan),
+        pct(m.sdtw, nan),
+        pct(f.gap, nan),
+    ]
+}
+
+fn rows(s: &EvalSummary) -> Vec<(String, FamilySummary)> {
+    let mut out: Vec<(String, FamilySummary)> = s.families.iter().map(|(k, v)| (k.clone(), v.clone())).collect();
+    out.push(("all".to_string(), s.overall()));
+    out
+}
+
+fn categories(s: &EvalSummary) -> Vec<Category> {
+    let mut cats: Vec<Category> = ALL.to_vec();
+    let extra: BTreeSet<Category> =
+        s.failures.keys().map(|k| Category::parse(k)).filter(|c| !ALL.contains(c)).collect();
+    cats.extend(extra);
+    cats
+}
+
+pub fn markdown(s: &EvalSummary) -> String {
+    let mut t = String::from("| Family | Episodes | SR | SPL | OSR | NE (m) | nDTW | SDTW | Gap |\n");
+    t.push_str("|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+    for (name, f) in rows(s) {
+        t.push_str(&format!("| {name} | {} |\n", cells(&f, "-").join(" | ")));
+    }
+    t.push_str("\nSR, SPL, OSR, nDTW, SDTW and Gap = OSR - SR in %; NE in metres; `-` = not defined for the family.\n");
+    let cats = categories(s);
+    t.push_str("\n| Family | ");
+    t.push_str(&cats.iter().map(Category::label).collect::<Vec<_>>().join(" | "));
+    t.push_str(" |\n|---|");
+    t.push_str(&"---:|".repeat(cats.len()));
+    t.push('\n');
+    for (name, f) in rows(s) {
+        let counts: Vec<String> = cats.iter().map(|c| f.failures.get(c.as_str()).copied().unwrap_or(0).to_string()).collect();
+        t.push_str(&format!("| {name} | {} |\n", counts.join(" | ")));
+    }
+    let r = &s.rotation;
+    t.push_str(&format!(
+        "\nObservation rotations: {} of {} steps ({}%).\n",
+        r.rotation_steps,
+        r.steps,
+        if r.share_pct.is_finite() { format!("{:.2}", r.share_pct) } else { "-".into() }
+    ));
+    t
+}
+
+pub fn csv(s: &EvalSummary) -> String {
+    let cats = categories(s);
+    let mut t = String::from("family,episodes,sr,spl,osr,ne_m,ndtw,sdtw,gap");
+    for c in &cats {
+        t.push(',');
+        t.push_str(c.as_str());
+    }
+    t.push('\n');
+    for (name, f) in rows(s) {
+        let mut line = vec![name.clone()];
+        line.extend(cells(&f, ""));
+        line.extend(cats.iter().map(|c| f.failures.get(c.as_str()).copied().unwrap_or(0).to_string()));
+        t.push_str(&line.join(","));
+        t.push('\n');
+    }
+    t
+}
+
+/// One ablation variant: its switches and its evaluation summary.
+pub struct AblationRow<'a> {
+    pub memory: bool,
+    pub graph: bool,
+    pub stop: bool,
+    pub summary: &'a EvalSummary,
+}
+
+fn mark(b: bool) -> &'static str {
+    if b { "✓" } else { "✗" }
+}
+
+fn families_of(rows: &[AblationRow<'_>]) -> Vec<String> {
+    let set: BTreeSet<String> = rows.iter().flat_map(|r| r.summary.families.keys().cloned()).collect();
+    set.into_iter().collect()
+}
+
+/// Paper Table 3: Mem. Graph Stop | SR SPL OSR per task family, with the episode counts.
+pub fn ablation_markdown(rows: &[AblationRow<'_>]) -> String {
+    let fams = families_of(rows);
+    let count = |f: &str| rows.first().and_then(|r| r.summary.families.get(f)).map_or(0, |s| s.num_episodes);
+    let mut t = String::from("| Mem. | Graph | Stop |");
+    for f in &fams {
+        t.push_str(&format!(" {f} SR | {f} SPL | {f} OSR |"));
+    }
+    t.push_str("\n|:---:|:---:|:---:|");
+    t.push_str(&"---:|".repeat(3 * fams.len()));
+    t.push('\n');
+    for r in rows {
+        t.push_str(&format!("| {} | {} | {} |", mark(r.memory), mark(r.graph), mark(r.stop)));
+        for f in &fams {
+            match r.summary.families.get(f) {
+                Some(s) => t.push_str(&format!(
+                    " {} | {} | {} |",
+                    pct(s.mean.success, "-"),
+                    pct(s.mean.spl, "-"),
+                    pct(s.mean.oracle_success, "-")
+                )),
+                None => t.push_str(" - | - | - |"),
+            }
+        }
+        t.push('\n');
+    }
+    t.push_str("\nEpisodes per family: ");
+    t.push_str(&fams.iter().map(|f| format!("{f} {}", count(f))).collect::<Vec<_>>().join(", "));
+    t.push_str(". SR, SPL, OSR in %.\n");
+    t
+}
+
+pub fn ablation_csv(rows: &[AblationRow<'_>]) -> String {
+    let fams = families_of(rows);
+    let mut t = String::from("memory,graph,stop,family,episodes,sr,spl,osr\n");
+    for r in rows {
+        for f in &fams {
+            if let Some(s) = r.summary.families.get(f) {
+                t.push_str(&format!(
+                    "{},{},{},{f},{},{},{},{}\n",
+                    r.memory,
+                    r.graph,
+                    r.stop,
+                    s.num_episodes,
+                    pct(s.mean.success, ""),
+                    pct(s.mean.spl, ""),
+                    pct(s.mean.oracle_success, "")
+                ));
+            }
+        }
+    }
+    t
+}
