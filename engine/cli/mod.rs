@@ -3,3 +3,5 @@
 pub fn main() -> std::process::ExitCode {
     std::process::ExitCode::SUCCESS
 }
+
+pub mod eval_cmd;

@@ -1,0 +1,187 @@
+//! clap front-ends of the eval subsystem: `generate`, `eval`, `merge`, `rescore`. Each
+//! `run_*` prints its report and returns an error for `main` to print; the library functions
+//! they call are clap-free (`harnessvln::eval::{generate, run_eval, run_ablation, merge,
+//! rescore}`).
+
+use std::path::PathBuf;
+
+use anyhow::{Context, Result};
+use clap::Args;
+
+use crate::eval::{
+    EvalOptions, RunOverrides, RunnerCommand, Shard, generate, merge, rescore, run_ablation, run_eval,
+};
+
+#[derive(Debug, Args)]
+pub struct GenerateArgs {
+    /// Seed; the same seed gives byte-identical files.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Number of houses (four episodes each: ObjectNav, open-vocabulary ObjectNav, R2R-like, RxR-like).
+    #[arg(long, default_value_t = 25)]
+    pub houses: usize,
+    /// Output folder for the scenario files and suite.yaml.
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+#[derive(Debug, Args)]
+pub struct EvalArgs {
+    /// A folder of scenario files (or holding suite.yaml), or a suite file listing them.
+    pub suite: PathBuf,
+    /// Output folder (default: runs/eval-<suite name>).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Worker processes running episodes at once.
+    #[arg(long, default_value_t = 1)]
+    pub jobs: usize,
+    /// Run only slice i of N (sorted episode index mod N), e.g. 0/4; join with `merge`.
+    #[arg(long)]
+    pub shard: Option<String>,
+    /// Continue an interrupted evaluation: keep finished episodes, re-run the rest.
+    #[arg(long)]
+    pub resume: bool,
+    /// Run the cumulative ablation base, +Mem, +Graph, +Stop into OUT/<variant>/.
+    #[arg(long)]
+    pub ablate: bool,
+    /// Perception profile for every episode (clean | noisy).
+    #[arg(long)]
+    pub profile: Option<String>,
+    /// Step cap for every episode.
+    #[arg(long)]
+    pub max_steps: Option<u32>,
+    /// Seed for every episode.
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Harness switches forwarded to every run (on | off).
+    #[arg(long, value_parser = parse_on_off)]
+    pub memory: Option<bool>,
+    #[arg(long, value_parser = parse_on_off)]
+    pub graph: Option<bool>,
+    #[arg(long, value_parser = parse_on_off)]
+    pub stop_validation: Option<bool>,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+#[derive(Debug, Args)]
+pub struct MergeArgs {
+    /// Eval output folders (shards) to join.
+    #[arg(required = true)]
+    pub inputs: Vec<PathBuf>,
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+#[derive(Debug, Args)]
+pub struct RescoreArgs {
+    /// An eval output folder or one run folder.
+    pub run: PathBuf,
+    /// Step cap to truncate the recorded trajectories at.
+    #[arg(long)]
+    pub max_steps: u64,
+}
+
+fn parse_on_off(s: &str) -> std::result::Result<bool, String> {
+    match s {
+        "on" | "true" | "1" => Ok(true),
+        "off" | "false" | "0" => Ok(false),
+        _ => Err(format!("expected on or off, got '{s}'")),
+    }
+}
+
+pub fn run_generate(a: &GenerateArgs) -> Result<()> {
+    let report = generate(a.seed, a.houses, &a.out)?;
+    println!(
+        "generated {} episodes ({} objectnav, {} instruction) in {} houses: {}",
+        report.episodes.len(),
+        report.count("objectnav"),
+        report.count("instruction"),
+        report.houses,
+        report.suite_file.display()
+    );
+    Ok(())
+}
+
+fn default_out(suite: &std::path::Path, shard: Option<Shard>) -> PathBuf {
+    let stem = suite.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "suite".into());
+    let stem = if stem == "suite" {
+        suite.parent().and_then(|p| p.file_name()).map(|s| s.to_string_lossy().into_owned()).unwrap_or(stem)
+    } else {
+        stem
+    };
+    let shard = shard.map(|s| format!("-shard{}of{}", s.index, s.count)).unwrap_or_default();
+    PathBuf::from("runs").join(format!("eval-{stem}{shard}"))
+}
+
+pub fn run_eval_cmd(a: &EvalArgs) -> Result<()> {
+    let shard = a.shard.as_deref().map(Shard::parse).transpose()?;
+    let opts = EvalOptions {
+        suite: a.suite.clone(),
+        out: a.out.clone().unwrap_or_else(|| default_out(&a.suite, shard)),
+        jobs: a.jobs,
+        shard,
+        resume: a.resume,
+        overrides: RunOverrides {
+            memory: a.memory,
+            graph: a.graph,
+            stop_validation: a.stop_validation,
+            profile: a.profile.clone(),
+            max_steps: a.max_steps,
+            seed: a.seed,
+        },
+        runner: RunnerCommand::current_exe()?,
+        progress: !a.quiet,
+    };
+    if a.ablate {
+        let outcome = run_ablation(&opts)?;
+        println!("{}", outcome.table_md);
+        println!("ablation written to {}", outcome.out.join("ablation.md").display());
+        return Ok(());
+    }
+    let outcome = run_eval(&opts)?;
+    let table = std::fs::read_to_string(outcome.out.join("table.md")).context("reading table.md")?;
+    println!("{table}");
+    println!(
+        "{} episodes ({} run now, {} already done); harness share of wall time {}; results in {}",
+        outcome.records.len(),
+        outcome.ran,
+        outcome.skipped,
+        fmt_pct(outcome.summary.timing.harness_pct),
+        outcome.out.display()
+    );
+    Ok(())
+}
+
+fn fmt_pct(v: f64) -> String {
+    if v.is_finite() { format!("{v:.2}%") } else { "n/a".into() }
+}
+
+pub fn run_merge(a: &MergeArgs) -> Result<()> {
+    let outcome = merge(&a.inputs, &a.out)?;
+    let table = std::fs::read_to_string(outcome.out.join("table.md")).context("reading table.md")?;
+    println!("{table}");
+    println!(
+        "merged {} episodes ({} duplicates with identical results) into {}",
+        outcome.records.len(),
+        outcome.duplicates,
+        outcome.out.display()
+    );
+    Ok(())
+}
+
+pub fn run_rescore(a: &RescoreArgs) -> Result<()> {
+    let report = rescore(&a.run, a.max_steps)?;
+    println!("{}", serde_json::to_string_pretty(&report)?);
+    eprintln!(
+        "rescored {} episodes at {} steps ({} cut); observation rotations {} of {} steps ({})",
+        report.episodes.len(),
+        report.max_steps,
+        report.episodes_cut,
+        report.rotation_steps,
+        report.steps,
+        fmt_pct(report.rotation_share_pct)
+    );
+    Ok(())
+}
