@@ -6,7 +6,9 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::{Duration, Instant};
 
-use harnessvln::eval::{EpisodeRecord, EvalOptions, RunOverrides, RunnerCommand, generate, run_eval};
+use harnessvln::eval::{
+    EpisodeRecord, EvalOptions, RunOverrides, RunnerCommand, generate, run_eval,
+};
 
 const BIN: &str = env!("CARGO_BIN_EXE_harnessvln");
 
@@ -21,12 +23,18 @@ fn tempdir(tag: &str) -> PathBuf {
 fn smoke_suite(dir: &Path, n: usize) -> PathBuf {
     let smoke = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/smoke");
     let mut files: Vec<PathBuf> = std::fs::read_dir(&smoke)
-        .unwrap_or_else(|e| panic!("scenarios/smoke is missing ({e}); the lead's smoke scenarios are needed"))
+        .unwrap_or_else(|e| {
+            panic!("scenarios/smoke is missing ({e}); the lead's smoke scenarios are needed")
+        })
         .filter_map(|e| e.ok().map(|e| e.path()))
         .filter(|p| p.extension().is_some_and(|x| x == "yaml"))
         .collect();
     files.sort();
-    assert!(!files.is_empty(), "no smoke scenarios in {}", smoke.display());
+    assert!(
+        !files.is_empty(),
+        "no smoke scenarios in {}",
+        smoke.display()
+    );
     let suite = dir.join("suite");
     std::fs::create_dir_all(&suite).unwrap();
     for f in files.iter().take(n) {
@@ -41,12 +49,19 @@ fn comparable(records: &[EpisodeRecord]) -> Vec<serde_json::Value> {
 
 fn finished(out: &Path) -> usize {
     std::fs::read_dir(out.join("episodes"))
-        .map(|d| d.filter_map(|e| e.ok()).filter(|e| !e.file_name().to_string_lossy().starts_with('.')).count())
+        .map(|d| {
+            d.filter_map(|e| e.ok())
+                .filter(|e| !e.file_name().to_string_lossy().starts_with('.'))
+                .count()
+        })
         .unwrap_or(0)
 }
 
 fn real_runner() -> RunnerCommand {
-    RunnerCommand { program: BIN.into(), args: vec!["run".into()] }
+    RunnerCommand {
+        program: BIN.into(),
+        args: vec!["run".into()],
+    }
 }
 
 #[test]
@@ -60,14 +75,21 @@ fn generated_episodes_run_for_real() {
         jobs: 2,
         shard: None,
         resume: false,
-        overrides: RunOverrides { max_steps: Some(120), ..RunOverrides::default() },
+        overrides: RunOverrides {
+            max_steps: Some(120),
+            ..RunOverrides::default()
+        },
         runner: real_runner(),
         progress: false,
     })
     .unwrap();
     assert_eq!(outcome.records.len(), 4);
     for r in &outcome.records {
-        assert_ne!(r.failure_category, "error", "{}: {:?}", r.episode_id, r.error);
+        assert_ne!(
+            r.failure_category, "error",
+            "{}: {:?}",
+            r.episode_id, r.error
+        );
         assert!(r.metrics.get("steps").is_some());
     }
 }
@@ -90,18 +112,33 @@ fn cli_eval_killed_midway_resumes_without_redoing_or_losing_episodes() {
     let total = finished(&reference);
 
     let out = tmp.join("killed");
-    let mut child =
-        Command::new(BIN).arg("eval").arg(&suite).arg("--out").arg(&out).args(["--jobs", "1", "--quiet"]).spawn().unwrap();
+    let mut child = Command::new(BIN)
+        .arg("eval")
+        .arg(&suite)
+        .arg("--out")
+        .arg(&out)
+        .args(["--jobs", "1", "--quiet"])
+        .spawn()
+        .unwrap();
     let t0 = Instant::now();
     while finished(&out) < 1 {
-        assert!(t0.elapsed() < Duration::from_secs(600), "eval made no progress");
-        assert!(child.try_wait().unwrap().is_none(), "eval ended before it was killed");
+        assert!(
+            t0.elapsed() < Duration::from_secs(600),
+            "eval made no progress"
+        );
+        assert!(
+            child.try_wait().unwrap().is_none(),
+            "eval ended before it was killed"
+        );
         std::thread::sleep(Duration::from_millis(50));
     }
     child.kill().unwrap();
     child.wait().unwrap();
     let done_at_kill = finished(&out);
-    assert!(done_at_kill < total, "the kill came too late to test anything");
+    assert!(
+        done_at_kill < total,
+        "the kill came too late to test anything"
+    );
 
     let status = Command::new(BIN)
         .arg("eval")
@@ -115,6 +152,10 @@ fn cli_eval_killed_midway_resumes_without_redoing_or_losing_episodes() {
     let a = harnessvln::eval::read_results(&reference).unwrap();
     let b = harnessvln::eval::read_results(&out).unwrap();
     let lines = std::fs::read_to_string(out.join("results.jsonl")).unwrap();
-    assert_eq!(lines.lines().count(), total, "every episode exactly once in results.jsonl");
+    assert_eq!(
+        lines.lines().count(),
+        total,
+        "every episode exactly once in results.jsonl"
+    );
     assert_eq!(comparable(&a), comparable(&b));
 }

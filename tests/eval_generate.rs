@@ -17,7 +17,10 @@ fn files(dir: &Path) -> Vec<(String, Vec<u8>)> {
         .unwrap()
         .map(|e| {
             let p = e.unwrap().path();
-            (p.file_name().unwrap().to_string_lossy().into_owned(), std::fs::read(&p).unwrap())
+            (
+                p.file_name().unwrap().to_string_lossy().into_owned(),
+                std::fs::read(&p).unwrap(),
+            )
         })
         .collect();
     v.sort();
@@ -33,7 +36,11 @@ fn same_seed_same_bytes_and_other_seeds_differ() {
     assert_eq!(files(&a), files(&b));
     assert_ne!(files(&a), files(&c));
     assert_eq!(ra.episodes.len(), 12);
-    assert!(ra.episodes[0].id.starts_with("gen-s7-h000-objnav-"), "{}", ra.episodes[0].id);
+    assert!(
+        ra.episodes[0].id.starts_with("gen-s7-h000-objnav-"),
+        "{}",
+        ra.episodes[0].id
+    );
 }
 
 #[test]
@@ -44,31 +51,54 @@ fn episodes_have_goals_far_starts_and_dense_reference_paths() {
     assert_eq!(report.count("instruction"), 12);
     let suite = Suite::load(&dir).unwrap();
     assert_eq!(suite.entries.len(), 24);
-    let families: std::collections::BTreeSet<&str> = suite.entries.iter().map(|e| e.family.as_str()).collect();
-    assert_eq!(families.into_iter().collect::<Vec<_>>(), ["objectnav", "ovon", "r2r", "rxr"]);
+    let families: std::collections::BTreeSet<&str> =
+        suite.entries.iter().map(|e| e.family.as_str()).collect();
+    assert_eq!(
+        families.into_iter().collect::<Vec<_>>(),
+        ["objectnav", "ovon", "r2r", "rxr"]
+    );
     let mut r2r_words = Vec::new();
     let mut rxr_words = Vec::new();
     for e in &report.episodes {
-        assert!(e.geodesic_m > 1.5, "{}: start {} m from goal", e.id, e.geodesic_m);
-        let doc: Value = serde_yaml::from_str(&std::fs::read_to_string(dir.join(&e.file)).unwrap()).unwrap();
+        assert!(
+            e.geodesic_m > 1.5,
+            "{}: start {} m from goal",
+            e.id,
+            e.geodesic_m
+        );
+        let doc: Value =
+            serde_yaml::from_str(&std::fs::read_to_string(dir.join(&e.file)).unwrap()).unwrap();
         for key in ["name", "description", "world", "agent", "task", "limits"] {
             assert!(doc.get(key).is_some(), "{}: no {key}", e.id);
         }
         let task = &doc["task"];
         if e.task_kind == "instruction" {
-            let words = task["instruction"].as_str().unwrap().split_whitespace().count();
-            if e.family == "r2r" { r2r_words.push(words) } else { rxr_words.push(words) }
+            let words = task["instruction"]
+                .as_str()
+                .unwrap()
+                .split_whitespace()
+                .count();
+            if e.family == "r2r" {
+                r2r_words.push(words)
+            } else {
+                rxr_words.push(words)
+            }
             let path = task["reference_path"].as_sequence().unwrap();
             assert!(path.len() >= 3, "{}: reference path too sparse", e.id);
-            let pts: Vec<(f64, f64)> =
-                path.iter().map(|p| (p[0].as_f64().unwrap(), p[1].as_f64().unwrap())).collect();
+            let pts: Vec<(f64, f64)> = path
+                .iter()
+                .map(|p| (p[0].as_f64().unwrap(), p[1].as_f64().unwrap()))
+                .collect();
             for w in pts.windows(2) {
                 let d = (w[1].0 - w[0].0).hypot(w[1].1 - w[0].1);
                 assert!(d <= 0.8, "{}: waypoints {d} m apart", e.id);
             }
             let goal = &task["goal"];
             let last = pts.last().unwrap();
-            assert_eq!((goal[0].as_f64().unwrap(), goal[1].as_f64().unwrap()), *last);
+            assert_eq!(
+                (goal[0].as_f64().unwrap(), goal[1].as_f64().unwrap()),
+                *last
+            );
         } else {
             let target = task["target"].as_str().unwrap();
             let canon: Vec<String> = task
@@ -78,15 +108,24 @@ fn episodes_have_goals_far_starts_and_dense_reference_paths() {
                 .unwrap_or_else(|| vec![target.to_string()]);
             let objects = doc["world"]["objects"].as_sequence().unwrap();
             assert!(
-                objects.iter().any(|o| canon.iter().any(|c| o["category"].as_str() == Some(c))),
+                objects
+                    .iter()
+                    .any(|o| canon.iter().any(|c| o["category"].as_str() == Some(c))),
                 "{}: no instance of {target}",
                 e.id
             );
         }
     }
     let mean = |v: &[usize]| v.iter().sum::<usize>() as f64 / v.len() as f64;
-    assert!((18.0..=50.0).contains(&mean(&r2r_words)), "R2R-like mean {} words", mean(&r2r_words));
-    assert!(mean(&rxr_words) > mean(&r2r_words) * 1.5, "RxR-like not longer: {rxr_words:?} vs {r2r_words:?}");
+    assert!(
+        (18.0..=50.0).contains(&mean(&r2r_words)),
+        "R2R-like mean {} words",
+        mean(&r2r_words)
+    );
+    assert!(
+        mean(&rxr_words) > mean(&r2r_words) * 1.5,
+        "RxR-like not longer: {rxr_words:?} vs {r2r_words:?}"
+    );
 }
 
 /// Every generated world builds in `python_tools/world.py` and the start does not collide.
@@ -94,13 +133,18 @@ fn episodes_have_goals_far_starts_and_dense_reference_paths() {
 fn generated_worlds_build_in_the_pybullet_world() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let python = root.join(".venv/bin/python");
-    assert!(python.exists(), "the project venv is missing at {}", python.display());
+    assert!(
+        python.exists(),
+        "the project venv is missing at {}",
+        python.display()
+    );
     let dir = tempdir("pybullet");
     generate(5, 3, &dir).unwrap();
     // The venv has no YAML parser, so the files are converted to JSON here.
     let mut docs = Vec::new();
     for e in Suite::load(&dir).unwrap().entries {
-        let v: serde_json::Value = serde_yaml::from_str(&std::fs::read_to_string(&e.path).unwrap()).unwrap();
+        let v: serde_json::Value =
+            serde_yaml::from_str(&std::fs::read_to_string(&e.path).unwrap()).unwrap();
         docs.push(v);
     }
     let json_path = dir.join("docs.json");
@@ -126,7 +170,11 @@ print(len(docs))
         .arg(root.join("python_tools"))
         .output()
         .unwrap();
-    assert!(out.status.success(), "world.py rejected a generated scenario:\n{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "world.py rejected a generated scenario:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     assert_eq!(String::from_utf8_lossy(&out.stdout).trim(), "12");
 }
 
@@ -137,7 +185,8 @@ fn every_generated_scenario_loads() {
     let dir = tempdir("load");
     let report = generate(9, 5, &dir).unwrap();
     for e in &report.episodes {
-        let s = harnessvln::scenario::load(dir.join(&e.file)).unwrap_or_else(|err| panic!("{}: {err}", e.file));
+        let s = harnessvln::scenario::load(dir.join(&e.file))
+            .unwrap_or_else(|err| panic!("{}: {err}", e.file));
         assert_eq!(s.name, e.id);
         assert_eq!(s.task.kind.as_str(), e.task_kind);
         assert!(!s.goal_positions().is_empty(), "{}: no goal", e.id);
@@ -159,5 +208,9 @@ fn committed_val_suite_is_current() {
     let fresh = tempdir("val");
     let report = generate(0, 25, &fresh).unwrap();
     assert!(report.count("objectnav") >= 50 && report.count("instruction") >= 50);
-    assert_eq!(files(&committed), files(&fresh), "scenarios/suites/val is stale; regenerate it");
+    assert_eq!(
+        files(&committed),
+        files(&fresh),
+        "scenarios/suites/val is stale; regenerate it"
+    );
 }

@@ -8,7 +8,8 @@ use std::process::Command;
 use std::time::{Duration, Instant};
 
 use harnessvln::eval::{
-    EvalError, EvalOptions, EpisodeRecord, RunOverrides, RunnerCommand, Shard, Suite, merge, read_results, run_eval,
+    EpisodeRecord, EvalError, EvalOptions, RunOverrides, RunnerCommand, Shard, Suite, merge,
+    read_results, run_eval,
 };
 
 /// Reads `# metrics: success ne steps stopped` from the scenario and writes metrics.json.
@@ -26,7 +27,10 @@ mv "$out/metrics.tmp" "$out/metrics.json"
 "#;
 
 fn runner() -> RunnerCommand {
-    RunnerCommand { program: "/bin/sh".into(), args: vec!["-c".into(), RUNNER.into(), "runner".into()] }
+    RunnerCommand {
+        program: "/bin/sh".into(),
+        args: vec!["-c".into(), RUNNER.into(), "runner".into()],
+    }
 }
 
 fn tempdir(tag: &str) -> PathBuf {
@@ -41,7 +45,11 @@ fn suite(dir: &Path, n: usize) -> PathBuf {
     let s = dir.join("suite");
     std::fs::create_dir_all(&s).unwrap();
     for i in 0..n {
-        let (success, stopped) = if i % 2 == 0 { ("true", "true") } else { ("false", "false") };
+        let (success, stopped) = if i % 2 == 0 {
+            ("true", "true")
+        } else {
+            ("false", "false")
+        };
         let text = format!(
             "# metrics: {success} {ne} {steps} {stopped}\nname: ep-{i:02}\nworld: {{rooms: [{{name: a, type: hallway, min: [0, 0], max: [3, 3]}}]}}\nagent: {{start: {{at: [1, 1], yaw: 0}}}}\ntask: {{kind: objectnav, target: chair}}\n",
             ne = 0.5 + i as f64,
@@ -76,7 +84,11 @@ fn jobs_run_every_episode_once_with_atomic_folders() {
     let outcome = run_eval(&options(&s, &tmp.join("out"), 3)).unwrap();
     assert_eq!(outcome.records.len(), 6);
     assert_eq!(outcome.ran, 6);
-    let ids: Vec<&str> = outcome.records.iter().map(|r| r.episode_id.as_str()).collect();
+    let ids: Vec<&str> = outcome
+        .records
+        .iter()
+        .map(|r| r.episode_id.as_str())
+        .collect();
     assert_eq!(ids, ["ep-00", "ep-01", "ep-02", "ep-03", "ep-04", "ep-05"]);
     assert_eq!(read_results(&tmp.join("out")).unwrap().len(), 6);
     let lines = std::fs::read_to_string(tmp.join("out/results.jsonl")).unwrap();
@@ -95,7 +107,10 @@ fn jobs_run_every_episode_once_with_atomic_folders() {
         assert!(tmp.join("out").join(f).is_file(), "{f}");
     }
     // A second eval into the same folder without --resume is refused.
-    assert!(matches!(run_eval(&options(&s, &tmp.join("out"), 1)), Err(EvalError::Invalid(_))));
+    assert!(matches!(
+        run_eval(&options(&s, &tmp.join("out"), 1)),
+        Err(EvalError::Invalid(_))
+    ));
 }
 
 #[test]
@@ -143,7 +158,11 @@ fn merge_refuses_conflicting_duplicates() {
     run_eval(&options(&s, &tmp.join("a"), 1)).unwrap();
     // Same episode ids, different outcome for ep-01.
     let text = std::fs::read_to_string(s.join("ep-01.yaml")).unwrap();
-    std::fs::write(s.join("ep-01.yaml"), text.replace("# metrics: false", "# metrics: true")).unwrap();
+    std::fs::write(
+        s.join("ep-01.yaml"),
+        text.replace("# metrics: false", "# metrics: true"),
+    )
+    .unwrap();
     run_eval(&options(&s, &tmp.join("b"), 1)).unwrap();
     let err = merge(&[tmp.join("a"), tmp.join("b")], &tmp.join("m")).unwrap_err();
     match err {
@@ -159,14 +178,21 @@ fn a_runner_that_cannot_run_is_an_error_episode() {
     let mut o = options(&s, &tmp.join("out"), 2);
     o.runner = RunnerCommand {
         program: "/bin/sh".into(),
-        args: vec!["-c".into(), "echo 'Python not found: libpython3.11' >&2; exit 3".into(), "runner".into()],
+        args: vec![
+            "-c".into(),
+            "echo 'Python not found: libpython3.11' >&2; exit 3".into(),
+            "runner".into(),
+        ],
     };
     let outcome = run_eval(&o).unwrap();
     assert_eq!(outcome.records.len(), 2);
     for r in &outcome.records {
         assert_eq!(r.failure_category, "error");
         let e = r.error.as_deref().unwrap_or_default();
-        assert!(e.contains("exit status 3") && e.contains("Python not found"), "{e}");
+        assert!(
+            e.contains("exit status 3") && e.contains("Python not found"),
+            "{e}"
+        );
     }
     assert_eq!(outcome.summary.failures.get("error"), Some(&2));
     // Errors are retried on resume; a fixed runner then succeeds.
@@ -174,7 +200,12 @@ fn a_runner_that_cannot_run_is_an_error_episode() {
     fixed.resume = true;
     let outcome = run_eval(&fixed).unwrap();
     assert_eq!(outcome.ran, 2);
-    assert!(outcome.records.iter().all(|r| r.failure_category != "error"));
+    assert!(
+        outcome
+            .records
+            .iter()
+            .all(|r| r.failure_category != "error")
+    );
 }
 
 #[test]
@@ -182,7 +213,10 @@ fn a_missing_runner_program_is_reported() {
     let tmp = tempdir("spawn");
     let s = suite(&tmp, 1);
     let mut o = options(&s, &tmp.join("out"), 1);
-    o.runner = RunnerCommand { program: tmp.join("no-such-runner"), args: vec![] };
+    o.runner = RunnerCommand {
+        program: tmp.join("no-such-runner"),
+        args: vec![],
+    };
     assert!(matches!(run_eval(&o), Err(EvalError::Spawn { .. })));
 }
 
@@ -199,7 +233,11 @@ fn child_eval_process() {
 
 fn finished(out: &Path) -> usize {
     std::fs::read_dir(out.join("episodes"))
-        .map(|d| d.filter_map(|e| e.ok()).filter(|e| !e.file_name().to_string_lossy().starts_with('.')).count())
+        .map(|d| {
+            d.filter_map(|e| e.ok())
+                .filter(|e| !e.file_name().to_string_lossy().starts_with('.'))
+                .count()
+        })
         .unwrap_or(0)
 }
 
@@ -211,16 +249,30 @@ fn kill_midway_then_resume_gives_every_episode_once_with_the_same_result() {
 
     let out = tmp.join("killed");
     let mut child = Command::new(std::env::current_exe().unwrap())
-        .args(["--exact", "child_eval_process", "--ignored", "--nocapture", "--test-threads", "1"])
+        .args([
+            "--exact",
+            "child_eval_process",
+            "--ignored",
+            "--nocapture",
+            "--test-threads",
+            "1",
+        ])
         .env("EVAL_CHILD_SUITE", &s)
         .env("EVAL_CHILD_OUT", &out)
         .env("EVAL_TEST_DELAY", "0.4")
+        .stdout(std::process::Stdio::null())
         .spawn()
         .unwrap();
     let t0 = Instant::now();
     while finished(&out) < 2 {
-        assert!(t0.elapsed() < Duration::from_secs(60), "child eval made no progress");
-        assert!(child.try_wait().unwrap().is_none(), "child eval ended before it was killed");
+        assert!(
+            t0.elapsed() < Duration::from_secs(60),
+            "child eval made no progress"
+        );
+        assert!(
+            child.try_wait().unwrap().is_none(),
+            "child eval ended before it was killed"
+        );
         std::thread::sleep(Duration::from_millis(20));
     }
     child.kill().unwrap();
@@ -231,12 +283,20 @@ fn kill_midway_then_resume_gives_every_episode_once_with_the_same_result() {
     let mut o = options(&s, &out, 2);
     o.resume = true;
     let resumed = run_eval(&o).unwrap();
-    assert_eq!(resumed.skipped, done_at_kill, "finished episodes must not be redone");
+    assert_eq!(
+        resumed.skipped, done_at_kill,
+        "finished episodes must not be redone"
+    );
     assert_eq!(resumed.records.len(), 8);
     let lines = std::fs::read_to_string(out.join("results.jsonl")).unwrap();
     let mut ids: Vec<String> = lines
         .lines()
-        .map(|l| serde_json::from_str::<serde_json::Value>(l).unwrap()["episode_id"].as_str().unwrap().to_string())
+        .map(|l| {
+            serde_json::from_str::<serde_json::Value>(l).unwrap()["episode_id"]
+                .as_str()
+                .unwrap()
+                .to_string()
+        })
         .collect();
     assert_eq!(ids.len(), 8);
     ids.dedup();

@@ -9,7 +9,8 @@ use anyhow::{Context, Result};
 use clap::Args;
 
 use crate::eval::{
-    EvalOptions, RunOverrides, RunnerCommand, Shard, generate, merge, rescore, run_ablation, run_eval,
+    EvalOptions, RunOverrides, RunnerCommand, Shard, generate, merge, rescore, run_ablation,
+    run_eval,
 };
 
 #[derive(Debug, Args)]
@@ -105,13 +106,22 @@ pub fn run_generate(a: &GenerateArgs) -> Result<()> {
 }
 
 fn default_out(suite: &std::path::Path, shard: Option<Shard>) -> PathBuf {
-    let stem = suite.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "suite".into());
+    let stem = suite
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "suite".into());
     let stem = if stem == "suite" {
-        suite.parent().and_then(|p| p.file_name()).map(|s| s.to_string_lossy().into_owned()).unwrap_or(stem)
+        suite
+            .parent()
+            .and_then(|p| p.file_name())
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or(stem)
     } else {
         stem
     };
-    let shard = shard.map(|s| format!("-shard{}of{}", s.index, s.count)).unwrap_or_default();
+    let shard = shard
+        .map(|s| format!("-shard{}of{}", s.index, s.count))
+        .unwrap_or_default();
     PathBuf::from("runs").join(format!("eval-{stem}{shard}"))
 }
 
@@ -119,7 +129,10 @@ pub fn run_eval_cmd(a: &EvalArgs) -> Result<()> {
     let shard = a.shard.as_deref().map(Shard::parse).transpose()?;
     let opts = EvalOptions {
         suite: a.suite.clone(),
-        out: a.out.clone().unwrap_or_else(|| default_out(&a.suite, shard)),
+        out: a
+            .out
+            .clone()
+            .unwrap_or_else(|| default_out(&a.suite, shard)),
         jobs: a.jobs,
         shard,
         resume: a.resume,
@@ -137,11 +150,15 @@ pub fn run_eval_cmd(a: &EvalArgs) -> Result<()> {
     if a.ablate {
         let outcome = run_ablation(&opts)?;
         println!("{}", outcome.table_md);
-        println!("ablation written to {}", outcome.out.join("ablation.md").display());
+        println!(
+            "ablation written to {}",
+            outcome.out.join("ablation.md").display()
+        );
         return Ok(());
     }
     let outcome = run_eval(&opts)?;
-    let table = std::fs::read_to_string(outcome.out.join("table.md")).context("reading table.md")?;
+    let table =
+        std::fs::read_to_string(outcome.out.join("table.md")).context("reading table.md")?;
     println!("{table}");
     println!(
         "{} episodes ({} run now, {} already done); harness share of wall time {}; results in {}",
@@ -155,12 +172,17 @@ pub fn run_eval_cmd(a: &EvalArgs) -> Result<()> {
 }
 
 fn fmt_pct(v: f64) -> String {
-    if v.is_finite() { format!("{v:.2}%") } else { "n/a".into() }
+    if v.is_finite() {
+        format!("{v:.2}%")
+    } else {
+        "n/a".into()
+    }
 }
 
 pub fn run_merge(a: &MergeArgs) -> Result<()> {
     let outcome = merge(&a.inputs, &a.out)?;
-    let table = std::fs::read_to_string(outcome.out.join("table.md")).context("reading table.md")?;
+    let table =
+        std::fs::read_to_string(outcome.out.join("table.md")).context("reading table.md")?;
     println!("{table}");
     println!(
         "merged {} episodes ({} duplicates with identical results) into {}",

@@ -16,10 +16,22 @@ pub enum Place {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Body {
     /// Box: extent along the wall, extent away from it, height (metres).
-    Box { along: f64, depth: f64, height: f64 },
-    Cylinder { radius: f64, height: f64 },
+    Box {
+        along: f64,
+        depth: f64,
+        height: f64,
+    },
+    Cylinder {
+        radius: f64,
+        height: f64,
+    },
     /// pybullet_data URDF with its footprint at scale 1 (along x, along y).
-    Mesh { path: &'static str, scale: f64, sx: f64, sy: f64 },
+    Mesh {
+        path: &'static str,
+        scale: f64,
+        sx: f64,
+        sy: f64,
+    },
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -32,19 +44,55 @@ pub struct Item {
     pub p: f64,
 }
 
-const fn bx(category: &'static str, along: f64, depth: f64, height: f64, place: Place, color: [f64; 3], p: f64) -> Item {
-    Item { category, body: Body::Box { along, depth, height }, place, color, p }
+const fn bx(
+    category: &'static str,
+    along: f64,
+    depth: f64,
+    height: f64,
+    place: Place,
+    color: [f64; 3],
+    p: f64,
+) -> Item {
+    Item {
+        category,
+        body: Body::Box {
+            along,
+            depth,
+            height,
+        },
+        place,
+        color,
+        p,
+    }
 }
 
-const fn cyl(category: &'static str, radius: f64, height: f64, place: Place, color: [f64; 3], p: f64) -> Item {
-    Item { category, body: Body::Cylinder { radius, height }, place, color, p }
+const fn cyl(
+    category: &'static str,
+    radius: f64,
+    height: f64,
+    place: Place,
+    color: [f64; 3],
+    p: f64,
+) -> Item {
+    Item {
+        category,
+        body: Body::Cylinder { radius, height },
+        place,
+        color,
+        p,
+    }
 }
 
 // pybullet_data's table.urdf top is 1.5 x 1.0 m at 0.6 m height.
 const fn table(scale: f64, p: f64) -> Item {
     Item {
         category: "table",
-        body: Body::Mesh { path: "table/table.urdf", scale, sx: 1.5, sy: 1.0 },
+        body: Body::Mesh {
+            path: "table/table.urdf",
+            scale,
+            sx: 1.5,
+            sy: 1.0,
+        },
         place: Place::Free,
         color: [0.55, 0.38, 0.22],
         p,
@@ -59,7 +107,15 @@ const DARK: [f64; 3] = [0.08, 0.08, 0.1];
 pub const LIVING_ROOM: &[Item] = &[
     bx("sofa", 2.0, 0.9, 0.85, Place::Wall, [0.35, 0.4, 0.55], 1.0),
     bx("tv", 1.2, 0.3, 1.05, Place::Wall, DARK, 0.9),
-    bx("armchair", 0.85, 0.85, 0.95, Place::Free, [0.6, 0.25, 0.2], 0.8),
+    bx(
+        "armchair",
+        0.85,
+        0.85,
+        0.95,
+        Place::Free,
+        [0.6, 0.25, 0.2],
+        0.8,
+    ),
     table(0.6, 0.6),
     cyl("plant", 0.2, 0.9, Place::Corner, GREEN, 0.8),
     cyl("lamp", 0.15, 1.6, Place::Corner, [0.9, 0.85, 0.6], 0.5),
@@ -67,7 +123,15 @@ pub const LIVING_ROOM: &[Item] = &[
 ];
 
 pub const KITCHEN: &[Item] = &[
-    bx("counter", 2.0, 0.6, 0.9, Place::Wall, [0.75, 0.72, 0.68], 1.0),
+    bx(
+        "counter",
+        2.0,
+        0.6,
+        0.9,
+        Place::Wall,
+        [0.75, 0.72, 0.68],
+        1.0,
+    ),
     bx("refrigerator", 0.75, 0.7, 1.8, Place::Wall, WHITE, 1.0),
     bx("sink", 0.6, 0.5, 0.9, Place::Wall, [0.8, 0.82, 0.85], 0.7),
     table(0.8, 0.8),
@@ -80,7 +144,15 @@ pub const KITCHEN: &[Item] = &[
 pub const BEDROOM: &[Item] = &[
     bx("bed", 1.4, 2.0, 0.55, Place::Wall, [0.75, 0.7, 0.85], 1.0),
     bx("cabinet", 1.2, 0.6, 2.0, Place::Wall, WOOD, 0.9),
-    bx("mirror", 0.6, 0.06, 1.6, Place::Wall, [0.75, 0.85, 0.9], 0.4),
+    bx(
+        "mirror",
+        0.6,
+        0.06,
+        1.6,
+        Place::Wall,
+        [0.75, 0.85, 0.9],
+        0.4,
+    ),
     cyl("lamp", 0.14, 1.4, Place::Corner, [0.95, 0.9, 0.7], 0.6),
     bx("chair", 0.45, 0.45, 0.9, Place::Free, [0.3, 0.5, 0.6], 0.4),
     cyl("plant", 0.2, 0.9, Place::Corner, GREEN, 0.4),
@@ -90,8 +162,24 @@ pub const BEDROOM: &[Item] = &[
 pub const BATHROOM: &[Item] = &[
     bx("toilet", 0.4, 0.65, 0.75, Place::Wall, WHITE, 1.0),
     bx("sink", 0.6, 0.45, 0.85, Place::Wall, [0.85, 0.88, 0.9], 1.0),
-    bx("bathtub", 1.7, 0.75, 0.55, Place::Wall, [0.95, 0.95, 0.97], 0.6),
-    bx("mirror", 0.6, 0.06, 1.6, Place::Wall, [0.75, 0.85, 0.9], 0.3),
+    bx(
+        "bathtub",
+        1.7,
+        0.75,
+        0.55,
+        Place::Wall,
+        [0.95, 0.95, 0.97],
+        0.6,
+    ),
+    bx(
+        "mirror",
+        0.6,
+        0.06,
+        1.6,
+        Place::Wall,
+        [0.75, 0.85, 0.9],
+        0.3,
+    ),
     cyl("plant", 0.15, 0.6, Place::Corner, GREEN, 0.3),
 ];
 
@@ -102,7 +190,15 @@ pub const OFFICE: &[Item] = &[
     bx("cabinet", 0.8, 0.5, 1.2, Place::Wall, [0.5, 0.5, 0.55], 0.5),
     cyl("plant", 0.2, 0.9, Place::Corner, GREEN, 0.6),
     cyl("lamp", 0.15, 1.6, Place::Corner, [0.9, 0.85, 0.6], 0.5),
-    bx("armchair", 0.85, 0.85, 0.95, Place::Free, [0.4, 0.45, 0.3], 0.3),
+    bx(
+        "armchair",
+        0.85,
+        0.85,
+        0.95,
+        Place::Free,
+        [0.4, 0.45, 0.3],
+        0.3,
+    ),
 ];
 
 pub const HALLWAY: &[Item] = &[
@@ -187,6 +283,8 @@ pub fn colour_word(rgb: [f64; 3]) -> &'static str {
         ("white", [0.92, 0.92, 0.9]),
         ("black", [0.1, 0.1, 0.1]),
         ("grey", [0.5, 0.5, 0.5]),
+        ("light grey", [0.78, 0.78, 0.8]),
+        ("beige", [0.76, 0.7, 0.6]),
         ("brown", [0.55, 0.35, 0.18]),
         ("green", [0.15, 0.55, 0.2]),
         ("blue", [0.3, 0.4, 0.65]),
@@ -210,11 +308,20 @@ mod tests {
     fn every_objectnav_category_is_furnished_somewhere() {
         let all: Vec<&[Item]> = vec![LIVING_ROOM, KITCHEN, BEDROOM, BATHROOM, OFFICE, HALLWAY];
         for cat in OBJECTNAV_CATEGORIES {
-            assert!(all.iter().any(|items| items.iter().any(|i| i.category == *cat)), "{cat}");
+            assert!(
+                all.iter()
+                    .any(|items| items.iter().any(|i| i.category == *cat)),
+                "{cat}"
+            );
         }
         for (_, canon) in OPEN_VOCABULARY {
-            assert!(all.iter().any(|items| items.iter().any(|i| i.category == *canon)), "{canon}");
+            assert!(
+                all.iter()
+                    .any(|items| items.iter().any(|i| i.category == *canon)),
+                "{canon}"
+            );
         }
         assert_eq!(colour_word([0.1, 0.6, 0.2]), "green");
+        assert_eq!(colour_word([0.75, 0.72, 0.68]), "beige");
     }
 }

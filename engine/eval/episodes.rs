@@ -33,6 +33,16 @@ pub struct Episode {
     pub description: String,
 }
 
+/// An instruction route: the landmark it ends at, the standing cell next to it, the start,
+/// the dense shortest path and its geodesic length.
+struct Route {
+    goal_obj: usize,
+    goal_cell: usize,
+    start: [f64; 2],
+    dense: Vec<[f64; 2]>,
+    geodesic_m: f64,
+}
+
 pub struct EpisodeContext<'a> {
     pub house: &'a House,
     pub grid: &'a NavGrid,
@@ -55,14 +65,27 @@ impl EpisodeContext<'_> {
 
     /// A start far from the goal field: among reachable cells outside `avoid_room`, pick one
     /// at least `min_geodesic_m` away, else among the farthest fifth.
-    fn pick_start(&self, rng: &mut SplitMix64, field: &[f64], avoid_room: &[usize]) -> Option<(usize, f64)> {
+    fn pick_start(
+        &self,
+        rng: &mut SplitMix64,
+        field: &[f64],
+        avoid_room: &[usize],
+    ) -> Option<(usize, f64)> {
         let reach: Vec<(usize, f64)> = self
             .free_cells()
             .filter(|&i| field[i].is_finite())
-            .filter(|&i| self.house.room_at(self.grid.centre_of(i)).is_some_and(|r| !avoid_room.contains(&r)))
+            .filter(|&i| {
+                self.house
+                    .room_at(self.grid.centre_of(i))
+                    .is_some_and(|r| !avoid_room.contains(&r))
+            })
             .map(|i| (i, field[i]))
             .collect();
-        let far: Vec<(usize, f64)> = reach.iter().copied().filter(|&(_, d)| d >= self.min_geodesic_m).collect();
+        let far: Vec<(usize, f64)> = reach
+            .iter()
+            .copied()
+            .filter(|&(_, d)| d >= self.min_geodesic_m)
+            .collect();
         if let Some(&pick) = rng.pick(&far) {
             return Some(pick);
         }
@@ -89,21 +112,48 @@ impl EpisodeContext<'_> {
     /// ObjectNav to every instance of `canon`: success region = free cells within the
     /// success distance of an instance's centre (shrunk 10% so the start-goal length is an
     /// honest upper bound of what a successful agent walks).
-    fn objectnav(&self, rng: &mut SplitMix64, family: &'static str, name: &str, canon: &str) -> Option<Episode> {
+    fn objectnav(
+        &self,
+        rng: &mut SplitMix64,
+        family: &'static str,
+        name: &str,
+        canon: &str,
+    ) -> Option<Episode> {
         let reach = self.objectnav_success_m * 0.9;
-        let goals: Vec<[f64; 2]> =
-            self.house.objects.iter().filter(|o| o.category == canon).map(|o| o.at).collect();
-        let sources: Vec<usize> =
-            self.free_cells().filter(|&i| goals.iter().any(|g| dist(self.grid.centre_of(i), *g) <= reach)).collect();
+        let goals: Vec<[f64; 2]> = self
+            .house
+            .objects
+            .iter()
+            .filter(|o| o.category == canon)
+            .map(|o| o.at)
+            .collect();
+        let sources: Vec<usize> = self
+            .free_cells()
+            .filter(|&i| {
+                goals
+                    .iter()
+                    .any(|g| dist(self.grid.centre_of(i), *g) <= reach)
+            })
+            .collect();
         if sources.is_empty() {
             return None;
         }
         let field = self.grid.distance_field(&sources);
-        let goal_rooms: Vec<usize> = goals.iter().filter_map(|g| self.house.room_at(*g)).collect();
+        let goal_rooms: Vec<usize> = goals
+            .iter()
+            .filter_map(|g| self.house.room_at(*g))
+            .collect();
         let (start, geodesic_m) = self.pick_start(rng, &field, &goal_rooms)?;
         let lookalikes_present = self.lookalikes_of(canon);
-        let aliases = if name == canon { Vec::new() } else { vec![canon.to_string()] };
-        let start_room = self.house.room_at(self.grid.centre_of(start)).map(|r| self.house.rooms[r].name.clone());
+        let aliases = if name == canon {
+            Vec::new()
+        } else {
+            vec![canon.to_string()]
+        };
+        let start_room = self
+            .house
+            .room_at(self.grid.centre_of(start))
+            .map(|r| self.house.rooms[r].name.clone());
         let description = format!(
             "Find the {name} ({n} instance{s} of '{canon}'); start in the {room}, geodesic {geodesic_m:.2} m{look}.",
             n = goals.len(),
@@ -139,7 +189,9 @@ impl EpisodeContext<'_> {
             .filter(|c| self.house.objects.iter().any(|o| o.category == *c))
             .collect();
         rng.shuffle(&mut present);
-        present.iter().find_map(|c| self.objectnav(rng, FAMILY_OBJECTNAV, c, c))
+        present
+            .iter()
+            .find_map(|c| self.objectnav(rng, FAMILY_OBJECTNAV, c, c))
     }
 
     pub fn objectnav_open_vocabulary(&self, rng: &mut SplitMix64) -> Option<Episode> {
@@ -149,7 +201,9 @@ impl EpisodeContext<'_> {
             .filter(|(_, canon)| self.house.objects.iter().any(|o| o.category == *canon))
             .collect();
         rng.shuffle(&mut names);
-        names.iter().find_map(|(name, canon)| self.objectnav(rng, FAMILY_OVON, name, canon))
+        names
+            .iter()
+            .find_map(|(name, canon)| self.objectnav(rng, FAMILY_OVON, name, canon))
     }
 
     /// Shortest route from `from` to `to` as simplified waypoints.
@@ -196,7 +250,12 @@ impl EpisodeContext<'_> {
     }
 
     /// A landmark near the path inside `room` (not `except`), and whether it is on the left.
-    fn passing_landmark(&self, room: usize, dense: &[[f64; 2]], except: usize) -> Option<(usize, bool)> {
+    fn passing_landmark(
+        &self,
+        room: usize,
+        dense: &[[f64; 2]],
+        except: usize,
+    ) -> Option<(usize, bool)> {
         let mut best: Option<(f64, usize, bool)> = None;
         for (idx, o) in self.house.objects.iter().enumerate() {
             if o.room != room || idx == except {
@@ -217,7 +276,9 @@ impl EpisodeContext<'_> {
     fn turn_word(before: [f64; 2], at: [f64; 2], after: [f64; 2]) -> &'static str {
         let d1 = [at[0] - before[0], at[1] - before[1]];
         let d2 = [after[0] - at[0], after[1] - at[1]];
-        let ang = (d1[0] * d2[1] - d1[1] * d2[0]).atan2(d1[0] * d2[0] + d1[1] * d2[1]).to_degrees();
+        let ang = (d1[0] * d2[1] - d1[1] * d2[0])
+            .atan2(d1[0] * d2[0] + d1[1] * d2[1])
+            .to_degrees();
         if ang > 35.0 {
             "turn left"
         } else if ang < -35.0 {
@@ -264,7 +325,9 @@ impl EpisodeContext<'_> {
                     self.phrase(o),
                     if left { "left" } else { "right" }
                 ),
-                (Some((o, _)), false) => format!("{turn} into the {name}, walking past {}", self.phrase(o)),
+                (Some((o, _)), false) => {
+                    format!("{turn} into the {name}, walking past {}", self.phrase(o))
+                }
                 (None, true) => format!("go through the doorway into the {name} and {turn}"),
                 (None, false) => format!("{turn} into the {name}"),
             };
@@ -275,12 +338,21 @@ impl EpisodeContext<'_> {
 
     /// R2R-like: one route to a landmark in another room.
     pub fn r2r(&self, rng: &mut SplitMix64) -> Option<Episode> {
-        let (goal_obj, goal_cell, start, dense, geodesic_m) = self.instruction_route(rng, 1)?;
+        let Route {
+            goal_obj,
+            goal_cell,
+            start,
+            dense,
+            geodesic_m,
+        } = self.instruction_route(rng, 1)?;
         let start_room = self.house.room_at(start)?;
         let yaw = Self::yaw(rng);
         let first = Self::initial_turn(yaw, start, dense[1.min(dense.len() - 1)]);
         let exit_pass = self.passing_landmark(start_room, &dense, goal_obj);
-        let mut text = format!("{first}walk out of the {}", self.house.rooms[start_room].words());
+        let mut text = format!(
+            "{first}walk out of the {}",
+            self.house.rooms[start_room].words()
+        );
         if let Some((o, _)) = exit_pass {
             text.push_str(&format!(" past {}", self.phrase(o)));
         }
@@ -297,7 +369,13 @@ impl EpisodeContext<'_> {
     /// RxR-like: longer, multi-segment (first visit a landmark in the start room, then cross
     /// as many rooms as the house allows), with more detail per segment.
     pub fn rxr(&self, rng: &mut SplitMix64) -> Option<Episode> {
-        let (goal_obj, goal_cell, start, direct, geodesic_m) = self.instruction_route(rng, 2)?;
+        let Route {
+            goal_obj,
+            goal_cell,
+            start,
+            dense: direct,
+            geodesic_m,
+        } = self.instruction_route(rng, 2)?;
         let start_room = self.house.room_at(start)?;
         // A via landmark in the start room makes the route two explicit segments.
         let via = self
@@ -312,7 +390,11 @@ impl EpisodeContext<'_> {
         let room_words = self.house.rooms[start_room].words();
         let mut sentences = vec![format!(
             "You are starting in the {room_words}{}.",
-            if self.house.rooms[start_room].room_type == "hallway" { " of the house" } else { "" }
+            if self.house.rooms[start_room].room_type == "hallway" {
+                " of the house"
+            } else {
+                ""
+            }
         )];
         let mut dense = direct.clone();
         if let Some(&v) = rng.pick(&via)
@@ -327,12 +409,16 @@ impl EpisodeContext<'_> {
                 "{first}walk over to {} and stand next to it for a moment.",
                 self.phrase(v)
             )));
-            sentences.push("From there, head towards the doorway that leads out of this room.".to_string());
+            sentences.push(
+                "From there, head towards the doorway that leads out of this room.".to_string(),
+            );
             dense = leg1;
             dense.extend_from_slice(&leg2[1..]);
         } else {
             let first = Self::initial_turn(yaw, start, direct[1.min(direct.len() - 1)]);
-            sentences.push(capitalise(&format!("{first}head for the doorway that leads out of the {room_words}.")));
+            sentences.push(capitalise(&format!(
+                "{first}head for the doorway that leads out of the {room_words}."
+            )));
         }
         for s in self.describe_route(&dense, goal_obj, true) {
             sentences.push(format!("{}.", capitalise(&s)));
@@ -346,33 +432,49 @@ impl EpisodeContext<'_> {
         self.instruction_episode(FAMILY_RXR, text, goal_cell, start, yaw, dense, geodesic_m)
     }
 
-    /// Goal landmark, goal cell, start point, dense shortest path and its length. Prefers goal
-    /// rooms at least `min_doors` door hops from the start room.
-    fn instruction_route(&self, rng: &mut SplitMix64, min_doors: usize) -> Option<(usize, usize, [f64; 2], Vec<[f64; 2]>, f64)> {
+    /// A route to a landmark in another room. Prefers goal rooms at least `min_doors` door
+    /// hops from the start room, then longer routes.
+    fn instruction_route(&self, rng: &mut SplitMix64, min_doors: usize) -> Option<Route> {
         let mut landmarks: Vec<usize> = (0..self.house.objects.len()).collect();
         rng.shuffle(&mut landmarks);
-        let mut best: Option<(usize, usize, [f64; 2], Vec<[f64; 2]>, f64, usize)> = None;
+        let mut best: Option<(Route, usize)> = None;
         for &obj in landmarks.iter().take(8) {
-            let Some(goal_cell) = self.stand_next_to(obj) else { continue };
+            let Some(goal_cell) = self.stand_next_to(obj) else {
+                continue;
+            };
             let field = self.grid.distance_field(&[goal_cell]);
             let goal_room = self.house.objects[obj].room;
-            let Some((start_cell, geo)) = self.pick_start(rng, &field, &[goal_room]) else { continue };
+            let Some((start_cell, geo)) = self.pick_start(rng, &field, &[goal_room]) else {
+                continue;
+            };
             let start = snap5(self.grid.centre_of(start_cell));
-            let Some(route) = self.route(start, goal_cell) else { continue };
+            let Some(route) = self.route(start, goal_cell) else {
+                continue;
+            };
             let dense = densify(&route, 0.75);
             let hops = self.room_sequence(&dense).len().saturating_sub(1);
-            let better = best.as_ref().is_none_or(|b| hops.min(min_doors) > b.5.min(min_doors) || (hops.min(min_doors) == b.5.min(min_doors) && geo > b.4));
+            let better = best.as_ref().is_none_or(|(b, b_hops)| {
+                hops.min(min_doors) > (*b_hops).min(min_doors)
+                    || (hops.min(min_doors) == (*b_hops).min(min_doors) && geo > b.geodesic_m)
+            });
             if better {
-                best = Some((obj, goal_cell, start, dense, geo, hops));
+                let route = Route {
+                    goal_obj: obj,
+                    goal_cell,
+                    start,
+                    dense,
+                    geodesic_m: geo,
+                };
+                best = Some((route, hops));
             }
             if hops >= min_doors && geo >= self.min_geodesic_m {
                 break;
             }
         }
-        let (obj, cell, start, dense, geo, _) = best?;
+        let (mut route, _) = best?;
         // The any-angle length of the simplified path is the better geodesic estimate.
-        let geo = polyline_length(&dense).min(geo);
-        Some((obj, cell, start, dense, geo))
+        route.geodesic_m = polyline_length(&route.dense).min(route.geodesic_m);
+        Some(route)
     }
 
     #[allow(clippy::too_many_arguments)]

@@ -59,7 +59,11 @@ struct SuiteFileOut<'a> {
 }
 
 fn family_prefix(family: &str) -> &str {
-    if family == "objectnav" { "objnav" } else { family }
+    if family == "objectnav" {
+        "objnav"
+    } else {
+        family
+    }
 }
 
 fn episode_id(seed: u64, house: usize, ep: &Episode) -> String {
@@ -71,12 +75,27 @@ fn episode_id(seed: u64, house: usize, ep: &Episode) -> String {
     }
 }
 
-fn scenario(id: &str, house_idx: usize, house: &House, ep: &Episode, max_steps: u32) -> GenScenario {
+fn scenario(
+    id: &str,
+    house_idx: usize,
+    house: &House,
+    ep: &Episode,
+    max_steps: u32,
+) -> GenScenario {
     GenScenario {
         name: id.to_string(),
-        description: format!("Generated house {house_idx} ({} rooms). {}", house.rooms.len(), ep.description),
+        description: format!(
+            "Generated house {house_idx} ({} rooms). {}",
+            house.rooms.len(),
+            ep.description
+        ),
         world: house.to_world(),
-        agent: GenAgent { start: GenStart { at: ep.start.map(r2), yaw: ep.start_yaw_deg } },
+        agent: GenAgent {
+            start: GenStart {
+                at: ep.start.map(r2),
+                yaw: ep.start_yaw_deg,
+            },
+        },
         task: GenTask {
             kind: ep.kind.to_string(),
             target: ep.target.clone(),
@@ -99,7 +118,9 @@ fn write_atomic(path: &Path, text: &str) -> Result<()> {
 /// R2R-like, RxR-like) into `out`.
 pub fn generate(seed: u64, houses: usize, out: &Path) -> Result<GenerateReport> {
     if houses == 0 {
-        return Err(EvalError::Invalid("generate: --houses must be at least 1".into()));
+        return Err(EvalError::Invalid(
+            "generate: --houses must be at least 1".into(),
+        ));
     }
     let config = HarnessConfig::default();
     let clearance = config.sim.agent_radius_m + CLEARANCE_MARGIN_M;
@@ -110,8 +131,11 @@ pub fn generate(seed: u64, houses: usize, out: &Path) -> Result<GenerateReport> 
     let mut episodes = Vec::new();
     for h in 0..houses {
         let mut rng = SplitMix64::fork(seed, h as u64);
-        let house = generate_house(&mut rng, clearance)
-            .ok_or_else(|| EvalError::Generate(format!("seed {seed} house {h}: no connected layout in 50 tries")))?;
+        let house = generate_house(&mut rng, clearance).ok_or_else(|| {
+            EvalError::Generate(format!(
+                "seed {seed} house {h}: no connected layout in 50 tries"
+            ))
+        })?;
         debug_assert!(all_rooms_connected(&house, clearance, cell_m));
         let grid = NavGrid::build(&house.floor_plan(), clearance, cell_m);
         let ctx = EpisodeContext {
@@ -130,7 +154,10 @@ pub fn generate(seed: u64, houses: usize, out: &Path) -> Result<GenerateReport> 
             let id = episode_id(seed, h, &ep);
             let file = format!("{id}.yaml");
             let doc = scenario(&id, h, &house, &ep, max_steps);
-            let text = serde_yaml::to_string(&doc).map_err(|source| EvalError::Yaml { path: out.join(&file), source })?;
+            let text = serde_yaml::to_string(&doc).map_err(|source| EvalError::Yaml {
+                path: out.join(&file),
+                source,
+            })?;
             write_atomic(&out.join(&file), &text)?;
             episodes.push(GeneratedEpisode {
                 id,
@@ -143,8 +170,23 @@ pub fn generate(seed: u64, houses: usize, out: &Path) -> Result<GenerateReport> 
         }
     }
     let suite_file = out.join(SUITE_FILE);
-    let suite = SuiteFileOut { name: format!("gen-s{seed}"), generator: "harnessvln-generate-1", seed, houses, episodes: &episodes };
-    let text = serde_yaml::to_string(&suite).map_err(|source| EvalError::Yaml { path: suite_file.clone(), source })?;
+    let suite = SuiteFileOut {
+        name: format!("gen-s{seed}"),
+        generator: "harnessvln-generate-1",
+        seed,
+        houses,
+        episodes: &episodes,
+    };
+    let text = serde_yaml::to_string(&suite).map_err(|source| EvalError::Yaml {
+        path: suite_file.clone(),
+        source,
+    })?;
     write_atomic(&suite_file, &text)?;
-    Ok(GenerateReport { out_dir: out.to_path_buf(), suite_file, seed, houses, episodes })
+    Ok(GenerateReport {
+        out_dir: out.to_path_buf(),
+        suite_file,
+        seed,
+        houses,
+        episodes,
+    })
 }

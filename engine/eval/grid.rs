@@ -10,8 +10,18 @@ use std::collections::BinaryHeap;
 #[derive(Debug, Clone, PartialEq)]
 pub enum Footprint {
     /// Centre, half extents and yaw (radians).
-    Rect { cx: f64, cy: f64, hx: f64, hy: f64, yaw_rad: f64 },
-    Circle { cx: f64, cy: f64, r: f64 },
+    Rect {
+        cx: f64,
+        cy: f64,
+        hx: f64,
+        hy: f64,
+        yaw_rad: f64,
+    },
+    Circle {
+        cx: f64,
+        cy: f64,
+        r: f64,
+    },
 }
 
 impl Footprint {
@@ -19,7 +29,13 @@ impl Footprint {
     pub fn distance(&self, p: [f64; 2]) -> f64 {
         match *self {
             Footprint::Circle { cx, cy, r } => ((p[0] - cx).hypot(p[1] - cy) - r).max(0.0),
-            Footprint::Rect { cx, cy, hx, hy, yaw_rad } => {
+            Footprint::Rect {
+                cx,
+                cy,
+                hx,
+                hy,
+                yaw_rad,
+            } => {
                 let (s, c) = yaw_rad.sin_cos();
                 let (dx, dy) = (p[0] - cx, p[1] - cy);
                 let lx = c * dx + s * dy;
@@ -72,16 +88,45 @@ impl NavGrid {
     /// `clearance_m` is the agent radius plus a safety margin: a free cell's centre is at least
     /// that far from every wall and object.
     pub fn build(plan: &FloorPlan, clearance_m: f64, cell_m: f64) -> NavGrid {
-        let x0 = plan.rooms.iter().map(|r| r[0]).fold(f64::INFINITY, f64::min) - 0.5;
-        let y0 = plan.rooms.iter().map(|r| r[1]).fold(f64::INFINITY, f64::min) - 0.5;
-        let x1 = plan.rooms.iter().map(|r| r[2]).fold(f64::NEG_INFINITY, f64::max) + 0.5;
-        let y1 = plan.rooms.iter().map(|r| r[3]).fold(f64::NEG_INFINITY, f64::max) + 0.5;
+        let x0 = plan
+            .rooms
+            .iter()
+            .map(|r| r[0])
+            .fold(f64::INFINITY, f64::min)
+            - 0.5;
+        let y0 = plan
+            .rooms
+            .iter()
+            .map(|r| r[1])
+            .fold(f64::INFINITY, f64::min)
+            - 0.5;
+        let x1 = plan
+            .rooms
+            .iter()
+            .map(|r| r[2])
+            .fold(f64::NEG_INFINITY, f64::max)
+            + 0.5;
+        let y1 = plan
+            .rooms
+            .iter()
+            .map(|r| r[3])
+            .fold(f64::NEG_INFINITY, f64::max)
+            + 0.5;
         let (width, height) = if x0.is_finite() && x1 > x0 && y1 > y0 {
-            (((x1 - x0) / cell_m).ceil() as usize, ((y1 - y0) / cell_m).ceil() as usize)
+            (
+                ((x1 - x0) / cell_m).ceil() as usize,
+                ((y1 - y0) / cell_m).ceil() as usize,
+            )
         } else {
             (0, 0)
         };
-        let mut grid = NavGrid { origin: [x0, y0], cell_m, width, height, free: vec![false; width * height] };
+        let mut grid = NavGrid {
+            origin: [x0, y0],
+            cell_m,
+            width,
+            height,
+            free: vec![false; width * height],
+        };
         let t = plan.wall_thickness_m / 2.0 + clearance_m;
         for j in 0..height {
             for i in 0..width {
@@ -90,7 +135,11 @@ impl NavGrid {
                     p[0] >= r[0] + t && p[0] <= r[2] - t && p[1] >= r[1] + t && p[1] <= r[3] - t
                 });
                 let in_door = plan.openings.iter().any(|o| {
-                    let (across, along) = if o.vertical { (p[0], p[1]) } else { (p[1], p[0]) };
+                    let (across, along) = if o.vertical {
+                        (p[0], p[1])
+                    } else {
+                        (p[1], p[0])
+                    };
                     (across - o.constant).abs() <= t + cell_m
                         && along >= o.lo + clearance_m
                         && along <= o.hi - clearance_m
@@ -115,7 +164,10 @@ impl NavGrid {
     }
 
     pub fn centre(&self, i: usize, j: usize) -> [f64; 2] {
-        [self.origin[0] + (i as f64 + 0.5) * self.cell_m, self.origin[1] + (j as f64 + 0.5) * self.cell_m]
+        [
+            self.origin[0] + (i as f64 + 0.5) * self.cell_m,
+            self.origin[1] + (j as f64 + 0.5) * self.cell_m,
+        ]
     }
 
     pub fn centre_of(&self, idx: usize) -> [f64; 2] {
@@ -169,8 +221,16 @@ impl NavGrid {
 
     fn neighbours(&self, idx: usize) -> impl Iterator<Item = (usize, f64)> + '_ {
         let (i, j) = ((idx % self.width) as i64, (idx / self.width) as i64);
-        const STEPS: [(i64, i64, f64); 8] =
-            [(1, 0, 1.0), (-1, 0, 1.0), (0, 1, 1.0), (0, -1, 1.0), (1, 1, SQRT2), (1, -1, SQRT2), (-1, 1, SQRT2), (-1, -1, SQRT2)];
+        const STEPS: [(i64, i64, f64); 8] = [
+            (1, 0, 1.0),
+            (-1, 0, 1.0),
+            (0, 1, 1.0),
+            (0, -1, 1.0),
+            (1, 1, SQRT2),
+            (1, -1, SQRT2),
+            (-1, 1, SQRT2),
+            (-1, -1, SQRT2),
+        ];
         STEPS.iter().filter_map(move |&(di, dj, w)| {
             let (ni, nj) = (i + di, j + dj);
             if ni < 0 || nj < 0 || ni as usize >= self.width || nj as usize >= self.height {
@@ -181,7 +241,8 @@ impl NavGrid {
             let ok = self.free[k]
                 && (di == 0
                     || dj == 0
-                    || (self.free[j as usize * self.width + ni as usize] && self.free[nj as usize * self.width + i as usize]));
+                    || (self.free[j as usize * self.width + ni as usize]
+                        && self.free[nj as usize * self.width + i as usize]));
             ok.then_some((k, w * self.cell_m))
         })
     }
@@ -271,7 +332,10 @@ impl NavGrid {
 }
 
 pub fn polyline_length(points: &[[f64; 2]]) -> f64 {
-    points.windows(2).map(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1])).sum()
+    points
+        .windows(2)
+        .map(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]))
+        .sum()
 }
 
 /// Insert points so no two consecutive waypoints are more than `spacing_m` apart (a dense
@@ -283,7 +347,10 @@ pub fn densify(points: &[[f64; 2]], spacing_m: f64) -> Vec<[f64; 2]> {
         let n = ((len / spacing_m).ceil() as usize).max(1);
         for k in 0..n {
             let t = k as f64 / n as f64;
-            out.push([w[0][0] + t * (w[1][0] - w[0][0]), w[0][1] + t * (w[1][1] - w[0][1])]);
+            out.push([
+                w[0][0] + t * (w[1][0] - w[0][0]),
+                w[0][1] + t * (w[1][1] - w[0][1]),
+            ]);
         }
     }
     if let Some(last) = points.last() {
@@ -299,7 +366,12 @@ mod tests {
     fn two_rooms() -> FloorPlan {
         FloorPlan {
             rooms: vec![[0.0, 0.0, 4.0, 4.0], [4.0, 0.0, 8.0, 4.0]],
-            openings: vec![Opening { vertical: true, constant: 4.0, lo: 0.3, hi: 1.2 }],
+            openings: vec![Opening {
+                vertical: true,
+                constant: 4.0,
+                lo: 0.3,
+                hi: 1.2,
+            }],
             wall_thickness_m: 0.1,
             obstacles: vec![],
         }
@@ -317,10 +389,18 @@ mod tests {
         // Straight line is 4 m; the opening is passable for y in 0.45..1.05 (0.15 m clearance),
         // so the true geodesic is 2 * hypot(2, 3 - 1.05) = 5.59 m.
         assert!(len > 5.58 && len < 6.0, "{len}");
-        assert!(field[a] >= len - 1e-9, "grid distance {} below any-angle {len}", field[a]);
+        assert!(
+            field[a] >= len - 1e-9,
+            "grid distance {} below any-angle {len}",
+            field[a]
+        );
         assert!(!g.line_of_sight([2.0, 3.0], [6.0, 3.0]));
         let dense = densify(&simple, 0.75);
-        assert!(dense.windows(2).all(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]) <= 0.75 + 1e-9));
+        assert!(
+            dense
+                .windows(2)
+                .all(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]) <= 0.75 + 1e-9)
+        );
         assert!((polyline_length(&dense) - len).abs() < 1e-9);
     }
 
@@ -328,7 +408,11 @@ mod tests {
     fn obstacles_block_and_unreachable_is_infinite() {
         let mut plan = two_rooms();
         plan.openings.clear();
-        plan.obstacles.push(Footprint::Circle { cx: 2.0, cy: 2.0, r: 0.5 });
+        plan.obstacles.push(Footprint::Circle {
+            cx: 2.0,
+            cy: 2.0,
+            r: 0.5,
+        });
         let g = NavGrid::build(&plan, 0.15, 0.05);
         assert!(!g.is_free(g.index_of([2.0, 2.0]).unwrap()));
         assert!(!g.is_free(g.index_of([2.0, 2.6]).unwrap()));
@@ -339,7 +423,13 @@ mod tests {
 
     #[test]
     fn rotated_rect_distance() {
-        let f = Footprint::Rect { cx: 0.0, cy: 0.0, hx: 1.0, hy: 0.2, yaw_rad: std::f64::consts::FRAC_PI_2 };
+        let f = Footprint::Rect {
+            cx: 0.0,
+            cy: 0.0,
+            hx: 1.0,
+            hy: 0.2,
+            yaw_rad: std::f64::consts::FRAC_PI_2,
+        };
         assert!(f.distance([0.0, 0.9]) == 0.0);
         assert!((f.distance([0.7, 0.0]) - 0.5).abs() < 1e-9);
     }

@@ -70,7 +70,11 @@ impl Furniture {
                 hy: depth / 2.0,
                 yaw_rad: self.yaw_deg.to_radians(),
             },
-            Body::Cylinder { radius, .. } => Footprint::Circle { cx: self.at[0], cy: self.at[1], r: radius },
+            Body::Cylinder { radius, .. } => Footprint::Circle {
+                cx: self.at[0],
+                cy: self.at[1],
+                r: radius,
+            },
             Body::Mesh { scale, sx, sy, .. } => Footprint::Rect {
                 cx: self.at[0],
                 cy: self.at[1],
@@ -96,13 +100,26 @@ impl Furniture {
             color,
         };
         match self.body {
-            Body::Box { along, depth, height } => {
-                GenObject { shape: Some("box".into()), size: Some([along, depth, height].map(r2)), ..base }
-            }
-            Body::Cylinder { radius, height } => {
-                GenObject { shape: Some("cylinder".into()), radius: Some(r2(radius)), height: Some(r2(height)), ..base }
-            }
-            Body::Mesh { path, scale, .. } => GenObject { mesh: Some(path.into()), scale: Some(r2(scale)), ..base },
+            Body::Box {
+                along,
+                depth,
+                height,
+            } => GenObject {
+                shape: Some("box".into()),
+                size: Some([along, depth, height].map(r2)),
+                ..base
+            },
+            Body::Cylinder { radius, height } => GenObject {
+                shape: Some("cylinder".into()),
+                radius: Some(r2(radius)),
+                height: Some(r2(height)),
+                ..base
+            },
+            Body::Mesh { path, scale, .. } => GenObject {
+                mesh: Some(path.into()),
+                scale: Some(r2(scale)),
+                ..base
+            },
         }
     }
 }
@@ -130,7 +147,11 @@ impl House {
 
     pub fn to_world(&self) -> GenWorld {
         GenWorld {
-            wall: GenWall { height: 2.5, thickness: WALL_THICKNESS_M, color: [0.85, 0.85, 0.8] },
+            wall: GenWall {
+                height: 2.5,
+                thickness: WALL_THICKNESS_M,
+                color: [0.85, 0.85, 0.8],
+            },
             rooms: self
                 .rooms
                 .iter()
@@ -145,7 +166,10 @@ impl House {
                 .doors
                 .iter()
                 .map(|d| GenDoor {
-                    between: [self.rooms[d.rooms[0]].name.clone(), self.rooms[d.rooms[1]].name.clone()],
+                    between: [
+                        self.rooms[d.rooms[0]].name.clone(),
+                        self.rooms[d.rooms[1]].name.clone(),
+                    ],
                     at: d.at.map(r2),
                     width: DOOR_WIDTH_M,
                 })
@@ -176,7 +200,8 @@ fn tile(rng: &mut SplitMix64, k: usize) -> Option<Vec<[f64; 4]>> {
         let r = rects.swap_remove(idx);
         let vertical = (r[2] - r[0]) >= (r[3] - r[1]);
         let (lo, hi) = if vertical { (r[0], r[2]) } else { (r[1], r[3]) };
-        let cut = snap(lo + (hi - lo) * rng.range(0.35, 0.65)).clamp(lo + MIN_ROOM_SIDE_M, hi - MIN_ROOM_SIDE_M);
+        let cut = snap(lo + (hi - lo) * rng.range(0.35, 0.65))
+            .clamp(lo + MIN_ROOM_SIDE_M, hi - MIN_ROOM_SIDE_M);
         if vertical {
             rects.push([r[0], r[1], cut, r[3]]);
             rects.push([cut, r[1], r[2], r[3]]);
@@ -196,8 +221,14 @@ fn area_of(r: &[f64; 4]) -> f64 {
 
 fn assign_types(rng: &mut SplitMix64, rects: &[[f64; 4]]) -> Vec<Room> {
     let k = rects.len();
-    let mut rooms: Vec<Room> =
-        rects.iter().map(|r| Room { name: String::new(), room_type: String::new(), rect: *r }).collect();
+    let mut rooms: Vec<Room> = rects
+        .iter()
+        .map(|r| Room {
+            name: String::new(),
+            room_type: String::new(),
+            rect: *r,
+        })
+        .collect();
     let mut order: Vec<usize> = (0..k).collect();
     order.sort_by(|&a, &b| rooms[b].area().total_cmp(&rooms[a].area()).then(a.cmp(&b)));
     let mut types: Vec<&str> = Vec::new();
@@ -218,7 +249,9 @@ fn assign_types(rng: &mut SplitMix64, rects: &[[f64; 4]]) -> Vec<Room> {
         rooms[room].room_type = types.get(slot).copied().unwrap_or("bedroom").to_string();
     }
     if k >= 5
-        && let Some(&thin) = order[1..k - 1].iter().max_by(|&&a, &&b| rooms[a].aspect().total_cmp(&rooms[b].aspect()))
+        && let Some(&thin) = order[1..k - 1]
+            .iter()
+            .max_by(|&&a, &&b| rooms[a].aspect().total_cmp(&rooms[b].aspect()))
         && rooms[thin].aspect() >= 1.8
     {
         rooms[thin].room_type = "hallway".into();
@@ -286,15 +319,33 @@ fn place_doors(rng: &mut SplitMix64, rooms: &[Room]) -> Option<Vec<Door>> {
         }
         comp[ra] = rb;
         let margin = ((hi - lo - DOOR_WIDTH_M) / 2.0 - 0.1).clamp(0.0, 0.6);
-        let (dlo, dhi) = (lo + DOOR_WIDTH_M / 2.0 + margin, hi - DOOR_WIDTH_M / 2.0 - margin);
-        let along = if dhi > dlo { (rng.range(dlo, dhi) * 20.0).round() / 20.0 } else { (lo + hi) / 2.0 };
+        let (dlo, dhi) = (
+            lo + DOOR_WIDTH_M / 2.0 + margin,
+            hi - DOOR_WIDTH_M / 2.0 - margin,
+        );
+        let along = if dhi > dlo {
+            (rng.range(dlo, dhi) * 20.0).round() / 20.0
+        } else {
+            (lo + hi) / 2.0
+        };
         let along = along.clamp(lo + DOOR_WIDTH_M / 2.0, hi - DOOR_WIDTH_M / 2.0);
         let at = if vertical { [c, along] } else { [along, c] };
-        let opening = Opening { vertical, constant: c, lo: along - DOOR_WIDTH_M / 2.0, hi: along + DOOR_WIDTH_M / 2.0 };
-        doors.push(Door { rooms: [a, b], at, opening });
+        let opening = Opening {
+            vertical,
+            constant: c,
+            lo: along - DOOR_WIDTH_M / 2.0,
+            hi: along + DOOR_WIDTH_M / 2.0,
+        };
+        doors.push(Door {
+            rooms: [a, b],
+            at,
+            opening,
+        });
     }
     let root = find(&mut comp, 0);
-    (0..rooms.len()).all(|r| find(&mut comp, r) == root).then_some(doors)
+    (0..rooms.len())
+        .all(|r| find(&mut comp, r) == root)
+        .then_some(doors)
 }
 
 fn jitter(rng: &mut SplitMix64, c: [f64; 3]) -> [f64; 3] {
@@ -330,7 +381,13 @@ fn propose(rng: &mut SplitMix64, item: &Item, room: &Room) -> ([f64; 2], f64) {
         Place::Free => {
             let m = along.max(depth) / 2.0 + 0.6;
             let yaw = if rng.chance(0.5) { 0.0 } else { 90.0 };
-            ([rng.range(x0 + m, (x1 - m).max(x0 + m)), rng.range(y0 + m, (y1 - m).max(y0 + m))], yaw)
+            (
+                [
+                    rng.range(x0 + m, (x1 - m).max(x0 + m)),
+                    rng.range(y0 + m, (y1 - m).max(y0 + m)),
+                ],
+                yaw,
+            )
         }
     }
 }
@@ -343,7 +400,12 @@ fn fits(house: &House, cand: &Furniture) -> bool {
     let c = fp.centre();
     let [x0, y0, x1, y1] = room.rect;
     let inset = WALL_THICKNESS_M / 2.0;
-    for edge in [[x0 + inset, c[1]], [x1 - inset, c[1]], [c[0], y0 + inset], [c[0], y1 - inset]] {
+    for edge in [
+        [x0 + inset, c[1]],
+        [x1 - inset, c[1]],
+        [c[0], y0 + inset],
+        [c[0], y1 - inset],
+    ] {
         if probe(edge) {
             return false;
         }
@@ -351,14 +413,20 @@ fn fits(house: &House, cand: &Furniture) -> bool {
     if !room.contains(c) {
         return false;
     }
-    if house.doors.iter().any(|d| fp.distance(d.at) < DOOR_KEEPOUT_M) {
+    if house
+        .doors
+        .iter()
+        .any(|d| fp.distance(d.at) < DOOR_KEEPOUT_M)
+    {
         return false;
     }
     house.objects.iter().all(|o| {
         let other = o.footprint();
         // Conservative: sample the candidate's boundary against the other footprint.
         let oc = other.centre();
-        fp.distance(oc) > 0.0 && other.distance(c) > 0.0 && footprints_apart(&fp, &other, FURNITURE_GAP_M)
+        fp.distance(oc) > 0.0
+            && other.distance(c) > 0.0
+            && footprints_apart(&fp, &other, FURNITURE_GAP_M)
     })
 }
 
@@ -398,9 +466,13 @@ pub fn all_rooms_connected(house: &House, clearance_m: f64, cell_m: f64) -> bool
             per_room[r] = Some(idx);
         }
     }
-    let Some(Some(first)) = per_room.first().copied() else { return false };
+    let Some(Some(first)) = per_room.first().copied() else {
+        return false;
+    };
     let field = grid.distance_field(&[first]);
-    per_room.iter().all(|c| c.is_some_and(|c| field[c].is_finite()))
+    per_room
+        .iter()
+        .all(|c| c.is_some_and(|c| field[c].is_finite()))
 }
 
 fn furnish(rng: &mut SplitMix64, house: &mut House, clearance_m: f64) {
@@ -441,8 +513,14 @@ pub fn generate_house(rng: &mut SplitMix64, clearance_m: f64) -> Option<House> {
         let k = 2 + rng.index(4);
         let Some(rects) = tile(rng, k) else { continue };
         let rooms = assign_types(rng, &rects);
-        let Some(doors) = place_doors(rng, &rooms) else { continue };
-        let mut house = House { rooms, doors, objects: Vec::new() };
+        let Some(doors) = place_doors(rng, &rooms) else {
+            continue;
+        };
+        let mut house = House {
+            rooms,
+            doors,
+            objects: Vec::new(),
+        };
         furnish(rng, &mut house, clearance_m);
         if all_rooms_connected(&house, clearance_m, 0.05) {
             return Some(house);
@@ -465,7 +543,11 @@ mod tests {
             assert!(house.rooms.iter().any(|r| r.room_type == "living_room"));
             assert!(!house.objects.is_empty());
             for o in &house.objects {
-                assert!(house.rooms[o.room].contains(o.at), "{} outside its room", o.category);
+                assert!(
+                    house.rooms[o.room].contains(o.at),
+                    "{} outside its room",
+                    o.category
+                );
             }
             assert!(all_rooms_connected(&house, 0.15, 0.05));
         }

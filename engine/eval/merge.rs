@@ -44,7 +44,9 @@ fn copy_tree(from: &Path, to: &Path) -> Result<()> {
     std::fs::create_dir_all(to).map_err(io("create directory", to))?;
     for item in std::fs::read_dir(from).map_err(io("list", from))? {
         let src = item.map_err(io("list", from))?.path();
-        let Some(name) = src.file_name() else { continue };
+        let Some(name) = src.file_name() else {
+            continue;
+        };
         let dst = to.join(name);
         if src.is_dir() {
             copy_tree(&src, &dst)?;
@@ -58,7 +60,9 @@ fn copy_tree(from: &Path, to: &Path) -> Result<()> {
 
 pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<MergeOutcome> {
     if inputs.is_empty() {
-        return Err(EvalError::Invalid("merge: give at least one eval output folder".into()));
+        return Err(EvalError::Invalid(
+            "merge: give at least one eval output folder".into(),
+        ));
     }
     let mut merged: BTreeMap<String, (EpisodeRecord, PathBuf)> = BTreeMap::new();
     let mut duplicates = 0;
@@ -82,8 +86,16 @@ pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<MergeOutcome> {
         }
     }
     let episodes = out.join(EPISODES_DIR);
-    if episodes.is_dir() && std::fs::read_dir(&episodes).map_err(io("list", &episodes))?.next().is_some() {
-        return Err(EvalError::Invalid(format!("merge: {} already holds episodes; choose an empty --out", out.display())));
+    if episodes.is_dir()
+        && std::fs::read_dir(&episodes)
+            .map_err(io("list", &episodes))?
+            .next()
+            .is_some()
+    {
+        return Err(EvalError::Invalid(format!(
+            "merge: {} already holds episodes; choose an empty --out",
+            out.display()
+        )));
     }
     std::fs::create_dir_all(&episodes).map_err(io("create directory", &episodes))?;
     for (id, (_, from)) in &merged {
@@ -95,13 +107,27 @@ pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<MergeOutcome> {
     let records: Vec<EpisodeRecord> = merged.into_values().map(|(r, _)| r).collect();
     write_results(out, &records)?;
     let mut provenance = Provenance {
-        suite: format!("merge of {}", inputs.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(", ")),
+        suite: format!(
+            "merge of {}",
+            inputs
+                .iter()
+                .map(|p| p.display().to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
         ..Provenance::default()
     };
     for r in &records {
-        provenance.scenario_sha256.insert(r.episode_id.clone(), r.scenario_sha256.clone());
+        provenance
+            .scenario_sha256
+            .insert(r.episode_id.clone(), r.scenario_sha256.clone());
     }
     let provenance = provenance.with_runs(out, &records);
     let summary = write_outputs(out, &records, provenance)?;
-    Ok(MergeOutcome { out: out.to_path_buf(), records, duplicates, summary })
+    Ok(MergeOutcome {
+        out: out.to_path_buf(),
+        records,
+        duplicates,
+        summary,
+    })
 }

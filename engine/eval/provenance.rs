@@ -47,13 +47,22 @@ fn sort_f64(v: &mut [f64]) {
 }
 
 fn git_rev() -> Option<String> {
-    let out = Command::new("git").args(["rev-parse", "HEAD"]).output().ok()?;
-    out.status.success().then(|| String::from_utf8_lossy(&out.stdout).trim().to_string())
+    let out = Command::new("git")
+        .args(["rev-parse", "HEAD"])
+        .output()
+        .ok()?;
+    out.status
+        .success()
+        .then(|| String::from_utf8_lossy(&out.stdout).trim().to_string())
 }
 
 /// The config default by task kind (combined tasks end at an object: the ObjectNav radius).
 fn default_success_distance(kind: &str, config: &HarnessConfig) -> f64 {
-    if kind == "instruction" { config.sim.success_distance_instruction_m } else { config.sim.success_distance_objectnav_m }
+    if kind == "instruction" {
+        config.sim.success_distance_instruction_m
+    } else {
+        config.sim.success_distance_objectnav_m
+    }
 }
 
 impl Provenance {
@@ -79,7 +88,11 @@ impl Provenance {
                 .overrides
                 .max_steps
                 .map(u64::from)
-                .or_else(|| limits.and_then(|l| l.get("max_steps")).and_then(Value::as_u64))
+                .or_else(|| {
+                    limits
+                        .and_then(|l| l.get("max_steps"))
+                        .and_then(Value::as_u64)
+                })
                 .unwrap_or(default_cap);
             p.per_episode_max_steps.insert(e.id.clone(), cap);
             push_unique(&mut p.max_steps, cap);
@@ -89,7 +102,11 @@ impl Provenance {
                 .unwrap_or_else(|| default_success_distance(&e.task_kind, &config));
             let list = p.success_distance_m.entry(e.task_kind.clone()).or_default();
             push_unique(list, sd);
-            let seed = opts.overrides.seed.or_else(|| doc.get("seed").and_then(Value::as_u64)).unwrap_or(0);
+            let seed = opts
+                .overrides
+                .seed
+                .or_else(|| doc.get("seed").and_then(Value::as_u64))
+                .unwrap_or(0);
             push_unique(&mut p.seeds, seed);
             let planner = doc
                 .get("planner")
@@ -120,10 +137,13 @@ impl Provenance {
     /// Replace the planned values with what the runs recorded in run.json, where they did.
     pub fn with_runs(mut self, out: &Path, records: &[EpisodeRecord]) -> Provenance {
         let mut seen_any = false;
-        let (mut planners, mut seeds, mut caps, mut sds) = (Vec::new(), Vec::new(), Vec::new(), BTreeMap::new());
+        let (mut planners, mut seeds, mut caps, mut sds) =
+            (Vec::new(), Vec::new(), Vec::new(), BTreeMap::new());
         for r in records {
             let path = out.join(EPISODES_DIR).join(&r.episode_id).join(RUN_FILE);
-            let Some(run) = std::fs::read_to_string(&path).ok().and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
+            let Some(run) = std::fs::read_to_string(&path)
+                .ok()
+                .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
             else {
                 continue;
             };
@@ -133,8 +153,14 @@ impl Provenance {
             }
             if let Some(pl) = run.get("planner") {
                 let kind = pl.get("kind").and_then(|v| v.as_str()).unwrap_or("unknown");
-                let model = pl.get("model").and_then(|v| v.as_str()).filter(|m| !m.is_empty());
-                push_unique(&mut planners, model.map_or(kind.to_string(), |m| format!("{kind}:{m}")));
+                let model = pl
+                    .get("model")
+                    .and_then(|v| v.as_str())
+                    .filter(|m| !m.is_empty());
+                push_unique(
+                    &mut planners,
+                    model.map_or(kind.to_string(), |m| format!("{kind}:{m}")),
+                );
             }
             if let Some(s) = run.get("seed").and_then(|v| v.as_u64()) {
                 push_unique(&mut seeds, s);
@@ -166,7 +192,10 @@ impl Provenance {
     }
 
     fn list<T: std::fmt::Display>(v: &[T]) -> String {
-        v.iter().map(ToString::to_string).collect::<Vec<_>>().join(", ")
+        v.iter()
+            .map(ToString::to_string)
+            .collect::<Vec<_>>()
+            .join(", ")
     }
 
     /// The start-of-run line: success distances, step cap and seed.
@@ -180,7 +209,10 @@ impl Provenance {
         format!(
             "eval: {} episodes{} | success distance: {sd} | step cap: {} | seed: {} | planner: {}",
             self.scenario_sha256.len(),
-            self.shard.as_ref().map(|s| format!(" (shard {s})")).unwrap_or_default(),
+            self.shard
+                .as_ref()
+                .map(|s| format!(" (shard {s})"))
+                .unwrap_or_default(),
             Self::list(&self.max_steps),
             Self::list(&self.seeds),
             Self::list(&self.planners),

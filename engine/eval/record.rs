@@ -103,10 +103,20 @@ pub fn is_complete(dir: &Path) -> bool {
 pub fn read_metrics(dir: &Path) -> Result<Value> {
     let path = dir.join(METRICS_FILE);
     let text = std::fs::read_to_string(&path).map_err(io("read metrics", &path))?;
-    let v: Value = serde_json::from_str(&text).map_err(|source| EvalError::Json { path: path.clone(), source })?;
-    let missing: Vec<&str> = REQUIRED.iter().copied().filter(|k| v.get(k).is_none()).collect();
+    let v: Value = serde_json::from_str(&text).map_err(|source| EvalError::Json {
+        path: path.clone(),
+        source,
+    })?;
+    let missing: Vec<&str> = REQUIRED
+        .iter()
+        .copied()
+        .filter(|k| v.get(k).is_none())
+        .collect();
     if !v.is_object() || !missing.is_empty() {
-        return Err(EvalError::RunFolder { path, detail: format!("metrics.json lacks {}", missing.join(", ")) });
+        return Err(EvalError::RunFolder {
+            path,
+            detail: format!("metrics.json lacks {}", missing.join(", ")),
+        });
     }
     Ok(v)
 }
@@ -131,18 +141,29 @@ pub struct EpisodeMeta<'a> {
 
 /// A record from a finished run folder; the failure category comes from the run, else is
 /// derived from the metrics (taxonomy).
-pub fn from_run_folder(dir: &Path, meta: &EpisodeMeta<'_>, max_steps_hint: Option<f64>) -> Result<EpisodeRecord> {
+pub fn from_run_folder(
+    dir: &Path,
+    meta: &EpisodeMeta<'_>,
+    max_steps_hint: Option<f64>,
+) -> Result<EpisodeRecord> {
     let mut metrics = read_metrics(dir)?;
     let max_steps = run_max_steps(dir).or(max_steps_hint);
     let category = taxonomy::classify(&metrics, max_steps);
     if let Some(obj) = metrics.as_object_mut() {
         obj.remove("trajectory");
     }
-    let error = metrics.get("error").and_then(Value::as_str).map(str::to_string);
+    let error = metrics
+        .get("error")
+        .and_then(Value::as_str)
+        .map(str::to_string);
     Ok(EpisodeRecord {
         episode_id: meta.id.to_string(),
         family: meta.family.to_string(),
-        task_kind: metrics.get("task_kind").and_then(Value::as_str).unwrap_or(meta.task_kind).to_string(),
+        task_kind: metrics
+            .get("task_kind")
+            .and_then(Value::as_str)
+            .unwrap_or(meta.task_kind)
+            .to_string(),
         scenario: meta.scenario.to_string(),
         scenario_sha256: meta.sha256.to_string(),
         failure_category: category.as_str().to_string(),

@@ -11,7 +11,9 @@ use serde::Serialize;
 use serde_json::Value;
 
 use super::error::{EvalError, Result, io};
-use super::metrics::{EpisodeInput, EpisodeMetrics, MetricsParams, Point, Summary, episode_metrics, summarize};
+use super::metrics::{
+    EpisodeInput, EpisodeMetrics, MetricsParams, Point, Summary, episode_metrics, summarize,
+};
 use super::record::{METRICS_FILE, flag, num, read_metrics};
 use super::runner::{EPISODES_DIR, write_atomic};
 
@@ -53,22 +55,38 @@ fn points(v: Option<&Value>) -> Option<Vec<Point>> {
 /// Positions after each step: `trajectory` when it has one point per step (start first),
 /// else the decision poses of events.jsonl at their step counters.
 fn per_step(dir: &Path, m: &Value, steps: u64) -> Result<Vec<(u64, Point)>> {
-    let bad = |detail: String| EvalError::RunFolder { path: dir.join(METRICS_FILE), detail };
-    let traj = points(m.get("trajectory")).ok_or_else(|| bad("trajectory is not a list of [x, y(, z)]".into()))?;
+    let bad = |detail: String| EvalError::RunFolder {
+        path: dir.join(METRICS_FILE),
+        detail,
+    };
+    let traj = points(m.get("trajectory"))
+        .ok_or_else(|| bad("trajectory is not a list of [x, y(, z)]".into()))?;
     if traj.is_empty() {
         return Err(bad("empty trajectory".into()));
     }
     if traj.len() as u64 == steps + 1 {
-        return Ok(traj.into_iter().enumerate().map(|(i, p)| (i as u64, p)).collect());
+        return Ok(traj
+            .into_iter()
+            .enumerate()
+            .map(|(i, p)| (i as u64, p))
+            .collect());
     }
     let events = dir.join("events.jsonl");
     let text = std::fs::read_to_string(&events).map_err(|_| {
-        bad(format!("trajectory has {} points for {steps} steps and there is no events.jsonl to map it", traj.len()))
+        bad(format!(
+            "trajectory has {} points for {steps} steps and there is no events.jsonl to map it",
+            traj.len()
+        ))
     })?;
     let mut out = vec![(0, traj[0])];
     for line in text.lines().filter(|l| !l.trim().is_empty()) {
-        let Ok(ev) = serde_json::from_str::<Value>(line) else { continue };
-        let (Some(step), Some(pose)) = (ev.get("step").and_then(Value::as_u64), ev.get("pose")) else { continue };
+        let Ok(ev) = serde_json::from_str::<Value>(line) else {
+            continue;
+        };
+        let (Some(step), Some(pose)) = (ev.get("step").and_then(Value::as_u64), ev.get("pose"))
+        else {
+            continue;
+        };
         let (x, y) = (num(pose, "x_m"), num(pose, "y_m"));
         if x.is_finite() && y.is_finite() {
             out.push((step, [x, y, traj[0][2]]));
@@ -82,7 +100,10 @@ fn per_step(dir: &Path, m: &Value, steps: u64) -> Result<Vec<(u64, Point)>> {
 }
 
 fn input(dir: &Path, m: &Value, cap: Option<u64>) -> Result<EpisodeInput> {
-    let bad = |detail: String| EvalError::RunFolder { path: dir.join(METRICS_FILE), detail };
+    let bad = |detail: String| EvalError::RunFolder {
+        path: dir.join(METRICS_FILE),
+        detail,
+    };
     let steps = num(m, "steps");
     if !(steps.is_finite() && steps >= 0.0) {
         return Err(bad("steps is missing".into()));
@@ -90,10 +111,19 @@ fn input(dir: &Path, m: &Value, cap: Option<u64>) -> Result<EpisodeInput> {
     let steps = steps as u64;
     let samples = per_step(dir, m, steps)?;
     let limit = cap.unwrap_or(u64::MAX);
-    let trajectory: Vec<Point> = samples.iter().filter(|(s, _)| *s <= limit).map(|(_, p)| *p).collect();
-    let goals = points(m.get("goals")).ok_or_else(|| bad("goals is not a list of points".into()))?;
+    let trajectory: Vec<Point> = samples
+        .iter()
+        .filter(|(s, _)| *s <= limit)
+        .map(|(_, p)| *p)
+        .collect();
+    let goals =
+        points(m.get("goals")).ok_or_else(|| bad("goals is not a list of points".into()))?;
     Ok(EpisodeInput {
-        episode_id: m.get("episode_id").and_then(Value::as_str).unwrap_or_default().to_string(),
+        episode_id: m
+            .get("episode_id")
+            .and_then(Value::as_str)
+            .unwrap_or_default()
+            .to_string(),
         trajectory,
         reference_path: points(m.get("reference_path")).unwrap_or_default(),
         goals,
@@ -114,7 +144,10 @@ pub fn episode_dirs(run: &Path) -> Result<Vec<PathBuf>> {
     let mut dirs = Vec::new();
     for item in std::fs::read_dir(&dir).map_err(io("list episodes", &dir))? {
         let p = item.map_err(io("list episodes", &dir))?.path();
-        let hidden = p.file_name().and_then(|n| n.to_str()).is_some_and(|n| n.starts_with('.'));
+        let hidden = p
+            .file_name()
+            .and_then(|n| n.to_str())
+            .is_some_and(|n| n.starts_with('.'));
         if p.is_dir() && !hidden && p.join(METRICS_FILE).is_file() {
             dirs.push(p);
         }
@@ -145,7 +178,10 @@ pub fn rescore(run: &Path, max_steps: u64) -> Result<RescoreReport> {
         cut.push(episode_metrics(&input(&dir, &m, Some(max_steps))?, &params));
     }
     if full.is_empty() {
-        return Err(EvalError::RunFolder { path: run.to_path_buf(), detail: "no episode with a recorded trajectory".into() });
+        return Err(EvalError::RunFolder {
+            path: run.to_path_buf(),
+            detail: "no episode with a recorded trajectory".into(),
+        });
     }
     let report = RescoreReport {
         run: run.to_path_buf(),
@@ -154,12 +190,19 @@ pub fn rescore(run: &Path, max_steps: u64) -> Result<RescoreReport> {
         truncated: summarize(&cut),
         rotation_steps: rot,
         steps,
-        rotation_share_pct: if steps > 0.0 { 100.0 * rot / steps } else { f64::NAN },
+        rotation_share_pct: if steps > 0.0 {
+            100.0 * rot / steps
+        } else {
+            f64::NAN
+        },
         episodes_cut,
         episodes: cut,
     };
     let path = run.join(format!("rescore-{max_steps}.json"));
-    let text = serde_json::to_string_pretty(&report).map_err(|source| EvalError::Json { path: path.clone(), source })?;
+    let text = serde_json::to_string_pretty(&report).map_err(|source| EvalError::Json {
+        path: path.clone(),
+        source,
+    })?;
     write_atomic(&path, format!("{text}\n").as_bytes())?;
     Ok(report)
 }

@@ -44,7 +44,11 @@ impl SplitMix64 {
     }
 
     pub fn pick<'a, T>(&mut self, items: &'a [T]) -> Option<&'a T> {
-        if items.is_empty() { None } else { Some(&items[self.index(items.len())]) }
+        if items.is_empty() {
+            None
+        } else {
+            Some(&items[self.index(items.len())])
+        }
     }
 
     pub fn chance(&mut self, p: f64) -> bool {
@@ -65,16 +69,23 @@ mod tests {
 
     #[test]
     fn same_seed_same_stream_and_forks_differ() {
-        let a: Vec<u64> = (0..5).map({
-            let mut r = SplitMix64::new(7);
-            move |_| r.next_u64()
-        }).collect();
-        let b: Vec<u64> = (0..5).map({
-            let mut r = SplitMix64::new(7);
-            move |_| r.next_u64()
-        }).collect();
+        let a: Vec<u64> = (0..5)
+            .map({
+                let mut r = SplitMix64::new(7);
+                move |_| r.next_u64()
+            })
+            .collect();
+        let b: Vec<u64> = (0..5)
+            .map({
+                let mut r = SplitMix64::new(7);
+                move |_| r.next_u64()
+            })
+            .collect();
         assert_eq!(a, b);
-        assert_ne!(SplitMix64::fork(7, 1).next_u64(), SplitMix64::fork(7, 2).next_u64());
+        assert_ne!(
+            SplitMix64::fork(7, 1).next_u64(),
+            SplitMix64::fork(7, 2).next_u64()
+        );
         let mut r = SplitMix64::new(3);
         for _ in 0..1000 {
             let u = r.unit();

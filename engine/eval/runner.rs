@@ -39,9 +39,14 @@ pub struct RunnerCommand {
 impl RunnerCommand {
     /// This executable's `run` subcommand.
     pub fn current_exe() -> Result<RunnerCommand> {
-        let program = std::env::current_exe()
-            .map_err(|source| EvalError::Spawn { program: "current executable".into(), source })?;
-        Ok(RunnerCommand { program, args: vec!["run".into()] })
+        let program = std::env::current_exe().map_err(|source| EvalError::Spawn {
+            program: "current executable".into(),
+            source,
+        })?;
+        Ok(RunnerCommand {
+            program,
+            args: vec!["run".into()],
+        })
     }
 }
 
@@ -63,7 +68,11 @@ fn on_off(b: bool) -> String {
 impl RunOverrides {
     pub fn args(&self) -> Vec<String> {
         let mut a = Vec::new();
-        for (flag, v) in [("--memory", self.memory), ("--graph", self.graph), ("--stop-validation", self.stop_validation)] {
+        for (flag, v) in [
+            ("--memory", self.memory),
+            ("--graph", self.graph),
+            ("--stop-validation", self.stop_validation),
+        ] {
             if let Some(v) = v {
                 a.extend([flag.to_string(), on_off(v)]);
             }
@@ -117,7 +126,9 @@ fn meta(e: &SuiteEntry) -> EpisodeMeta<'_> {
 /// A finished (non-error) episode folder that `--resume` may keep.
 fn reusable(dir: &Path) -> bool {
     match record::read_metrics(dir) {
-        Ok(m) => m.get("failure_category").and_then(|v| v.as_str()) != Some(Category::Error.as_str()),
+        Ok(m) => {
+            m.get("failure_category").and_then(|v| v.as_str()) != Some(Category::Error.as_str())
+        }
         Err(_) => false,
     }
 }
@@ -137,9 +148,12 @@ struct Shared<'a> {
 
 impl Shared<'_> {
     fn run_one(&self, entry: &SuiteEntry) -> Result<EpisodeRecord> {
-        let partial = self.episodes_dir.join(format!(".partial-{}-{}", entry.id, std::process::id()));
+        let partial =
+            self.episodes_dir
+                .join(format!(".partial-{}-{}", entry.id, std::process::id()));
         if partial.exists() {
-            std::fs::remove_dir_all(&partial).map_err(io("remove stale partial folder", &partial))?;
+            std::fs::remove_dir_all(&partial)
+                .map_err(io("remove stale partial folder", &partial))?;
         }
         let runner = &self.opts.runner;
         let output = Command::new(&runner.program)
@@ -151,7 +165,10 @@ impl Shared<'_> {
             .arg("--quiet")
             .stdin(Stdio::null())
             .output()
-            .map_err(|source| EvalError::Spawn { program: runner.program.display().to_string(), source })?;
+            .map_err(|source| EvalError::Spawn {
+                program: runner.program.display().to_string(),
+                source,
+            })?;
         if !record::is_complete(&partial) {
             let status = match output.status.code() {
                 Some(c) => format!("exit status {c}"),
@@ -163,7 +180,10 @@ impl Shared<'_> {
             std::fs::write(&stderr_path, &output.stderr).map_err(io("write", &stderr_path))?;
             let m = record::error_metrics(&meta(entry), &detail);
             let path = partial.join(METRICS_FILE);
-            let text = serde_json::to_string_pretty(&m).map_err(|source| EvalError::Json { path: path.clone(), source })?;
+            let text = serde_json::to_string_pretty(&m).map_err(|source| EvalError::Json {
+                path: path.clone(),
+                source,
+            })?;
             std::fs::write(&path, text).map_err(io("write", &path))?;
         }
         let done = self.episodes_dir.join(&entry.id);
@@ -171,11 +191,20 @@ impl Shared<'_> {
             std::fs::remove_dir_all(&done).map_err(io("replace episode folder", &done))?;
         }
         std::fs::rename(&partial, &done).map_err(io("finish episode folder", &done))?;
-        let rec = record::from_run_folder(&done, &meta(entry), self.planned.max_steps_for(&entry.id))?;
-        let line = serde_json::to_string(&rec).map_err(|source| EvalError::Json { path: done.clone(), source })?;
+        let rec =
+            record::from_run_folder(&done, &meta(entry), self.planned.max_steps_for(&entry.id))?;
+        let line = serde_json::to_string(&rec).map_err(|source| EvalError::Json {
+            path: done.clone(),
+            source,
+        })?;
         let path = self.opts.out.join(RESULTS_FILE);
-        let mut file = self.results.lock().map_err(|_| EvalError::Invalid("results file lock poisoned".into()))?;
-        writeln!(file, "{line}").and_then(|_| file.flush()).map_err(io("append", &path))?;
+        let mut file = self
+            .results
+            .lock()
+            .map_err(|_| EvalError::Invalid("results file lock poisoned".into()))?;
+        writeln!(file, "{line}")
+            .and_then(|_| file.flush())
+            .map_err(io("append", &path))?;
         Ok(rec)
     }
 }
@@ -183,7 +212,10 @@ impl Shared<'_> {
 fn clean_partials(dir: &Path) -> Result<()> {
     for item in std::fs::read_dir(dir).map_err(io("list", dir))? {
         let p = item.map_err(io("list", dir))?.path();
-        if p.file_name().and_then(|n| n.to_str()).is_some_and(|n| n.starts_with(".partial-")) {
+        if p.file_name()
+            .and_then(|n| n.to_str())
+            .is_some_and(|n| n.starts_with(".partial-"))
+        {
             // An orphaned child of a killed eval may still write here; it is never renamed,
             // so failing to remove it only leaves litter.
             let _ = std::fs::remove_dir_all(&p);
@@ -193,7 +225,11 @@ fn clean_partials(dir: &Path) -> Result<()> {
 }
 
 /// Read every finished episode of `entries` from `out/episodes/`, in suite order.
-pub fn collect_records(out: &Path, entries: &[SuiteEntry], planned: &Provenance) -> Result<Vec<EpisodeRecord>> {
+pub fn collect_records(
+    out: &Path,
+    entries: &[SuiteEntry],
+    planned: &Provenance,
+) -> Result<Vec<EpisodeRecord>> {
     let dir = out.join(EPISODES_DIR);
     entries
         .iter()
@@ -207,7 +243,10 @@ pub fn write_results(out: &Path, records: &[EpisodeRecord]) -> Result<()> {
     let path = out.join(RESULTS_FILE);
     let mut text = String::new();
     for r in records {
-        let line = serde_json::to_string(r).map_err(|source| EvalError::Json { path: path.clone(), source })?;
+        let line = serde_json::to_string(r).map_err(|source| EvalError::Json {
+            path: path.clone(),
+            source,
+        })?;
         text.push_str(&line);
         text.push('\n');
     }
@@ -215,16 +254,26 @@ pub fn write_results(out: &Path, records: &[EpisodeRecord]) -> Result<()> {
 }
 
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    let tmp = path.with_extension(format!("{}.tmp", path.extension().and_then(|e| e.to_str()).unwrap_or("")));
+    let tmp = path.with_extension(format!(
+        "{}.tmp",
+        path.extension().and_then(|e| e.to_str()).unwrap_or("")
+    ));
     std::fs::write(&tmp, bytes).map_err(io("write", &tmp))?;
     std::fs::rename(&tmp, path).map_err(io("rename", path))
 }
 
 /// summary.json, table.md, table.csv for a set of records.
-pub fn write_outputs(out: &Path, records: &[EpisodeRecord], provenance: Provenance) -> Result<EvalSummary> {
+pub fn write_outputs(
+    out: &Path,
+    records: &[EpisodeRecord],
+    provenance: Provenance,
+) -> Result<EvalSummary> {
     let summary = EvalSummary::build(records, provenance);
     let path = out.join(SUMMARY_FILE);
-    let text = serde_json::to_string_pretty(&summary).map_err(|source| EvalError::Json { path: path.clone(), source })?;
+    let text = serde_json::to_string_pretty(&summary).map_err(|source| EvalError::Json {
+        path: path.clone(),
+        source,
+    })?;
     write_atomic(&path, format!("{text}\n").as_bytes())?;
     write_atomic(&out.join("table.md"), tables::markdown(&summary).as_bytes())?;
     write_atomic(&out.join("table.csv"), tables::csv(&summary).as_bytes())?;
@@ -239,7 +288,10 @@ pub fn run_eval(opts: &EvalOptions) -> Result<EvalOutcome> {
     let entries = suite.shard(opts.shard);
     let episodes_dir = opts.out.join(EPISODES_DIR);
     let has_results = episodes_dir.is_dir()
-        && std::fs::read_dir(&episodes_dir).map_err(io("list", &episodes_dir))?.next().is_some();
+        && std::fs::read_dir(&episodes_dir)
+            .map_err(io("list", &episodes_dir))?
+            .next()
+            .is_some();
     if has_results && !opts.resume {
         return Err(EvalError::Invalid(format!(
             "eval: {} already holds episode results; pass --resume to continue it or choose another --out",
@@ -253,7 +305,10 @@ pub fn run_eval(opts: &EvalOptions) -> Result<EvalOutcome> {
     if opts.progress {
         eprintln!("{}", planned.header());
     }
-    let pending: Vec<&SuiteEntry> = entries.iter().filter(|e| !(opts.resume && reusable(&episodes_dir.join(&e.id)))).collect();
+    let pending: Vec<&SuiteEntry> = entries
+        .iter()
+        .filter(|e| !(opts.resume && reusable(&episodes_dir.join(&e.id))))
+        .collect();
     let skipped = entries.len() - pending.len();
 
     let results_path = opts.out.join(RESULTS_FILE);
@@ -268,12 +323,20 @@ pub fn run_eval(opts: &EvalOptions) -> Result<EvalOutcome> {
         ProgressBar::hidden()
     };
     bar.set_style(
-        ProgressStyle::with_template("{elapsed_precise} [{bar:30}] {pos}/{len} episodes, eta {eta} {msg}")
-            .map_err(|e| EvalError::Invalid(format!("progress template: {e}")))?
-            .progress_chars("=> "),
+        ProgressStyle::with_template(
+            "{elapsed_precise} [{bar:30}] {pos}/{len} episodes, eta {eta} {msg}",
+        )
+        .map_err(|e| EvalError::Invalid(format!("progress template: {e}")))?
+        .progress_chars("=> "),
     );
     bar.set_position(skipped as u64);
-    let shared = Shared { opts, episodes_dir, results: Mutex::new(results), bar, planned: &planned };
+    let shared = Shared {
+        opts,
+        episodes_dir,
+        results: Mutex::new(results),
+        bar,
+        planned: &planned,
+    };
     let next = AtomicUsize::new(0);
     let failures: Mutex<Vec<EvalError>> = Mutex::new(Vec::new());
     std::thread::scope(|scope| {
@@ -283,7 +346,9 @@ pub fn run_eval(opts: &EvalOptions) -> Result<EvalOutcome> {
                     let k = next.fetch_add(1, Ordering::SeqCst);
                     let Some(entry) = pending.get(k) else { break };
                     match shared.run_one(entry) {
-                        Ok(rec) => shared.bar.set_message(format!("{} {}", rec.episode_id, rec.failure_category)),
+                        Ok(rec) => shared
+                            .bar
+                            .set_message(format!("{} {}", rec.episode_id, rec.failure_category)),
                         Err(e) => {
                             if let Ok(mut f) = failures.lock() {
                                 f.push(e);
@@ -296,12 +361,22 @@ pub fn run_eval(opts: &EvalOptions) -> Result<EvalOutcome> {
         }
     });
     shared.bar.finish();
-    if let Some(e) = failures.into_inner().ok().and_then(|mut f| (!f.is_empty()).then(|| f.remove(0))) {
+    if let Some(e) = failures
+        .into_inner()
+        .ok()
+        .and_then(|mut f| (!f.is_empty()).then(|| f.remove(0)))
+    {
         return Err(e);
     }
     let records = collect_records(&opts.out, &entries, &planned)?;
     write_results(&opts.out, &records)?;
     let provenance = planned.clone().with_runs(&opts.out, &records);
     let summary = write_outputs(&opts.out, &records, provenance)?;
-    Ok(EvalOutcome { out: opts.out.clone(), records, ran: pending.len(), skipped, summary })
+    Ok(EvalOutcome {
+        out: opts.out.clone(),
+        records,
+        ran: pending.len(),
+        skipped,
+        summary,
+    })
 }

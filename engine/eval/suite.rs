@@ -52,7 +52,11 @@ impl Suite {
         let meta = std::fs::metadata(path).map_err(io("read suite", path))?;
         let mut entries = if meta.is_dir() {
             let listed = path.join(SUITE_FILE);
-            if listed.is_file() { from_suite_file(&listed)? } else { from_folder(path)? }
+            if listed.is_file() {
+                from_suite_file(&listed)?
+            } else {
+                from_folder(path)?
+            }
         } else {
             from_suite_file(path)?
         };
@@ -71,16 +75,28 @@ impl Suite {
             }
         }
         if entries.is_empty() {
-            return Err(EvalError::Suite { path: path.to_path_buf(), detail: "no scenario files".into() });
+            return Err(EvalError::Suite {
+                path: path.to_path_buf(),
+                detail: "no scenario files".into(),
+            });
         }
-        Ok(Suite { source: path.to_path_buf(), entries })
+        Ok(Suite {
+            source: path.to_path_buf(),
+            entries,
+        })
     }
 
     /// This shard's slice, in suite order.
     pub fn shard(&self, shard: Option<Shard>) -> Vec<SuiteEntry> {
         match shard {
             None => self.entries.clone(),
-            Some(s) => self.entries.iter().enumerate().filter(|(i, _)| i % s.count == s.index).map(|(_, e)| e.clone()).collect(),
+            Some(s) => self
+                .entries
+                .iter()
+                .enumerate()
+                .filter(|(i, _)| i % s.count == s.index)
+                .map(|(_, e)| e.clone())
+                .collect(),
         }
     }
 }
@@ -92,9 +108,19 @@ pub fn sha256_hex(bytes: &[u8]) -> String {
 
 fn entry(path: &Path, family: Option<String>, id: Option<String>) -> Result<SuiteEntry> {
     let bytes = std::fs::read(path).map_err(io("read scenario", path))?;
-    let doc: Value = serde_yaml::from_slice(&bytes).map_err(|source| EvalError::Yaml { path: path.to_path_buf(), source })?;
-    let name = doc.get("name").and_then(Value::as_str).filter(|s| !s.is_empty()).map(str::to_string);
-    let stem = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+    let doc: Value = serde_yaml::from_slice(&bytes).map_err(|source| EvalError::Yaml {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    let name = doc
+        .get("name")
+        .and_then(Value::as_str)
+        .filter(|s| !s.is_empty())
+        .map(str::to_string);
+    let stem = path
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
     let id = id.or(name).unwrap_or(stem);
     if id.is_empty() || id.contains(['/', '\\']) || id.starts_with('.') {
         return Err(EvalError::Suite {
@@ -108,12 +134,20 @@ fn entry(path: &Path, family: Option<String>, id: Option<String>) -> Result<Suit
         .and_then(Value::as_str)
         .unwrap_or("unknown")
         .to_string();
-    Ok(SuiteEntry { id, path: path.to_path_buf(), family: family.unwrap_or_else(|| task_kind.clone()), task_kind, sha256: sha256_hex(&bytes) })
+    Ok(SuiteEntry {
+        id,
+        path: path.to_path_buf(),
+        family: family.unwrap_or_else(|| task_kind.clone()),
+        task_kind,
+        sha256: sha256_hex(&bytes),
+    })
 }
 
 fn is_scenario(path: &Path) -> bool {
-    matches!(path.extension().and_then(|e| e.to_str()), Some("yaml" | "yml"))
-        && path.file_name().is_some_and(|n| n != SUITE_FILE)
+    matches!(
+        path.extension().and_then(|e| e.to_str()),
+        Some("yaml" | "yml")
+    ) && path.file_name().is_some_and(|n| n != SUITE_FILE)
 }
 
 fn from_folder(dir: &Path) -> Result<Vec<SuiteEntry>> {
@@ -137,8 +171,14 @@ fn from_folder(dir: &Path) -> Result<Vec<SuiteEntry>> {
 /// `{file, id?, family?}` mappings.
 fn from_suite_file(path: &Path) -> Result<Vec<SuiteEntry>> {
     let text = std::fs::read_to_string(path).map_err(io("read suite", path))?;
-    let doc: Value = serde_yaml::from_str(&text).map_err(|source| EvalError::Yaml { path: path.to_path_buf(), source })?;
-    let bad = |detail: String| EvalError::Suite { path: path.to_path_buf(), detail };
+    let doc: Value = serde_yaml::from_str(&text).map_err(|source| EvalError::Yaml {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    let bad = |detail: String| EvalError::Suite {
+        path: path.to_path_buf(),
+        detail,
+    };
     let list = doc
         .get("episodes")
         .and_then(Value::as_sequence)
@@ -157,7 +197,11 @@ fn from_suite_file(path: &Path) -> Result<Vec<SuiteEntry>> {
                     let s = |k: &str| item.get(k).and_then(Value::as_str).map(str::to_string);
                     (file.to_string(), s("id"), s("family"))
                 }
-                _ => return Err(bad(format!("episodes[{i}]: expected a path or a mapping with `file`"))),
+                _ => {
+                    return Err(bad(format!(
+                        "episodes[{i}]: expected a path or a mapping with `file`"
+                    )));
+                }
             };
             entry(&base.join(file), family, id)
         })

@@ -62,14 +62,22 @@ pub struct EvalSummary {
 }
 
 fn finite_sum(values: impl Iterator<Item = f64>) -> (f64, usize) {
-    values.filter(|v| v.is_finite()).fold((0.0, 0), |(s, n), v| (s + v, n + 1))
+    values
+        .filter(|v| v.is_finite())
+        .fold((0.0, 0), |(s, n), v| (s + v, n + 1))
 }
 
 fn pct(part: f64, whole: f64) -> f64 {
-    if whole > 0.0 { 100.0 * part / whole } else { f64::NAN }
+    if whole > 0.0 {
+        100.0 * part / whole
+    } else {
+        f64::NAN
+    }
 }
 
-pub fn failure_counts<'a>(records: impl Iterator<Item = &'a EpisodeRecord>) -> BTreeMap<String, usize> {
+pub fn failure_counts<'a>(
+    records: impl Iterator<Item = &'a EpisodeRecord>,
+) -> BTreeMap<String, usize> {
     let mut counts = BTreeMap::new();
     for r in records {
         *counts.entry(r.failure_category.clone()).or_insert(0) += 1;
@@ -85,14 +93,27 @@ pub fn rotation_share(records: &[EpisodeRecord]) -> RotationShare {
         .collect();
     let rotation_steps: f64 = both.iter().map(|x| x.0).sum();
     let steps: f64 = both.iter().map(|x| x.1).sum();
-    RotationShare { rotation_steps, steps, share_pct: pct(rotation_steps, steps), episodes: both.len() }
+    RotationShare {
+        rotation_steps,
+        steps,
+        share_pct: pct(rotation_steps, steps),
+        episodes: both.len(),
+    }
 }
 
 pub fn timing_split(records: &[EpisodeRecord]) -> TimingSplit {
-    let with: Vec<&EpisodeRecord> = records.iter().filter(|r| r.timing("total_s").is_finite()).collect();
+    let with: Vec<&EpisodeRecord> = records
+        .iter()
+        .filter(|r| r.timing("total_s").is_finite())
+        .collect();
     let sum = |k: &str| finite_sum(with.iter().map(|r| r.timing(k))).0;
-    let (render_s, python_s, planner_s, harness_s, total_s) =
-        (sum("render_s"), sum("python_s"), sum("planner_s"), sum("harness_s"), sum("total_s"));
+    let (render_s, python_s, planner_s, harness_s, total_s) = (
+        sum("render_s"),
+        sum("python_s"),
+        sum("planner_s"),
+        sum("harness_s"),
+        sum("total_s"),
+    );
     TimingSplit {
         render_s,
         python_s,
@@ -129,7 +150,10 @@ impl EvalSummary {
         EvalSummary {
             summary: summarize(&episodes),
             episodes,
-            families: by_family.iter().map(|(k, v)| (k.to_string(), family_summary(v))).collect(),
+            families: by_family
+                .iter()
+                .map(|(k, v)| (k.to_string(), family_summary(v)))
+                .collect(),
             failures: failure_counts(records.iter()),
             rotation: rotation_share(records),
             timing: timing_split(records),

@@ -10,11 +10,19 @@ use super::taxonomy::{ALL, Category};
 
 /// `40.0`; not-a-number (no episode defined it) prints as `-` in Markdown and empty in CSV.
 fn pct(v: f64, nan: &str) -> String {
-    if v.is_finite() { format!("{:.1}", 100.0 * v) } else { nan.to_string() }
+    if v.is_finite() {
+        format!("{:.1}", 100.0 * v)
+    } else {
+        nan.to_string()
+    }
 }
 
 fn metres(v: f64, nan: &str) -> String {
-    if v.is_finite() { format!("{v:.2}") } else { nan.to_string() }
+    if v.is_finite() {
+        format!("{v:.2}")
+    } else {
+        nan.to_string()
+    }
 }
 
 fn cells(f: &FamilySummary, nan: &str) -> [String; 8] {
@@ -32,21 +40,30 @@ fn cells(f: &FamilySummary, nan: &str) -> [String; 8] {
 }
 
 fn rows(s: &EvalSummary) -> Vec<(String, FamilySummary)> {
-    let mut out: Vec<(String, FamilySummary)> = s.families.iter().map(|(k, v)| (k.clone(), v.clone())).collect();
+    let mut out: Vec<(String, FamilySummary)> = s
+        .families
+        .iter()
+        .map(|(k, v)| (k.clone(), v.clone()))
+        .collect();
     out.push(("all".to_string(), s.overall()));
     out
 }
 
 fn categories(s: &EvalSummary) -> Vec<Category> {
     let mut cats: Vec<Category> = ALL.to_vec();
-    let extra: BTreeSet<Category> =
-        s.failures.keys().map(|k| Category::parse(k)).filter(|c| !ALL.contains(c)).collect();
+    let extra: BTreeSet<Category> = s
+        .failures
+        .keys()
+        .map(|k| Category::parse(k))
+        .filter(|c| !ALL.contains(c))
+        .collect();
     cats.extend(extra);
     cats
 }
 
 pub fn markdown(s: &EvalSummary) -> String {
-    let mut t = String::from("| Family | Episodes | SR | SPL | OSR | NE (m) | nDTW | SDTW | Gap |\n");
+    let mut t =
+        String::from("| Family | Episodes | SR | SPL | OSR | NE (m) | nDTW | SDTW | Gap |\n");
     t.push_str("|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
     for (name, f) in rows(s) {
         t.push_str(&format!("| {name} | {} |\n", cells(&f, "-").join(" | ")));
@@ -54,12 +71,21 @@ pub fn markdown(s: &EvalSummary) -> String {
     t.push_str("\nSR, SPL, OSR, nDTW, SDTW and Gap = OSR - SR in %; NE in metres; `-` = not defined for the family.\n");
     let cats = categories(s);
     t.push_str("\n| Family | ");
-    t.push_str(&cats.iter().map(Category::label).collect::<Vec<_>>().join(" | "));
+    t.push_str(
+        &cats
+            .iter()
+            .map(Category::label)
+            .collect::<Vec<_>>()
+            .join(" | "),
+    );
     t.push_str(" |\n|---|");
     t.push_str(&"---:|".repeat(cats.len()));
     t.push('\n');
     for (name, f) in rows(s) {
-        let counts: Vec<String> = cats.iter().map(|c| f.failures.get(c.as_str()).copied().unwrap_or(0).to_string()).collect();
+        let counts: Vec<String> = cats
+            .iter()
+            .map(|c| f.failures.get(c.as_str()).copied().unwrap_or(0).to_string())
+            .collect();
         t.push_str(&format!("| {name} | {} |\n", counts.join(" | ")));
     }
     let r = &s.rotation;
@@ -67,7 +93,11 @@ pub fn markdown(s: &EvalSummary) -> String {
         "\nObservation rotations: {} of {} steps ({}%).\n",
         r.rotation_steps,
         r.steps,
-        if r.share_pct.is_finite() { format!("{:.2}", r.share_pct) } else { "-".into() }
+        if r.share_pct.is_finite() {
+            format!("{:.2}", r.share_pct)
+        } else {
+            "-".into()
+        }
     ));
     t
 }
@@ -83,7 +113,10 @@ pub fn csv(s: &EvalSummary) -> String {
     for (name, f) in rows(s) {
         let mut line = vec![name.clone()];
         line.extend(cells(&f, ""));
-        line.extend(cats.iter().map(|c| f.failures.get(c.as_str()).copied().unwrap_or(0).to_string()));
+        line.extend(
+            cats.iter()
+                .map(|c| f.failures.get(c.as_str()).copied().unwrap_or(0).to_string()),
+        );
         t.push_str(&line.join(","));
         t.push('\n');
     }
@@ -103,14 +136,21 @@ fn mark(b: bool) -> &'static str {
 }
 
 fn families_of(rows: &[AblationRow<'_>]) -> Vec<String> {
-    let set: BTreeSet<String> = rows.iter().flat_map(|r| r.summary.families.keys().cloned()).collect();
+    let set: BTreeSet<String> = rows
+        .iter()
+        .flat_map(|r| r.summary.families.keys().cloned())
+        .collect();
     set.into_iter().collect()
 }
 
 /// Paper Table 3: Mem. Graph Stop | SR SPL OSR per task family, with the episode counts.
 pub fn ablation_markdown(rows: &[AblationRow<'_>]) -> String {
     let fams = families_of(rows);
-    let count = |f: &str| rows.first().and_then(|r| r.summary.families.get(f)).map_or(0, |s| s.num_episodes);
+    let count = |f: &str| {
+        rows.first()
+            .and_then(|r| r.summary.families.get(f))
+            .map_or(0, |s| s.num_episodes)
+    };
     let mut t = String::from("| Mem. | Graph | Stop |");
     for f in &fams {
         t.push_str(&format!(" {f} SR | {f} SPL | {f} OSR |"));
@@ -119,7 +159,12 @@ pub fn ablation_markdown(rows: &[AblationRow<'_>]) -> String {
     t.push_str(&"---:|".repeat(3 * fams.len()));
     t.push('\n');
     for r in rows {
-        t.push_str(&format!("| {} | {} | {} |", mark(r.memory), mark(r.graph), mark(r.stop)));
+        t.push_str(&format!(
+            "| {} | {} | {} |",
+            mark(r.memory),
+            mark(r.graph),
+            mark(r.stop)
+        ));
         for f in &fams {
             match r.summary.families.get(f) {
                 Some(s) => t.push_str(&format!(
@@ -134,7 +179,13 @@ pub fn ablation_markdown(rows: &[AblationRow<'_>]) -> String {
         t.push('\n');
     }
     t.push_str("\nEpisodes per family: ");
-    t.push_str(&fams.iter().map(|f| format!("{f} {}", count(f))).collect::<Vec<_>>().join(", "));
+    t.push_str(
+        &fams
+            .iter()
+            .map(|f| format!("{f} {}", count(f)))
+            .collect::<Vec<_>>()
+            .join(", "),
+    );
     t.push_str(". SR, SPL, OSR in %.\n");
     t
 }

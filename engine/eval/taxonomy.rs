@@ -63,7 +63,10 @@ impl Category {
 
     /// Accepts this module's names and the obvious spellings a run might use.
     pub fn parse(text: &str) -> Category {
-        let t = text.trim().to_ascii_lowercase().replace([' ', '-', '/'], "_");
+        let t = text
+            .trim()
+            .to_ascii_lowercase()
+            .replace([' ', '-', '/'], "_");
         match t.as_str() {
             "success" | "succeeded" => Category::Success,
             "never_stopped" | "no_stop" => Category::NeverStopped,
@@ -71,7 +74,9 @@ impl Category {
             "stopped_at_lookalike" | "stopped_at_a_look_alike" | "lookalike" | "look_alike" => {
                 Category::StoppedAtLookalike
             }
-            "step_budget" | "step_budget_exhausted" | "max_steps" | "budget" => Category::StepBudget,
+            "step_budget" | "step_budget_exhausted" | "max_steps" | "budget" => {
+                Category::StepBudget
+            }
             "stuck" | "no_progress" | "stuck__no_progress" | "stuck_no_progress" => Category::Stuck,
             "planner_unavailable" | "planner_error" | "planner" => Category::PlannerUnavailable,
             "error" => Category::Error,
@@ -98,7 +103,11 @@ pub fn classify(metrics: &Value, max_steps: Option<f64>) -> Category {
     if max_steps.is_some_and(|cap| steps.is_finite() && steps >= cap) {
         return Category::StepBudget;
     }
-    if flag(metrics, "stopped") { Category::StoppedEarly } else { Category::NeverStopped }
+    if flag(metrics, "stopped") {
+        Category::StoppedEarly
+    } else {
+        Category::NeverStopped
+    }
 }
 
 #[cfg(test)]
@@ -110,11 +119,35 @@ mod tests {
     fn run_category_wins_and_derivation_fills_gaps() {
         let m = json!({"success": false, "stopped": true, "steps": 40, "failure_category": "stopped_at_lookalike"});
         assert_eq!(classify(&m, Some(500.0)), Category::StoppedAtLookalike);
-        assert_eq!(classify(&json!({"success": 1, "failure_category": "stuck"}), None), Category::Success);
-        assert_eq!(classify(&json!({"success": false, "stopped": true, "steps": 40}), Some(500.0)), Category::StoppedEarly);
-        assert_eq!(classify(&json!({"success": false, "stopped": false, "steps": 500}), Some(500.0)), Category::StepBudget);
-        assert_eq!(classify(&json!({"success": false, "stopped": false, "steps": 90, "failure_category": null}), Some(500.0)), Category::NeverStopped);
-        assert_eq!(Category::parse("Step budget exhausted"), Category::StepBudget);
+        assert_eq!(
+            classify(&json!({"success": 1, "failure_category": "stuck"}), None),
+            Category::Success
+        );
+        assert_eq!(
+            classify(
+                &json!({"success": false, "stopped": true, "steps": 40}),
+                Some(500.0)
+            ),
+            Category::StoppedEarly
+        );
+        assert_eq!(
+            classify(
+                &json!({"success": false, "stopped": false, "steps": 500}),
+                Some(500.0)
+            ),
+            Category::StepBudget
+        );
+        assert_eq!(
+            classify(
+                &json!({"success": false, "stopped": false, "steps": 90, "failure_category": null}),
+                Some(500.0)
+            ),
+            Category::NeverStopped
+        );
+        assert_eq!(
+            Category::parse("Step budget exhausted"),
+            Category::StepBudget
+        );
         assert_eq!(Category::parse("weird"), Category::Other("weird".into()));
     }
 }
