@@ -1,8 +1,11 @@
-//! eval subsystem: metrics; procedural benchmark generation, suite evaluation at scale (worker processes, shards,
+//! eval subsystem: metrics, the evaluation oracle (ground truth) and scenario expectations;
+//! procedural benchmark generation, suite evaluation at scale (worker processes, shards,
 //! resume, merge), summaries and the paper's tables, failure taxonomy, ablations and
 //! step-budget rescoring.
 
+mod expect;
 pub mod metrics;
+mod oracle;
 
 mod ablate;
 mod catalog;
@@ -23,6 +26,10 @@ pub mod summary;
 pub mod tables;
 pub mod taxonomy;
 
+pub use expect::{check_expectations, read_events};
+pub use metrics::metrics_file_json;
+pub use oracle::Oracle;
+
 pub use ablate::{AblationOutcome, VARIANTS, run_ablation};
 pub use error::EvalError;
 pub use generator::{GenerateReport, GeneratedEpisode, generate};
@@ -30,9 +37,7 @@ pub use merge::{MergeOutcome, merge, read_results};
 pub use provenance::Provenance;
 pub use record::{EpisodeRecord, METRICS_FILE};
 pub use rescore::{RescoreReport, rescore};
-pub use runner::{
-    EvalOptions, EvalOutcome, RESULTS_FILE, RunOverrides, RunnerCommand, SUMMARY_FILE, run_eval,
-};
+pub use runner::{EvalOptions, EvalOutcome, RESULTS_FILE, RunOverrides, RunnerCommand, SUMMARY_FILE, run_eval};
 pub use suite::{Shard, Suite, SuiteEntry};
 pub use summary::EvalSummary;
 pub use taxonomy::Category;

@@ -4,7 +4,7 @@
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
-#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema, PartialEq)]
+#[derive(Debug, Clone, Default, Serialize, Deserialize, JsonSchema, PartialEq)]
 #[serde(default, deny_unknown_fields)]
 pub struct HarnessConfig {
     pub sim: SimConfig,
@@ -16,19 +16,6 @@ pub struct HarnessConfig {
     pub context: ContextConfig,
 }
 
-impl Default for HarnessConfig {
-    fn default() -> Self {
-        Self {
-            sim: SimConfig::default(),
-            map: MapConfig::default(),
-            memory: MemoryConfig::default(),
-            graph: GraphConfig::default(),
-            stop: StopConfig::default(),
-            executor: ExecutorConfig::default(),
-            context: ContextConfig::default(),
-        }
-    }
-}
 
 /// Simulator and sensor (paper: "Simulation and Harness configuration").
 #[derive(Debug, Clone, Serialize, Deserialize, JsonSchema, PartialEq)]
@@ -120,6 +107,19 @@ pub struct GraphConfig {
     pub failure_reinforce: f64,
     /// Recency half-life in decision steps.
     pub recency_half_life_steps: f64,
+    /// Weight a fresh failure annotation starts with (in (0, 1]).
+    pub failure_initial_weight: f64,
+    /// An annotation counts against a place only while its weight is at least this.
+    pub failure_applicable_min: f64,
+    /// Traversable waypoints kept per place (observation positions at least
+    /// `waypoint_spacing_m` apart); bounds the node, not the trajectory.
+    pub max_waypoints_per_place: usize,
+    pub waypoint_spacing_m: f64,
+    /// Prompt-size bounds of one retrieved place (independent of graph size).
+    pub retrieval_tokens_per_place: usize,
+    pub retrieval_entities_per_place: usize,
+    pub retrieval_evidence_per_place: usize,
+    pub retrieval_failures_per_place: usize,
 }
 
 impl Default for GraphConfig {
@@ -136,6 +136,14 @@ impl Default for GraphConfig {
             failure_decay: 0.5,
             failure_reinforce: 0.5,
             recency_half_life_steps: 20.0,
+            failure_initial_weight: 1.0,
+            failure_applicable_min: 0.5,
+            max_waypoints_per_place: 4,
+            waypoint_spacing_m: 0.25,
+            retrieval_tokens_per_place: 8,
+            retrieval_entities_per_place: 4,
+            retrieval_evidence_per_place: 3,
+            retrieval_failures_per_place: 3,
         }
     }
 }
@@ -166,6 +174,19 @@ pub struct ExecutorConfig {
     pub max_actions_per_call: u32,
     pub max_replans: u32,
     pub backtrack_tolerance_m: f64,
+    /// The local controller steers toward the farthest path point up to this far ahead that
+    /// the agent can reach in a straight line.
+    pub lookahead_m: f64,
+    /// Turn (one `turn_deg` step) while the heading error exceeds this, else move forward.
+    pub heading_tolerance_deg: f64,
+    /// Give up with `collision` after this many collisions in one call.
+    pub max_collisions: u32,
+    /// A target inside an obstacle is moved to the nearest traversable cell within this.
+    pub target_snap_m: f64,
+    /// FMM speed through unknown cells relative to known free ones (1.0 = optimistic).
+    pub unknown_speed: f64,
+    /// The FMM distance must drop by at least this to count as progress.
+    pub progress_epsilon_m: f64,
 }
 
 impl Default for ExecutorConfig {
@@ -176,6 +197,12 @@ impl Default for ExecutorConfig {
             max_actions_per_call: 60,
             max_replans: 5,
             backtrack_tolerance_m: 0.5,
+            lookahead_m: 0.75,
+            heading_tolerance_deg: 15.0,
+            max_collisions: 3,
+            target_snap_m: 0.5,
+            unknown_speed: 1.0,
+            progress_epsilon_m: 0.02,
         }
     }
 }
