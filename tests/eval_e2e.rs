@@ -1,9 +1,8 @@
 //! End-to-end evaluation against the real episode runner (`harnessvln run`) and the real
-//! `harnessvln eval` CLI. Ignored until the lead's `run` subcommand and the eval CLI wiring
-//! (engine/cli/eval_cmd.rs) land; enable with `cargo test --test eval_e2e -- --ignored`.
+//! `harnessvln eval` CLI (about two minutes in a debug build).
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 use harnessvln::eval::{
@@ -65,7 +64,6 @@ fn real_runner() -> RunnerCommand {
 }
 
 #[test]
-#[ignore = "needs the lead's `harnessvln run`"]
 fn generated_episodes_run_for_real() {
     let tmp = tempdir("generated");
     generate(11, 1, &tmp.join("gen")).unwrap();
@@ -95,7 +93,6 @@ fn generated_episodes_run_for_real() {
 }
 
 #[test]
-#[ignore = "needs the lead's `harnessvln run` and the eval CLI wiring"]
 fn cli_eval_killed_midway_resumes_without_redoing_or_losing_episodes() {
     let tmp = tempdir("kill");
     let suite = smoke_suite(&tmp, 4);
@@ -106,6 +103,7 @@ fn cli_eval_killed_midway_resumes_without_redoing_or_losing_episodes() {
         .arg("--out")
         .arg(&reference)
         .args(["--jobs", "2", "--quiet"])
+        .stdout(Stdio::null())
         .status()
         .unwrap();
     assert!(status.success());
@@ -146,6 +144,7 @@ fn cli_eval_killed_midway_resumes_without_redoing_or_losing_episodes() {
         .arg("--out")
         .arg(&out)
         .args(["--jobs", "2", "--resume", "--quiet"])
+        .stdout(Stdio::null())
         .status()
         .unwrap();
     assert!(status.success());

@@ -54,11 +54,13 @@ pub struct EvalArgs {
     /// Seed for every episode.
     #[arg(long)]
     pub seed: Option<u64>,
-    /// Harness switches forwarded to every run (on | off).
+    /// Event memory on | off for every run.
     #[arg(long, value_parser = parse_on_off)]
     pub memory: Option<bool>,
+    /// ST graph on | off for every run.
     #[arg(long, value_parser = parse_on_off)]
     pub graph: Option<bool>,
+    /// Stop validation on | off for every run.
     #[arg(long, value_parser = parse_on_off)]
     pub stop_validation: Option<bool>,
     /// No progress bar.

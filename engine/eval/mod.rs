@@ -37,7 +37,9 @@ pub use merge::{MergeOutcome, merge, read_results};
 pub use provenance::Provenance;
 pub use record::{EpisodeRecord, METRICS_FILE};
 pub use rescore::{RescoreReport, rescore};
-pub use runner::{EvalOptions, EvalOutcome, RESULTS_FILE, RunOverrides, RunnerCommand, SUMMARY_FILE, run_eval};
+pub use runner::{
+    EvalOptions, EvalOutcome, RESULTS_FILE, RunOverrides, RunnerCommand, SUMMARY_FILE, run_eval,
+};
 pub use suite::{Shard, Suite, SuiteEntry};
 pub use summary::EvalSummary;
 pub use taxonomy::Category;
