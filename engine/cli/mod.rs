@@ -32,6 +32,14 @@ enum Command {
     },
     /// Write the episode viewer (a run folder) or the evaluation report (an eval folder).
     Report { dir: PathBuf },
+    /// Generate a deterministic benchmark of procedural houses and episodes.
+    Generate(eval_cmd::GenerateArgs),
+    /// Evaluate a suite: worker processes, shards, resume, tables, ablations.
+    Eval(eval_cmd::EvalArgs),
+    /// Join shard outputs of `eval`.
+    Merge(eval_cmd::MergeArgs),
+    /// Re-score recorded trajectories truncated at a step cap.
+    Rescore(eval_cmd::RescoreArgs),
 }
 
 #[derive(Subcommand)]
@@ -154,6 +162,10 @@ fn dispatch(command: Command) -> Result<ExitCode> {
             Ok(ExitCode::SUCCESS)
         }
         Command::Bench { which } => bench(which),
+        Command::Generate(a) => eval_cmd::run_generate(&a).map(|()| ExitCode::SUCCESS),
+        Command::Eval(a) => eval_cmd::run_eval_cmd(&a).map(|()| ExitCode::SUCCESS),
+        Command::Merge(a) => eval_cmd::run_merge(&a).map(|()| ExitCode::SUCCESS),
+        Command::Rescore(a) => eval_cmd::run_rescore(&a).map(|()| ExitCode::SUCCESS),
         Command::Report { dir } => {
             let out = if dir.join("summary.json").exists() {
                 crate::report::write_eval_report(&dir)?
