@@ -43,6 +43,14 @@ enum Command {
     Report { dir: PathBuf },
     /// Render what the current prompt flow would send at a recorded decision (--send: and send it).
     Prompt(PromptArgs),
+    /// Generate a deterministic benchmark of procedural houses and episodes.
+    Generate(eval_cmd::GenerateArgs),
+    /// Evaluate a suite: worker processes, shards, resume, tables, ablations.
+    Eval(eval_cmd::EvalArgs),
+    /// Join shard outputs of `eval`.
+    Merge(eval_cmd::MergeArgs),
+    /// Re-score recorded trajectories truncated at a step cap.
+    Rescore(eval_cmd::RescoreArgs),
 }
 
 #[derive(Subcommand)]
@@ -173,6 +181,10 @@ fn dispatch(command: Command) -> Result<ExitCode> {
             run_prompt(&args)?;
             Ok(ExitCode::SUCCESS)
         }
+        Command::Generate(a) => eval_cmd::run_generate(&a).map(|()| ExitCode::SUCCESS),
+        Command::Eval(a) => eval_cmd::run_eval_cmd(&a).map(|()| ExitCode::SUCCESS),
+        Command::Merge(a) => eval_cmd::run_merge(&a).map(|()| ExitCode::SUCCESS),
+        Command::Rescore(a) => eval_cmd::run_rescore(&a).map(|()| ExitCode::SUCCESS),
         Command::Report { dir } => {
             let out = if dir.join("summary.json").exists() {
                 crate::report::write_eval_report(&dir)?
@@ -278,3 +290,5 @@ fn bench(which: BenchCommand) -> Result<ExitCode> {
         }
     }
 }
+
+pub mod eval_cmd;
