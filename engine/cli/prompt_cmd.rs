@@ -317,7 +317,7 @@ fn send(
     request: &ChatRequest,
     role: Role,
 ) -> Result<Value, PromptError> {
-    let scenario = crate::scenario::load(&dir.join("scenario.yaml"))
+    let scenario = crate::scenario::load(dir.join("scenario.yaml"))
         .map_err(|e| PromptError::Send(e.to_string()))?;
     let mut cfg = llm_config(&scenario);
     if let Some(u) = &args.base_url {

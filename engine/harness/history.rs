@@ -75,7 +75,7 @@ impl HistoryStore {
         let keep: BTreeMap<u32, HistoryImage> = std::mem::take(&mut self.frames)
             .into_iter()
             .enumerate()
-            .filter(|(i, _)| (n - 1 - i) % 2 == 0)
+            .filter(|(i, _)| (n - 1 - i).is_multiple_of(2))
             .map(|(_, kv)| kv)
             .collect();
         self.frames = keep;

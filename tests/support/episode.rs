@@ -9,6 +9,9 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 use std::sync::Mutex;
 
+/// Maps a plan prompt to the scripted reply.
+type PlanPolicy = Box<dyn Fn(&str) -> String + Send + Sync>;
+
 pub const PROJECT: &str = env!("CARGO_MANIFEST_DIR");
 
 /// Planner role of a request, from the system prompt the prompt flow wrote.
@@ -73,7 +76,7 @@ pub struct RoleScript {
     sequence: Mutex<HashMap<&'static str, VecDeque<String>>>,
     defaults: HashMap<&'static str, String>,
     /// For plan requests after the sequence: reply from the user prompt text.
-    plan_policy: Option<Box<dyn Fn(&str) -> String + Send + Sync>>,
+    plan_policy: Option<PlanPolicy>,
 }
 
 impl RoleScript {
