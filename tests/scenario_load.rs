@@ -18,7 +18,10 @@ fn yaml_files(dir: &Path, out: &mut Vec<PathBuf>) {
         let path = entry.path();
         if path.is_dir() {
             yaml_files(&path, out);
-        } else if path.extension().is_some_and(|e| e == "yaml" || e == "yml") {
+        } else if path.extension().is_some_and(|e| e == "yaml" || e == "yml")
+            // A suite file lists scenarios; it is not one.
+            && path.file_name().is_some_and(|n| n != "suite.yaml")
+        {
             out.push(path);
         }
     }

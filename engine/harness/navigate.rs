@@ -233,6 +233,9 @@ impl Harness {
         if let Some(p) = &target.place_id {
             fb = fb.with("place_id", p.clone());
         }
+        if let Some(todo) = args.get("todo_id").and_then(Value::as_str) {
+            fb = fb.with("todo_id", todo.to_string());
+        }
         if let Some(s) = target.standoff_m {
             fb = fb.with("standoff_m", s);
         }

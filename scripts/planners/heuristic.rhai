@@ -102,7 +102,7 @@ fn object_step(s, target) {
                       bbox_2d: g.bbox_2d, target_view: g.view };
         }
         if g.projected_xy != () && !(last_failed(s) && feedback_tool(s) == "navigate_to") {
-            return reply(updates, action("navigate_to", #{ target: g.projected_xy, standoff_m: 0.6 }));
+            return reply(updates, approach(s, g.projected_xy, 0.6));
         }
     }
     // Views are fresh but not yet searched for the target (or a stop was just refused).
@@ -111,7 +111,7 @@ fn object_step(s, target) {
     }
     // A remembered hypothesis that is not in view any more: go back to it.
     if s.target != () && fb.measurements.found == false && last_nav_failed(s) == false {
-        return reply(updates, action("navigate_to", #{ target: s.target.position, standoff_m: 0.6 }));
+        return reply(updates, approach(s, s.target.position, 0.6));
     }
     explore(s, updates)
 }
@@ -126,16 +126,18 @@ fn last_nav(s) {
     ()
 }
 
-// The last navigation was an approach to this grounded target and it arrived.
+// The last navigation was an approach made for the active subgoal and it arrived.
 fn last_nav_arrived(s) {
     let nav = last_nav(s);
     if nav == () || nav.status != "ok" || nav.measurements.standoff_m == () { return false; }
-    let g = s.grounding;
-    if g == () || g.projected_xy == () { return false; }
-    let r = nav.measurements.requested_xy;
-    let dx = r[0] - g.projected_xy[0];
-    let dy = r[1] - g.projected_xy[1];
-    (dx * dx + dy * dy).sqrt() < 1.0
+    nav.measurements.todo_id == s.active.todo_id
+}
+
+// Approach a grounded point for the active subgoal (the harness checks the todo_id).
+fn approach(s, xy, standoff) {
+    let args = #{ target: xy, standoff_m: standoff };
+    if s.active.todo_id != "task" { args.todo_id = s.active.todo_id; }
+    action("navigate_to", args)
 }
 
 // The last proposal was refused or its navigation failed: do not repeat it.
@@ -197,7 +199,7 @@ fn route_step(s, active) {
                 return reply(updates, "observe");
             }
             if g.projected_xy != () && last != "navigate_to" {
-                return reply(updates, action("navigate_to", #{ target: g.projected_xy, standoff_m: 0.8 }));
+                return reply(updates, approach(s, g.projected_xy, 0.8));
             }
         }
         if last != "ground_target" {
