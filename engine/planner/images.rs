@@ -2,9 +2,8 @@
 //! 50-image request stays within the byte budget.
 
 use base64::Engine;
-use image::codecs::jpeg::JpegEncoder;
+use image::RgbImage;
 use image::imageops::FilterType;
-use image::{ExtendedColorType, RgbImage};
 
 /// JPEG quality: small files with detail enough for grounding boxes.
 pub const JPEG_QUALITY: u8 = 80;
@@ -20,8 +19,10 @@ pub enum ImageError {
     },
     #[error("image has zero size ({w}x{h})")]
     Empty { w: u32, h: u32 },
+    #[error("image of {w}x{h} is too large for JPEG (at most 65535 per side)")]
+    TooLarge { w: u32, h: u32 },
     #[error("jpeg encoding failed: {0}")]
-    Encode(#[from] image::ImageError),
+    Encode(#[from] jpeg_encoder::EncodingError),
 }
 
 /// Output size with the longer side at most `max_side_px` (never upscaled, never 0).
@@ -37,6 +38,7 @@ pub fn fit_within(w: u32, h: u32, max_side_px: u32) -> (u32, u32) {
 }
 
 /// JPEG bytes of an HxWx3 RGB buffer, downscaled to fit `max_side_px` (0 = keep size).
+/// The one JPEG encoder of the engine: run-folder frames and model images both use it.
 pub fn jpeg_bytes(rgb: &[u8], w: u32, h: u32, max_side_px: u32) -> Result<Vec<u8>, ImageError> {
     if w == 0 || h == 0 {
         return Err(ImageError::Empty { w, h });
@@ -62,12 +64,16 @@ pub fn jpeg_bytes(rgb: &[u8], w: u32, h: u32, max_side_px: u32) -> Result<Vec<u8
     } else {
         image::imageops::resize(&img, nw, nh, FilterType::Triangle)
     };
+    let (Ok(ew), Ok(eh)) = (u16::try_from(nw), u16::try_from(nh)) else {
+        return Err(ImageError::TooLarge { w: nw, h: nh });
+    };
+    // jpeg-encoder (SIMD) is about 3x faster than image's encoder; every observation is saved.
     let mut out = Vec::new();
-    JpegEncoder::new_with_quality(&mut out, JPEG_QUALITY).encode(
+    jpeg_encoder::Encoder::new(&mut out, JPEG_QUALITY).encode(
         img.as_raw(),
-        nw,
-        nh,
-        ExtendedColorType::Rgb8,
+        ew,
+        eh,
+        jpeg_encoder::ColorType::Rgb,
     )?;
     Ok(out)
 }

@@ -25,7 +25,7 @@ pub mod wire;
 pub use budget::{BudgetError, RequestBudget, TrimReport, enforce, select_history};
 pub use cache::request_hash;
 pub use call::{Attempt, CallOutcome, CallRecord, CallSource, ChatBackend, LlmError, LlmFailure};
-pub use images::{ImageError, jpeg_data_url};
+pub use images::{ImageError, jpeg_bytes, jpeg_data_url};
 pub use llm::{LlmClient, LlmConfig};
 pub use reask::{PlannerOutcome, plan_with_reask};
 pub use replay::{ReplayPlanner, ReplayReport};

@@ -115,12 +115,8 @@ impl RunDir {
         rgb: &[u8],
     ) -> std::io::Result<String> {
         let rel = format!("frames/{id}.jpg");
-        let img = image::RgbImage::from_raw(width, height, rgb.to_vec())
-            .ok_or_else(|| std::io::Error::other("frame buffer does not match its size"))?;
-        let mut bytes = Vec::new();
-        image::codecs::jpeg::JpegEncoder::new_with_quality(&mut bytes, 80)
-            .encode_image(&img)
-            .map_err(std::io::Error::other)?;
+        let bytes =
+            crate::planner::jpeg_bytes(rgb, width, height, 0).map_err(std::io::Error::other)?;
         self.write_atomic(&rel, &bytes)?;
         Ok(rel)
     }
