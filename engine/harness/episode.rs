@@ -353,13 +353,16 @@ pub fn run_episode(
     let world_json = scenario
         .world_json()
         .map_err(|e| RunError::Planner(e.to_string()))?;
-    let world = PyWorld::new(&world_json, &scenario.start_json(), &sim)?;
+    let mut world = PyWorld::new(&world_json, &scenario.start_json(), &sim)?;
     let oracle = Oracle::new(&world, &scenario, &cfg)?;
+    let detector_started = Instant::now();
     let detector = PyDetector::new(
         &world,
         &perception_json(&scenario),
         scenario.perception.seed.unwrap_or(scenario.seed),
     )?;
+    // Importing cv2 and building the detector is Python time too.
+    world.timers.other += detector_started.elapsed();
     let switches = Switches {
         memory: scenario.harness.memory,
         graph: scenario.harness.graph,

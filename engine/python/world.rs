@@ -52,7 +52,10 @@ fn py_to_json(py: Python<'_>, obj: &Bound<'_, PyAny>) -> PyResult<Value> {
 }
 
 impl PyWorld {
+    /// Start the interpreter (once per process) and build the scene; the time counts as
+    /// Python time, not the harness's.
     pub fn new(spec: &Value, start: &Value, sim: &Value) -> Result<Self, PyToolError> {
+        let started = Instant::now();
         ensure_initialized()?;
         Python::attach(|py| {
             let build = || -> PyResult<Py<PyAny>> {
@@ -67,7 +70,10 @@ impl PyWorld {
             build()
                 .map(|world| Self {
                     world,
-                    timers: PyTimers::default(),
+                    timers: PyTimers {
+                        render: Duration::ZERO,
+                        other: started.elapsed(),
+                    },
                 })
                 .map_err(|e| py_error(py, e))
         })
