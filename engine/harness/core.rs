@@ -136,6 +136,22 @@ pub struct Harness {
     pub last_line: Option<Value>,
     /// Forward-view history for an MLLM planner (None for the heuristic, which reads state).
     pub history: Option<super::history::HistoryStore>,
+    /// The plan validation just made for a navigation proposal, reused by dispatch when
+    /// nothing changed in between, so one proposal costs one fast march, not two.
+    pub validated_plan: std::cell::RefCell<Option<ValidatedPlan>>,
+    /// Frontiers keyed by the map revision they were computed for (asked several times per
+    /// decision, the map changes once per step).
+    pub frontier_cache: std::cell::RefCell<Option<(u64, Vec<([f64; 2], usize)>)>>,
+}
+
+/// A navigation plan made during validation, valid for one pose, goal and map revision.
+#[derive(Debug, Clone)]
+pub struct ValidatedPlan {
+    pub pose: Pose2,
+    pub goal_xy: [f64; 2],
+    pub map_revision: u64,
+    pub executor: crate::executor::FmmExecutor,
+    pub plan: crate::executor::PlanInfo,
 }
 
 #[derive(Debug, Clone, Copy, Default, serde::Serialize)]
@@ -240,6 +256,8 @@ impl Harness {
             last_subgoal_key: None,
             last_line: None,
             history: None,
+            validated_plan: std::cell::RefCell::new(None),
+            frontier_cache: std::cell::RefCell::new(None),
         };
         h.map.clear_footprint(pose)?;
         Ok(h)

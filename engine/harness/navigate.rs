@@ -1,6 +1,6 @@
 use serde_json::{Value, json};
 
-use super::core::{Harness, HarnessError};
+use super::core::{Harness, HarnessError, ValidatedPlan};
 use super::observe::ViewSet;
 use crate::executor::{ExecOutcome, ExecStep, FmmExecutor, NavigationExecutor};
 use crate::geometry::{CellState, disk_free, frontiers, line_of_sight};
@@ -28,10 +28,18 @@ struct NavTarget {
 impl Harness {
     /// Frontiers of the agent's own map: (centroid, size in cells), largest first.
     pub fn frontiers(&self) -> Vec<([f64; 2], usize)> {
-        frontiers(&self.map, MIN_FRONTIER_CELLS)
+        let revision = self.map.revision();
+        if let Some((r, list)) = self.frontier_cache.borrow().as_ref()
+            && *r == revision
+        {
+            return list.clone();
+        }
+        let list: Vec<([f64; 2], usize)> = frontiers(&self.map, MIN_FRONTIER_CELLS)
             .into_iter()
             .map(|f| (f.centroid_xy, f.size_cells))
-            .collect()
+            .collect();
+        *self.frontier_cache.borrow_mut() = Some((revision, list.clone()));
+        list
     }
 
     fn resolve_target(&self, args: &Value) -> Result<NavTarget, Rejection> {
@@ -171,6 +179,7 @@ impl Harness {
             }
         }
         let mut probe = FmmExecutor::new(&self.cfg);
+        *self.validated_plan.borrow_mut() = None;
         match probe.begin(&self.map, self.pose, target.goal_xy) {
             Ok(plan) => {
                 let radius = self.cfg.sim.agent_radius_m;
@@ -183,6 +192,13 @@ impl Harness {
                         ),
                     ));
                 }
+                *self.validated_plan.borrow_mut() = Some(ValidatedPlan {
+                    pose: self.pose,
+                    goal_xy: target.goal_xy,
+                    map_revision: self.map.revision(),
+                    executor: probe,
+                    plan,
+                });
                 Ok(())
             }
             Err(ExecOutcome::Unreachable { reason, detail }) => {
@@ -315,18 +331,30 @@ impl Harness {
 
     /// Drive the executor to `goal`, applying its actions to the world and mapping each new
     /// forward view so replanning sees new obstacles.
+    /// The plan validation made for this goal, if the pose and the map are unchanged since.
+    fn take_validated_plan(&self, goal: [f64; 2]) -> Option<ValidatedPlan> {
+        let v = self.validated_plan.borrow_mut().take()?;
+        (v.pose == self.pose && v.goal_xy == goal && v.map_revision == self.map.revision())
+            .then_some(v)
+    }
+
     fn drive(
         &mut self,
         tool: &str,
         goal: [f64; 2],
         inject_collisions: u32,
     ) -> Result<Feedback, HarnessError> {
-        let mut exec = FmmExecutor::new(&self.cfg);
         let steps_before = self.steps;
         let start_pose = self.pose;
-        let plan = match exec.begin(&self.map, self.pose, goal) {
-            Ok(p) => p,
-            Err(outcome) => return Ok(outcome_feedback(tool, &outcome, 0)),
+        let (mut exec, plan) = match self.take_validated_plan(goal) {
+            Some(v) => (v.executor, v.plan),
+            None => {
+                let mut exec = FmmExecutor::new(&self.cfg);
+                match exec.begin(&self.map, self.pose, goal) {
+                    Ok(p) => (exec, p),
+                    Err(outcome) => return Ok(outcome_feedback(tool, &outcome, 0)),
+                }
+            }
         };
         self.planned_path = exec.path().to_vec();
         let mut last_collided = false;
