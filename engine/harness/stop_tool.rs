@@ -212,16 +212,27 @@ impl Harness {
     /// endpoint landmark (if the planner grounded one) is measured like an object.
     fn route_stop_inputs(&mut self, args: &Value) -> Result<StopInputs, HarnessError> {
         let items = self.progress.items().to_vec();
+        // Given-up segments (blocked, with their reason in progress memory) are settled; the
+        // route's final segment is the one that may still be open, and it cannot be given up.
         let open: Vec<_> = items
             .iter()
-            .filter(|t| t.status != TodoStatus::Completed)
+            .filter(|t| matches!(t.status, TodoStatus::Pending | TodoStatus::Active))
             .collect();
-        let (progress, progress_detail) = if items.is_empty() {
-            (true, "no route TODOs recorded".to_string())
-        } else if open.len() <= 1 {
-            (true, "final route segment".to_string())
-        } else {
-            (
+        let last = items.last();
+        let (progress, progress_detail) = match last {
+            None => (true, "no route TODOs recorded".to_string()),
+            Some(l) if l.status == TodoStatus::Blocked => (
+                false,
+                format!(
+                    "the final route segment {} was given up: {}",
+                    l.todo_id,
+                    l.reason.as_deref().unwrap_or("")
+                ),
+            ),
+            Some(l) if open.is_empty() || (open.len() == 1 && open[0].todo_id == l.todo_id) => {
+                (true, "final route segment".to_string())
+            }
+            Some(_) => (
                 false,
                 format!(
                     "{} route segments still open: {}",
@@ -231,7 +242,7 @@ impl Harness {
                         .collect::<Vec<_>>()
                         .join(", ")
                 ),
-            )
+            ),
         };
         let (semantic, semantic_detail, depth) = if self
             .last_grounding
