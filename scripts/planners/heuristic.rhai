@@ -31,7 +31,7 @@ fn init_reply(task) {
 // Split on the connectives route instructions use between segments.
 fn split_instruction(text) {
     let t = " " + text.to_lower() + " ";
-    for sep in [" and then ", ", then ", " then ", ". ", "; ", ", and ", " and "] {
+    for sep in [" and then ", ", then ", " then ", ". ", "; ", ", and ", ", ", " and "] {
         t.replace(sep, "|");
     }
     t.replace(".", "");
@@ -39,14 +39,31 @@ fn split_instruction(text) {
     for part in t.split("|") {
         let p = part;
         p.trim();  // Rhai trims in place
-        if p.len() > 0 { out.push(p); }
+        if p.len() > 0 && asks_to_move(p) { out.push(p); }
     }
     out
+}
+
+// Long (RxR-style) instructions narrate: "you are starting in the kitchen", "that is the end
+// of the route", "stand there for a moment". Only segments that ask for motion become TODOs.
+fn asks_to_move(seg) {
+    if landmark_of(seg) != "" { return true; }
+    // "..., then stop right next to it": the stop belongs to the previous segment.
+    if seg.starts_with("stop") { return false; }
+    for verb in ["walk", "go ", "head", "turn", "continue", "keep", "move", "enter", "exit",
+                 "leave", "pass", "through", "forward", "straight", "left", "right", "meter"] {
+        if seg.contains(verb) { return true; }
+    }
+    false
 }
 
 // ---------------------------------------------------------------- verify
 
 fn verify_reply(state) {
+    if state.task.target == () && state.task.instruction != () && route_done(state) {
+        return #{ analysis: "every route segment is done", decision: "STOP", target_view: (),
+                  bbox_2d: [] };
+    }
     let g = state.grounding;
     if g != () && g.fresh {
         return #{ analysis: "the " + g.query + " is grounded on the fresh " + g.view + " view",
@@ -55,11 +72,23 @@ fn verify_reply(state) {
     #{ analysis: "no fresh grounding of the target", decision: "CONTINUE", target_view: (), bbox_2d: [] }
 }
 
+fn route_done(state) {
+    for t in state.todos {
+        if t.kind == "route" && t.status != "completed" && t.status != "blocked" { return false; }
+    }
+    true
+}
+
 // ---------------------------------------------------------------- plan
 
 fn plan_reply(s) {
     let active = s.active;
     if active.kind == "route" { return route_step(s, active); }
+    // Every route segment is done or given up: the route ends here.
+    if s.task.target == () {
+        if feedback_tool(s) == "request_stop" && last_failed(s) { return reply([], "observe"); }
+        return #{ todo_updates: [], action: "request_stop", stop: true };
+    }
     object_step(s, s.task.target)
 }
 
@@ -126,6 +155,38 @@ fn last_nav(s) {
     ()
 }
 
+// How many recent groundings of `query` found nothing.
+fn misses_in_recent(s, query) {
+    let count = 0;
+    for f in s.recent {
+        if f.tool == "ground_target" && f.feedback.status == "ok"
+           && f.feedback.measurements.query == query
+           && f.feedback.measurements.found == false { count += 1; }
+    }
+    count
+}
+
+// How many recent navigations were refused or failed.
+fn nav_failures_in_recent(s) {
+    let count = 0;
+    for f in s.recent {
+        if f.tool == "navigate_to" && f.feedback.status != "ok" { count += 1; }
+    }
+    count
+}
+
+// How many of the latest feedbacks in a row are refused or failed navigations.
+fn failed_navs_in_a_row(s) {
+    let n = s.recent.len();
+    let count = 0;
+    for i in 0..n {
+        let f = s.recent[n - 1 - i];
+        if f.tool != "navigate_to" || f.feedback.status == "ok" { break; }
+        count += 1;
+    }
+    count
+}
+
 // The last navigation was an approach made for the active subgoal and it arrived.
 fn last_nav_arrived(s) {
     let nav = last_nav(s);
@@ -156,16 +217,18 @@ fn distance(pose, xy) {
 }
 
 // Frontier exploration: the largest frontier not too close, weighted by distance.
+// After failed navigations the next-ranked frontier is tried, so an unreachable one is not
+// proposed again and again.
 fn explore(s, updates) {
-    let best = ();
-    let best_score = -1.0e9;
+    let ranked = [];
     for f in s.frontiers {
         if f.dist_m < 0.6 { continue; }
-        let score = f.cells.to_float() / (1.0 + f.dist_m);
-        if score > best_score { best_score = score; best = f; }
+        ranked.push(#{ index: f.index, score: f.cells.to_float() / (1.0 + f.dist_m) });
     }
-    if best != () {
-        return reply(updates, action("navigate_to", #{ frontier: best.index }));
+    ranked.sort(|a, b| if a.score > b.score { -1 } else if a.score < b.score { 1 } else { 0 });
+    if ranked.len() > 0 {
+        let pick = ranked[nav_failures_in_recent(s) % ranked.len()];
+        return reply(updates, action("navigate_to", #{ frontier: pick.index }));
     }
     // No frontier: walk along the widest free direction, turning away from repeated failures.
     let dirs = ["forward", "left", "right", "behind"];
@@ -205,6 +268,13 @@ fn route_step(s, active) {
         if last != "ground_target" {
             return reply(updates, action("ground_target", #{ query: landmark }));
         }
+        // A landmark passed on the way that cannot be found after looking around several
+        // times is given up; the final one is searched for until the budget says otherwise.
+        if !final_segment && misses_in_recent(s, landmark) >= 3 {
+            updates.push(#{ todo_id: active.todo_id, status: "blocked",
+                            reason: "the " + landmark + " was not found" });
+            return reply(updates, "observe");
+        }
         return explore(s, updates);
     }
     // Motion and turn segments: one executor call, completed with the arrival's evidence.
@@ -216,6 +286,20 @@ fn route_step(s, active) {
             return #{ todo_updates: updates, action: "request_stop", stop: true };
         }
         return reply(updates, "observe");
+    }
+    // A refused or failed move is not repeated: a doorway or a blocked direction is found by
+    // exploring; when that fails too the segment is given up with the reason, and the route's
+    // next segment (usually a landmark) re-anchors the agent.
+    if last == "navigate_to" && fb.status != "ok" {
+        if failed_navs_in_a_row(s) >= 2 || s.frontiers.len() == 0 {
+            updates.push(#{ todo_id: active.todo_id, status: "blocked",
+                            reason: "could not " + seg + ": " + fb.failure.type });
+            return reply(updates, "observe");
+        }
+        return explore(s, updates);
+    }
+    if seg.contains("door") {
+        return explore(s, updates);
     }
     let dir = direction_of(seg);
     let dist = distance_of(seg);
@@ -261,18 +345,22 @@ fn parse_float_checked(w) {
     v
 }
 
-// The landmark a segment refers to, from the test world's object vocabulary.
+// The landmark a segment refers to, from the test world's object vocabulary. Whole words
+// only ("cabinet" is not a "bin", "armchair" is not a "chair").
 fn landmark_of(seg) {
     let words = ["chair", "table", "plant", "sofa", "couch", "bed", "tv", "television", "toilet",
                  "sink", "refrigerator", "fridge", "cabinet", "lamp", "desk", "bookshelf", "shelf",
                  "picture", "painting", "trash can", "bin", "counter", "stool", "bench",
                  "teddy", "teddy bear", "armchair", "wardrobe", "dresser", "oven", "bathtub"];
+    let t = " " + seg + " ";
+    for p in [",", ";", ":", "."] { t.replace(p, " "); }
     let found = "";
-    let pos = 100000;
+    let pos = -1;
     for w in words {
-        let i = seg.index_of(w);
-        // The last landmark named is where the segment ends ("past the sofa to the plant").
-        if i >= 0 && (found == "" || i >= pos) { found = w; pos = i; }
+        let i = t.index_of(" " + w + " ");
+        // The last landmark named is where the segment ends ("past the sofa to the plant");
+        // at the same place the longer name wins ("teddy bear" over "teddy").
+        if i >= 0 && (i > pos || (i == pos && w.len() > found.len())) { found = w; pos = i; }
     }
     found
 }

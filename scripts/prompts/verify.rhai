@@ -17,6 +17,6 @@ fn build(h, memory) {
         system: "You verify stop requests of an embodied navigation agent.",
         text: text,
         images: images,
-        state: #{ task: task, grounding: h.last_grounding(), views: views }
+        state: #{ task: task, grounding: h.last_grounding(), views: views, todos: h.todos() }
     }
 }
