@@ -84,7 +84,7 @@ pub fn builtin_registry() -> ToolRegistry {
     let mut registry = ToolRegistry::default();
     for spec in builtin_tools() {
         registry
-            .register(spec, ToolOrigin::Rust)
+            .register(spec, ToolOrigin::Rust, None)
             .expect("built-in tool schemas are valid");
     }
     registry

@@ -3,8 +3,12 @@
 
 mod feedback;
 mod registry;
+mod user;
 
 pub use feedback::{Failure, Feedback, Status};
 pub use registry::{
     RegisteredTool, Rejection, ToolOrigin, ToolRegistry, ToolSpec, feedback_rejected,
+};
+pub use user::{
+    FrameNeeds, ToolContext, ToolExecutor, ToolRunError, feedback_from_output, parse_user_spec,
 };

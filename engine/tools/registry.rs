@@ -1,6 +1,8 @@
+use std::rc::Rc;
+
 use serde_json::{Value, json};
 
-use super::Feedback;
+use super::{Feedback, ToolExecutor};
 
 /// A tool's public face: name, what it does, and its argument JSON Schema.
 #[derive(Debug, Clone)]
@@ -39,6 +41,14 @@ pub struct RegisteredTool {
     pub spec: ToolSpec,
     pub origin: ToolOrigin,
     validator: jsonschema::Validator,
+    /// Python and Rhai tools carry their executor; Rust tools are the harness's own methods.
+    executor: Option<Rc<dyn ToolExecutor>>,
+}
+
+impl RegisteredTool {
+    pub fn executor(&self) -> Option<Rc<dyn ToolExecutor>> {
+        self.executor.clone()
+    }
 }
 
 /// The registry: the single list of what a planner may call.
@@ -48,9 +58,30 @@ pub struct ToolRegistry {
 }
 
 impl ToolRegistry {
-    pub fn register(&mut self, spec: ToolSpec, origin: ToolOrigin) -> Result<(), String> {
-        if self.get(&spec.name).is_some() {
-            return Err(format!("tool `{}` is registered twice", spec.name));
+    /// Register a tool. Rust tools pass no executor (dispatch calls the harness method of
+    /// the same name); Python and Rhai tools must pass theirs.
+    pub fn register(
+        &mut self,
+        spec: ToolSpec,
+        origin: ToolOrigin,
+        executor: Option<Rc<dyn ToolExecutor>>,
+    ) -> Result<(), String> {
+        if let Some(existing) = self.get(&spec.name) {
+            let what = match existing.origin {
+                ToolOrigin::Rust => "the built-in tool",
+                ToolOrigin::Python => "the Python tool",
+                ToolOrigin::Rhai => "the Rhai tool",
+            };
+            return Err(format!(
+                "tool name `{}` clashes with {what} of that name",
+                spec.name
+            ));
+        }
+        if (origin == ToolOrigin::Rust) != executor.is_none() {
+            return Err(format!(
+                "tool `{}`: Rust tools have no executor object, Python and Rhai tools need one",
+                spec.name
+            ));
         }
         let validator = jsonschema::validator_for(&spec.parameters)
             .map_err(|e| format!("tool `{}` has an invalid argument schema: {e}", spec.name))?;
@@ -58,12 +89,18 @@ impl ToolRegistry {
             spec,
             origin,
             validator,
+            executor,
         });
         Ok(())
     }
 
     pub fn get(&self, name: &str) -> Option<&RegisteredTool> {
         self.tools.iter().find(|t| t.spec.name == name)
+    }
+
+    /// The Python and Rhai tools, in registration order.
+    pub fn user_tools(&self) -> impl Iterator<Item = &RegisteredTool> {
+        self.tools.iter().filter(|t| t.origin != ToolOrigin::Rust)
     }
 
     pub fn names(&self) -> Vec<String> {
