@@ -3,6 +3,7 @@
 mod error;
 mod perception;
 mod runtime;
+mod user_tool;
 mod world;
 
 pub use error::{PyToolError, py_error};
@@ -11,4 +12,5 @@ pub use runtime::{
     PythonInfo, ensure_initialized, project_root, python_info, raise_injected_fault,
     venv_site_packages,
 };
+pub use user_tool::{PyUserTool, load_python_tool};
 pub use world::{GtOccupancy, PyTimers, PyWorld, StepResult};

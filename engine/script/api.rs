@@ -25,7 +25,7 @@ fn script_err(code: &str, message: impl Into<String>) -> Box<EvalAltResult> {
     Box::new(EvalAltResult::ErrorRuntime(map.into(), Position::NONE))
 }
 
-fn to_dyn(v: &Value) -> Dynamic {
+pub(crate) fn to_dyn(v: &Value) -> Dynamic {
     rhai::serde::to_dynamic(v).unwrap_or(Dynamic::UNIT)
 }
 

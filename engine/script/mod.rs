@@ -5,8 +5,10 @@ mod api;
 mod engine;
 mod error;
 mod scripts;
+mod user_tool;
 
 pub use api::{API_FUNCTIONS, HarnessHandle, from_dyn, register_api};
 pub use engine::{ScriptLimits, new_engine};
 pub use error::{ScriptError, describe_eval_error};
 pub use scripts::{ScriptSet, ScriptSource};
+pub use user_tool::{RhaiUserTool, TOOL_VIEW_FUNCTIONS, ToolView, load_rhai_tool, new_tool_engine};
