@@ -34,6 +34,8 @@ enum Command {
     Metrics { file: PathBuf },
     /// Print the JSON Schema of scenario files.
     Schema,
+    /// Print the tool registry (built-ins + a scenario's `tools:`) as OpenAI function definitions.
+    Tools { scenario: Option<PathBuf> },
     /// Benchmarks that print figures and ratios.
     Bench {
         #[command(subcommand)]
@@ -173,6 +175,21 @@ fn dispatch(command: Command) -> Result<ExitCode> {
             println!(
                 "{}",
                 serde_json::to_string_pretty(&crate::scenario::json_schema())?
+            );
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Tools { scenario } => {
+            let registry = match &scenario {
+                Some(path) => {
+                    let s = crate::scenario::load(path)?;
+                    crate::harness::scenario_registry(path, &s)
+                        .with_context(|| format!("tools of {}", path.display()))?
+                }
+                None => crate::harness::builtin_registry(),
+            };
+            println!(
+                "{}",
+                serde_json::to_string_pretty(&registry.openai_tools())?
             );
             Ok(ExitCode::SUCCESS)
         }

@@ -4,7 +4,7 @@ use super::core::{Harness, HarnessError, Terminal};
 use super::observe::ViewSet;
 use crate::graph::{FailureTarget, RetrievalQuery};
 use crate::memory::{FailureKind, NewFailure, parse_updates};
-use crate::tools::{Feedback, Rejection, Status};
+use crate::tools::{Feedback, Rejection, Status, ToolOrigin};
 
 /// A proposal that went through validation. Only `Harness::validate` makes one, so a
 /// script cannot reach `dispatch` with an unchecked proposal.
@@ -114,6 +114,18 @@ impl Harness {
                     tool: "backtrack".into(),
                     args: json!({"place_id": p}),
                     description: format!("return to place {p}"),
+                });
+            }
+        }
+        // User tools are offered by name when their defaults are valid arguments; any tool
+        // can also be called as {tool, args}.
+        for t in self.registry.user_tools() {
+            if self.registry.check_args(&t.spec.name, &json!({})).is_ok() {
+                out.push(OfferedAction {
+                    id: t.spec.name.clone(),
+                    tool: t.spec.name.clone(),
+                    args: json!({}),
+                    description: t.spec.description.clone(),
                 });
             }
         }
@@ -238,7 +250,7 @@ impl Harness {
                 let wanted = id.trim().to_lowercase();
                 offered
                     .into_iter()
-                    .find(|a| a.id == wanted)
+                    .find(|a| a.id.to_lowercase() == wanted)
                     .map(|a| (a.tool, a.args))
                     .ok_or_else(|| {
                         Rejection::new("unknown_action", format!("`{id}` is not an offered action"))
@@ -453,7 +465,20 @@ impl Harness {
         self.record.tool = Some(checked.tool.clone());
         self.record.args = Some(checked.args.clone());
         self.count_call(&checked.tool);
-        let mut fb = match checked.tool.as_str() {
+        let origin = self.registry.get(&checked.tool).map(|t| t.origin);
+        let mut fb = match origin {
+            Some(ToolOrigin::Python | ToolOrigin::Rhai) => {
+                self.run_user_tool(&checked.tool, &checked.args)
+            }
+            Some(ToolOrigin::Rust) | None => self.dispatch_builtin(checked)?,
+        };
+        self.register_result(&mut fb);
+        Ok(fb)
+    }
+
+    /// The eight Rust tools of the catalog, by name.
+    fn dispatch_builtin(&mut self, checked: &Checked) -> Result<Feedback, HarnessError> {
+        Ok(match checked.tool.as_str() {
             "observe" => {
                 let set = checked
                     .args
@@ -472,14 +497,13 @@ impl Harness {
             "navigate_to" => self.navigate_to(&checked.args)?,
             "backtrack" => self.backtrack(&checked.args)?,
             "request_stop" => self.request_stop(&checked.args)?,
+            // Only reachable if a Rust spec is added to the catalog without an arm here.
             other => Feedback::failed(
                 other,
                 "no_executor",
-                format!("tool `{other}` has no executor"),
+                format!("built-in tool `{other}` has no executor"),
             ),
-        };
-        self.register_result(&mut fb);
-        Ok(fb)
+        })
     }
 
     fn observe_with_faults(&mut self, tool: &str, set: ViewSet) -> Result<Feedback, HarnessError> {

@@ -59,6 +59,8 @@ pub enum RunError {
     },
     #[error("{0}")]
     Python(#[from] crate::python::PyToolError),
+    #[error(transparent)]
+    Tool(#[from] super::user_tools::ToolLoadError),
 }
 
 /// What a finished episode reports.
@@ -256,6 +258,39 @@ fn planner_backend(s: &Scenario) -> Result<(PlannerBackend, String, Option<Strin
     }
 }
 
+/// The built-in tools plus the scenario's `tools:` files.
+pub fn scenario_registry(
+    scenario_path: &Path,
+    scenario: &Scenario,
+) -> Result<crate::tools::ToolRegistry, RunError> {
+    let mut registry = super::catalog::builtin_registry();
+    let paths: Vec<PathBuf> = scenario
+        .tools
+        .iter()
+        .map(|t| super::user_tools::resolve_tool_path(scenario_path, t))
+        .collect();
+    super::user_tools::load_user_tools(&mut registry, &paths, &ScriptLimits::default())?;
+    Ok(registry)
+}
+
+/// Provenance of the user tool files, like the scripts' hashes.
+fn tool_hashes(
+    scenario_path: &Path,
+    scenario: &Scenario,
+) -> std::collections::BTreeMap<String, String> {
+    scenario
+        .tools
+        .iter()
+        .map(|t| {
+            let path = super::user_tools::resolve_tool_path(scenario_path, t);
+            let hash = std::fs::read(&path)
+                .map(|b| sha256_hex(&b))
+                .unwrap_or_default();
+            (path.display().to_string(), hash)
+        })
+        .collect()
+}
+
 /// Run one episode end to end and write its run folder.
 pub fn run_episode(
     scenario_path: &Path,
@@ -264,6 +299,8 @@ pub fn run_episode(
     let started = Instant::now();
     let mut scenario = crate::scenario::load(scenario_path)?;
     apply_overrides(&mut scenario, opts)?;
+    // User tools load before anything is written, so a broken tool file leaves no run folder.
+    let registry = scenario_registry(scenario_path, &scenario)?;
     let root = project_root();
     let run_root = opts
         .out_dir
@@ -338,6 +375,8 @@ pub fn run_episode(
         "task_kind": scenario.task.kind.as_str(),
         "scenario_sha256": sha256_hex(&scenario_text),
         "script_sha256": scripts.hashes(),
+        "tools": registry.user_tools().map(|t| t.spec.name.clone()).collect::<Vec<_>>(),
+        "tool_sha256": tool_hashes(scenario_path, &scenario),
         "planner": {"kind": planner_kind, "model": model},
         "seed": scenario.seed,
         "success_distance_m": scenario.success_distance_m(),
@@ -379,7 +418,7 @@ pub fn run_episode(
         detector,
         seed: scenario.seed,
         faults: fault_plan(&scenario),
-        registry: super::catalog::builtin_registry(),
+        registry,
         run_dir: Some(run_dir.clone()),
     })?;
     if transcript.is_some() || opts.capture.is_some() {

@@ -15,6 +15,7 @@ mod planner_host;
 mod progress;
 mod stop_tool;
 mod task;
+mod user_tools;
 
 pub use catalog::{builtin_registry, builtin_tools};
 pub use core::{
@@ -23,7 +24,7 @@ pub use core::{
 pub use decision::{Checked, OfferedAction};
 pub use episode::{
     EpisodeOptions, EpisodeOutcome, RunError, apply_overrides, llm_config, run_episode,
-    script_entries,
+    scenario_registry, script_entries,
 };
 pub use faults::{FaultPlan, FaultRule};
 pub use ground::{anchor, to_normalized, to_pixels};
@@ -33,3 +34,4 @@ pub use planner_host::{
     CapturedPrompt, PROMPT_CAPTURED, PlannerBackend, PlannerHost, PromptCapture,
 };
 pub use task::TaskView;
+pub use user_tools::{ToolLoadError, load_user_tools, resolve_tool_path};

@@ -33,6 +33,10 @@ pub struct Scenario {
     pub harness: HarnessSwitches,
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub faults: Vec<FaultSpec>,
+    /// User tool files registered next to the built-ins: `.py` (Python, `SPEC` + `run`) or
+    /// `.rhai` (Rhai, `spec()` + `run(h, args)`); paths relative to this scenario file.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub tools: Vec<String>,
     #[serde(default)]
     pub expect: ExpectSpec,
     /// Seeds everything stochastic in the episode (perception noise unless it has its own).

@@ -38,6 +38,7 @@ pub fn check(scenario: &Scenario) -> Vec<Issue> {
     c.planner(scenario);
     c.perception(scenario);
     c.faults(&scenario.faults);
+    c.tools(&scenario.tools);
     c.expect(scenario);
     c.issues
 }
@@ -460,6 +461,18 @@ impl Checker {
                 self.issue(
                     format!("perception.{name}"),
                     "applies to profile noisy; the clean profile has no noise",
+                );
+            }
+        }
+    }
+
+    /// The kind of a user tool is its extension; the file itself is read at episode start.
+    fn tools(&mut self, tools: &[String]) {
+        for (i, t) in tools.iter().enumerate() {
+            if !(t.ends_with(".py") || t.ends_with(".rhai")) {
+                self.issue(
+                    format!("tools[{i}]"),
+                    format!("`{t}`: a tool file ends in .py (Python) or .rhai (Rhai)"),
                 );
             }
         }
