@@ -141,8 +141,11 @@ pub struct Harness {
     pub validated_plan: std::cell::RefCell<Option<ValidatedPlan>>,
     /// Frontiers keyed by the map revision they were computed for (asked several times per
     /// decision, the map changes once per step).
-    pub frontier_cache: std::cell::RefCell<Option<(u64, Vec<([f64; 2], usize)>)>>,
+    pub frontier_cache: std::cell::RefCell<Option<(u64, Vec<FrontierSummary>)>>,
 }
+
+/// A frontier as the planner sees it: centroid and size in cells.
+pub type FrontierSummary = ([f64; 2], usize);
 
 /// A navigation plan made during validation, valid for one pose, goal and map revision.
 #[derive(Debug, Clone)]
