@@ -11,14 +11,17 @@ use super::NavigationExecutor;
 use super::marked::MarkedMap;
 use super::outcome::{ExecCounters, ExecOutcome, ExecStep, PlanInfo, UnreachableReason};
 use crate::geometry::{
-    AgentMap, CellState, FmmOrder, GridSpec, Traversability, descend, disk_free, disk_kernel,
-    fast_march, path_length, sweep_free,
+    AgentMap, CellState, FmmOrder, GridSpec, MarchBound, Traversability, descend, disk_free,
+    disk_kernel, fast_march_until, path_length, sweep_free,
 };
 use crate::state::{Action, ExecutorConfig, HarnessConfig, Pose2, SimConfig, normalize_angle};
 
 /// Margin of unknown space the planning window keeps around the agent and the target, so
 /// routes may bend around obstacles beyond the map edge.
 const WINDOW_MARGIN_M: f64 = 2.0;
+/// How far past the agent's own arrival time (in metres of free space) the target's field is
+/// computed.
+const FIELD_MARGIN_M: f64 = 1.5;
 /// Path points ahead of the last matched one searched when tracking the agent on the path.
 const TRACK_WINDOW: usize = 80;
 const HEADING_SLACK_RAD: f64 = 1e-3;
@@ -152,14 +155,23 @@ impl FmmExecutor {
             .cell_of(target)
             .map(|c| spec.index(c))
             .ok_or_else(|| invalid("target outside the window".into()))?;
-        let speed = grid.speed_field(self.cfg.unknown_speed.clamp(1e-3, 1.0));
-        let field = fast_march(
+        let unknown_speed = self.cfg.unknown_speed.clamp(1e-3, 1.0);
+        let speed = grid.speed_field(unknown_speed);
+        // March from the target only until the agent's cell is settled, plus a margin in
+        // which the agent may stray (a collision, a controller detour) and still read the
+        // field; straying farther makes the field infinite there and triggers a replan.
+        let bound = spec.cell_of(pose.xy()).map(|c| MarchBound {
+            cell: spec.index(c),
+            margin: FIELD_MARGIN_M / unknown_speed,
+        });
+        let field = fast_march_until(
             spec.width,
             spec.height,
             cell,
             &speed,
             &[src],
             FmmOrder::Second,
+            bound,
         )
         .map_err(|e| invalid(e.to_string()))?;
         let no_path = || ExecOutcome::Unreachable {
@@ -439,7 +451,15 @@ impl NavigationExecutor for FmmExecutor {
                 return self.finish(outcome);
             }
         }
-        let d = self.distance_to_target(pose.xy());
+        let mut d = self.distance_to_target(pose.xy());
+        if !d.is_finite() {
+            // Strayed beyond the part of the field the bounded march computed.
+            self.counters.replans += 1;
+            if let Err(outcome) = self.replan(map, pose) {
+                return self.finish(outcome);
+            }
+            d = self.distance_to_target(pose.xy());
+        }
         if d < self.best_dist - self.cfg.progress_epsilon_m {
             self.best_dist = d;
             self.since_progress = 0;

@@ -60,6 +60,29 @@ pub fn fast_march(
     sources: &[usize],
     order: FmmOrder,
 ) -> Result<Vec<f64>, GeometryError> {
+    fast_march_until(width, height, cell_m, speed, sources, order, None)
+}
+
+/// Where a bounded march may stop: once `cell` is final, every value up to its arrival time
+/// plus `margin` is final too, and nothing beyond is needed to descend from it.
+#[derive(Debug, Clone, Copy)]
+pub struct MarchBound {
+    pub cell: usize,
+    pub margin: f64,
+}
+
+/// `fast_march`, stopping early after `bound.cell` is reached (a planner needs the field
+/// between the target and the agent, not the whole house). Values up to the bound's time are
+/// exact; beyond it cells are tentative (an upper bound) or infinite.
+pub fn fast_march_until(
+    width: usize,
+    height: usize,
+    cell_m: f64,
+    speed: &[f64],
+    sources: &[usize],
+    order: FmmOrder,
+    bound: Option<MarchBound>,
+) -> Result<Vec<f64>, GeometryError> {
     let n = width * height;
     if speed.len() != n || n == 0 {
         return Err(GeometryError::GridShape {
@@ -103,9 +126,17 @@ pub fn fast_march(
             width, height, cell_m, speed, k, order, &mut t, &mut state, &mut heap,
         );
     }
+    let stop_cell = bound.map(|b| b.cell).filter(|&c| c < n);
+    let margin = bound.map_or(0.0, |b| b.margin.max(0.0));
     while let Some(Entry { t: tv, index }) = heap.pop() {
         if state[index] == KNOWN || tv > t[index] {
             continue;
+        }
+        if let Some(c) = stop_cell
+            && state[c] == KNOWN
+            && tv > t[c] + margin
+        {
+            break;
         }
         state[index] = KNOWN;
         push_neighbours(
@@ -347,6 +378,38 @@ mod tests {
             }
         }
         assert!(worst < 0.02, "worst relative error {worst}");
+    }
+
+    #[test]
+    fn bounded_march_is_exact_up_to_the_bound_and_stops_short_of_the_far_side() {
+        // A wall with a gap: the bound's cell lies behind it, so the route bends.
+        let (w, h, cell) = (100, 80, 0.05);
+        let mut speed = vec![1.0; w * h];
+        for r in 0..60 {
+            speed[idx(w, 50, r)] = 0.0;
+        }
+        let src = [idx(w, 10, 10)];
+        let goal = idx(w, 60, 10);
+        let full = fast_march(w, h, cell, &speed, &src, FmmOrder::Second).unwrap();
+        let bound = MarchBound {
+            cell: goal,
+            margin: 0.5,
+        };
+        let part =
+            fast_march_until(w, h, cell, &speed, &src, FmmOrder::Second, Some(bound)).unwrap();
+        assert_eq!(part[goal], full[goal]);
+        let limit = full[goal] + 0.5;
+        let mut skipped = 0;
+        for i in 0..w * h {
+            if full[i] <= limit {
+                assert_eq!(part[i], full[i], "cell {i} inside the bound differs");
+            } else if !part[i].is_finite() {
+                skipped += 1;
+            } else {
+                assert!(part[i] >= full[i] - 1e-9, "a tentative value is an upper bound");
+            }
+        }
+        assert!(skipped > 0, "the march went on past its bound");
     }
 
     #[test]

@@ -22,7 +22,9 @@ pub use bench_fmm::{
 pub use camera::{Camera, PixelDepth};
 pub use collision::{OccupancyView, disk_free, line_of_sight, sweep_free};
 pub use error::GeometryError;
-pub use fmm::{EXACT_INIT_RADIUS_CELLS, FmmOrder, distance_field, fast_march};
+pub use fmm::{
+    EXACT_INIT_RADIUS_CELLS, FmmOrder, MarchBound, distance_field, fast_march, fast_march_until,
+};
 pub use frontier::{Frontier, frontiers, frontiers_in};
 pub use grid::GridSpec;
 pub use inflate::{InflatedGrid, Traversability};
