@@ -55,6 +55,8 @@ pub struct AgentMap {
 /// itself free (`end_free`) or an obstacle (`hit`), or neither (the ray was cut short).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 struct Ray {
+    /// Image column: all of a column's pixels share one horizontal bearing.
+    column: u32,
     end: [i64; 2],
     end_free: bool,
     hit: bool,
@@ -334,15 +336,12 @@ impl AgentMap {
                 y: camera_pose.y_m,
             });
         }
-        let (mut rays, skipped) = self.trace_rays(frame, camera_pose);
+        let (rays, skipped) = self.trace_rays(frame, camera_pose);
         let mut stats = IntegrateStats {
             rays: rays.len(),
             skipped_invalid: skipped,
             ..Default::default()
         };
-        // Many pixels share an end cell (a wall column); trace each distinct ray once.
-        rays.sort_unstable();
-        rays.dedup();
         let cell = self.spec.cell_m;
         // The widest pixel reaches sqrt(1 + (cx/fx)^2) times the z-depth horizontally.
         let r =
@@ -352,7 +351,28 @@ impl AgentMap {
         let start = self.spec.global_cell([cx, cy]);
         let known_before = self.known;
         let mut changed = false;
+        // With the camera level, every pixel of an image column lies on one horizontal
+        // bearing: the column's farthest ray carves the free space of all of them, so one
+        // line is traced per column instead of one per pixel.
+        let mut farthest: Vec<Option<&Ray>> = vec![None; frame.width as usize];
+        let reach2 = |r: &Ray| {
+            let (dx, dy) = (r.end[0] - start[0], r.end[1] - start[1]);
+            dx * dx + dy * dy
+        };
         for ray in &rays {
+            let slot = &mut farthest[ray.column as usize];
+            let better = match slot {
+                None => true,
+                Some(best) => {
+                    let (a, b) = (reach2(ray), reach2(best));
+                    a > b || (a == b && ray.end_free && !best.end_free)
+                }
+            };
+            if better {
+                *slot = Some(ray);
+            }
+        }
+        for ray in farthest.into_iter().flatten() {
             let end = ray.end;
             bresenham(start, end, |g| {
                 if g != end || ray.end_free {
@@ -433,6 +453,7 @@ impl AgentMap {
                 let ex = pose.x_m + t * (d * fwd[0] + xc * right[0]);
                 let ey = pose.y_m + t * (d * fwd[1] + xc * right[1]);
                 rays.push(Ray {
+                    column: u as u32,
                     end: global(ex, ey),
                     end_free,
                     hit,
