@@ -406,7 +406,10 @@ mod tests {
             } else if !part[i].is_finite() {
                 skipped += 1;
             } else {
-                assert!(part[i] >= full[i] - 1e-9, "a tentative value is an upper bound");
+                assert!(
+                    part[i] >= full[i] - 1e-9,
+                    "a tentative value is an upper bound"
+                );
             }
         }
         assert!(skipped > 0, "the march went on past its bound");
