@@ -33,6 +33,8 @@ SIM_DEFAULTS = {
 # Collision is sampled along a forward move at this spacing; with a 0.10 m agent radius and
 # walls >= a few cm thick nothing can be skipped between samples (the brief asks for <= 0.05).
 SWEEP_STEP_M = 0.02
+# Camera eye offset (m) off the pose lattice; see World._camera.
+EYE_NUDGE_M = (3.7e-5, 5.3e-5)
 
 ACTIONS = ("MOVE_FORWARD", "TURN_LEFT", "TURN_RIGHT", "STOP")
 
@@ -247,7 +249,11 @@ class World:
         s = self.sim
         w, h = s["image_width"], s["image_height"]
         yaw = math.radians(self._yaw_deg)
-        eye = [self._x, self._y, float(s["sensor_height_m"])]
+        # TinyRenderer never returns when the eye lies exactly in the plane of a face it sees
+        # edge-on (its near-plane clip divides by zero). Agent poses and generated furniture
+        # sit on the same 2.5 cm lattice, so that happens; a sub-millimetre offset off the
+        # lattice avoids it and is far below the depth noise and the 5 cm map cells.
+        eye = [self._x + EYE_NUDGE_M[0], self._y + EYE_NUDGE_M[1], float(s["sensor_height_m"])]
         target = [eye[0] + math.cos(yaw), eye[1] + math.sin(yaw), eye[2]]
         view = p.computeViewMatrix(eye, target, [0, 0, 1], physicsClientId=self._client)
         # pybullet takes the *vertical* fov; square pixels fix it from the horizontal one.

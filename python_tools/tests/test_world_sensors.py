@@ -1,5 +1,8 @@
 """Camera: metric z-depth, the ARCH.md pinhole model, segmentation ids and the frame format."""
 
+import os
+import sys
+
 import numpy as np
 import pytest
 
@@ -102,3 +105,29 @@ def test_worlds_are_independent_and_deterministic(make_world, example_spec):
     b.close()
     assert a.render() == first  # closing one client leaves the other intact
     assert all(type(v) is float for o in a.gt_objects() for v in o["at"] + o["half_extents"])
+
+
+def test_render_returns_when_the_eye_lies_in_the_plane_of_a_face():
+    # TinyRenderer loops forever when the eye sits exactly in the plane of a face it sees
+    # edge-on; here the chair's back face is the plane y = 2.025 through the eye (a pose of
+    # the generated val suite hung like this). Run in a child so a hang fails, not blocks.
+    import subprocess
+    import textwrap
+
+    code = textwrap.dedent(
+        """
+        from world import World
+        spec = {"rooms": [{"name": "bedroom", "type": "bedroom", "min": [0.0, 0.0], "max": [4.6, 2.7]}],
+                "objects": [{"category": "chair", "shape": "box", "size": [0.45, 0.45, 0.9],
+                             "at": [1.15, 1.8], "yaw": 0.0}]}
+        w = World(spec, {"at": [4.25, 2.025], "yaw": -90.0}, {})
+        f = w.render()
+        print("rendered", f["width"], f["height"])
+        """
+    )
+    here = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    out = subprocess.run(
+        [sys.executable, "-c", code], cwd=here, capture_output=True, text=True, timeout=60
+    )
+    assert out.returncode == 0, out.stderr
+    assert "rendered 640 480" in out.stdout
