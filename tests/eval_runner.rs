@@ -8,8 +8,8 @@ use std::process::Command;
 use std::time::{Duration, Instant};
 
 use harnessvln::eval::{
-    EpisodeRecord, EvalError, EvalOptions, RunOverrides, RunnerCommand, Shard, Suite, merge,
-    read_results, run_eval,
+    DEFAULT_EPISODE_TIMEOUT, EpisodeRecord, EvalError, EvalOptions, RunOverrides, RunnerCommand,
+    Shard, Suite, merge, read_results, run_eval,
 };
 
 /// Reads `# metrics: success ne steps stopped` from the scenario and writes metrics.json.
@@ -70,6 +70,7 @@ fn options(suite: &Path, out: &Path, jobs: usize) -> EvalOptions {
         overrides: RunOverrides::default(),
         runner: runner(),
         progress: false,
+        episode_timeout: DEFAULT_EPISODE_TIMEOUT,
     }
 }
 
@@ -206,6 +207,44 @@ fn a_runner_that_cannot_run_is_an_error_episode() {
             .iter()
             .all(|r| r.failure_category != "error")
     );
+}
+
+#[test]
+fn a_hung_episode_is_killed_at_the_time_limit_and_recorded_as_an_error() {
+    let tmp = tempdir("timeout");
+    let s = suite(&tmp, 2);
+    let mut o = options(&s, &tmp.join("out"), 2);
+    o.runner = RunnerCommand {
+        program: "/bin/sh".into(),
+        args: vec![
+            "-c".into(),
+            "echo 'rendering...' >&2; sleep 30".into(),
+            "runner".into(),
+        ],
+    };
+    o.episode_timeout = Duration::from_secs(1);
+    let started = Instant::now();
+    let outcome = run_eval(&o).unwrap();
+    assert!(
+        started.elapsed() < Duration::from_secs(20),
+        "the hung runners were waited for"
+    );
+    assert_eq!(outcome.records.len(), 2);
+    for r in &outcome.records {
+        assert_eq!(r.failure_category, "error");
+        let e = r.error.as_deref().unwrap_or_default();
+        assert!(
+            e.contains("time limit of 1 s") && e.contains("rendering..."),
+            "{e}"
+        );
+    }
+    let litter: Vec<_> = std::fs::read_dir(tmp.join("out").join("episodes"))
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .map(|e| e.file_name().to_string_lossy().to_string())
+        .filter(|n| n.starts_with('.'))
+        .collect();
+    assert!(litter.is_empty(), "{litter:?}");
 }
 
 #[test]

@@ -63,6 +63,10 @@ pub struct EvalArgs {
     /// Stop validation on | off for every run.
     #[arg(long, value_parser = parse_on_off)]
     pub stop_validation: Option<bool>,
+    /// Wall-clock limit per episode in seconds; a runner still going is killed and the
+    /// episode recorded as an error.
+    #[arg(long, default_value_t = crate::eval::DEFAULT_EPISODE_TIMEOUT.as_secs(), value_parser = clap::value_parser!(u64).range(1..))]
+    pub episode_timeout: u64,
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
@@ -148,6 +152,7 @@ pub fn run_eval_cmd(a: &EvalArgs) -> Result<()> {
         },
         runner: RunnerCommand::current_exe()?,
         progress: !a.quiet,
+        episode_timeout: std::time::Duration::from_secs(a.episode_timeout),
     };
     if a.ablate {
         let outcome = run_ablation(&opts)?;

@@ -38,7 +38,8 @@ pub use provenance::Provenance;
 pub use record::{EpisodeRecord, METRICS_FILE};
 pub use rescore::{RescoreReport, rescore};
 pub use runner::{
-    EvalOptions, EvalOutcome, RESULTS_FILE, RunOverrides, RunnerCommand, SUMMARY_FILE, run_eval,
+    DEFAULT_EPISODE_TIMEOUT, EvalOptions, EvalOutcome, RESULTS_FILE, RunOverrides, RunnerCommand,
+    SUMMARY_FILE, run_eval,
 };
 pub use suite::{Shard, Suite, SuiteEntry};
 pub use summary::EvalSummary;

@@ -13,6 +13,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::{Duration, Instant};
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
@@ -101,6 +102,31 @@ pub struct EvalOptions {
     pub runner: RunnerCommand,
     /// Draw the progress bar (stderr) and the header lines.
     pub progress: bool,
+    /// Wall-clock limit per episode: a runner still going after it is killed and the episode
+    /// recorded as an error, so one hung episode cannot stall a benchmark.
+    pub episode_timeout: Duration,
+}
+
+/// Default per-episode wall-clock limit (an LLM episode of a few hundred decisions fits).
+pub const DEFAULT_EPISODE_TIMEOUT: Duration = Duration::from_secs(1800);
+
+/// Wait for `child`, killing it after `limit`. `None` means it was killed for the limit.
+fn wait_with_limit(
+    child: &mut std::process::Child,
+    limit: Duration,
+) -> std::io::Result<Option<std::process::ExitStatus>> {
+    let started = Instant::now();
+    loop {
+        if let Some(status) = child.try_wait()? {
+            return Ok(Some(status));
+        }
+        if started.elapsed() >= limit {
+            child.kill()?;
+            child.wait()?;
+            return Ok(None);
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
 }
 
 #[derive(Debug)]
@@ -156,7 +182,18 @@ impl Shared<'_> {
                 .map_err(io("remove stale partial folder", &partial))?;
         }
         let runner = &self.opts.runner;
-        let output = Command::new(&runner.program)
+        // The runner's stderr goes to a file (not a pipe) so a long episode cannot block on
+        // a full pipe while we wait for it with a time limit.
+        let err_path =
+            self.episodes_dir
+                .join(format!(".stderr-{}-{}", entry.id, std::process::id()));
+        let err_file =
+            std::fs::File::create(&err_path).map_err(io("create runner stderr file", &err_path))?;
+        let spawn_err = |source| EvalError::Spawn {
+            program: runner.program.display().to_string(),
+            source,
+        };
+        let mut child = Command::new(&runner.program)
             .args(&runner.args)
             .arg(&entry.path)
             .arg("--out")
@@ -164,20 +201,26 @@ impl Shared<'_> {
             .args(self.opts.overrides.args())
             .arg("--quiet")
             .stdin(Stdio::null())
-            .output()
-            .map_err(|source| EvalError::Spawn {
-                program: runner.program.display().to_string(),
-                source,
-            })?;
+            .stdout(Stdio::null())
+            .stderr(err_file)
+            .spawn()
+            .map_err(spawn_err)?;
+        let waited = wait_with_limit(&mut child, self.opts.episode_timeout).map_err(spawn_err)?;
+        let stderr = std::fs::read(&err_path).unwrap_or_default();
+        let _ = std::fs::remove_file(&err_path);
         if !record::is_complete(&partial) {
-            let status = match output.status.code() {
-                Some(c) => format!("exit status {c}"),
-                None => "killed by a signal".to_string(),
+            let status = match waited.map(|s| s.code()) {
+                None => format!(
+                    "exceeded the episode time limit of {} s and was killed",
+                    self.opts.episode_timeout.as_secs()
+                ),
+                Some(Some(c)) => format!("exit status {c}"),
+                Some(None) => "killed by a signal".to_string(),
             };
-            let detail = format!("runner {status}: {}", tail(&output.stderr));
+            let detail = format!("runner {status}: {}", tail(&stderr));
             std::fs::create_dir_all(&partial).map_err(io("create episode folder", &partial))?;
             let stderr_path = partial.join("eval-runner-stderr.txt");
-            std::fs::write(&stderr_path, &output.stderr).map_err(io("write", &stderr_path))?;
+            std::fs::write(&stderr_path, &stderr).map_err(io("write", &stderr_path))?;
             let m = record::error_metrics(&meta(entry), &detail);
             let path = partial.join(METRICS_FILE);
             let text = serde_json::to_string_pretty(&m).map_err(|source| EvalError::Json {
@@ -212,10 +255,10 @@ impl Shared<'_> {
 fn clean_partials(dir: &Path) -> Result<()> {
     for item in std::fs::read_dir(dir).map_err(io("list", dir))? {
         let p = item.map_err(io("list", dir))?.path();
-        if p.file_name()
-            .and_then(|n| n.to_str())
-            .is_some_and(|n| n.starts_with(".partial-"))
-        {
+        let name = p.file_name().and_then(|n| n.to_str()).unwrap_or("");
+        if name.starts_with(".stderr-") {
+            let _ = std::fs::remove_file(&p);
+        } else if name.starts_with(".partial-") {
             // An orphaned child of a killed eval may still write here; it is never renamed,
             // so failing to remove it only leaves litter.
             let _ = std::fs::remove_dir_all(&p);
