@@ -45,24 +45,9 @@ pub struct EvalArgs {
     /// Run the cumulative ablation base, +Mem, +Graph, +Stop into OUT/<variant>/.
     #[arg(long)]
     pub ablate: bool,
-    /// Perception profile for every episode (clean | noisy).
-    #[arg(long)]
-    pub profile: Option<String>,
-    /// Step cap for every episode.
-    #[arg(long)]
-    pub max_steps: Option<u32>,
-    /// Seed for every episode.
-    #[arg(long)]
-    pub seed: Option<u64>,
-    /// Event memory on | off for every run.
-    #[arg(long, value_parser = parse_on_off)]
-    pub memory: Option<bool>,
-    /// ST graph on | off for every run.
-    #[arg(long, value_parser = parse_on_off)]
-    pub graph: Option<bool>,
-    /// Stop validation on | off for every run.
-    #[arg(long, value_parser = parse_on_off)]
-    pub stop_validation: Option<bool>,
+    /// Overrides applied to every episode.
+    #[command(flatten)]
+    pub episode: super::flags::EpisodeFlags,
     /// Wall-clock limit per episode in seconds; a runner still going is killed and the
     /// episode recorded as an error.
     #[arg(long, default_value_t = crate::eval::DEFAULT_EPISODE_TIMEOUT.as_secs(), value_parser = clap::value_parser!(u64).range(1..))]
@@ -88,14 +73,6 @@ pub struct RescoreArgs {
     /// Step cap to truncate the recorded trajectories at.
     #[arg(long)]
     pub max_steps: u64,
-}
-
-fn parse_on_off(s: &str) -> std::result::Result<bool, String> {
-    match s {
-        "on" | "true" | "1" => Ok(true),
-        "off" | "false" | "0" => Ok(false),
-        _ => Err(format!("expected on or off, got '{s}'")),
-    }
 }
 
 pub fn run_generate(a: &GenerateArgs) -> Result<()> {
@@ -143,12 +120,12 @@ pub fn run_eval_cmd(a: &EvalArgs) -> Result<()> {
         shard,
         resume: a.resume,
         overrides: RunOverrides {
-            memory: a.memory,
-            graph: a.graph,
-            stop_validation: a.stop_validation,
-            profile: a.profile.clone(),
-            max_steps: a.max_steps,
-            seed: a.seed,
+            memory: a.episode.memory,
+            graph: a.episode.graph,
+            stop_validation: a.episode.stop_validation,
+            profile: a.episode.profile.clone(),
+            max_steps: a.episode.max_steps,
+            seed: a.episode.seed,
         },
         runner: RunnerCommand::current_exe()?,
         progress: !a.quiet,

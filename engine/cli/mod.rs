@@ -8,7 +8,10 @@ use clap::{Args, Parser, Subcommand};
 
 use crate::harness::{EpisodeOptions, run_episode};
 
+mod flags;
 mod prompt_cmd;
+
+use flags::{EndpointFlags, EpisodeFlags};
 pub use prompt_cmd::{PromptArgs, PromptError, resolve_run, run_prompt};
 
 #[derive(Parser)]
@@ -79,29 +82,13 @@ pub struct RunArgs {
     /// heuristic | llm | replay
     #[arg(long)]
     pub planner: Option<String>,
-    #[arg(long)]
-    pub base_url: Option<String>,
-    #[arg(long)]
-    pub model: Option<String>,
-    /// Name of the environment variable holding the API key (never the key itself).
-    #[arg(long)]
-    pub api_key_env: Option<String>,
+    #[command(flatten)]
+    pub endpoint: EndpointFlags,
     /// Recorded run to replay (with --planner replay).
     #[arg(long)]
     pub from: Option<PathBuf>,
-    #[arg(long, value_parser = parse_on_off)]
-    pub memory: Option<bool>,
-    #[arg(long, value_parser = parse_on_off)]
-    pub graph: Option<bool>,
-    #[arg(long, value_parser = parse_on_off)]
-    pub stop_validation: Option<bool>,
-    /// Perception profile: clean | noisy
-    #[arg(long)]
-    pub profile: Option<String>,
-    #[arg(long)]
-    pub max_steps: Option<u32>,
-    #[arg(long)]
-    pub seed: Option<u64>,
+    #[command(flatten)]
+    pub episode: EpisodeFlags,
     /// Write a dashboard PNG per decision (dashboard/step-NNNN.png).
     #[arg(long)]
     pub dashboard: bool,
@@ -119,29 +106,21 @@ pub struct RunArgs {
     pub scripts: Option<PathBuf>,
 }
 
-fn parse_on_off(s: &str) -> Result<bool, String> {
-    match s {
-        "on" | "true" | "1" | "yes" => Ok(true),
-        "off" | "false" | "0" | "no" => Ok(false),
-        other => Err(format!("expected on or off, got `{other}`")),
-    }
-}
-
 impl RunArgs {
     pub fn options(&self) -> EpisodeOptions {
         EpisodeOptions {
             out_dir: self.out.clone(),
             planner: self.planner.clone(),
-            base_url: self.base_url.clone(),
-            model: self.model.clone(),
-            api_key_env: self.api_key_env.clone(),
+            base_url: self.endpoint.base_url.clone(),
+            model: self.endpoint.model.clone(),
+            api_key_env: self.endpoint.api_key_env.clone(),
             replay_from: self.from.clone(),
-            memory: self.memory,
-            graph: self.graph,
-            stop_validation: self.stop_validation,
-            profile: self.profile.clone(),
-            max_steps: self.max_steps,
-            seed: self.seed,
+            memory: self.episode.memory,
+            graph: self.episode.graph,
+            stop_validation: self.episode.stop_validation,
+            profile: self.episode.profile.clone(),
+            max_steps: self.episode.max_steps,
+            seed: self.episode.seed,
             dashboard: self.dashboard || self.gif,
             watch: self.watch,
             quiet: self.quiet,

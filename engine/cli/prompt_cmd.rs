@@ -34,15 +34,9 @@ pub struct PromptArgs {
     /// Send the rendered request and print the reply beside the recorded one.
     #[arg(long)]
     pub send: bool,
-    /// With --send: endpoint instead of the run's.
-    #[arg(long)]
-    pub base_url: Option<String>,
-    /// With --send: model instead of the run's.
-    #[arg(long)]
-    pub model: Option<String>,
-    /// With --send: NAME of the environment variable holding the key.
-    #[arg(long)]
-    pub api_key_env: Option<String>,
+    /// With --send: the endpoint, model and key variable instead of the run's.
+    #[command(flatten)]
+    pub endpoint: super::flags::EndpointFlags,
     /// Scripts folder holding the prompt flows to render (default the project's scripts/).
     #[arg(long)]
     pub scripts: Option<PathBuf>,
@@ -320,14 +314,14 @@ fn send(
     let scenario = crate::scenario::load(dir.join("scenario.yaml"))
         .map_err(|e| PromptError::Send(e.to_string()))?;
     let mut cfg = llm_config(&scenario);
-    if let Some(u) = &args.base_url {
+    if let Some(u) = &args.endpoint.base_url {
         cfg.base_url = u.clone();
     }
-    if let Some(m) = &args.model {
+    if let Some(m) = &args.endpoint.model {
         cfg.model = m.clone();
     }
-    if args.api_key_env.is_some() {
-        cfg.api_key_env = args.api_key_env.clone();
+    if args.endpoint.api_key_env.is_some() {
+        cfg.api_key_env = args.endpoint.api_key_env.clone();
     }
     let reask_limit = cfg.reask_limit;
     let mut client = LlmClient::new(cfg).map_err(|e| PromptError::Send(e.to_string()))?;
