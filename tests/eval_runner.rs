@@ -247,6 +247,71 @@ fn a_hung_episode_is_killed_at_the_time_limit_and_recorded_as_an_error() {
     assert!(litter.is_empty(), "{litter:?}");
 }
 
+#[cfg(target_os = "linux")]
+#[test]
+fn killing_the_eval_kills_its_running_workers() {
+    let tmp = tempdir("orphans");
+    let s = suite(&tmp, 2);
+    let out = tmp.join("out");
+    let pids = tmp.join("pids");
+    std::fs::create_dir_all(&pids).unwrap();
+    // Each runner records its pid, then becomes a real `harnessvln run` that lasts about a
+    // minute: its LLM endpoint is dead, so it falls back and walks a 3000-step budget.
+    let scenario =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/smoke/objectnav-in-view.yaml");
+    let script = format!(
+        "echo $$ > {}/$$; exec {} run {} --planner llm --base-url http://127.0.0.1:1/v1 --max-steps 3000 --out \"$3\" --quiet",
+        pids.display(),
+        env!("CARGO_BIN_EXE_harnessvln"),
+        scenario.display()
+    );
+    let mut child = Command::new(std::env::current_exe().unwrap())
+        .args([
+            "--exact",
+            "child_eval_process",
+            "--ignored",
+            "--nocapture",
+            "--test-threads",
+            "1",
+        ])
+        .env("EVAL_CHILD_SUITE", &s)
+        .env("EVAL_CHILD_OUT", &out)
+        .env("EVAL_CHILD_RUNNER", &script)
+        .stdout(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let t0 = Instant::now();
+    let started = || std::fs::read_dir(&pids).map(|d| d.count()).unwrap_or(0);
+    while started() < 2 {
+        assert!(
+            t0.elapsed() < Duration::from_secs(30),
+            "runners never started"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    // Let them get past interpreter start-up into the episode.
+    std::thread::sleep(Duration::from_secs(2));
+    child.kill().unwrap();
+    child.wait().unwrap();
+    let alive = |pid: &str| {
+        // A dead child of a dead parent is reaped by init; /proc/<pid> then disappears.
+        std::fs::read_to_string(format!("/proc/{pid}/stat"))
+            .is_ok_and(|stat| !stat.contains(") Z "))
+    };
+    let ids: Vec<String> = std::fs::read_dir(&pids)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().to_string())
+        .collect();
+    let t1 = Instant::now();
+    while ids.iter().any(|p| alive(p)) {
+        assert!(
+            t1.elapsed() < Duration::from_secs(10),
+            "workers outlived the killed eval: {ids:?}"
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    }
+}
+
 #[test]
 fn a_missing_runner_program_is_reported() {
     let tmp = tempdir("spawn");
@@ -267,6 +332,12 @@ fn child_eval_process() {
     let out = std::env::var("EVAL_CHILD_OUT").expect("EVAL_CHILD_OUT");
     let mut o = options(Path::new(&suite), Path::new(&out), 2);
     o.resume = std::env::var("EVAL_CHILD_RESUME").is_ok();
+    if let Ok(script) = std::env::var("EVAL_CHILD_RUNNER") {
+        o.runner = RunnerCommand {
+            program: "/bin/sh".into(),
+            args: vec!["-c".into(), script, "runner".into()],
+        };
+    }
     run_eval(&o).unwrap();
 }
 

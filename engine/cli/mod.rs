@@ -9,7 +9,10 @@ use clap::{Args, Parser, Subcommand};
 use crate::harness::{EpisodeOptions, run_episode};
 
 mod flags;
+mod lifeline;
 mod prompt_cmd;
+
+pub use lifeline::DIE_WITH_PARENT_ENV;
 
 use flags::{EndpointFlags, EpisodeFlags};
 pub use prompt_cmd::{PromptArgs, PromptError, resolve_run, run_prompt};
@@ -132,6 +135,10 @@ impl RunArgs {
 
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
+    if let Err(e) = lifeline::arm_from_env() {
+        eprintln!("harnessvln: {e}");
+        return ExitCode::from(2);
+    }
     match dispatch(cli.command) {
         Ok(code) => code,
         Err(e) => {

@@ -194,6 +194,12 @@ impl Shared<'_> {
             source,
         };
         let mut child = Command::new(&runner.program)
+            // A worker must not outlive its eval (Ctrl-C, a Slurm pre-emption, kill -9):
+            // `harnessvln run` asks the kernel to kill it when this process dies.
+            .env(
+                crate::cli::DIE_WITH_PARENT_ENV,
+                std::process::id().to_string(),
+            )
             .args(&runner.args)
             .arg(&entry.path)
             .arg("--out")
