@@ -4,10 +4,10 @@ use super::core::{Harness, HarnessError, Terminal};
 use super::ground::{anchor, to_pixels};
 use super::observe::ViewSet;
 use crate::graph::FailureTarget;
-use crate::memory::{FailureKind, TodoStatus};
+use crate::memory::FailureKind;
 use crate::python::DepthStats;
 use crate::state::Action;
-use crate::stop::{StopInputs, evaluate_stop};
+use crate::stop::{StopInputs, evaluate_stop, route_progress};
 use crate::tools::Feedback;
 
 impl Harness {
@@ -211,39 +211,7 @@ impl Harness {
     /// Instruction following: the final route segment must be the one left, and the
     /// endpoint landmark (if the planner grounded one) is measured like an object.
     fn route_stop_inputs(&mut self, args: &Value) -> Result<StopInputs, HarnessError> {
-        let items = self.progress.items().to_vec();
-        // Given-up segments (blocked, with their reason in progress memory) are settled; the
-        // route's final segment is the one that may still be open, and it cannot be given up.
-        let open: Vec<_> = items
-            .iter()
-            .filter(|t| matches!(t.status, TodoStatus::Pending | TodoStatus::Active))
-            .collect();
-        let last = items.last();
-        let (progress, progress_detail) = match last {
-            None => (true, "no route TODOs recorded".to_string()),
-            Some(l) if l.status == TodoStatus::Blocked => (
-                false,
-                format!(
-                    "the final route segment {} was given up: {}",
-                    l.todo_id,
-                    l.reason.as_deref().unwrap_or("")
-                ),
-            ),
-            Some(l) if open.is_empty() || (open.len() == 1 && open[0].todo_id == l.todo_id) => {
-                (true, "final route segment".to_string())
-            }
-            Some(_) => (
-                false,
-                format!(
-                    "{} route segments still open: {}",
-                    open.len(),
-                    open.iter()
-                        .map(|t| t.todo_id.as_str())
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                ),
-            ),
-        };
+        let (progress, progress_detail) = route_progress(self.progress.items());
         let (semantic, semantic_detail, depth) = if self
             .last_grounding
             .as_ref()

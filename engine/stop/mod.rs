@@ -2,5 +2,7 @@
 //! Pure decision logic over measurements, so every rule is unit-tested without a world.
 
 mod checks;
+mod route_progress;
 
 pub use checks::{GeometricMode, StopChecks, StopInputs, evaluate_stop};
+pub use route_progress::route_progress;
