@@ -265,21 +265,7 @@ fn killing_the_eval_kills_its_running_workers() {
         env!("CARGO_BIN_EXE_harnessvln"),
         scenario.display()
     );
-    let mut child = Command::new(std::env::current_exe().unwrap())
-        .args([
-            "--exact",
-            "child_eval_process",
-            "--ignored",
-            "--nocapture",
-            "--test-threads",
-            "1",
-        ])
-        .env("EVAL_CHILD_SUITE", &s)
-        .env("EVAL_CHILD_OUT", &out)
-        .env("EVAL_CHILD_RUNNER", &script)
-        .stdout(std::process::Stdio::null())
-        .spawn()
-        .unwrap();
+    let mut child = spawn_child_eval(&s, &out, ("EVAL_CHILD_RUNNER", &script));
     let t0 = Instant::now();
     let started = || std::fs::read_dir(&pids).map(|d| d.count()).unwrap_or(0);
     while started() < 2 {
@@ -341,6 +327,25 @@ fn child_eval_process() {
     run_eval(&o).unwrap();
 }
 
+/// This test binary re-run as `child_eval_process`: an eval in its own process, to be killed.
+fn spawn_child_eval(suite: &Path, out: &Path, env: (&str, &str)) -> std::process::Child {
+    Command::new(std::env::current_exe().unwrap())
+        .args([
+            "--exact",
+            "child_eval_process",
+            "--ignored",
+            "--nocapture",
+            "--test-threads",
+            "1",
+        ])
+        .env("EVAL_CHILD_SUITE", suite)
+        .env("EVAL_CHILD_OUT", out)
+        .env(env.0, env.1)
+        .stdout(std::process::Stdio::null())
+        .spawn()
+        .unwrap()
+}
+
 fn finished(out: &Path) -> usize {
     std::fs::read_dir(out.join("episodes"))
         .map(|d| {
@@ -358,21 +363,7 @@ fn kill_midway_then_resume_gives_every_episode_once_with_the_same_result() {
     let reference = run_eval(&options(&s, &tmp.join("reference"), 2)).unwrap();
 
     let out = tmp.join("killed");
-    let mut child = Command::new(std::env::current_exe().unwrap())
-        .args([
-            "--exact",
-            "child_eval_process",
-            "--ignored",
-            "--nocapture",
-            "--test-threads",
-            "1",
-        ])
-        .env("EVAL_CHILD_SUITE", &s)
-        .env("EVAL_CHILD_OUT", &out)
-        .env("EVAL_TEST_DELAY", "0.4")
-        .stdout(std::process::Stdio::null())
-        .spawn()
-        .unwrap();
+    let mut child = spawn_child_eval(&s, &out, ("EVAL_TEST_DELAY", "0.4"));
     let t0 = Instant::now();
     while finished(&out) < 2 {
         assert!(
