@@ -1,7 +1,8 @@
-//! Criterion bench of ST-graph retrieval on the synthetic graph of `graph::bench`.
+//! Criterion bench of ST-graph retrieval on the synthetic graph of `perf::retrieval`.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use harnessvln::graph::{RetrievalQuery, bench::synthetic_graph};
+use harnessvln::graph::RetrievalQuery;
+use harnessvln::perf::retrieval::synthetic_graph;
 use harnessvln::state::GraphConfig;
 
 fn retrieval(c: &mut Criterion) {

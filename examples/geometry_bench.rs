@@ -4,7 +4,8 @@
 
 use std::time::Instant;
 
-use harnessvln::geometry::{AgentMap, run_fmm_bench_with};
+use harnessvln::geometry::AgentMap;
+use harnessvln::perf::run_fmm_bench_with;
 use harnessvln::state::{Frame, MapConfig, Pose2, SimConfig};
 
 fn main() -> anyhow::Result<()> {

@@ -15,7 +15,7 @@ fn main() -> anyhow::Result<()> {
         "{:>8} {:>22} {:>12} {:>15}",
         "places", "consolidate_us/place", "retrieve_us", "rendered_chars"
     );
-    for row in harnessvln::graph::bench::run_retrieval_bench(&sizes)? {
+    for row in harnessvln::perf::retrieval::run_retrieval_bench(&sizes)? {
         println!(
             "{:>8} {:>22.2} {:>12.1} {:>15} {:>12} {:.2} / {:.1}",
             row.places,

@@ -8,9 +8,9 @@ use std::path::PathBuf;
 use anyhow::{Context, Result};
 use clap::Args;
 
+use crate::bench::generate;
 use crate::eval::{
-    EvalOptions, RunOverrides, RunnerCommand, Shard, generate, merge, rescore, run_ablation,
-    run_eval,
+    EvalOptions, RunOverrides, RunnerCommand, Shard, merge, rescore, run_ablation, run_eval,
 };
 
 #[derive(Debug, Args)]

@@ -6,13 +6,10 @@ use std::process::ExitCode;
 use anyhow::{Context, Result};
 use clap::{Args, Parser, Subcommand};
 
-use crate::harness::{EpisodeOptions, run_episode};
+use crate::episode::{EpisodeOptions, run_episode};
 
 mod flags;
-mod lifeline;
 mod prompt_cmd;
-
-pub use lifeline::DIE_WITH_PARENT_ENV;
 
 use flags::{EndpointFlags, EpisodeFlags};
 pub use prompt_cmd::{PromptArgs, PromptError, resolve_run, run_prompt};
@@ -135,7 +132,7 @@ impl RunArgs {
 
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
-    if let Err(e) = lifeline::arm_from_env() {
+    if let Err(e) = crate::supervise::arm_from_env() {
         eprintln!("harnessvln: {e}");
         return ExitCode::from(2);
     }
@@ -153,7 +150,7 @@ fn dispatch(command: Command) -> Result<ExitCode> {
         Command::Run(args) => run(&args),
         Command::Doctor => doctor(),
         Command::Metrics { file } => {
-            let report = crate::eval::metrics_file_json(&file)?;
+            let report = crate::score::metrics_file_json(&file)?;
             println!("{}", serde_json::to_string_pretty(&report)?);
             Ok(ExitCode::SUCCESS)
         }
@@ -168,7 +165,7 @@ fn dispatch(command: Command) -> Result<ExitCode> {
             let registry = match &scenario {
                 Some(path) => {
                     let s = crate::scenario::load(path)?;
-                    crate::harness::scenario_registry(path, &s)
+                    crate::episode::scenario_registry(path, &s)
                         .with_context(|| format!("tools of {}", path.display()))?
                 }
                 None => crate::harness::builtin_registry(),
@@ -273,7 +270,7 @@ fn doctor() -> Result<ExitCode> {
 fn bench(which: BenchCommand) -> Result<ExitCode> {
     match which {
         BenchCommand::Retrieval { sizes } => {
-            let rows = crate::graph::bench::run_retrieval_bench(&sizes)?;
+            let rows = crate::perf::retrieval::run_retrieval_bench(&sizes)?;
             println!(
                 "{:>8} {:>22} {:>14} {:>14}",
                 "places", "consolidate us/place", "retrieve us", "rendered chars"
@@ -287,7 +284,7 @@ fn bench(which: BenchCommand) -> Result<ExitCode> {
             Ok(ExitCode::SUCCESS)
         }
         BenchCommand::Fmm { size } => {
-            let report = crate::geometry::run_fmm_bench(size)?;
+            let report = crate::perf::run_fmm_bench(size)?;
             println!("{report}");
             Ok(ExitCode::SUCCESS)
         }

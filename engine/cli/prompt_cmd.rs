@@ -11,7 +11,7 @@ use std::str::FromStr;
 use clap::Args;
 use serde_json::{Value, json};
 
-use crate::harness::{CapturedPrompt, EpisodeOptions, llm_config, run_episode};
+use crate::episode::{CapturedPrompt, EpisodeOptions, llm_config, run_episode};
 use crate::planner::cache::image_hash;
 use crate::planner::{
     ChatRequest, ContentPart, ImageSlot, LlmClient, Role, fallback_for, plan_with_reask,

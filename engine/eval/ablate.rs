@@ -5,7 +5,8 @@
 use std::path::PathBuf;
 
 use super::error::Result;
-use super::runner::{EvalOptions, EvalOutcome, run_eval, write_atomic};
+use super::options::EvalOptions;
+use super::runner::{EvalOutcome, run_eval, write_atomic};
 use super::tables::{AblationRow, ablation_csv, ablation_markdown};
 
 /// (folder, memory, graph, stop), cumulative.

@@ -7,9 +7,10 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use super::error::{EvalError, Result, io};
+use super::options::{EPISODES_DIR, RESULTS_FILE};
 use super::provenance::Provenance;
 use super::record::EpisodeRecord;
-use super::runner::{EPISODES_DIR, RESULTS_FILE, write_outputs, write_results};
+use super::runner::{write_outputs, write_results};
 use super::summary::EvalSummary;
 
 #[derive(Debug)]

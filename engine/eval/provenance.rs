@@ -9,8 +9,8 @@ use std::process::Command;
 use serde::{Deserialize, Serialize};
 use serde_yaml::Value;
 
+use super::options::{EPISODES_DIR, EvalOptions};
 use super::record::{EpisodeRecord, RUN_FILE};
-use super::runner::{EPISODES_DIR, EvalOptions};
 use super::suite::{Suite, SuiteEntry};
 use crate::state::HarnessConfig;
 

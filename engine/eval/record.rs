@@ -8,8 +8,9 @@ use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
 
 use super::error::{EvalError, Result, io};
-use super::metrics::EpisodeMetrics;
+use super::lenient::{flag, num};
 use super::taxonomy::{self, Category};
+use crate::score::metrics::EpisodeMetrics;
 
 pub const METRICS_FILE: &str = "metrics.json";
 pub const RUN_FILE: &str = "run.json";
@@ -29,22 +30,6 @@ pub struct EpisodeRecord {
     pub error: Option<String>,
     /// The run's metrics.json without its trajectory (kept in the episode folder).
     pub metrics: Value,
-}
-
-pub fn num(v: &Value, key: &str) -> f64 {
-    match v.get(key) {
-        Some(Value::Number(n)) => n.as_f64().unwrap_or(f64::NAN),
-        Some(Value::Bool(b)) => f64::from(u8::from(*b)),
-        _ => f64::NAN,
-    }
-}
-
-pub fn flag(v: &Value, key: &str) -> bool {
-    match v.get(key) {
-        Some(Value::Bool(b)) => *b,
-        Some(Value::Number(n)) => n.as_f64() == Some(1.0),
-        _ => false,
-    }
 }
 
 impl EpisodeRecord {

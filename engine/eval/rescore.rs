@@ -11,11 +11,13 @@ use serde::Serialize;
 use serde_json::Value;
 
 use super::error::{EvalError, Result, io};
-use super::metrics::{
+use super::lenient::{flag, num};
+use super::options::EPISODES_DIR;
+use super::record::{METRICS_FILE, read_metrics};
+use super::runner::write_atomic;
+use crate::score::metrics::{
     EpisodeInput, EpisodeMetrics, MetricsParams, Point, Summary, episode_metrics, summarize,
 };
-use super::record::{METRICS_FILE, flag, num, read_metrics};
-use super::runner::{EPISODES_DIR, write_atomic};
 
 #[derive(Debug, Clone, Serialize)]
 pub struct RescoreReport {

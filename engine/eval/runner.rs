@@ -18,97 +18,15 @@ use std::time::{Duration, Instant};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use super::error::{EvalError, Result, io};
+use super::options::{EPISODES_DIR, EvalOptions, RESULTS_FILE, SUMMARY_FILE};
 use super::provenance::Provenance;
 use super::record::{self, EpisodeMeta, EpisodeRecord, METRICS_FILE};
-use super::suite::{Shard, Suite, SuiteEntry};
+use super::suite::{Suite, SuiteEntry};
 use super::summary::EvalSummary;
 use super::tables;
 use super::taxonomy::Category;
 
-pub const EPISODES_DIR: &str = "episodes";
-pub const RESULTS_FILE: &str = "results.jsonl";
-pub const SUMMARY_FILE: &str = "summary.json";
 const STDERR_TAIL_BYTES: usize = 4000;
-
-/// The process that runs one episode: `program args... SCENARIO --out DIR [flags]`.
-#[derive(Debug, Clone, PartialEq)]
-pub struct RunnerCommand {
-    pub program: PathBuf,
-    pub args: Vec<String>,
-}
-
-impl RunnerCommand {
-    /// This executable's `run` subcommand.
-    pub fn current_exe() -> Result<RunnerCommand> {
-        let program = std::env::current_exe().map_err(|source| EvalError::Spawn {
-            program: "current executable".into(),
-            source,
-        })?;
-        Ok(RunnerCommand {
-            program,
-            args: vec!["run".into()],
-        })
-    }
-}
-
-/// Flags forwarded to every episode run (absent = the scenario's own setting).
-#[derive(Debug, Clone, Default, PartialEq)]
-pub struct RunOverrides {
-    pub memory: Option<bool>,
-    pub graph: Option<bool>,
-    pub stop_validation: Option<bool>,
-    pub profile: Option<String>,
-    pub max_steps: Option<u32>,
-    pub seed: Option<u64>,
-}
-
-fn on_off(b: bool) -> String {
-    if b { "on".into() } else { "off".into() }
-}
-
-impl RunOverrides {
-    pub fn args(&self) -> Vec<String> {
-        let mut a = Vec::new();
-        for (flag, v) in [
-            ("--memory", self.memory),
-            ("--graph", self.graph),
-            ("--stop-validation", self.stop_validation),
-        ] {
-            if let Some(v) = v {
-                a.extend([flag.to_string(), on_off(v)]);
-            }
-        }
-        if let Some(p) = &self.profile {
-            a.extend(["--profile".into(), p.clone()]);
-        }
-        if let Some(n) = self.max_steps {
-            a.extend(["--max-steps".into(), n.to_string()]);
-        }
-        if let Some(s) = self.seed {
-            a.extend(["--seed".into(), s.to_string()]);
-        }
-        a
-    }
-}
-
-#[derive(Debug, Clone)]
-pub struct EvalOptions {
-    pub suite: PathBuf,
-    pub out: PathBuf,
-    pub jobs: usize,
-    pub shard: Option<Shard>,
-    pub resume: bool,
-    pub overrides: RunOverrides,
-    pub runner: RunnerCommand,
-    /// Draw the progress bar (stderr) and the header lines.
-    pub progress: bool,
-    /// Wall-clock limit per episode: a runner still going after it is killed and the episode
-    /// recorded as an error, so one hung episode cannot stall a benchmark.
-    pub episode_timeout: Duration,
-}
-
-/// Default per-episode wall-clock limit (an LLM episode of a few hundred decisions fits).
-pub const DEFAULT_EPISODE_TIMEOUT: Duration = Duration::from_secs(1800);
 
 /// Wait for `child`, killing it after `limit`. `None` means it was killed for the limit.
 fn wait_with_limit(
@@ -197,7 +115,7 @@ impl Shared<'_> {
             // A worker must not outlive its eval (Ctrl-C, a Slurm pre-emption, kill -9):
             // `harnessvln run` asks the kernel to kill it when this process dies.
             .env(
-                crate::cli::DIE_WITH_PARENT_ENV,
+                crate::supervise::DIE_WITH_PARENT_ENV,
                 std::process::id().to_string(),
             )
             .args(&runner.args)

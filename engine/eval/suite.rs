@@ -8,7 +8,7 @@ use serde_yaml::Value;
 use sha2::{Digest, Sha256};
 
 use super::error::{EvalError, Result, io};
-use super::generator::SUITE_FILE;
+use crate::bench::SUITE_FILE;
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct SuiteEntry {

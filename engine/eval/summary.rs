@@ -7,9 +7,9 @@ use std::collections::BTreeMap;
 
 use serde::Serialize;
 
-use super::metrics::{EpisodeMetrics, MeanMetrics, Summary, summarize};
 use super::provenance::Provenance;
 use super::record::EpisodeRecord;
+use crate::score::metrics::{EpisodeMetrics, MeanMetrics, Summary, summarize};
 
 #[derive(Debug, Clone, Serialize)]
 pub struct FamilySummary {

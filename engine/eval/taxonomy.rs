@@ -4,7 +4,7 @@
 
 use serde_json::Value;
 
-use super::record::{flag, num};
+use super::lenient::{flag, num};
 
 #[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Category {

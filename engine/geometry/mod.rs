@@ -1,7 +1,6 @@
 //! geometry subsystem: grids on a fixed lattice, the pinhole camera, the agent's occupancy
 //! map, fast marching distance fields, frontiers and collision queries.
 
-mod bench_fmm;
 mod camera;
 mod collision;
 mod error;
@@ -15,10 +14,6 @@ mod raster;
 #[cfg(test)]
 pub(crate) mod testworld;
 
-pub use bench_fmm::{
-    BENCH_CELL_M, BenchError, DEFAULT_REPS, FmmBenchReport, R0_CELLS, bench_grid, run_fmm_bench,
-    run_fmm_bench_with,
-};
 pub use camera::{Camera, PixelDepth};
 pub use collision::{OccupancyView, disk_free, line_of_sight, sweep_free};
 pub use error::GeometryError;

@@ -21,15 +21,13 @@ mod stgraph;
 mod text;
 mod types;
 
-pub mod bench;
-
 #[cfg(test)]
 mod tests;
 
-pub use render::{LINE_MAX_CHARS, MAX_SUBGOAL_CHARS, max_rendered_chars};
+pub use render::{LINE_MAX_CHARS, max_rendered_chars};
 pub use retrieval::{
-    PlaceRole, RetrievalQuery, RetrievalSet, RetrievedEntity, RetrievedPlace, RetrievedRelation,
-    ScoreBreakdown,
+    MAX_SUBGOAL_CHARS, PlaceRole, RetrievalQuery, RetrievalSet, RetrievedEntity, RetrievedPlace,
+    RetrievedRelation, ScoreBreakdown,
 };
 pub use stgraph::StGraph;
 pub use text::{idf, tokenize};

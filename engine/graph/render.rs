@@ -7,9 +7,8 @@ use std::fmt::Write;
 
 use crate::state::GraphConfig;
 
-use super::retrieval::{PlaceRole, RetrievalSet};
+use super::retrieval::{MAX_SUBGOAL_CHARS, PlaceRole, RetrievalSet};
 
-pub const MAX_SUBGOAL_CHARS: usize = 160;
 pub const LINE_MAX_CHARS: usize = 240;
 /// Longest id or label printed; ids come from callers and are not trusted to be short.
 const MAX_ID_CHARS: usize = 24;

@@ -28,6 +28,9 @@ use super::stgraph::StGraph;
 use super::text::{idf, tokenize};
 use super::types::{FailureAnnotation, RelationKind};
 
+/// Longest subgoal text a retrieval set keeps (and its rendering prints).
+pub const MAX_SUBGOAL_CHARS: usize = 160;
+
 /// What to retrieve for: the active subgoal's key (the one failure annotations were
 /// made under) and its text, the current decision step and, optionally, where the agent
 /// is (only used to report distances).
@@ -466,11 +469,7 @@ impl StGraph {
 
         RetrievalSet {
             subgoal_key: q.subgoal_key.to_string(),
-            subgoal_text: q
-                .text
-                .chars()
-                .take(super::render::MAX_SUBGOAL_CHARS)
-                .collect(),
+            subgoal_text: q.text.chars().take(MAX_SUBGOAL_CHARS).collect(),
             now_step: q.now_step,
             places,
             relations,

@@ -455,7 +455,7 @@ fn rendered_text_is_bounded_independent_of_graph_size() {
     let cfg = GraphConfig::default();
     let bound = max_rendered_chars(&cfg);
     for n in [200, 3000] {
-        let (g, _) = bench::synthetic_graph(n, &cfg).expect("synthetic");
+        let (g, _) = crate::perf::retrieval::synthetic_graph(n, &cfg).expect("synthetic");
         let q = RetrievalQuery {
             subgoal_key: "todo-1",
             text: "find the chair in the kitchen",

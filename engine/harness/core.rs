@@ -86,7 +86,7 @@ pub struct DecisionRecord {
 
 /// S_t of the paper: task, observation, pose, progress, event memory, ST graph — plus the
 /// sensors, the agent's map and the run's records. Scripts reach it only through the
-/// script API; ground truth is not in here (it lives in `eval::Oracle`).
+/// script API; ground truth is not in here (it lives in `score::Oracle`).
 pub struct Harness {
     pub cfg: HarnessConfig,
     pub switches: Switches,
@@ -191,7 +191,7 @@ pub enum HarnessError {
     #[error("run folder: {0}")]
     Io(#[from] std::io::Error),
     #[error("history image: {0}")]
-    Image(#[from] crate::planner::ImageError),
+    Image(#[from] crate::jpeg::ImageError),
 }
 
 impl Harness {

@@ -6,7 +6,8 @@
 
 use std::collections::BTreeMap;
 
-use crate::planner::{ImageError, jpeg_data_url, select_history};
+use crate::jpeg::{ImageError, jpeg_data_url};
+use crate::planner::select_history;
 use crate::state::{ContextConfig, Frame};
 
 /// One stored history view.

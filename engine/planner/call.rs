@@ -167,13 +167,21 @@ pub struct LlmFailure {
     pub record: Box<CallRecord>,
 }
 
+/// How replayed calls were matched to recorded ones.
+#[derive(Debug, Clone, Default, PartialEq, Eq, serde::Serialize)]
+pub struct ReplayReport {
+    pub by_hash: usize,
+    pub by_order: usize,
+    pub missing: usize,
+}
+
 /// Anything that answers chat requests: the network client or a replayed transcript.
 /// The re-ask loop and the host talk to this, so replay runs through the same path.
 pub trait ChatBackend {
     fn model(&self) -> &str;
     fn complete(&mut self, req: &ChatRequest) -> Result<CallRecord, LlmFailure>;
     /// How replayed calls were matched; None for backends that do not replay.
-    fn replay_report(&self) -> Option<super::replay::ReplayReport> {
+    fn replay_report(&self) -> Option<ReplayReport> {
         None
     }
 }

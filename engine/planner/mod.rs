@@ -2,7 +2,7 @@
 //! and per-role schemas, the request budget, request hashing, transcripts and replay.
 //!
 //! Flow of one decision: the prompt flow builds a `ChatRequest` (images via
-//! `images::jpeg_data_url`, history via `budget::select_history`), `budget::enforce`
+//! `jpeg::jpeg_data_url`, history via `budget::select_history`), `budget::enforce`
 //! trims it, `reask::plan_with_reask` sends it through a `ChatBackend` (`LlmClient` or
 //! `ReplayPlanner`), writing each call to the run's `Transcript`. `PlannerSession`
 //! bundles these for the host: `decide(request) -> Decision`.
@@ -10,7 +10,6 @@
 pub mod budget;
 pub mod cache;
 pub mod call;
-pub mod images;
 pub mod llm;
 pub mod reask;
 pub mod replay;
@@ -24,11 +23,12 @@ pub mod wire;
 
 pub use budget::{BudgetError, RequestBudget, TrimReport, enforce, select_history};
 pub use cache::request_hash;
-pub use call::{Attempt, CallOutcome, CallRecord, CallSource, ChatBackend, LlmError, LlmFailure};
-pub use images::{ImageError, jpeg_bytes, jpeg_data_url};
+pub use call::{
+    Attempt, CallOutcome, CallRecord, CallSource, ChatBackend, LlmError, LlmFailure, ReplayReport,
+};
 pub use llm::{LlmClient, LlmConfig};
 pub use reask::{PlannerOutcome, plan_with_reask};
-pub use replay::{ReplayPlanner, ReplayReport};
+pub use replay::ReplayPlanner;
 pub use reply::{ReplyError, parse_reply};
 pub use request::{ChatMessage, ChatRequest, ContentPart, ImageSlot, MessageRole};
 pub use roles::{Role, RoleSettings, RoleTable, fallback_for};

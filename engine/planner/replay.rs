@@ -3,19 +3,14 @@
 //! call order (the nth call of that role). Which one was used is reported per call.
 
 use super::cache::request_hash;
-use super::call::{CallOutcome, CallRecord, CallSource, ChatBackend, LlmError, LlmFailure};
+use super::call::{
+    CallOutcome, CallRecord, CallSource, ChatBackend, LlmError, LlmFailure, ReplayReport,
+};
 use super::request::ChatRequest;
 use super::roles::Role;
 use super::transcript::{TRANSCRIPT_FILE, TranscriptEntry, TranscriptError, read_transcript};
 use std::collections::{HashMap, VecDeque};
 use std::path::Path;
-
-#[derive(Debug, Clone, Default, PartialEq, Eq, serde::Serialize)]
-pub struct ReplayReport {
-    pub by_hash: usize,
-    pub by_order: usize,
-    pub missing: usize,
-}
 
 #[derive(Debug)]
 pub struct ReplayPlanner {

@@ -5,10 +5,11 @@
 
 use super::budget::{self, BudgetError, RequestBudget, TrimReport};
 use super::cache::request_hash;
+use super::call::ReplayReport;
 use super::call::{CallOutcome, CallRecord, ChatBackend};
 use super::llm::{LlmClient, LlmConfig};
 use super::reask::{PlannerOutcome, plan_with_reask};
-use super::replay::{ReplayPlanner, ReplayReport};
+use super::replay::ReplayPlanner;
 use super::request::ChatRequest;
 use super::roles::{RoleTable, fallback_for};
 use super::transcript::{Transcript, TranscriptError};

@@ -116,7 +116,7 @@ impl RunDir {
     ) -> std::io::Result<String> {
         let rel = format!("frames/{id}.jpg");
         let bytes =
-            crate::planner::jpeg_bytes(rgb, width, height, 0).map_err(std::io::Error::other)?;
+            crate::jpeg::jpeg_bytes(rgb, width, height, 0).map_err(std::io::Error::other)?;
         self.write_atomic(&rel, &bytes)?;
         Ok(rel)
     }

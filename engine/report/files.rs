@@ -3,7 +3,8 @@
 
 use std::path::{Path, PathBuf};
 
-use super::dashboard::{DashboardInput, render_dashboard};
+use super::dashboard::render_dashboard;
+use super::dashboard_input::DashboardInput;
 use super::{ReportError, write_episode_viewer, write_eval_report};
 
 /// `<run_dir>/dashboard/step-NNNN.png` for a decision number (the viewer looks here).

@@ -3,7 +3,7 @@
 
 use image::{Rgb, RgbImage};
 
-use super::dashboard::{CELL_FREE, CELL_OCCUPIED, MapGrid, NavMapView};
+use super::dashboard_input::{CELL_FREE, CELL_OCCUPIED, MapGrid, NavMapView};
 use super::draw::{Color, blit, fill_circle, fill_rect, fill_triangle, line, ring, stroke_rect};
 use super::layout::{INK, MUTED, Rect, frame};
 use super::text::{Style, draw_line};

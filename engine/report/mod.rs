@@ -2,6 +2,7 @@
 //! episode viewer HTML and the evaluation report HTML.
 
 mod dashboard;
+mod dashboard_input;
 mod draw;
 mod error;
 mod eval_report;
@@ -17,9 +18,10 @@ mod svg;
 mod text;
 mod viewer;
 
-pub use dashboard::{
+pub use dashboard::render_dashboard;
+pub use dashboard_input::{
     CELL_FREE, CELL_OCCUPIED, CELL_UNKNOWN, CheckResult, DashboardInput, HarnessView, MapGrid,
-    NavMapView, RgbView, RunStatus, StopCheckView, TaskView, TodoView, render_dashboard,
+    NavMapView, RgbView, RunStatus, StopCheckView, TaskView, TodoView,
 };
 pub use error::ReportError;
 pub use eval_report::write_eval_report;

@@ -2,7 +2,7 @@
 
 use image::{Rgb, RgbImage};
 
-use super::dashboard::{CheckResult, HarnessView, RgbView, RunStatus, TaskView, TodoView};
+use super::dashboard_input::{CheckResult, HarnessView, RgbView, RunStatus, TaskView, TodoView};
 use super::draw::{Color, blit, fill_rect, resize_bilinear, stroke_rect};
 use super::layout::{self, ACCENT, BORDER, INK, MUTED, PAD, Rect, frame};
 use super::text::{Style, TextCursor, chars_fitting, draw_line};

@@ -1,13 +1,13 @@
 //! The Rhai host: one engine factory with explicit limits, script sets with hot reload,
 //! and errors that carry `file:line:col`.
 
-mod api;
+mod convert;
 mod engine;
 mod error;
 mod scripts;
 mod user_tool;
 
-pub use api::{API_FUNCTIONS, HarnessHandle, from_dyn, register_api};
+pub use convert::{from_dyn, script_err, to_dyn};
 pub use engine::{ScriptLimits, new_engine};
 pub use error::{ScriptError, describe_eval_error};
 pub use scripts::{ScriptSet, ScriptSource};

@@ -12,7 +12,7 @@ use std::rc::Rc;
 use rhai::{AST, Dynamic, Engine, Scope};
 use serde_json::Value;
 
-use super::api::to_dyn;
+use super::convert::to_dyn;
 use super::{ScriptLimits, ScriptSet, describe_eval_error, new_engine};
 use crate::tools::{
     FrameNeeds, ToolContext, ToolExecutor, ToolRunError, ToolSpec, parse_user_spec,

@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use serde::Serialize;
 
 use super::episodes::{Episode, EpisodeContext};
-use super::error::{EvalError, Result, io};
+use super::error::{BenchError, Result, io};
 use super::gen_spec::{GenAgent, GenLimits, GenScenario, GenStart, GenTask, r2};
 use super::grid::NavGrid;
 use super::house::{House, all_rooms_connected, generate_house};
@@ -118,7 +118,7 @@ fn write_atomic(path: &Path, text: &str) -> Result<()> {
 /// R2R-like, RxR-like) into `out`.
 pub fn generate(seed: u64, houses: usize, out: &Path) -> Result<GenerateReport> {
     if houses == 0 {
-        return Err(EvalError::Invalid(
+        return Err(BenchError::Invalid(
             "generate: --houses must be at least 1".into(),
         ));
     }
@@ -132,7 +132,7 @@ pub fn generate(seed: u64, houses: usize, out: &Path) -> Result<GenerateReport> 
     for h in 0..houses {
         let mut rng = SplitMix64::fork(seed, h as u64);
         let house = generate_house(&mut rng, clearance).ok_or_else(|| {
-            EvalError::Generate(format!(
+            BenchError::Generate(format!(
                 "seed {seed} house {h}: no connected layout in 50 tries"
             ))
         })?;
@@ -154,7 +154,7 @@ pub fn generate(seed: u64, houses: usize, out: &Path) -> Result<GenerateReport> 
             let id = episode_id(seed, h, &ep);
             let file = format!("{id}.yaml");
             let doc = scenario(&id, h, &house, &ep, max_steps);
-            let text = serde_yaml::to_string(&doc).map_err(|source| EvalError::Yaml {
+            let text = serde_yaml::to_string(&doc).map_err(|source| BenchError::Yaml {
                 path: out.join(&file),
                 source,
             })?;
@@ -177,7 +177,7 @@ pub fn generate(seed: u64, houses: usize, out: &Path) -> Result<GenerateReport> 
         houses,
         episodes: &episodes,
     };
-    let text = serde_yaml::to_string(&suite).map_err(|source| EvalError::Yaml {
+    let text = serde_yaml::to_string(&suite).map_err(|source| BenchError::Yaml {
         path: suite_file.clone(),
         source,
     })?;

@@ -2,10 +2,12 @@ use std::cell::RefCell;
 use std::rc::Rc;
 use std::time::Instant;
 
-use rhai::{Dynamic, Engine, EvalAltResult, NativeCallContext, Position};
+use rhai::{Dynamic, Engine, EvalAltResult, NativeCallContext};
 use serde_json::{Value, json};
 
-use crate::harness::{Checked, Harness, PlannerHost};
+use super::planner_host::PlannerHost;
+use crate::harness::{Checked, Harness};
+use crate::script::{from_dyn, script_err, to_dyn};
 use crate::tools::Feedback;
 
 /// What a script holds: a handle on the harness. It exposes agent-visible state and the
@@ -17,23 +19,6 @@ pub struct HarnessHandle {
 }
 
 type Fallible<T> = Result<T, Box<EvalAltResult>>;
-
-fn script_err(code: &str, message: impl Into<String>) -> Box<EvalAltResult> {
-    let mut map = rhai::Map::new();
-    map.insert("code".into(), code.into());
-    map.insert("message".into(), message.into().into());
-    Box::new(EvalAltResult::ErrorRuntime(map.into(), Position::NONE))
-}
-
-pub(crate) fn to_dyn(v: &Value) -> Dynamic {
-    rhai::serde::to_dynamic(v).unwrap_or(Dynamic::UNIT)
-}
-
-/// Dynamic -> JSON; a value the planner cannot express in JSON is a planner error.
-pub fn from_dyn(d: &Dynamic) -> Fallible<Value> {
-    rhai::serde::from_dynamic::<Value>(d)
-        .map_err(|e| script_err("bad_value", format!("value is not JSON-like: {e}")))
-}
 
 fn harness_err(e: crate::harness::HarnessError) -> Box<EvalAltResult> {
     script_err("harness", e.to_string())

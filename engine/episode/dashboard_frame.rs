@@ -1,12 +1,12 @@
 use serde_json::Value;
 
-use super::core::Harness;
-use crate::eval::Oracle;
+use crate::harness::Harness;
 use crate::record::RunDir;
 use crate::report::{
     CheckResult, DashboardInput, HarnessView, MapGrid, NavMapView, RgbView, RunStatus,
     StopCheckView, TaskView, TodoView, render_dashboard,
 };
+use crate::score::Oracle;
 
 fn check(name: &str, v: Option<&Value>, value: String) -> StopCheckView {
     let result = match v.and_then(Value::as_bool) {

@@ -13,9 +13,7 @@ use serde::Serialize;
 
 use crate::state::GraphConfig;
 
-use super::retrieval::RetrievalQuery;
-use super::stgraph::StGraph;
-use super::types::{EntityObservation, GraphError, PlaceObservation};
+use crate::graph::{EntityObservation, GraphError, PlaceObservation, RetrievalQuery, StGraph};
 
 const ROOMS: &[&str] = &[
     "kitchen",

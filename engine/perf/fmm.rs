@@ -16,8 +16,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyBytes;
 use serde::Serialize;
 
-use super::GeometryError;
-use super::fmm::{FmmOrder, fast_march};
+use crate::geometry::{FmmOrder, GeometryError, fast_march};
 use crate::python::{PyToolError, ensure_initialized, py_error};
 
 /// Grid pitch of the benchmark, metres (the map resolution).

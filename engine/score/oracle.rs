@@ -5,8 +5,7 @@ use serde_json::{Value, json};
 
 use super::metrics::{EpisodeInput, GoalDistance, MetricsParams, episode_metrics_with};
 use crate::geometry::{FmmOrder, fast_march};
-use crate::harness::Harness;
-use crate::python::{PyToolError, PyWorld};
+use crate::python::{PyTimers, PyToolError, PyWorld};
 use crate::scenario::{Scenario, TaskKind};
 use crate::state::{HarnessConfig, Pose2};
 
@@ -239,11 +238,11 @@ impl Oracle {
     }
 
     /// metrics.json of the episode, with the failure category and the time split.
-    pub fn episode_metrics(&self, h: &Harness, scenario: &Scenario, wall_s: f64) -> Value {
-        let stopped = h.terminal.as_ref().is_some_and(|t| t.stopped);
+    pub fn episode_metrics(&self, t: &EpisodeTrace, scenario: &Scenario, wall_s: f64) -> Value {
+        let stopped = t.stopped;
         let input = EpisodeInput {
             episode_id: scenario.name.clone(),
-            trajectory: h.trajectory.clone(),
+            trajectory: t.trajectory.clone(),
             reference_path: self
                 .reference_path
                 .iter()
@@ -253,31 +252,31 @@ impl Oracle {
             shortest_path_length: self.shortest_path_length,
             success_distance: self.success_distance,
             stopped,
-            steps: Some(h.steps as u64),
+            steps: Some(t.steps as u64),
         };
         let m = episode_metrics_with(&input, &FieldDistance(self), &MetricsParams::default());
-        let category = self.failure_category(h, m.success, stopped);
-        let py = h.py_timers();
+        let category = self.failure_category(t, m.success, stopped);
+        let py = t.py_timers;
         let render_s = py.render.as_secs_f64();
         let python_s = py.other.as_secs_f64();
-        let planner_s = h.timing.planner.as_secs_f64();
+        let planner_s = t.planner_s;
         let harness_s = (wall_s - render_s - python_s - planner_s).max(0.0);
         let mut v = serde_json::to_value(&m).unwrap_or(Value::Null);
         let extra = json!({
             "task_kind": self.kind.as_str(),
             "stopped": stopped,
-            "terminal_reason": h.terminal.as_ref().map(|t| t.reason.clone()),
+            "terminal_reason": t.terminal_reason,
             "failure_category": category,
             "trajectory": input.trajectory,
             "reference_path": input.reference_path,
             "goals": input.goals,
             "shortest_path_length": self.shortest_path_length,
             "success_distance": self.success_distance,
-            "max_steps": h.max_steps,
-            "rotation_steps": h.rotation_steps,
-            "collisions": h.collisions,
-            "decisions": h.decision,
-            "stop_rejections": h.reflection.by_kind(crate::memory::FailureKind::StopRejected).count(),
+            "max_steps": t.max_steps,
+            "rotation_steps": t.rotation_steps,
+            "collisions": t.collisions,
+            "decisions": t.decisions,
+            "stop_rejections": t.stop_rejections,
             "timing": {"render_s": render_s, "python_s": python_s, "planner_s": planner_s, "harness_s": harness_s, "total_s": wall_s},
         });
         if let (Some(obj), Some(more)) = (v.as_object_mut(), extra.as_object()) {
@@ -288,11 +287,11 @@ impl Oracle {
         v
     }
 
-    fn failure_category(&self, h: &Harness, success: bool, stopped: bool) -> &'static str {
+    fn failure_category(&self, t: &EpisodeTrace, success: bool, stopped: bool) -> &'static str {
         if success {
             return "success";
         }
-        let reason = h.terminal.as_ref().map(|t| t.reason.as_str()).unwrap_or("");
+        let reason = t.terminal_reason.as_deref().unwrap_or("");
         if reason == "script_error" {
             return "error";
         }
@@ -304,15 +303,15 @@ impl Oracle {
                 && self
                     .lookalikes
                     .iter()
-                    .any(|o| h.pose.dist_to(*o) < self.success_distance + 0.5)
-                && self.goal_distance(h.pose) >= self.success_distance;
+                    .any(|o| t.final_pose.dist_to(*o) < self.success_distance + 0.5)
+                && self.goal_distance(t.final_pose) >= self.success_distance;
             return if near_lookalike {
                 "stopped_at_lookalike"
             } else {
                 "stopped_early"
             };
         }
-        if reason == "step_budget" || h.steps >= h.max_steps {
+        if reason == "step_budget" || t.steps >= t.max_steps {
             return "step_budget";
         }
         if reason == "decision_limit" || reason == "no_progress" {
@@ -320,4 +319,22 @@ impl Oracle {
         }
         "never_stopped"
     }
+}
+
+/// What the episode runner hands the oracle once an episode ends: the agent's trajectory and
+/// counters, nothing of the harness itself.
+#[derive(Debug, Clone)]
+pub struct EpisodeTrace {
+    pub trajectory: Vec<[f64; 3]>,
+    pub final_pose: Pose2,
+    pub stopped: bool,
+    pub terminal_reason: Option<String>,
+    pub steps: u32,
+    pub max_steps: u32,
+    pub rotation_steps: u32,
+    pub collisions: u32,
+    pub decisions: u32,
+    pub stop_rejections: usize,
+    pub py_timers: PyTimers,
+    pub planner_s: f64,
 }

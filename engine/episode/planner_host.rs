@@ -3,12 +3,14 @@ use std::str::FromStr;
 use rhai::{Dynamic, Engine};
 use serde_json::{Value, json};
 
+use super::script_api::HarnessHandle;
+use crate::jpeg::jpeg_data_url;
 use crate::planner::budget::history_cap;
 use crate::planner::{
     ChatBackend, ChatRequest, ContentPart, ImageSlot, RequestBudget, Role, Transcript, TrimReport,
-    enforce, fallback_for, jpeg_data_url, plan_with_reask,
+    enforce, fallback_for, plan_with_reask,
 };
-use crate::script::{HarnessHandle, ScriptSet, describe_eval_error, from_dyn};
+use crate::script::{ScriptSet, describe_eval_error, from_dyn};
 
 /// Which planner answers `h.plan(role, context)`.
 pub enum PlannerBackend {

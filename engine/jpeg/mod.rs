@@ -1,5 +1,5 @@
-//! Observation frames as JPEG data URLs for the model: downscaled (aspect kept) so a
-//! 50-image request stays within the byte budget.
+//! The one JPEG encoder of the engine (run-folder frames, model images, dashboards): RGB
+//! buffers to JPEG bytes or data URLs, downscaled (aspect kept) when asked.
 
 use base64::Engine;
 use image::RgbImage;

@@ -5,19 +5,18 @@ use std::time::Instant;
 
 use serde_json::{Value, json};
 
-use super::core::{Harness, HarnessError, HarnessInit, Switches, Terminal};
-use super::faults::{FaultPlan, FaultRule};
 use super::planner_host::{PlannerBackend, PlannerHost};
-use super::task::TaskView;
-use crate::eval::Oracle;
+use super::script_api::{HarnessHandle, register_api};
+use crate::harness::{
+    FaultPlan, FaultRule, Harness, HarnessError, HarnessInit, HistoryStore, Switches, TaskView,
+    Terminal, ToolLoadError, builtin_registry, load_user_tools, resolve_tool_path,
+};
 use crate::planner::{LlmClient, LlmConfig, ReplayPlanner, Transcript};
 use crate::python::{PyDetector, PyWorld, project_root};
 use crate::record::{RunDir, git_revision, new_run_id, sha256_hex};
 use crate::scenario::{PerceptionProfile, PlannerKind, Scenario};
-use crate::script::{
-    HarnessHandle, ScriptError, ScriptLimits, ScriptSet, describe_eval_error, new_engine,
-    register_api,
-};
+use crate::score::{EpisodeTrace, Oracle};
+use crate::script::{ScriptError, ScriptLimits, ScriptSet, describe_eval_error, new_engine};
 
 /// Command-line overrides of a scenario (the ablation and planner switches).
 #[derive(Debug, Clone, Default)]
@@ -60,7 +59,7 @@ pub enum RunError {
     #[error("{0}")]
     Python(#[from] crate::python::PyToolError),
     #[error(transparent)]
-    Tool(#[from] super::user_tools::ToolLoadError),
+    Tool(#[from] ToolLoadError),
 }
 
 /// What a finished episode reports.
@@ -263,13 +262,13 @@ pub fn scenario_registry(
     scenario_path: &Path,
     scenario: &Scenario,
 ) -> Result<crate::tools::ToolRegistry, RunError> {
-    let mut registry = super::catalog::builtin_registry();
+    let mut registry = builtin_registry();
     let paths: Vec<PathBuf> = scenario
         .tools
         .iter()
-        .map(|t| super::user_tools::resolve_tool_path(scenario_path, t))
+        .map(|t| resolve_tool_path(scenario_path, t))
         .collect();
-    super::user_tools::load_user_tools(&mut registry, &paths, &ScriptLimits::default())?;
+    load_user_tools(&mut registry, &paths, &ScriptLimits::default())?;
     Ok(registry)
 }
 
@@ -282,7 +281,7 @@ fn tool_hashes(
         .tools
         .iter()
         .map(|t| {
-            let path = super::user_tools::resolve_tool_path(scenario_path, t);
+            let path = resolve_tool_path(scenario_path, t);
             let hash = std::fs::read(&path)
                 .map(|b| sha256_hex(&b))
                 .unwrap_or_default();
@@ -426,7 +425,7 @@ pub fn run_episode(
     })?;
     if transcript.is_some() || opts.capture.is_some() {
         // Only an MLLM looks at pictures; the heuristic reads state, so it keeps no history.
-        harness.history = Some(super::history::HistoryStore::new(&cfg.context));
+        harness.history = Some(HistoryStore::new(&cfg.context));
     }
     let handle = HarnessHandle {
         harness: Rc::new(RefCell::new(harness)),
@@ -462,7 +461,11 @@ pub fn run_episode(
     progress.finish();
 
     let h = handle.harness.borrow();
-    let metrics = oracle.episode_metrics(&h, &scenario, started.elapsed().as_secs_f64());
+    let metrics = oracle.episode_metrics(
+        &episode_trace(&h),
+        &scenario,
+        started.elapsed().as_secs_f64(),
+    );
     run_dir
         .write_json("metrics.json", &metrics)
         .map_err(io_err(&run_root))?;
@@ -568,5 +571,26 @@ fn drive_loop(
                 reason: "no_progress".into(),
             });
         }
+    }
+}
+
+/// What the oracle scores: the trajectory and the counters, read off the harness once.
+fn episode_trace(h: &Harness) -> EpisodeTrace {
+    EpisodeTrace {
+        trajectory: h.trajectory.clone(),
+        final_pose: h.pose,
+        stopped: h.terminal.as_ref().is_some_and(|t| t.stopped),
+        terminal_reason: h.terminal.as_ref().map(|t| t.reason.clone()),
+        steps: h.steps,
+        max_steps: h.max_steps,
+        rotation_steps: h.rotation_steps,
+        collisions: h.collisions,
+        decisions: h.decision,
+        stop_rejections: h
+            .reflection
+            .by_kind(crate::memory::FailureKind::StopRejected)
+            .count(),
+        py_timers: h.py_timers(),
+        planner_s: h.timing.planner.as_secs_f64(),
     }
 }

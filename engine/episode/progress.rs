@@ -1,6 +1,6 @@
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
-use super::core::Harness;
+use crate::harness::Harness;
 
 /// Per-step progress on stderr: steps against the budget, the decision, the tool and the
 /// evaluator's goal distance (a diagnostic, never shown to the agent).

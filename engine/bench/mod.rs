@@ -1,0 +1,15 @@
+//! Benchmark data: the procedural house and episode generator (`harnessvln generate`):
+//! houses, furniture catalogue, ObjectNav/OVON/R2R/RxR-like episodes, the navigation grid
+//! they are planned on, and a seeded RNG whose output never changes.
+
+mod catalog;
+mod episodes;
+mod error;
+mod gen_spec;
+mod generator;
+pub mod grid;
+mod house;
+mod rng;
+
+pub use error::BenchError;
+pub use generator::{GenerateReport, GeneratedEpisode, SUITE_FILE, generate};

@@ -1,0 +1,18 @@
+//! Running one episode: the loop driver of Algorithm 1 above the harness, its tools and the
+//! oracle; the script API the loop calls; the planner host (heuristic, LLM, replay); the
+//! per-decision dashboard frame and progress line.
+
+mod dashboard_frame;
+mod planner_host;
+mod progress;
+mod run;
+mod script_api;
+
+pub use planner_host::{
+    CapturedPrompt, PROMPT_CAPTURED, PlannerBackend, PlannerHost, PromptCapture,
+};
+pub use run::{
+    EpisodeOptions, EpisodeOutcome, RunError, apply_overrides, llm_config, run_episode,
+    scenario_registry, script_entries,
+};
+pub use script_api::{API_FUNCTIONS, HarnessHandle, register_api};

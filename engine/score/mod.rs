@@ -1,0 +1,11 @@
+//! Scoring an episode: the ground-truth oracle (goals, geodesic distances on the true map,
+//! reference paths), the VLN-CE / habitat metrics, and scenario expectations. Ground truth
+//! enters here and goes only to evaluation; the agent never holds any of it.
+
+mod expect;
+pub mod metrics;
+mod oracle;
+
+pub use expect::{check_expectations, read_events};
+pub use metrics::metrics_file_json;
+pub use oracle::{EpisodeTrace, Oracle};

@@ -1,3 +1,0 @@
-pub mod episode;
-pub mod fake_openai;
-pub mod worlds;
