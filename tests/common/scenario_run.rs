@@ -1,6 +1,5 @@
 //! Helpers shared by the scenario tests: run the real binary on a scenario and read back
 //! the run folder it wrote.
-#![allow(dead_code)]
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -52,7 +51,7 @@ pub fn run_scenario(rel: &str, extra: &[&str]) -> RunResult {
         &std::fs::read_to_string(dir.join("metrics.json")).expect("metrics.json"),
     )
     .expect("metrics json");
-    let events = harnessvln::eval::read_events(&dir.join("events.jsonl")).expect("events.jsonl");
+    let events = harnessvln::score::read_events(&dir.join("events.jsonl")).expect("events.jsonl");
     RunResult {
         dir,
         metrics,
@@ -66,7 +65,7 @@ pub fn assert_expectations(rel: &str, run: &RunResult) {
     let scenario =
         harnessvln::scenario::load(root().join("scenarios").join(rel)).expect("scenario loads");
     let failures =
-        harnessvln::eval::check_expectations(&scenario.expect, &run.metrics, &run.events);
+        harnessvln::score::check_expectations(&scenario.expect, &run.metrics, &run.events);
     assert!(
         failures.is_empty(),
         "{rel}: {}\nrun folder: {}\nmetrics: {}",

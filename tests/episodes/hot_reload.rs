@@ -1,15 +1,13 @@
 //! `harnessvln run --watch`: a changed script is reloaded between decisions; a script that
 //! does not compile is reported with file:line:col and the last good one keeps running.
 
-mod support;
-
+use crate::common::episode::{harnessvln, read_jsonl};
+use crate::common::fake_openai::temp_dir;
+use crate::common::worlds::closed_room_scenario;
 use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::process::Stdio;
 use std::time::{Duration, Instant};
-use support::episode::{harnessvln, read_jsonl};
-use support::fake_openai::temp_dir;
-use support::worlds::closed_room_scenario;
 
 fn copy_dir(from: &Path, to: &Path) {
     std::fs::create_dir_all(to).expect("mkdir");
@@ -63,7 +61,7 @@ fn watch_reloads_good_scripts_and_keeps_the_last_good_one() {
     let dir = temp_dir("hot-reload");
     let scripts = dir.join("scripts");
     copy_dir(
-        &Path::new(support::episode::PROJECT).join("scripts"),
+        &Path::new(crate::common::episode::PROJECT).join("scripts"),
         &scripts,
     );
     let scenario = closed_room_scenario(&dir, "hot-reload", "{kind: heuristic}", 400);

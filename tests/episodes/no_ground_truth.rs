@@ -3,8 +3,6 @@
 //! function of the script API each decision and logs what it returned; none of the
 //! sentinels may appear in what the scripts saw.
 
-mod common_run;
-
 use std::collections::BTreeSet;
 use std::process::Command;
 
@@ -87,8 +85,8 @@ limits: {max_steps: 60}
 
 #[test]
 fn nothing_a_script_can_call_returns_ground_truth() {
-    let root = common_run::root();
-    let dir = common_run::temp_dir("no-gt");
+    let root = crate::common::scenario_run::root();
+    let dir = crate::common::scenario_run::temp_dir("no-gt");
     let scripts = dir.join("scripts");
     copy_dir(&root.join("scripts"), &scripts);
     std::fs::write(scripts.join("loop.rhai"), PROBE_LOOP).unwrap();
@@ -128,7 +126,7 @@ fn nothing_a_script_can_call_returns_ground_truth() {
 #[test]
 fn the_probe_covers_every_registered_harness_function() {
     let mut engine = harnessvln::script::new_engine(&Default::default());
-    harnessvln::script::register_api(&mut engine);
+    harnessvln::episode::register_api(&mut engine);
     let registered: BTreeSet<String> = engine
         .gen_fn_signatures(false)
         .into_iter()
@@ -139,7 +137,7 @@ fn the_probe_covers_every_registered_harness_function() {
                 .map(|n| n.trim_start_matches("fn ").trim().to_string())
         })
         .collect();
-    let listed: BTreeSet<String> = harnessvln::script::API_FUNCTIONS
+    let listed: BTreeSet<String> = harnessvln::episode::API_FUNCTIONS
         .iter()
         .map(|s| s.to_string())
         .collect();

@@ -2,8 +2,6 @@
 //! 4-view observation 12 (four 90-degree turns of three 30-degree steps), and both end
 //! facing where they started.
 
-mod common_run;
-
 use std::process::Command;
 
 const PLANNER: &str = r#"
@@ -30,7 +28,7 @@ planner: {script: planner.rhai}
 
 #[test]
 fn a_panorama_costs_twelve_steps_and_ends_at_the_start_heading() {
-    let dir = common_run::temp_dir("observation-cost");
+    let dir = crate::common::scenario_run::temp_dir("observation-cost");
     std::fs::write(dir.join("planner.rhai"), PLANNER).unwrap();
     std::fs::write(dir.join("cost.yaml"), SCENARIO).unwrap();
     let out_dir = dir.join("run");
@@ -47,7 +45,7 @@ fn a_panorama_costs_twelve_steps_and_ends_at_the_start_heading() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let events = harnessvln::eval::read_events(&out_dir.join("events.jsonl")).unwrap();
+    let events = harnessvln::score::read_events(&out_dir.join("events.jsonl")).unwrap();
     let first = &events[0];
     assert_eq!(first["tool"], "observe_panorama", "{first}");
     assert_eq!(first["feedback"]["steps_used"], 12, "{first}");

@@ -1,14 +1,12 @@
 //! `harnessvln prompt`: re-renders a recorded decision's request with the current prompt
 //! flow, and with --send asks a server and shows the reply beside the recorded one.
 
-mod support;
-
-use serde_json::Value;
-use std::path::Path;
-use support::episode::{
+use crate::common::episode::{
     RoleScript, assert_ok, events, harnessvln, llm_planner, plan_reply, run, scenario_with,
 };
-use support::fake_openai::{FakeOpenAi, Scripted, temp_dir};
+use crate::common::fake_openai::{FakeOpenAi, Scripted, temp_dir};
+use serde_json::Value;
+use std::path::Path;
 
 const SMOKE: &str = "scenarios/smoke/objectnav-in-view.yaml";
 
@@ -43,7 +41,7 @@ fn heuristic_run() -> std::path::PathBuf {
     let dir = temp_dir("prompt-heuristic");
     let out = dir.join("run");
     assert_ok(&run(
-        &Path::new(support::episode::PROJECT).join(SMOKE),
+        &Path::new(crate::common::episode::PROJECT).join(SMOKE),
         &out,
         &[],
     ));
@@ -91,7 +89,7 @@ fn renders_with_the_current_prompt_flow_not_the_recorded_one() {
     let scripts = dir.join("scripts");
     let status = std::process::Command::new("cp")
         .arg("-r")
-        .arg(Path::new(support::episode::PROJECT).join("scripts"))
+        .arg(Path::new(crate::common::episode::PROJECT).join("scripts"))
         .arg(&scripts)
         .status()
         .expect("cp");

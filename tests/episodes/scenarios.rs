@@ -1,52 +1,7 @@
-//! Scenario tests: each YAML under scenarios/ is run for real (pybullet world, embedded
-//! Python, Rhai loop, offline planner) and checked against its own `expect:` block.
+//! What particular scenarios must show beyond their `expect:` blocks (those are checked for
+//! every file by the `scenario_runs` test binary).
 
-mod common_run;
-use common_run::{assert_expectations, run_scenario};
-
-macro_rules! scenario_test {
-    ($name:ident, $file:literal) => {
-        #[test]
-        fn $name() {
-            let run = run_scenario($file, &[]);
-            assert_expectations($file, &run);
-        }
-    };
-}
-
-scenario_test!(smoke_objectnav_in_view, "smoke/objectnav-in-view.yaml");
-scenario_test!(smoke_objectnav_next_room, "smoke/objectnav-next-room.yaml");
-scenario_test!(
-    smoke_objectnav_facing_wall,
-    "smoke/objectnav-facing-wall.yaml"
-);
-
-scenario_test!(
-    fault_ovon1297_false_positive,
-    "faults/ovon1297-false-positive.yaml"
-);
-scenario_test!(fault_depth_unavailable, "faults/depth-unavailable.yaml");
-scenario_test!(fault_python_exception, "faults/python-exception.yaml");
-scenario_test!(fault_unreachable, "faults/unreachable.yaml");
-scenario_test!(fault_collision, "faults/collision.yaml");
-scenario_test!(fault_no_progress, "faults/no-progress.yaml");
-
-scenario_test!(
-    instruction_corridor_to_landmark,
-    "instruction/corridor-to-landmark.yaml"
-);
-scenario_test!(
-    instruction_enter_kitchen,
-    "instruction/enter-kitchen-stop-by-fridge.yaml"
-);
-scenario_test!(
-    instruction_two_segment_route,
-    "instruction/two-segment-route.yaml"
-);
-scenario_test!(
-    combined_route_then_teddy,
-    "instruction/combined-route-then-teddy.yaml"
-);
+use crate::common::scenario_run::run_scenario;
 
 #[test]
 fn the_false_positive_stop_is_refused_on_fresh_depth_near_4_6_m() {
@@ -97,20 +52,6 @@ fn depth_unavailable_lets_the_projected_target_decide() {
     assert_eq!(stop["stop_checks"]["mode"], "projected");
     assert!(stop["stop_checks"]["depth_median_m"].is_null());
     assert!(stop["stop_checks"]["projected_dist_m"].as_f64().unwrap() <= 1.0);
-}
-
-#[test]
-fn a_misspelled_field_fails_to_load_with_file_line_and_column() {
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_harnessvln"))
-        .arg("run")
-        .arg(common_run::root().join("scenarios/smoke/bad-misspelled-field.yaml"))
-        .arg("--quiet")
-        .output()
-        .expect("spawn");
-    assert!(!out.status.success());
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(stderr.contains("bad-misspelled-field.yaml:"), "{stderr}");
-    assert!(stderr.contains("unknown field"), "{stderr}");
 }
 
 #[test]

@@ -2,11 +2,9 @@
 //! string ends its decision with a located error; the episode is recorded as failed
 //! (failure_category "error") and the process exits normally.
 
-mod support;
-
+use crate::common::episode::{assert_ok, events, metrics, run, scenario_with};
+use crate::common::fake_openai::temp_dir;
 use serde_json::Value;
-use support::episode::{assert_ok, events, metrics, run, scenario_with};
-use support::fake_openai::temp_dir;
 
 /// A planner whose `init` answers normally and whose `plan` runs `body`.
 fn planner_script(body: &str) -> String {

@@ -2,8 +2,6 @@
 //! registry, validation and dispatch as the built-ins, in the real pybullet world: a
 //! scripted planner calls each one and the test reads events.jsonl.
 
-mod common_run;
-
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -78,7 +76,10 @@ fn run(h, args) {
 ";
 
 fn example(rel: &str) -> String {
-    common_run::root().join(rel).display().to_string()
+    crate::common::scenario_run::root()
+        .join(rel)
+        .display()
+        .to_string()
 }
 
 /// Write the scenario (with `tools`) and planner into a fresh temp dir.
@@ -101,7 +102,7 @@ fn write_scenario(dir: &Path, tools: &[String]) -> PathBuf {
 fn harnessvln(args: &[&std::ffi::OsStr]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_harnessvln"))
         .args(args)
-        .current_dir(common_run::root())
+        .current_dir(crate::common::scenario_run::root())
         .output()
         .expect("spawn harnessvln")
 }
@@ -124,7 +125,7 @@ fn measured(line: &Value, key: &str) -> f64 {
 
 #[test]
 fn python_and_rhai_tools_are_validated_dispatched_and_recorded_like_built_ins() {
-    let dir = common_run::temp_dir("user-tools");
+    let dir = crate::common::scenario_run::temp_dir("user-tools");
     std::fs::write(dir.join("flaky.py"), FLAKY).unwrap();
     std::fs::write(dir.join("sloppy.py"), SLOPPY).unwrap();
     std::fs::write(dir.join("reentrant.rhai"), REENTRANT).unwrap();
@@ -146,7 +147,7 @@ fn python_and_rhai_tools_are_validated_dispatched_and_recorded_like_built_ins() 
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let events = harnessvln::eval::read_events(&out_dir.join("events.jsonl")).unwrap();
+    let events = harnessvln::score::read_events(&out_dir.join("events.jsonl")).unwrap();
     assert!(events.len() >= 10, "{} decisions", events.len());
 
     // Facing the wall whose face is 1.00 m ahead: the median depth is 1 m, so the way is
@@ -241,7 +242,7 @@ fn tools_of(scenario: &Path) -> Output {
 
 #[test]
 fn the_openai_export_lists_the_user_tools_after_the_built_ins() {
-    let dir = common_run::temp_dir("user-tools-export");
+    let dir = crate::common::scenario_run::temp_dir("user-tools-export");
     let scenario = write_scenario(
         &dir,
         &[
@@ -318,7 +319,7 @@ fn a_broken_or_clashing_tool_file_is_a_clear_error_naming_the_file() {
             "broken.rhai:",
         ),
     ];
-    let dir = common_run::temp_dir("user-tools-broken");
+    let dir = crate::common::scenario_run::temp_dir("user-tools-broken");
     for (file, text, needle) in cases {
         let case_dir = dir.join(file.replace('.', "-"));
         std::fs::create_dir_all(&case_dir).unwrap();

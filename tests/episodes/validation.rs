@@ -2,8 +2,6 @@
 //! the test checks each rejection's reason code in events.jsonl, then lets the planner
 //! finish the episode properly (the rejections were recoverable).
 
-mod common_run;
-
 use std::process::Command;
 
 use serde_json::Value;
@@ -90,8 +88,8 @@ fn update_reasons(line: &Value) -> Vec<String> {
 
 #[test]
 fn each_bad_proposal_is_rejected_with_its_reason_and_the_episode_recovers() {
-    let root = common_run::root();
-    let dir = common_run::temp_dir("validation");
+    let root = crate::common::scenario_run::root();
+    let dir = crate::common::scenario_run::temp_dir("validation");
     let planner = dir.join("planner.rhai");
     std::fs::write(&planner, PLANNER).unwrap();
     let scenario = dir.join("validation.yaml");
@@ -118,7 +116,7 @@ fn each_bad_proposal_is_rejected_with_its_reason_and_the_episode_recovers() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let events = harnessvln::eval::read_events(&out_dir.join("events.jsonl")).unwrap();
+    let events = harnessvln::score::read_events(&out_dir.join("events.jsonl")).unwrap();
     let expect = [
         (0, "unknown_action"),
         (1, "invalid_arguments"),

@@ -5,9 +5,8 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-use harnessvln::eval::{
-    EpisodeRecord, EvalOptions, RunOverrides, RunnerCommand, generate, run_eval,
-};
+use harnessvln::bench::generate;
+use harnessvln::eval::{EpisodeRecord, EvalOptions, RunOverrides, RunnerCommand, run_eval};
 
 const BIN: &str = env!("CARGO_BIN_EXE_harnessvln");
 

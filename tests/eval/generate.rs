@@ -3,7 +3,8 @@
 
 use std::path::{Path, PathBuf};
 
-use harnessvln::eval::{Suite, generate};
+use harnessvln::bench::generate;
+use harnessvln::eval::Suite;
 use serde_yaml::Value;
 
 fn tempdir(tag: &str) -> PathBuf {

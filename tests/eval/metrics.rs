@@ -1,7 +1,7 @@
 //! Metrics against hand-computed values (arithmetic in the comments), the DESIGN.md §5
 //! conventions where implementations differ, and the `metrics FILE.json` format.
 
-use harnessvln::eval::metrics::{
+use harnessvln::score::metrics::{
     self, EpisodeInput, EpisodeMetrics, GoalDistance, MetricsError, MetricsParams, Point,
 };
 

@@ -332,7 +332,7 @@ fn spawn_child_eval(suite: &Path, out: &Path, env: (&str, &str)) -> std::process
     Command::new(std::env::current_exe().unwrap())
         .args([
             "--exact",
-            "child_eval_process",
+            "runner::child_eval_process",
             "--ignored",
             "--nocapture",
             "--test-threads",

@@ -1,14 +1,14 @@
 //! The MLLM client against a real loopback HTTP server with scripted replies.
 
-mod support;
-
+use crate::common::fake_openai::{
+    FakeOpenAi, Scripted, completion, refused_port, tool_call_completion,
+};
 use harnessvln::planner::{
     CallOutcome, ChatBackend, ChatRequest, ContentPart, ImageSlot, LlmClient, LlmConfig, LlmError,
     Role, RoleTable, fallback_for, plan_with_reask,
 };
 use serde_json::json;
 use std::time::Instant;
-use support::fake_openai::{FakeOpenAi, Scripted, completion, refused_port, tool_call_completion};
 
 const PLAN_OK: &str = r#"{"todo_updates": [{"todo_id": "todo-1", "status": "active"}], "action": "observe", "stop": false}"#;
 
@@ -42,7 +42,7 @@ fn text_of(msg: &serde_json::Value) -> String {
 
 fn tiny_jpeg() -> String {
     let rgb = vec![128u8; 8 * 6 * 3];
-    harnessvln::planner::jpeg_data_url(&rgb, 8, 6, 0).expect("jpeg")
+    harnessvln::jpeg::jpeg_data_url(&rgb, 8, 6, 0).expect("jpeg")
 }
 
 fn plan_request() -> ChatRequest {

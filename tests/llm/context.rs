@@ -2,12 +2,10 @@
 //! more than 50 images, and the plan request's text near step 400 is at most 1.2x its
 //! text near step 50. Run with `--nocapture` to see the figures.
 
-mod support;
-
+use crate::common::episode::{RoleScript, assert_ok, events, llm_planner, run, transcripts};
+use crate::common::fake_openai::{FakeOpenAi, temp_dir};
+use crate::common::worlds::closed_room_scenario;
 use serde_json::Value;
-use support::episode::{RoleScript, assert_ok, events, llm_planner, run, transcripts};
-use support::fake_openai::{FakeOpenAi, temp_dir};
-use support::worlds::closed_room_scenario;
 
 /// The plan request made nearest env step `step` (a decision plans at the step the one
 /// before it ended on): (that step, prompt text chars, all text chars of the request

@@ -3,14 +3,12 @@
 //! connection and a cut body. None may panic or fail the process; each outcome is in
 //! events.jsonl.
 
-mod support;
-
-use serde_json::Value;
-use support::episode::{
+use crate::common::episode::{
     RoleScript, actions, assert_ok, events, llm_planner, metrics, planner_outcomes, run,
     scenario_with, transcripts,
 };
-use support::fake_openai::{FakeOpenAi, Scripted, refused_port, temp_dir};
+use crate::common::fake_openai::{FakeOpenAi, Scripted, refused_port, temp_dir};
+use serde_json::Value;
 
 const SMOKE: &str = "scenarios/smoke/objectnav-in-view.yaml";
 
@@ -139,7 +137,7 @@ fn rate_limit_then_success_is_retried() {
 fn timeout_falls_back_to_a_safe_action() {
     let slow = Scripted::Sleep {
         ms: 1500,
-        then: Box::new(Scripted::ok(&support::episode::plan_reply(
+        then: Box::new(Scripted::ok(&crate::common::episode::plan_reply(
             "ground_target",
             false,
         ))),
@@ -229,7 +227,7 @@ fn api_key_reaches_the_server_but_no_file_of_the_run() {
     planner.as_object_mut().map(|p| p.remove("api_key_env"));
     let scenario = scenario_with(SMOKE, &dir, planner, 200);
     let out = dir.join("run");
-    let output = support::episode::harnessvln()
+    let output = crate::common::episode::harnessvln()
         .env("HVLN_SENTINEL_KEY", SENTINEL)
         .arg("run")
         .arg(&scenario)

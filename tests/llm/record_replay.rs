@@ -1,17 +1,16 @@
 //! Transcripts, replay, the API-key guarantee and the image budget, over loopback HTTP.
 
-mod support;
-
+use crate::common::fake_openai::{FakeOpenAi, Scripted, refused_port, temp_dir};
+use harnessvln::jpeg::jpeg_data_url;
 use harnessvln::planner::transcript::read_transcript;
 use harnessvln::planner::{
     CallOutcome, CallSource, ChatBackend, ChatRequest, ContentPart, ImageSlot, LlmClient,
     LlmConfig, LlmError, ReplayPlanner, RequestBudget, Role, RoleTable, Transcript, enforce,
-    fallback_for, jpeg_data_url, plan_with_reask, select_history,
+    fallback_for, plan_with_reask, select_history,
 };
 use harnessvln::state::ContextConfig;
 use std::collections::BTreeMap;
 use std::path::Path;
-use support::fake_openai::{FakeOpenAi, Scripted, refused_port, temp_dir};
 
 const PLAN_OK: &str = r#"{"todo_updates": [], "action": "navigate to left", "stop": false}"#;
 const VERIFY_OK: &str = r#"{"analysis": "a sofa", "decision": "STOP", "target_view": "forward", "bbox_2d": [100, 200, 300, 400]}"#;
@@ -217,7 +216,7 @@ fn api_key_reaches_the_server_but_no_record() {
         .args([
             "--ignored",
             "--exact",
-            "api_key_child",
+            "record_replay::api_key_child",
             "--nocapture",
             "--test-threads=1",
         ])

@@ -1,14 +1,12 @@
 //! The host-facing session: budget, re-ask, fallback and transcript in one call; a
 //! recorded session replayed through the same path gives the same decisions.
 
-mod support;
-
+use crate::common::fake_openai::{FakeOpenAi, Scripted, temp_dir};
 use harnessvln::planner::{
     CallOutcome, ChatRequest, ContentPart, ImageSlot, LlmConfig, PlannerSession, Role, RoleTable,
     fallback_for,
 };
 use harnessvln::state::ContextConfig;
-use support::fake_openai::{FakeOpenAi, Scripted, temp_dir};
 
 const PLAN_OK: &str = r#"{"todo_updates": [], "action": "observe_panorama", "stop": false}"#;
 

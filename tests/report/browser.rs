@@ -2,11 +2,9 @@
 //! (input event) and the arrow keys changes the shown decision, step number and frame;
 //! the planner reply with a script payload shows as text and nothing runs.
 
-mod report_support;
-
+use crate::fixtures::cdp::Browser;
+use crate::fixtures::run_fixture::{EVIL_REPLY, RunOptions, temp_dir, write_run};
 use harnessvln::report::write_episode_viewer;
-use report_support::cdp::Browser;
-use report_support::run_fixture::{EVIL_REPLY, RunOptions, temp_dir, write_run};
 use serde_json::{Value, json};
 
 fn text(b: &mut Browser, id: &str) -> String {

@@ -1,14 +1,12 @@
 //! The dashboard renders all seven panels with content, survives degenerate
 //! input, and its frames turn into a GIF.
 
-mod report_support;
-
+use crate::fixtures::dashboard_fixture::dashboard_input;
 use harnessvln::report::{
     DASHBOARD_HEIGHT, DASHBOARD_WIDTH, DashboardInput, MapGrid, RgbView, TodoView,
     render_dashboard, write_gif,
 };
 use image::RgbImage;
-use report_support::dashboard_fixture::dashboard_input;
 
 /// Share of distinct colours in a region, as a crude "something is drawn here" test.
 fn distinct_colors(img: &RgbImage, x: u32, y: u32, w: u32, h: u32) -> usize {

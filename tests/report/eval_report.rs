@@ -1,10 +1,8 @@
 //! The evaluation report: per-family table, failure taxonomy chart, SR/OSR by step
 //! budget and working links to episode viewers, with episode text escaped.
 
-mod report_support;
-
+use crate::fixtures::run_fixture::{RunOptions, metrics, temp_dir, write_run};
 use harnessvln::report::write_eval_report;
-use report_support::run_fixture::{RunOptions, metrics, temp_dir, write_run};
 use serde_json::json;
 
 fn write_episode(

@@ -1,13 +1,11 @@
 //! The dashboard files of a run: saved under the viewer's naming, listed in
 //! decision order for the GIF, embedded by the viewer; `write_report` picks the page.
 
-mod report_support;
-
+use crate::fixtures::dashboard_fixture::dashboard_input;
+use crate::fixtures::run_fixture::{RunOptions, metrics, temp_dir, write_run};
 use harnessvln::report::{
     dashboard_frames, dashboard_path, save_dashboard, write_gif, write_report,
 };
-use report_support::dashboard_fixture::dashboard_input;
-use report_support::run_fixture::{RunOptions, metrics, temp_dir, write_run};
 
 #[test]
 fn saved_dashboards_feed_the_gif_and_the_viewer() {

@@ -1,10 +1,8 @@
 //! The episode viewer HTML: self-contained, every recorded text escaped, a crash-
 //! truncated event log tolerated.
 
-mod report_support;
-
+use crate::fixtures::run_fixture::{EVIL_REPLY, EVIL_SCENARIO, RunOptions, temp_dir, write_run};
 use harnessvln::report::write_episode_viewer;
-use report_support::run_fixture::{EVIL_REPLY, EVIL_SCENARIO, RunOptions, temp_dir, write_run};
 use serde_json::Value;
 
 fn script_json(html: &str, id: &str) -> Value {
@@ -121,7 +119,7 @@ fn frames_outside_the_run_folder_are_not_embedded() {
         .parent()
         .expect("parent")
         .join(format!("secret-{}.jpg", std::process::id()));
-    report_support::run_fixture::write_frame(&secret, 9);
+    crate::fixtures::run_fixture::write_frame(&secret, 9);
     let log = std::fs::read_to_string(dir.join("events.jsonl")).expect("log");
     let name = secret.file_name().and_then(|n| n.to_str()).expect("name");
     let log = log.replacen("frames/ob-000001.jpg", &format!("../{name}"), 1);

@@ -1,0 +1,11 @@
+//! Evaluation: the generator, the runner (jobs, shards, resume, kill), rescoring, tables, and the metrics against hand-computed values.
+
+#[path = "../common/mod.rs"]
+mod common;
+
+mod e2e;
+mod generate;
+mod metrics;
+mod rescore;
+mod runner;
+mod tables;

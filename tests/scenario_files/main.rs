@@ -1,0 +1,6 @@
+//! The scenario loader: the format, its errors with file:line:col and field path.
+
+#[path = "../common/mod.rs"]
+mod common;
+
+mod load;
