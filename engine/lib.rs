@@ -22,5 +22,6 @@ pub mod script;
 pub mod state;
 pub mod stop;
 pub mod supervise;
+pub mod tool_api;
 pub mod tools;
 pub mod validate;

@@ -1,7 +1,9 @@
 // The decision loop of the paper's Algorithm 1, one decision per call.
 // The engine calls init(h) once, then decide(h) until the harness state is terminal.
 // Every h.* call goes through the engine, which records it and enforces the invariants:
-// a proposal reaches dispatch only through validate, and STOP exists only in request_stop.
+// a proposal reaches dispatch only through validate (a checked proposal runs once, against
+// the state it was checked on), update applies only what dispatch returned, and STOP exists
+// only in request_stop.
 
 fn init(h) {
     let context = h.prompt("init", #{});
@@ -29,6 +31,7 @@ fn decide(h) {
             proposal = #{ todo_updates: proposal.todo_updates, action: "observe", stop: false };
         }
     }
+    h.update_progress(proposal);             // TODO updates first (paper: progress before acting)
     let checked = h.validate(proposal);      // reason-coded accept / reject
     let feedback = h.dispatch(checked);      // tool call through the registry
     h.update(feedback);                      // state, memory, graph, failure annotations

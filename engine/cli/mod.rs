@@ -168,7 +168,7 @@ fn dispatch(command: Command) -> Result<ExitCode> {
                     crate::episode::scenario_registry(path, &s)
                         .with_context(|| format!("tools of {}", path.display()))?
                 }
-                None => crate::harness::builtin_registry(),
+                None => crate::tools::builtin_registry(),
             };
             println!(
                 "{}",

@@ -16,6 +16,7 @@ use crate::planner::cache::image_hash;
 use crate::planner::{
     ChatRequest, ContentPart, ImageSlot, LlmClient, Role, fallback_for, plan_with_reask,
 };
+use crate::record::DecisionLine;
 
 #[derive(Args, Clone, Debug)]
 pub struct PromptArgs {
@@ -139,7 +140,7 @@ fn read_json(path: &Path) -> Result<Value, PromptError> {
     serde_json::from_str(&text).map_err(|e| folder_err(path, format!("not JSON: {e}")))
 }
 
-fn read_events(dir: &Path) -> Result<Vec<Value>, PromptError> {
+fn read_events(dir: &Path) -> Result<Vec<DecisionLine>, PromptError> {
     let path = dir.join("events.jsonl");
     let text = std::fs::read_to_string(&path).map_err(|e| folder_err(&path, e.to_string()))?;
     text.lines()
@@ -290,16 +291,13 @@ fn render_text(run: &Path, d: &Value) -> String {
 }
 
 /// The reply recorded at the decision, if its planner record is of `role`.
-fn recorded_reply(events: &[Value], decision: u32, role: &str) -> Value {
-    let Some(line) = events
-        .iter()
-        .find(|e| e["decision"].as_u64() == Some(u64::from(decision)))
-    else {
+fn recorded_reply(events: &[DecisionLine], decision: u32, role: &str) -> Value {
+    let Some(line) = events.iter().find(|e| e.decision == decision) else {
         return Value::Null;
     };
-    let planner = &line["planner"];
+    let planner = line.planner.clone().unwrap_or(Value::Null);
     if planner["role"].as_str() == Some(role) {
-        json!({"kind": planner["kind"], "reply": planner["reply"], "tool": line["tool"], "args": line["args"]})
+        json!({"kind": planner["kind"], "reply": planner["reply"], "tool": line.tool, "args": line.args})
     } else {
         json!({"note": format!("the recorded planner record of decision {decision} is for role {}", planner["role"])})
     }

@@ -30,42 +30,43 @@ fn fmt_m(v: Option<&Value>) -> String {
 /// Fill the dashboard from the harness after a decision (the goal distance comes from the
 /// evaluator and is drawn as a diagnostic).
 pub fn dashboard_input(h: &Harness, oracle: &Oracle) -> DashboardInput {
-    let line = h.last_line.clone().unwrap_or(Value::Null);
+    let line = h.last_line();
     let tool = line
-        .get("tool")
-        .and_then(Value::as_str)
-        .unwrap_or("-")
-        .to_string();
-    let args = line.get("args").map(|a| a.to_string()).unwrap_or_default();
+        .and_then(|l| l.tool.clone())
+        .unwrap_or_else(|| "-".into());
+    let args = line
+        .and_then(|l| l.args.as_ref())
+        .map(|a| a.to_string())
+        .unwrap_or_default();
     let action = format!("{tool} {args}");
-    let frame_id = h.latest_views.first().cloned();
+    let frame_id = h.views().latest().first().cloned();
     let rgb = frame_id
         .as_ref()
-        .and_then(|id| h.frame(id))
+        .and_then(|id| h.views().frame(id))
         .map(|f| RgbView {
             width: f.width,
             height: f.height,
             rgb: f.rgb.clone(),
             box_px: h
-                .last_grounding
-                .as_ref()
+                .targets()
+                .grounding()
                 .filter(|g| Some(&g.observation_id) == frame_id.as_ref())
                 .map(|g| g.box_px),
             box_label: h
-                .last_grounding
-                .as_ref()
+                .targets()
+                .grounding()
                 .map(|g| g.query.clone())
                 .unwrap_or_default(),
         });
-    let spec = h.map.spec();
+    let spec = h.map().spec();
     let grid = MapGrid {
         width: spec.width as u32,
         height: spec.height as u32,
         cell_m: spec.cell_m,
         origin: spec.min_xy(),
-        cells: h.map.cells().iter().map(|c| *c as u8).collect(),
+        cells: h.map().cells().iter().map(|c| *c as u8).collect(),
     };
-    let stop = line.get("stop_checks");
+    let stop = line.and_then(|l| l.stop_checks.as_ref());
     let stop_checks = match stop {
         Some(s) if s.is_object() => vec![
             check("semantic", s.get("semantic"), String::new()),
@@ -84,51 +85,43 @@ pub fn dashboard_input(h: &Harness, oracle: &Oracle) -> DashboardInput {
         ],
         _ => Vec::new(),
     };
-    let counts = h.graph.counts();
+    let counts = h.graph().counts();
     let validation = line
-        .get("validation")
-        .map(|v| {
-            format!(
-                "{} {}",
-                v.get("reason").and_then(Value::as_str).unwrap_or(""),
-                v.get("detail").and_then(Value::as_str).unwrap_or("")
-            )
-        })
+        .and_then(|l| l.validation.as_ref())
+        .map(|v| format!("{} {}", v.reason, v.detail))
         .unwrap_or_default();
     let feedback = line
-        .pointer("/feedback/status")
-        .and_then(Value::as_str)
+        .and_then(|l| l.feedback.as_ref())
+        .map(|f| f.status.as_str())
         .unwrap_or("-");
     DashboardInput {
         status: RunStatus {
-            planner: h
-                .last_line
-                .as_ref()
-                .and_then(|l| l.pointer("/planner/kind"))
+            planner: line
+                .and_then(|l| l.planner.as_ref())
+                .and_then(|p| p.get("kind"))
                 .and_then(Value::as_str)
                 .unwrap_or("heuristic")
                 .to_string(),
             episode_id: h
-                .run_dir
-                .as_ref()
+                .run_dir()
                 .and_then(|d| d.root.file_name())
                 .map(|n| n.to_string_lossy().to_string())
                 .unwrap_or_default(),
-            decision: h.decision,
-            step: h.steps,
-            max_steps: h.max_steps,
+            decision: h.decision(),
+            step: h.steps(),
+            max_steps: h.max_steps(),
             action: action.clone(),
-            goal_distance_m: Some(oracle.goal_distance(h.pose)),
+            goal_distance_m: Some(oracle.goal_distance(h.pose())),
         },
         rgb: rgb.unwrap_or_default(),
         map: NavMapView {
             grid,
-            trajectory: h.trajectory.iter().map(|p| [p[0], p[1]]).collect(),
-            current_target: h.nav_target,
-            past_targets: h.past_targets.clone(),
-            path: h.planned_path.clone(),
+            trajectory: h.body().trajectory().iter().map(|p| [p[0], p[1]]).collect(),
+            current_target: h.targets().nav_target(),
+            past_targets: h.targets().past_targets().to_vec(),
+            path: h.targets().planned_path().to_vec(),
             frontiers: h.frontiers().into_iter().map(|f| f.0).collect(),
-            agent: Some(h.pose),
+            agent: Some(h.pose()),
         },
         harness: HarnessView {
             decision: format!("{tool} -> {feedback}"),
@@ -138,17 +131,17 @@ pub fn dashboard_input(h: &Harness, oracle: &Oracle) -> DashboardInput {
             entities: counts.entities as u32,
             edges: counts.edges as u32,
             failure_annotations: counts.failure_annotations as u32,
-            executor_actions: h.executor_counters.actions,
-            executor_replans: h.executor_counters.replans,
-            executor_collisions: h.executor_counters.collisions,
+            executor_actions: h.executor_counters().actions,
+            executor_replans: h.executor_counters().replans,
+            executor_collisions: h.executor_counters().collisions,
         },
         task: TaskView {
-            kind: h.task.kind.clone(),
-            text: h.task.summary(),
+            kind: h.task().kind.clone(),
+            text: h.task().summary(),
             action,
         },
         todos: h
-            .progress
+            .progress()
             .items()
             .iter()
             .map(|t| TodoView {
@@ -164,7 +157,7 @@ pub fn dashboard_input(h: &Harness, oracle: &Oracle) -> DashboardInput {
 /// Write `dashboard/step-NNNN.png` for the decision just recorded.
 pub fn write_dashboard(h: &Harness, oracle: &Oracle, run_dir: &RunDir) -> Result<(), String> {
     let img = render_dashboard(&dashboard_input(h, oracle));
-    let path = run_dir.file(&format!("dashboard/step-{:04}.png", h.decision));
+    let path = run_dir.file(&format!("dashboard/step-{:04}.png", h.decision()));
     if let Some(parent) = path.parent() {
         std::fs::create_dir_all(parent).map_err(|e| e.to_string())?;
     }

@@ -1,9 +1,10 @@
+use std::cell::RefCell;
 use std::str::FromStr;
 
 use rhai::{Dynamic, Engine};
 use serde_json::{Value, json};
 
-use super::script_api::HarnessHandle;
+use crate::harness::Harness;
 use crate::jpeg::jpeg_data_url;
 use crate::planner::budget::history_cap;
 use crate::planner::{
@@ -11,6 +12,15 @@ use crate::planner::{
     enforce, fallback_for, plan_with_reask,
 };
 use crate::script::{ScriptSet, describe_eval_error, from_dyn};
+use crate::tools::ToolRegistry;
+
+/// What a planner call reads: the harness (state and frames for the request), the tool
+/// registry (exported to a model with native tools) and the planner side itself.
+pub struct PlanSession<'a> {
+    pub harness: &'a RefCell<Harness>,
+    pub tools: &'a ToolRegistry,
+    pub planner: &'a RefCell<PlannerHost>,
+}
 
 /// Which planner answers `h.plan(role, context)`.
 pub enum PlannerBackend {
@@ -96,7 +106,7 @@ fn wants_history(context: &Value) -> bool {
 impl PlannerHost {
     /// Ask the planner for `role`. Returns the proposal JSON and the record for events.jsonl.
     pub fn plan(
-        handle: &HarnessHandle,
+        handle: &PlanSession<'_>,
         engine: &Engine,
         role: &str,
         context: &Value,
@@ -109,7 +119,7 @@ impl PlannerHost {
             )?;
             let (decision, step) = {
                 let h = handle.harness.borrow();
-                (h.decision + 1, h.steps)
+                (h.decision() + 1, h.steps())
             };
             if let Some(cap) = handle.planner.borrow_mut().capture.as_mut() {
                 cap.captured = Some(CapturedPrompt {
@@ -129,16 +139,16 @@ impl PlannerHost {
         Self::plan_chat(handle, role, context)
     }
 
-    fn capture_due(handle: &HarnessHandle, role: &str) -> bool {
+    fn capture_due(handle: &PlanSession<'_>, role: &str) -> bool {
         let p = handle.planner.borrow();
         let Some(cap) = &p.capture else { return false };
         cap.captured.is_none()
             && cap.role == role
-            && handle.harness.borrow().decision + 1 == cap.decision
+            && handle.harness.borrow().decision() + 1 == cap.decision
     }
 
     fn plan_heuristic(
-        handle: &HarnessHandle,
+        handle: &PlanSession<'_>,
         engine: &Engine,
         role: &str,
         context: &Value,
@@ -172,7 +182,7 @@ impl PlannerHost {
     /// The chat request `plan_chat` would send for `context`: the prompt text, forward-view
     /// history when the flow asks for it, the current views, trimmed to the budget.
     pub fn build_request(
-        handle: &HarnessHandle,
+        handle: &PlanSession<'_>,
         role: Role,
         context: &Value,
     ) -> Result<(ChatRequest, TrimReport), String> {
@@ -181,13 +191,13 @@ impl PlannerHost {
         let (parts, budget, tools) = {
             let h = handle.harness.borrow();
             let mut parts = vec![ContentPart::Text { text }];
-            let budget = RequestBudget::from(&h.cfg.context);
+            let budget = RequestBudget::from(&h.cfg().context);
             if wants_history(context) {
                 // Paper: forward-view history, subsampled so it fits the image budget
                 // together with the current views.
-                if let Some(store) = &h.history {
+                if let Some(store) = h.views().history() {
                     let cap = history_cap(&budget, image_ids.len());
-                    for (step, img) in store.select(h.steps, cap) {
+                    for (step, img) in store.select(h.steps(), cap) {
                         parts.push(ContentPart::Image {
                             data_url: img.data_url,
                             caption: Some(format!("history step {step}")),
@@ -197,19 +207,21 @@ impl PlannerHost {
                 }
             }
             for id in &image_ids {
-                let Some(frame) = h.frame(id) else { continue };
-                let Some(meta) = h.observations.get(id) else {
+                let Some(frame) = h.views().frame(id) else {
+                    continue;
+                };
+                let Some(meta) = h.views().meta(id) else {
                     continue;
                 };
                 let url = jpeg_data_url(
                     &frame.rgb,
                     frame.width,
                     frame.height,
-                    h.cfg.context.image_max_side_px,
+                    h.cfg().context.image_max_side_px,
                 )
                 .map_err(|e| e.to_string())?;
                 // The last views of the list are the current observation; the rest history.
-                let current = h.latest_views.contains(id);
+                let current = h.views().latest().contains(id);
                 let slot = if current {
                     ImageSlot::Current
                 } else {
@@ -221,7 +233,7 @@ impl PlannerHost {
                     slot,
                 });
             }
-            (parts, budget, h.registry.openai_tools())
+            (parts, budget, handle.tools.openai_tools())
         };
         let p = handle.planner.borrow();
         let (settings, native_tools, model) = match &p.backend {
@@ -248,7 +260,7 @@ impl PlannerHost {
     }
 
     fn plan_chat(
-        handle: &HarnessHandle,
+        handle: &PlanSession<'_>,
         role_name: &str,
         context: &Value,
     ) -> Result<(Value, Value), String> {

@@ -25,28 +25,24 @@ impl Progress {
 
     pub fn update(&mut self, h: &Harness, goal_distance_m: f64) {
         let Some(bar) = &self.bar else { return };
-        bar.set_position(h.steps as u64);
-        let tool = h
-            .last_line
-            .as_ref()
-            .and_then(|l| l.get("tool"))
-            .and_then(|t| t.as_str())
-            .unwrap_or("-");
-        let status = h
-            .last_line
-            .as_ref()
-            .and_then(|l| l.pointer("/feedback/status"))
-            .and_then(|t| t.as_str())
+        bar.set_position(h.steps() as u64);
+        let line = h.last_line();
+        let tool = line.and_then(|l| l.tool.as_deref()).unwrap_or("-");
+        let status = line
+            .and_then(|l| l.feedback.as_ref())
+            .map(|f| f.status.as_str())
             .unwrap_or("-");
         bar.set_message(format!(
             "decision {} {tool}:{status}  goal {goal_distance_m:.2} m (diagnostic)",
-            h.decision
+            h.decision()
         ));
         // Without a terminal, indicatif draws nothing; keep a plain log line every 10 decisions.
-        if bar.is_hidden() && h.decision.is_multiple_of(10) {
+        if bar.is_hidden() && h.decision().is_multiple_of(10) {
             eprintln!(
                 "  step {}/{} decision {} {tool}:{status} goal {goal_distance_m:.2} m",
-                h.steps, h.max_steps, h.decision
+                h.steps(),
+                h.max_steps(),
+                h.decision()
             );
         }
     }

@@ -9,7 +9,6 @@ use super::planner_host::{PlannerBackend, PlannerHost};
 use super::script_api::{HarnessHandle, register_api};
 use crate::harness::{
     FaultPlan, FaultRule, Harness, HarnessError, HarnessInit, HistoryStore, Switches, TaskView,
-    Terminal, ToolLoadError, builtin_registry, load_user_tools, resolve_tool_path,
 };
 use crate::planner::{LlmClient, LlmConfig, ReplayPlanner, Transcript};
 use crate::python::{PyDetector, PyWorld, project_root};
@@ -17,6 +16,9 @@ use crate::record::{RunDir, git_revision, new_run_id, sha256_hex};
 use crate::scenario::{PerceptionProfile, PlannerKind, Scenario};
 use crate::score::{EpisodeTrace, Oracle};
 use crate::script::{ScriptError, ScriptLimits, ScriptSet, describe_eval_error, new_engine};
+use crate::tools::{
+    ToolLoadError, ToolRegistry, builtin_registry, load_user_tools, resolve_tool_path,
+};
 
 /// Command-line overrides of a scenario (the ablation and planner switches).
 #[derive(Debug, Clone, Default)]
@@ -163,10 +165,7 @@ fn fault_plan(s: &Scenario) -> FaultPlan {
                 tool: f.tool.clone(),
                 call: f.call,
                 at_step: f.at_step,
-                inject: serde_json::to_value(f.inject)
-                    .ok()
-                    .and_then(|v| v.as_str().map(str::to_string))
-                    .unwrap_or_default(),
+                inject: f.inject,
                 magnitude: f.magnitude,
                 fired: false,
             })
@@ -261,7 +260,7 @@ fn planner_backend(s: &Scenario) -> Result<(PlannerBackend, String, Option<Strin
 pub fn scenario_registry(
     scenario_path: &Path,
     scenario: &Scenario,
-) -> Result<crate::tools::ToolRegistry, RunError> {
+) -> Result<ToolRegistry, RunError> {
     let mut registry = builtin_registry();
     let paths: Vec<PathBuf> = scenario
         .tools
@@ -420,15 +419,15 @@ pub fn run_episode(
         detector,
         seed: scenario.seed,
         faults: fault_plan(&scenario),
-        registry,
         run_dir: Some(run_dir.clone()),
     })?;
     if transcript.is_some() || opts.capture.is_some() {
         // Only an MLLM looks at pictures; the heuristic reads state, so it keeps no history.
-        harness.history = Some(HistoryStore::new(&cfg.context));
+        harness.keep_history(HistoryStore::new(&cfg.context));
     }
     let handle = HarnessHandle {
         harness: Rc::new(RefCell::new(harness)),
+        tools: Rc::new(registry),
         planner: Rc::new(RefCell::new(PlannerHost {
             scripts,
             backend,
@@ -515,10 +514,15 @@ fn drive_loop(
     // A planner that never spends steps (only rejected proposals, only retrievals) would
     // loop forever: after this many idle decisions the episode ends as stuck.
     const MAX_IDLE_DECISIONS: u32 = 30;
-    let max_decisions = handle.harness.borrow().max_steps.saturating_mul(2).max(50);
+    let max_decisions = handle
+        .harness
+        .borrow()
+        .max_steps()
+        .saturating_mul(2)
+        .max(50);
     let mut idle = 0u32;
     let mut last_steps = 0u32;
-    while handle.harness.borrow().terminal.is_none() {
+    while !handle.harness.borrow().is_terminal() {
         if opts.watch {
             let (reloaded, errors) = handle.planner.borrow_mut().scripts.reload_changed(engine);
             for name in reloaded {
@@ -532,7 +536,7 @@ fn drive_loop(
         }
         let ast = handle.planner.borrow().scripts.ast("loop").cloned();
         let Some(ast) = ast else { break };
-        let decision_before = handle.harness.borrow().decision;
+        let decision_before = handle.harness.borrow().decision();
         let result = engine.call_fn::<rhai::Dynamic>(
             &mut rhai::Scope::new(),
             &ast,
@@ -549,27 +553,24 @@ fn drive_loop(
             break;
         }
         let mut h = handle.harness.borrow_mut();
-        if h.decision == decision_before {
+        if h.decision() == decision_before {
             // decide() must end with h.update(feedback); without it nothing is recorded.
             let _ = h.record_script_error(&format!(
                 "{loop_display}: decide(h) returned without calling h.update(feedback)"
             ));
             break;
         }
-        let goal_dist = oracle.goal_distance(h.pose);
+        let goal_dist = oracle.goal_distance(h.pose());
         progress.update(&h, goal_dist);
         if opts.dashboard
             && let Err(e) = super::dashboard_frame::write_dashboard(&h, oracle, run_dir)
         {
             progress.note(&format!("dashboard frame not written: {e}"));
         }
-        idle = if h.steps == last_steps { idle + 1 } else { 0 };
-        last_steps = h.steps;
-        if (h.decision >= max_decisions || idle >= MAX_IDLE_DECISIONS) && h.terminal.is_none() {
-            h.terminal = Some(Terminal {
-                stopped: false,
-                reason: "no_progress".into(),
-            });
+        idle = if h.steps() == last_steps { idle + 1 } else { 0 };
+        last_steps = h.steps();
+        if h.decision() >= max_decisions || idle >= MAX_IDLE_DECISIONS {
+            h.end(false, "no_progress");
         }
     }
 }
@@ -577,20 +578,20 @@ fn drive_loop(
 /// What the oracle scores: the trajectory and the counters, read off the harness once.
 fn episode_trace(h: &Harness) -> EpisodeTrace {
     EpisodeTrace {
-        trajectory: h.trajectory.clone(),
-        final_pose: h.pose,
-        stopped: h.terminal.as_ref().is_some_and(|t| t.stopped),
-        terminal_reason: h.terminal.as_ref().map(|t| t.reason.clone()),
-        steps: h.steps,
-        max_steps: h.max_steps,
-        rotation_steps: h.rotation_steps,
-        collisions: h.collisions,
-        decisions: h.decision,
+        trajectory: h.body().trajectory().to_vec(),
+        final_pose: h.pose(),
+        stopped: h.terminal().is_some_and(|t| t.stopped),
+        terminal_reason: h.terminal().map(|t| t.reason.clone()),
+        steps: h.steps(),
+        max_steps: h.max_steps(),
+        rotation_steps: h.body().rotation_steps(),
+        collisions: h.body().collisions(),
+        decisions: h.decision(),
         stop_rejections: h
-            .reflection
+            .reflection()
             .by_kind(crate::memory::FailureKind::StopRejected)
             .count(),
         py_timers: h.py_timers(),
-        planner_s: h.timing.planner.as_secs_f64(),
+        planner_s: h.timing().planner.as_secs_f64(),
     }
 }

@@ -5,16 +5,20 @@ use std::time::Instant;
 use rhai::{Dynamic, Engine, EvalAltResult, NativeCallContext};
 use serde_json::{Value, json};
 
-use super::planner_host::PlannerHost;
-use crate::harness::{Checked, Harness};
+use super::planner_host::{PlanSession, PlannerHost};
+use crate::harness::Harness;
 use crate::script::{from_dyn, script_err, to_dyn};
-use crate::tools::Feedback;
+use crate::tool_api::{Feedback, Status};
+use crate::tools::{Dispatched, ToolRegistry, dispatch, offered_actions, update, validate};
+use crate::validate::Checked;
 
-/// What a script holds: a handle on the harness. It exposes agent-visible state and the
-/// decision API only; no function here reads ground truth (tested in tests/no_ground_truth.rs).
+/// What a script holds: a handle on the harness, its tools and the planner. It exposes
+/// agent-visible state and the decision API only; no function here reads ground truth
+/// (tested in tests/episodes/no_ground_truth.rs).
 #[derive(Clone)]
 pub struct HarnessHandle {
     pub harness: Rc<RefCell<Harness>>,
+    pub tools: Rc<ToolRegistry>,
     pub planner: Rc<RefCell<PlannerHost>>,
 }
 
@@ -39,6 +43,7 @@ pub const API_FUNCTIONS: &[&str] = &[
     "retrieve",
     "prompt",
     "plan",
+    "update_progress",
     "validate",
     "dispatch",
     "update",
@@ -66,13 +71,42 @@ pub const API_FUNCTIONS: &[&str] = &[
     "log",
 ];
 
-pub fn register_api(engine: &mut Engine) {
-    engine.register_type_with_name::<HarnessHandle>("Harness");
+/// The checked proposal and the dispatched result as scripts see them: readable, but only
+/// the engine makes them, so dispatch never runs an unchecked proposal and update never
+/// applies forged feedback.
+fn register_tokens(engine: &mut Engine) {
     engine.register_type_with_name::<Checked>("Checked");
-    engine.register_get("accepted", |c: &mut Checked| c.accepted());
+    engine.register_get("accepted", |c: &mut Checked| c.is_accepted());
     engine.register_get("reason", |c: &mut Checked| c.reason().to_string());
     engine.register_get("detail", |c: &mut Checked| c.detail().to_string());
     engine.register_get("tool", |c: &mut Checked| c.tool().to_string());
+
+    engine.register_type_with_name::<Dispatched>("Feedback");
+    engine.register_get("tool", |d: &mut Dispatched| d.feedback().tool.clone());
+    engine.register_get("status", |d: &mut Dispatched| {
+        to_dyn(&json!(d.feedback().status))
+    });
+    engine.register_get("failure", |d: &mut Dispatched| {
+        to_dyn(&json!(d.feedback().failure))
+    });
+    engine.register_get("measurements", |d: &mut Dispatched| {
+        to_dyn(&Value::Object(d.feedback().measurements.clone()))
+    });
+    engine.register_get("evidence_ids", |d: &mut Dispatched| {
+        to_dyn(&json!(d.feedback().evidence_ids))
+    });
+    engine.register_get("steps_used", |d: &mut Dispatched| {
+        d.feedback().steps_used as i64
+    });
+    engine.register_fn("to_map", |d: &mut Dispatched| feedback_dyn(d.feedback()));
+    engine.register_fn("to_json", |d: &mut Dispatched| {
+        d.feedback().to_json().to_string()
+    });
+}
+
+pub fn register_api(engine: &mut Engine) {
+    engine.register_type_with_name::<HarnessHandle>("Harness");
+    register_tokens(engine);
 
     engine.register_fn("observation_stale", |h: &mut HarnessHandle| {
         h.harness.borrow().observation_stale()
@@ -82,15 +116,21 @@ pub fn register_api(engine: &mut Engine) {
         |h: &mut HarnessHandle, tool: &str, args: rhai::Map| -> Fallible<Dynamic> {
             let args = from_dyn(&Dynamic::from_map(args))?;
             let mut hb = h.harness.borrow_mut();
-            let checked = hb.validate(&json!({"action": {"tool": tool, "args": args}}));
-            let fb = hb.dispatch(&checked).map_err(harness_err)?;
+            let checked = validate(
+                &mut hb,
+                &h.tools,
+                &json!({"action": {"tool": tool, "args": args}}),
+            );
+            let out = dispatch(&mut hb, &h.tools, &checked).map_err(harness_err)?;
+            let fb = out.feedback();
             // A direct call (e.g. the loop's observe) is not the decision's proposal.
-            hb.record.proposal = None;
-            if fb.status != crate::tools::Status::Ok {
-                let steps = hb.steps;
-                hb.working.push_feedback(&fb.tool, steps, fb.to_json());
+            hb.record_mut().proposal = None;
+            if fb.status != Status::Ok {
+                let steps = hb.steps();
+                hb.working_mut()
+                    .push_feedback(&fb.tool, steps, fb.to_json());
             }
-            Ok(feedback_dyn(&fb))
+            Ok(feedback_dyn(fb))
         },
     );
     engine.register_fn("record_event", |h: &mut HarnessHandle| {
@@ -109,9 +149,9 @@ pub fn register_api(engine: &mut Engine) {
     );
     engine.register_fn("active_subgoal", |h: &mut HarnessHandle| {
         let hb = h.harness.borrow();
-        match hb.progress.active_or_next() {
+        match hb.progress().active_or_next() {
             Some(t) => to_dyn(&json!({"todo_id": t.todo_id, "text": t.text, "kind": t.kind, "status": t.status.as_str()})),
-            None => to_dyn(&json!({"todo_id": "task", "text": hb.task.summary(), "kind": "task", "status": "active"})),
+            None => to_dyn(&json!({"todo_id": "task", "text": hb.task().summary(), "kind": "task", "status": "active"})),
         }
     });
     engine.register_fn(
@@ -148,7 +188,7 @@ pub fn register_api(engine: &mut Engine) {
             let out =
                 ctx.engine()
                     .call_fn::<Dynamic>(&mut scope, &ast, "build", (h.clone(), memory));
-            h.harness.borrow_mut().timing.script += started.elapsed();
+            h.harness.borrow_mut().add_script_time(started.elapsed());
             out
         },
     );
@@ -161,71 +201,89 @@ pub fn register_api(engine: &mut Engine) {
          -> Fallible<Dynamic> {
             let context_json = from_dyn(&context)?;
             let started = Instant::now();
-            let out = PlannerHost::plan(h, ctx.engine(), role, &context_json);
-            h.harness.borrow_mut().timing.planner += started.elapsed();
+            let session = PlanSession {
+                harness: &h.harness,
+                tools: &h.tools,
+                planner: &h.planner,
+            };
+            let out = PlannerHost::plan(&session, ctx.engine(), role, &context_json);
+            h.harness.borrow_mut().add_planner_time(started.elapsed());
             let (proposal, record) = out.map_err(|e| script_err("planner", e))?;
-            h.harness.borrow_mut().record.planner = Some(record);
+            h.harness.borrow_mut().record_mut().planner = Some(record);
             Ok(to_dyn(&proposal))
+        },
+    );
+    engine.register_fn(
+        "update_progress",
+        |h: &mut HarnessHandle, proposal: Dynamic| -> Fallible<()> {
+            // A value that is not JSON carries no TODO updates; validate reports it.
+            if let Ok(p) = from_dyn(&proposal) {
+                h.harness.borrow_mut().apply_todo_updates(&p);
+            }
+            Ok(())
         },
     );
     engine.register_fn(
         "validate",
         |h: &mut HarnessHandle, proposal: Dynamic| -> Fallible<Checked> {
             let p = from_dyn(&proposal).unwrap_or_else(|e| json!({"malformed": e.to_string()}));
-            Ok(h.harness.borrow_mut().validate(&p))
+            Ok(validate(&mut h.harness.borrow_mut(), &h.tools, &p))
         },
     );
     engine.register_fn(
         "dispatch",
-        |h: &mut HarnessHandle, checked: Checked| -> Fallible<Dynamic> {
-            let fb = h
-                .harness
-                .borrow_mut()
-                .dispatch(&checked)
-                .map_err(harness_err)?;
-            Ok(feedback_dyn(&fb))
+        |h: &mut HarnessHandle, checked: Checked| -> Fallible<Dispatched> {
+            dispatch(&mut h.harness.borrow_mut(), &h.tools, &checked).map_err(harness_err)
         },
     );
     engine.register_fn(
         "update",
-        |h: &mut HarnessHandle, feedback: Dynamic| -> Fallible<()> {
-            let v = from_dyn(&feedback)?;
-            let fb: Feedback = serde_json::from_value(v).map_err(|e| {
-                script_err(
+        |h: &mut HarnessHandle, dispatched: Dispatched| -> Fallible<()> {
+            let applied = update(&mut h.harness.borrow_mut(), &dispatched).map_err(harness_err)?;
+            if applied {
+                Ok(())
+            } else {
+                Err(script_err(
                     "bad_feedback",
-                    format!("update() needs the feedback dispatch returned: {e}"),
-                )
-            })?;
-            h.harness.borrow_mut().update(&fb).map_err(harness_err)
+                    "update() was already called with this feedback; each dispatch is applied once",
+                ))
+            }
+        },
+    );
+    engine.register_fn(
+        "update",
+        |_h: &mut HarnessHandle, _feedback: rhai::Map| -> Fallible<()> {
+            Err(script_err(
+                "bad_feedback",
+                "update() takes the feedback h.dispatch(checked) returned, not a map: feedback cannot be made by a script",
+            ))
         },
     );
     engine.register_fn("terminal", |h: &mut HarnessHandle| {
-        h.harness.borrow().terminal.is_some()
+        h.harness.borrow().is_terminal()
     });
     engine.register_fn("task", |h: &mut HarnessHandle| {
-        to_dyn(&serde_json::to_value(&h.harness.borrow().task).unwrap_or(Value::Null))
+        to_dyn(&serde_json::to_value(h.harness.borrow().task()).unwrap_or(Value::Null))
     });
     engine.register_fn("pose", |h: &mut HarnessHandle| {
-        let p = h.harness.borrow().pose;
+        let p = h.harness.borrow().pose();
         to_dyn(&json!({"x": p.x_m, "y": p.y_m, "yaw_deg": p.yaw_rad.to_degrees()}))
     });
     engine.register_fn("steps", |h: &mut HarnessHandle| {
-        h.harness.borrow().steps as i64
+        h.harness.borrow().steps() as i64
     });
     engine.register_fn("max_steps", |h: &mut HarnessHandle| {
-        h.harness.borrow().max_steps as i64
+        h.harness.borrow().max_steps() as i64
     });
     engine.register_fn("budget_left", |h: &mut HarnessHandle| {
         h.harness.borrow().budget_left() as i64
     });
     engine.register_fn("todos", |h: &mut HarnessHandle| {
-        to_dyn(&h.harness.borrow().progress.snapshot())
+        to_dyn(&h.harness.borrow().progress().snapshot())
     });
     engine.register_fn(
         "add_todo",
-        |h: &mut HarnessHandle, text: &str, kind: &str| {
-            h.harness.borrow_mut().progress.add(text, kind)
-        },
+        |h: &mut HarnessHandle, text: &str, kind: &str| h.harness.borrow_mut().add_todo(text, kind),
     );
     engine.register_fn(
         "init_todos",
@@ -235,21 +293,23 @@ pub fn register_api(engine: &mut Engine) {
         },
     );
     engine.register_fn("offered_actions", |h: &mut HarnessHandle| {
-        to_dyn(&serde_json::to_value(h.harness.borrow().offered_actions()).unwrap_or(Value::Null))
+        let offered = offered_actions(&h.harness.borrow(), &h.tools);
+        to_dyn(&serde_json::to_value(offered).unwrap_or(Value::Null))
     });
     engine.register_fn("frontiers", |h: &mut HarnessHandle| {
         let hb = h.harness.borrow();
+        let pose = hb.pose();
         let list: Vec<Value> = hb
             .frontiers()
             .iter()
             .enumerate()
-            .map(|(i, (xy, size))| json!({"index": i, "x": xy[0], "y": xy[1], "cells": size, "dist_m": hb.pose.dist_to(*xy)}))
+            .map(|(i, (xy, size))| json!({"index": i, "x": xy[0], "y": xy[1], "cells": size, "dist_m": pose.dist_to(*xy)}))
             .collect();
         to_dyn(&Value::Array(list))
     });
     engine.register_fn("last_grounding", |h: &mut HarnessHandle| {
         let hb = h.harness.borrow();
-        match &hb.last_grounding {
+        match hb.targets().grounding() {
             Some(g) => {
                 let mut v = serde_json::to_value(g).unwrap_or(Value::Null);
                 v["fresh"] = json!(hb.is_fresh(&g.observation_id));
@@ -261,7 +321,7 @@ pub fn register_api(engine: &mut Engine) {
     engine.register_fn("last_feedback", |h: &mut HarnessHandle| {
         h.harness
             .borrow()
-            .working
+            .working()
             .last_feedback()
             .map(|f| to_dyn(&f.feedback))
             .unwrap_or(Dynamic::UNIT)
@@ -269,11 +329,11 @@ pub fn register_api(engine: &mut Engine) {
     engine.register_fn("recent_feedback", |h: &mut HarnessHandle| {
         let hb = h.harness.borrow();
         let mut list: Vec<Value> = hb
-            .working
+            .working()
             .feedback()
             .map(|f| json!({"tool": f.tool, "step": f.step, "feedback": f.feedback}))
             .collect();
-        if !hb.switches.memory {
+        if !hb.switches().memory {
             // Without event memory only the last feedback is known.
             list = list.split_off(list.len().saturating_sub(1));
         }
@@ -282,7 +342,7 @@ pub fn register_api(engine: &mut Engine) {
     engine.register_fn("target_hypothesis", |h: &mut HarnessHandle| {
         h.harness
             .borrow()
-            .working
+            .working()
             .target()
             .map(|t| to_dyn(&serde_json::to_value(t).unwrap_or(Value::Null)))
             .unwrap_or(Dynamic::UNIT)
@@ -290,25 +350,26 @@ pub fn register_api(engine: &mut Engine) {
     engine.register_fn("latest_views", |h: &mut HarnessHandle| {
         let hb = h.harness.borrow();
         let views: Vec<Value> = hb
-            .latest_views
+            .views()
+            .latest()
             .iter()
-            .filter_map(|id| hb.observations.get(id))
+            .filter_map(|id| hb.views().meta(id))
             .map(|o| json!({"observation_id": o.id, "view": o.view, "step": o.step, "frame": o.frame_file}))
             .collect();
         to_dyn(&Value::Array(views))
     });
     engine.register_fn("decision", |h: &mut HarnessHandle| {
-        h.harness.borrow().decision as i64
+        h.harness.borrow().decision() as i64
     });
     engine.register_fn("places", |h: &mut HarnessHandle| {
         let hb = h.harness.borrow();
-        let list: Vec<Value> = hb.graph.places().map(|p| json!({"place_id": p.place_id, "x": p.position[0], "y": p.position[1], "last_seen": p.last_seen, "visits": p.visits})).collect();
+        let list: Vec<Value> = hb.graph().places().map(|p| json!({"place_id": p.place_id, "x": p.position[0], "y": p.position[1], "last_seen": p.last_seen, "visits": p.visits})).collect();
         to_dyn(&Value::Array(list))
     });
     engine.register_fn("entities", |h: &mut HarnessHandle| {
         let hb = h.harness.borrow();
         let list: Vec<Value> = hb
-            .graph
+            .graph()
             .entities()
             .map(|e| serde_json::to_value(e).unwrap_or(Value::Null))
             .collect();
@@ -317,7 +378,7 @@ pub fn register_api(engine: &mut Engine) {
     engine.register_fn("failures", |h: &mut HarnessHandle| {
         let hb = h.harness.borrow();
         let list: Vec<Value> = hb
-            .reflection
+            .reflection()
             .recent(8)
             .iter()
             .map(|e| serde_json::to_value(e).unwrap_or(Value::Null))
@@ -325,13 +386,12 @@ pub fn register_api(engine: &mut Engine) {
         to_dyn(&Value::Array(list))
     });
     engine.register_fn("tools", |h: &mut HarnessHandle| {
-        to_dyn(&h.harness.borrow().registry.openai_tools())
+        to_dyn(&h.tools.openai_tools())
     });
     engine.register_fn("log", |h: &mut HarnessHandle, text: &str| {
         h.harness
             .borrow_mut()
-            .record
-            .events
-            .push(json!({"kind": "script_log", "detail": text}));
+            .record_mut()
+            .note(crate::record::EventNote::new("script_log").detail(text));
     });
 }

@@ -10,7 +10,9 @@ mod tests;
 
 pub use fmm_executor::FmmExecutor;
 pub use marked::MarkedMap;
-pub use outcome::{ExecCounters, ExecOutcome, ExecStep, PlanInfo, UnreachableReason};
+pub use outcome::{
+    ExecCounters, ExecOutcome, ExecStep, ExecutorCounters, PlanInfo, UnreachableReason,
+};
 
 use crate::geometry::AgentMap;
 use crate::state::Pose2;

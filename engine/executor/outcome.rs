@@ -98,3 +98,22 @@ pub struct ExecCounters {
     pub replans: u32,
     pub collisions: u32,
 }
+
+/// Executor counters summed over an episode's calls (events.jsonl `executor`, the dashboard).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub struct ExecutorCounters {
+    pub actions: u32,
+    pub replans: u32,
+    pub collisions: u32,
+    pub calls: u32,
+}
+
+impl ExecutorCounters {
+    /// Add one executor call's counters.
+    pub fn add_call(&mut self, c: ExecCounters) {
+        self.actions += c.actions;
+        self.replans += c.replans;
+        self.collisions += c.collisions;
+        self.calls += 1;
+    }
+}

@@ -136,7 +136,7 @@ pub enum AnnotationOutcome {
     Reinforced,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, serde::Deserialize)]
 pub struct GraphCounts {
     pub places: usize,
     pub entities: usize,

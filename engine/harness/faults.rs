@@ -1,12 +1,14 @@
 use serde::Serialize;
 
+use crate::scenario::FaultKind;
+
 /// One injected fault from the scenario, armed by a tool's k-th call or an env step.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FaultRule {
     pub tool: Option<String>,
     pub call: Option<u32>,
     pub at_step: Option<u32>,
-    pub inject: String,
+    pub inject: FaultKind,
     pub magnitude: Option<f64>,
     pub fired: bool,
 }
@@ -34,6 +36,19 @@ impl FaultPlan {
     }
 }
 
+/// Whether any of the fired rules injects `kind`.
+pub fn injects(fired: &[FaultRule], kind: FaultKind) -> bool {
+    fired.iter().any(|f| f.inject == kind)
+}
+
+/// The magnitude of the first fired rule of `kind`, if one fired.
+pub fn magnitude(fired: &[FaultRule], kind: FaultKind) -> Option<f64> {
+    fired
+        .iter()
+        .find(|f| f.inject == kind)
+        .map(|f| f.magnitude.unwrap_or(1.0))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -43,7 +58,7 @@ mod tests {
             tool: tool.map(str::to_string),
             call,
             at_step,
-            inject: "unreachable".into(),
+            inject: FaultKind::Unreachable,
             magnitude: None,
             fired: false,
         }

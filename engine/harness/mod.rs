@@ -1,26 +1,27 @@
-//! The Agent Harness of one episode: state S_t, the decision API scripts call and the tools'
-//! executors.
+//! The Agent Harness of one episode: the state S_t (task, body, observations, targets,
+//! event memory, ST graph, agent map, the decision record) and the small operations that
+//! keep its invariants — world actions, captures, memory and graph upkeep, the events.jsonl
+//! line. What acts on it lives above: the checks in `validate`, the tools in `tools`, the
+//! loop in `episode`.
 
-mod catalog;
+mod body;
 mod core;
-mod decision;
+mod decision_record;
 mod faults;
-mod ground;
+mod graph_ops;
 mod history;
-mod navigate;
-mod observe;
-mod stop_tool;
+mod line;
+mod memory_ops;
+mod sensing;
+mod targets;
 mod task;
-mod user_tools;
+mod views;
 
-pub use catalog::{builtin_registry, builtin_tools};
-pub use core::{
-    Grounding, Harness, HarnessError, HarnessInit, ObservationMeta, Switches, Terminal, same_pose,
-};
-pub use decision::{Checked, OfferedAction};
-pub use faults::{FaultPlan, FaultRule};
-pub use ground::{anchor, to_normalized, to_pixels};
+pub use body::Body;
+pub use core::{FrontierSummary, Harness, HarnessError, HarnessInit, Switches, Terminal, Timing};
+pub use decision_record::DecisionRecord;
+pub use faults::{FaultPlan, FaultRule, injects, magnitude};
 pub use history::{HistoryImage, HistoryStore};
-pub use observe::ViewSet;
+pub use targets::{Grounding, Targets};
 pub use task::TaskView;
-pub use user_tools::{ToolLoadError, load_user_tools, resolve_tool_path};
+pub use views::{ObservationMeta, Views, same_pose};

@@ -10,7 +10,7 @@ use pyo3::types::{PyBytes, PyDict};
 use serde_json::Value;
 
 use super::{ensure_initialized, py_error};
-use crate::tools::{
+use crate::tool_api::{
     FrameNeeds, ToolContext, ToolExecutor, ToolRunError, ToolSpec, parse_user_spec,
 };
 

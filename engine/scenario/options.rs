@@ -113,6 +113,20 @@ pub enum FaultKind {
     DepthUnavailable,
 }
 
+impl FaultKind {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            FaultKind::Collision => "collision",
+            FaultKind::Unreachable => "unreachable",
+            FaultKind::FalsePositive => "false_positive",
+            FaultKind::Miss => "miss",
+            FaultKind::DepthNoise => "depth_noise",
+            FaultKind::PythonException => "python_exception",
+            FaultKind::DepthUnavailable => "depth_unavailable",
+        }
+    }
+}
+
 /// One injected fault. Trigger: the `call`-th call (1-based) of `tool`, or the first matching
 /// tool call at or after environment step `at_step` (any tool when `tool` is absent).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]

@@ -2,10 +2,15 @@
 
 use serde_json::Value;
 
+use crate::record::DecisionLine;
 use crate::scenario::ExpectSpec;
 
 /// Every unmet expectation, as a sentence; empty when all hold.
-pub fn check_expectations(expect: &ExpectSpec, metrics: &Value, events: &[Value]) -> Vec<String> {
+pub fn check_expectations(
+    expect: &ExpectSpec,
+    metrics: &Value,
+    events: &[DecisionLine],
+) -> Vec<String> {
     let mut failures = Vec::new();
     let success = metrics
         .get("success")
@@ -63,41 +68,31 @@ pub fn check_expectations(expect: &ExpectSpec, metrics: &Value, events: &[Value]
 
 /// An event matches by kind in the decision's `events`, and by reason anywhere it is
 /// recorded: the event itself, the validation, the feedback failure or the stop checks.
-fn event_matches(line: &Value, kind: &str, reason: Option<&str>) -> bool {
-    let kinds: Vec<&Value> = line
-        .get("events")
-        .and_then(Value::as_array)
-        .map(|a| a.iter().collect())
-        .unwrap_or_default();
-    let feedback_kind = line
-        .pointer("/feedback/failure/type")
-        .and_then(Value::as_str);
-    let kind_hit = kinds
-        .iter()
-        .any(|e| e.get("kind").and_then(Value::as_str) == Some(kind))
+fn event_matches(line: &DecisionLine, kind: &str, reason: Option<&str>) -> bool {
+    let feedback_kind = line.failure_type();
+    let feedback_status = line.feedback.as_ref().map(|f| f.status.as_str());
+    let kind_hit = line.events.iter().any(|e| e.kind == kind)
         || feedback_kind == Some(kind)
-        || line.pointer("/feedback/status").and_then(Value::as_str) == Some(kind);
+        || feedback_status == Some(kind);
     if !kind_hit {
         return false;
     }
     let Some(reason) = reason else { return true };
+    let stop = |key: &str| line.stop_check(key).and_then(Value::as_str);
     let reasons = [
-        line.pointer("/validation/reason"),
-        line.pointer("/feedback/failure/type"),
-        line.pointer("/stop_checks/reason"),
-        line.pointer("/stop_checks/mode"),
+        line.validation.as_ref().map(|v| v.reason.as_str()),
+        feedback_kind,
+        stop("reason"),
+        stop("mode"),
     ];
-    reasons.iter().flatten().any(|r| r.as_str() == Some(reason))
-        || kinds
+    reasons.iter().flatten().any(|r| *r == reason)
+        || line
+            .events
             .iter()
-            .any(|e| e.get("reason").and_then(Value::as_str) == Some(reason))
+            .any(|e| e.reason.as_deref() == Some(reason))
 }
 
 /// Read an events.jsonl, skipping a truncated last line.
-pub fn read_events(path: &std::path::Path) -> std::io::Result<Vec<Value>> {
-    let text = std::fs::read_to_string(path)?;
-    Ok(text
-        .lines()
-        .filter_map(|l| serde_json::from_str(l).ok())
-        .collect())
+pub fn read_events(path: &std::path::Path) -> std::io::Result<Vec<DecisionLine>> {
+    crate::record::read_decision_lines(path)
 }

@@ -14,7 +14,7 @@ use serde_json::Value;
 
 use super::convert::to_dyn;
 use super::{ScriptLimits, ScriptSet, describe_eval_error, new_engine};
-use crate::tools::{
+use crate::tool_api::{
     FrameNeeds, ToolContext, ToolExecutor, ToolRunError, ToolSpec, parse_user_spec,
 };
 

@@ -2,52 +2,21 @@ use std::rc::Rc;
 
 use serde_json::{Value, json};
 
-use super::{Feedback, ToolExecutor};
+use super::tool::Tool;
+use crate::tool_api::{ToolOrigin, ToolSpec};
+use crate::validate::{RejectReason, Rejection};
 
-/// A tool's public face: name, what it does, and its argument JSON Schema.
-#[derive(Debug, Clone)]
-pub struct ToolSpec {
-    pub name: String,
-    pub description: String,
-    pub parameters: Value,
-}
-
-/// Where a tool's executor lives. The planner and the loop cannot tell them apart.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ToolOrigin {
-    Rust,
-    Python,
-    Rhai,
-}
-
-/// A reason-coded refusal from a validator hook.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Rejection {
-    pub code: String,
-    pub detail: String,
-}
-
-impl Rejection {
-    pub fn new(code: &str, detail: impl Into<String>) -> Self {
-        Self {
-            code: code.to_string(),
-            detail: detail.into(),
-        }
-    }
-}
-
-/// One registered tool: spec, origin, and a compiled argument schema.
+/// One registered tool: spec, origin, a compiled argument schema and the tool itself.
 pub struct RegisteredTool {
     pub spec: ToolSpec,
     pub origin: ToolOrigin,
     validator: jsonschema::Validator,
-    /// Python and Rhai tools carry their executor; Rust tools are the harness's own methods.
-    executor: Option<Rc<dyn ToolExecutor>>,
+    tool: Rc<dyn Tool>,
 }
 
 impl RegisteredTool {
-    pub fn executor(&self) -> Option<Rc<dyn ToolExecutor>> {
-        self.executor.clone()
+    pub fn tool(&self) -> Rc<dyn Tool> {
+        self.tool.clone()
     }
 }
 
@@ -58,29 +27,14 @@ pub struct ToolRegistry {
 }
 
 impl ToolRegistry {
-    /// Register a tool. Rust tools pass no executor (dispatch calls the harness method of
-    /// the same name); Python and Rhai tools must pass theirs.
-    pub fn register(
-        &mut self,
-        spec: ToolSpec,
-        origin: ToolOrigin,
-        executor: Option<Rc<dyn ToolExecutor>>,
-    ) -> Result<(), String> {
+    /// Register a tool under its spec's name; names are unique across origins.
+    pub fn register(&mut self, origin: ToolOrigin, tool: Rc<dyn Tool>) -> Result<(), String> {
+        let spec = tool.spec();
         if let Some(existing) = self.get(&spec.name) {
-            let what = match existing.origin {
-                ToolOrigin::Rust => "the built-in tool",
-                ToolOrigin::Python => "the Python tool",
-                ToolOrigin::Rhai => "the Rhai tool",
-            };
             return Err(format!(
-                "tool name `{}` clashes with {what} of that name",
-                spec.name
-            ));
-        }
-        if (origin == ToolOrigin::Rust) != executor.is_none() {
-            return Err(format!(
-                "tool `{}`: Rust tools have no executor object, Python and Rhai tools need one",
-                spec.name
+                "tool name `{}` clashes with {} of that name",
+                spec.name,
+                existing.origin.describe()
             ));
         }
         let validator = jsonschema::validator_for(&spec.parameters)
@@ -89,7 +43,7 @@ impl ToolRegistry {
             spec,
             origin,
             validator,
-            executor,
+            tool,
         });
         Ok(())
     }
@@ -111,7 +65,7 @@ impl ToolRegistry {
     pub fn check_args(&self, name: &str, args: &Value) -> Result<(), Rejection> {
         let tool = self.get(name).ok_or_else(|| {
             Rejection::new(
-                "unknown_tool",
+                RejectReason::UnknownTool,
                 format!("no tool named `{name}`; known: {}", self.names().join(", ")),
             )
         })?;
@@ -123,7 +77,10 @@ impl ToolRegistry {
         if errors.is_empty() {
             Ok(())
         } else {
-            Err(Rejection::new("invalid_arguments", errors.join("; ")))
+            Err(Rejection::new(
+                RejectReason::InvalidArguments,
+                errors.join("; "),
+            ))
         }
     }
 
@@ -145,9 +102,4 @@ impl ToolRegistry {
                 .collect(),
         )
     }
-}
-
-/// Shorthand used by tool definitions.
-pub fn feedback_rejected(tool: &str, r: &Rejection) -> Feedback {
-    Feedback::rejected(tool, &r.code, r.detail.clone())
 }

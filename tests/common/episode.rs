@@ -3,6 +3,7 @@
 #![allow(dead_code)]
 
 use super::fake_openai::{Captured, Scripted};
+use harnessvln::record::DecisionLine;
 use serde_json::{Value, json};
 use std::collections::{HashMap, VecDeque};
 use std::path::{Path, PathBuf};
@@ -240,8 +241,22 @@ pub fn assert_ok(out: &Output) {
     );
 }
 
-pub fn events(run: &Path) -> Vec<Value> {
-    read_jsonl(&run.join("events.jsonl"))
+/// A decision's planner record (`null` when it made no planner call).
+pub fn planner(e: &DecisionLine) -> &Value {
+    static NONE: Value = Value::Null;
+    e.planner.as_ref().unwrap_or(&NONE)
+}
+
+/// The run's events.jsonl as typed decision lines (a line that does not parse fails the test).
+pub fn events(run: &Path) -> Vec<DecisionLine> {
+    let path = run.join("events.jsonl");
+    read_jsonl(&path)
+        .into_iter()
+        .map(|v| {
+            serde_json::from_value(v.clone())
+                .unwrap_or_else(|e| panic!("not a decision line in {}: {e}: {v}", path.display()))
+        })
+        .collect()
 }
 
 pub fn transcripts(run: &Path) -> Vec<Value> {
@@ -267,18 +282,18 @@ pub fn metrics(run: &Path) -> Value {
 }
 
 /// `(tool, args)` of every decision, in order.
-pub fn actions(events: &[Value]) -> Vec<(Value, Value)> {
+pub fn actions(events: &[DecisionLine]) -> Vec<(Value, Value)> {
     events
         .iter()
-        .map(|e| (e["tool"].clone(), e["args"].clone()))
+        .map(|e| (json!(e.tool), e.args.clone().unwrap_or(Value::Null)))
         .collect()
 }
 
 /// The call outcomes recorded in each decision's planner field, flattened.
-pub fn planner_outcomes(events: &[Value]) -> Vec<String> {
+pub fn planner_outcomes(events: &[DecisionLine]) -> Vec<String> {
     events
         .iter()
-        .filter_map(|e| e["planner"]["outcomes"].as_array())
+        .filter_map(|e| e.planner.as_ref()?["outcomes"].as_array())
         .flatten()
         .filter_map(|o| o.as_str().map(str::to_string))
         .collect()

@@ -13,7 +13,7 @@ pub fn root() -> PathBuf {
 pub struct RunResult {
     pub dir: PathBuf,
     pub metrics: Value,
-    pub events: Vec<Value>,
+    pub events: Vec<harnessvln::record::DecisionLine>,
     pub stderr: String,
 }
 
@@ -73,4 +73,18 @@ pub fn assert_expectations(rel: &str, run: &RunResult) {
         run.dir.display(),
         serde_json::to_string_pretty(&run.metrics["failure_category"]).unwrap_or_default()
     );
+}
+
+/// Copy a folder tree (e.g. scripts/, to run an episode with an edited loop).
+pub fn copy_dir(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for entry in std::fs::read_dir(from).unwrap() {
+        let entry = entry.unwrap();
+        let target = to.join(entry.file_name());
+        if entry.file_type().unwrap().is_dir() {
+            copy_dir(&entry.path(), &target);
+        } else {
+            std::fs::copy(entry.path(), target).unwrap();
+        }
+    }
 }

@@ -9,5 +9,6 @@ mod observation_cost;
 mod prompt_cmd;
 mod scenarios;
 mod script_safety;
+mod tokens;
 mod user_tools;
 mod validation;

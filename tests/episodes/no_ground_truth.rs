@@ -61,6 +61,7 @@ fn decide(h) {
     let context = h.prompt("plan", memory);
     let proposal = h.plan("plan", context);
     h.log(proposal.to_json());
+    h.update_progress(proposal);
     let checked = h.validate(proposal);
     h.log(checked.accepted + " " + checked.reason + " " + checked.detail + " " + checked.tool);
     let feedback = h.dispatch(checked);
@@ -88,7 +89,7 @@ fn nothing_a_script_can_call_returns_ground_truth() {
     let root = crate::common::scenario_run::root();
     let dir = crate::common::scenario_run::temp_dir("no-gt");
     let scripts = dir.join("scripts");
-    copy_dir(&root.join("scripts"), &scripts);
+    crate::common::scenario_run::copy_dir(&root.join("scripts"), &scripts);
     std::fs::write(scripts.join("loop.rhai"), PROBE_LOOP).unwrap();
     let scenario = dir.join("probe.yaml");
     std::fs::write(&scenario, SCENARIO).unwrap();
@@ -150,18 +151,5 @@ fn the_probe_covers_every_registered_harness_function() {
             PROBE_LOOP.contains(&format!("h.{f}(")),
             "the probe loop does not call h.{f}()"
         );
-    }
-}
-
-fn copy_dir(from: &std::path::Path, to: &std::path::Path) {
-    std::fs::create_dir_all(to).unwrap();
-    for entry in std::fs::read_dir(from).unwrap() {
-        let entry = entry.unwrap();
-        let target = to.join(entry.file_name());
-        if entry.file_type().unwrap().is_dir() {
-            copy_dir(&entry.path(), &target);
-        } else {
-            std::fs::copy(entry.path(), target).unwrap();
-        }
     }
 }

@@ -47,18 +47,13 @@ fn a_panorama_costs_twelve_steps_and_ends_at_the_start_heading() {
     );
     let events = harnessvln::score::read_events(&out_dir.join("events.jsonl")).unwrap();
     let first = &events[0];
-    assert_eq!(first["tool"], "observe_panorama", "{first}");
-    assert_eq!(first["feedback"]["steps_used"], 12, "{first}");
-    assert_eq!(
-        first["feedback"]["measurements"]["views"]
-            .as_array()
-            .unwrap()
-            .len(),
-        12
-    );
+    assert_eq!(first.tool.as_deref(), Some("observe_panorama"), "{first}");
+    let feedback = first.feedback.as_ref().unwrap();
+    assert_eq!(feedback.steps_used, 12, "{first}");
+    assert_eq!(feedback.measurements["views"].as_array().unwrap().len(), 12);
     // The loop's 4-view observation came first: 12 steps, then the panorama's 12.
-    assert_eq!(first["step"], 24, "{first}");
-    let yaw = first["pose"]["yaw_rad"].as_f64().unwrap();
+    assert_eq!(first.step, 24, "{first}");
+    let yaw = first.pose.yaw_rad;
     assert!(
         (yaw - 40f64.to_radians()).abs() < 1e-6,
         "ends facing the start heading, yaw {yaw}"

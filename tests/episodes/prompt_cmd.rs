@@ -56,10 +56,13 @@ fn renders_the_recorded_decision_of_a_heuristic_run() {
     let d = prompt_json(&["--run", run, "--step", "2", "--role", "plan"]);
     assert_eq!(d["decision"], 2);
     // Decision 2 is planned at the step decision 1 ended on.
-    assert_eq!(d["step"], ev[0]["step"], "rendered at the recorded state");
+    assert_eq!(d["step"], ev[0].step, "rendered at the recorded state");
     let text = user_text(&d);
     // Same scripts, same state: the same prompt text as recorded.
-    assert_eq!(Some(text.as_str()), ev[1]["planner"]["prompt"].as_str());
+    assert_eq!(
+        Some(text.as_str()),
+        ev[1].planner.as_ref().unwrap()["prompt"].as_str()
+    );
     let images = d["images"].as_array().expect("images");
     assert!(
         images.iter().filter(|i| i["slot"] == "current").count() == 4,
@@ -137,11 +140,14 @@ fn send_shows_the_new_reply_beside_the_recorded_one() {
     ]);
     assert_eq!(
         Some(user_text(&d).as_str()),
-        ev[1]["planner"]["prompt"].as_str()
+        ev[1].planner.as_ref().unwrap()["prompt"].as_str()
     );
     assert_eq!(d["sent"]["parsed"]["action"], "observe_panorama");
     assert_eq!(d["sent"]["outcomes"], serde_json::json!(["ok"]));
-    assert_eq!(d["recorded"]["reply"], ev[1]["planner"]["reply"]);
+    assert_eq!(
+        d["recorded"]["reply"],
+        ev[1].planner.as_ref().unwrap()["reply"]
+    );
     assert_eq!(d["recorded"]["tool"], "navigate_to");
     // The server got exactly the rendered request: same image count.
     let got = replier.requests();

@@ -32,9 +32,9 @@ fn run_with_planner(tag: &str, body: &str) -> (String, String, Value) {
     let ev = events(&out);
     let detail = ev
         .iter()
-        .flat_map(|e| e["events"].as_array().cloned().unwrap_or_default())
-        .find(|x| x["kind"] == "script_error")
-        .and_then(|x| x["detail"].as_str().map(str::to_string))
+        .flat_map(|e| e.events.clone())
+        .find(|x| x.kind == "script_error")
+        .and_then(|x| x.detail)
         .unwrap_or_else(|| panic!("no script_error event in {}", out.display()));
     (script.display().to_string(), detail, metrics(&out))
 }

@@ -5,6 +5,8 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
+use harnessvln::record::DecisionLine;
+use harnessvln::tool_api::Feedback;
 use serde_json::Value;
 
 /// One 5 x 4 m room; the agent stands 1 m from the wall at x = 5 (its face is at 4.95, the
@@ -117,8 +119,34 @@ fn run(scenario: &Path, out_dir: &Path) -> Output {
     ])
 }
 
-fn measured(line: &Value, key: &str) -> f64 {
-    line["feedback"]["measurements"][key]
+fn feedback(line: &DecisionLine) -> &Feedback {
+    line.feedback
+        .as_ref()
+        .unwrap_or_else(|| panic!("no feedback: {line}"))
+}
+
+fn status(line: &DecisionLine) -> &str {
+    feedback(line).status.as_str()
+}
+
+fn measurement(line: &DecisionLine, key: &str) -> Value {
+    feedback(line)
+        .measurements
+        .get(key)
+        .cloned()
+        .unwrap_or(Value::Null)
+}
+
+fn failure_detail(line: &DecisionLine) -> String {
+    feedback(line)
+        .failure
+        .as_ref()
+        .map(|f| f.detail.clone())
+        .unwrap_or_default()
+}
+
+fn measured(line: &DecisionLine, key: &str) -> f64 {
+    measurement(line, key)
         .as_f64()
         .unwrap_or_else(|| panic!("no number {key}: {line}"))
 }
@@ -153,35 +181,33 @@ fn python_and_rhai_tools_are_validated_dispatched_and_recorded_like_built_ins() 
     // Facing the wall whose face is 1.00 m ahead: the median depth is 1 m, so the way is
     // clear for 0.8 m and not for 1.5 m.
     let first = &events[0];
-    assert_eq!(first["tool"], "free_space_ahead", "{first}");
-    assert_eq!(first["validation"]["accepted"], true, "{first}");
-    assert_eq!(first["feedback"]["status"], "ok", "{first}");
+    assert_eq!(first.tool.as_deref(), Some("free_space_ahead"), "{first}");
+    assert!(first.validation.as_ref().unwrap().accepted, "{first}");
+    assert_eq!(status(first), "ok", "{first}");
     let median = measured(first, "median_depth_m");
     assert!((median - 1.0).abs() < 0.03, "median {median}: {first}");
-    assert_eq!(first["feedback"]["measurements"]["clear"], true, "{first}");
-    let ob = first["observation_ids"][0].as_str().unwrap();
-    assert_eq!(first["feedback"]["measurements"]["observation_id"], ob);
-    let evidence = first["feedback"]["evidence_ids"].as_array().unwrap();
+    assert_eq!(measurement(first, "clear"), true, "{first}");
+    let ob = first.observation_ids[0].as_str();
+    assert_eq!(measurement(first, "observation_id"), ob);
+    let evidence = &feedback(first).evidence_ids;
     // The tool cited the frame it read; the harness added an event id for the result.
     assert_eq!(evidence[0], ob, "{first}");
-    assert!(evidence[1].as_str().unwrap().starts_with("ev-"), "{first}");
+    assert!(evidence[1].starts_with("ev-"), "{first}");
     let second = &events[1];
-    assert_eq!(second["feedback"]["status"], "ok", "{second}");
-    assert_eq!(
-        second["feedback"]["measurements"]["clear"], false,
-        "{second}"
-    );
+    assert_eq!(status(second), "ok", "{second}");
+    assert_eq!(measurement(second, "clear"), false, "{second}");
 
     // A bad argument is refused by the JSON Schema the tool declared, before it runs.
     let bad = &events[2];
-    assert_eq!(bad["validation"]["reason"], "invalid_arguments", "{bad}");
-    assert_eq!(bad["feedback"]["status"], "rejected", "{bad}");
-    let detail = bad["validation"]["detail"].as_str().unwrap();
+    let validation = bad.validation.as_ref().unwrap();
+    assert_eq!(validation.reason, "invalid_arguments", "{bad}");
+    assert_eq!(status(bad), "rejected", "{bad}");
+    let detail = validation.detail.as_str();
     assert!(detail.contains("within_m"), "{detail}");
 
     // Rhai: the point 2 m straight to the left (+y while facing +x).
     let bearing = &events[3];
-    assert_eq!(bearing["feedback"]["status"], "ok", "{bearing}");
+    assert_eq!(status(bearing), "ok", "{bearing}");
     assert!(
         (measured(bearing, "distance_m") - 2.0).abs() < 0.02,
         "{bearing}"
@@ -190,15 +216,14 @@ fn python_and_rhai_tools_are_validated_dispatched_and_recorded_like_built_ins() 
         (measured(bearing, "bearing_deg") - 90.0).abs() < 1.0,
         "{bearing}"
     );
-    assert_eq!(bearing["feedback"]["measurements"]["side"], "left");
+    assert_eq!(measurement(bearing, "side"), "left");
 
     // A raising tool: failed feedback with the real traceback, and a reflection record.
     let flaky = &events[4];
-    assert_eq!(flaky["feedback"]["status"], "failed", "{flaky}");
-    assert_eq!(flaky["feedback"]["failure"]["type"], "python_exception");
-    let tb = flaky["feedback"]["measurements"]["traceback"]
-        .as_str()
-        .unwrap();
+    assert_eq!(status(flaky), "failed", "{flaky}");
+    assert_eq!(flaky.failure_type(), Some("python_exception"));
+    let tb = measurement(flaky, "traceback");
+    let tb = tb.as_str().unwrap();
     assert!(tb.contains("flaky.py"), "{tb}");
     assert!(
         tb.contains(r#"raise ValueError(f"sensor offline at step {reading}")"#),
@@ -206,33 +231,33 @@ fn python_and_rhai_tools_are_validated_dispatched_and_recorded_like_built_ins() 
     );
     assert!(tb.contains("sensor offline at step 12"), "{tb}");
     assert!(
-        flaky["events"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .any(|e| e["kind"] == "tool_failed"),
+        flaky.events.iter().any(|e| e.kind == "tool_failed"),
         "{flaky}"
     );
 
     let sloppy = &events[5];
-    assert_eq!(sloppy["feedback"]["failure"]["type"], "bad_tool_output");
-    let detail = sloppy["feedback"]["failure"]["detail"].as_str().unwrap();
+    assert_eq!(sloppy.failure_type(), Some("bad_tool_output"));
+    let detail = failure_detail(sloppy);
     assert!(detail.contains("measurments"), "{detail}");
 
     // Offered by name in the planner's action list.
     let by_id = &events[6];
-    assert_eq!(by_id["tool"], "free_space_ahead", "{by_id}");
-    assert_eq!(by_id["feedback"]["status"], "ok", "{by_id}");
+    assert_eq!(by_id.tool.as_deref(), Some("free_space_ahead"), "{by_id}");
+    assert_eq!(status(by_id), "ok", "{by_id}");
 
     let reentrant = &events[7];
-    assert_eq!(reentrant["feedback"]["failure"]["type"], "script_error");
-    let detail = reentrant["feedback"]["failure"]["detail"].as_str().unwrap();
+    assert_eq!(reentrant.failure_type(), Some("script_error"));
+    let detail = failure_detail(reentrant);
     assert!(detail.contains("reentrant.rhai:3:"), "{detail}");
     assert!(detail.contains("invoke"), "{detail}");
 
     // The episode went on after the failures and ended on its step budget.
     let last = events.last().unwrap();
-    assert_eq!(last["terminal_reason"], "step_budget", "{last}");
+    assert_eq!(
+        last.terminal_reason.as_deref(),
+        Some("step_budget"),
+        "{last}"
+    );
     assert!(out_dir.join("metrics.json").is_file());
 }
 

@@ -4,6 +4,8 @@
 
 use std::process::Command;
 
+use harnessvln::record::DecisionLine;
+use harnessvln::tool_api::Status;
 use serde_json::Value;
 
 const SCENARIO: &str = r#"
@@ -68,22 +70,16 @@ fn plan(role, ctx) {
 }
 "#;
 
-fn reason_of(line: &Value) -> Option<String> {
-    line.pointer("/validation/reason")
-        .and_then(Value::as_str)
-        .map(str::to_string)
+fn reason_of(line: &DecisionLine) -> Option<String> {
+    line.validation.as_ref().map(|v| v.reason.clone())
 }
 
-fn update_reasons(line: &Value) -> Vec<String> {
-    line["events"]
-        .as_array()
-        .map(|a| {
-            a.iter()
-                .filter(|e| e["kind"] == "update_rejected")
-                .filter_map(|e| e["reason"].as_str().map(str::to_string))
-                .collect()
-        })
-        .unwrap_or_default()
+fn update_reasons(line: &DecisionLine) -> Vec<String> {
+    line.events
+        .iter()
+        .filter(|e| e.kind == "update_rejected")
+        .filter_map(|e| e.reason.clone())
+        .collect()
 }
 
 #[test]
@@ -139,18 +135,14 @@ fn each_bad_proposal_is_rejected_with_its_reason_and_the_episode_recovers() {
             i + 1
         );
         assert_eq!(
-            line["feedback"]["status"],
-            "rejected",
+            line.feedback.as_ref().map(|f| f.status),
+            Some(Status::Rejected),
             "decision {}: {line}",
             i + 1
         );
         // The rejection reached reflection memory, so the planner sees it next time.
         assert!(
-            line["events"]
-                .as_array()
-                .unwrap()
-                .iter()
-                .any(|e| e["kind"] == "proposal_rejected"),
+            line.events.iter().any(|e| e.kind == "proposal_rejected"),
             "{line}"
         );
     }
@@ -168,7 +160,8 @@ fn each_bad_proposal_is_rejected_with_its_reason_and_the_episode_recovers() {
     );
     // The far stop (depth 3.25 m > 2.5 m) was refused and annotated the entity.
     assert_eq!(
-        events[4]["feedback"]["failure"]["type"], "stop_geometric_failed",
+        events[4].failure_type(),
+        Some("stop_geometric_failed"),
         "{}",
         events[4]
     );

@@ -2,30 +2,29 @@
 //! more than 50 images, and the plan request's text near step 400 is at most 1.2x its
 //! text near step 50. Run with `--nocapture` to see the figures.
 
-use crate::common::episode::{RoleScript, assert_ok, events, llm_planner, run, transcripts};
+use crate::common::episode::{
+    RoleScript, assert_ok, events, llm_planner, planner, run, transcripts,
+};
 use crate::common::fake_openai::{FakeOpenAi, temp_dir};
 use crate::common::worlds::closed_room_scenario;
+use harnessvln::record::DecisionLine;
 use serde_json::Value;
 
 /// The plan request made nearest env step `step` (a decision plans at the step the one
 /// before it ended on): (that step, prompt text chars, all text chars of the request
 /// including the system prompt and image captions, images).
-fn plan_request_near(ev: &[Value], calls: &[Value], step: u64) -> (u64, usize, usize, u64) {
+fn plan_request_near(ev: &[DecisionLine], calls: &[Value], step: u64) -> (u64, usize, usize, u64) {
     let planned_at = |i: usize| {
-        if i == 0 {
-            0
-        } else {
-            ev[i - 1]["step"].as_u64().unwrap_or(0)
-        }
+        if i == 0 { 0 } else { u64::from(ev[i - 1].step) }
     };
     let (i, best) = ev
         .iter()
         .enumerate()
-        .filter(|(_, e)| e["planner"]["role"] == "plan")
+        .filter(|(_, e)| planner(e)["role"] == "plan")
         .min_by_key(|(i, _)| planned_at(*i).abs_diff(step))
         .expect("a plan decision");
     // Pair the decision with its transcript call by the prompt text it recorded.
-    let prompt = best["planner"]["prompt"].as_str().unwrap_or("");
+    let prompt = planner(best)["prompt"].as_str().unwrap_or("");
     let call = calls
         .iter()
         .find(|c| {
@@ -59,7 +58,7 @@ fn long_episode_context_stays_bounded() {
     assert_ok(&run(&scenario, &out, &[]));
     let ev = events(&out);
     let calls = transcripts(&out);
-    let last_step = ev.last().and_then(|e| e["step"].as_u64()).unwrap_or(0);
+    let last_step = ev.last().map(|e| u64::from(e.step)).unwrap_or(0);
     assert!(
         last_step >= 400,
         "the episode must reach step 400 (ended at {last_step})"

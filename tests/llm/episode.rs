@@ -4,10 +4,11 @@
 //! events.jsonl.
 
 use crate::common::episode::{
-    RoleScript, actions, assert_ok, events, llm_planner, metrics, planner_outcomes, run,
+    RoleScript, actions, assert_ok, events, llm_planner, metrics, planner, planner_outcomes, run,
     scenario_with, transcripts,
 };
 use crate::common::fake_openai::{FakeOpenAi, Scripted, refused_port, temp_dir};
+use harnessvln::record::DecisionLine;
 use serde_json::Value;
 
 const SMOKE: &str = "scenarios/smoke/objectnav-in-view.yaml";
@@ -19,7 +20,7 @@ fn episode(
     timeout_s: f64,
     max_retries: u32,
     max_steps: u32,
-) -> (std::path::PathBuf, Vec<Value>, FakeOpenAi) {
+) -> (std::path::PathBuf, Vec<DecisionLine>, FakeOpenAi) {
     let server = FakeOpenAi::start_responder(move |req| script.respond(req));
     let dir = temp_dir(tag);
     let scenario = scenario_with(
@@ -57,17 +58,19 @@ fn full_objectnav_episode_succeeds_with_scripted_llm() {
         "tools: {tools:?}"
     );
     for e in &ev {
-        assert_eq!(e["planner"]["kind"], "llm");
+        assert_eq!(planner(e)["kind"], "llm");
         assert_eq!(
-            e["planner"]["fallback_used"], false,
+            planner(e)["fallback_used"],
+            false,
             "decision {}: {}",
-            e["decision"], e["planner"]
+            e.decision,
+            planner(e)
         );
-        assert!(e["planner"]["error"].is_null());
+        assert!(planner(e)["error"].is_null());
     }
     // The last decision was verified: its planner record is the verify call.
     assert_eq!(
-        ev.last().map(|e| e["planner"]["role"].clone()),
+        ev.last().map(|e| planner(e)["role"].clone()),
         Some("verify".into())
     );
     // init + 4 plans + 1 verify, each recorded in the transcript and seen by the server.
@@ -90,12 +93,13 @@ fn malformed_reply_is_reasked_then_recovers() {
         )],
     );
     let (out, ev, _server) = episode("llm-malformed", script, 2.0, 1, 200);
-    let first = &ev[0]["planner"];
+    let first = &planner(&ev[0]);
     assert_eq!(first["reasks"], 1, "first decision: {first}");
     assert_eq!(first["outcomes"], serde_json::json!(["ok", "ok"]));
     assert_eq!(first["fallback_used"], false);
     assert_eq!(
-        ev[0]["tool"], "ground_target",
+        ev[0].tool.as_deref(),
+        Some("ground_target"),
         "the re-asked reply was used"
     );
     assert_eq!(metrics(&out)["success"], 1);
@@ -115,7 +119,7 @@ fn rate_limit_then_success_is_retried() {
         vec![Scripted::status(429, r#"{"error": "slow down"}"#).with_header("Retry-After", "0")],
     );
     let (out, ev, server) = episode("llm-429", script, 2.0, 2, 200);
-    let first = &ev[0]["planner"];
+    let first = &planner(&ev[0]);
     assert_eq!(
         first["outcomes"],
         serde_json::json!(["ok"]),
@@ -124,7 +128,7 @@ fn rate_limit_then_success_is_retried() {
     let attempts = first["attempts"][0].as_array().expect("attempts recorded");
     let statuses: Vec<Value> = attempts.iter().map(|a| a["status"].clone()).collect();
     assert_eq!(statuses, [Value::from(429), Value::from(200)]);
-    assert_eq!(ev[0]["tool"], "ground_target");
+    assert_eq!(ev[0].tool.as_deref(), Some("ground_target"));
     assert_eq!(metrics(&out)["success"], 1);
     assert_eq!(
         server.requests().len(),
@@ -144,7 +148,7 @@ fn timeout_falls_back_to_a_safe_action() {
     };
     let script = RoleScript::objectnav().inject("plan", vec![slow]);
     let (out, ev, _server) = episode("llm-timeout", script, 0.3, 0, 200);
-    let first = &ev[0]["planner"];
+    let first = &planner(&ev[0]);
     assert_eq!(
         first["outcomes"],
         serde_json::json!(["timeout"]),
@@ -153,11 +157,16 @@ fn timeout_falls_back_to_a_safe_action() {
     assert_eq!(first["fallback_used"], true);
     assert!(first["error"].as_str().is_some_and(|e| !e.is_empty()));
     assert_eq!(
-        ev[0]["tool"], "observe",
+        ev[0].tool.as_deref(),
+        Some("observe"),
         "the plan fallback is a fresh observation"
     );
     // The episode goes on with the scripted replies after the fallback.
-    assert!(ev.iter().skip(1).any(|e| e["tool"] == "ground_target"));
+    assert!(
+        ev.iter()
+            .skip(1)
+            .any(|e| e.tool.as_deref() == Some("ground_target"))
+    );
     assert!(metrics(&out)["failure_category"].is_string());
 }
 
@@ -175,7 +184,7 @@ fn refused_connection_ends_in_fallbacks_not_a_crash() {
         !outcomes.is_empty() && outcomes.iter().all(|o| o == "connect_error"),
         "outcomes: {outcomes:?}"
     );
-    assert!(ev.iter().all(|e| e["planner"]["fallback_used"] == true));
+    assert!(ev.iter().all(|e| planner(e)["fallback_used"] == true));
     let m = metrics(&out);
     assert_eq!(m["success"], 0);
     assert!(m["steps"].as_u64().is_some_and(|s| s <= 36), "metrics: {m}");
@@ -189,14 +198,14 @@ fn truncated_body_is_a_body_error_then_fallback() {
     };
     let script = RoleScript::objectnav().inject("plan", vec![cut]);
     let (out, ev, _server) = episode("llm-truncated", script, 1.0, 0, 200);
-    let first = &ev[0]["planner"];
+    let first = &planner(&ev[0]);
     assert_eq!(
         first["outcomes"],
         serde_json::json!(["body_error"]),
         "first decision: {first}"
     );
     assert_eq!(first["fallback_used"], true);
-    assert_eq!(ev[0]["tool"], "observe");
+    assert_eq!(ev[0].tool.as_deref(), Some("observe"));
     assert!(metrics(&out)["failure_category"].is_string());
 }
 
@@ -314,7 +323,7 @@ fn replay_of_a_loopback_run_repeats_actions_and_metrics_without_network() {
     assert!(
         replayed
             .iter()
-            .all(|e| e["planner"]["kind"] == "llm" || e["planner"]["kind"] == "replay")
+            .all(|e| planner(e)["kind"] == "llm" || planner(e)["kind"] == "replay")
     );
     let run_json: Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("run.json")).expect("run.json"))

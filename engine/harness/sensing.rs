@@ -1,0 +1,125 @@
+//! The harness's hands and eyes: world actions (the only way the agent moves), rendering an
+//! observation into the map and the run folder, and the perception sensors on a frame.
+
+use std::sync::Arc;
+
+use super::core::{Harness, HarnessError};
+use super::views::ObservationMeta;
+use crate::memory::PanoramaRecord;
+use crate::python::{DepthQuery, DepthStats, Detection, PyToolError};
+use crate::state::{Action, Frame, Observation, Pose2, ViewLabel};
+
+impl Harness {
+    /// Send one action to the world, count it, track the trajectory. `rotation` marks
+    /// observation turns so the summary can report their share of steps.
+    pub fn env_step(&mut self, action: Action, rotation: bool) -> Result<bool, PyToolError> {
+        let result = self.world.step(action)?;
+        self.body.stepped(result.pose, rotation, result.collided);
+        if self.body.steps() >= self.body.max_steps() && action != Action::Stop {
+            self.end(false, "step_budget");
+        }
+        Ok(result.collided)
+    }
+
+    /// An injected collision: the move is reported blocked and does not happen, but the
+    /// step is spent.
+    pub fn injected_blocked_move(&mut self) {
+        let pose = self.body.pose();
+        self.body.stepped(pose, false, true);
+    }
+
+    /// Render at the current pose and register it as an observation: it enters the map,
+    /// becomes citable evidence, is saved to the run folder if asked and offered to the
+    /// forward-view history.
+    pub fn capture(
+        &mut self,
+        view: ViewLabel,
+        agent_pose: Pose2,
+        save_frame: bool,
+    ) -> Result<Observation, HarnessError> {
+        let frame = Arc::new(self.world.render()?);
+        let id = self.ids.observation();
+        let obs = Observation {
+            id: id.clone(),
+            view,
+            camera_pose: self.pose(),
+            agent_pose,
+            step: self.steps(),
+            frame: frame.clone(),
+        };
+        self.map.integrate_observation(&obs)?;
+        let frame_file = match (&self.run_dir, save_frame) {
+            (Some(dir), true) => {
+                Some(dir.write_frame_jpeg(&id, frame.width, frame.height, &frame.rgb)?)
+            }
+            _ => None,
+        };
+        let meta = ObservationMeta {
+            id: id.clone(),
+            view: view.name(),
+            camera_pose: self.pose(),
+            agent_pose,
+            step: self.steps(),
+            frame_file,
+        };
+        self.evidence.insert(id.clone());
+        if view == ViewLabel::Forward
+            && let Some(history) = self.views.history_mut()
+        {
+            history.offer(meta.step, &id, &frame)?;
+        }
+        self.views.insert(meta, frame);
+        Ok(obs)
+    }
+
+    /// The views just taken become the current ones (pose-aligned with the agent now), the
+    /// first of them working memory's current observation; a multi-view set is also kept
+    /// as a panorama record when event memory is on.
+    pub fn views_taken(&mut self, ids: &[String], start_pose: Pose2, panorama: bool) {
+        self.views.set_latest(ids.to_vec(), self.pose());
+        self.record.observation_ids.extend(ids.iter().cloned());
+        if let Some(first) = ids.first() {
+            self.working.set_current_observation(first);
+        }
+        if panorama && self.switches.memory {
+            self.working.push_panorama(PanoramaRecord {
+                observation_ids: ids.to_vec(),
+                pose: start_pose,
+                step: self.steps(),
+            });
+        }
+    }
+
+    /// The test-world detector on a frame (Python time accounted).
+    pub fn detect(
+        &mut self,
+        frame: &Frame,
+        query: &str,
+        inject: Option<&str>,
+    ) -> Result<Vec<Detection>, PyToolError> {
+        let mut timers = self.world.timers;
+        let hits = self.detector.detect(frame, query, inject, &mut timers);
+        self.world.timers = timers;
+        hits
+    }
+
+    /// The depth tool on a frame: the configured patch at `pixel`, Python time accounted.
+    pub fn measure_depth(
+        &mut self,
+        frame: &Frame,
+        pixel: [u32; 2],
+        noise_m: f64,
+        seed: u64,
+    ) -> Result<DepthStats, PyToolError> {
+        let q = DepthQuery {
+            pixel,
+            patch: self.cfg.stop.depth_patch_px,
+            noise_m,
+            seed,
+        };
+        let mut timers = self.world.timers;
+        let stats = self.detector.depth_stats(frame, q, &mut timers);
+        self.world.timers = timers;
+        stats
+    }
+}

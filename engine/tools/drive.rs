@@ -1,0 +1,90 @@
+//! Driving the Navigation Executor along a validated plan: each action goes to the world,
+//! each new forward view into the map so replanning sees new obstacles.
+
+use serde_json::Value;
+
+use crate::executor::{ExecOutcome, ExecStep, NavigationExecutor};
+use crate::harness::{Harness, HarnessError};
+use crate::state::{Action, ViewLabel};
+use crate::tool_api::Feedback;
+use crate::validate::NavPlan;
+
+/// Run `plan` to its goal. `inject_collisions` forward moves are reported blocked and do not
+/// happen (a scenario fault).
+pub fn drive(
+    h: &mut Harness,
+    tool: &str,
+    goal: [f64; 2],
+    plan: NavPlan,
+    inject_collisions: u32,
+) -> Result<Feedback, HarnessError> {
+    let steps_before = h.steps();
+    let start_pose = h.pose();
+    let NavPlan {
+        executor: mut exec,
+        plan,
+    } = plan;
+    h.targets_mut().set_planned_path(exec.path());
+    let mut last_collided = false;
+    let mut injected = inject_collisions;
+    let max_actions = h.cfg().executor.max_actions_per_call;
+    let mut actions = 0u32;
+    let outcome = loop {
+        match exec.next_action(h.map(), h.pose(), last_collided) {
+            ExecStep::Done(outcome) => break outcome,
+            ExecStep::Act(action) => {
+                if h.budget_left() == 0 {
+                    break ExecOutcome::NoProgress {
+                        actions_without_progress: 0,
+                        best_dist_m: h.pose().dist_to(goal),
+                        detail: "step budget exhausted".into(),
+                    };
+                }
+                if actions >= max_actions {
+                    break ExecOutcome::NoProgress {
+                        actions_without_progress: actions,
+                        best_dist_m: h.pose().dist_to(goal),
+                        detail: format!("{max_actions} actions without arriving"),
+                    };
+                }
+                actions += 1;
+                last_collided = if injected > 0 && action == Action::MoveForward {
+                    injected -= 1;
+                    h.injected_blocked_move();
+                    true
+                } else {
+                    h.env_step(action, false)?
+                };
+                if !last_collided {
+                    let pose = h.pose();
+                    h.capture(ViewLabel::Forward, pose, false)?;
+                }
+                h.targets_mut().set_planned_path(exec.path());
+            }
+        }
+    };
+    let c = exec.counters();
+    h.add_executor_call(c);
+    let mut fb = outcome_feedback(tool, &outcome, h.steps() - steps_before)
+        .with("path_length_m", plan.path_length_m)
+        .with("fmm_distance_m", plan.fmm_distance_m)
+        .with("moved_m", start_pose.dist_to(h.pose().xy()))
+        .with("replans", c.replans)
+        .with("collisions", c.collisions);
+    if let Some(s) = plan.snapped_m {
+        fb = fb.with("snapped_m", s);
+    }
+    Ok(fb)
+}
+
+fn outcome_feedback(tool: &str, outcome: &ExecOutcome, steps: u32) -> Feedback {
+    let fb = match outcome.failure_type() {
+        None => Feedback::ok(tool).with("outcome", "arrived"),
+        Some(kind) => Feedback::failed(tool, kind, outcome.detail()).with("outcome", kind),
+    };
+    fb.with(
+        "executor",
+        serde_json::to_value(outcome).unwrap_or(Value::Null),
+    )
+    .steps(steps)
+}

@@ -1,0 +1,105 @@
+//! `navigate_to`: the Navigation Executor to a validated target — a world point, a grounded
+//! entity, a frontier, a map direction or a graph place. Validation resolves the target and
+//! plans the route; the run drives that plan.
+
+use serde_json::{Value, json};
+
+use super::drive::drive;
+use super::nav_target::resolve_target;
+use super::python_faults::python_fault;
+use super::tool::{Builtin, spec};
+use crate::geometry::line_of_sight;
+use crate::graph::FailureTarget;
+use crate::harness::{Harness, HarnessError, injects};
+use crate::scenario::FaultKind;
+use crate::tool_api::{Feedback, ToolName, ToolSpec};
+use crate::validate::{NavPlan, NavTarget, Rejection, check_reachable};
+
+pub struct NavigateTo;
+
+impl Builtin for NavigateTo {
+    type Plan = (NavTarget, NavPlan);
+
+    fn spec(&self) -> ToolSpec {
+        let evidence = json!({"type": "array", "items": {"type": "string"}});
+        spec(
+            ToolName::NavigateTo.as_str(),
+            "Invoke the Navigation Executor for a validated target: a world point, a grounded entity, a frontier, a map direction or a graph place.",
+            json!({"type": "object", "properties": {
+                "target": {"type": "array", "items": {"type": "number"}, "minItems": 2, "maxItems": 2},
+                "entity_id": {"type": "string", "pattern": "^en-[0-9]+$"},
+                "frontier": {"type": "integer", "minimum": 0},
+                "direction": {"enum": ["forward", "left", "right", "behind"]},
+                "place_id": {"type": "string", "pattern": "^pl-[0-9]+$"},
+                "distance_m": {"type": "number", "exclusiveMinimum": 0, "maximum": 20},
+                "standoff_m": {"type": "number", "minimum": 0, "maximum": 3},
+                "evidence_ids": evidence,
+                "todo_id": {"type": "string"}
+            }, "additionalProperties": false, "minProperties": 1}),
+        )
+    }
+
+    fn check(&self, h: &Harness, args: &Value) -> Result<Self::Plan, Rejection> {
+        let target = resolve_target(h, args)?;
+        let plan = check_reachable(h, &target)?;
+        Ok((target, plan))
+    }
+
+    fn run(
+        &self,
+        h: &mut Harness,
+        args: &Value,
+        (target, plan): Self::Plan,
+    ) -> Result<Feedback, HarnessError> {
+        let tool = ToolName::NavigateTo.as_str();
+        let faults = h.take_faults(tool);
+        let mut fb = if injects(&faults, FaultKind::Unreachable) {
+            Feedback::failed(
+                tool,
+                "unreachable",
+                "the executor found no route (injected)",
+            )
+            .with("injected", true)
+        } else if injects(&faults, FaultKind::PythonException) {
+            python_fault(h, tool)
+        } else {
+            // magnitude = how many forward moves are reported blocked (default one).
+            let collide = faults
+                .iter()
+                .filter(|f| f.inject == FaultKind::Collision)
+                .map(|f| f.magnitude.unwrap_or(1.0).max(1.0) as u32)
+                .sum();
+            drive(h, tool, target.goal_xy, plan, collide)?
+        };
+        fb = fb
+            .with("kind", target.kind)
+            .with("target_xy", json!(target.goal_xy))
+            .with("requested_xy", json!(target.requested_xy));
+        if let Some(e) = &target.entity_id {
+            fb = fb.with("entity_id", e.clone());
+        }
+        if let Some(p) = &target.place_id {
+            fb = fb.with("place_id", p.clone());
+        }
+        if let Some(todo) = args.get("todo_id").and_then(Value::as_str) {
+            fb = fb.with("todo_id", todo.to_string());
+        }
+        if let Some(s) = target.standoff_m {
+            fb = fb.with("standoff_m", s);
+        }
+        fb = fb.with(
+            "line_of_sight",
+            line_of_sight(h.map(), h.pose().xy(), target.requested_xy),
+        );
+        h.targets_mut().aim(target.goal_xy, target.requested_xy);
+        if fb.is_ok()
+            && let Some(entity_id) = &target.entity_id
+        {
+            // Arriving at an entity is newer evidence against old failures there.
+            h.contradict_failures(&FailureTarget::Entity {
+                entity_id: entity_id.clone(),
+            });
+        }
+        Ok(fb)
+    }
+}

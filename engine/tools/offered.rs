@@ -1,0 +1,124 @@
+//! The actions the harness offers the planner this decision, named so a planner can pick
+//! one by id (the prompt lists them).
+
+use serde_json::json;
+
+use super::registry::ToolRegistry;
+use crate::harness::Harness;
+use crate::tool_api::ToolName;
+use crate::validate::OfferedAction;
+
+/// Most frontiers and graph neighbours offered by id.
+const OFFERED_FRONTIERS: usize = 6;
+const OFFERED_NEIGHBOURS: usize = 4;
+
+fn offer(
+    id: impl Into<String>,
+    tool: ToolName,
+    args: serde_json::Value,
+    description: impl Into<String>,
+) -> OfferedAction {
+    OfferedAction {
+        id: id.into(),
+        tool: tool.as_str().into(),
+        args,
+        description: description.into(),
+    }
+}
+
+pub fn offered_actions(h: &Harness, registry: &ToolRegistry) -> Vec<OfferedAction> {
+    let mut out = vec![
+        offer(
+            "observe",
+            ToolName::Observe,
+            json!({"views": "four"}),
+            "look around (4 views, 12 steps)",
+        ),
+        offer(
+            "observe_panorama",
+            ToolName::ObservePanorama,
+            json!({}),
+            "12-view panorama (12 steps)",
+        ),
+    ];
+    if let Some(t) = &h.task().target {
+        out.push(offer(
+            "ground_target",
+            ToolName::GroundTarget,
+            json!({"query": t}),
+            format!("look for the {t} in the current views"),
+        ));
+    }
+    for dir in ["forward", "left", "right", "behind"] {
+        out.push(offer(
+            format!("navigate to {dir}"),
+            ToolName::NavigateTo,
+            json!({"direction": dir}),
+            format!("walk about 2 m {dir} along free space"),
+        ));
+    }
+    let pose = h.pose();
+    for (i, f) in h.frontiers().iter().enumerate().take(OFFERED_FRONTIERS) {
+        out.push(offer(
+            format!("explore frontier-{i}"),
+            ToolName::NavigateTo,
+            json!({"frontier": i}),
+            format!(
+                "explore the frontier at ({:.1}, {:.1}), {} cells, {:.1} m away",
+                f.0[0],
+                f.0[1],
+                f.1,
+                pose.dist_to(f.0)
+            ),
+        ));
+    }
+    if let Some(g) = h.targets().grounding()
+        && let Some(xy) = g.projected_xy
+    {
+        out.push(offer(
+            "approach target",
+            ToolName::NavigateTo,
+            json!({"target": xy, "standoff_m": 0.6}),
+            format!(
+                "approach the grounded {} at ({:.1}, {:.1})",
+                g.query, xy[0], xy[1]
+            ),
+        ));
+    }
+    if h.switches().graph
+        && let Some(here) = h.current_place()
+    {
+        for p in h
+            .graph()
+            .neighbors(here)
+            .into_iter()
+            .take(OFFERED_NEIGHBOURS)
+        {
+            out.push(offer(
+                format!("backtrack {p}"),
+                ToolName::Backtrack,
+                json!({"place_id": p}),
+                format!("return to place {p}"),
+            ));
+        }
+    }
+    // User tools are offered by name when their defaults are valid arguments; any tool can
+    // also be called as {tool, args}.
+    for t in registry.user_tools() {
+        if registry.check_args(&t.spec.name, &json!({})).is_ok() {
+            out.push(OfferedAction {
+                id: t.spec.name.clone(),
+                tool: t.spec.name.clone(),
+                args: json!({}),
+                description: t.spec.description.clone(),
+            });
+        }
+    }
+    out.push(offer(
+        "request_stop",
+        ToolName::RequestStop,
+        json!({}),
+        "ask the harness to stop here (validated)",
+    ));
+    out
+}
