@@ -199,22 +199,30 @@ impl AgentMap {
             cur_lo[1] + self.spec.height as i64 - 1,
         ];
         let block = GROW_BLOCK_CELLS as i64;
+        // Saturating: a box far away (a huge depth range) must hit the cell cap below, not
+        // wrap around into a bogus small grid.
         let grow = |need: i64| {
             if need > 0 {
-                (need + block - 1) / block * block
+                need.saturating_add(block - 1) / block * block
             } else {
                 0
             }
         };
-        let left = grow(cur_lo[0] - lo[0]);
-        let down = grow(cur_lo[1] - lo[1]);
-        let right = grow(hi[0] - cur_hi[0]);
-        let up = grow(hi[1] - cur_hi[1]);
+        let left = grow(cur_lo[0].saturating_sub(lo[0]));
+        let down = grow(cur_lo[1].saturating_sub(lo[1]));
+        let right = grow(hi[0].saturating_sub(cur_hi[0]));
+        let up = grow(hi[1].saturating_sub(cur_hi[1]));
         if left == 0 && down == 0 && right == 0 && up == 0 {
             return Ok(());
         }
-        let width = self.spec.width + (left + right) as usize;
-        let height = self.spec.height + (down + up) as usize;
+        let width = self
+            .spec
+            .width
+            .saturating_add(left.saturating_add(right) as usize);
+        let height = self
+            .spec
+            .height
+            .saturating_add(down.saturating_add(up) as usize);
         let cells = width.saturating_mul(height);
         if cells > MAX_CELLS {
             return Err(GeometryError::MapTooLarge {
@@ -471,6 +479,24 @@ mod tests {
 
     fn map_at(center: [f64; 2]) -> AgentMap {
         AgentMap::new(&MapConfig::default(), &SimConfig::default(), center).unwrap()
+    }
+
+    #[test]
+    fn a_box_beyond_any_size_is_refused_not_a_panic() {
+        // A depth range of 1e308 m asks for such a box on the first frame; the cell
+        // arithmetic used to wrap around and index past the grid.
+        let mut m = map_at([1.0, 2.5]);
+        let err = m.ensure_contains([-1e300, -1e300], [1e300, 1e300]);
+        assert!(
+            matches!(err, Err(GeometryError::MapTooLarge { .. })),
+            "{err:?}"
+        );
+        let far = m.ensure_contains([1e15, 0.0], [1e15 + 1.0, 1.0]);
+        assert!(
+            matches!(far, Err(GeometryError::MapTooLarge { .. })),
+            "{far:?}"
+        );
+        assert_eq!(m.spec().len(), 400 * 400, "the map is unchanged");
     }
 
     #[test]

@@ -4,6 +4,9 @@
 use std::fmt;
 use std::path::PathBuf;
 
+/// The field of problems with the document as a whole (too large, not a mapping, not UTF-8).
+pub const DOCUMENT_FIELD: &str = "(document)";
+
 /// One problem in a scenario file.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Diagnostic {
@@ -12,7 +15,8 @@ pub struct Diagnostic {
     /// 1-based; `None` when the parser could not tell (e.g. an empty document).
     pub line: Option<usize>,
     pub column: Option<usize>,
-    /// Field path such as `task.target` or `world.doors[0].at`; empty for the document root.
+    /// Field path such as `task.target` or `world.doors[0].at`; [`DOCUMENT_FIELD`] for the
+    /// document as a whole.
     pub field: String,
     pub message: String,
 }
@@ -41,7 +45,8 @@ pub enum ScenarioError {
     /// The YAML is malformed or does not match the schema (unknown field, wrong type, ...).
     #[error("{0}")]
     Parse(Diagnostic),
-    /// The document parsed but does not make sense; every problem found is listed.
+    /// The document is refused (tags, alias expansion) or parsed but does not make sense or
+    /// lies out of bounds; every problem found is listed.
     #[error("{}", join_lines(.0))]
     Invalid(Vec<Diagnostic>),
 }

@@ -7,7 +7,10 @@
 //! # Ok::<(), harnessvln::scenario::ScenarioError>(())
 //! ```
 
+pub mod bounds;
+mod config_check;
 mod error;
+mod fit;
 mod load;
 mod locate;
 mod options;
@@ -16,8 +19,9 @@ mod spec;
 mod task;
 mod validate;
 mod world;
+mod yaml_guard;
 
-pub use error::{Diagnostic, ScenarioError};
+pub use error::{DOCUMENT_FIELD, Diagnostic, ScenarioError};
 pub use load::{from_str, load};
 pub use locate::locate;
 pub use options::{

@@ -2,6 +2,7 @@
 //! depend on the task kind, one trigger per fault. Each issue names the field path in the
 //! same `a.b[0].c` form serde_path_to_error uses, so the loader can point at its line.
 
+use super::bounds::{self, Range};
 use super::options::{FaultSpec, PerceptionProfile, PlannerKind};
 use super::spec::Scenario;
 use super::task::TaskKind;
@@ -20,7 +21,7 @@ pub const KNOWN_TOOLS: [&str; 8] = [
 ];
 
 /// Two coordinates closer than this are the same wall line (YAML decimals typed by hand).
-const EDGE_TOL_M: f64 = 1e-6;
+pub(super) const EDGE_TOL_M: f64 = 1e-6;
 
 /// One semantic problem: the field path and what is wrong with it.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -32,6 +33,7 @@ pub struct Issue {
 /// All semantic problems of a parsed scenario, in document order; empty means valid.
 pub fn check(scenario: &Scenario) -> Vec<Issue> {
     let mut c = Checker::default();
+    c.document(scenario);
     c.world(scenario);
     c.agent_and_task(scenario);
     c.limits(scenario);
@@ -40,37 +42,89 @@ pub fn check(scenario: &Scenario) -> Vec<Issue> {
     c.faults(&scenario.faults);
     c.tools(&scenario.tools);
     c.expect(scenario);
+    c.config(scenario);
     c.issues
 }
 
 #[derive(Default)]
-struct Checker {
+pub(super) struct Checker {
     issues: Vec<Issue>,
 }
 
 impl Checker {
-    fn issue(&mut self, path: impl Into<String>, message: impl Into<String>) {
+    pub(super) fn issue(&mut self, path: impl Into<String>, message: impl Into<String>) {
         self.issues.push(Issue {
             path: path.into(),
             message: message.into(),
         });
     }
 
-    fn positive(&mut self, path: &str, value: f64) {
-        if !(value.is_finite() && value > 0.0) {
+    /// Checks `value` lies in `range`; `unit` completes the message (`m`, `deg`, ``).
+    pub(super) fn within(&mut self, path: &str, value: f64, range: Range, unit: &str) -> bool {
+        let ok = range.contains(value);
+        if !ok {
+            let unit = if unit.is_empty() {
+                String::new()
+            } else {
+                format!(" {unit}")
+            };
             self.issue(
                 path,
-                format!("must be a positive number of metres, got {value}"),
+                format!(
+                    "must lie in {}{unit}, got {}",
+                    range.describe(),
+                    bounds::show(value)
+                ),
+            );
+        }
+        ok
+    }
+
+    /// An integer field against a range of whole numbers.
+    pub(super) fn within_count(&mut self, path: &str, value: u64, range: Range) -> bool {
+        self.within(path, value as f64, range, "")
+    }
+
+    /// At most `max` entries in a list.
+    pub(super) fn at_most(&mut self, path: &str, len: usize, max: usize) -> bool {
+        let ok = len <= max;
+        if !ok {
+            self.issue(
+                path,
+                format!("has {len} entries; at most {max} are allowed"),
+            );
+        }
+        ok
+    }
+
+    /// At most `max` characters.
+    pub(super) fn text(&mut self, path: &str, text: &str, max: usize) {
+        let chars = text.chars().count();
+        if chars > max {
+            self.issue(
+                path,
+                format!("is {chars} characters long; at most {max} are allowed"),
             );
         }
     }
 
+    fn label(&mut self, path: &str, text: &str) {
+        self.text(path, text, bounds::LABEL_CHARS_MAX);
+    }
+
+    /// A point must be finite and within the coordinate bounds.
     fn point(&mut self, path: &str, p: [f64; 2]) -> bool {
-        let finite = p.iter().all(|v| v.is_finite());
-        if !finite {
-            self.issue(path, format!("coordinates must be finite, got {p:?}"));
+        let ok = p.iter().all(|v| bounds::COORD_M.contains(*v));
+        if !ok {
+            self.issue(
+                path,
+                format!(
+                    "coordinates must lie in {} m, got {p:?}",
+                    bounds::COORD_M.describe()
+                ),
+            );
         }
-        finite
+        ok
     }
 
     fn color(&mut self, path: &str, rgb: [f64; 3]) {
@@ -94,6 +148,18 @@ impl Checker {
         if text.trim().is_empty() {
             self.issue(path, "must not be empty");
         }
+        self.label(path, text);
+    }
+
+    /// `name` (an episode id and folder name) and `description`.
+    fn document(&mut self, s: &Scenario) {
+        self.text("name", &s.name, bounds::NAME_CHARS_MAX);
+        if s.name.chars().any(char::is_control) {
+            self.issue("name", "must not contain control characters");
+        }
+        if let Some(d) = &s.description {
+            self.text("description", d, bounds::TEXT_CHARS_MAX);
+        }
     }
 
     /// Checks `p` lies inside some room; `what` names the thing for the message.
@@ -105,15 +171,31 @@ impl Checker {
 
     fn world(&mut self, s: &Scenario) {
         let wall = &s.world.wall;
-        self.positive("world.wall.height", wall.height);
-        self.positive("world.wall.thickness", wall.thickness);
+        self.within("world.wall.height", wall.height, bounds::WALL_HEIGHT_M, "m");
+        self.within(
+            "world.wall.thickness",
+            wall.thickness,
+            bounds::WALL_THICKNESS_M,
+            "m",
+        );
         self.color("world.wall.color", wall.color);
-        self.rooms(&s.world.rooms);
-        for (i, door) in s.world.doors.iter().enumerate() {
-            self.door(i, door, &s.world.rooms);
+        let world = &s.world;
+        // Past a count limit the list is not checked item by item (pairwise checks would
+        // cost the quadratic time the limit exists to prevent).
+        if self.at_most("world.rooms", world.rooms.len(), bounds::ROOMS_MAX) {
+            self.rooms(&world.rooms);
+            self.world_extent(world);
         }
-        for (i, object) in s.world.objects.iter().enumerate() {
-            self.object(i, object, &s.world.rooms);
+        if self.at_most("world.doors", world.doors.len(), bounds::DOORS_MAX) {
+            for (i, door) in world.doors.iter().enumerate() {
+                self.door(i, door, &world.rooms);
+            }
+        }
+        if self.at_most("world.objects", world.objects.len(), bounds::OBJECTS_MAX) {
+            for (i, object) in world.objects.iter().enumerate() {
+                self.object(i, object, &world.rooms);
+                self.fits_its_room(i, object, world);
+            }
         }
     }
 
@@ -158,7 +240,12 @@ impl Checker {
 
     fn door(&mut self, i: usize, door: &DoorSpec, rooms: &[RoomSpec]) {
         let path = format!("world.doors[{i}]");
-        self.positive(&format!("{path}.width"), door.width);
+        self.within(
+            &format!("{path}.width"),
+            door.width,
+            bounds::DOOR_WIDTH_M,
+            "m",
+        );
         if !self.point(&format!("{path}.at"), door.at) {
             return;
         }
@@ -222,8 +309,14 @@ impl Checker {
     fn object(&mut self, i: usize, object: &ObjectSpec, rooms: &[RoomSpec]) {
         let path = format!("world.objects[{i}]");
         self.non_empty(&format!("{path}.category"), &object.category);
-        for (k, alias) in object.aliases.iter().enumerate() {
-            self.non_empty(&format!("{path}.aliases[{k}]"), alias);
+        if self.at_most(
+            &format!("{path}.aliases"),
+            object.aliases.len(),
+            bounds::ALIASES_MAX,
+        ) {
+            for (k, alias) in object.aliases.iter().enumerate() {
+                self.non_empty(&format!("{path}.aliases[{k}]"), alias);
+            }
         }
         match (object.shape, &object.mesh) {
             (Some(_), Some(_)) => self.issue(
@@ -249,11 +342,16 @@ impl Checker {
                         format!("{path}.size"),
                         "a box needs size: [sx, sy, sz] in metres",
                     ),
-                    Some(size) if size.iter().any(|v| !(v.is_finite() && *v > 0.0)) => self.issue(
-                        format!("{path}.size"),
-                        format!("extents must be positive metres, got {size:?}"),
-                    ),
-                    Some(_) => {}
+                    Some(size) => {
+                        let ranges = [
+                            bounds::OBJECT_EXTENT_M,
+                            bounds::OBJECT_EXTENT_M,
+                            bounds::OBJECT_HEIGHT_M,
+                        ];
+                        for (k, (v, range)) in size.iter().zip(ranges).enumerate() {
+                            self.within(&format!("{path}.size[{k}]"), *v, range, "m");
+                        }
+                    }
                 }
                 self.forbid_size_fields(&path, object, "a box (use size)", [false, true, true]);
             }
@@ -263,14 +361,19 @@ impl Checker {
                         format!("{path}.radius"),
                         "a cylinder needs radius in metres",
                     ),
-                    Some(r) => self.positive(&format!("{path}.radius"), r),
+                    Some(r) => {
+                        let range = bounds::CYLINDER_RADIUS_M;
+                        self.within(&format!("{path}.radius"), r, range, "m");
+                    }
                 }
                 match object.height {
                     None => self.issue(
                         format!("{path}.height"),
                         "a cylinder needs height in metres",
                     ),
-                    Some(h) => self.positive(&format!("{path}.height"), h),
+                    Some(h) => {
+                        self.within(&format!("{path}.height"), h, bounds::OBJECT_HEIGHT_M, "m");
+                    }
                 }
                 self.forbid_size_fields(
                     &path,
@@ -280,15 +383,13 @@ impl Checker {
                 );
             }
         }
-        if !(object.scale.is_finite() && object.scale > 0.0) {
-            self.issue(
-                format!("{path}.scale"),
-                format!("must be positive, got {}", object.scale),
-            );
-        }
-        if !object.yaw.is_finite() {
-            self.issue(format!("{path}.yaw"), "must be a finite angle in degrees");
-        }
+        self.within(
+            &format!("{path}.scale"),
+            object.scale,
+            bounds::MESH_SCALE,
+            "",
+        );
+        self.within(&format!("{path}.yaw"), object.yaw, bounds::YAW_DEG, "deg");
         if let Some(rgb) = object.color {
             self.color(&format!("{path}.color"), rgb);
         }
@@ -321,9 +422,8 @@ impl Checker {
     fn agent_and_task(&mut self, s: &Scenario) {
         let rooms = &s.world.rooms;
         self.inside_rooms("agent.start.at", s.agent.start.at, rooms, "the start");
-        if !s.agent.start.yaw.is_finite() {
-            self.issue("agent.start.yaw", "must be a finite angle in degrees");
-        }
+        self.start_is_clear(s);
+        self.within("agent.start.yaw", s.agent.start.yaw, bounds::YAW_DEG, "deg");
         let task = &s.task;
         let kind = task.kind.as_str();
         let wants_target = matches!(task.kind, TaskKind::Objectnav | TaskKind::Combined);
@@ -354,6 +454,11 @@ impl Checker {
                 "applies only with a target (objectnav, combined)",
             );
         }
+        if self.at_most("task.aliases", task.aliases.len(), bounds::ALIASES_MAX) {
+            for (k, alias) in task.aliases.iter().enumerate() {
+                self.non_empty(&format!("task.aliases[{k}]"), alias);
+            }
+        }
         match (&task.instruction, wants_route) {
             (None, true) => self.issue(
                 "task.instruction",
@@ -363,7 +468,12 @@ impl Checker {
                 "task.instruction",
                 "applies to kinds instruction and combined",
             ),
-            (Some(text), true) => self.non_empty("task.instruction", text),
+            (Some(text), true) => {
+                if text.trim().is_empty() {
+                    self.issue("task.instruction", "must not be empty");
+                }
+                self.text("task.instruction", text, bounds::TEXT_CHARS_MAX);
+            }
             (None, false) => {}
         }
         match (task.goal, wants_route) {
@@ -383,18 +493,29 @@ impl Checker {
                     "needs at least two points [[x, y], ...]",
                 );
             }
-            for (i, p) in route.iter().enumerate() {
-                self.point(&format!("task.reference_path[{i}]"), *p);
+            if self.at_most(
+                "task.reference_path",
+                route.len(),
+                bounds::REFERENCE_POINTS_MAX,
+            ) {
+                for (i, p) in route.iter().enumerate() {
+                    self.point(&format!("task.reference_path[{i}]"), *p);
+                }
             }
         }
     }
 
     fn limits(&mut self, s: &Scenario) {
-        if s.limits.max_steps == Some(0) {
-            self.issue("limits.max_steps", "must be at least 1");
+        if let Some(n) = s.limits.max_steps {
+            self.within_count("limits.max_steps", n.into(), bounds::STEPS);
         }
         if let Some(d) = s.limits.success_distance {
-            self.positive("limits.success_distance", d);
+            self.within(
+                "limits.success_distance",
+                d,
+                bounds::SUCCESS_DISTANCE_M,
+                "m",
+            );
         }
     }
 
@@ -427,13 +548,28 @@ impl Checker {
                 format!("must start with http:// or https://, got `{url}`"),
             );
         }
-        if let Some(t) = p.temperature
-            && !(0.0..=2.0).contains(&t)
-        {
-            self.issue("planner.temperature", format!("must lie in 0..2, got {t}"));
+        if let Some(t) = p.temperature {
+            self.within("planner.temperature", t, bounds::TEMPERATURE, "");
         }
         if let Some(t) = p.timeout_s {
-            self.positive("planner.timeout_s", t);
+            self.within("planner.timeout_s", t, bounds::PLANNER_TIMEOUT_S, "s");
+        }
+        if let Some(n) = p.max_tokens {
+            self.within_count("planner.max_tokens", n.into(), bounds::PLANNER_MAX_TOKENS);
+        }
+        if let Some(n) = p.max_retries {
+            self.within_count("planner.max_retries", n.into(), bounds::PLANNER_MAX_RETRIES);
+        }
+        for (name, value) in [
+            ("base_url", &p.base_url),
+            ("model", &p.model),
+            ("api_key_env", &p.api_key_env),
+            ("from", &p.from),
+            ("script", &p.script),
+        ] {
+            if let Some(v) = value {
+                self.label(&format!("planner.{name}"), v);
+            }
         }
     }
 
@@ -442,12 +578,12 @@ impl Checker {
         self.probability("perception.miss_rate", p.miss_rate);
         self.probability("perception.false_positive_rate", p.false_positive_rate);
         self.probability("perception.lookalike_rate", p.lookalike_rate);
-        if let Some(noise) = p.depth_noise_m
-            && !(noise.is_finite() && noise >= 0.0)
-        {
-            self.issue(
+        if let Some(noise) = p.depth_noise_m {
+            self.within(
                 "perception.depth_noise_m",
-                format!("must be non-negative metres, got {noise}"),
+                noise,
+                bounds::DEPTH_NOISE_M,
+                "m",
             );
         }
         if p.profile == PerceptionProfile::Clean {
@@ -468,7 +604,11 @@ impl Checker {
 
     /// The kind of a user tool is its extension; the file itself is read at episode start.
     fn tools(&mut self, tools: &[String]) {
+        if !self.at_most("tools", tools.len(), bounds::TOOLS_MAX) {
+            return;
+        }
         for (i, t) in tools.iter().enumerate() {
+            self.label(&format!("tools[{i}]"), t);
             if !(t.ends_with(".py") || t.ends_with(".rhai")) {
                 self.issue(
                     format!("tools[{i}]"),
@@ -479,6 +619,9 @@ impl Checker {
     }
 
     fn faults(&mut self, faults: &[FaultSpec]) {
+        if !self.at_most("faults", faults.len(), bounds::FAULTS_MAX) {
+            return;
+        }
         for (i, fault) in faults.iter().enumerate() {
             let path = format!("faults[{i}]");
             match (fault.call, fault.at_step) {
@@ -506,13 +649,16 @@ impl Checker {
                     ),
                 );
             }
-            if let Some(m) = fault.magnitude
-                && !(m.is_finite() && m >= 0.0)
+            if let Some(call) = fault.call
+                && call > 0
             {
-                self.issue(
-                    format!("{path}.magnitude"),
-                    format!("must be a non-negative number, got {m}"),
-                );
+                self.within_count(&format!("{path}.call"), call.into(), bounds::FAULT_CALL);
+            }
+            if let Some(step) = fault.at_step {
+                self.within_count(&format!("{path}.at_step"), step.into(), bounds::AT_STEP);
+            }
+            if let Some(m) = fault.magnitude {
+                self.within(&format!("{path}.magnitude"), m, bounds::FAULT_MAGNITUDE, "");
             }
         }
     }
@@ -535,8 +681,22 @@ impl Checker {
                 format!("{hi} exceeds the episode budget of {} steps", s.max_steps()),
             );
         }
+        for (name, value) in [("min_steps", e.min_steps), ("max_steps", e.max_steps)] {
+            if let Some(n) = value {
+                self.within_count(&format!("expect.{name}"), n.into(), bounds::AT_STEP);
+            }
+        }
+        if let Some(category) = &e.failure_category {
+            self.label("expect.failure_category", category);
+        }
+        if !self.at_most("expect.events", e.events.len(), bounds::EXPECT_EVENTS_MAX) {
+            return;
+        }
         for (i, event) in e.events.iter().enumerate() {
             self.non_empty(&format!("expect.events[{i}].kind"), &event.kind);
+            if let Some(reason) = &event.reason {
+                self.label(&format!("expect.events[{i}].reason"), reason);
+            }
         }
     }
 }

@@ -3,4 +3,6 @@
 #[path = "../common/mod.rs"]
 mod common;
 
+mod bounds;
+mod fuzz;
 mod load;
