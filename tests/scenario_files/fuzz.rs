@@ -150,10 +150,11 @@ fn text_edit(text: &str, kind: u8, at: usize, c: char) -> String {
     let lines: Vec<&str> = text.lines().collect();
     let line = at % lines.len().max(1);
     let mut out: Vec<String> = lines.iter().map(|l| l.to_string()).collect();
-    match kind % 6 {
+    let kind = kind % 6;
+    match kind {
         // A tag in front of the value on one line.
         0 | 1 => {
-            let tag = if kind % 6 == 0 {
+            let tag = if kind == 0 {
                 "!foo "
             } else {
                 "!!python/object:os.system "
@@ -180,7 +181,7 @@ fn text_edit(text: &str, kind: u8, at: usize, c: char) -> String {
         _ => {
             let mut chars: Vec<char> = out[line].chars().collect();
             let k = at % (chars.len() + 1);
-            if kind % 6 == 4 {
+            if kind == 4 {
                 chars.insert(k, c);
             } else if k < chars.len() {
                 chars[k] = c;
