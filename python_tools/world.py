@@ -53,26 +53,6 @@ def _wrap_deg(deg):
     return w
 
 
-def _check_inside_room(layout, obj, footprint):
-    """A mesh's footprint is known only once loaded (the loader checks boxes and cylinders):
-    it must lie inside the walls of the room holding its centre."""
-    room = layout.room_at(footprint.cx, footprint.cy)
-    ex, ey = footprint.world_half_extents()
-    lo, hi = (footprint.cx - ex, footprint.cy - ey), (footprint.cx + ex, footprint.cy + ey)
-    t = layout.wall_thickness / 2.0
-    if room is None or (
-        lo[0] < room.x0 + t - EPS_M
-        or lo[1] < room.y0 + t - EPS_M
-        or hi[0] > room.x1 - t + EPS_M
-        or hi[1] > room.y1 - t + EPS_M
-    ):
-        inside = "no room" if room is None else f"room '{room.name}'"
-        raise ValueError(
-            f"world.objects[{obj.index}]: mesh '{obj.category}' covers x {lo[0]:.3f}..{hi[0]:.3f}, "
-            f"y {lo[1]:.3f}..{hi[1]:.3f}, which pokes out of {inside} (walls are {2 * t} m thick)"
-        )
-
-
 def _quat(yaw_rad):
     return p.getQuaternionFromEuler([0.0, 0.0, yaw_rad])
 
@@ -167,8 +147,6 @@ class World:
             self._obstacles.append((Rect(w.x0 + hx, w.y0 + hy, hx, hy), f"a wall at x {w.x0:.2f}..{w.x1:.2f}, y {w.y0:.2f}..{w.y1:.2f}"))
         for obj in lay.objects:
             body, footprint = self._object(obj)
-            if obj.kind == "mesh":
-                _check_inside_room(lay, obj, footprint)
             self._labels[body] = obj.category
             self._obstacles.append((footprint, f"object '{obj.category}' (world.objects[{obj.index}])"))
             ex, ey = footprint.world_half_extents()

@@ -53,8 +53,9 @@ TAGS = ["!foo ", "!!python/object:os.system ", "!!python/name:os.system ", "!<ta
 
 KEY_VALUE = re.compile(r"(?P<key>[A-Za-z_][A-Za-z0-9_]*): (?P<val>[^,{}\[\]\n#]+|\[[^\[\]\n]*\])")
 NUMBER = re.compile(r"(?<![\w.])-?\d+(?:\.\d+)?(?![\w.])")
-# `file:line:col: field: message`, the loader's form; the field has no ': ' in it.
-LOCATED = r"{name}:(\d+):(\d+): (?P<field>[^\s:][^:]*?): "
+# `file:line:col: field: message`, the loader's form; a field has no ': ' in it (a key may
+# have a ':', as in `des:cription`).
+LOCATED = r"{name}:(\d+):(\d+): (?P<field>\S.*?): "
 FIELD_PATH = re.compile(
     r"\b(?:world|agent|task|config|limits|planner|perception|faults|tools|expect|harness|name|description|seed)"
     r"(?:\.[A-Za-z_][A-Za-z0-9_]*|\[\d+\])*: "
@@ -73,8 +74,14 @@ def config_fields():
     return out
 
 
+def outside_comments(pattern, text):
+    """Matches of `pattern` that are YAML, not comment text (edits there change nothing)."""
+    comments = [m.span() for m in re.finditer(r"(?m)(?:^|\s)#.*$", text)]
+    return [m for m in pattern.finditer(text) if not any(a <= m.start() < b for a, b in comments)]
+
+
 def replace_value(text, rng, values):
-    matches = list(KEY_VALUE.finditer(text))
+    matches = outside_comments(KEY_VALUE, text)
     if not matches:
         return text
     m = rng.choice(matches)
@@ -82,7 +89,7 @@ def replace_value(text, rng, values):
 
 
 def replace_number(text, rng):
-    matches = list(NUMBER.finditer(text))
+    matches = outside_comments(NUMBER, text)
     if not matches:
         return text
     m = rng.choice(matches)
@@ -96,7 +103,7 @@ def config_override(text, rng, fields):
 
 
 def insert_tag(text, rng):
-    matches = list(KEY_VALUE.finditer(text))
+    matches = outside_comments(KEY_VALUE, text)
     if not matches:
         return text
     m = rng.choice(matches)
