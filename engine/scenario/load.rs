@@ -7,7 +7,6 @@ use std::path::Path;
 
 use super::bounds::FILE_BYTES_MAX;
 use super::error::{DOCUMENT_FIELD, Diagnostic, ScenarioError};
-use super::locate::locate;
 use super::spec::Scenario;
 use super::validate;
 use super::yaml_guard;
@@ -78,17 +77,17 @@ pub fn from_str(text: &str, file: &str) -> Result<Scenario, ScenarioError> {
     if issues.is_empty() {
         return Ok(scenario);
     }
+    let paths: Vec<String> = issues.iter().map(|i| i.path.clone()).collect();
+    let positions = yaml_guard::locate_all(text, &paths);
     let diagnostics = issues
         .into_iter()
-        .map(|issue| {
-            let position = locate(text, &issue.path);
-            Diagnostic {
-                file: file.to_string(),
-                line: position.map(|p| p.0),
-                column: position.map(|p| p.1),
-                field: or_document(issue.path),
-                message: issue.message,
-            }
+        .zip(positions)
+        .map(|(issue, position)| Diagnostic {
+            file: file.to_string(),
+            line: position.map(|p| p.0),
+            column: position.map(|p| p.1),
+            field: or_document(issue.path),
+            message: issue.message,
         })
         .collect();
     Err(ScenarioError::Invalid(diagnostics))

@@ -6,6 +6,8 @@
 //! expand to. The pass also knows the field path at every position, which names the field
 //! of a syntax error.
 
+use std::collections::{HashMap, HashSet};
+
 use saphyr_parser::{Event, Parser, ScanError, Span, Tag};
 
 use super::bounds::{EXPANDED_BYTES_MAX, EXPANDED_NODES_MAX, NESTING_MAX};
@@ -35,6 +37,35 @@ pub(super) fn path_at(text: &str, line: usize, column: usize) -> String {
     let mut walk = Walk::default();
     walk.run(text, Some((line, column)));
     walk.last_path
+}
+
+/// 1-based `(line, column)` of the value at each path, or of its deepest existing ancestor
+/// when the path is absent (a missing `task.target` points at `task`); one pass for all.
+pub(super) fn locate_all(text: &str, paths: &[String]) -> Vec<Option<(usize, usize)>> {
+    let chains: Vec<Vec<String>> = paths.iter().map(|p| ancestors(p)).collect();
+    let mut walk = Walk {
+        wanted: chains.iter().flatten().cloned().collect(),
+        ..Walk::default()
+    };
+    walk.run(text, None);
+    chains
+        .iter()
+        .map(|chain| chain.iter().find_map(|p| walk.found.get(p).copied()))
+        .collect()
+}
+
+/// `a.b[0].c`, `a.b[0]`, `a.b`, `a`, `` (the root).
+fn ancestors(path: &str) -> Vec<String> {
+    let mut out = vec![path.to_string()];
+    let mut rest = path;
+    while let Some(cut) = rest.rfind(['.', '[']) {
+        rest = &rest[..cut];
+        out.push(rest.to_string());
+    }
+    if !path.is_empty() {
+        out.push(String::new());
+    }
+    out
 }
 
 /// Core-schema tags (`!!str`, `!!int`, ...) only restate what a plain scalar already is.
@@ -70,11 +101,14 @@ enum Kind {
 struct Walk {
     frames: Vec<Frame>,
     /// Expanded size `(nodes, bytes)` of each completed anchor, by anchor id.
-    anchors: std::collections::HashMap<usize, (u64, u64)>,
+    anchors: HashMap<usize, (u64, u64)>,
     nodes: u64,
     bytes: u64,
     last_path: String,
     problems: Vec<Problem>,
+    /// Paths whose value positions to record (for [`locate_all`]).
+    wanted: HashSet<String>,
+    found: HashMap<String, (usize, usize)>,
 }
 
 impl Walk {
@@ -100,7 +134,7 @@ impl Walk {
         let is_sequence = matches!(event, Event::SequenceStart(..));
         match event {
             Event::Scalar(value, _, anchor, tag) => {
-                let path = self.enter_child(&value);
+                let path = self.enter_child(&value, at);
                 self.tag(tag.as_deref(), at, &path);
                 self.nodes += 1;
                 self.bytes += value.len() as u64;
@@ -111,7 +145,7 @@ impl Walk {
                 self.within_budget(at, &path)
             }
             Event::Alias(id) => {
-                let path = self.enter_child("");
+                let path = self.enter_child("", at);
                 let Some(&(nodes, bytes)) = self.anchors.get(&id) else {
                     self.problem(
                         at,
@@ -126,7 +160,7 @@ impl Walk {
                 self.within_budget(at, &path)
             }
             Event::SequenceStart(anchor, tag) | Event::MappingStart(anchor, tag) => {
-                let path = self.enter_child("");
+                let path = self.enter_child("", at);
                 self.tag(tag.as_deref(), at, &path);
                 if self.frames.len() >= NESTING_MAX {
                     self.problem(
@@ -180,7 +214,14 @@ impl Walk {
 
     /// Called when a node starts: records a mapping key and returns the node's path (a key's
     /// path is the field it names, like its value's).
-    fn enter_child(&mut self, scalar: &str) -> String {
+    fn enter_child(&mut self, scalar: &str, at: (usize, usize)) -> String {
+        let is_key = matches!(
+            self.frames.last().map(|f| &f.kind),
+            Some(Kind::Mapping {
+                in_value: false,
+                ..
+            })
+        );
         let segment = match self.frames.last_mut().map(|f| &mut f.kind) {
             None => String::new(),
             Some(Kind::Sequence { next }) => format!("[{next}]"),
@@ -193,6 +234,9 @@ impl Walk {
         };
         let path = format!("{}{segment}", self.container_path());
         let path = path.trim_start_matches('.').to_string();
+        if !is_key && self.wanted.contains(&path) {
+            self.found.entry(path.clone()).or_insert(at);
+        }
         self.last_path = path.clone();
         path
     }

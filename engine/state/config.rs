@@ -1,5 +1,8 @@
 //! Every fixed number of the paper's configuration table, as config values with the
 //! paper's defaults. Nothing else in the engine should hard-code these.
+//!
+//! A scenario's `config:` overrides are range-checked at load against the bounds in
+//! `engine/scenario/bounds.rs` (every field has one; a test there keeps it so).
 
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};

@@ -327,6 +327,26 @@ fn counts_and_lengths_are_bounded() {
     );
 }
 
+/// Every problem is located in one pass over the text: 9999 bad route points used to cost
+/// one parse each (214 s on the fuzz machine), which is a hang to a user.
+#[test]
+fn thousands_of_problems_are_all_listed_and_located_at_once() {
+    let points = vec!["[.nan, 1]"; 9999].join(", ");
+    let text = BASE.replace(
+        "  target: chair\n",
+        &format!("  target: chair\n  reference_path: [{points}]\n"),
+    );
+    let started = Instant::now();
+    let errors = rejected(&text);
+    assert_eq!(errors.len(), 9999, "{:?}", &errors[..3]);
+    names(
+        &errors,
+        "task.reference_path[9998]",
+        "t.yaml:12:109998: task.reference_path[9998]: coordinates must lie in [-1000, 1000] m",
+    );
+    assert!(started.elapsed().as_secs() < 20, "{:?}", started.elapsed());
+}
+
 #[test]
 fn document_level_problems_name_the_document_or_the_missing_field() {
     let errors = rejected("- just\n- a list\n");
