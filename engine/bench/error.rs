@@ -1,19 +1,20 @@
-//! Errors of the benchmark generator. Messages say what failed, then where (paths last).
+//! Errors of the benchmark generator. Messages say what failed, then where (paths last); each
+//! includes its cause, so none also reports it as `source()` (a printed chain says it once).
 
 use std::path::PathBuf;
 
 #[derive(Debug, thiserror::Error)]
 pub enum BenchError {
-    #[error("{action}: {source} ({path})")]
+    #[error("{action}: {cause} ({path})")]
     Io {
         action: &'static str,
         path: PathBuf,
-        source: std::io::Error,
+        cause: std::io::Error,
     },
-    #[error("invalid YAML: {source} ({path})")]
+    #[error("invalid YAML: {cause} ({path})")]
     Yaml {
         path: PathBuf,
-        source: serde_yaml::Error,
+        cause: serde_yaml::Error,
     },
     #[error("generator: {0}")]
     Generate(String),
@@ -28,9 +29,9 @@ pub(crate) fn io(
     path: impl Into<PathBuf>,
 ) -> impl FnOnce(std::io::Error) -> BenchError {
     let path = path.into();
-    move |source| BenchError::Io {
+    move |cause| BenchError::Io {
         action,
         path,
-        source,
+        cause,
     }
 }

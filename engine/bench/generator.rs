@@ -154,9 +154,9 @@ pub fn generate(seed: u64, houses: usize, out: &Path) -> Result<GenerateReport> 
             let id = episode_id(seed, h, &ep);
             let file = format!("{id}.yaml");
             let doc = scenario(&id, h, &house, &ep, max_steps);
-            let text = serde_yaml::to_string(&doc).map_err(|source| BenchError::Yaml {
+            let text = serde_yaml::to_string(&doc).map_err(|cause| BenchError::Yaml {
                 path: out.join(&file),
-                source,
+                cause,
             })?;
             write_atomic(&out.join(&file), &text)?;
             episodes.push(GeneratedEpisode {
@@ -177,9 +177,9 @@ pub fn generate(seed: u64, houses: usize, out: &Path) -> Result<GenerateReport> 
         houses,
         episodes: &episodes,
     };
-    let text = serde_yaml::to_string(&suite).map_err(|source| BenchError::Yaml {
+    let text = serde_yaml::to_string(&suite).map_err(|cause| BenchError::Yaml {
         path: suite_file.clone(),
-        source,
+        cause,
     })?;
     write_atomic(&suite_file, &text)?;
     Ok(GenerateReport {

@@ -1,16 +1,20 @@
 //! clap front-ends of the eval subsystem: `generate`, `eval`, `merge`, `rescore`. Each
 //! `run_*` prints its report and returns an error for `main` to print; the library functions
 //! they call are clap-free (`harnessvln::eval::{generate, run_eval, run_ablation, merge,
-//! rescore}`).
+//! rescore}`). `eval` exits with status 1 when an episode ended in `error`, so a batch
+//! scheduler sees the failure; its outputs are written all the same.
 
 use std::path::PathBuf;
+use std::process::ExitCode;
 
 use anyhow::{Context, Result};
 use clap::Args;
 
+use super::output::{note, print_json, say};
 use crate::bench::generate;
 use crate::eval::{
-    EvalOptions, RunOverrides, RunnerCommand, Shard, merge, rescore, run_ablation, run_eval,
+    Completeness, EpisodeRecord, EvalOptions, RunOverrides, RunnerCommand, Shard, merge, rescore,
+    run_ablation, run_eval,
 };
 
 #[derive(Debug, Args)]
@@ -55,6 +59,10 @@ pub struct EvalArgs {
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
+    /// Print the result as one JSON document on stdout (the summary, where it was written,
+    /// the episodes that ended in error); tables and notes go to stderr.
+    #[arg(long)]
+    pub json: bool,
 }
 
 #[derive(Debug, Args)]
@@ -64,6 +72,9 @@ pub struct MergeArgs {
     pub inputs: Vec<PathBuf>,
     #[arg(long)]
     pub out: PathBuf,
+    /// Merge even when episodes of the suite are in no input (they are listed on stderr).
+    #[arg(long)]
+    pub allow_partial: bool,
 }
 
 #[derive(Debug, Args)]
@@ -77,14 +88,14 @@ pub struct RescoreArgs {
 
 pub fn run_generate(a: &GenerateArgs) -> Result<()> {
     let report = generate(a.seed, a.houses, &a.out)?;
-    println!(
+    say(&format!(
         "generated {} episodes ({} objectnav, {} instruction) in {} houses: {}",
         report.episodes.len(),
         report.count("objectnav"),
         report.count("instruction"),
         report.houses,
         report.suite_file.display()
-    );
+    ));
     Ok(())
 }
 
@@ -108,7 +119,7 @@ fn default_out(suite: &std::path::Path, shard: Option<Shard>) -> PathBuf {
     PathBuf::from("runs").join(format!("eval-{stem}{shard}"))
 }
 
-pub fn run_eval_cmd(a: &EvalArgs) -> Result<()> {
+pub fn run_eval_cmd(a: &EvalArgs) -> Result<ExitCode> {
     let shard = a.shard.as_deref().map(Shard::parse).transpose()?;
     let opts = EvalOptions {
         suite: a.suite.clone(),
@@ -131,28 +142,84 @@ pub fn run_eval_cmd(a: &EvalArgs) -> Result<()> {
         progress: !a.quiet,
         episode_timeout: std::time::Duration::from_secs(a.episode_timeout),
     };
+    // With --json the human report goes to stderr, so stdout holds the document alone.
+    let human = |text: &str| if a.json { note(text) } else { say(text) };
     if a.ablate {
         let outcome = run_ablation(&opts)?;
-        println!("{}", outcome.table_md);
-        println!(
+        human(&outcome.table_md);
+        human(&format!(
             "ablation written to {}",
             outcome.out.join("ablation.md").display()
-        );
-        return Ok(());
+        ));
+        let mut errored = Vec::new();
+        for (name, v) in &outcome.variants {
+            errored.extend(errored_ids(&v.records).map(|id| format!("{name}/{id}")));
+        }
+        if a.json {
+            let variants: serde_json::Map<String, serde_json::Value> = outcome
+                .variants
+                .iter()
+                .map(|(name, v)| {
+                    (
+                        name.to_string(),
+                        serde_json::json!({"out": v.out, "summary": v.summary}),
+                    )
+                })
+                .collect();
+            print_json(&serde_json::json!({
+                "out": outcome.out,
+                "variants": variants,
+                "errored": errored,
+            }))?;
+        }
+        return Ok(exit_for_errors(&errored, &outcome.out));
     }
     let outcome = run_eval(&opts)?;
     let table =
         std::fs::read_to_string(outcome.out.join("table.md")).context("reading table.md")?;
-    println!("{table}");
-    println!(
+    human(&table);
+    human(&format!(
         "{} episodes ({} run now, {} already done); harness share of wall time {}; results in {}",
         outcome.records.len(),
         outcome.ran,
         outcome.skipped,
         fmt_pct(outcome.summary.timing.harness_pct),
         outcome.out.display()
-    );
-    Ok(())
+    ));
+    let errored: Vec<String> = errored_ids(&outcome.records).collect();
+    if a.json {
+        print_json(&serde_json::json!({
+            "out": outcome.out,
+            "episodes": outcome.records.len(),
+            "ran": outcome.ran,
+            "skipped": outcome.skipped,
+            "errored": errored,
+            "summary": outcome.summary,
+        }))?;
+    }
+    Ok(exit_for_errors(&errored, &outcome.out))
+}
+
+fn errored_ids(records: &[EpisodeRecord]) -> impl Iterator<Item = String> + '_ {
+    records
+        .iter()
+        .filter(|r| r.failure_category == crate::eval::Category::Error.as_str())
+        .map(|r| r.episode_id.clone())
+}
+
+/// Status 1 (and the episodes named on stderr) when any episode ended in `error`.
+fn exit_for_errors(errored: &[String], out: &std::path::Path) -> ExitCode {
+    if errored.is_empty() {
+        return ExitCode::SUCCESS;
+    }
+    note(&format!(
+        "harnessvln: {} episode(s) ended in error: {}; the reasons are in {}/episodes/<id>/metrics.json; \
+         `eval --resume` with the same --out runs them again",
+        errored.len(),
+        errored.join(", "),
+        out.display()
+    ));
+    ExitCode::from(1)
 }
 
 fn fmt_pct(v: f64) -> String {
@@ -163,23 +230,36 @@ fn fmt_pct(v: f64) -> String {
     }
 }
 
-pub fn run_merge(a: &MergeArgs) -> Result<()> {
-    let outcome = merge(&a.inputs, &a.out)?;
+pub fn run_merge(a: &MergeArgs) -> Result<ExitCode> {
+    let completeness = if a.allow_partial {
+        Completeness::AllowPartial
+    } else {
+        Completeness::Required
+    };
+    let outcome = merge(&a.inputs, &a.out, completeness)?;
     let table =
         std::fs::read_to_string(outcome.out.join("table.md")).context("reading table.md")?;
-    println!("{table}");
-    println!(
+    say(&table);
+    say(&format!(
         "merged {} episodes ({} duplicates with identical results) into {}",
         outcome.records.len(),
         outcome.duplicates,
         outcome.out.display()
-    );
-    Ok(())
+    ));
+    if !outcome.missing.is_empty() {
+        note(&format!(
+            "harnessvln: partial merge: {} of the suite's {} episodes are missing: {}",
+            outcome.missing.len(),
+            outcome.suite_episodes,
+            outcome.missing.join(", ")
+        ));
+    }
+    Ok(ExitCode::SUCCESS)
 }
 
 pub fn run_rescore(a: &RescoreArgs) -> Result<()> {
     let report = rescore(&a.run, a.max_steps)?;
-    println!("{}", serde_json::to_string_pretty(&report)?);
+    print_json(&report)?;
     eprintln!(
         "rescored {} episodes at {} steps ({} cut); observation rotations {} of {} steps ({})",
         report.episodes.len(),

@@ -1,14 +1,17 @@
-//! Command-line interface. Errors are reported once, here, with what failed and where.
+//! Command-line interface. Errors are reported once, here, with what failed and where; a
+//! command's result goes to stdout (one JSON document with `--json`), everything else to
+//! stderr.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use anyhow::{Context, Result};
+use anyhow::{Context, Result, anyhow};
 use clap::{Args, Parser, Subcommand};
 
-use crate::episode::{EpisodeOptions, run_episode};
+use crate::episode::{EpisodeOptions, EpisodeOutcome, RunError, run_episode};
 
 mod flags;
+mod output;
 mod prompt_cmd;
 
 use flags::{EndpointFlags, EpisodeFlags};
@@ -101,6 +104,9 @@ pub struct RunArgs {
     /// No progress output.
     #[arg(long)]
     pub quiet: bool,
+    /// Print the result as one JSON document on stdout (with `run_dir`); all else on stderr.
+    #[arg(long)]
+    pub json: bool,
     /// Scripts folder to use instead of the project's scripts/.
     #[arg(long)]
     pub scripts: Option<PathBuf>,
@@ -133,13 +139,13 @@ impl RunArgs {
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
     if let Err(e) = crate::supervise::arm_from_env() {
-        eprintln!("harnessvln: {e}");
+        output::print_error(&anyhow!(e));
         return ExitCode::from(2);
     }
     match dispatch(cli.command) {
         Ok(code) => code,
         Err(e) => {
-            eprintln!("harnessvln: error: {e:#}");
+            output::print_error(&e);
             ExitCode::from(2)
         }
     }
@@ -151,7 +157,7 @@ fn dispatch(command: Command) -> Result<ExitCode> {
         Command::Doctor => doctor(),
         Command::Metrics { file } => {
             let report = crate::score::metrics_file_json(&file)?;
-            println!("{}", serde_json::to_string_pretty(&report)?);
+            output::print_json(&report)?;
             Ok(ExitCode::SUCCESS)
         }
         Command::Schema => {
@@ -170,10 +176,7 @@ fn dispatch(command: Command) -> Result<ExitCode> {
                 }
                 None => crate::harness::builtin_registry(),
             };
-            println!(
-                "{}",
-                serde_json::to_string_pretty(&registry.openai_tools())?
-            );
+            output::print_json(&registry.openai_tools())?;
             Ok(ExitCode::SUCCESS)
         }
         Command::Bench { which } => bench(which),
@@ -182,8 +185,8 @@ fn dispatch(command: Command) -> Result<ExitCode> {
             Ok(ExitCode::SUCCESS)
         }
         Command::Generate(a) => eval_cmd::run_generate(&a).map(|()| ExitCode::SUCCESS),
-        Command::Eval(a) => eval_cmd::run_eval_cmd(&a).map(|()| ExitCode::SUCCESS),
-        Command::Merge(a) => eval_cmd::run_merge(&a).map(|()| ExitCode::SUCCESS),
+        Command::Eval(a) => eval_cmd::run_eval_cmd(&a),
+        Command::Merge(a) => eval_cmd::run_merge(&a),
         Command::Rescore(a) => eval_cmd::run_rescore(&a).map(|()| ExitCode::SUCCESS),
         Command::Report { dir } => {
             let out = if dir.join("summary.json").exists() {
@@ -191,15 +194,21 @@ fn dispatch(command: Command) -> Result<ExitCode> {
             } else {
                 crate::report::write_episode_viewer(&dir)?
             };
-            println!("{}", out.display());
+            output::say(&out.display().to_string());
             Ok(ExitCode::SUCCESS)
         }
     }
 }
 
 fn run(args: &RunArgs) -> Result<ExitCode> {
-    let outcome = run_episode(&args.scenario, &args.options())
-        .with_context(|| format!("running {}", args.scenario.display()))?;
+    let outcome = match run_episode(&args.scenario, &args.options()) {
+        Ok(o) => o,
+        // A scenario error already names the file (and line, and field).
+        Err(e @ RunError::Scenario(_)) => return Err(e.into()),
+        Err(e) => {
+            return Err(anyhow!(e).context(format!("running {}", args.scenario.display())));
+        }
+    };
     if args.gif {
         let mut frames: Vec<PathBuf> = std::fs::read_dir(outcome.run_dir.join("dashboard"))
             .map(|d| d.filter_map(|e| e.ok().map(|e| e.path())).collect())
@@ -207,8 +216,15 @@ fn run(args: &RunArgs) -> Result<ExitCode> {
         frames.sort();
         crate::report::write_gif(&frames, &outcome.run_dir.join("dashboard.gif"))?;
     }
+    print_run_result(&outcome, args.json)?;
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The episode's metrics summary on stdout; with `json` it also holds `run_dir` and is the
+/// only thing on stdout, else the run folder is named on stderr.
+fn print_run_result(outcome: &EpisodeOutcome, json: bool) -> Result<()> {
     let m = &outcome.metrics;
-    let summary = serde_json::json!({
+    let mut summary = serde_json::json!({
         "episode_id": m["episode_id"],
         "success": m["success"],
         "spl": m["spl"],
@@ -220,9 +236,14 @@ fn run(args: &RunArgs) -> Result<ExitCode> {
         "failure_category": m["failure_category"],
         "timing": m["timing"],
     });
-    println!("{}", serde_json::to_string_pretty(&summary)?);
-    println!("run folder: {}", outcome.run_dir.display());
-    Ok(ExitCode::SUCCESS)
+    if json {
+        summary["run_dir"] = outcome.run_dir.display().to_string().into();
+    }
+    output::print_json(&summary)?;
+    if !json {
+        output::note(&format!("run folder: {}", outcome.run_dir.display()));
+    }
+    Ok(())
 }
 
 fn doctor() -> Result<ExitCode> {

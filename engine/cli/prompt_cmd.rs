@@ -85,9 +85,12 @@ pub fn resolve_run(run: &Path, episode: Option<&str>) -> Result<PathBuf, PromptE
             .map(|e| e.file_name().to_string_lossy().to_string())
             .collect();
         ids.sort();
-        match episode {
-            Some(id) if ids.iter().any(|i| i == id) => episodes.join(id),
-            Some(id) => {
+        // Folders are named by the episode id, made file-safe when it is not (a folder name
+        // given as --episode maps to itself; an older eval may hold the raw id).
+        match episode.map(|id| (id, crate::eval::episode_folder_name(id))) {
+            Some((id, _)) if ids.iter().any(|i| i == id) => episodes.join(id),
+            Some((_, folder)) if ids.contains(&folder) => episodes.join(folder),
+            Some((id, _)) => {
                 return Err(folder_err(
                     run,
                     format!("no episode `{id}`; episodes: {}", ids.join(", ")),
@@ -289,6 +292,50 @@ fn render_text(run: &Path, d: &Value) -> String {
     out
 }
 
+/// The `--send` part of the text rendering: the reply now beside the recorded one.
+fn render_sent(d: &Value, step: u32) -> String {
+    let mut out = String::new();
+    let sent = &d["sent"];
+    let _ = writeln!(
+        out,
+        "\n--- reply now ({} ms, outcomes {}) ---",
+        sent["latency_ms"], sent["outcomes"]
+    );
+    let _ = writeln!(out, "{}", sent["reply"].as_str().unwrap_or("(no reply)"));
+    if !sent["error"].is_null() {
+        let _ = writeln!(out, "error: {}", sent["error"]);
+    }
+    let fallback = if sent["fallback_used"] == true {
+        " (fallback)"
+    } else {
+        ""
+    };
+    let _ = writeln!(out, "parsed: {}{fallback}", sent["parsed"]);
+    let rec = &d["recorded"];
+    let _ = writeln!(out, "\n--- recorded at decision {step} ---");
+    match rec.get("reply") {
+        Some(r) => {
+            let _ = writeln!(
+                out,
+                "{}\n-> {} {}",
+                r.as_str().unwrap_or("(no reply)"),
+                rec["tool"],
+                rec["args"]
+            );
+        }
+        None => {
+            let _ = writeln!(
+                out,
+                "{}",
+                rec["note"]
+                    .as_str()
+                    .unwrap_or("(decision not in events.jsonl)")
+            );
+        }
+    }
+    out
+}
+
 /// The reply recorded at the decision, if its planner record is of `role`.
 fn recorded_reply(events: &[Value], decision: u32, role: &str) -> Value {
     let Some(line) = events
@@ -367,46 +414,15 @@ pub fn run_prompt(args: &PromptArgs) -> Result<(), PromptError> {
     if args.json {
         println!(
             "{}",
-            serde_json::to_string_pretty(&description).unwrap_or_default()
+            super::output::json_text(&description).unwrap_or_default()
         );
         return Ok(());
     }
-    print!("{}", render_text(&dir, &description));
+    let mut text = render_text(&dir, &description);
     if args.send {
-        let sent = &description["sent"];
-        println!(
-            "\n--- reply now ({} ms, outcomes {}) ---",
-            sent["latency_ms"], sent["outcomes"]
-        );
-        println!("{}", sent["reply"].as_str().unwrap_or("(no reply)"));
-        if !sent["error"].is_null() {
-            println!("error: {}", sent["error"]);
-        }
-        println!(
-            "parsed: {}{}",
-            sent["parsed"],
-            if sent["fallback_used"] == true {
-                " (fallback)"
-            } else {
-                ""
-            }
-        );
-        let rec = &description["recorded"];
-        println!("\n--- recorded at decision {} ---", args.step);
-        match rec.get("reply") {
-            Some(r) => println!(
-                "{}\n-> {} {}",
-                r.as_str().unwrap_or("(no reply)"),
-                rec["tool"],
-                rec["args"]
-            ),
-            None => println!(
-                "{}",
-                rec["note"]
-                    .as_str()
-                    .unwrap_or("(decision not in events.jsonl)")
-            ),
-        }
+        text.push_str(&render_sent(&description, args.step));
     }
+    // Prompts and replies carry scenario text and server output: escaped for the terminal.
+    print!("{}", crate::record::names::terminal_text(&text));
     Ok(())
 }

@@ -52,6 +52,8 @@ impl Progress {
     }
 
     pub fn note(&self, text: &str) {
+        let text = crate::record::names::terminal_text(text);
+        let text = text.as_ref();
         match &self.bar {
             // A hidden bar (stderr not a terminal) drops println; notes such as script
             // reload errors must still reach stderr.

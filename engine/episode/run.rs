@@ -13,6 +13,7 @@ use crate::harness::{
 };
 use crate::planner::{LlmClient, LlmConfig, ReplayPlanner, Transcript};
 use crate::python::{PyDetector, PyWorld, project_root};
+use crate::record::names::{terminal_name, terminal_text};
 use crate::record::{RunDir, git_revision, new_run_id, sha256_hex};
 use crate::scenario::{PerceptionProfile, PlannerKind, Scenario};
 use crate::score::{EpisodeTrace, Oracle};
@@ -41,22 +42,21 @@ pub struct EpisodeOptions {
     pub capture: Option<(u32, String)>,
 }
 
+/// Each message is complete (it includes its cause), so a variant that prints its cause does
+/// not also report it as `source()`: an error chain printed link by link says it once.
 #[derive(Debug, thiserror::Error)]
 pub enum RunError {
-    #[error("{0}")]
+    #[error(transparent)]
     Scenario(#[from] crate::scenario::ScenarioError),
-    #[error("{0}")]
+    #[error(transparent)]
     Harness(#[from] HarnessError),
-    #[error("{0}")]
+    #[error(transparent)]
     Script(#[from] ScriptError),
     #[error("planner: {0}")]
     Planner(String),
-    #[error("run folder {path}: {source}")]
-    Io {
-        path: String,
-        source: std::io::Error,
-    },
-    #[error("{0}")]
+    #[error("run folder {path}: {cause}")]
+    Io { path: String, cause: std::io::Error },
+    #[error(transparent)]
     Python(#[from] crate::python::PyToolError),
     #[error(transparent)]
     Tool(#[from] ToolLoadError),
@@ -72,9 +72,9 @@ pub struct EpisodeOutcome {
 }
 
 fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> RunError + '_ {
-    move |source| RunError::Io {
+    move |cause| RunError::Io {
         path: path.display().to_string(),
-        source,
+        cause,
     }
 }
 
@@ -447,13 +447,13 @@ pub fn run_episode(
     if !opts.quiet {
         eprintln!(
             "harnessvln: {} [{}] planner={} seed={} success_distance={} m max_steps={} -> {}",
-            scenario.name,
+            terminal_name(&scenario.name),
             scenario.task.kind.as_str(),
             planner_kind,
             scenario.seed,
             scenario.success_distance_m(),
             scenario.max_steps(),
-            run_root.display()
+            terminal_text(&run_root.display().to_string())
         );
     }
     let mut progress = super::progress::Progress::new(scenario.max_steps(), opts.quiet);
@@ -482,6 +482,17 @@ pub fn run_episode(
     })
 }
 
+/// `harnessvln prompt` stops the re-run with a planner error once it holds its request: the
+/// expected end of a capture, not a script failure to report.
+fn prompt_captured(handle: &HarnessHandle) -> bool {
+    handle
+        .planner
+        .borrow()
+        .capture
+        .as_ref()
+        .is_some_and(|c| c.captured.is_some())
+}
+
 /// Algorithm 1: call the loop script's `decide(h)` until the state is terminal. Script
 /// errors end the episode as failed with the error recorded; the process goes on.
 fn drive_loop(
@@ -508,7 +519,9 @@ fn drive_loop(
                 .harness
                 .borrow_mut()
                 .record_script_error(&err.to_string());
-            progress.note(&format!("script error: {err}"));
+            if !prompt_captured(handle) {
+                progress.note(&format!("script error: {err}"));
+            }
             return;
         }
     }
@@ -541,7 +554,9 @@ fn drive_loop(
         );
         if let Err(e) = result {
             let err = describe_eval_error(&loop_display, &e);
-            progress.note(&format!("script error: {err}"));
+            if !prompt_captured(handle) {
+                progress.note(&format!("script error: {err}"));
+            }
             let _ = handle
                 .harness
                 .borrow_mut()

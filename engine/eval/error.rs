@@ -1,24 +1,25 @@
-//! Errors of the eval subsystem. Messages say what failed, then where (paths last).
+//! Errors of the eval subsystem. Messages say what failed, then where (paths last); each
+//! includes its cause, so none also reports it as `source()` (a printed chain says it once).
 
 use std::path::PathBuf;
 
 #[derive(Debug, thiserror::Error)]
 pub enum EvalError {
-    #[error("{action}: {source} ({path})")]
+    #[error("{action}: {cause} ({path})")]
     Io {
         action: &'static str,
         path: PathBuf,
-        source: std::io::Error,
+        cause: std::io::Error,
     },
-    #[error("invalid YAML: {source} ({path})")]
+    #[error("invalid YAML: {cause} ({path})")]
     Yaml {
         path: PathBuf,
-        source: serde_yaml::Error,
+        cause: serde_yaml::Error,
     },
-    #[error("invalid JSON: {source} ({path})")]
+    #[error("invalid JSON: {cause} ({path})")]
     Json {
         path: PathBuf,
-        source: serde_json::Error,
+        cause: serde_json::Error,
     },
     #[error("bad suite: {detail} ({path})")]
     Suite { path: PathBuf, detail: String },
@@ -32,10 +33,20 @@ pub enum EvalError {
         first: PathBuf,
         second: PathBuf,
     },
-    #[error("could not start the episode runner '{program}': {source}")]
+    #[error("could not start the episode runner '{program}': {cause}")]
     Spawn {
         program: String,
-        source: std::io::Error,
+        cause: std::io::Error,
+    },
+    #[error(
+        "merge: {} of the suite's {expected} episodes are in no input: {}; run what is missing \
+         (eval --resume on its shard) or pass --allow-partial",
+        .missing.len(),
+        .missing.join(", ")
+    )]
+    Incomplete {
+        missing: Vec<String>,
+        expected: usize,
     },
     #[error("bad run folder: {detail} ({path})")]
     RunFolder { path: PathBuf, detail: String },
@@ -50,9 +61,9 @@ pub(crate) fn io(
     path: impl Into<PathBuf>,
 ) -> impl FnOnce(std::io::Error) -> EvalError {
     let path = path.into();
-    move |source| EvalError::Io {
+    move |cause| EvalError::Io {
         action,
         path,
-        source,
+        cause,
     }
 }

@@ -1,13 +1,15 @@
 //! `harnessvln merge DIR1 DIR2 ... --out DIR`: join shard outputs into one evaluation.
 //! An episode present in several inputs must have the same result in each (timing aside);
 //! otherwise the merge is refused, because silently picking one would hide a reproducibility
-//! problem.
+//! problem. The inputs' summaries name their suite's episodes: a merge that lacks some is
+//! refused (listing them) unless partial results are asked for, and the merged summary
+//! carries the inputs' provenance.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use super::error::{EvalError, Result, io};
-use super::options::{EPISODES_DIR, RESULTS_FILE};
+use super::options::{EPISODES_DIR, RESULTS_FILE, SUMMARY_FILE, episode_dir};
 use super::provenance::Provenance;
 use super::record::EpisodeRecord;
 use super::runner::{write_outputs, write_results};
@@ -19,7 +21,20 @@ pub struct MergeOutcome {
     pub records: Vec<EpisodeRecord>,
     /// Episodes found in more than one input (with identical results).
     pub duplicates: usize,
+    /// Suite episodes in no input (empty unless partial results were allowed).
+    pub missing: Vec<String>,
+    /// Episodes in the suite the inputs ran.
+    pub suite_episodes: usize,
     pub summary: EvalSummary,
+}
+
+/// Whether `merge` insists on every episode of the suite.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Completeness {
+    /// Refuse a merge that lacks an episode of the suite.
+    Required,
+    /// Merge what is there (`--allow-partial`); the outcome lists what is missing.
+    AllowPartial,
 }
 
 /// The records of one eval output, last line per episode winning (a resumed run may have
@@ -32,9 +47,9 @@ pub fn read_results(dir: &Path) -> Result<Vec<EpisodeRecord>> {
         if line.trim().is_empty() {
             continue;
         }
-        let rec: EpisodeRecord = serde_json::from_str(line).map_err(|source| EvalError::Json {
+        let rec: EpisodeRecord = serde_json::from_str(line).map_err(|cause| EvalError::Json {
             path: PathBuf::from(format!("{}:{}", path.display(), n + 1)),
-            source,
+            cause,
         })?;
         by_id.insert(rec.episode_id.clone(), rec);
     }
@@ -59,12 +74,86 @@ fn copy_tree(from: &Path, to: &Path) -> Result<()> {
     Ok(())
 }
 
-pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<MergeOutcome> {
+/// The provenance recorded in `dir/summary.json`, `None` when there is no summary (the eval
+/// was stopped before its end); a summary that cannot be read is an error.
+fn read_provenance(dir: &Path) -> Result<Option<Provenance>> {
+    #[derive(serde::Deserialize)]
+    struct WithProvenance {
+        provenance: Provenance,
+    }
+    let path = dir.join(SUMMARY_FILE);
+    let text = match std::fs::read_to_string(&path) {
+        Ok(t) => t,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
+        Err(e) => return Err(io("read summary", &path)(e)),
+    };
+    let s: WithProvenance =
+        serde_json::from_str(&text).map_err(|cause| EvalError::Json { path, cause })?;
+    Ok(Some(s.provenance))
+}
+
+/// The suite's episode ids, the same in every input that names them.
+fn suite_episodes(inputs: &[PathBuf], provenance: &[Option<Provenance>]) -> Result<Vec<String>> {
+    let mut found: Option<(&Path, &Vec<String>)> = None;
+    for (dir, p) in inputs.iter().zip(provenance) {
+        let Some(p) = p.as_ref().filter(|p| !p.suite_episodes.is_empty()) else {
+            continue;
+        };
+        match found {
+            None => found = Some((dir, &p.suite_episodes)),
+            Some((first, ids)) if *ids != p.suite_episodes => {
+                return Err(EvalError::Invalid(format!(
+                    "merge: {} and {} come from different suites ({} and {} episodes)",
+                    first.display(),
+                    dir.display(),
+                    ids.len(),
+                    p.suite_episodes.len()
+                )));
+            }
+            Some(_) => {}
+        }
+    }
+    found.map(|(_, ids)| ids.clone()).ok_or_else(|| {
+        EvalError::Invalid(
+            "merge: no input has a summary.json naming its suite's episodes, so completeness \
+             cannot be checked; finish the shards (eval --resume) or pass --allow-partial"
+                .into(),
+        )
+    })
+}
+
+/// Shards of one evaluation ran with the same flags; a mix would make a table of two setups.
+fn check_same_flags(inputs: &[PathBuf], provenance: &[Option<Provenance>]) -> Result<()> {
+    let mut known = inputs
+        .iter()
+        .zip(provenance)
+        .filter_map(|(d, p)| p.as_ref().map(|p| (d, &p.overrides)));
+    let Some((first, flags)) = known.next() else {
+        return Ok(());
+    };
+    match known.find(|(_, o)| *o != flags) {
+        Some((dir, other)) => Err(EvalError::Invalid(format!(
+            "merge: {} ran with flags [{}] but {} with [{}]",
+            first.display(),
+            flags.join(" "),
+            dir.display(),
+            other.join(" ")
+        ))),
+        None => Ok(()),
+    }
+}
+
+pub fn merge(inputs: &[PathBuf], out: &Path, completeness: Completeness) -> Result<MergeOutcome> {
     if inputs.is_empty() {
         return Err(EvalError::Invalid(
             "merge: give at least one eval output folder".into(),
         ));
     }
+    let provenance: Vec<Option<Provenance>> = inputs
+        .iter()
+        .map(|d| read_provenance(d))
+        .collect::<Result<_>>()?;
+    check_same_flags(inputs, &provenance)?;
     let mut merged: BTreeMap<String, (EpisodeRecord, PathBuf)> = BTreeMap::new();
     let mut duplicates = 0;
     for dir in inputs {
@@ -86,6 +175,31 @@ pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<MergeOutcome> {
             }
         }
     }
+    let expected = match (suite_episodes(inputs, &provenance), completeness) {
+        (Ok(ids), _) => ids,
+        (Err(_), Completeness::AllowPartial) => Vec::new(),
+        (Err(e), Completeness::Required) => return Err(e),
+    };
+    if let Some(stray) = merged
+        .keys()
+        .find(|id| !expected.is_empty() && expected.binary_search(id).is_err())
+    {
+        return Err(EvalError::Invalid(format!(
+            "merge: episode '{stray}' ({}) is not in the suite of the other inputs",
+            merged[stray].1.display()
+        )));
+    }
+    let missing: Vec<String> = expected
+        .iter()
+        .filter(|id| !merged.contains_key(*id))
+        .cloned()
+        .collect();
+    if !missing.is_empty() && completeness == Completeness::Required {
+        return Err(EvalError::Incomplete {
+            missing,
+            expected: expected.len(),
+        });
+    }
     let episodes = out.join(EPISODES_DIR);
     if episodes.is_dir()
         && std::fs::read_dir(&episodes)
@@ -100,24 +214,19 @@ pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<MergeOutcome> {
     }
     std::fs::create_dir_all(&episodes).map_err(io("create directory", &episodes))?;
     for (id, (_, from)) in &merged {
-        let src = from.join(EPISODES_DIR).join(id);
+        let src = episode_dir(from, id);
         if src.is_dir() {
-            copy_tree(&src, &episodes.join(id))?;
+            copy_tree(&src, &episode_dir(out, id))?;
         }
     }
     let records: Vec<EpisodeRecord> = merged.into_values().map(|(r, _)| r).collect();
     write_results(out, &records)?;
-    let mut provenance = Provenance {
-        suite: format!(
-            "merge of {}",
-            inputs
-                .iter()
-                .map(|p| p.display().to_string())
-                .collect::<Vec<_>>()
-                .join(", ")
-        ),
-        ..Provenance::default()
-    };
+    let labelled: Vec<(String, Option<Provenance>)> = inputs
+        .iter()
+        .map(|d| d.display().to_string())
+        .zip(provenance)
+        .collect();
+    let mut provenance = Provenance::merged(&labelled);
     for r in &records {
         provenance
             .scenario_sha256
@@ -129,6 +238,8 @@ pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<MergeOutcome> {
         out: out.to_path_buf(),
         records,
         duplicates,
+        missing,
+        suite_episodes: expected.len(),
         summary,
     })
 }

@@ -18,10 +18,10 @@ pub mod taxonomy;
 
 pub use ablate::{AblationOutcome, VARIANTS, run_ablation};
 pub use error::EvalError;
-pub use merge::{MergeOutcome, merge, read_results};
+pub use merge::{Completeness, MergeOutcome, merge, read_results};
 pub use options::{
     DEFAULT_EPISODE_TIMEOUT, EPISODES_DIR, EvalOptions, RESULTS_FILE, RunOverrides, RunnerCommand,
-    SUMMARY_FILE,
+    SUMMARY_FILE, episode_dir, episode_folder_name,
 };
 pub use provenance::Provenance;
 pub use record::{EpisodeRecord, METRICS_FILE};

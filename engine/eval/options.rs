@@ -1,7 +1,7 @@
 //! What an evaluation is asked to do: the suite, the output folder layout, parallelism,
 //! the flags forwarded to every episode, and the runner process.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 use super::error::{EvalError, Result};
@@ -10,6 +10,17 @@ use super::suite::Shard;
 pub const EPISODES_DIR: &str = "episodes";
 pub const RESULTS_FILE: &str = "results.jsonl";
 pub const SUMMARY_FILE: &str = "summary.json";
+
+/// The folder name of episode `id` under `episodes/`: the id itself when it can name a file,
+/// else a safe, bounded form of it (see [`crate::record::names::file_name_part`]).
+pub fn episode_folder_name(id: &str) -> String {
+    crate::record::names::file_name_part(id)
+}
+
+/// `OUT/episodes/<folder of id>`.
+pub fn episode_dir(out: &Path, id: &str) -> PathBuf {
+    out.join(EPISODES_DIR).join(episode_folder_name(id))
+}
 
 /// The process that runs one episode: `program args... SCENARIO --out DIR [flags]`.
 #[derive(Debug, Clone, PartialEq)]
@@ -21,9 +32,9 @@ pub struct RunnerCommand {
 impl RunnerCommand {
     /// This executable's `run` subcommand.
     pub fn current_exe() -> Result<RunnerCommand> {
-        let program = std::env::current_exe().map_err(|source| EvalError::Spawn {
+        let program = std::env::current_exe().map_err(|cause| EvalError::Spawn {
             program: "current executable".into(),
-            source,
+            cause,
         })?;
         Ok(RunnerCommand {
             program,

@@ -9,7 +9,7 @@ use std::process::Command;
 use serde::{Deserialize, Serialize};
 use serde_yaml::Value;
 
-use super::options::{EPISODES_DIR, EvalOptions};
+use super::options::{EvalOptions, episode_dir};
 use super::record::{EpisodeRecord, RUN_FILE};
 use super::suite::{Suite, SuiteEntry};
 use crate::state::HarnessConfig;
@@ -19,7 +19,15 @@ pub struct Provenance {
     pub suite: String,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub shard: Option<String>,
-    /// Revision of the checkout eval ran from (None outside a git checkout).
+    /// Every episode id of the suite, sorted (a shard's summary lists the whole suite, so
+    /// `merge` can tell which episodes are missing).
+    #[serde(default)]
+    pub suite_episodes: Vec<String>,
+    /// The eval folders a `merge` joined.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub merged_from: Vec<String>,
+    /// Revision of the project checkout eval ran from (None outside a git checkout; several,
+    /// comma-separated, when merged shards ran from different checkouts).
     pub git_rev: Option<String>,
     /// Revisions the episode runs recorded in their run.json.
     #[serde(default)]
@@ -46,8 +54,12 @@ fn sort_f64(v: &mut [f64]) {
     v.sort_by(|a, b| a.total_cmp(b));
 }
 
+/// HEAD of the project the binary runs (not of the working directory, which on a cluster
+/// node is wherever the job started).
 fn git_rev() -> Option<String> {
     let out = Command::new("git")
+        .arg("-C")
+        .arg(crate::python::project_root())
         .args(["rev-parse", "HEAD"])
         .output()
         .ok()?;
@@ -71,6 +83,7 @@ impl Provenance {
         let mut p = Provenance {
             suite: suite.source.display().to_string(),
             shard: opts.shard.map(|s| format!("{}/{}", s.index, s.count)),
+            suite_episodes: suite.entries.iter().map(|e| e.id.clone()).collect(),
             git_rev: git_rev(),
             overrides: opts.overrides.args(),
             ..Provenance::default()
@@ -121,6 +134,7 @@ impl Provenance {
     }
 
     fn normalise(&mut self) {
+        self.suite_episodes.sort();
         self.max_steps.sort_unstable();
         self.seeds.sort_unstable();
         self.planners.sort();
@@ -128,6 +142,59 @@ impl Provenance {
         for v in self.success_distance_m.values_mut() {
             sort_f64(v);
         }
+    }
+
+    /// The provenance of a merge: what the inputs agree on, the union of the rest (`merge`
+    /// has checked that they share one suite and one set of flags). `None` entries are inputs
+    /// without a summary.json (a shard stopped before its end).
+    pub fn merged(inputs: &[(String, Option<Provenance>)]) -> Provenance {
+        let known: Vec<&Provenance> = inputs.iter().filter_map(|(_, p)| p.as_ref()).collect();
+        let joined = |values: Vec<String>| -> Option<String> {
+            let mut unique: Vec<String> = Vec::new();
+            for v in values {
+                push_unique(&mut unique, v);
+            }
+            unique.sort();
+            (!unique.is_empty()).then(|| unique.join(", "))
+        };
+        let mut p = Provenance {
+            suite: joined(known.iter().map(|p| p.suite.clone()).collect()).unwrap_or_default(),
+            suite_episodes: known
+                .iter()
+                .map(|p| &p.suite_episodes)
+                .find(|ids| !ids.is_empty())
+                .cloned()
+                .unwrap_or_default(),
+            merged_from: inputs.iter().map(|(dir, _)| dir.clone()).collect(),
+            git_rev: joined(known.iter().filter_map(|p| p.git_rev.clone()).collect()),
+            overrides: known
+                .first()
+                .map(|p| p.overrides.clone())
+                .unwrap_or_default(),
+            ..Provenance::default()
+        };
+        for k in &known {
+            for v in &k.run_git_revs {
+                push_unique(&mut p.run_git_revs, v.clone());
+            }
+            for v in &k.planners {
+                push_unique(&mut p.planners, v.clone());
+            }
+            for &v in &k.seeds {
+                push_unique(&mut p.seeds, v);
+            }
+            for &v in &k.max_steps {
+                push_unique(&mut p.max_steps, v);
+            }
+            for (kind, list) in &k.success_distance_m {
+                let into = p.success_distance_m.entry(kind.clone()).or_default();
+                for &d in list {
+                    push_unique(into, d);
+                }
+            }
+        }
+        p.normalise();
+        p
     }
 
     pub fn max_steps_for(&self, id: &str) -> Option<f64> {
@@ -140,7 +207,7 @@ impl Provenance {
         let (mut planners, mut seeds, mut caps, mut sds) =
             (Vec::new(), Vec::new(), Vec::new(), BTreeMap::new());
         for r in records {
-            let path = out.join(EPISODES_DIR).join(&r.episode_id).join(RUN_FILE);
+            let path = episode_dir(out, &r.episode_id).join(RUN_FILE);
             let Some(run) = std::fs::read_to_string(&path)
                 .ok()
                 .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())

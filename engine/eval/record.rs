@@ -88,9 +88,9 @@ pub fn is_complete(dir: &Path) -> bool {
 pub fn read_metrics(dir: &Path) -> Result<Value> {
     let path = dir.join(METRICS_FILE);
     let text = std::fs::read_to_string(&path).map_err(io("read metrics", &path))?;
-    let v: Value = serde_json::from_str(&text).map_err(|source| EvalError::Json {
+    let v: Value = serde_json::from_str(&text).map_err(|cause| EvalError::Json {
         path: path.clone(),
-        source,
+        cause,
     })?;
     let missing: Vec<&str> = REQUIRED
         .iter()

@@ -201,9 +201,9 @@ pub fn rescore(run: &Path, max_steps: u64) -> Result<RescoreReport> {
         episodes: cut,
     };
     let path = run.join(format!("rescore-{max_steps}.json"));
-    let text = serde_json::to_string_pretty(&report).map_err(|source| EvalError::Json {
+    let text = serde_json::to_string_pretty(&report).map_err(|cause| EvalError::Json {
         path: path.clone(),
-        source,
+        cause,
     })?;
     write_atomic(&path, format!("{text}\n").as_bytes())?;
     Ok(report)

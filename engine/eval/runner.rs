@@ -18,13 +18,16 @@ use std::time::{Duration, Instant};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use super::error::{EvalError, Result, io};
-use super::options::{EPISODES_DIR, EvalOptions, RESULTS_FILE, SUMMARY_FILE};
+use super::options::{
+    EPISODES_DIR, EvalOptions, RESULTS_FILE, SUMMARY_FILE, episode_dir, episode_folder_name,
+};
 use super::provenance::Provenance;
 use super::record::{self, EpisodeMeta, EpisodeRecord, METRICS_FILE};
 use super::suite::{Suite, SuiteEntry};
 use super::summary::EvalSummary;
 use super::tables;
 use super::taxonomy::Category;
+use crate::record::names::{terminal_name, terminal_text};
 
 const STDERR_TAIL_BYTES: usize = 4000;
 
@@ -92,9 +95,10 @@ struct Shared<'a> {
 
 impl Shared<'_> {
     fn run_one(&self, entry: &SuiteEntry) -> Result<EpisodeRecord> {
-        let partial =
-            self.episodes_dir
-                .join(format!(".partial-{}-{}", entry.id, std::process::id()));
+        let folder = episode_folder_name(&entry.id);
+        let partial = self
+            .episodes_dir
+            .join(format!(".partial-{folder}-{}", std::process::id()));
         if partial.exists() {
             std::fs::remove_dir_all(&partial)
                 .map_err(io("remove stale partial folder", &partial))?;
@@ -102,14 +106,14 @@ impl Shared<'_> {
         let runner = &self.opts.runner;
         // The runner's stderr goes to a file (not a pipe) so a long episode cannot block on
         // a full pipe while we wait for it with a time limit.
-        let err_path =
-            self.episodes_dir
-                .join(format!(".stderr-{}-{}", entry.id, std::process::id()));
+        let err_path = self
+            .episodes_dir
+            .join(format!(".stderr-{folder}-{}", std::process::id()));
         let err_file =
             std::fs::File::create(&err_path).map_err(io("create runner stderr file", &err_path))?;
-        let spawn_err = |source| EvalError::Spawn {
+        let spawn_err = |cause| EvalError::Spawn {
             program: runner.program.display().to_string(),
-            source,
+            cause,
         };
         let mut child = Command::new(&runner.program)
             // A worker must not outlive its eval (Ctrl-C, a Slurm pre-emption, kill -9):
@@ -147,22 +151,22 @@ impl Shared<'_> {
             std::fs::write(&stderr_path, &stderr).map_err(io("write", &stderr_path))?;
             let m = record::error_metrics(&meta(entry), &detail);
             let path = partial.join(METRICS_FILE);
-            let text = serde_json::to_string_pretty(&m).map_err(|source| EvalError::Json {
+            let text = serde_json::to_string_pretty(&m).map_err(|cause| EvalError::Json {
                 path: path.clone(),
-                source,
+                cause,
             })?;
             std::fs::write(&path, text).map_err(io("write", &path))?;
         }
-        let done = self.episodes_dir.join(&entry.id);
+        let done = self.episodes_dir.join(&folder);
         if done.exists() {
             std::fs::remove_dir_all(&done).map_err(io("replace episode folder", &done))?;
         }
         std::fs::rename(&partial, &done).map_err(io("finish episode folder", &done))?;
         let rec =
             record::from_run_folder(&done, &meta(entry), self.planned.max_steps_for(&entry.id))?;
-        let line = serde_json::to_string(&rec).map_err(|source| EvalError::Json {
+        let line = serde_json::to_string(&rec).map_err(|cause| EvalError::Json {
             path: done.clone(),
-            source,
+            cause,
         })?;
         let path = self.opts.out.join(RESULTS_FILE);
         let mut file = self
@@ -197,11 +201,16 @@ pub fn collect_records(
     entries: &[SuiteEntry],
     planned: &Provenance,
 ) -> Result<Vec<EpisodeRecord>> {
-    let dir = out.join(EPISODES_DIR);
     entries
         .iter()
-        .filter(|e| record::is_complete(&dir.join(&e.id)))
-        .map(|e| record::from_run_folder(&dir.join(&e.id), &meta(e), planned.max_steps_for(&e.id)))
+        .filter(|e| record::is_complete(&episode_dir(out, &e.id)))
+        .map(|e| {
+            record::from_run_folder(
+                &episode_dir(out, &e.id),
+                &meta(e),
+                planned.max_steps_for(&e.id),
+            )
+        })
         .collect()
 }
 
@@ -210,9 +219,9 @@ pub fn write_results(out: &Path, records: &[EpisodeRecord]) -> Result<()> {
     let path = out.join(RESULTS_FILE);
     let mut text = String::new();
     for r in records {
-        let line = serde_json::to_string(r).map_err(|source| EvalError::Json {
+        let line = serde_json::to_string(r).map_err(|cause| EvalError::Json {
             path: path.clone(),
-            source,
+            cause,
         })?;
         text.push_str(&line);
         text.push('\n');
@@ -237,9 +246,9 @@ pub fn write_outputs(
 ) -> Result<EvalSummary> {
     let summary = EvalSummary::build(records, provenance);
     let path = out.join(SUMMARY_FILE);
-    let text = serde_json::to_string_pretty(&summary).map_err(|source| EvalError::Json {
+    let text = serde_json::to_string_pretty(&summary).map_err(|cause| EvalError::Json {
         path: path.clone(),
-        source,
+        cause,
     })?;
     write_atomic(&path, format!("{text}\n").as_bytes())?;
     write_atomic(&out.join("table.md"), tables::markdown(&summary).as_bytes())?;
@@ -270,11 +279,11 @@ pub fn run_eval(opts: &EvalOptions) -> Result<EvalOutcome> {
 
     let planned = Provenance::planned(&suite, &entries, opts);
     if opts.progress {
-        eprintln!("{}", planned.header());
+        eprintln!("{}", terminal_text(&planned.header()));
     }
     let pending: Vec<&SuiteEntry> = entries
         .iter()
-        .filter(|e| !(opts.resume && reusable(&episodes_dir.join(&e.id))))
+        .filter(|e| !(opts.resume && reusable(&episode_dir(&opts.out, &e.id))))
         .collect();
     let skipped = entries.len() - pending.len();
 
@@ -313,9 +322,11 @@ pub fn run_eval(opts: &EvalOptions) -> Result<EvalOutcome> {
                     let k = next.fetch_add(1, Ordering::SeqCst);
                     let Some(entry) = pending.get(k) else { break };
                     match shared.run_one(entry) {
-                        Ok(rec) => shared
-                            .bar
-                            .set_message(format!("{} {}", rec.episode_id, rec.failure_category)),
+                        Ok(rec) => shared.bar.set_message(format!(
+                            "{} {}",
+                            terminal_name(&rec.episode_id),
+                            rec.failure_category
+                        )),
                         Err(e) => {
                             if let Ok(mut f) = failures.lock() {
                                 f.push(e);

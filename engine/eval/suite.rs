@@ -108,9 +108,9 @@ pub fn sha256_hex(bytes: &[u8]) -> String {
 
 fn entry(path: &Path, family: Option<String>, id: Option<String>) -> Result<SuiteEntry> {
     let bytes = std::fs::read(path).map_err(io("read scenario", path))?;
-    let doc: Value = serde_yaml::from_slice(&bytes).map_err(|source| EvalError::Yaml {
+    let doc: Value = serde_yaml::from_slice(&bytes).map_err(|cause| EvalError::Yaml {
         path: path.to_path_buf(),
-        source,
+        cause,
     })?;
     let name = doc
         .get("name")
@@ -171,9 +171,9 @@ fn from_folder(dir: &Path) -> Result<Vec<SuiteEntry>> {
 /// `{file, id?, family?}` mappings.
 fn from_suite_file(path: &Path) -> Result<Vec<SuiteEntry>> {
     let text = std::fs::read_to_string(path).map_err(io("read suite", path))?;
-    let doc: Value = serde_yaml::from_str(&text).map_err(|source| EvalError::Yaml {
+    let doc: Value = serde_yaml::from_str(&text).map_err(|cause| EvalError::Yaml {
         path: path.to_path_buf(),
-        source,
+        cause,
     })?;
     let bad = |detail: String| EvalError::Suite {
         path: path.to_path_buf(),

@@ -91,8 +91,9 @@ pub fn rotation_share(records: &[EpisodeRecord]) -> RotationShare {
         .map(|r| (r.rotation_steps(), r.steps()))
         .filter(|(a, b)| a.is_finite() && b.is_finite())
         .collect();
-    let rotation_steps: f64 = both.iter().map(|x| x.0).sum();
-    let steps: f64 = both.iter().map(|x| x.1).sum();
+    // Folded from +0.0: an empty f64 `sum()` is -0.0, which would print as "-0".
+    let rotation_steps = both.iter().fold(0.0, |s, x| s + x.0);
+    let steps = both.iter().fold(0.0, |s, x| s + x.1);
     RotationShare {
         rotation_steps,
         steps,

@@ -89,16 +89,14 @@ pub fn markdown(s: &EvalSummary) -> String {
         t.push_str(&format!("| {name} | {} |\n", counts.join(" | ")));
     }
     let r = &s.rotation;
-    t.push_str(&format!(
-        "\nObservation rotations: {} of {} steps ({}%).\n",
-        r.rotation_steps,
-        r.steps,
-        if r.share_pct.is_finite() {
-            format!("{:.2}", r.share_pct)
-        } else {
-            "-".into()
-        }
-    ));
+    if r.steps > 0.0 && r.share_pct.is_finite() {
+        t.push_str(&format!(
+            "\nObservation rotations: {} of {} steps ({:.2}%).\n",
+            r.rotation_steps, r.steps, r.share_pct
+        ));
+    } else {
+        t.push_str("\nObservation rotations: no steps recorded.\n");
+    }
     t
 }
 

@@ -33,10 +33,17 @@ pub enum BenchError {
     InvalidReps,
     #[error(transparent)]
     Geometry(#[from] GeometryError),
+    /// The traceback already ends with the exception, so it is not also a `source()`.
     #[error("scikit-fmm run failed: {}", .0.traceback)]
-    Python(#[from] PyToolError),
+    Python(PyToolError),
     #[error("scikit-fmm returned {got} values for a {size}x{size} grid")]
     Shape { size: usize, got: usize },
+}
+
+impl From<PyToolError> for BenchError {
+    fn from(e: PyToolError) -> Self {
+        BenchError::Python(e)
+    }
 }
 
 #[derive(Debug, Clone, Serialize)]

@@ -57,8 +57,65 @@ fn setup_sys_path(py: Python<'_>) -> PyResult<()> {
     ordered.extend(rest);
     ordered.dedup();
     sys.setattr("path", PyList::new(py, ordered)?)?;
-    // pybullet prints a banner on import; keep our stdout for progress and JSON.
+    import_pybullet_quietly(py);
     Ok(())
+}
+
+/// pybullet's C module prints a build banner when it is imported (to stdout or stderr,
+/// depending on the build), which would land in a command's JSON or in every run's log. The
+/// import runs with file descriptors 1 and 2 on a temporary file; afterwards whatever was
+/// printed, minus the banner, is written to stderr, so nothing else is lost and nothing
+/// reaches stdout. Outside this window the descriptors are untouched.
+const QUIET_PYBULLET: &std::ffi::CStr = cr#"
+def _harnessvln_import_pybullet_quietly():
+    import ctypes, importlib.util, os, sys, tempfile
+    if importlib.util.find_spec("pybullet") is None:
+        return
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except Exception:
+            pass
+    saved = (os.dup(1), os.dup(2))
+    with tempfile.TemporaryFile() as captured:
+        try:
+            os.dup2(captured.fileno(), 1)
+            os.dup2(captured.fileno(), 2)
+            try:
+                import pybullet  # noqa: F401
+            except Exception:
+                pass  # the world import reports it with a traceback
+            finally:
+                try:
+                    ctypes.CDLL(None).fflush(None)  # C stdio buffers, before fd 1 returns
+                except Exception:
+                    pass
+        finally:
+            os.dup2(saved[0], 1)
+            os.dup2(saved[1], 2)
+            os.close(saved[0])
+            os.close(saved[1])
+        captured.seek(0)
+        kept = [
+            line
+            for line in captured.read().splitlines(keepends=True)
+            if not line.startswith(b"pybullet build time:")
+        ]
+        if kept:
+            os.write(2, b"".join(kept))
+
+_harnessvln_import_pybullet_quietly()
+del _harnessvln_import_pybullet_quietly
+"#;
+
+fn import_pybullet_quietly(py: Python<'_>) {
+    use std::io::Write;
+    // Bytes Rust still buffers must leave before fd 1 and 2 are moved.
+    let _ = std::io::stdout().flush();
+    let _ = std::io::stderr().flush();
+    // A failure here is only a banner left in place; a missing pybullet is reported by the
+    // import that needs it (and by `doctor`).
+    let _ = py.run(QUIET_PYBULLET, None, None);
 }
 
 /// What `harnessvln doctor` reports.

@@ -1,6 +1,7 @@
 //! Run folders: provenance, the append-only JSONL event log flushed every step, frames.
 
 mod event_log;
+pub mod names;
 mod run_dir;
 
 pub use event_log::JsonlWriter;

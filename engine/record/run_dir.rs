@@ -32,7 +32,8 @@ pub fn git_revision(root: &Path) -> String {
     if dirty { format!("{rev}-dirty") } else { rev }
 }
 
-/// `<yyyymmdd-hhmmss>-<name>`, unique enough for a person's runs folder.
+/// `<yyyymmdd-hhmmss>-<name>`, unique enough for a person's runs folder; the name part is
+/// made safe and bounded by [`super::names::file_name_part`].
 pub fn new_run_id(name: &str) -> String {
     let secs = SystemTime::now()
         .duration_since(UNIX_EPOCH)
@@ -40,16 +41,7 @@ pub fn new_run_id(name: &str) -> String {
         .unwrap_or(0);
     let (days, rem) = (secs / 86_400, secs % 86_400);
     let (y, m, d) = civil_from_days(days as i64);
-    let safe: String = name
-        .chars()
-        .map(|c| {
-            if c.is_ascii_alphanumeric() || c == '-' || c == '_' {
-                c
-            } else {
-                '-'
-            }
-        })
-        .collect();
+    let safe = super::names::file_name_part(name);
     format!(
         "{y:04}{m:02}{d:02}-{:02}{:02}{:02}-{safe}",
         rem / 3600,

@@ -1,36 +1,33 @@
-//! Errors of the report subsystem: every failure names what failed, then the path.
+//! Errors of the report subsystem: every failure names what failed, then the path. Each
+//! message includes its cause, so none also reports it as `source()`.
 
 use std::path::PathBuf;
 
 #[derive(Debug, thiserror::Error)]
 pub enum ReportError {
-    #[error("cannot read {what}: {source} ({path})")]
+    #[error("cannot read {what}: {cause} ({path})")]
     Read {
         what: &'static str,
         path: PathBuf,
-        #[source]
-        source: std::io::Error,
+        cause: std::io::Error,
     },
-    #[error("cannot write {what}: {source} ({path})")]
+    #[error("cannot write {what}: {cause} ({path})")]
     Write {
         what: &'static str,
         path: PathBuf,
-        #[source]
-        source: std::io::Error,
+        cause: std::io::Error,
     },
-    #[error("invalid JSON in {what}: {source} ({path})")]
+    #[error("invalid JSON in {what}: {cause} ({path})")]
     Json {
         what: &'static str,
         path: PathBuf,
-        #[source]
-        source: serde_json::Error,
+        cause: serde_json::Error,
     },
-    #[error("cannot decode or encode image {what}: {source} ({path})")]
+    #[error("cannot decode or encode image {what}: {cause} ({path})")]
     Image {
         what: &'static str,
         path: PathBuf,
-        #[source]
-        source: image::ImageError,
+        cause: image::ImageError,
     },
     #[error("{what}: {detail} ({path})")]
     Invalid {

@@ -26,10 +26,10 @@ pub fn write_eval_report(eval_dir: &Path) -> Result<PathBuf, ReportError> {
         );
     }
     let mut dirs: Vec<PathBuf> = std::fs::read_dir(&ep_dir)
-        .map_err(|source| ReportError::Read {
+        .map_err(|cause| ReportError::Read {
             what: "episodes folder",
             path: ep_dir.clone(),
-            source,
+            cause,
         })?
         .filter_map(|e| e.ok().map(|e| e.path()))
         .filter(|p| p.is_dir())
@@ -65,10 +65,10 @@ pub fn write_eval_report(eval_dir: &Path) -> Result<PathBuf, ReportError> {
     }
     let page = render(eval_dir, summary.as_ref(), &episodes, &links, &notes);
     let out = eval_dir.join("report.html");
-    std::fs::write(&out, page).map_err(|source| ReportError::Write {
+    std::fs::write(&out, page).map_err(|cause| ReportError::Write {
         what: "evaluation report",
         path: out.clone(),
-        source,
+        cause,
     })?;
     Ok(out)
 }

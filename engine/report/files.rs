@@ -22,18 +22,18 @@ pub fn save_dashboard(
 ) -> Result<PathBuf, ReportError> {
     let path = dashboard_path(run_dir, decision);
     if let Some(dir) = path.parent() {
-        std::fs::create_dir_all(dir).map_err(|source| ReportError::Write {
+        std::fs::create_dir_all(dir).map_err(|cause| ReportError::Write {
             what: "dashboard folder",
             path: dir.to_path_buf(),
-            source,
+            cause,
         })?;
     }
     render_dashboard(input)
         .save(&path)
-        .map_err(|source| ReportError::Image {
+        .map_err(|cause| ReportError::Image {
             what: "dashboard PNG",
             path: path.clone(),
-            source,
+            cause,
         })?;
     Ok(path)
 }
@@ -41,10 +41,10 @@ pub fn save_dashboard(
 /// The run's dashboard PNGs in decision order (input for `write_gif`).
 pub fn dashboard_frames(run_dir: &Path) -> Result<Vec<PathBuf>, ReportError> {
     let dir = run_dir.join("dashboard");
-    let entries = std::fs::read_dir(&dir).map_err(|source| ReportError::Read {
+    let entries = std::fs::read_dir(&dir).map_err(|cause| ReportError::Read {
         what: "dashboard folder",
         path: dir.clone(),
-        source,
+        cause,
     })?;
     let mut frames: Vec<(u32, PathBuf)> = entries
         .filter_map(|e| e.ok().map(|e| e.path()))

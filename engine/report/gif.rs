@@ -24,25 +24,25 @@ pub fn write_gif(frames: &[PathBuf], out: &Path) -> Result<(), ReportError> {
             path: out.to_path_buf(),
         });
     }
-    let file = File::create(out).map_err(|source| ReportError::Write {
+    let file = File::create(out).map_err(|cause| ReportError::Write {
         what: "GIF",
         path: out.to_path_buf(),
-        source,
+        cause,
     })?;
     let mut enc = GifEncoder::new_with_speed(BufWriter::new(file), 10);
-    let gif_err = |source| ReportError::Image {
+    let gif_err = |cause| ReportError::Image {
         what: "GIF",
         path: out.to_path_buf(),
-        source,
+        cause,
     };
     enc.set_repeat(Repeat::Infinite).map_err(gif_err)?;
     let mut size: Option<(u32, u32)> = None;
     for path in frames {
         let img = image::open(path)
-            .map_err(|source| ReportError::Image {
+            .map_err(|cause| ReportError::Image {
                 what: "dashboard frame",
                 path: path.clone(),
-                source,
+                cause,
             })?
             .to_rgba8();
         let (w, h) = *size.get_or_insert_with(|| {

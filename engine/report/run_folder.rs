@@ -13,10 +13,10 @@ use super::ReportError;
 pub fn read_events(path: &Path) -> Result<(Vec<Value>, Vec<String>), ReportError> {
     // Lossy: a crash mid-write can cut a multi-byte character, which must cost only
     // the last line, not the whole log.
-    let bytes = std::fs::read(path).map_err(|source| ReportError::Read {
+    let bytes = std::fs::read(path).map_err(|cause| ReportError::Read {
         what: "event log",
         path: path.to_path_buf(),
-        source,
+        cause,
     })?;
     let text = String::from_utf8_lossy(&bytes);
     let lines: Vec<&str> = text.lines().collect();
@@ -45,17 +45,17 @@ pub fn read_json_opt(path: &Path, what: &'static str) -> Result<Option<Value>, R
     if !path.exists() {
         return Ok(None);
     }
-    let text = std::fs::read_to_string(path).map_err(|source| ReportError::Read {
+    let text = std::fs::read_to_string(path).map_err(|cause| ReportError::Read {
         what,
         path: path.to_path_buf(),
-        source,
+        cause,
     })?;
     serde_json::from_str(&text)
         .map(Some)
-        .map_err(|source| ReportError::Json {
+        .map_err(|cause| ReportError::Json {
             what,
             path: path.to_path_buf(),
-            source,
+            cause,
         })
 }
 

@@ -22,10 +22,10 @@ const DASHBOARD_JPEG_QUALITY: u8 = 85;
 pub fn write_episode_viewer(run_dir: &Path) -> Result<PathBuf, ReportError> {
     let page = build_page(run_dir)?;
     let out = run_dir.join("viewer.html");
-    std::fs::write(&out, page).map_err(|source| ReportError::Write {
+    std::fs::write(&out, page).map_err(|cause| ReportError::Write {
         what: "episode viewer",
         path: out.clone(),
-        source,
+        cause,
     })?;
     Ok(out)
 }
@@ -75,10 +75,10 @@ fn build_page(run_dir: &Path) -> Result<String, ReportError> {
                 .unwrap_or_default()
         });
     let data = json!({"run": run, "metrics": metrics, "notes": notes, "steps": steps});
-    let json_err = |source| ReportError::Json {
+    let json_err = |cause| ReportError::Json {
         what: "viewer data",
         path: run_dir.to_path_buf(),
-        source,
+        cause,
     };
     let data_json = json_for_script(&data).map_err(json_err)?;
     let images_json = json_for_script(&images).map_err(json_err)?;
@@ -143,10 +143,10 @@ fn embed(
 }
 
 fn data_url(path: &Path) -> Result<String, ReportError> {
-    let bytes = std::fs::read(path).map_err(|source| ReportError::Read {
+    let bytes = std::fs::read(path).map_err(|cause| ReportError::Read {
         what: "frame",
         path: path.to_path_buf(),
-        source,
+        cause,
     })?;
     let mime = match path
         .extension()
@@ -172,10 +172,10 @@ fn data_url(path: &Path) -> Result<String, ReportError> {
 }
 
 fn dashboard_as_jpeg(path: &Path) -> Result<String, ReportError> {
-    let img_err = |source| ReportError::Image {
+    let img_err = |cause| ReportError::Image {
         what: "dashboard",
         path: path.to_path_buf(),
-        source,
+        cause,
     };
     let img = image::open(path).map_err(img_err)?.to_rgb8();
     let mut buf = Cursor::new(Vec::new());

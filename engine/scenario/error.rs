@@ -30,13 +30,14 @@ impl fmt::Display for Diagnostic {
     }
 }
 
+/// Messages are complete (a read error includes the OS reason), so no variant also reports
+/// its cause as `source()`: printed as a chain, the reason appears once.
 #[derive(Debug, thiserror::Error)]
 pub enum ScenarioError {
-    #[error("cannot read scenario {}: {source}", .path.display())]
+    #[error("cannot read scenario {}: {cause}", .path.display())]
     Read {
         path: PathBuf,
-        #[source]
-        source: std::io::Error,
+        cause: std::io::Error,
     },
     /// The YAML is malformed or does not match the schema (unknown field, wrong type, ...).
     #[error("{0}")]

@@ -11,9 +11,9 @@ use super::validate;
 /// Reads and checks the scenario at `path`.
 pub fn load(path: impl AsRef<Path>) -> Result<Scenario, ScenarioError> {
     let path = path.as_ref();
-    let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Read {
+    let text = std::fs::read_to_string(path).map_err(|cause| ScenarioError::Read {
         path: path.to_path_buf(),
-        source,
+        cause,
     })?;
     from_str(&text, &path.display().to_string())
 }

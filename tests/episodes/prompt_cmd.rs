@@ -73,6 +73,12 @@ fn renders_the_recorded_decision_of_a_heuristic_run() {
     // Plain text form lists the images.
     let plain = prompt(&["--run", run, "--step", "2"]);
     assert_ok(&plain);
+    // The re-run stopping at the captured request is the normal end: nothing on stderr.
+    assert!(
+        plain.stderr.is_empty(),
+        "stderr: {}",
+        String::from_utf8_lossy(&plain.stderr)
+    );
     let s = String::from_utf8_lossy(&plain.stdout);
     assert!(
         s.contains("prompt of decision 2")

@@ -17,7 +17,8 @@ fn tempdir(tag: &str) -> PathBuf {
     d
 }
 
-/// Up to `n` smoke scenarios copied into a fresh suite folder.
+/// Up to `n` runnable smoke scenarios (not the deliberately broken `bad-*` ones, which end
+/// in `error` and so make `eval` exit 1) copied into a fresh suite folder.
 fn smoke_suite(dir: &Path, n: usize) -> PathBuf {
     let smoke = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/smoke");
     let mut files: Vec<PathBuf> = std::fs::read_dir(&smoke)
@@ -26,6 +27,10 @@ fn smoke_suite(dir: &Path, n: usize) -> PathBuf {
         })
         .filter_map(|e| e.ok().map(|e| e.path()))
         .filter(|p| p.extension().is_some_and(|x| x == "yaml"))
+        .filter(|p| {
+            !p.file_name()
+                .is_some_and(|n| n.to_string_lossy().starts_with("bad-"))
+        })
         .collect();
     files.sort();
     assert!(

@@ -3,6 +3,7 @@
 #[path = "../common/mod.rs"]
 mod common;
 
+mod cli;
 mod e2e;
 mod generate;
 mod metrics;

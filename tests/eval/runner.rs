@@ -8,8 +8,8 @@ use std::process::Command;
 use std::time::{Duration, Instant};
 
 use harnessvln::eval::{
-    DEFAULT_EPISODE_TIMEOUT, EpisodeRecord, EvalError, EvalOptions, RunOverrides, RunnerCommand,
-    Shard, Suite, merge, read_results, run_eval,
+    Completeness, DEFAULT_EPISODE_TIMEOUT, EpisodeRecord, EvalError, EvalOptions, RunOverrides,
+    RunnerCommand, Shard, Suite, merge, read_results, run_eval,
 };
 
 /// Reads `# metrics: success ne steps stopped` from the scenario and writes metrics.json.
@@ -142,7 +142,7 @@ fn shards_partition_the_suite_and_merge_back() {
     }
     // Overlapping inputs with identical results are fine (counted as duplicates).
     dirs.push(tmp.join("shard0"));
-    let merged = merge(&dirs, &tmp.join("merged")).unwrap();
+    let merged = merge(&dirs, &tmp.join("merged"), Completeness::Required).unwrap();
     assert_eq!(merged.duplicates, 4);
     assert_eq!(comparable(&merged.records), comparable(&whole.records));
     assert_eq!(
@@ -165,7 +165,12 @@ fn merge_refuses_conflicting_duplicates() {
     )
     .unwrap();
     run_eval(&options(&s, &tmp.join("b"), 1)).unwrap();
-    let err = merge(&[tmp.join("a"), tmp.join("b")], &tmp.join("m")).unwrap_err();
+    let err = merge(
+        &[tmp.join("a"), tmp.join("b")],
+        &tmp.join("m"),
+        Completeness::Required,
+    )
+    .unwrap_err();
     match err {
         EvalError::MergeConflict { episode, .. } => assert_eq!(episode, "ep-01"),
         other => panic!("expected a conflict, got {other}"),

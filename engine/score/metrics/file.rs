@@ -19,11 +19,10 @@ use super::{
 
 #[derive(Debug, thiserror::Error)]
 pub enum MetricsError {
-    #[error("cannot read metrics input {}: {source}", .path.display())]
+    #[error("cannot read metrics input {}: {cause}", .path.display())]
     Read {
         path: PathBuf,
-        #[source]
-        source: std::io::Error,
+        cause: std::io::Error,
     },
     /// Malformed JSON or a field of the wrong type; printed `file:line:col: json.path: message`.
     #[error("{file}:{line}:{column}: {}{message}", if .field.is_empty() { String::new() } else { format!("{}: ", .field) })]
@@ -42,7 +41,7 @@ pub enum MetricsError {
         message: String,
     },
     #[error("cannot serialize metrics: {0}")]
-    Serialize(#[from] serde_json::Error),
+    Serialize(serde_json::Error),
 }
 
 /// Reads an episode file and returns the metrics report as JSON:
@@ -58,9 +57,9 @@ pub fn metrics_file(
     path: impl AsRef<Path>,
 ) -> Result<(Summary, Vec<EpisodeMetrics>), MetricsError> {
     let path = path.as_ref();
-    let text = std::fs::read_to_string(path).map_err(|source| MetricsError::Read {
+    let text = std::fs::read_to_string(path).map_err(|cause| MetricsError::Read {
         path: path.to_path_buf(),
-        source,
+        cause,
     })?;
     let inputs = parse_episodes(&text, &path.display().to_string())?;
     let params = MetricsParams::default();
@@ -78,11 +77,12 @@ pub fn report_json(summary: &Summary, episodes: &[EpisodeMetrics]) -> Result<Val
         mean: &'a MeanMetrics,
         episodes: &'a [EpisodeMetrics],
     }
-    Ok(serde_json::to_value(Report {
+    serde_json::to_value(Report {
         num_episodes: summary.num_episodes,
         mean: &summary.mean,
         episodes,
-    })?)
+    })
+    .map_err(MetricsError::Serialize)
 }
 
 /// Parses and checks episode inputs; `file` names the source in errors.
