@@ -4,6 +4,7 @@
 mod common;
 
 mod cli;
+mod cluster;
 mod e2e;
 mod generate;
 mod metrics;
