@@ -1,4 +1,4 @@
-//! Evaluation: the generator, the runner (jobs, shards, resume, kill), rescoring, tables, and the metrics against hand-computed values.
+//! Evaluation: the generator, the runner (jobs, shards, resume, kill), rescoring, tables, the metrics against hand-computed values, what the CLI prints, and the cluster recipes of examples/
 
 #[path = "../common/mod.rs"]
 mod common;
