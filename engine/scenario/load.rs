@@ -15,9 +15,9 @@ use super::yaml_guard;
 pub fn load(path: impl AsRef<Path>) -> Result<Scenario, ScenarioError> {
     let path = path.as_ref();
     let file = path.display().to_string();
-    let read_error = |source| ScenarioError::Read {
+    let read_error = |cause| ScenarioError::Read {
         path: path.to_path_buf(),
-        source,
+        cause,
     };
     // Read at most one byte past the cap, so a huge file (or /dev/zero) costs nothing.
     let mut bytes = Vec::new();

@@ -1,8 +1,10 @@
-//! Evaluation: the generator, the runner (jobs, shards, resume, kill), rescoring, tables, and the metrics against hand-computed values.
+//! Evaluation: the generator, the runner (jobs, shards, resume, kill), rescoring, tables, the metrics against hand-computed values, what the CLI prints, and the cluster recipes of examples/
 
 #[path = "../common/mod.rs"]
 mod common;
 
+mod cli;
+mod cluster;
 mod e2e;
 mod generate;
 mod metrics;
