@@ -1,9 +1,11 @@
 //! A user tool written in Python: one file with `SPEC = {...}` and `def run(args, context)`.
 //! The module is imported from its path (not from sys.path), so two tools in different
-//! folders may share a file name.
+//! folders may share a file name. Each call runs under the SPEC's time limit
+//! (python_tools/tool_watchdog.py) and its result is size-checked before it is converted.
 
 use std::path::Path;
 use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::Duration;
 
 use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict};
@@ -11,13 +13,33 @@ use serde_json::Value;
 
 use super::{ensure_initialized, py_error};
 use crate::tools::{
-    FrameNeeds, ToolContext, ToolExecutor, ToolRunError, ToolSpec, parse_user_spec,
+    FrameNeeds, ToolContext, ToolExecutor, ToolRunError, ToolSpec, check_result_size,
+    parse_user_spec, timeout_error,
 };
 
-/// A loaded Python tool: its module's `run` and the frame arrays its spec asked for.
+/// A loaded Python tool: its module's `run`, the frame arrays its spec asked for and the
+/// time one call may take.
 pub struct PyUserTool {
     run: Py<PyAny>,
     needs: FrameNeeds,
+    timeout: Duration,
+}
+
+/// The helper module that enforces `timeout_s` (on sys.path from python_tools/).
+const WATCHDOG_MODULE: &str = "tool_watchdog";
+
+/// Where a watched call failed: in the tool's own code, or turning its result into JSON.
+enum CallError {
+    Run(PyErr),
+    Serialize(PyErr),
+}
+
+impl CallError {
+    fn err(&self) -> &PyErr {
+        match self {
+            CallError::Run(e) | CallError::Serialize(e) => e,
+        }
+    }
 }
 
 static MODULE_SEQ: AtomicUsize = AtomicUsize::new(0);
@@ -69,7 +91,7 @@ pub fn load_python_tool(path: &Path) -> Result<(ToolSpec, PyUserTool), String> {
             .map_err(|e| format!("SPEC is not JSON-like: {e}"))?;
         let spec_value: Value =
             serde_json::from_str(&spec_text).map_err(|e| format!("SPEC is not JSON: {e}"))?;
-        let (spec, needs) = parse_user_spec(&spec_value).map_err(|e| format!("SPEC: {e}"))?;
+        let parsed = parse_user_spec(&spec_value).map_err(|e| format!("SPEC: {e}"))?;
         let run = module
             .getattr("run")
             .map_err(|_| "no `run(args, context)` function".to_string())?;
@@ -85,10 +107,11 @@ pub fn load_python_tool(path: &Path) -> Result<(ToolSpec, PyUserTool), String> {
             return Err(format!("`run` must take (args, context): {e}"));
         }
         Ok((
-            spec,
+            parsed.spec,
             PyUserTool {
                 run: run.unbind(),
-                needs,
+                needs: parsed.needs,
+                timeout: parsed.timeout,
             },
         ))
     })
@@ -122,56 +145,100 @@ impl ToolExecutor for PyUserTool {
 
     fn run(&self, args: &Value, ctx: &ToolContext) -> Result<Value, ToolRunError> {
         Python::attach(|py| {
-            let call = || -> PyResult<Bound<'_, PyAny>> {
-                let py_args = json_loads(py, args)?;
-                let py_ctx = json_loads(py, &ctx.info)?.cast_into::<PyDict>()?;
-                if let Some(frame) = &ctx.frame {
-                    let np = py.import("numpy")?;
-                    let (h, w) = (frame.height as usize, frame.width as usize);
-                    // frombuffer over immutable bytes gives read-only arrays: the tool sees
-                    // the frame, it cannot edit the harness's copy.
-                    if self.needs.depth {
-                        let bytes: Vec<u8> =
-                            frame.depth_m.iter().flat_map(|v| v.to_le_bytes()).collect();
-                        let arr = np
-                            .call_method1("frombuffer", (PyBytes::new(py, &bytes), "<f4"))?
-                            .call_method1("reshape", ((h, w),))?;
-                        py_ctx.set_item("depth", arr)?;
-                    }
-                    if self.needs.rgb {
-                        let arr = np
-                            .call_method1("frombuffer", (PyBytes::new(py, &frame.rgb), "uint8"))?
-                            .call_method1("reshape", ((h, w, 3),))?;
-                        py_ctx.set_item("rgb", arr)?;
-                    }
-                }
-                self.run.bind(py).call1((py_args, py_ctx))
-            };
-            let out = call().map_err(|e| {
+            let internal = |e: PyErr| {
                 let err = py_error(py, e);
                 ToolRunError {
                     kind: "python_exception",
-                    message: err.message,
+                    message: format!("{WATCHDOG_MODULE}: {}", err.message),
                     traceback: Some(err.traceback),
                 }
+            };
+            let watchdog = py.import(WATCHDOG_MODULE).map_err(internal)?;
+            let timeout_class = watchdog.getattr("ToolTimeout").map_err(internal)?;
+            let call = watchdog
+                .call_method1("arm", (self.timeout.as_secs_f64(),))
+                .map_err(internal)?;
+            let text = self.watched_call(py, args, ctx);
+            // Cleared by attribute before any more Python code runs, so a signal arriving
+            // late finds no current call and cannot raise (see tool_watchdog.disarm).
+            let _ = watchdog.setattr("_current", py.None());
+            let _ = watchdog.call_method1("disarm", (call,));
+            let text = text.map_err(|e| {
+                if e.err().is_instance(py, &timeout_class) {
+                    return timeout_error(self.timeout);
+                }
+                match e {
+                    CallError::Run(e) => {
+                        let err = py_error(py, e);
+                        ToolRunError {
+                            kind: "python_exception",
+                            message: err.message,
+                            traceback: Some(err.traceback),
+                        }
+                    }
+                    CallError::Serialize(e) => ToolRunError {
+                        kind: "bad_tool_output",
+                        message: format!(
+                            "the returned value is not JSON-serialisable ({e}); convert numpy values with float()/int()/bool()"
+                        ),
+                        traceback: None,
+                    },
+                }
             })?;
-            let text: String = py
-                .import("json")
-                .and_then(|j| j.call_method1("dumps", (&out,)))
-                .and_then(|t| t.extract())
-                .map_err(|e| ToolRunError {
-                    kind: "bad_tool_output",
-                    message: format!(
-                        "the returned value is not JSON-serialisable ({e}); convert numpy values with float()/int()/bool()"
-                    ),
-                    traceback: None,
-                })?;
+            // json.dumps writes ASCII, so its length in characters is its size in bytes:
+            // an oversized result is refused before it is copied out of Python.
+            check_result_size(text.len().unwrap_or(usize::MAX))?;
+            let text: String = text.extract().map_err(|e| ToolRunError {
+                kind: "bad_tool_output",
+                message: format!("the returned JSON is not a string: {e}"),
+                traceback: None,
+            })?;
             serde_json::from_str(&text).map_err(|e| ToolRunError {
                 kind: "bad_tool_output",
                 message: format!("the returned value is not valid JSON (NaN or infinity?): {e}"),
                 traceback: None,
             })
         })
+    }
+}
+
+impl PyUserTool {
+    /// `json.dumps(run(args, context))`: everything the tool's time limit covers.
+    fn watched_call<'py>(
+        &self,
+        py: Python<'py>,
+        args: &Value,
+        ctx: &ToolContext,
+    ) -> Result<Bound<'py, PyAny>, CallError> {
+        let call = || -> PyResult<Bound<'py, PyAny>> {
+            let py_args = json_loads(py, args)?;
+            let py_ctx = json_loads(py, &ctx.info)?.cast_into::<PyDict>()?;
+            if let Some(frame) = &ctx.frame {
+                let np = py.import("numpy")?;
+                let (h, w) = (frame.height as usize, frame.width as usize);
+                // frombuffer over immutable bytes gives read-only arrays: the tool sees
+                // the frame, it cannot edit the harness's copy.
+                if self.needs.depth {
+                    let bytes: Vec<u8> =
+                        frame.depth_m.iter().flat_map(|v| v.to_le_bytes()).collect();
+                    let arr = np
+                        .call_method1("frombuffer", (PyBytes::new(py, &bytes), "<f4"))?
+                        .call_method1("reshape", ((h, w),))?;
+                    py_ctx.set_item("depth", arr)?;
+                }
+                if self.needs.rgb {
+                    let arr = np
+                        .call_method1("frombuffer", (PyBytes::new(py, &frame.rgb), "uint8"))?
+                        .call_method1("reshape", ((h, w, 3),))?;
+                    py_ctx.set_item("rgb", arr)?;
+                }
+            }
+            self.run.bind(py).call1((py_args, py_ctx))
+        };
+        let out = call().map_err(CallError::Run)?;
+        py.import("json")
+            .and_then(|j| j.call_method1("dumps", (&out,)))
+            .map_err(CallError::Serialize)
     }
 }
 

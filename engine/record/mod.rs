@@ -1,6 +1,8 @@
-//! Run folders: provenance, the append-only JSONL event log flushed every step, frames.
+//! Run folders: provenance, the append-only JSONL event log flushed every step, frames, and
+//! the bounds on what a run may write (`limits`).
 
 mod event_log;
+pub mod limits;
 mod run_dir;
 
 pub use event_log::JsonlWriter;

@@ -6,17 +6,28 @@
 //! cannot call tools (no re-entry into dispatch, hence no unbounded recursion), move the
 //! agent or stop the episode.
 
+use std::cell::Cell;
 use std::path::Path;
 use std::rc::Rc;
+use std::time::{Duration, Instant};
 
-use rhai::{AST, Dynamic, Engine, Scope};
+use rhai::{AST, Dynamic, Engine, EvalAltResult, Scope};
 use serde_json::Value;
 
 use super::convert::to_dyn;
 use super::{ScriptLimits, ScriptSet, describe_eval_error, new_engine};
 use crate::tools::{
-    FrameNeeds, ToolContext, ToolExecutor, ToolRunError, ToolSpec, parse_user_spec,
+    FrameNeeds, ToolContext, ToolExecutor, ToolRunError, ToolSpec, check_result_size,
+    parse_user_spec, timeout_error,
 };
+
+thread_local! {
+    /// When the running tool call must stop (SPEC `timeout_s`); None outside a call.
+    static DEADLINE: Cell<Option<Instant>> = const { Cell::new(None) };
+}
+
+/// How many operations pass between two looks at the clock.
+const CLOCK_EVERY_OPS: u64 = 1024;
 
 /// What `h` is inside a Rhai tool.
 #[derive(Clone)]
@@ -44,6 +55,14 @@ pub const TOOL_VIEW_FUNCTIONS: &[&str] = &[
 /// The engine Rhai tools run on: the script factory plus `ToolView`.
 pub fn new_tool_engine(limits: &ScriptLimits) -> Engine {
     let mut engine = new_engine(limits);
+    // The time limit next to the operation limit: a call past its deadline is terminated.
+    engine.on_progress(|ops| {
+        let late = ops % CLOCK_EVERY_OPS == 0
+            && DEADLINE
+                .with(Cell::get)
+                .is_some_and(|d| Instant::now() >= d);
+        late.then_some(Dynamic::UNIT)
+    });
     engine.register_type_with_name::<ToolView>("ToolView");
     for name in TOOL_VIEW_FUNCTIONS {
         let key = *name;
@@ -61,6 +80,40 @@ pub struct RhaiUserTool {
     engine: Rc<Engine>,
     ast: AST,
     display: String,
+    timeout: Duration,
+}
+
+/// Whether `err` (through the function-call wrappers) is the time limit's termination.
+fn is_terminated(err: &EvalAltResult) -> bool {
+    match err {
+        EvalAltResult::ErrorTerminated(..) => true,
+        EvalAltResult::ErrorInFunctionCall(_, _, inner, _)
+        | EvalAltResult::ErrorInModule(_, inner, _) => is_terminated(inner),
+        _ => false,
+    }
+}
+
+/// The JSON size of a script value (to a few bytes), counted without converting it: strings are
+/// shared in Rhai, so an array of one big string repeated is small in the script and huge
+/// as JSON.
+fn json_size(v: &Dynamic) -> usize {
+    if let Some(s) = v.read_lock::<rhai::ImmutableString>() {
+        s.len() + 2
+    } else if let Some(a) = v.read_lock::<rhai::Array>() {
+        a.iter().map(|item| json_size(item) + 1).sum::<usize>() + 2
+    } else if let Some(m) = v.read_lock::<rhai::Map>() {
+        m.iter()
+            .map(|(k, item)| k.len() + 4 + json_size(item))
+            .sum::<usize>()
+            + 2
+    } else if let Ok(i) = v.as_int() {
+        i.to_string().len()
+    } else if let Ok(f) = v.as_float() {
+        f.to_string().len()
+    } else {
+        // bool, unit (null) and anything else a map may hold
+        5
+    }
 }
 
 /// Compile `path`, call its `spec()` and check that `run(h, args)` exists. `display` is the
@@ -90,16 +143,17 @@ pub fn load_rhai_tool(
         .map_err(|e| format!("spec(): {}", describe_eval_error(display, &e)))?;
     let spec = rhai::serde::from_dynamic::<Value>(&spec)
         .map_err(|e| format!("spec() returned a value that is not JSON-like: {e}"))?;
-    let (spec, needs) = parse_user_spec(&spec).map_err(|e| format!("spec(): {e}"))?;
-    if needs.any() {
+    let parsed = parse_user_spec(&spec).map_err(|e| format!("spec(): {e}"))?;
+    if parsed.needs.any() {
         return Err("spec(): `needs` (pixel arrays) is for Python tools only".into());
     }
     Ok((
-        spec,
+        parsed.spec,
         RhaiUserTool {
             engine,
             ast,
             display: display.to_string(),
+            timeout: parsed.timeout,
         },
     ))
 }
@@ -113,14 +167,25 @@ impl ToolExecutor for RhaiUserTool {
         let view = ToolView {
             info: Rc::new(ctx.info.clone()),
         };
-        let out = self
-            .engine
-            .call_fn::<Dynamic>(&mut Scope::new(), &self.ast, "run", (view, to_dyn(args)))
-            .map_err(|e| ToolRunError {
+        DEADLINE.with(|d| d.set(Some(Instant::now() + self.timeout)));
+        let out = self.engine.call_fn::<Dynamic>(
+            &mut Scope::new(),
+            &self.ast,
+            "run",
+            (view, to_dyn(args)),
+        );
+        DEADLINE.with(|d| d.set(None));
+        let out = out.map_err(|e| {
+            if is_terminated(&e) {
+                return timeout_error(self.timeout);
+            }
+            ToolRunError {
                 kind: "script_error",
                 message: describe_eval_error(&self.display, &e).to_string(),
                 traceback: None,
-            })?;
+            }
+        })?;
+        check_result_size(json_size(&out))?;
         rhai::serde::from_dynamic::<Value>(&out).map_err(|e| ToolRunError {
             kind: "bad_tool_output",
             message: format!("run returned a value that is not JSON-like: {e}"),

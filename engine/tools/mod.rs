@@ -10,5 +10,6 @@ pub use registry::{
     RegisteredTool, Rejection, ToolOrigin, ToolRegistry, ToolSpec, feedback_rejected,
 };
 pub use user::{
-    FrameNeeds, ToolContext, ToolExecutor, ToolRunError, feedback_from_output, parse_user_spec,
+    FrameNeeds, ToolContext, ToolExecutor, ToolRunError, UserToolSpec, check_result_size,
+    feedback_from_output, parse_user_spec, timeout_error,
 };

@@ -3,10 +3,12 @@
 //! these functions so they fail the same way.
 
 use std::sync::Arc;
+use std::time::Duration;
 
 use serde_json::{Map, Value};
 
 use super::{Failure, Feedback, Status, ToolSpec};
+use crate::record::limits::{DEFAULT_TOOL_TIMEOUT, MAX_TOOL_TIMEOUT, TOOL_RESULT_BYTES};
 use crate::state::Frame;
 
 /// Which pixel arrays a tool wants; frames are converted only when asked for.
@@ -32,7 +34,7 @@ pub struct ToolContext {
 /// Why a user tool produced no feedback body: its code raised or its script failed.
 #[derive(Debug, Clone)]
 pub struct ToolRunError {
-    /// `python_exception` or `script_error`.
+    /// `python_exception`, `script_error`, `tool_timeout` or `bad_tool_output`.
     pub kind: &'static str,
     pub message: String,
     pub traceback: Option<String>,
@@ -45,11 +47,59 @@ pub trait ToolExecutor {
     fn run(&self, args: &Value, ctx: &ToolContext) -> Result<Value, ToolRunError>;
 }
 
-const SPEC_KEYS: &[&str] = &["name", "description", "parameters", "needs"];
+const SPEC_KEYS: &[&str] = &["name", "description", "parameters", "needs", "timeout_s"];
+
+/// A user tool's declared spec, checked: what the registry exports, the frames it wants,
+/// and how long one call may run (`timeout_s`).
+#[derive(Debug, Clone)]
+pub struct UserToolSpec {
+    pub spec: ToolSpec,
+    pub needs: FrameNeeds,
+    pub timeout: Duration,
+}
+
+/// A call that ran past its time limit, as `ToolRunError`.
+pub fn timeout_error(timeout: Duration) -> ToolRunError {
+    ToolRunError {
+        kind: "tool_timeout",
+        message: format!(
+            "the call ran past its time limit of {} s and was interrupted (raise SPEC timeout_s if it needs longer)",
+            timeout.as_secs_f64()
+        ),
+        traceback: None,
+    }
+}
+
+/// `bad_tool_output` for a result of `bytes` bytes of JSON when it is over the limit.
+pub fn check_result_size(bytes: usize) -> Result<(), ToolRunError> {
+    if bytes <= TOOL_RESULT_BYTES {
+        return Ok(());
+    }
+    Err(ToolRunError {
+        kind: "bad_tool_output",
+        message: format!(
+            "the returned value is {bytes} bytes of JSON, over the limit of {TOOL_RESULT_BYTES} bytes; return measurements, not data"
+        ),
+        traceback: None,
+    })
+}
+
+fn parse_timeout(value: Option<&Value>) -> Result<Duration, String> {
+    let Some(value) = value.filter(|v| !v.is_null()) else {
+        return Ok(DEFAULT_TOOL_TIMEOUT);
+    };
+    let max = MAX_TOOL_TIMEOUT.as_secs_f64();
+    match value.as_f64() {
+        Some(s) if s.is_finite() && s > 0.0 && s <= max => Ok(Duration::from_secs_f64(s)),
+        _ => Err(format!(
+            "spec.timeout_s: a number of seconds above 0 and at most {max} is required, got {value}"
+        )),
+    }
+}
 
 /// Check a user tool's declared `SPEC` / `spec()`. OpenAI function names allow
 /// `[A-Za-z0-9_-]{1,64}`, and their parameters must be an object schema.
-pub fn parse_user_spec(spec: &Value) -> Result<(ToolSpec, FrameNeeds), String> {
+pub fn parse_user_spec(spec: &Value) -> Result<UserToolSpec, String> {
     let obj = spec
         .as_object()
         .ok_or_else(|| format!("the spec must be a dict/map, got {spec}"))?;
@@ -105,14 +155,15 @@ pub fn parse_user_spec(spec: &Value) -> Result<(ToolSpec, FrameNeeds), String> {
         }
         Some(other) => return Err(format!("spec.needs: must be a list, got {other}")),
     }
-    Ok((
-        ToolSpec {
+    Ok(UserToolSpec {
+        spec: ToolSpec {
             name: name.to_string(),
             description: description.to_string(),
             parameters,
         },
         needs,
-    ))
+        timeout: parse_timeout(obj.get("timeout_s"))?,
+    })
 }
 
 const OUTPUT_KEYS: &[&str] = &["status", "measurements", "evidence_ids", "failure"];
@@ -125,6 +176,7 @@ pub fn feedback_from_output(
     body: &Value,
     evidence_exists: impl Fn(&str) -> bool,
 ) -> Result<Feedback, String> {
+    check_result_size(body.to_string().len()).map_err(|e| e.message)?;
     let obj = body
         .as_object()
         .ok_or_else(|| format!("run must return a dict/map, got {}", short(body)))?;
@@ -224,13 +276,22 @@ mod tests {
 
     #[test]
     fn a_spec_needs_a_name_a_description_and_an_object_schema() {
-        let (spec, needs) = parse_user_spec(&json!({
+        let parsed = parse_user_spec(&json!({
             "name": "free_space_ahead", "description": "d",
             "parameters": {"type": "object"}, "needs": ["depth"]
         }))
         .unwrap();
-        assert_eq!(spec.name, "free_space_ahead");
-        assert!(needs.depth && !needs.rgb);
+        assert_eq!(parsed.spec.name, "free_space_ahead");
+        assert!(parsed.needs.depth && !parsed.needs.rgb);
+        assert_eq!(parsed.timeout, DEFAULT_TOOL_TIMEOUT);
+        let quick =
+            parse_user_spec(&json!({"name": "a", "description": "d", "timeout_s": 0.5})).unwrap();
+        assert_eq!(quick.timeout, Duration::from_millis(500));
+        for bad in [json!(0), json!(-1), json!("10"), json!(1e9)] {
+            let e = parse_user_spec(&json!({"name": "a", "description": "d", "timeout_s": bad}))
+                .unwrap_err();
+            assert!(e.contains("spec.timeout_s"), "{bad}: {e}");
+        }
         assert!(parse_user_spec(&json!({"name": "a b", "description": "d"})).is_err());
         assert!(parse_user_spec(&json!({"name": "a", "description": " "})).is_err());
         let e = parse_user_spec(
@@ -275,6 +336,10 @@ mod tests {
                 "ob-999999",
             ),
             (json!({"measurements": {}, "steps_used": 3}), "steps_used"),
+            (
+                json!({"measurements": {"blob": "x".repeat(TOOL_RESULT_BYTES)}}),
+                "bytes of JSON, over the limit",
+            ),
         ] {
             let e = feedback_from_output("t", &bad, known).unwrap_err();
             assert!(e.contains(needle), "{bad}: {e}");

@@ -1,0 +1,31 @@
+//! Every bound on what one run may write and how long its parts may take, named once.
+//! README "Limits" documents them; the code that enforces each one cites it from here.
+
+use std::time::Duration;
+
+/// `h.log` text kept per decision; the rest of that decision's logs is cut with a marker.
+pub const LOG_BYTES_PER_DECISION: usize = 64 * 1024;
+
+/// `h.log` text kept per run; after it, one marker and later logs are dropped.
+pub const LOG_BYTES_PER_RUN: usize = 4 * 1024 * 1024;
+
+/// What one `h.log` call costs beyond its text (the event's JSON wrapper), so a flood of
+/// empty logs is bounded too.
+pub const LOG_ENTRY_OVERHEAD_BYTES: usize = 40;
+
+/// A user tool's return value, as JSON. Larger is `bad_tool_output` naming the size. Below
+/// the scripts' string limit (1 MiB), so a result that passes always reaches the loop.
+pub const TOOL_RESULT_BYTES: usize = 256 * 1024;
+
+/// One line of events.jsonl. A longer line has its largest fields emptied (still valid
+/// JSON) and says so in a `truncated` field.
+pub const EVENT_LINE_BYTES: usize = 1024 * 1024;
+
+/// A user tool call's wall-clock limit when its SPEC sets no `timeout_s`.
+pub const DEFAULT_TOOL_TIMEOUT: Duration = Duration::from_secs(30);
+
+/// The largest `timeout_s` a SPEC may ask for.
+pub const MAX_TOOL_TIMEOUT: Duration = Duration::from_secs(3600);
+
+/// `harnessvln run`'s wall-clock limit for one episode when `--timeout` is not given.
+pub const DEFAULT_RUN_TIMEOUT: Duration = Duration::from_secs(3600);
