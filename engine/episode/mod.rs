@@ -3,11 +3,13 @@
 //! per-decision dashboard frame and progress line.
 
 mod dashboard_frame;
+mod log_budget;
 mod planner_host;
 mod progress;
 mod run;
 mod script_api;
 
+pub use log_budget::LogBudget;
 pub use planner_host::{
     CapturedPrompt, PROMPT_CAPTURED, PlannerBackend, PlannerHost, PromptCapture,
 };

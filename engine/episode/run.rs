@@ -428,6 +428,7 @@ pub fn run_episode(
         harness.history = Some(HistoryStore::new(&cfg.context));
     }
     let handle = HarnessHandle {
+        log: Rc::new(RefCell::new(super::log_budget::LogBudget::default())),
         harness: Rc::new(RefCell::new(harness)),
         planner: Rc::new(RefCell::new(PlannerHost {
             scripts,

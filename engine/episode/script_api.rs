@@ -5,6 +5,7 @@ use std::time::Instant;
 use rhai::{Dynamic, Engine, EvalAltResult, NativeCallContext};
 use serde_json::{Value, json};
 
+use super::log_budget::LogBudget;
 use super::planner_host::PlannerHost;
 use crate::harness::{Checked, Harness};
 use crate::script::{from_dyn, script_err, to_dyn};
@@ -16,6 +17,8 @@ use crate::tools::Feedback;
 pub struct HarnessHandle {
     pub harness: Rc<RefCell<Harness>>,
     pub planner: Rc<RefCell<PlannerHost>>,
+    /// What `h.log` may still write (per decision and per run).
+    pub log: Rc<RefCell<LogBudget>>,
 }
 
 type Fallible<T> = Result<T, Box<EvalAltResult>>;
@@ -328,10 +331,13 @@ pub fn register_api(engine: &mut Engine) {
         to_dyn(&h.harness.borrow().registry.openai_tools())
     });
     engine.register_fn("log", |h: &mut HarnessHandle, text: &str| {
-        h.harness
-            .borrow_mut()
-            .record
-            .events
-            .push(json!({"kind": "script_log", "detail": text}));
+        let mut harness = h.harness.borrow_mut();
+        let decision = harness.decision;
+        if let Some(text) = h.log.borrow_mut().admit(decision, text) {
+            harness
+                .record
+                .events
+                .push(json!({"kind": "script_log", "detail": text}));
+        }
     });
 }

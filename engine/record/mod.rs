@@ -5,5 +5,5 @@ mod event_log;
 pub mod limits;
 mod run_dir;
 
-pub use event_log::JsonlWriter;
+pub use event_log::{JsonlWriter, bounded_line};
 pub use run_dir::{RunDir, git_revision, new_run_id, sha256_hex};
