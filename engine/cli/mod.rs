@@ -10,6 +10,7 @@ use crate::episode::{EpisodeOptions, run_episode};
 
 mod flags;
 mod prompt_cmd;
+mod run_cmd;
 
 use flags::{EndpointFlags, EpisodeFlags};
 pub use prompt_cmd::{PromptArgs, PromptError, resolve_run, run_prompt};
@@ -76,9 +77,16 @@ enum BenchCommand {
 pub struct RunArgs {
     /// Scenario YAML file.
     pub scenario: PathBuf,
-    /// Run folder (default runs/<run-id>).
+    /// Run folder (default runs/<run-id>). Must be new, empty, or a run folder with --force.
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// With --out: replace the run folder already there (never a folder that is not one).
+    #[arg(long)]
+    pub force: bool,
+    /// Wall-clock limit of the episode in seconds; past it the episode is killed and
+    /// recorded as an error.
+    #[arg(long, value_name = "SECS", default_value_t = crate::record::limits::DEFAULT_RUN_TIMEOUT.as_secs_f64(), value_parser = run_cmd::parse_timeout)]
+    pub timeout: f64,
     /// heuristic | llm | replay
     #[arg(long)]
     pub planner: Option<String>,
@@ -110,6 +118,7 @@ impl RunArgs {
     pub fn options(&self) -> EpisodeOptions {
         EpisodeOptions {
             out_dir: self.out.clone(),
+            force: self.force,
             planner: self.planner.clone(),
             base_url: self.endpoint.base_url.clone(),
             model: self.endpoint.model.clone(),
@@ -147,7 +156,7 @@ pub fn main() -> ExitCode {
 
 fn dispatch(command: Command) -> Result<ExitCode> {
     match command {
-        Command::Run(args) => run(&args),
+        Command::Run(args) => run_cmd::run(&args),
         Command::Doctor => doctor(),
         Command::Metrics { file } => {
             let report = crate::score::metrics_file_json(&file)?;
@@ -197,7 +206,8 @@ fn dispatch(command: Command) -> Result<ExitCode> {
     }
 }
 
-fn run(args: &RunArgs) -> Result<ExitCode> {
+/// The episode of `run`, in this process (`run_cmd::run` decides where it runs).
+fn run_in_process(args: &RunArgs) -> Result<ExitCode> {
     let outcome = run_episode(&args.scenario, &args.options())
         .with_context(|| format!("running {}", args.scenario.display()))?;
     if args.gif {

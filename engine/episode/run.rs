@@ -13,7 +13,7 @@ use crate::harness::{
 };
 use crate::planner::{LlmClient, LlmConfig, ReplayPlanner, Transcript};
 use crate::python::{PyDetector, PyWorld, project_root};
-use crate::record::{RunDir, git_revision, new_run_id, sha256_hex};
+use crate::record::{RunDir, RunDirError, git_revision, sha256_hex};
 use crate::scenario::{PerceptionProfile, PlannerKind, Scenario};
 use crate::score::{EpisodeTrace, Oracle};
 use crate::script::{ScriptError, ScriptLimits, ScriptSet, describe_eval_error, new_engine};
@@ -21,7 +21,10 @@ use crate::script::{ScriptError, ScriptLimits, ScriptSet, describe_eval_error, n
 /// Command-line overrides of a scenario (the ablation and planner switches).
 #[derive(Debug, Clone, Default)]
 pub struct EpisodeOptions {
+    /// Run folder (`--out`); default `runs/<unique run id>`.
     pub out_dir: Option<PathBuf>,
+    /// `--force`: an existing run folder at `out_dir` is cleared and reused.
+    pub force: bool,
     pub planner: Option<String>,
     pub base_url: Option<String>,
     pub model: Option<String>,
@@ -60,6 +63,8 @@ pub enum RunError {
     Python(#[from] crate::python::PyToolError),
     #[error(transparent)]
     Tool(#[from] ToolLoadError),
+    #[error(transparent)]
+    RunDir(#[from] RunDirError),
 }
 
 /// What a finished episode reports.
@@ -290,6 +295,24 @@ fn tool_hashes(
         .collect()
 }
 
+/// `--from` and `--out` naming one folder would have the run overwrite what it replays.
+pub fn check_replay_target(from: Option<&Path>, out: Option<&Path>) -> Result<(), RunError> {
+    let (Some(from), Some(out)) = (from, out) else {
+        return Ok(());
+    };
+    let same = std::fs::canonicalize(from)
+        .ok()
+        .zip(std::fs::canonicalize(out).ok())
+        .is_some_and(|(a, b)| a == b);
+    if same {
+        return Err(RunError::Planner(format!(
+            "replay source {} and --out must be different folders",
+            from.display()
+        )));
+    }
+    Ok(())
+}
+
 /// Run one episode end to end and write its run folder.
 pub fn run_episode(
     scenario_path: &Path,
@@ -298,50 +321,11 @@ pub fn run_episode(
     let started = Instant::now();
     let mut scenario = crate::scenario::load(scenario_path)?;
     apply_overrides(&mut scenario, opts)?;
-    // User tools load before anything is written, so a broken tool file leaves no run folder.
+    // User tools, scripts and the planner load before anything is written, so a broken
+    // file leaves no run folder.
     let registry = scenario_registry(scenario_path, &scenario)?;
     let root = project_root();
-    let run_root = opts
-        .out_dir
-        .clone()
-        .unwrap_or_else(|| root.join("runs").join(new_run_id(&scenario.name)));
-    if let Some(from) = &opts.replay_from {
-        let same = std::fs::canonicalize(from)
-            .ok()
-            .zip(std::fs::canonicalize(&run_root).ok())
-            .is_some_and(|(a, b)| a == b);
-        if same {
-            return Err(RunError::Planner(format!(
-                "replay source {} and --out must be different folders",
-                from.display()
-            )));
-        }
-    }
-    let run_dir = RunDir::create(&run_root).map_err(io_err(&run_root))?;
-    // A run folder holds one episode: a re-run into the same folder starts clean.
-    for stale in [
-        "events.jsonl",
-        "transcripts.jsonl",
-        "metrics.json",
-        "viewer.html",
-        "dashboard.gif",
-    ] {
-        let _ = std::fs::remove_file(run_root.join(stale));
-    }
-    for stale in ["dashboard", "frames"] {
-        let _ = std::fs::remove_dir_all(run_root.join(stale));
-    }
-    std::fs::create_dir_all(run_root.join("frames")).map_err(io_err(&run_root))?;
-    let scenario_text = std::fs::read(scenario_path).map_err(io_err(scenario_path))?;
-    run_dir
-        .write_atomic("scenario.yaml", &scenario_text)
-        .map_err(io_err(&run_root))?;
-    let mut cfg = scenario.config.clone();
-    cfg.sim.max_steps = scenario.max_steps();
-    run_dir
-        .write_json("config.json", &cfg)
-        .map_err(io_err(&run_root))?;
-
+    check_replay_target(opts.replay_from.as_deref(), opts.out_dir.as_deref())?;
     let scripts_dir = opts
         .scripts_dir
         .clone()
@@ -364,7 +348,17 @@ pub fn run_episode(
         &script_entries(&scripts_dir, planner_script.as_deref()),
     )?;
     let (backend, planner_kind, model) = planner_backend(&scenario)?;
+    let scenario_text = std::fs::read(scenario_path).map_err(io_err(scenario_path))?;
 
+    // A run folder is never clobbered: `--out` must be new, empty, or a run folder with
+    // --force; the default is a fresh unique id.
+    let run_dir = match &opts.out_dir {
+        Some(dir) => RunDir::claim(dir, opts.force)?.0,
+        None => RunDir::create_unique(&root.join("runs"), &scenario.name)?,
+    };
+    let run_root = run_dir.root.clone();
+    let mut cfg = scenario.config.clone();
+    cfg.sim.max_steps = scenario.max_steps();
     let provenance = json!({
         "run_id": run_root.file_name().map(|n| n.to_string_lossy().to_string()),
         "created_unix": std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map(|d| d.as_secs()).unwrap_or(0),
@@ -383,8 +377,16 @@ pub fn run_episode(
         "harness": scenario.harness,
         "perception": perception_json(&scenario),
     });
+    // run.json first: from here on the folder is a run folder (see record::is_run_folder).
     run_dir
         .write_json("run.json", &provenance)
+        .map_err(io_err(&run_root))?;
+    std::fs::create_dir_all(run_root.join("frames")).map_err(io_err(&run_root))?;
+    run_dir
+        .write_atomic("scenario.yaml", &scenario_text)
+        .map_err(io_err(&run_root))?;
+    run_dir
+        .write_json("config.json", &cfg)
         .map_err(io_err(&run_root))?;
 
     let sim = serde_json::to_value(&cfg.sim).unwrap_or(Value::Null);

@@ -5,7 +5,7 @@
 use std::path::Path;
 
 use serde::{Deserialize, Serialize};
-use serde_json::{Map, Value};
+use serde_json::Value;
 
 use super::error::{EvalError, Result, io};
 use super::lenient::{flag, num};
@@ -155,23 +155,4 @@ pub fn from_run_folder(
         error,
         metrics,
     })
-}
-
-/// The metrics.json eval writes when the runner could not run the episode: a failed episode
-/// with category `error` and the runner's stderr tail, so it counts (as a failure) and shows.
-pub fn error_metrics(meta: &EpisodeMeta<'_>, error: &str) -> Value {
-    let mut m = Map::new();
-    m.insert("episode_id".into(), meta.id.into());
-    m.insert("task_kind".into(), meta.task_kind.into());
-    m.insert("success".into(), false.into());
-    m.insert("oracle_success".into(), false.into());
-    m.insert("spl".into(), 0.0.into());
-    for key in ["ne", "oracle_ne", "path_length", "ndtw", "sdtw"] {
-        m.insert(key.into(), Value::Null);
-    }
-    m.insert("steps".into(), 0.into());
-    m.insert("stopped".into(), false.into());
-    m.insert("failure_category".into(), Category::Error.as_str().into());
-    m.insert("error".into(), error.into());
-    Value::Object(m)
 }

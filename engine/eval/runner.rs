@@ -13,7 +13,6 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
-use std::time::{Duration, Instant};
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
@@ -27,25 +26,6 @@ use super::tables;
 use super::taxonomy::Category;
 
 const STDERR_TAIL_BYTES: usize = 4000;
-
-/// Wait for `child`, killing it after `limit`. `None` means it was killed for the limit.
-fn wait_with_limit(
-    child: &mut std::process::Child,
-    limit: Duration,
-) -> std::io::Result<Option<std::process::ExitStatus>> {
-    let started = Instant::now();
-    loop {
-        if let Some(status) = child.try_wait()? {
-            return Ok(Some(status));
-        }
-        if started.elapsed() >= limit {
-            child.kill()?;
-            child.wait()?;
-            return Ok(None);
-        }
-        std::thread::sleep(Duration::from_millis(50));
-    }
-}
 
 #[derive(Debug)]
 pub struct EvalOutcome {
@@ -111,13 +91,8 @@ impl Shared<'_> {
             program: runner.program.display().to_string(),
             source,
         };
-        let mut child = Command::new(&runner.program)
-            // A worker must not outlive its eval (Ctrl-C, a Slurm pre-emption, kill -9):
-            // `harnessvln run` asks the kernel to kill it when this process dies.
-            .env(
-                crate::supervise::DIE_WITH_PARENT_ENV,
-                std::process::id().to_string(),
-            )
+        let mut command = Command::new(&runner.program);
+        command
             .args(&runner.args)
             .arg(&entry.path)
             .arg("--out")
@@ -126,26 +101,26 @@ impl Shared<'_> {
             .arg("--quiet")
             .stdin(Stdio::null())
             .stdout(Stdio::null())
-            .stderr(err_file)
-            .spawn()
+            .stderr(err_file);
+        // A worker must not outlive its eval (Ctrl-C, a Slurm pre-emption, kill -9), and,
+        // supervised here, runs its episode in-process.
+        let mut child = crate::supervise::spawn_worker(&mut command).map_err(spawn_err)?;
+        let ending = crate::supervise::wait_with_limit(&mut child, self.opts.episode_timeout)
             .map_err(spawn_err)?;
-        let waited = wait_with_limit(&mut child, self.opts.episode_timeout).map_err(spawn_err)?;
         let stderr = std::fs::read(&err_path).unwrap_or_default();
         let _ = std::fs::remove_file(&err_path);
         if !record::is_complete(&partial) {
-            let status = match waited.map(|s| s.code()) {
-                None => format!(
-                    "exceeded the episode time limit of {} s and was killed",
-                    self.opts.episode_timeout.as_secs()
-                ),
-                Some(Some(c)) => format!("exit status {c}"),
-                Some(None) => "killed by a signal".to_string(),
-            };
-            let detail = format!("runner {status}: {}", tail(&stderr));
+            let detail = format!("runner {}: {}", ending.describe(), tail(&stderr));
             std::fs::create_dir_all(&partial).map_err(io("create episode folder", &partial))?;
             let stderr_path = partial.join("eval-runner-stderr.txt");
             std::fs::write(&stderr_path, &stderr).map_err(io("write", &stderr_path))?;
-            let m = record::error_metrics(&meta(entry), &detail);
+            let m = crate::supervise::crash_metrics(
+                &entry.id,
+                &entry.task_kind,
+                &ending,
+                &partial,
+                &detail,
+            );
             let path = partial.join(METRICS_FILE);
             let text = serde_json::to_string_pretty(&m).map_err(|source| EvalError::Json {
                 path: path.clone(),

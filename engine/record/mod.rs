@@ -6,4 +6,6 @@ pub mod limits;
 mod run_dir;
 
 pub use event_log::{JsonlWriter, bounded_line};
-pub use run_dir::{RunDir, git_revision, new_run_id, sha256_hex};
+pub use run_dir::{
+    Claimed, METRICS_FILE, RUN_FILE, RunDir, RunDirError, git_revision, is_run_folder, sha256_hex,
+};

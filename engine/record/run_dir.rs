@@ -1,4 +1,5 @@
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU32, Ordering};
 use std::time::{SystemTime, UNIX_EPOCH};
 
 use sha2::{Digest, Sha256};
@@ -32,8 +33,55 @@ pub fn git_revision(root: &Path) -> String {
     if dirty { format!("{rev}-dirty") } else { rev }
 }
 
-/// `<yyyymmdd-hhmmss>-<name>`, unique enough for a person's runs folder.
-pub fn new_run_id(name: &str) -> String {
+/// Why a folder cannot become a run folder.
+#[derive(Debug, thiserror::Error)]
+pub enum RunDirError {
+    #[error(
+        "{path} is not empty and is not a run folder (it has no {RUN_FILE} or {METRICS_FILE}); nothing was written, choose another --out"
+    )]
+    NotARunFolder { path: String },
+    #[error("{path} already holds a run; pass --force to replace it, or choose another --out")]
+    ExistingRun { path: String },
+    #[error("run folder {path}: {source}")]
+    Io {
+        path: String,
+        source: std::io::Error,
+    },
+}
+
+fn io_error(path: &Path) -> impl FnOnce(std::io::Error) -> RunDirError + '_ {
+    move |source| RunDirError::Io {
+        path: path.display().to_string(),
+        source,
+    }
+}
+
+/// The file every run writes first (provenance); its presence marks a run folder.
+pub const RUN_FILE: &str = "run.json";
+/// The file a finished (or crashed, see `supervise`) run leaves.
+pub const METRICS_FILE: &str = "metrics.json";
+
+/// Whether `dir` holds a run (ours or a crashed one): what `--force` may replace.
+pub fn is_run_folder(dir: &Path) -> bool {
+    dir.join(RUN_FILE).is_file() || dir.join(METRICS_FILE).is_file()
+}
+
+/// Whether `claim` made the folder or took an existing one (empty or cleared).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Claimed {
+    Created,
+    Existing,
+}
+
+/// Per-process sequence so ids minted in one process within one second differ.
+static RUN_SEQ: AtomicU32 = AtomicU32::new(0);
+
+/// Longest scenario name kept in a run id (file names have a limit).
+const RUN_ID_NAME_CHARS: usize = 64;
+
+/// `<yyyymmdd-hhmmss>-<name>-<pid>[-<n>]`: time for sorting, the pid and a per-process
+/// counter for uniqueness; `create_unique` makes it unique for certain.
+fn run_id(name: &str, seq: u32) -> String {
     let secs = SystemTime::now()
         .duration_since(UNIX_EPOCH)
         .map(|d| d.as_secs())
@@ -42,6 +90,7 @@ pub fn new_run_id(name: &str) -> String {
     let (y, m, d) = civil_from_days(days as i64);
     let safe: String = name
         .chars()
+        .take(RUN_ID_NAME_CHARS)
         .map(|c| {
             if c.is_ascii_alphanumeric() || c == '-' || c == '_' {
                 c
@@ -50,12 +99,17 @@ pub fn new_run_id(name: &str) -> String {
             }
         })
         .collect();
-    format!(
-        "{y:04}{m:02}{d:02}-{:02}{:02}{:02}-{safe}",
+    let mut id = format!(
+        "{y:04}{m:02}{d:02}-{:02}{:02}{:02}-{safe}-{}",
         rem / 3600,
         (rem / 60) % 60,
-        rem % 60
-    )
+        rem % 60,
+        std::process::id()
+    );
+    if seq > 0 {
+        id.push_str(&format!("-{seq}"));
+    }
+    id
 }
 
 // Howard Hinnant's days-to-civil; avoids a date crate for one timestamp.
@@ -79,11 +133,61 @@ pub struct RunDir {
 }
 
 impl RunDir {
-    pub fn create(root: &Path) -> std::io::Result<Self> {
-        std::fs::create_dir_all(root.join("frames"))?;
-        Ok(Self {
+    /// A new folder `<parent>/<run-id>` that no other run (in this process or another one
+    /// started the same second) has: `create_dir` is atomic, so of two racing creators one
+    /// gets `AlreadyExists` and takes the next id.
+    pub fn create_unique(parent: &Path, name: &str) -> Result<Self, RunDirError> {
+        std::fs::create_dir_all(parent).map_err(io_error(parent))?;
+        loop {
+            let root = parent.join(run_id(name, RUN_SEQ.fetch_add(1, Ordering::Relaxed)));
+            match std::fs::create_dir(&root) {
+                Ok(()) => return Ok(Self { root }),
+                Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => continue,
+                Err(e) => return Err(io_error(&root)(e)),
+            }
+        }
+    }
+
+    /// Take `root` (`--out`) for a new run without clobbering anything: a missing folder is
+    /// created, an empty one used; a run folder is cleared only with `force`; any other
+    /// non-empty folder is refused (even with `force`) and left as it was.
+    pub fn claim(root: &Path, force: bool) -> Result<(Self, Claimed), RunDirError> {
+        let this = Self {
             root: root.to_path_buf(),
-        })
+        };
+        if !root.exists() {
+            if let Some(parent) = root.parent().filter(|p| !p.as_os_str().is_empty()) {
+                std::fs::create_dir_all(parent).map_err(io_error(parent))?;
+            }
+            return match std::fs::create_dir(root) {
+                Ok(()) => Ok((this, Claimed::Created)),
+                // Someone made it between our look and our create: judge it as it is now.
+                Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => Self::claim(root, force),
+                Err(e) => Err(io_error(root)(e)),
+            };
+        }
+        let mut entries = std::fs::read_dir(root).map_err(io_error(root))?;
+        if entries.next().is_none() {
+            return Ok((this, Claimed::Existing));
+        }
+        let path = root.display().to_string();
+        if !is_run_folder(root) {
+            return Err(RunDirError::NotARunFolder { path });
+        }
+        if !force {
+            return Err(RunDirError::ExistingRun { path });
+        }
+        // The folder itself stays (it may be a mount point or a link); its content goes.
+        for entry in std::fs::read_dir(root).map_err(io_error(root))? {
+            let entry = entry.map_err(io_error(root))?.path();
+            let removed = if entry.is_dir() && !entry.is_symlink() {
+                std::fs::remove_dir_all(&entry)
+            } else {
+                std::fs::remove_file(&entry)
+            };
+            removed.map_err(io_error(&entry))?;
+        }
+        Ok((this, Claimed::Existing))
     }
 
     pub fn file(&self, name: &str) -> PathBuf {
@@ -130,6 +234,75 @@ mod tests {
     fn civil_dates_match_known_days() {
         assert_eq!(civil_from_days(0), (1970, 1, 1));
         assert_eq!(civil_from_days(20_434), (2025, 12, 12));
+    }
+
+    fn scratch(tag: &str) -> PathBuf {
+        let d = std::env::temp_dir().join(format!("hvln-rundir-{tag}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&d);
+        std::fs::create_dir_all(&d).unwrap();
+        d
+    }
+
+    #[test]
+    fn ids_minted_from_many_threads_at_once_are_all_distinct_folders() {
+        let parent = scratch("unique");
+        let made: Vec<PathBuf> = std::thread::scope(|s| {
+            let handles: Vec<_> = (0..16)
+                .map(|_| {
+                    s.spawn(|| {
+                        (0..8)
+                            .map(|_| RunDir::create_unique(&parent, "same name").unwrap().root)
+                            .collect::<Vec<_>>()
+                    })
+                })
+                .collect();
+            handles
+                .into_iter()
+                .flat_map(|h| h.join().unwrap())
+                .collect()
+        });
+        let distinct: std::collections::BTreeSet<_> = made.iter().collect();
+        assert_eq!(distinct.len(), 16 * 8);
+        assert!(made.iter().all(|p| p.is_dir()));
+        let name = made[0].file_name().unwrap().to_string_lossy().to_string();
+        assert!(name.contains("-same-name-"), "{name}");
+        let _ = std::fs::remove_dir_all(&parent);
+    }
+
+    #[test]
+    fn a_long_name_is_cut_to_a_valid_file_name() {
+        let parent = scratch("long");
+        let dir = RunDir::create_unique(&parent, &"n".repeat(300)).unwrap();
+        assert!(dir.root.file_name().unwrap().len() < 100);
+        let _ = std::fs::remove_dir_all(&parent);
+    }
+
+    #[test]
+    fn claim_refuses_foreign_folders_and_clears_runs_only_when_forced() {
+        let d = scratch("claim");
+        let (_, how) = RunDir::claim(&d.join("new/run"), false).unwrap();
+        assert_eq!(how, Claimed::Created);
+        let (_, how) = RunDir::claim(&d.join("new/run"), false).unwrap();
+        assert_eq!(how, Claimed::Existing, "an empty folder is taken as it is");
+
+        let foreign = d.join("foreign");
+        std::fs::create_dir_all(foreign.join("frames")).unwrap();
+        std::fs::write(foreign.join("frames/keep.jpg"), b"x").unwrap();
+        for force in [false, true] {
+            let e = RunDir::claim(&foreign, force).unwrap_err();
+            assert!(matches!(e, RunDirError::NotARunFolder { .. }), "{e}");
+        }
+        assert!(foreign.join("frames/keep.jpg").is_file());
+
+        let run = d.join("run");
+        std::fs::create_dir_all(run.join("frames")).unwrap();
+        std::fs::write(run.join(RUN_FILE), b"{}").unwrap();
+        let e = RunDir::claim(&run, false).unwrap_err();
+        assert!(e.to_string().contains("--force"), "{e}");
+        assert!(run.join(RUN_FILE).is_file());
+        RunDir::claim(&run, true).unwrap();
+        assert_eq!(std::fs::read_dir(&run).unwrap().count(), 0);
+        let _ = std::fs::remove_dir_all(&d);
     }
 
     #[test]

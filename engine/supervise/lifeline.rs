@@ -1,7 +1,8 @@
 //! A worker process that dies with the evaluation that started it.
 //!
-//! `eval` sets `HARNESSVLN_DIE_WITH_PARENT=<its pid>` for each `harnessvln run` it spawns;
-//! the run asks the kernel for SIGKILL when that parent goes, so a killed evaluation leaves
+//! `eval` and a supervised `run` set `HARNESSVLN_DIE_WITH_PARENT=<its pid>` for each worker
+//! they spawn (`spawn_worker`); the variable also tells the worker it is supervised. The worker
+//! asks the kernel for SIGKILL when that parent goes, so a killed evaluation leaves
 //! no runners burning CPU (their unfinished folders are cleaned by `--resume`).
 
 /// Environment variable naming the parent a worker must not outlive.
