@@ -1,13 +1,17 @@
-//! Episodes in the real pybullet world: every scenario file with its expectations, validation, observation cost, the ground-truth wall, user tools, script safety, hot reload, `harnessvln prompt`.
+//! Episodes in the real pybullet world: every scenario file with its expectations, validation, observation cost, the ground-truth wall, user tools, script safety, hot reload, `harnessvln prompt`, run supervision, run folders and output bounds.
 
 #[path = "../common/mod.rs"]
 mod common;
 
+mod hostile;
 mod hot_reload;
 mod no_ground_truth;
 mod observation_cost;
+mod output_bounds;
 mod prompt_cmd;
+mod run_folders;
 mod scenarios;
 mod script_safety;
+mod supervision;
 mod user_tools;
 mod validation;
