@@ -13,6 +13,7 @@ use crate::episode::{EpisodeOptions, EpisodeOutcome, RunError, run_episode};
 mod flags;
 mod output;
 mod prompt_cmd;
+mod run_cmd;
 
 use flags::{EndpointFlags, EpisodeFlags};
 pub use prompt_cmd::{PromptArgs, PromptError, resolve_run, run_prompt};
@@ -79,9 +80,16 @@ enum BenchCommand {
 pub struct RunArgs {
     /// Scenario YAML file.
     pub scenario: PathBuf,
-    /// Run folder (default runs/<run-id>).
+    /// Run folder (default runs/<run-id>). Must be new, empty, or a run folder with --force.
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// With --out: replace the run folder already there (never a folder that is not one).
+    #[arg(long)]
+    pub force: bool,
+    /// Wall-clock limit of the episode in seconds; past it the episode is killed and
+    /// recorded as an error.
+    #[arg(long, value_name = "SECS", default_value_t = crate::record::limits::DEFAULT_RUN_TIMEOUT.as_secs_f64(), value_parser = run_cmd::parse_timeout)]
+    pub timeout: f64,
     /// heuristic | llm | replay
     #[arg(long)]
     pub planner: Option<String>,
@@ -116,6 +124,7 @@ impl RunArgs {
     pub fn options(&self) -> EpisodeOptions {
         EpisodeOptions {
             out_dir: self.out.clone(),
+            force: self.force,
             planner: self.planner.clone(),
             base_url: self.endpoint.base_url.clone(),
             model: self.endpoint.model.clone(),
@@ -153,7 +162,7 @@ pub fn main() -> ExitCode {
 
 fn dispatch(command: Command) -> Result<ExitCode> {
     match command {
-        Command::Run(args) => run(&args),
+        Command::Run(args) => run_cmd::run(&args),
         Command::Doctor => doctor(),
         Command::Metrics { file } => {
             let report = crate::score::metrics_file_json(&file)?;
@@ -200,7 +209,8 @@ fn dispatch(command: Command) -> Result<ExitCode> {
     }
 }
 
-fn run(args: &RunArgs) -> Result<ExitCode> {
+/// The episode of `run`, in this process (`run_cmd::run` decides where it runs).
+fn run_in_process(args: &RunArgs) -> Result<ExitCode> {
     let outcome = match run_episode(&args.scenario, &args.options()) {
         Ok(o) => o,
         // A scenario error already names the file (and line, and field).

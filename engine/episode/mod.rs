@@ -3,16 +3,18 @@
 //! per-decision dashboard frame and progress line.
 
 mod dashboard_frame;
+mod log_budget;
 mod planner_host;
 mod progress;
 mod run;
 mod script_api;
 
+pub use log_budget::LogBudget;
 pub use planner_host::{
     CapturedPrompt, PROMPT_CAPTURED, PlannerBackend, PlannerHost, PromptCapture,
 };
 pub use run::{
-    EpisodeOptions, EpisodeOutcome, RunError, apply_overrides, llm_config, run_episode,
-    scenario_registry, script_entries,
+    EpisodeOptions, EpisodeOutcome, RunError, apply_overrides, check_replay_target, llm_config,
+    run_episode, scenario_registry, script_entries,
 };
 pub use script_api::{API_FUNCTIONS, HarnessHandle, register_api};

@@ -44,6 +44,7 @@ impl Harness {
             script_error: record.script_error,
             terminal: self.terminal.is_some(),
             terminal_reason: self.terminal.as_ref().map(|t| t.reason.clone()),
+            truncated: None,
         };
         self.write_line(line)
     }

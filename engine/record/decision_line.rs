@@ -70,6 +70,9 @@ pub struct DecisionLine {
     pub terminal: bool,
     #[serde(default)]
     pub terminal_reason: Option<String>,
+    /// Set when the line was over the size limit: which fields were emptied to fit.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub truncated: Option<Value>,
 }
 
 /// How validation judged the decision's proposal.

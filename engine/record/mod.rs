@@ -1,11 +1,14 @@
 //! Run folders: provenance, the append-only JSONL event log flushed every step (one typed
-//! `DecisionLine` per decision), frames.
+//! `DecisionLine` per decision), frames, and the bounds on what a run may write (`limits`).
 
 mod decision_line;
 mod event_log;
+pub mod limits;
 pub mod names;
 mod run_dir;
 
 pub use decision_line::{DecisionLine, EventNote, MapCounts, Validation, read_decision_lines};
-pub use event_log::JsonlWriter;
-pub use run_dir::{RunDir, git_revision, new_run_id, sha256_hex};
+pub use event_log::{JsonlWriter, bounded_line};
+pub use run_dir::{
+    Claimed, METRICS_FILE, RUN_FILE, RunDir, RunDirError, git_revision, is_run_folder, sha256_hex,
+};

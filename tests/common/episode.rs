@@ -247,6 +247,15 @@ pub fn planner(e: &DecisionLine) -> &Value {
     e.planner.as_ref().unwrap_or(&NONE)
 }
 
+/// The failure detail of a decision's feedback (empty without one).
+pub fn failure_detail(e: &DecisionLine) -> String {
+    e.feedback
+        .as_ref()
+        .and_then(|f| f.failure.as_ref())
+        .map(|f| f.detail.clone())
+        .unwrap_or_default()
+}
+
 /// The run's events.jsonl as typed decision lines (a line that does not parse fails the test).
 pub fn events(run: &Path) -> Vec<DecisionLine> {
     let path = run.join("events.jsonl");

@@ -69,7 +69,7 @@ fn every_error_is_printed_once() {
         ),
         (
             &["run", bad_start, "--out", "r", "--quiet"],
-            "collides with object 'chair'",
+            "agent.start.at: the agent (radius 0.1 m) at [3.5, 2.5] overlaps world.objects[0]",
         ),
         (
             &["run", misspelled, "--quiet"],
@@ -150,7 +150,7 @@ fn run_json_is_the_only_thing_on_stdout_and_pybullet_stays_quiet() {
 }
 
 #[test]
-fn control_characters_in_a_name_are_escaped_on_the_terminal() {
+fn control_characters_in_a_name_are_refused_without_reaching_the_terminal() {
     let tmp = temp_dir("cli-ctl");
     let scenario = smoke_variant(&tmp, "ctl.yaml", |t| {
         t.replace(
@@ -159,7 +159,7 @@ fn control_characters_in_a_name_are_escaped_on_the_terminal() {
         )
     });
     let out = harnessvln(&["run", scenario.to_str().unwrap(), "--out", "r"], &tmp);
-    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert!(!out.status.success());
     for (what, stream) in [("stdout", text(&out.stdout)), ("stderr", text(&out.stderr))] {
         let raw: Vec<char> = stream
             .chars()
@@ -171,14 +171,13 @@ fn control_characters_in_a_name_are_escaped_on_the_terminal() {
         );
     }
     assert!(
-        text(&out.stderr).contains(r"in-view\u{1b}]0;owned\u{7}\u{1b}[2J\u{9b}31m"),
+        text(&out.stderr).contains("ctl.yaml:4:7: name: must not contain control characters"),
         "{}",
         text(&out.stderr)
     );
-    let doc: Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!(
-        doc["episode_id"],
-        "in-view\u{1b}]0;owned\u{7}\u{1b}[2J\u{9b}31m"
+    assert!(
+        !tmp.join("r").exists(),
+        "a refused scenario left a run folder"
     );
 }
 
@@ -194,9 +193,20 @@ fn scratch_project(tmp: &Path) -> PathBuf {
 }
 
 #[test]
-fn a_300_character_name_gets_a_bounded_run_folder() {
+fn the_longest_allowed_name_gets_a_bounded_run_folder_and_a_longer_one_is_refused() {
     let tmp = temp_dir("cli-long");
-    let long = "n".repeat(300);
+    let too_long = "n".repeat(300);
+    let scenario = smoke_variant(&tmp, "too-long.yaml", |t| {
+        t.replace("name: objectnav-in-view", &format!("name: {too_long}"))
+    });
+    let out = harnessvln(&["run", scenario.to_str().unwrap(), "--quiet"], &tmp);
+    assert!(!out.status.success());
+    assert!(
+        text(&out.stderr).contains("too-long.yaml:4:7: name: is 300 characters long; at most 128"),
+        "{}",
+        text(&out.stderr)
+    );
+    let long = "n".repeat(128);
     let scenario = smoke_variant(&tmp, "long.yaml", |t| {
         t.replace("name: objectnav-in-view", &format!("name: {long}"))
     });
