@@ -48,6 +48,8 @@ pub struct EvalArgs {
     /// Overrides applied to every episode.
     #[command(flatten)]
     pub episode: super::flags::EpisodeFlags,
+    #[command(flatten)]
+    pub llm: super::flags::LlmLimitFlags,
     /// Wall-clock limit per episode in seconds; a runner still going is killed and the
     /// episode recorded as an error.
     #[arg(long, default_value_t = crate::eval::DEFAULT_EPISODE_TIMEOUT.as_secs(), value_parser = clap::value_parser!(u64).range(1..))]
@@ -126,6 +128,8 @@ pub fn run_eval_cmd(a: &EvalArgs) -> Result<()> {
             profile: a.episode.profile.clone(),
             max_steps: a.episode.max_steps,
             seed: a.episode.seed,
+            llm_timeout_s: a.llm.llm_timeout,
+            llm_max_failures: a.llm.llm_max_failures,
         },
         runner: RunnerCommand::current_exe()?,
         progress: !a.quiet,

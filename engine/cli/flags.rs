@@ -38,6 +38,33 @@ pub struct EndpointFlags {
     /// Name of the environment variable holding the API key (never the key itself).
     #[arg(long)]
     pub api_key_env: Option<String>,
+    #[command(flatten)]
+    pub limits: LlmLimitFlags,
+}
+
+/// How long an LLM planner is waited for before the episode ends as `planner_unavailable`
+/// (`run`, `eval`, `prompt --send`); absent = the scenario's `planner:` setting.
+#[derive(Args, Clone, Debug, Default)]
+pub struct LlmLimitFlags {
+    /// Seconds one planner call may take, every retry and wait included [default: 60].
+    #[arg(long, value_name = "SECONDS", value_parser = parse_seconds)]
+    pub llm_timeout: Option<f64>,
+    /// Failed planner calls in a row that end the episode as planner_unavailable [default: 3].
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+    pub llm_max_failures: Option<u32>,
+}
+
+/// A positive, finite number of seconds, at most a day.
+pub fn parse_seconds(s: &str) -> Result<f64, String> {
+    let v: f64 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("expected seconds, got `{s}`"))?;
+    if v.is_finite() && v > 0.0 && v <= 86_400.0 {
+        Ok(v)
+    } else {
+        Err(format!("expected seconds in (0, 86400], got `{s}`"))
+    }
 }
 
 pub fn parse_on_off(s: &str) -> Result<bool, String> {
@@ -57,5 +84,13 @@ mod tests {
         assert_eq!(parse_on_off("on"), Ok(true));
         assert_eq!(parse_on_off("no"), Ok(false));
         assert!(parse_on_off("maybe").unwrap_err().contains("maybe"));
+    }
+
+    #[test]
+    fn seconds_must_be_positive_and_finite() {
+        assert_eq!(parse_seconds("2.5"), Ok(2.5));
+        for bad in ["0", "-1", "nan", "inf", "1e9", "soon"] {
+            assert!(parse_seconds(bad).unwrap_err().contains(bad), "{bad}");
+        }
     }
 }

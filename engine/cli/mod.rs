@@ -114,6 +114,8 @@ impl RunArgs {
             base_url: self.endpoint.base_url.clone(),
             model: self.endpoint.model.clone(),
             api_key_env: self.endpoint.api_key_env.clone(),
+            llm_timeout_s: self.endpoint.limits.llm_timeout,
+            llm_max_failures: self.endpoint.limits.llm_max_failures,
             replay_from: self.from.clone(),
             memory: self.episode.memory,
             graph: self.episode.graph,
@@ -292,3 +294,26 @@ fn bench(which: BenchCommand) -> Result<ExitCode> {
 }
 
 pub mod eval_cmd;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// What `eval` forwards to each episode is what `run` accepts, and lands in the
+    /// episode options.
+    #[test]
+    fn eval_forwards_the_llm_limits_to_run() {
+        let overrides = crate::eval::RunOverrides {
+            llm_timeout_s: Some(2.5),
+            llm_max_failures: Some(4),
+            ..Default::default()
+        };
+        let mut argv = vec!["harnessvln".to_string(), "run".into(), "s.yaml".into()];
+        argv.extend(overrides.args());
+        let Command::Run(args) = Cli::try_parse_from(argv).expect("parses").command else {
+            panic!("not a run");
+        };
+        let o = args.options();
+        assert_eq!((o.llm_timeout_s, o.llm_max_failures), (Some(2.5), Some(4)));
+    }
+}

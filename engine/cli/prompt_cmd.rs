@@ -323,6 +323,9 @@ fn send(
     if args.endpoint.api_key_env.is_some() {
         cfg.api_key_env = args.endpoint.api_key_env.clone();
     }
+    if let Some(t) = args.endpoint.limits.llm_timeout {
+        cfg.call_timeout_s = t;
+    }
     let reask_limit = cfg.reask_limit;
     let mut client = LlmClient::new(cfg).map_err(|e| PromptError::Send(e.to_string()))?;
     let outcome = plan_with_reask(

@@ -7,8 +7,8 @@ use super::script_api::HarnessHandle;
 use crate::jpeg::jpeg_data_url;
 use crate::planner::budget::history_cap;
 use crate::planner::{
-    ChatBackend, ChatRequest, ContentPart, ImageSlot, RequestBudget, Role, Transcript, TrimReport,
-    enforce, fallback_for, plan_with_reask,
+    Availability, ChatBackend, ChatRequest, ContentPart, ImageSlot, RequestBudget, Role,
+    Transcript, TrimReport, Unavailable, enforce, fallback_for, plan_with_reask,
 };
 use crate::script::{ScriptSet, describe_eval_error, from_dyn};
 
@@ -22,6 +22,8 @@ pub enum PlannerBackend {
         reask_limit: u32,
         native_tools: bool,
         roles: crate::planner::RoleTable,
+        /// Counts failed calls; says when to give up on the endpoint.
+        availability: Availability,
     },
 }
 
@@ -34,6 +36,9 @@ pub struct PlannerHost {
     pub model: Option<String>,
     /// Set by `harnessvln prompt`: capture one request instead of sending it.
     pub capture: Option<PromptCapture>,
+    /// Set once the endpoint is given up on; the loop driver then ends the episode as
+    /// `planner_unavailable` (see `run::end_episode_planner_unavailable`).
+    pub unavailable: Option<Unavailable>,
 }
 
 /// `harnessvln prompt`: stop the episode just before the planner is asked `role` during
@@ -60,6 +65,9 @@ pub struct CapturedPrompt {
 /// The planner error that ends a re-run once the prompt is captured.
 pub const PROMPT_CAPTURED: &str =
     "prompt captured for `harnessvln prompt`; episode stopped before planning";
+
+/// The start of the script error `h.plan` raises once the endpoint is given up on.
+pub const PLANNER_UNAVAILABLE: &str = "planner unavailable";
 
 /// Prompt context as the prompt flows build it: `#{system, text, images: [ob ids], state}`.
 fn context_text(context: &Value) -> (String, String, Vec<String>) {
@@ -264,6 +272,7 @@ impl PlannerHost {
         let PlannerBackend::Chat {
             backend,
             reask_limit,
+            availability,
             ..
         } = backend
         else {
@@ -278,7 +287,12 @@ impl PlannerHost {
             transcript.as_mut(),
         );
         let latency: u64 = outcome.records.iter().map(|r| r.latency_ms).sum();
-        let record = json!({
+        let unavailable = outcome
+            .records
+            .iter()
+            .filter_map(|r| availability.observe(r))
+            .last();
+        let mut record = json!({
             "kind": "llm",
             "role": role_name,
             "model": model,
@@ -297,7 +311,18 @@ impl PlannerHost {
             // Per call, each HTTP attempt (status or error, wait before the retry), so a
             // 429 that a retry absorbed is still visible in events.jsonl.
             "attempts": outcome.records.iter().map(|r| serde_json::to_value(&r.attempts).unwrap_or(Value::Null)).collect::<Vec<_>>(),
+            "failed_in_a_row": availability.failed_in_a_row(),
         });
+        // The prompt and reply are written to events.jsonl: no key in any encoding.
+        backend.redactor().redact_json(&mut record);
+        if let Some(u) = unavailable {
+            // No proposal: the decision ends here, and the loop driver ends the episode.
+            let message = format!("{PLANNER_UNAVAILABLE}: {}", u.error);
+            p.unavailable = Some(u);
+            drop(p);
+            handle.harness.borrow_mut().record.planner = Some(record);
+            return Err(message);
+        }
         let proposal = outcome.value.unwrap_or_else(|| fallback_for(role));
         Ok((proposal, record))
     }

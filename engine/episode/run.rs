@@ -11,7 +11,7 @@ use crate::harness::{
     FaultPlan, FaultRule, Harness, HarnessError, HarnessInit, HistoryStore, Switches, TaskView,
     Terminal, ToolLoadError, builtin_registry, load_user_tools, resolve_tool_path,
 };
-use crate::planner::{LlmClient, LlmConfig, ReplayPlanner, Transcript};
+use crate::planner::{Availability, LlmClient, LlmConfig, ReplayPlanner, Transcript, Unavailable};
 use crate::python::{PyDetector, PyWorld, project_root};
 use crate::record::{RunDir, git_revision, new_run_id, sha256_hex};
 use crate::scenario::{PerceptionProfile, PlannerKind, Scenario};
@@ -26,6 +26,10 @@ pub struct EpisodeOptions {
     pub base_url: Option<String>,
     pub model: Option<String>,
     pub api_key_env: Option<String>,
+    /// `--llm-timeout`: bound in seconds on one planner call (scenario `call_timeout_s`).
+    pub llm_timeout_s: Option<f64>,
+    /// `--llm-max-failures`: failed calls in a row before `planner_unavailable`.
+    pub llm_max_failures: Option<u32>,
     pub replay_from: Option<PathBuf>,
     pub memory: Option<bool>,
     pub graph: Option<bool>,
@@ -127,6 +131,12 @@ pub fn apply_overrides(s: &mut Scenario, o: &EpisodeOptions) -> Result<(), RunEr
     if o.api_key_env.is_some() {
         s.planner.api_key_env = o.api_key_env.clone();
     }
+    if o.llm_timeout_s.is_some() {
+        s.planner.call_timeout_s = o.llm_timeout_s;
+    }
+    if o.llm_max_failures.is_some() {
+        s.planner.max_consecutive_failures = o.llm_max_failures;
+    }
     if let Some(from) = &o.replay_from {
         s.planner.from = Some(from.display().to_string());
     }
@@ -211,6 +221,12 @@ pub fn llm_config(s: &Scenario) -> LlmConfig {
     if let Some(r) = s.planner.max_retries {
         cfg.max_retries = r;
     }
+    if let Some(t) = s.planner.call_timeout_s {
+        cfg.call_timeout_s = t;
+    }
+    if let Some(n) = s.planner.max_consecutive_failures {
+        cfg.max_consecutive_failures = n;
+    }
     cfg
 }
 
@@ -222,6 +238,7 @@ fn planner_backend(s: &Scenario) -> Result<(PlannerBackend, String, Option<Strin
             let model = cfg.model.clone();
             let (reask_limit, native_tools, roles) =
                 (cfg.reask_limit, cfg.native_tools, cfg.roles.clone());
+            let availability = Availability::new(cfg.max_consecutive_failures);
             let client = LlmClient::new(cfg).map_err(|e| RunError::Planner(e.to_string()))?;
             Ok((
                 PlannerBackend::Chat {
@@ -229,6 +246,7 @@ fn planner_backend(s: &Scenario) -> Result<(PlannerBackend, String, Option<Strin
                     reask_limit,
                     native_tools,
                     roles,
+                    availability,
                 },
                 "llm".into(),
                 Some(model),
@@ -249,6 +267,8 @@ fn planner_backend(s: &Scenario) -> Result<(PlannerBackend, String, Option<Strin
                     reask_limit: cfg.reask_limit,
                     native_tools: false,
                     roles: cfg.roles,
+                    // The recorded run's limit, so a replay gives up where the run did.
+                    availability: Availability::new(llm_config(s).max_consecutive_failures),
                 },
                 "replay".into(),
                 Some(from),
@@ -442,6 +462,7 @@ pub fn run_episode(
                     captured: None,
                 }
             }),
+            unavailable: None,
         })),
     };
     if !opts.quiet {
@@ -461,11 +482,14 @@ pub fn run_episode(
     progress.finish();
 
     let h = handle.harness.borrow();
-    let metrics = oracle.episode_metrics(
+    let mut metrics = oracle.episode_metrics(
         &episode_trace(&h),
         &scenario,
         started.elapsed().as_secs_f64(),
     );
+    if let Some(u) = &handle.planner.borrow().unavailable {
+        metrics["planner_error"] = json!(u.error);
+    }
     run_dir
         .write_json("metrics.json", &metrics)
         .map_err(io_err(&run_root))?;
@@ -504,11 +528,7 @@ fn drive_loop(
             )
         {
             let err = describe_eval_error(&loop_display, &e);
-            let _ = handle
-                .harness
-                .borrow_mut()
-                .record_script_error(&err.to_string());
-            progress.note(&format!("script error: {err}"));
+            end_on_script_error(handle, &err.to_string(), progress);
             return;
         }
     }
@@ -541,11 +561,12 @@ fn drive_loop(
         );
         if let Err(e) = result {
             let err = describe_eval_error(&loop_display, &e);
-            progress.note(&format!("script error: {err}"));
-            let _ = handle
-                .harness
-                .borrow_mut()
-                .record_script_error(&err.to_string());
+            end_on_script_error(handle, &err.to_string(), progress);
+            break;
+        }
+        // A loop script that caught `h.plan`'s error still ends here.
+        if let Some(u) = handle.planner.borrow().unavailable.clone() {
+            end_episode_planner_unavailable(&mut handle.harness.borrow_mut(), &u, progress);
             break;
         }
         let mut h = handle.harness.borrow_mut();
@@ -572,6 +593,47 @@ fn drive_loop(
             });
         }
     }
+}
+
+/// A script error ends the episode as failed (`script_error`) with the error recorded,
+/// unless it is `h.plan` giving up on the endpoint: then the episode is
+/// `planner_unavailable`.
+fn end_on_script_error(
+    handle: &HarnessHandle,
+    err: &str,
+    progress: &mut super::progress::Progress,
+) {
+    let unavailable = handle.planner.borrow().unavailable.clone();
+    let mut h = handle.harness.borrow_mut();
+    match unavailable {
+        Some(u) => end_episode_planner_unavailable(&mut h, &u, progress),
+        None => {
+            progress.note(&format!("script error: {err}"));
+            let _ = h.record_script_error(err);
+        }
+    }
+}
+
+/// The planner endpoint was given up on (a 401/403/404, or N failed calls in a row): the
+/// decision line carries the last call's planner record and a `planner_unavailable` event
+/// with the last error, and the episode ends with that terminal reason (failure category
+/// `planner_unavailable`; `run_episode` copies the error into metrics.json).
+fn end_episode_planner_unavailable(
+    h: &mut Harness,
+    u: &Unavailable,
+    progress: &mut super::progress::Progress,
+) {
+    progress.note(&format!(
+        "planner unavailable after {} failed call(s): {}",
+        u.failed_calls, u.error
+    ));
+    let event = json!({
+        "kind": "planner_unavailable",
+        "detail": u.error,
+        "failed_calls": u.failed_calls,
+        "final_failure": u.final_failure,
+    });
+    let _ = h.end_episode("planner_unavailable", event);
 }
 
 /// What the oracle scores: the trajectory and the counters, read off the harness once.

@@ -41,6 +41,10 @@ pub struct RunOverrides {
     pub profile: Option<String>,
     pub max_steps: Option<u32>,
     pub seed: Option<u64>,
+    /// `--llm-timeout` seconds per planner call.
+    pub llm_timeout_s: Option<f64>,
+    /// `--llm-max-failures` failed calls in a row.
+    pub llm_max_failures: Option<u32>,
 }
 
 fn on_off(b: bool) -> String {
@@ -67,6 +71,12 @@ impl RunOverrides {
         }
         if let Some(s) = self.seed {
             a.extend(["--seed".into(), s.to_string()]);
+        }
+        if let Some(t) = self.llm_timeout_s {
+            a.extend(["--llm-timeout".into(), t.to_string()]);
+        }
+        if let Some(n) = self.llm_max_failures {
+            a.extend(["--llm-max-failures".into(), n.to_string()]);
         }
         a
     }

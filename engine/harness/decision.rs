@@ -634,6 +634,17 @@ impl Harness {
         self.write_decision_line()
     }
 
+    /// Ends the episode for a reason outside the agent (the planner endpoint is
+    /// unavailable): `event` goes into this decision's line, which is written now.
+    pub fn end_episode(&mut self, reason: &str, event: Value) -> Result<(), HarnessError> {
+        self.record.events.push(event);
+        self.terminal = Some(Terminal {
+            stopped: false,
+            reason: reason.into(),
+        });
+        self.write_decision_line()
+    }
+
     fn write_decision_line(&mut self) -> Result<(), HarnessError> {
         self.decision += 1;
         let record = std::mem::take(&mut self.record);

@@ -3,6 +3,7 @@
 
 use super::request::ChatRequest;
 use super::roles::Role;
+use super::secret::Redactor;
 use serde::{Deserialize, Serialize};
 
 /// One HTTP attempt inside a call.
@@ -64,6 +65,10 @@ pub struct CallRecord {
     pub finish_reason: Option<String>,
     pub outcome: CallOutcome,
     pub error: Option<String>,
+    /// The failure cannot go away by asking again (401, 403, 404, no key): the planner is
+    /// unavailable for the rest of the episode. Absent (false) in older transcripts.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub final_failure: bool,
 }
 
 impl CallRecord {
@@ -91,6 +96,18 @@ impl CallRecord {
             finish_reason: None,
             outcome: CallOutcome::NotSent,
             error: None,
+            final_failure: false,
+        }
+    }
+
+    /// Every free-text field (reply, tool name, errors) through `redactor`.
+    pub fn redact(&mut self, redactor: &Redactor) {
+        redactor.redact_opt(&mut self.reply_text);
+        redactor.redact_opt(&mut self.tool_name);
+        redactor.redact_opt(&mut self.finish_reason);
+        redactor.redact_opt(&mut self.error);
+        for a in &mut self.attempts {
+            redactor.redact_opt(&mut a.error);
         }
     }
 }
@@ -146,6 +163,21 @@ pub enum LlmError {
 }
 
 impl LlmError {
+    /// Asking again cannot help: the credentials are refused (401, 403), the endpoint does
+    /// not exist (404), or the call cannot be made at all (no key, bad URL).
+    pub fn is_final(&self) -> bool {
+        match self {
+            LlmError::Http { status, .. } => matches!(status, 401 | 403 | 404),
+            LlmError::MissingKey { .. }
+            | LlmError::BadKeyVarName
+            | LlmError::BadKey { .. }
+            | LlmError::BadUrl { .. }
+            | LlmError::Client(_)
+            | LlmError::InsideAsyncRuntime => true,
+            _ => false,
+        }
+    }
+
     pub fn outcome(&self) -> CallOutcome {
         match self {
             LlmError::Connect { .. } => CallOutcome::ConnectError,
@@ -183,5 +215,9 @@ pub trait ChatBackend {
     /// How replayed calls were matched; None for backends that do not replay.
     fn replay_report(&self) -> Option<ReplayReport> {
         None
+    }
+    /// Finds this backend's API key in text before it is written anywhere.
+    fn redactor(&self) -> Redactor {
+        Redactor::none()
     }
 }

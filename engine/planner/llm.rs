@@ -5,12 +5,19 @@
 //!
 //! The API key is read from the environment variable *named* in the config at request
 //! time; it is never stored in a struct, logged, or written into a record. As a second
-//! line of defence any echo of it in server text is redacted.
+//! line of defence any echo of it in server text, in any encoding, is redacted
+//! (`secret::Redactor`) before it reaches a record.
+//!
+//! A call is bounded as a whole: `call_timeout_s` covers every attempt and every wait, so
+//! a server that accepts connections and never answers costs one budget per call, not
+//! attempts x per-attempt timeout. 401, 403 and 404 are not retried.
 
+use super::availability::DEFAULT_MAX_CONSECUTIVE_FAILURES;
 use super::cache::request_hash;
 use super::call::{Attempt, CallOutcome, CallRecord, ChatBackend, LlmError, LlmFailure};
 use super::request::ChatRequest;
 use super::roles::RoleTable;
+use super::secret::Redactor;
 use super::wire::{self, Completion};
 use serde::{Deserialize, Serialize};
 use std::time::{Duration, Instant};
@@ -21,8 +28,15 @@ const ERROR_BODY_CHARS: usize = 300;
 /// A chat completion is text; anything this large is not one.
 const MAX_RESPONSE_BYTES: usize = 32 * 1024 * 1024;
 
-/// One day; a longer per-attempt timeout is a configuration mistake.
+/// One day; a longer timeout is a configuration mistake.
 const MAX_TIMEOUT_S: f64 = 86_400.0;
+
+/// Default bound on one call, retries and waits included (`--llm-timeout`). Three failed
+/// calls against a silent server end an episode in about three minutes.
+pub const DEFAULT_CALL_TIMEOUT_S: f64 = 60.0;
+
+/// No attempt is given less than this, however the budget divides.
+const MIN_ATTEMPT_TIMEOUT_S: f64 = 0.001;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -33,8 +47,11 @@ pub struct LlmConfig {
     /// NAME of the environment variable holding the key; None for servers without auth
     /// (local vLLM, Ollama, llama.cpp).
     pub api_key_env: Option<String>,
-    /// Per attempt, connect to last body byte.
+    /// Cap on one attempt, connect to last body byte. An attempt gets the smaller of this
+    /// and its share of `call_timeout_s` (see `attempt_timeout_s`).
     pub timeout_s: f64,
+    /// Bound on one whole call: every attempt and every wait between them.
+    pub call_timeout_s: f64,
     /// Retries after the first attempt, on 429, 5xx, connection errors, timeouts and cut bodies.
     pub max_retries: u32,
     /// Backoff before retry k (0-based) is `backoff_base_ms * 2^k`.
@@ -46,6 +63,32 @@ pub struct LlmConfig {
     /// Send the caller's tool definitions and read `tool_calls` back.
     pub native_tools: bool,
     pub roles: RoleTable,
+    /// Failed calls in a row after which the episode ends as `planner_unavailable`.
+    pub max_consecutive_failures: u32,
+}
+
+impl LlmConfig {
+    /// The timeout of one attempt: an equal share of `call_timeout_s` after the planned
+    /// backoff waits (which may take at most half of it), capped by `timeout_s`. With the
+    /// defaults (60 s, 3 retries, waits of 0.5, 1 and 2 s) each of 4 attempts gets 14.125 s.
+    pub fn attempt_timeout_s(&self) -> f64 {
+        let budget_ms = self.call_timeout_s * 1000.0;
+        let mut waits_ms = 0.0;
+        for k in 0..self.max_retries {
+            if waits_ms >= budget_ms / 2.0 {
+                break;
+            }
+            let wait = self
+                .backoff_base_ms
+                .saturating_mul(1u64 << k.min(20))
+                .min(self.backoff_max_ms);
+            waits_ms += wait as f64;
+        }
+        let reserve_ms = waits_ms.min(budget_ms / 2.0);
+        let attempts = f64::from(self.max_retries) + 1.0;
+        let share_s = (budget_ms - reserve_ms) / attempts / 1000.0;
+        share_s.min(self.timeout_s).max(MIN_ATTEMPT_TIMEOUT_S)
+    }
 }
 
 impl Default for LlmConfig {
@@ -55,12 +98,14 @@ impl Default for LlmConfig {
             model: "gpt-4o-mini".into(),
             api_key_env: Some("OPENAI_API_KEY".into()),
             timeout_s: 60.0,
+            call_timeout_s: DEFAULT_CALL_TIMEOUT_S,
             max_retries: 3,
             backoff_base_ms: 500,
             backoff_max_ms: 30_000,
             reask_limit: 2,
             native_tools: false,
             roles: RoleTable::default(),
+            max_consecutive_failures: DEFAULT_MAX_CONSECUTIVE_FAILURES,
         }
     }
 }
@@ -69,6 +114,8 @@ impl Default for LlmConfig {
 pub struct LlmClient {
     config: LlmConfig,
     endpoint: String,
+    attempt_timeout: Duration,
+    call_timeout: Duration,
     http: reqwest::Client,
     runtime: tokio::runtime::Runtime,
 }
@@ -105,16 +152,25 @@ impl LlmClient {
                 reason,
             })?;
         // Bounded above too: Duration::from_secs_f64 panics on overflow.
-        let t = config.timeout_s;
-        if !(t.is_finite() && t > 0.0 && t <= MAX_TIMEOUT_S) {
-            return Err(LlmError::Client(format!(
-                "timeout_s must be in (0, {MAX_TIMEOUT_S}], got {t}"
-            )));
+        for (name, t) in [
+            ("timeout_s", config.timeout_s),
+            ("call_timeout_s (--llm-timeout)", config.call_timeout_s),
+        ] {
+            if !(t.is_finite() && t > 0.0 && t <= MAX_TIMEOUT_S) {
+                return Err(LlmError::Client(format!(
+                    "{name} must be in (0, {MAX_TIMEOUT_S}] seconds, got {t}"
+                )));
+            }
         }
-        let timeout = Duration::from_secs_f64(config.timeout_s);
-        let mut builder = reqwest::Client::builder()
-            .timeout(timeout)
-            .connect_timeout(timeout);
+        if config.max_consecutive_failures == 0 {
+            return Err(LlmError::Client(
+                "max_consecutive_failures (--llm-max-failures) must be at least 1".into(),
+            ));
+        }
+        let attempt_timeout = Duration::from_secs_f64(config.attempt_timeout_s());
+        let call_timeout = Duration::from_secs_f64(config.call_timeout_s);
+        // The whole-request timeout is set per attempt (it shrinks as the budget is used).
+        let mut builder = reqwest::Client::builder().connect_timeout(attempt_timeout);
         if wire::is_loopback(&endpoint) {
             builder = builder.no_proxy();
         }
@@ -128,6 +184,8 @@ impl LlmClient {
         Ok(Self {
             config,
             endpoint,
+            attempt_timeout,
+            call_timeout,
             http,
             runtime,
         })
@@ -151,7 +209,8 @@ impl LlmClient {
         r
     }
 
-    /// Sends `req`, retrying per the config; blocks the calling thread (see module doc).
+    /// Sends `req`, retrying per the config within the call budget; blocks the calling
+    /// thread (see module doc). The record holds no trace of the key in any encoding.
     pub fn complete(&self, req: &ChatRequest) -> Result<CallRecord, LlmFailure> {
         let req = self.effective_request(req);
         let body = serde_json::to_vec(&req.to_wire(&self.config.model)).unwrap_or_default();
@@ -162,29 +221,40 @@ impl LlmClient {
             body.len(),
         );
         if tokio::runtime::Handle::try_current().is_ok() {
-            return Err(fail(record, LlmError::InsideAsyncRuntime, None));
+            return Err(fail(
+                record,
+                LlmError::InsideAsyncRuntime,
+                &Redactor::none(),
+            ));
         }
         let key = match self.read_key() {
             Ok(k) => k,
-            Err(e) => return Err(fail(record, e, None)),
+            Err(e) => return Err(fail(record, e, &Redactor::none())),
         };
+        let redactor = Redactor::for_key(key.as_deref());
         let started = Instant::now();
-        let result =
-            self.runtime
-                .block_on(self.send_with_retries(&body, key.as_deref(), &mut record));
+        let deadline = started + self.call_timeout;
+        let result = self.runtime.block_on(self.send_with_retries(
+            &body,
+            key.as_deref(),
+            &redactor,
+            deadline,
+            &mut record,
+        ));
         record.latency_ms = elapsed_ms(started);
         match result {
             Ok((c, response_bytes)) => {
                 record.outcome = CallOutcome::Ok;
                 record.response_bytes = response_bytes;
-                record.reply_text = Some(redact(c.text, key.as_deref()));
+                record.reply_text = Some(c.text);
                 record.tool_name = c.tool_name;
                 record.finish_reason = c.finish_reason;
                 record.prompt_tokens = c.prompt_tokens;
                 record.completion_tokens = c.completion_tokens;
+                record.redact(&redactor);
                 Ok(record)
             }
-            Err(e) => Err(fail(record, e, key.as_deref())),
+            Err(e) => Err(fail(record, e, &redactor)),
         }
     }
 
@@ -200,10 +270,14 @@ impl LlmClient {
         }
     }
 
+    /// Attempts until one succeeds, a failure is final, the retries are used up, or the
+    /// next wait would run past `deadline`. No attempt outlives the deadline.
     async fn send_with_retries(
         &self,
         body: &[u8],
         key: Option<&str>,
+        redactor: &Redactor,
+        deadline: Instant,
         record: &mut CallRecord,
     ) -> Result<(Completion, usize), LlmError> {
         let auth = match key {
@@ -220,8 +294,12 @@ impl LlmClient {
         let mut attempt = 0u32;
         loop {
             let t0 = Instant::now();
+            let timeout = self
+                .attempt_timeout
+                .min(deadline.saturating_duration_since(t0))
+                .max(Duration::from_secs_f64(MIN_ATTEMPT_TIMEOUT_S));
             let end = self
-                .attempt_once(body, auth.as_ref(), attempt as usize + 1)
+                .attempt_once(body, auth.as_ref(), attempt as usize + 1, timeout, redactor)
                 .await;
             let latency_ms = elapsed_ms(t0);
             match end {
@@ -235,23 +313,22 @@ impl LlmClient {
                     return Ok((c, n));
                 }
                 AttemptEnd::Fatal(e) => {
-                    record.attempts.push(attempt_of(&e, latency_ms, None, key));
+                    record.attempts.push(attempt_of(&e, latency_ms, None));
                     return Err(e);
                 }
                 AttemptEnd::Retry {
                     error,
                     retry_after_ms,
                 } => {
-                    if attempt >= self.config.max_retries {
-                        record
-                            .attempts
-                            .push(attempt_of(&error, latency_ms, None, key));
+                    let wait = self.wait_ms(attempt, retry_after_ms);
+                    let left = deadline.saturating_duration_since(Instant::now());
+                    if attempt >= self.config.max_retries || Duration::from_millis(wait) >= left {
+                        record.attempts.push(attempt_of(&error, latency_ms, None));
                         return Err(error);
                     }
-                    let wait = self.wait_ms(attempt, retry_after_ms);
                     record
                         .attempts
-                        .push(attempt_of(&error, latency_ms, Some(wait), key));
+                        .push(attempt_of(&error, latency_ms, Some(wait)));
                     tokio::time::sleep(Duration::from_millis(wait)).await;
                     attempt += 1;
                 }
@@ -269,16 +346,21 @@ impl LlmClient {
             .min(self.config.backoff_max_ms)
     }
 
+    /// One HTTP request with `timeout` for all of it. Every message it makes from server
+    /// text is redacted before it is cut to length, so a cut never leaves part of a key.
     async fn attempt_once(
         &self,
         body: &[u8],
         auth: Option<&reqwest::header::HeaderValue>,
         attempts: usize,
+        timeout: Duration,
+        redactor: &Redactor,
     ) -> AttemptEnd {
         let endpoint = wire::display_endpoint(&self.endpoint);
         let mut rb = self
             .http
             .post(&self.endpoint)
+            .timeout(timeout)
             .header(reqwest::header::CONTENT_TYPE, "application/json")
             .body(body.to_vec());
         if let Some(a) = auth {
@@ -289,19 +371,20 @@ impl LlmClient {
                 LlmError::Timeout {
                     endpoint: endpoint.clone(),
                     attempts,
-                    timeout_s: self.config.timeout_s,
+                    // The configured share; the last attempt may get a few ms less.
+                    timeout_s: (self.attempt_timeout.as_secs_f64() * 1000.0).round() / 1000.0,
                 }
             } else if e.is_connect() {
                 LlmError::Connect {
                     endpoint: endpoint.clone(),
                     attempts,
-                    message: error_chain(&e),
+                    message: redactor.redact(&error_chain(&e)),
                 }
             } else {
                 LlmError::Body {
                     endpoint: endpoint.clone(),
                     attempts,
-                    message: error_chain(&e),
+                    message: redactor.redact(&error_chain(&e)),
                 }
             }
         };
@@ -344,13 +427,18 @@ impl LlmClient {
             }
         }
         if !(200..300).contains(&status) {
-            let text = wire::truncate(&String::from_utf8_lossy(&bytes), ERROR_BODY_CHARS);
+            let text = wire::truncate(
+                &redactor.redact(&String::from_utf8_lossy(&bytes)),
+                ERROR_BODY_CHARS,
+            );
             let error = LlmError::Http {
                 endpoint,
                 status,
                 attempts,
                 body: text,
             };
+            // 401/403/404 and other 4xx are final here; `LlmError::is_final` says which
+            // of them also end the episode.
             return if status == 429 || status >= 500 {
                 AttemptEnd::Retry {
                     error,
@@ -362,7 +450,10 @@ impl LlmClient {
         }
         match wire::parse_completion(&bytes, self.config.native_tools) {
             Ok(c) => AttemptEnd::Done(c, bytes.len()),
-            Err(message) => AttemptEnd::Fatal(LlmError::BadResponse { endpoint, message }),
+            Err(message) => AttemptEnd::Fatal(LlmError::BadResponse {
+                endpoint,
+                message: wire::truncate(&redactor.redact(&message), ERROR_BODY_CHARS),
+            }),
         }
     }
 }
@@ -374,6 +465,10 @@ impl ChatBackend for LlmClient {
 
     fn complete(&mut self, req: &ChatRequest) -> Result<CallRecord, LlmFailure> {
         LlmClient::complete(self, req)
+    }
+
+    fn redactor(&self) -> Redactor {
+        Redactor::from_env(self.config.api_key_env.as_deref())
     }
 }
 
@@ -401,12 +496,8 @@ fn error_chain(e: &dyn std::error::Error) -> String {
     s
 }
 
-fn attempt_of(
-    e: &LlmError,
-    latency_ms: u64,
-    retry_wait_ms: Option<u64>,
-    key: Option<&str>,
-) -> Attempt {
+/// An attempt's record; its error text was redacted where it was made (`attempt_once`).
+fn attempt_of(e: &LlmError, latency_ms: u64, retry_wait_ms: Option<u64>) -> Attempt {
     let status = match e {
         LlmError::Http { status, .. } => Some(*status),
         LlmError::BadResponse { .. } => Some(200),
@@ -414,66 +505,20 @@ fn attempt_of(
     };
     Attempt {
         status,
-        error: Some(redact(e.to_string(), key)),
+        error: Some(e.to_string()),
         latency_ms,
         retry_wait_ms,
     }
 }
 
-fn fail(mut record: CallRecord, error: LlmError, key: Option<&str>) -> LlmFailure {
-    let error = redact_error(error, key);
+fn fail(mut record: CallRecord, error: LlmError, redactor: &Redactor) -> LlmFailure {
     record.outcome = error.outcome();
+    record.final_failure = error.is_final();
     record.error = Some(error.to_string());
+    record.redact(redactor);
     LlmFailure {
         error,
         record: Box::new(record),
-    }
-}
-
-/// Replaces any occurrence of the key (a server may echo headers back) in recorded text.
-pub(crate) fn redact(text: String, key: Option<&str>) -> String {
-    match key {
-        Some(k) if k.len() >= 4 && text.contains(k) => text.replace(k, "[redacted]"),
-        _ => text,
-    }
-}
-
-fn redact_error(e: LlmError, key: Option<&str>) -> LlmError {
-    match e {
-        LlmError::Http {
-            endpoint,
-            status,
-            attempts,
-            body,
-        } => LlmError::Http {
-            endpoint,
-            status,
-            attempts,
-            body: redact(body, key),
-        },
-        LlmError::Connect {
-            endpoint,
-            attempts,
-            message,
-        } => LlmError::Connect {
-            endpoint,
-            attempts,
-            message: redact(message, key),
-        },
-        LlmError::Body {
-            endpoint,
-            attempts,
-            message,
-        } => LlmError::Body {
-            endpoint,
-            attempts,
-            message: redact(message, key),
-        },
-        LlmError::BadResponse { endpoint, message } => LlmError::BadResponse {
-            endpoint,
-            message: redact(message, key),
-        },
-        other => other,
     }
 }
 
@@ -528,11 +573,78 @@ mod tests {
     }
 
     #[test]
-    fn redaction() {
-        assert_eq!(
-            redact("a sk-123456 b".into(), Some("sk-123456")),
-            "a [redacted] b"
+    fn attempts_share_the_call_budget() {
+        let cfg = LlmConfig::default();
+        // (60 s - 0.5 - 1 - 2 s of waits) / 4 attempts.
+        assert_eq!(cfg.attempt_timeout_s(), 14.125);
+        let worst = 4.0 * cfg.attempt_timeout_s() + 3.5;
+        assert!(worst <= cfg.call_timeout_s, "{worst}");
+        // timeout_s caps the share.
+        let capped = LlmConfig {
+            timeout_s: 0.2,
+            ..LlmConfig::default()
+        };
+        assert_eq!(capped.attempt_timeout_s(), 0.2);
+        // Waits may take at most half of a small budget.
+        let small = LlmConfig {
+            call_timeout_s: 2.0,
+            max_retries: 3,
+            ..LlmConfig::default()
+        };
+        assert_eq!(small.attempt_timeout_s(), 0.25);
+        let one = LlmConfig {
+            call_timeout_s: 10.0,
+            max_retries: 0,
+            ..LlmConfig::default()
+        };
+        assert_eq!(one.attempt_timeout_s(), 10.0);
+        let many = LlmConfig {
+            max_retries: u32::MAX,
+            ..LlmConfig::default()
+        };
+        assert!(many.attempt_timeout_s() >= MIN_ATTEMPT_TIMEOUT_S);
+    }
+
+    #[test]
+    fn call_budget_and_failure_count_are_checked() {
+        for t in [0.0, -1.0, f64::NAN, 1e30] {
+            let cfg = LlmConfig {
+                call_timeout_s: t,
+                ..LlmConfig::default()
+            };
+            let err = LlmClient::new(cfg).expect_err("bad budget").to_string();
+            assert!(err.contains("--llm-timeout"), "{err}");
+        }
+        let cfg = LlmConfig {
+            max_consecutive_failures: 0,
+            ..LlmConfig::default()
+        };
+        let err = LlmClient::new(cfg).expect_err("0 failures").to_string();
+        assert!(err.contains("--llm-max-failures"), "{err}");
+    }
+
+    #[test]
+    fn final_errors() {
+        let http = |status| LlmError::Http {
+            endpoint: "e".into(),
+            status,
+            attempts: 1,
+            body: String::new(),
+        };
+        for s in [401, 403, 404] {
+            assert!(http(s).is_final(), "{s}");
+        }
+        for s in [400, 413, 429, 500, 503] {
+            assert!(!http(s).is_final(), "{s}");
+        }
+        assert!(LlmError::MissingKey { var: "K".into() }.is_final());
+        assert!(
+            !LlmError::Timeout {
+                endpoint: "e".into(),
+                attempts: 4,
+                timeout_s: 1.0
+            }
+            .is_final()
         );
-        assert_eq!(redact("abc".into(), None), "abc");
     }
 }

@@ -7,6 +7,7 @@
 //! `ReplayPlanner`), writing each call to the run's `Transcript`. `PlannerSession`
 //! bundles these for the host: `decide(request) -> Decision`.
 
+pub mod availability;
 pub mod budget;
 pub mod cache;
 pub mod call;
@@ -17,21 +18,24 @@ pub mod reply;
 pub mod request;
 pub mod roles;
 pub mod schema;
+pub mod secret;
 pub mod session;
 pub mod transcript;
 pub mod wire;
 
+pub use availability::{Availability, DEFAULT_MAX_CONSECUTIVE_FAILURES, Unavailable};
 pub use budget::{BudgetError, RequestBudget, TrimReport, enforce, select_history};
 pub use cache::request_hash;
 pub use call::{
     Attempt, CallOutcome, CallRecord, CallSource, ChatBackend, LlmError, LlmFailure, ReplayReport,
 };
-pub use llm::{LlmClient, LlmConfig};
+pub use llm::{DEFAULT_CALL_TIMEOUT_S, LlmClient, LlmConfig};
 pub use reask::{PlannerOutcome, plan_with_reask};
 pub use replay::ReplayPlanner;
 pub use reply::{ReplyError, parse_reply};
 pub use request::{ChatMessage, ChatRequest, ContentPart, ImageSlot, MessageRole};
 pub use roles::{Role, RoleSettings, RoleTable, fallback_for};
 pub use schema::SchemaError;
+pub use secret::Redactor;
 pub use session::{Decision, PlannerSession, SessionError};
 pub use transcript::{Transcript, TranscriptEntry, TranscriptError};

@@ -37,6 +37,7 @@ pub fn reask_message(role: Role, error: &ReplyError) -> String {
 /// Calls `backend` with `request`, re-asking up to `reask_limit` times on an invalid
 /// reply; a transport failure is not re-asked (the client already retried). With every
 /// attempt exhausted the outcome carries `fallback` (see `roles::fallback_for`).
+/// Transcript lines and the outcome's error pass through the backend's `Redactor`.
 pub fn plan_with_reask(
     backend: &mut dyn ChatBackend,
     request: &ChatRequest,
@@ -45,6 +46,7 @@ pub fn plan_with_reask(
     mut transcript: Option<&mut Transcript>,
 ) -> PlannerOutcome {
     let role = request.role;
+    let redactor = backend.redactor();
     let mut req = request.clone();
     let mut out = PlannerOutcome {
         value: None,
@@ -61,7 +63,7 @@ pub fn plan_with_reask(
             Err(f) => (*f.record).clone(),
         };
         if let Some(t) = transcript.as_deref_mut()
-            && let Err(e) = t.append(&req, &record)
+            && let Err(e) = t.append(&req, &record, &redactor)
         {
             out.transcript_error = Some(e.to_string());
         }
@@ -69,7 +71,7 @@ pub fn plan_with_reask(
         let record = match result {
             Ok(r) => r,
             Err(f) => {
-                out.error = Some(f.error.to_string());
+                out.error = Some(redactor.redact(&f.error.to_string()));
                 break;
             }
         };

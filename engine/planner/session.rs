@@ -150,10 +150,11 @@ impl PlannerSession {
         );
         record.outcome = CallOutcome::NotSent;
         record.error = Some(e.to_string());
+        let redactor = self.backend.redactor();
         let transcript_error = self
             .transcript
             .as_mut()
-            .and_then(|t| t.append(req, &record).err())
+            .and_then(|t| t.append(req, &record, &redactor).err())
             .map(|e| e.to_string());
         let outcome = PlannerOutcome {
             value: Some(fallback_for(req.role)),

@@ -1,11 +1,13 @@
 //! `transcripts.jsonl`: one JSON line per planner call, flushed as it is written so a
 //! killed run keeps every call made so far. Lines hold a request summary (text, image
-//! hashes, settings), the reply and the call record; replay reads them back.
+//! hashes, settings), the reply and the call record; replay reads them back. Every line
+//! goes through the backend's `Redactor` as it is written.
 
 use super::cache::image_hash;
 use super::call::CallRecord;
 use super::request::{ChatRequest, ImageSlot};
 use super::roles::Role;
+use super::secret::Redactor;
 use serde::{Deserialize, Serialize};
 use std::fs::{File, OpenOptions};
 use std::io::{BufRead, BufReader, Write};
@@ -132,13 +134,15 @@ impl Transcript {
         self.next_call
     }
 
-    /// Writes one line for the call `record` made with `req`, and flushes it.
+    /// Writes one line for the call `record` made with `req`, every string of it (prompt
+    /// text, reply, errors) through `redactor`, and flushes it. Returns what was written.
     pub fn append(
         &mut self,
         req: &ChatRequest,
         record: &CallRecord,
+        redactor: &Redactor,
     ) -> Result<TranscriptEntry, TranscriptError> {
-        let entry = TranscriptEntry {
+        let mut entry = TranscriptEntry {
             call: self.next_call,
             role: record.role,
             request_hash: record.request_hash.clone(),
@@ -147,6 +151,9 @@ impl Transcript {
             reply_text: record.reply_text.clone(),
             record: record.clone(),
         };
+        if redactor.is_active() {
+            redact_entry(&mut entry, redactor);
+        }
         let mut line = serde_json::to_string(&entry).map_err(|e| TranscriptError::Write {
             path: self.path.clone(),
             source: std::io::Error::other(e),
@@ -164,6 +171,20 @@ impl Transcript {
         self.next_call += 1;
         Ok(entry)
     }
+}
+
+fn redact_entry(entry: &mut TranscriptEntry, redactor: &Redactor) {
+    for t in &mut entry.request.text_parts {
+        redactor.redact_in_place(t);
+    }
+    redactor.redact_opt(&mut entry.reply_text);
+    entry.request.tools = entry
+        .request
+        .tools
+        .iter()
+        .map(|t| redactor.redact(t))
+        .collect();
+    entry.record.redact(redactor);
 }
 
 /// Reads every entry of a transcript file; a bad line is an error naming it.

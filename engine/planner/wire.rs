@@ -75,10 +75,8 @@ pub struct Completion {
 pub fn parse_completion(body: &[u8], native_tools: bool) -> Result<Completion, String> {
     let v: Value = serde_json::from_slice(body).map_err(|e| format!("body is not JSON: {e}"))?;
     if let Some(err) = v.get("error") {
-        return Err(format!(
-            "server reported an error: {}",
-            truncate(&err.to_string(), 300)
-        ));
+        // Not cut here: the caller redacts the key first, then cuts to length.
+        return Err(format!("server reported an error: {err}"));
     }
     let choice = v
         .get("choices")

@@ -42,12 +42,21 @@ pub struct PlannerSpec {
     /// llm: reply token budget.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub max_tokens: Option<u32>,
-    /// llm: seconds per request.
+    /// llm: cap in seconds on one HTTP attempt (each attempt also gets at most its share
+    /// of `call_timeout_s`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub timeout_s: Option<f64>,
-    /// llm: retries on 429/5xx and malformed replies.
+    /// llm: retries on 429/5xx, connection errors, timeouts and cut bodies.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub max_retries: Option<u32>,
+    /// llm: bound in seconds on one planner call, every attempt and wait included
+    /// (default 60; `--llm-timeout`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub call_timeout_s: Option<f64>,
+    /// llm: failed calls in a row after which the episode ends as `planner_unavailable`
+    /// (default 3; `--llm-max-failures`). 401, 403 and 404 end it at once.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub max_consecutive_failures: Option<u32>,
 }
 
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]

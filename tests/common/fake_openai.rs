@@ -1,8 +1,11 @@
 //! A real HTTP/1.1 server on 127.0.0.1:0 speaking the OpenAI chat-completions wire format
 //! with scripted replies. Raw sockets (std::net) so a test can also send a lying
-//! Content-Length, sleep past the client's timeout, or echo headers back.
+//! Content-Length, sleep past the client's timeout, echo the API key back in every
+//! encoding, or accept a connection and never answer.
 #![allow(dead_code)]
 
+use base64::Engine as _;
+use base64::engine::general_purpose::{STANDARD, STANDARD_NO_PAD, URL_SAFE, URL_SAFE_NO_PAD};
 use serde_json::{Value, json};
 use std::io::{BufRead, BufReader, Read, Write};
 use std::net::{SocketAddr, TcpListener, TcpStream};
@@ -26,6 +29,15 @@ pub enum Scripted {
     Truncated { declared_len: usize, body: String },
     /// 500 whose body echoes the request's Authorization header (a leaky server).
     EchoAuth500,
+    /// A reply echoing the request's bearer key in every encoding of `key_encodings`, some
+    /// copies also `\uXXXX`-escaped on the wire. With `content`, a 200 completion whose
+    /// content is the echo followed by `content`; without, `{"error": {"message": echo}}`.
+    EchoKey {
+        status: u16,
+        content: Option<String>,
+    },
+    /// Reads the request and never answers; holds the connection until the client leaves.
+    Silent,
 }
 
 impl Scripted {
@@ -233,6 +245,24 @@ fn respond(mut stream: TcpStream, step: Scripted, auth: &str) {
             let _ = stream.flush();
             let _ = stream.shutdown(std::net::Shutdown::Both);
         }
+        Scripted::EchoKey { status, content } => {
+            let key = auth.strip_prefix("Bearer ").unwrap_or(auth);
+            respond(
+                stream,
+                Scripted::Reply {
+                    status,
+                    headers: vec![],
+                    body: echo_body(key, status, content.as_deref()),
+                },
+                auth,
+            );
+        }
+        Scripted::Silent => {
+            // Until the client gives up and closes (read returns 0) or the socket errs.
+            let _ = stream.set_read_timeout(None);
+            let mut buf = [0u8; 1024];
+            while matches!(stream.read(&mut buf), Ok(n) if n > 0) {}
+        }
         Scripted::EchoAuth500 => {
             let body = format!("{{\"error\": \"upstream failed for header {auth}\"}}");
             respond(
@@ -248,11 +278,78 @@ fn respond(mut stream: TcpStream, step: Scripted, auth: &str) {
     }
 }
 
+/// The key as a leaky server may echo it: raw, JSON `\uXXXX`-escaped (every character, in
+/// both cases, or only the `-`), URL-encoded (every byte, both cases, or only the
+/// non-alphanumerics), base64 (both alphabets, padded or not) of the key, of `:key` and of
+/// `user:key`, and as a Basic credential. A run folder must hold none of these.
+pub fn key_encodings(key: &str) -> Vec<String> {
+    let escape_all = |upper: bool| -> String {
+        key.chars()
+            .map(|c| {
+                if upper {
+                    format!("\\u{:04X}", c as u32)
+                } else {
+                    format!("\\u{:04x}", c as u32)
+                }
+            })
+            .collect()
+    };
+    let percent = |all: bool| -> String {
+        key.bytes()
+            .map(|b| {
+                if all || !b.is_ascii_alphanumeric() {
+                    format!("%{b:02X}")
+                } else {
+                    (b as char).to_string()
+                }
+            })
+            .collect()
+    };
+    let mut out = vec![
+        key.to_string(),
+        escape_all(false),
+        escape_all(true),
+        key.replace('-', "\\u002d"),
+        percent(true),
+        percent(true).to_lowercase(),
+        percent(false),
+    ];
+    for plain in [key.to_string(), format!(":{key}"), format!("user:{key}")] {
+        for engine in [&STANDARD, &URL_SAFE, &STANDARD_NO_PAD, &URL_SAFE_NO_PAD] {
+            out.push(engine.encode(&plain));
+        }
+    }
+    out.push(format!(
+        "Basic {}",
+        STANDARD.encode(format!("apikey:{key}"))
+    ));
+    out.sort();
+    out.dedup();
+    out
+}
+
+/// A body echoing `key`: its encodings as text, then the raw key once more escaped
+/// character by character on the wire (a JSON reader decodes it back to the raw key).
+fn echo_body(key: &str, status: u16, content: Option<&str>) -> String {
+    let echo = format!("key echo: {}", key_encodings(key).join(" | "));
+    let body = match content {
+        Some(c) => completion(&format!("{echo}\n{c}")),
+        None => json!({"error": {"message": echo, "code": status}}).to_string(),
+    };
+    let wire_escaped: String = key
+        .chars()
+        .map(|c| format!("\\u{:04x}", c as u32))
+        .collect();
+    body.replacen(key, &wire_escaped, 1)
+}
+
 fn reason(status: u16) -> &'static str {
     match status {
         200 => "OK",
         400 => "Bad Request",
         401 => "Unauthorized",
+        403 => "Forbidden",
+        404 => "Not Found",
         429 => "Too Many Requests",
         500 => "Internal Server Error",
         503 => "Service Unavailable",

@@ -24,6 +24,7 @@ fn config(base_url: String) -> LlmConfig {
         reask_limit: 2,
         native_tools: false,
         roles: RoleTable::default(),
+        ..LlmConfig::default()
     }
 }
 
@@ -246,6 +247,69 @@ fn client_error_is_not_retried() {
     );
     assert_eq!(fail.record.attempts.len(), 1);
     assert_eq!(fail.record.outcome, CallOutcome::HttpError);
+    assert_eq!(server.requests().len(), 1);
+}
+
+#[test]
+fn unauthorized_forbidden_and_not_found_are_final_without_retries() {
+    for status in [401u16, 403, 404] {
+        let server = FakeOpenAi::start(vec![
+            Scripted::status(status, r#"{"error": "no"}"#),
+            Scripted::ok(PLAN_OK),
+        ]);
+        let client = LlmClient::new(config(server.base_url())).expect("client");
+        let fail = client.complete(&plan_request()).expect_err("refused");
+        assert!(fail.error.is_final(), "{status}: {:?}", fail.error);
+        assert!(fail.record.final_failure, "{status}");
+        assert_eq!(fail.record.attempts.len(), 1, "{status}");
+        assert_eq!(server.requests().len(), 1, "{status} not retried");
+    }
+    // Other failures may pass; they are not final.
+    let server = FakeOpenAi::start(vec![Scripted::status(400, "bad")]);
+    let client = LlmClient::new(config(server.base_url())).expect("client");
+    let fail = client.complete(&plan_request()).expect_err("400");
+    assert!(!fail.record.final_failure);
+}
+
+#[test]
+fn call_budget_bounds_every_attempt_against_a_silent_server() {
+    let server = FakeOpenAi::start(vec![Scripted::Silent; 8]);
+    let mut cfg = config(server.base_url());
+    cfg.timeout_s = 60.0;
+    cfg.call_timeout_s = 1.0;
+    cfg.max_retries = 3;
+    let client = LlmClient::new(cfg.clone()).expect("client");
+    // (1 s - 5 - 10 - 20 ms of waits) / 4 attempts.
+    assert!((cfg.attempt_timeout_s() - 0.24125).abs() < 1e-9);
+    let fail = client.complete(&plan_request()).expect_err("silent");
+    assert_eq!(fail.record.outcome, CallOutcome::Timeout);
+    assert_eq!(fail.record.attempts.len(), 4);
+    assert!(!fail.record.final_failure);
+    assert!(
+        fail.record.latency_ms >= 900 && fail.record.latency_ms <= 1_500,
+        "call took {} ms with a 1 s budget",
+        fail.record.latency_ms
+    );
+    assert_eq!(server.requests().len(), 4);
+}
+
+#[test]
+fn a_retry_after_past_the_budget_ends_the_call() {
+    let server = FakeOpenAi::start(vec![
+        Scripted::status(503, "busy").with_header("Retry-After", "30"),
+        Scripted::ok(PLAN_OK),
+    ]);
+    let mut cfg = config(server.base_url());
+    cfg.call_timeout_s = 1.0;
+    cfg.backoff_max_ms = 60_000;
+    let client = LlmClient::new(cfg).expect("client");
+    let t0 = Instant::now();
+    let fail = client
+        .complete(&plan_request())
+        .expect_err("no time to wait");
+    assert!(t0.elapsed().as_millis() < 1_000, "did not sleep 30 s");
+    assert_eq!(fail.record.attempts.len(), 1);
+    assert_eq!(fail.record.attempts[0].retry_wait_ms, None);
     assert_eq!(server.requests().len(), 1);
 }
 

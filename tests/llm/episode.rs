@@ -162,23 +162,38 @@ fn timeout_falls_back_to_a_safe_action() {
 }
 
 #[test]
-fn refused_connection_ends_in_fallbacks_not_a_crash() {
+fn refused_connection_ends_as_planner_unavailable_after_three_calls() {
     let dir = temp_dir("llm-refused");
     let url = format!("http://127.0.0.1:{}/v1", refused_port());
     let scenario = scenario_with(SMOKE, &dir, llm_planner(&url, 0.5, 0), 36);
     let out = dir.join("run");
     assert_ok(&run(&scenario, &out, &[]));
     let ev = events(&out);
-    assert!(!ev.is_empty());
+    // init and two plans fail, then the episode ends (events.jsonl keeps one planner
+    // record per decision: the init call shares decision 1 with the first plan).
+    let calls: Vec<Value> = transcripts(&out)
+        .iter()
+        .map(|t| t["record"]["outcome"].clone())
+        .collect();
+    assert_eq!(calls, vec![Value::from("connect_error"); 3]);
     let outcomes = planner_outcomes(&ev);
     assert!(
-        !outcomes.is_empty() && outcomes.iter().all(|o| o == "connect_error"),
+        outcomes.iter().all(|o| o == "connect_error"),
         "outcomes: {outcomes:?}"
     );
     assert!(ev.iter().all(|e| e["planner"]["fallback_used"] == true));
+    let last = ev.last().expect("decisions");
+    assert_eq!(last["terminal_reason"], "planner_unavailable", "{last}");
+    assert_eq!(last["planner"]["failed_in_a_row"], 3);
     let m = metrics(&out);
     assert_eq!(m["success"], 0);
-    assert!(m["steps"].as_u64().is_some_and(|s| s <= 36), "metrics: {m}");
+    assert_eq!(m["failure_category"], "planner_unavailable", "metrics: {m}");
+    assert!(
+        m["planner_error"]
+            .as_str()
+            .is_some_and(|e| e.contains("cannot connect")),
+        "metrics: {m}"
+    );
 }
 
 #[test]

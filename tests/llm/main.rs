@@ -1,4 +1,4 @@
-//! The MLLM client and episodes over loopback HTTP: wire protocol, context, record/replay, reply parsing, sessions.
+//! The MLLM client and episodes over loopback HTTP: wire protocol, context, record/replay, reply parsing, sessions, hostile endpoints (key echo, 401, silence).
 
 #[path = "../common/mod.rs"]
 mod common;
@@ -6,6 +6,7 @@ mod common;
 mod client;
 mod context;
 mod episode;
+mod guard;
 mod record_replay;
 mod reply_props;
 mod session;

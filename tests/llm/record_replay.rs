@@ -28,6 +28,7 @@ fn config(base_url: String) -> LlmConfig {
         reask_limit: 1,
         native_tools: false,
         roles: RoleTable::default(),
+        ..LlmConfig::default()
     }
 }
 
