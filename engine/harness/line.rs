@@ -52,11 +52,19 @@ impl Harness {
     /// A script error ends the decision; the episode is recorded as failed, not the process.
     pub fn record_script_error(&mut self, message: &str) -> Result<(), HarnessError> {
         self.record.script_error = Some(message.to_string());
-        self.record
-            .note(EventNote::new("script_error").detail(message));
+        self.end_for(
+            "script_error",
+            EventNote::new("script_error").detail(message),
+        )
+    }
+
+    /// Ends the episode for a reason outside the agent (a script error, an unavailable
+    /// planner): `note` goes into this decision's line, which is written now.
+    pub fn end_for(&mut self, reason: &str, note: EventNote) -> Result<(), HarnessError> {
+        self.record.note(note);
         self.terminal = Some(super::core::Terminal {
             stopped: false,
-            reason: "script_error".into(),
+            reason: reason.into(),
         });
         self.finish_decision(None)
     }

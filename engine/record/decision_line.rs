@@ -95,6 +95,12 @@ pub struct EventNote {
     pub reason: Option<String>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub detail: Option<String>,
+    /// `planner_unavailable`: how many calls failed before the endpoint was given up on.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub failed_calls: Option<u32>,
+    /// `planner_unavailable`: whether one reply (401/403/404) was final on its own.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub final_failure: Option<bool>,
 }
 
 impl EventNote {
@@ -104,6 +110,8 @@ impl EventNote {
             event_id: None,
             reason: None,
             detail: None,
+            failed_calls: None,
+            final_failure: None,
         }
     }
     pub fn detail(mut self, detail: impl Into<String>) -> Self {
