@@ -16,6 +16,7 @@ import pybullet as p
 import pybullet_data
 
 from footprint import Circle, Rect, rasterize
+from mesh_scene import MeshScene
 from world_layout import EPS_M, parse_layout
 
 SIM_DEFAULTS = {
@@ -64,7 +65,9 @@ class World:
         if sim:
             self.sim.update({k: v for k, v in dict(sim).items() if k in SIM_DEFAULTS})
         self._check_sim()
-        self.layout = parse_layout(spec, pybullet_data.getDataPath())
+        # A scene mesh (world.mesh) replaces rooms, walls and objects: see mesh_scene.py.
+        is_mesh = isinstance(spec, dict) and spec.get("mesh") is not None
+        self.layout = MeshScene(spec, self.sim, start) if is_mesh else parse_layout(spec, pybullet_data.getDataPath())
         x, y, yaw_deg = self._parse_start(start)
 
         self._client = p.connect(p.DIRECT)
@@ -136,6 +139,9 @@ class World:
 
     def _build(self):
         lay = self.layout
+        if isinstance(lay, MeshScene):
+            self._labels, self._gt, self._obstacles = lay.build(self._client)
+            return
         for room in lay.rooms:
             hx, hy = (room.x1 - room.x0) / 2.0, (room.y1 - room.y0) / 2.0
             centre = [room.x0 + hx, room.y0 + hy, -FLOOR_SLAB_M / 2.0]

@@ -1,6 +1,7 @@
 //! Benchmark data: the procedural house and episode generator (`harnessvln generate`):
 //! houses, furniture catalogue, ObjectNav/OVON/R2R/RxR-like episodes, the navigation grid
-//! they are planned on, and a seeded RNG whose output never changes.
+//! they are planned on, and a seeded RNG whose output never changes; and the importers of
+//! real benchmark files (`harnessvln import`, [`import`]).
 
 mod catalog;
 mod episodes;
@@ -9,6 +10,7 @@ mod gen_spec;
 mod generator;
 pub mod grid;
 mod house;
+pub mod import;
 mod rng;
 
 pub use error::BenchError;

@@ -9,6 +9,7 @@ use clap::{Args, Parser, Subcommand};
 use crate::episode::{EpisodeOptions, run_episode};
 
 mod flags;
+mod import_cmd;
 mod prompt_cmd;
 
 use flags::{EndpointFlags, EpisodeFlags};
@@ -50,6 +51,11 @@ enum Command {
     Prompt(PromptArgs),
     /// Generate a deterministic benchmark of procedural houses and episodes.
     Generate(eval_cmd::GenerateArgs),
+    /// Import benchmark episode files (VLN-CE R2R/RxR, ObjectNav, OVON) on scene meshes as a suite.
+    Import {
+        #[command(subcommand)]
+        which: import_cmd::ImportCommand,
+    },
     /// Evaluate a suite: worker processes, shards, resume, tables, ablations.
     Eval(eval_cmd::EvalArgs),
     /// Join shard outputs of `eval`.
@@ -69,6 +75,15 @@ enum BenchCommand {
     Fmm {
         #[arg(long, default_value_t = 400)]
         size: usize,
+    },
+    /// Milliseconds per frame of scene meshes (the test house tessellated to each triangle
+    /// count; 0 = as built).
+    Render {
+        #[arg(long, value_delimiter = ',', default_value = "0,100000,1000000")]
+        triangles: Vec<usize>,
+        /// Frames timed per scene (one turn of 30 degrees before each).
+        #[arg(long, default_value_t = 12)]
+        frames: usize,
     },
 }
 
@@ -182,6 +197,7 @@ fn dispatch(command: Command) -> Result<ExitCode> {
             Ok(ExitCode::SUCCESS)
         }
         Command::Generate(a) => eval_cmd::run_generate(&a).map(|()| ExitCode::SUCCESS),
+        Command::Import { which } => import_cmd::run_import(&which).map(|()| ExitCode::SUCCESS),
         Command::Eval(a) => eval_cmd::run_eval_cmd(&a).map(|()| ExitCode::SUCCESS),
         Command::Merge(a) => eval_cmd::run_merge(&a).map(|()| ExitCode::SUCCESS),
         Command::Rescore(a) => eval_cmd::run_rescore(&a).map(|()| ExitCode::SUCCESS),
@@ -286,6 +302,28 @@ fn bench(which: BenchCommand) -> Result<ExitCode> {
         BenchCommand::Fmm { size } => {
             let report = crate::perf::run_fmm_bench(size)?;
             println!("{report}");
+            Ok(ExitCode::SUCCESS)
+        }
+        BenchCommand::Render { triangles, frames } => {
+            let rows = crate::perf::render::run_render_bench(&triangles, frames)?;
+            let base = rows.first().map_or(f64::NAN, |r| r.ms_per_frame);
+            println!(
+                "{:>10} {:>11} {:>9} {:>10} {:>9}",
+                "triangles", "convert s", "load s", "ms/frame", "x first"
+            );
+            for r in &rows {
+                println!(
+                    "{:>10} {:>11.2} {:>9.2} {:>10.1} {:>9.2}",
+                    r.triangles,
+                    r.convert_s,
+                    r.load_s,
+                    r.ms_per_frame,
+                    r.ms_per_frame / base
+                );
+            }
+            println!(
+                "640x480 RGB-D + segmentation, pybullet TinyRenderer on the CPU, {frames} frames per scene"
+            );
             Ok(ExitCode::SUCCESS)
         }
     }

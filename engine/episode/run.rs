@@ -298,6 +298,7 @@ pub fn run_episode(
     let started = Instant::now();
     let mut scenario = crate::scenario::load(scenario_path)?;
     apply_overrides(&mut scenario, opts)?;
+    scenario.resolve_mesh_file(scenario_path);
     // User tools load before anything is written, so a broken tool file leaves no run folder.
     let registry = scenario_registry(scenario_path, &scenario)?;
     let root = project_root();

@@ -61,6 +61,21 @@ impl EpisodeRecord {
         self.metrics.get("timing").map_or(f64::NAN, |t| num(t, key))
     }
 
+    /// Names of the benchmark protocols this episode was scored by (metrics.json
+    /// `protocols`), in file order.
+    pub fn protocol_names(&self) -> Vec<String> {
+        self.metrics
+            .get("protocols")
+            .and_then(Value::as_object)
+            .map(|o| o.keys().cloned().collect())
+            .unwrap_or_default()
+    }
+
+    /// One protocol's numbers (`success`, `spl`, `ne`, ...), if the episode was scored by it.
+    pub fn protocol(&self, name: &str) -> Option<&Value> {
+        self.metrics.get("protocols").and_then(|p| p.get(name))
+    }
+
     pub fn category(&self) -> Category {
         Category::parse(&self.failure_category)
     }

@@ -6,10 +6,64 @@
 use std::collections::BTreeMap;
 
 use serde::Serialize;
+use serde_json::Value;
 
 use super::provenance::Provenance;
 use super::record::EpisodeRecord;
+use crate::scenario::ProtocolName;
 use crate::score::metrics::{EpisodeMetrics, MeanMetrics, Summary, summarize};
+use crate::score::protocol::rule;
+
+/// Means of one scoring protocol's numbers over the episodes scored by it (NaN-safe).
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct ProtocolMeans {
+    pub num_episodes: usize,
+    pub success: f64,
+    pub spl: f64,
+    pub oracle_success: f64,
+    pub ne: f64,
+}
+
+/// A protocol's parameters (what it counts as success) with its means over all episodes.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct ProtocolSummary {
+    /// The rule's parameters; null for a name this build does not know.
+    pub rule: Value,
+    #[serde(flatten)]
+    pub mean: ProtocolMeans,
+}
+
+fn mean_of(values: impl Iterator<Item = f64>) -> f64 {
+    let (sum, n) = finite_sum(values);
+    if n == 0 { f64::NAN } else { sum / n as f64 }
+}
+
+/// Per protocol name, the means over the records that carry it.
+pub fn protocol_means<'a>(
+    records: impl Iterator<Item = &'a EpisodeRecord> + Clone,
+) -> BTreeMap<String, ProtocolMeans> {
+    let mut names: Vec<String> = records.clone().flat_map(|r| r.protocol_names()).collect();
+    names.sort();
+    names.dedup();
+    names
+        .into_iter()
+        .map(|name| {
+            let scored: Vec<Value> = records
+                .clone()
+                .filter_map(|r| r.protocol(&name).cloned())
+                .collect();
+            let get = |key: &str| mean_of(scored.iter().map(|m| super::lenient::num(m, key)));
+            let means = ProtocolMeans {
+                num_episodes: scored.len(),
+                success: get("success"),
+                spl: get("spl"),
+                oracle_success: get("oracle_success"),
+                ne: get("ne"),
+            };
+            (name, means)
+        })
+        .collect()
+}
 
 #[derive(Debug, Clone, Serialize)]
 pub struct FamilySummary {
@@ -20,6 +74,9 @@ pub struct FamilySummary {
     /// OSR - SR: episodes that reached the goal but did not stop there.
     pub gap: f64,
     pub failures: BTreeMap<String, usize>,
+    /// Means per benchmark scoring protocol, for episodes scored by one.
+    #[serde(skip_serializing_if = "BTreeMap::is_empty")]
+    pub protocols: BTreeMap<String, ProtocolMeans>,
 }
 
 /// Observation rotations over all environment steps, pooled over episodes (paper appendix
@@ -58,6 +115,10 @@ pub struct EvalSummary {
     pub failures: BTreeMap<String, usize>,
     pub rotation: RotationShare,
     pub timing: TimingSplit,
+    /// Every benchmark scoring protocol the episodes were scored by: its name, parameters and
+    /// means. Absent when no episode names one.
+    #[serde(skip_serializing_if = "BTreeMap::is_empty")]
+    pub protocols: BTreeMap<String, ProtocolSummary>,
     pub provenance: Provenance,
 }
 
@@ -137,6 +198,7 @@ fn family_summary(records: &[&EpisodeRecord]) -> FamilySummary {
         mean: s.mean,
         skipped: s.skipped,
         failures: failure_counts(records.iter().copied()),
+        protocols: protocol_means(records.iter().copied()),
     }
 }
 
@@ -157,6 +219,17 @@ impl EvalSummary {
             failures: failure_counts(records.iter()),
             rotation: rotation_share(records),
             timing: timing_split(records),
+            protocols: protocol_means(records.iter())
+                .into_iter()
+                .map(|(name, mean)| {
+                    let known: Option<ProtocolName> =
+                        serde_json::from_value(Value::String(name.clone())).ok();
+                    let rule = known
+                        .map(|n| serde_json::to_value(rule(n)).unwrap_or(Value::Null))
+                        .unwrap_or(Value::Null);
+                    (name, ProtocolSummary { rule, mean })
+                })
+                .collect(),
             provenance,
         }
     }
@@ -169,6 +242,11 @@ impl EvalSummary {
             skipped: self.summary.skipped.clone(),
             gap: self.summary.mean.oracle_success - self.summary.mean.success,
             failures: self.failures.clone(),
+            protocols: self
+                .protocols
+                .iter()
+                .map(|(k, v)| (k.clone(), v.mean.clone()))
+                .collect(),
         }
     }
 }

@@ -61,6 +61,57 @@ fn categories(s: &EvalSummary) -> Vec<Category> {
     cats
 }
 
+/// Protocol names present anywhere in the summary, sorted.
+fn protocol_names(s: &EvalSummary) -> Vec<String> {
+    s.protocols.keys().cloned().collect()
+}
+
+/// The benchmark protocols side by side: per family, SR and SPL under each rule the family
+/// was scored by (`-` where it was not).
+fn protocol_table(s: &EvalSummary) -> String {
+    let names = protocol_names(s);
+    if names.is_empty() {
+        return String::new();
+    }
+    let mut t = String::from("\n| Family | Episodes |");
+    for n in &names {
+        t.push_str(&format!(" SR {n} | SPL {n} |"));
+    }
+    t.push_str("\n|---|---:|");
+    t.push_str(&"---:|---:|".repeat(names.len()));
+    t.push('\n');
+    for (family, f) in rows(s) {
+        if f.protocols.is_empty() {
+            continue;
+        }
+        t.push_str(&format!("| {family} | {} |", f.num_episodes));
+        for n in &names {
+            match f.protocols.get(n) {
+                Some(p) => t.push_str(&format!(" {} | {} |", pct(p.success, "-"), pct(p.spl, "-"))),
+                None => t.push_str(" - | - |"),
+            }
+        }
+        t.push('\n');
+    }
+    t.push_str("\nScoring protocols (summary.json `protocols` has each rule's parameters): ");
+    t.push_str(
+        &names
+            .iter()
+            .map(|n| {
+                let d = s.protocols[n]
+                    .rule
+                    .get("description")
+                    .and_then(|d| d.as_str())
+                    .unwrap_or("unknown rule");
+                format!("`{n}`: {d}")
+            })
+            .collect::<Vec<_>>()
+            .join("; "),
+    );
+    t.push_str(". SR and SPL in %; the first table's SR, SPL, OSR and NE follow each episode's first protocol.\n");
+    t
+}
+
 pub fn markdown(s: &EvalSummary) -> String {
     let mut t =
         String::from("| Family | Episodes | SR | SPL | OSR | NE (m) | nDTW | SDTW | Gap |\n");
@@ -99,15 +150,20 @@ pub fn markdown(s: &EvalSummary) -> String {
             "-".into()
         }
     ));
+    t.push_str(&protocol_table(s));
     t
 }
 
 pub fn csv(s: &EvalSummary) -> String {
     let cats = categories(s);
+    let protocols = protocol_names(s);
     let mut t = String::from("family,episodes,sr,spl,osr,ne_m,ndtw,sdtw,gap");
     for c in &cats {
         t.push(',');
         t.push_str(c.as_str());
+    }
+    for p in &protocols {
+        t.push_str(&format!(",sr_{p},spl_{p}"));
     }
     t.push('\n');
     for (name, f) in rows(s) {
@@ -117,6 +173,11 @@ pub fn csv(s: &EvalSummary) -> String {
             cats.iter()
                 .map(|c| f.failures.get(c.as_str()).copied().unwrap_or(0).to_string()),
         );
+        for p in &protocols {
+            let m = f.protocols.get(p);
+            line.push(m.map_or(String::new(), |m| pct(m.success, "")));
+            line.push(m.map_or(String::new(), |m| pct(m.spl, "")));
+        }
         t.push_str(&line.join(","));
         t.push('\n');
     }

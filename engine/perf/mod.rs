@@ -1,7 +1,9 @@
 //! Speed benchmarks behind `harnessvln bench`: ST-graph consolidation and retrieval at scale,
-//! and our fast marching against scikit-fmm. Kept out of the subsystems they measure.
+//! our fast marching against scikit-fmm, and rendering scene meshes. Kept out of the
+//! subsystems they measure.
 
 pub mod fmm;
+pub mod render;
 pub mod retrieval;
 
 pub use fmm::{

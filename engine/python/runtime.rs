@@ -82,6 +82,7 @@ pub fn python_info() -> Result<PythonInfo, PyToolError> {
                 ("numpy", "numpy"),
                 ("pybullet", "pybullet"),
                 ("opencv", "cv2"),
+                ("trimesh", "trimesh"),
             ] {
                 let version = match py.import(module) {
                     Ok(m) => version_of(py, module, &m),

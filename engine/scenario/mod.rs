@@ -22,10 +22,12 @@ pub use load::{from_str, load};
 pub use locate::locate;
 pub use options::{
     ExpectEvent, ExpectSpec, FaultKind, FaultSpec, HarnessSwitches, PerceptionProfile,
-    PerceptionSpec, PlannerKind, PlannerSpec,
+    PerceptionSpec, PlannerKind, PlannerSpec, ProtocolName,
 };
 pub use schema::json_schema;
 pub use spec::{Scenario, default_success_distance_m};
 pub use task::{AgentSpec, LimitsSpec, StartSpec, TaskKind, TaskSpec};
 pub use validate::{Issue, KNOWN_TOOLS};
-pub use world::{DoorSpec, ObjectSpec, RoomSpec, Shape, WallSpec, WorldSpec};
+pub use world::{
+    DoorSpec, MeshLabel, MeshSpec, MeshUp, ObjectSpec, RoomSpec, Shape, WallSpec, WorldSpec,
+};

@@ -158,3 +158,44 @@ pub struct ExpectEvent {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub reason: Option<String>,
 }
+
+/// A named scoring rule of a benchmark (DESIGN §12). A scenario lists the ones it is scored
+/// by; the first is the one `success`, `spl` and `ne` of metrics.json report.
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize, JsonSchema,
+)]
+#[serde(rename_all = "kebab-case")]
+pub enum ProtocolName {
+    /// VLN-CE: STOP required, geodesic distance to the goal < 3.0 m, nDTW normalised by 3.0 m.
+    Vlnce,
+    /// As `vlnce` without requiring STOP (how the HarnessVLN authors' code scores).
+    VlnceNostop,
+    /// The paper's ObjectNav rule: STOP within 1.0 m (geodesic) of a view point of a goal.
+    ObjectnavPaper,
+    /// habitat's HM3D ObjectNav rule: STOP within 0.1 m of a view point, distances on free
+    /// space for a 0.18 m agent, no sliding.
+    ObjectnavHabitat,
+}
+
+impl ProtocolName {
+    pub const ALL: [ProtocolName; 4] = [
+        ProtocolName::Vlnce,
+        ProtocolName::VlnceNostop,
+        ProtocolName::ObjectnavPaper,
+        ProtocolName::ObjectnavHabitat,
+    ];
+
+    pub fn as_str(self) -> &'static str {
+        match self {
+            ProtocolName::Vlnce => "vlnce",
+            ProtocolName::VlnceNostop => "vlnce-nostop",
+            ProtocolName::ObjectnavPaper => "objectnav-paper",
+            ProtocolName::ObjectnavHabitat => "objectnav-habitat",
+        }
+    }
+
+    /// Whether the rule scores instruction following (else object search).
+    pub fn is_instruction(self) -> bool {
+        matches!(self, ProtocolName::Vlnce | ProtocolName::VlnceNostop)
+    }
+}

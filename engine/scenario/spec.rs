@@ -5,9 +5,11 @@ use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
 
-use super::options::{ExpectSpec, FaultSpec, HarnessSwitches, PerceptionSpec, PlannerSpec};
+use super::options::{
+    ExpectSpec, FaultSpec, HarnessSwitches, PerceptionSpec, PlannerSpec, ProtocolName,
+};
 use super::task::{AgentSpec, LimitsSpec, TaskKind, TaskSpec};
-use super::world::{ObjectSpec, WorldSpec};
+use super::world::{MeshLabel, ObjectSpec, WorldSpec};
 use crate::state::{HarnessConfig, Pose2};
 
 /// One episode: a world, a start, a task, and how to run and check it (DESIGN.md §9).
@@ -45,6 +47,10 @@ pub struct Scenario {
     /// Overrides of the harness configuration; absent keys keep the paper's defaults.
     #[serde(default)]
     pub config: HarnessConfig,
+    /// Benchmark scoring rules this episode is also scored by, the first being the one
+    /// metrics.json's `success`, `spl` and `ne` report (imported benchmarks set these).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub protocols: Vec<ProtocolName>,
 }
 
 impl Scenario {
@@ -66,6 +72,20 @@ impl Scenario {
             x_m: start.at[0],
             y_m: start.at[1],
             yaw_rad: start.yaw.to_radians(),
+        }
+    }
+
+    /// Make `world.mesh.file` absolute: a relative path is relative to the scenario file, as
+    /// `tools:` are.
+    pub fn resolve_mesh_file(&mut self, scenario_path: &std::path::Path) {
+        if let Some(mesh) = &mut self.world.mesh {
+            let file = std::path::Path::new(&mesh.file);
+            if file.is_relative() {
+                let dir = scenario_path.parent().unwrap_or(std::path::Path::new("."));
+                let joined = dir.join(file);
+                let absolute = std::path::absolute(&joined).unwrap_or(joined);
+                mesh.file = absolute.display().to_string();
+            }
         }
     }
 
@@ -104,12 +124,27 @@ impl Scenario {
             .collect()
     }
 
+    /// Labelled objects of a scene mesh that satisfy the target (ground truth; evaluation
+    /// only).
+    pub fn goal_labels(&self) -> Vec<&MeshLabel> {
+        let names = self.target_names();
+        self.world
+            .mesh
+            .iter()
+            .flat_map(|mesh| &mesh.labels)
+            .filter(|label| names.iter().any(|name| label.answers_to(name)))
+            .collect()
+    }
+
     /// Where success is measured (ground truth; evaluation only): every instance of the
     /// target for objectnav and combined, the instruction endpoint for instruction.
     pub fn goal_positions(&self) -> Vec<[f64; 2]> {
         match self.task.kind {
             TaskKind::Objectnav | TaskKind::Combined => {
-                self.goal_objects().iter().map(|object| object.at).collect()
+                let objects = self.goal_objects().into_iter().map(|object| object.at);
+                objects
+                    .chain(self.goal_labels().into_iter().map(|label| label.at))
+                    .collect()
             }
             TaskKind::Instruction => self.task.goal.iter().copied().collect(),
         }

@@ -2,10 +2,10 @@
 //! depend on the task kind, one trigger per fault. Each issue names the field path in the
 //! same `a.b[0].c` form serde_path_to_error uses, so the loader can point at its line.
 
-use super::options::{FaultSpec, PerceptionProfile, PlannerKind};
+use super::options::{FaultSpec, PerceptionProfile, PlannerKind, ProtocolName};
 use super::spec::Scenario;
 use super::task::TaskKind;
-use super::world::{DoorSpec, ObjectSpec, RoomSpec, Shape};
+use super::world::{DoorSpec, MeshSpec, ObjectSpec, RoomSpec, Shape};
 
 /// Tool names a fault may target; must match the tool registry (DESIGN.md §3).
 pub const KNOWN_TOOLS: [&str; 8] = [
@@ -40,6 +40,7 @@ pub fn check(scenario: &Scenario) -> Vec<Issue> {
     c.faults(&scenario.faults);
     c.tools(&scenario.tools);
     c.expect(scenario);
+    c.protocols(scenario);
     c.issues
 }
 
@@ -108,6 +109,22 @@ impl Checker {
         self.positive("world.wall.height", wall.height);
         self.positive("world.wall.thickness", wall.thickness);
         self.color("world.wall.color", wall.color);
+        if let Some(mesh) = &s.world.mesh {
+            self.mesh(mesh);
+            for (key, used) in [
+                ("rooms", !s.world.rooms.is_empty()),
+                ("doors", !s.world.doors.is_empty()),
+                ("objects", !s.world.objects.is_empty()),
+            ] {
+                if used {
+                    self.issue(
+                        format!("world.{key}"),
+                        "a mesh world takes its geometry from world.mesh (labels name its objects)",
+                    );
+                }
+            }
+            return;
+        }
         self.rooms(&s.world.rooms);
         for (i, door) in s.world.doors.iter().enumerate() {
             self.door(i, door, &s.world.rooms);
@@ -117,9 +134,55 @@ impl Checker {
         }
     }
 
+    fn mesh(&mut self, mesh: &MeshSpec) {
+        self.non_empty("world.mesh.file", &mesh.file);
+        let lower = mesh.file.to_lowercase();
+        if !mesh.file.trim().is_empty()
+            && ![".glb", ".gltf", ".obj", ".ply"]
+                .iter()
+                .any(|ext| lower.ends_with(ext))
+        {
+            self.issue(
+                "world.mesh.file",
+                format!(
+                    "`{}`: a scene mesh is a .glb, .gltf, .obj or .ply file",
+                    mesh.file
+                ),
+            );
+        }
+        if !mesh.floor.is_finite() {
+            self.issue("world.mesh.floor", "must be a finite height in metres");
+        }
+        for (i, label) in mesh.labels.iter().enumerate() {
+            let path = format!("world.mesh.labels[{i}]");
+            self.non_empty(&format!("{path}.category"), &label.category);
+            for (k, alias) in label.aliases.iter().enumerate() {
+                self.non_empty(&format!("{path}.aliases[{k}]"), alias);
+            }
+            self.point(&format!("{path}.at"), label.at);
+            if !label.z.is_finite() {
+                self.issue(format!("{path}.z"), "must be a finite height in metres");
+            }
+            if let Some(half) = label.half_extents
+                && half.iter().any(|v| !(v.is_finite() && *v > 0.0))
+            {
+                self.issue(
+                    format!("{path}.half_extents"),
+                    format!("must be positive metres, got {half:?}"),
+                );
+            }
+            for (k, p) in label.view_points.iter().enumerate() {
+                self.point(&format!("{path}.view_points[{k}]"), *p);
+            }
+        }
+    }
+
     fn rooms(&mut self, rooms: &[RoomSpec]) {
         if rooms.is_empty() {
-            self.issue("world.rooms", "a world needs at least one room");
+            self.issue(
+                "world.rooms",
+                "a world needs at least one room (or a scene mesh, world.mesh)",
+            );
         }
         for (i, room) in rooms.iter().enumerate() {
             let path = format!("world.rooms[{i}]");
@@ -339,10 +402,18 @@ impl Checker {
             ),
             (Some(target), true) => {
                 self.non_empty("task.target", target);
-                if !target.trim().is_empty() && s.goal_objects().is_empty() {
+                if !target.trim().is_empty()
+                    && s.goal_objects().is_empty()
+                    && s.goal_labels().is_empty()
+                {
+                    let list = if s.world.mesh.is_some() {
+                        "world.mesh.labels"
+                    } else {
+                        "world.objects"
+                    };
                     self.issue(
                         "task.target",
-                        format!("no object in world.objects answers to `{target}` (category or aliases), so success cannot be measured"),
+                        format!("no object in {list} answers to `{target}` (category or aliases), so success cannot be measured"),
                     );
                 }
             }
@@ -537,6 +608,43 @@ impl Checker {
         }
         for (i, event) in e.events.iter().enumerate() {
             self.non_empty(&format!("expect.events[{i}].kind"), &event.kind);
+        }
+    }
+}
+
+impl Checker {
+    /// Each rule once, and only rules that score this kind of task.
+    fn protocols(&mut self, s: &Scenario) {
+        for (i, name) in s.protocols.iter().enumerate() {
+            let path = format!("protocols[{i}]");
+            if s.protocols[..i].contains(name) {
+                self.issue(&path, format!("`{}` is listed twice", name.as_str()));
+            }
+            let fits = match s.task.kind {
+                TaskKind::Instruction => name.is_instruction(),
+                TaskKind::Objectnav => !name.is_instruction(),
+                TaskKind::Combined => false,
+            };
+            if !fits {
+                let wanted: Vec<&str> = ProtocolName::ALL
+                    .iter()
+                    .filter(|p| p.is_instruction() == (s.task.kind == TaskKind::Instruction))
+                    .map(|p| p.as_str())
+                    .collect();
+                self.issue(
+                    &path,
+                    if s.task.kind == TaskKind::Combined {
+                        "no benchmark protocol scores a combined task".to_string()
+                    } else {
+                        format!(
+                            "`{}` does not score a {} task (use {})",
+                            name.as_str(),
+                            s.task.kind.as_str(),
+                            wanted.join(", ")
+                        )
+                    },
+                );
+            }
         }
     }
 }

@@ -4,19 +4,89 @@
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
-/// Everything the pybullet test world is built from.
+/// Everything the pybullet test world is built from: rooms, doors and objects, or a scene
+/// mesh (`mesh`) such as an MP3D or HM3D scan.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct WorldSpec {
     #[serde(default)]
     pub wall: WallSpec,
-    /// Axis-aligned rectangles; an edge shared by two rooms becomes one wall.
+    /// Axis-aligned rectangles; an edge shared by two rooms becomes one wall. Required
+    /// unless the world is a `mesh`.
+    #[serde(default)]
     pub rooms: Vec<RoomSpec>,
     /// Openings in the wall between two rooms.
     #[serde(default)]
     pub doors: Vec<DoorSpec>,
     #[serde(default)]
     pub objects: Vec<ObjectSpec>,
+    /// A scene mesh that is the whole world (instead of rooms, doors and objects).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mesh: Option<MeshSpec>,
+}
+
+/// Up axis of a mesh file's coordinates.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "lowercase")]
+pub enum MeshUp {
+    /// glTF's convention and habitat's frame (HM3D's `.basis.glb`).
+    #[default]
+    Y,
+    /// Z up, as MP3D's and Gibson's meshes are stored (habitat rotates them to y up).
+    Z,
+}
+
+/// A scene mesh loaded as visual and collision geometry; free space is sliced from it at the
+/// agent's height. Coordinates of the scenario (start, goal, labels) are in our frame: z up,
+/// the floor plane x/y, metres.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct MeshSpec {
+    /// `.glb`, `.gltf`, `.obj` or `.ply`; a relative path is relative to the scenario file.
+    pub file: String,
+    #[serde(default)]
+    pub up: MeshUp,
+    /// Height of the episode's floor in the mesh's z-up frame, metres (habitat: the y of the
+    /// start position). The world is lowered by it so that its floor is at z = 0.
+    #[serde(default)]
+    pub floor: f64,
+    /// Objects of the scene the detector knows (from the episode file's goals).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub labels: Vec<MeshLabel>,
+}
+
+/// One object of a scene mesh: its triangles become a body the detector reports as
+/// `category`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct MeshLabel {
+    pub category: String,
+    /// The dataset's object id.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub id: Option<String>,
+    /// Extra names this object also answers to.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub aliases: Vec<String>,
+    /// Centre on the floor plane `[x, y]`, metres.
+    pub at: [f64; 2],
+    /// Height of the centre above the floor, metres.
+    #[serde(default)]
+    pub z: f64,
+    /// Half extents `[hx, hy, hz]`, metres; when absent the mesh node holding the centre
+    /// (if object-sized) or a 0.35 m box around it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub half_extents: Option<[f64; 3]>,
+    /// Positions `[x, y]` the object is seen from (ground truth for the ObjectNav
+    /// protocols, which measure the distance to these).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub view_points: Vec<[f64; 2]>,
+}
+
+impl MeshLabel {
+    /// Whether this object answers to `name` (its category or one of its aliases).
+    pub fn answers_to(&self, name: &str) -> bool {
+        self.category == name || self.aliases.iter().any(|a| a == name)
+    }
 }
 
 /// Wall geometry and colour shared by all rooms.

@@ -3,8 +3,10 @@
 //! enters here and goes only to evaluation; the agent never holds any of it.
 
 mod expect;
+mod goal_field;
 pub mod metrics;
 mod oracle;
+pub mod protocol;
 
 pub use expect::{check_expectations, read_events};
 pub use metrics::metrics_file_json;

@@ -3,78 +3,12 @@
 
 use serde_json::{Value, json};
 
+use super::goal_field::{GoalBox, GoalField};
 use super::metrics::{EpisodeInput, GoalDistance, MetricsParams, episode_metrics_with};
-use crate::geometry::{FmmOrder, fast_march};
+use super::protocol::{ProtocolScorer, metrics_json};
 use crate::python::{PyTimers, PyToolError, PyWorld};
 use crate::scenario::{Scenario, TaskKind};
 use crate::state::{HarnessConfig, Pose2};
-
-/// Geodesic distance field to the goal region on the true map (metres; inf unreachable).
-struct GoalField {
-    origin: [f64; 2],
-    cell_m: f64,
-    width: usize,
-    height: usize,
-    dist: Vec<f64>,
-}
-
-impl GoalField {
-    fn cell(&self, xy: [f64; 2]) -> Option<usize> {
-        let c = ((xy[0] - self.origin[0]) / self.cell_m).floor();
-        let r = ((xy[1] - self.origin[1]) / self.cell_m).floor();
-        if c < 0.0 || r < 0.0 || c as usize >= self.width || r as usize >= self.height {
-            return None;
-        }
-        Some(r as usize * self.width + c as usize)
-    }
-
-    fn at(&self, xy: [f64; 2]) -> Option<f64> {
-        self.cell(xy)
-            .map(|i| self.dist[i])
-            .filter(|d| d.is_finite())
-    }
-
-    fn center(&self, i: usize) -> [f64; 2] {
-        let (r, c) = (i / self.width, i % self.width);
-        [
-            self.origin[0] + (c as f64 + 0.5) * self.cell_m,
-            self.origin[1] + (r as f64 + 0.5) * self.cell_m,
-        ]
-    }
-
-    /// Steepest descent from `start` to the goal region, one waypoint per cell.
-    fn descend(&self, start: [f64; 2]) -> Vec<[f64; 2]> {
-        let Some(mut i) = self.cell(start) else {
-            return vec![start];
-        };
-        let mut path = vec![start];
-        for _ in 0..(self.width * self.height) {
-            if self.dist[i] <= 0.0 || !self.dist[i].is_finite() {
-                break;
-            }
-            let (r, c) = ((i / self.width) as i64, (i % self.width) as i64);
-            let mut best = (self.dist[i], i);
-            for dr in -1..=1i64 {
-                for dc in -1..=1i64 {
-                    let (nr, nc) = (r + dr, c + dc);
-                    if nr < 0 || nc < 0 || nr as usize >= self.height || nc as usize >= self.width {
-                        continue;
-                    }
-                    let j = nr as usize * self.width + nc as usize;
-                    if self.dist[j] < best.0 {
-                        best = (self.dist[j], j);
-                    }
-                }
-            }
-            if best.1 == i {
-                break;
-            }
-            i = best.1;
-            path.push(self.center(i));
-        }
-        path
-    }
-}
 
 /// Evaluation ground truth for one episode.
 pub struct Oracle {
@@ -86,13 +20,15 @@ pub struct Oracle {
     success_distance: f64,
     /// Objects near which a stop counts as "stopped at a look-alike".
     lookalikes: Vec<[f64; 2]>,
+    /// The scenario's benchmark rules, the first the primary one.
+    protocols: Vec<ProtocolScorer>,
 }
 
 struct FieldDistance<'a>(&'a Oracle);
 
 impl GoalDistance for FieldDistance<'_> {
     fn distance(&self, p: [f64; 3]) -> f64 {
-        self.0.goal_distance(Pose2::new(p[0], p[1], 0.0))
+        self.0.default_goal_distance(Pose2::new(p[0], p[1], 0.0))
     }
 }
 
@@ -126,7 +62,7 @@ impl Oracle {
             let he: [f64; 2] = serde_json::from_value(o.get("half_extents")?.clone()).ok()?;
             Some((at, he))
         };
-        let goal_boxes: Vec<([f64; 2], [f64; 2])> = match scenario.task.kind {
+        let goal_boxes: Vec<GoalBox> = match scenario.task.kind {
             TaskKind::Instruction => scenario
                 .task
                 .goal
@@ -147,61 +83,14 @@ impl Oracle {
             .collect();
 
         // Passable: free cells at least an agent radius from any obstacle that is not a goal.
-        let (w, hgt) = (occ.width, occ.height);
-        let in_box = |xy: [f64; 2], (at, he): &([f64; 2], [f64; 2]), pad: f64| {
-            (xy[0] - at[0]).abs() <= he[0] + pad && (xy[1] - at[1]).abs() <= he[1] + pad
-        };
-        let center = |i: usize| {
-            [
-                occ.origin_xy[0] + ((i % w) as f64 + 0.5) * occ.cell_m,
-                occ.origin_xy[1] + ((i / w) as f64 + 0.5) * occ.cell_m,
-            ]
-        };
-        let r_cells = (cfg.sim.agent_radius_m / occ.cell_m).ceil() as i64;
-        let mut blocked = vec![false; w * hgt];
-        for i in 0..w * hgt {
-            if !occ.occupied[i] || goal_boxes.iter().any(|b| in_box(center(i), b, occ.cell_m)) {
-                continue;
-            }
-            let (r, c) = ((i / w) as i64, (i % w) as i64);
-            for dr in -r_cells..=r_cells {
-                for dc in -r_cells..=r_cells {
-                    if (dr * dr + dc * dc) as f64 * occ.cell_m * occ.cell_m
-                        > cfg.sim.agent_radius_m.powi(2) + 1e-9
-                    {
-                        continue;
-                    }
-                    let (nr, nc) = (r + dr, c + dc);
-                    if nr >= 0 && nc >= 0 && (nr as usize) < hgt && (nc as usize) < w {
-                        blocked[nr as usize * w + nc as usize] = true;
-                    }
-                }
-            }
-        }
-        let sources: Vec<usize> = (0..w * hgt)
-            .filter(|&i| {
-                goal_boxes
-                    .iter()
-                    .any(|b| in_box(center(i), b, occ.cell_m * 0.5))
+        let field = GoalField::build(&occ, cfg.sim.agent_radius_m, &goal_boxes);
+        let protocols = scenario
+            .protocols
+            .iter()
+            .map(|&name| {
+                ProtocolScorer::new(name, scenario, &occ, cfg.sim.agent_radius_m, &goal_boxes)
             })
             .collect();
-        for &s in &sources {
-            blocked[s] = false;
-        }
-        let speed: Vec<f64> = blocked.iter().map(|&b| if b { 0.0 } else { 1.0 }).collect();
-        let field = if sources.is_empty() {
-            None
-        } else {
-            fast_march(w, hgt, occ.cell_m, &speed, &sources, FmmOrder::Second)
-                .ok()
-                .map(|dist| GoalField {
-                    origin: occ.origin_xy,
-                    cell_m: occ.cell_m,
-                    width: w,
-                    height: hgt,
-                    dist,
-                })
-        };
         let start = [scenario.agent.start.at[0], scenario.agent.start.at[1]];
         let mut oracle = Self {
             kind: scenario.task.kind,
@@ -211,8 +100,10 @@ impl Oracle {
             shortest_path_length: 0.0,
             success_distance: scenario.success_distance_m(),
             lookalikes,
+            protocols,
         };
-        oracle.shortest_path_length = oracle.goal_distance(Pose2::new(start[0], start[1], 0.0));
+        oracle.shortest_path_length =
+            oracle.default_goal_distance(Pose2::new(start[0], start[1], 0.0));
         oracle.reference_path = match scenario.reference_path() {
             Some(p) => p.to_vec(),
             None => oracle
@@ -224,9 +115,18 @@ impl Oracle {
         Ok(oracle)
     }
 
+    /// Distance to the goal as the episode is scored: the primary protocol's when the
+    /// scenario names one, else [`Self::default_goal_distance`].
+    pub fn goal_distance(&self, pose: Pose2) -> f64 {
+        match self.protocols.first() {
+            Some(p) => p.distance(pose.xy()),
+            None => self.default_goal_distance(pose),
+        }
+    }
+
     /// Geodesic distance to the nearest goal; Euclidean where the true map has no path
     /// (e.g. a position inside an inflated obstacle).
-    pub fn goal_distance(&self, pose: Pose2) -> f64 {
+    pub fn default_goal_distance(&self, pose: Pose2) -> f64 {
         let xy = pose.xy();
         if let Some(d) = self.field.as_ref().and_then(|f| f.at(xy)) {
             return d;
@@ -254,7 +154,31 @@ impl Oracle {
             stopped,
             steps: Some(t.steps as u64),
         };
-        let m = episode_metrics_with(&input, &FieldDistance(self), &MetricsParams::default());
+        let mut m = episode_metrics_with(&input, &FieldDistance(self), &MetricsParams::default());
+        let mut shortest_path_length = self.shortest_path_length;
+        let mut by_protocol = serde_json::Map::new();
+        for (k, p) in self.protocols.iter().enumerate() {
+            let (pm, l) = p.score(&input, self.kind, scenario.agent.start.at);
+            by_protocol.insert(p.name.as_str().into(), metrics_json(&pm, l));
+            if k == 0 {
+                // The primary rule is what `success`, `spl` and `ne` report; nDTW stays the
+                // route measure it is (the rule's own when it has one).
+                m.success = pm.success;
+                m.oracle_success = pm.oracle_success;
+                m.ne = pm.ne;
+                m.oracle_ne = pm.oracle_ne;
+                m.spl = pm.spl;
+                if p.rule.ndtw_distance_m.is_some() {
+                    m.ndtw = pm.ndtw;
+                }
+                m.sdtw = if m.ndtw.is_finite() {
+                    f64::from(u8::from(m.success)) * m.ndtw
+                } else {
+                    f64::NAN
+                };
+                shortest_path_length = l;
+            }
+        }
         let category = self.failure_category(t, m.success, stopped);
         let py = t.py_timers;
         let render_s = py.render.as_secs_f64();
@@ -270,8 +194,8 @@ impl Oracle {
             "trajectory": input.trajectory,
             "reference_path": input.reference_path,
             "goals": input.goals,
-            "shortest_path_length": self.shortest_path_length,
-            "success_distance": self.success_distance,
+            "shortest_path_length": shortest_path_length,
+            "success_distance": self.scored_success_distance(),
             "max_steps": t.max_steps,
             "rotation_steps": t.rotation_steps,
             "collisions": t.collisions,
@@ -283,8 +207,19 @@ impl Oracle {
             for (k, val) in more {
                 obj.insert(k.clone(), val.clone());
             }
+            if let Some(primary) = self.protocols.first() {
+                obj.insert("protocol".into(), primary.name.as_str().into());
+                obj.insert("protocols".into(), Value::Object(by_protocol));
+            }
         }
         v
+    }
+
+    /// The success radius of the rule `success` reports.
+    fn scored_success_distance(&self) -> f64 {
+        self.protocols
+            .first()
+            .map_or(self.success_distance, |p| p.rule.success_distance_m)
     }
 
     fn failure_category(&self, t: &EpisodeTrace, success: bool, stopped: bool) -> &'static str {
@@ -303,8 +238,8 @@ impl Oracle {
                 && self
                     .lookalikes
                     .iter()
-                    .any(|o| t.final_pose.dist_to(*o) < self.success_distance + 0.5)
-                && self.goal_distance(t.final_pose) >= self.success_distance;
+                    .any(|o| t.final_pose.dist_to(*o) < self.scored_success_distance() + 0.5)
+                && self.goal_distance(t.final_pose) >= self.scored_success_distance();
             return if near_lookalike {
                 "stopped_at_lookalike"
             } else {

@@ -1,0 +1,374 @@
+//! ObjectNav episode files (habitat's ObjectNav v1, HM3D v1/v2) and HM3D-OVON: a split file
+//! `{split}.json.gz` plus per-scene `content/{scene}.json.gz` beside it, each holding
+//! `episodes` and `goals_by_category` keyed `"<scene basename>_<category>"`. OVON episodes add
+//! `children_object_categories` (their goals count too) and a `radius` per view point.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use serde::Deserialize;
+use serde_json::{Value, json};
+
+use super::episode::{
+    FLOOR_TOLERANCE_M, ImportedEpisode, ImportedTask, SceneResolver, default_up, mm, mm2, safe_id,
+    scene_basename, scene_stem,
+};
+use super::error::{ImportError, Result, io};
+use super::habitat::{point_from_habitat, pose_from_habitat};
+use super::read::{self, Id};
+use crate::scenario::{MeshLabel, MeshUp, ProtocolName};
+
+/// An object's centre at most this high above the start's floor stands on that floor.
+const OBJECT_TOP_M: f64 = 2.5;
+
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct AgentState {
+    pub position: [f64; 3],
+    #[serde(default)]
+    pub rotation: Option<[f64; 4]>,
+}
+
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct ViewPoint {
+    pub agent_state: AgentState,
+    #[serde(default)]
+    pub iou: Option<f64>,
+    /// OVON.
+    #[serde(default)]
+    pub radius: Option<f64>,
+}
+
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct ObjectGoal {
+    pub position: [f64; 3],
+    pub object_id: Id,
+    #[serde(default)]
+    pub object_category: Option<String>,
+    #[serde(default)]
+    pub object_name: Option<String>,
+    #[serde(default)]
+    pub view_points: Vec<ViewPoint>,
+}
+
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct ObjectnavInfo {
+    #[serde(default)]
+    pub geodesic_distance: Option<f64>,
+    #[serde(default)]
+    pub euclidean_distance: Option<f64>,
+    #[serde(default)]
+    pub closest_goal_object_id: Option<Id>,
+}
+
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct ObjectnavEpisode {
+    pub episode_id: Id,
+    pub scene_id: String,
+    pub start_position: [f64; 3],
+    pub start_rotation: [f64; 4],
+    pub object_category: String,
+    #[serde(default)]
+    pub info: Option<ObjectnavInfo>,
+    /// OVON: categories whose goals also count.
+    #[serde(default)]
+    pub children_object_categories: Option<Vec<String>>,
+}
+
+/// One file's episodes (with their index in it) and goals.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ObjectnavFile {
+    pub path: PathBuf,
+    pub episodes: Vec<(usize, ObjectnavEpisode)>,
+    pub goals_by_category: BTreeMap<String, Vec<ObjectGoal>>,
+}
+
+pub fn read_objectnav_file(path: &Path) -> Result<ObjectnavFile> {
+    let doc = read::read_json(path)?;
+    let raw = read::episodes(path, &doc)?;
+    let mut episodes = Vec::with_capacity(raw.len());
+    for (i, value) in raw.iter().enumerate() {
+        episodes.push((i, read::episode::<ObjectnavEpisode>(path, i, value)?));
+    }
+    let mut goals_by_category = BTreeMap::new();
+    match doc.get("goals_by_category") {
+        None | Some(Value::Null) => {}
+        Some(Value::Object(map)) => {
+            for (key, value) in map {
+                let goals: Vec<ObjectGoal> =
+                    read::field(path, &format!("goals_by_category.{key}"), value)?;
+                goals_by_category.insert(key.clone(), goals);
+            }
+        }
+        Some(_) => {
+            return Err(ImportError::File {
+                path: path.to_path_buf(),
+                field: "goals_by_category".into(),
+                message: "expected an object {\"<scene>_<category>\": [goals]}".into(),
+            });
+        }
+    }
+    Ok(ObjectnavFile {
+        path: path.to_path_buf(),
+        episodes,
+        goals_by_category,
+    })
+}
+
+/// The split file and every `content/*.json.gz` beside it.
+pub fn read_split(path: &Path) -> Result<Vec<ObjectnavFile>> {
+    let mut files = vec![read_objectnav_file(path)?];
+    let content = path.parent().unwrap_or(Path::new(".")).join("content");
+    if content.is_dir() {
+        let mut names: Vec<PathBuf> = std::fs::read_dir(&content)
+            .map_err(io("list", &content))?
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| {
+                p.file_name()
+                    .and_then(|n| n.to_str())
+                    .is_some_and(|n| n.ends_with(".json.gz") || n.ends_with(".json"))
+            })
+            .collect();
+        names.sort();
+        for p in names {
+            files.push(read_objectnav_file(&p)?);
+        }
+    }
+    if files.iter().all(|f| f.episodes.is_empty()) {
+        return Err(ImportError::File {
+            path: path.to_path_buf(),
+            field: "episodes".into(),
+            message: format!(
+                "no episodes, in it nor in {} (habitat keeps them in content/<scene>.json.gz)",
+                content.display()
+            ),
+        });
+    }
+    Ok(files)
+}
+
+/// The goals of one scene: `(category, goal)` for every key of the scene.
+fn scene_goals<'a>(
+    scene_id: &str,
+    maps: &[&'a BTreeMap<String, Vec<ObjectGoal>>],
+) -> (String, Vec<(String, &'a ObjectGoal)>) {
+    // habitat keys goals by the scene's file name; some tools use the stem. Take whichever
+    // the file uses.
+    for prefix in [scene_basename(scene_id).to_string(), scene_stem(scene_id)] {
+        let start = format!("{prefix}_");
+        let mut out = Vec::new();
+        for map in maps {
+            for (key, goals) in map.iter() {
+                if let Some(category) = key.strip_prefix(&start) {
+                    out.extend(goals.iter().map(|g| (category.to_string(), g)));
+                }
+            }
+        }
+        if !out.is_empty() {
+            return (prefix, out);
+        }
+    }
+    (scene_basename(scene_id).to_string(), Vec::new())
+}
+
+#[derive(Debug, Clone)]
+pub struct ObjectnavRequest<'a> {
+    pub episodes: &'a Path,
+    pub scenes: &'a Path,
+    pub up: Option<MeshUp>,
+}
+
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ObjectnavCounts {
+    pub files: usize,
+    pub in_files: usize,
+    /// View points left out because they are on another floor than the episode's start.
+    pub view_points_off_floor: usize,
+}
+
+pub fn import_objectnav(
+    req: &ObjectnavRequest<'_>,
+) -> Result<(Vec<ImportedEpisode>, ObjectnavCounts)> {
+    let files = read_split(req.episodes)?;
+    let split_goals = &files[0].goals_by_category;
+    let mut scenes = SceneResolver::new(req.scenes)?;
+    let mut counts = ObjectnavCounts {
+        files: files.len(),
+        ..Default::default()
+    };
+    let mut out = Vec::new();
+    for file in &files {
+        let maps = [&file.goals_by_category, split_goals];
+        let maps: &[&BTreeMap<String, Vec<ObjectGoal>>] = if std::ptr::eq(maps[0], maps[1]) {
+            &maps[..1]
+        } else {
+            &maps
+        };
+        for (i, e) in &file.episodes {
+            counts.in_files += 1;
+            let (ep, counted) = episode(&file.path, *i, e, maps, &mut scenes, req.up)?;
+            counts.view_points_off_floor += counted;
+            out.push(ep);
+        }
+    }
+    Ok((out, counts))
+}
+
+fn episode(
+    path: &Path,
+    index: usize,
+    e: &ObjectnavEpisode,
+    maps: &[&BTreeMap<String, Vec<ObjectGoal>>],
+    scenes: &mut SceneResolver,
+    up: Option<MeshUp>,
+) -> Result<(ImportedEpisode, usize)> {
+    let id = e.episode_id.to_string();
+    let err = |field: &str, message: String| read::episode_error(path, index, &id, field, message);
+    if e.object_category.trim().is_empty() {
+        return Err(err("object_category", "is empty".into()));
+    }
+    let start = pose_from_habitat(e.start_position, e.start_rotation).ok_or_else(|| {
+        err(
+            "start_rotation",
+            format!(
+                "{:?} is not a rotation quaternion [x, y, z, w]",
+                e.start_rotation
+            ),
+        )
+    })?;
+    let scene_file = scenes
+        .resolve(&e.scene_id)
+        .map_err(|m| err("scene_id", m))?;
+    let (prefix, goals) = scene_goals(&e.scene_id, maps);
+    let children = e.children_object_categories.clone().unwrap_or_default();
+    let wanted: Vec<&str> = std::iter::once(e.object_category.as_str())
+        .chain(children.iter().map(String::as_str))
+        .collect();
+    if !goals.iter().any(|(c, _)| c == &e.object_category) {
+        return Err(err(
+            "object_category",
+            format!(
+                "no goals for `{}`: goals_by_category has no key `{prefix}_{}`",
+                e.object_category, e.object_category
+            ),
+        ));
+    }
+    // One label per object of the scene; an object listed under several keys answers to all.
+    let mut labels: Vec<MeshLabel> = Vec::new();
+    let mut off_floor = 0usize;
+    let mut on_floor_view_points = 0usize;
+    let mut goal_centre_on_floor = false;
+    for (key_category, goal) in &goals {
+        let object_id = goal.object_id.to_string();
+        let category = goal
+            .object_category
+            .clone()
+            .filter(|c| !c.trim().is_empty())
+            .unwrap_or_else(|| key_category.clone());
+        let is_goal = wanted.contains(&key_category.as_str());
+        let mut view_points = Vec::new();
+        if is_goal {
+            for vp in &goal.view_points {
+                let p = point_from_habitat(vp.agent_state.position);
+                if (p[2] - start.z).abs() > FLOOR_TOLERANCE_M {
+                    off_floor += 1;
+                } else {
+                    view_points.push(mm2([p[0], p[1]]));
+                }
+            }
+            on_floor_view_points += view_points.len();
+        }
+        let centre = point_from_habitat(goal.position);
+        if is_goal {
+            let above = centre[2] - start.z;
+            goal_centre_on_floor |= (-FLOOR_TOLERANCE_M..=OBJECT_TOP_M).contains(&above);
+        }
+        match labels
+            .iter_mut()
+            .find(|l| l.id.as_deref() == Some(object_id.as_str()))
+        {
+            Some(existing) => {
+                for name in [&category, key_category] {
+                    if !existing.answers_to(name) {
+                        existing.aliases.push(name.clone());
+                    }
+                }
+                existing.view_points.extend(view_points);
+            }
+            None => labels.push(MeshLabel {
+                aliases: if key_category != &category {
+                    vec![key_category.clone()]
+                } else {
+                    Vec::new()
+                },
+                category,
+                id: Some(object_id),
+                at: mm2([centre[0], centre[1]]),
+                z: mm(centre[2] - start.z),
+                half_extents: None,
+                view_points,
+            }),
+        }
+    }
+    let family = if e.children_object_categories.is_some() {
+        "ovon"
+    } else {
+        "objectnav"
+    };
+    let mut meta = BTreeMap::new();
+    if let Some(info) = &e.info {
+        if let Some(d) = info.geodesic_distance {
+            meta.insert("geodesic_m".into(), json!(mm(d)));
+        }
+        if let Some(d) = info.euclidean_distance {
+            meta.insert("euclidean_m".into(), json!(mm(d)));
+        }
+        if let Some(g) = &info.closest_goal_object_id {
+            meta.insert("closest_goal_object_id".into(), json!(g.to_string()));
+        }
+    }
+    if !children.is_empty() {
+        meta.insert("children_object_categories".into(), json!(children));
+    }
+    let scene = scene_stem(&e.scene_id);
+    let description = format!(
+        "{} episode {id} in {}: find a {}{}",
+        if family == "ovon" {
+            "HM3D-OVON"
+        } else {
+            "ObjectNav"
+        },
+        e.scene_id,
+        e.object_category,
+        if children.is_empty() {
+            String::new()
+        } else {
+            format!(" (or {})", children.join(", "))
+        }
+    );
+    let prefix_id = if family == "ovon" { "ovon" } else { "objnav" };
+    Ok((
+        ImportedEpisode {
+            id: format!("{prefix_id}-{}-{}", safe_id(&scene), safe_id(&id)),
+            source_id: id.clone(),
+            family,
+            scene_id: e.scene_id.clone(),
+            scene_file,
+            up: up.unwrap_or_else(|| default_up(&e.scene_id)),
+            start,
+            description,
+            task: ImportedTask::Objectnav {
+                target: e.object_category.clone(),
+                aliases: children,
+            },
+            labels,
+            protocols: vec![ProtocolName::ObjectnavPaper, ProtocolName::ObjectnavHabitat],
+            meta,
+            multi_floor: if off_floor + on_floor_view_points > 0 {
+                on_floor_view_points == 0
+            } else {
+                !goal_centre_on_floor
+            },
+        },
+        off_floor,
+    ))
+}
