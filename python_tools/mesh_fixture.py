@@ -113,17 +113,32 @@ def scenario_labels():
 def _tessellate(parts, triangles):
     """Split every surface into small triangles until the scene has about `triangles`."""
     area = sum(mesh.area for _, mesh, _ in parts)
-    # A right triangle with legs e has area e^2 / 2; subdivide_to_size lands near that.
+    # A right triangle with legs e has area e^2 / 2; subdivide_to_size lands below that, so
+    # the edge is calibrated on the result, keeping the largest split that stays under.
     edge = math.sqrt(2.0 * area / max(triangles, 1))
+    out = list(parts)
     for _ in range(6):
-        out = []
+        trial = []
         for name, mesh, rgb in parts:
             v, f = trimesh.remesh.subdivide_to_size(mesh.vertices, mesh.faces, max_edge=edge, max_iter=30)
-            out.append((name, trimesh.Trimesh(v, f, process=False), rgb))
-        count = sum(len(m.faces) for _, m, _ in out)
-        if 0.8 * triangles <= count <= 1.25 * triangles:
-            break
-        edge *= math.sqrt(count / triangles)
+            trial.append((name, trimesh.Trimesh(v, f, process=False), rgb))
+        count = sum(len(m.faces) for _, m, _ in trial)
+        if count <= triangles:
+            out = trial
+            if count >= 0.5 * triangles:
+                break
+        edge *= math.sqrt(count / triangles) * (1.1 if count > triangles else 0.9)
+    count = sum(len(m.faces) for _, m, _ in out)
+    # Edge halving moves in steps of 4x; top up by splitting the smallest parts once more
+    # (each split makes a part's triangle count 4x) while that stays within 10 % of the aim.
+    order = sorted(range(len(out)), key=lambda k: len(out[k][1].faces))
+    for k in order:
+        name, mesh, rgb = out[k]
+        while count + 3 * len(mesh.faces) <= 1.1 * triangles:
+            count += 3 * len(mesh.faces)
+            v, f = trimesh.remesh.subdivide(mesh.vertices, mesh.faces)
+            mesh = trimesh.Trimesh(v, f, process=False)
+        out[k] = (name, mesh, rgb)
     return out
 
 

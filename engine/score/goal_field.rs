@@ -73,8 +73,8 @@ impl GoalField {
         }
         let r_cells = (agent_radius_m / cell).ceil() as i64;
         let mut blocked = vec![false; w * hgt];
-        for i in 0..w * hgt {
-            if !occ.occupied[i] || goal_area[i] {
+        for (i, &in_goal) in goal_area.iter().enumerate() {
+            if !occ.occupied[i] || in_goal {
                 continue;
             }
             let (r, c) = ((i / w) as i64, (i % w) as i64);

@@ -139,8 +139,7 @@ fn import_and_eval_every_format_on_a_mesh_scene() {
     }
     let ovon_row = table
         .lines()
-        .filter(|l| l.starts_with("| ovon | 2 |"))
-        .last()
+        .rfind(|l| l.starts_with("| ovon | 2 |"))
         .unwrap();
     assert_eq!(
         ovon_row.matches(" - |").count(),

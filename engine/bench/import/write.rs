@@ -126,7 +126,8 @@ fn scenario_yaml(e: &ImportedEpisode) -> Result<String> {
         agent: AgentSpec {
             start: StartSpec {
                 at: [mm(e.start.xy[0]), mm(e.start.xy[1])],
-                yaw: (e.start.yaw_rad.to_degrees() * 1e4).round() / 1e4,
+                // + 0.0 turns a rounded -0.0 into 0.0.
+                yaw: (e.start.yaw_rad.to_degrees() * 1e4).round() / 1e4 + 0.0,
             },
         },
         task,
