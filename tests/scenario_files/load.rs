@@ -485,3 +485,83 @@ mod never_panics {
         }
     }
 }
+
+const MESH_WORLD: &str = "name: m
+world:
+  mesh:
+    file: scenes/house.glb
+    up: z
+    floor: 0.3
+    labels:
+      - {category: chair, id: '6', at: [8.0, 1.5], z: 0.45, view_points: [[7.4, 1.5]]}
+agent:
+  start: {at: [1.5, 2.5], yaw: 0}
+task: {kind: objectnav, target: chair}
+protocols: [objectnav-paper, objectnav-habitat]
+";
+
+#[test]
+fn a_mesh_world_needs_no_rooms_and_names_its_goals_by_labels() {
+    let s = scenario::from_str(MESH_WORLD, "t.yaml").unwrap();
+    let mesh = s.world.mesh.as_ref().unwrap();
+    assert_eq!((mesh.up, mesh.floor), (scenario::MeshUp::Z, 0.3));
+    assert_eq!(s.goal_positions(), vec![[8.0, 1.5]]);
+    assert_eq!(
+        s.protocols,
+        [
+            scenario::ProtocolName::ObjectnavPaper,
+            scenario::ProtocolName::ObjectnavHabitat
+        ]
+    );
+    // A relative mesh path is relative to the scenario file.
+    let mut s = s;
+    s.resolve_mesh_file(Path::new("/data/suite/ep.yaml"));
+    assert_eq!(s.world.mesh.unwrap().file, "/data/suite/scenes/house.glb");
+}
+
+#[test]
+fn mesh_worlds_and_protocols_are_checked() {
+    let with_rooms = MESH_WORLD.replace(
+        "world:\n",
+        "world:\n  rooms: [{name: a, type: office, min: [0, 0], max: [4, 4]}]\n",
+    );
+    let errors = invalid(&with_rooms);
+    assert!(
+        errors[0].contains("world.rooms: a mesh world takes its geometry from world.mesh"),
+        "{errors:?}"
+    );
+    let errors = invalid(&MESH_WORLD.replace("target: chair", "target: sofa"));
+    assert!(
+        errors[0].contains("task.target: no object in world.mesh.labels answers to `sofa`"),
+        "{errors:?}"
+    );
+    let errors = invalid(&MESH_WORLD.replace("house.glb", "house.fbx"));
+    assert!(
+        errors[0].contains("world.mesh.file: `scenes/house.fbx`: a scene mesh is a .glb"),
+        "{errors:?}"
+    );
+    let errors = invalid(&MESH_WORLD.replace("z: 0.45,", "z: 0.45, half_extents: [0.2, 0, 0.4],"));
+    assert!(
+        errors[0].contains("world.mesh.labels[0].half_extents: must be positive metres"),
+        "{errors:?}"
+    );
+    let errors = invalid(&MESH_WORLD.replace(
+        "[objectnav-paper, objectnav-habitat]",
+        "[vlnce, objectnav-paper, objectnav-paper]",
+    ));
+    assert!(
+        errors[0].contains("protocols[0]: `vlnce` does not score a objectnav task (use objectnav-paper, objectnav-habitat)"),
+        "{errors:?}"
+    );
+    assert!(
+        errors[1].contains("protocols[2]: `objectnav-paper` is listed twice"),
+        "{errors:?}"
+    );
+    let no_world = MESH_WORLD.replace("  mesh:\n    file: scenes/house.glb\n    up: z\n    floor: 0.3\n    labels:\n      - {category: chair, id: '6', at: [8.0, 1.5], z: 0.45, view_points: [[7.4, 1.5]]}\n", "  objects: []\n");
+    let errors = invalid(&no_world);
+    assert!(
+        errors[0]
+            .contains("world.rooms: a world needs at least one room (or a scene mesh, world.mesh)"),
+        "{errors:?}"
+    );
+}
