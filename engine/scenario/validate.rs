@@ -3,10 +3,10 @@
 //! same `a.b[0].c` form serde_path_to_error uses, so the loader can point at its line.
 
 use super::bounds::{self, Range};
-use super::options::{FaultSpec, PerceptionProfile, PlannerKind};
+use super::options::{FaultSpec, PerceptionProfile, PlannerKind, ProtocolName};
 use super::spec::Scenario;
 use super::task::TaskKind;
-use super::world::{DoorSpec, ObjectSpec, RoomSpec, Shape};
+use super::world::{DoorSpec, MeshSpec, ObjectSpec, RoomSpec, Shape};
 
 /// Tool names a fault may target; must match the tool registry (DESIGN.md §3).
 pub const KNOWN_TOOLS: [&str; 8] = [
@@ -43,6 +43,7 @@ pub fn check(scenario: &Scenario) -> Vec<Issue> {
     c.tools(&scenario.tools);
     c.expect(scenario);
     c.config(scenario);
+    c.protocols(scenario);
     c.issues
 }
 
@@ -179,6 +180,22 @@ impl Checker {
             "m",
         );
         self.color("world.wall.color", wall.color);
+        if let Some(mesh) = &s.world.mesh {
+            self.mesh(mesh);
+            for (key, used) in [
+                ("rooms", !s.world.rooms.is_empty()),
+                ("doors", !s.world.doors.is_empty()),
+                ("objects", !s.world.objects.is_empty()),
+            ] {
+                if used {
+                    self.issue(
+                        format!("world.{key}"),
+                        "a mesh world takes its geometry from world.mesh (labels name its objects)",
+                    );
+                }
+            }
+            return;
+        }
         let world = &s.world;
         // Past a count limit the list is not checked item by item (pairwise checks would
         // cost the quadratic time the limit exists to prevent).
@@ -199,9 +216,58 @@ impl Checker {
         }
     }
 
+    fn mesh(&mut self, mesh: &MeshSpec) {
+        self.non_empty("world.mesh.file", &mesh.file);
+        let lower = mesh.file.to_lowercase();
+        if !mesh.file.trim().is_empty()
+            && ![".glb", ".gltf", ".obj", ".ply"]
+                .iter()
+                .any(|ext| lower.ends_with(ext))
+        {
+            self.issue(
+                "world.mesh.file",
+                format!(
+                    "`{}`: a scene mesh is a .glb, .gltf, .obj or .ply file",
+                    mesh.file
+                ),
+            );
+        }
+        if !mesh.floor.is_finite() {
+            self.issue("world.mesh.floor", "must be a finite height in metres");
+        }
+        if !self.at_most("world.mesh.labels", mesh.labels.len(), bounds::OBJECTS_MAX) {
+            return;
+        }
+        for (i, label) in mesh.labels.iter().enumerate() {
+            let path = format!("world.mesh.labels[{i}]");
+            self.non_empty(&format!("{path}.category"), &label.category);
+            for (k, alias) in label.aliases.iter().enumerate() {
+                self.non_empty(&format!("{path}.aliases[{k}]"), alias);
+            }
+            self.point(&format!("{path}.at"), label.at);
+            if !label.z.is_finite() {
+                self.issue(format!("{path}.z"), "must be a finite height in metres");
+            }
+            if let Some(half) = label.half_extents
+                && half.iter().any(|v| !(v.is_finite() && *v > 0.0))
+            {
+                self.issue(
+                    format!("{path}.half_extents"),
+                    format!("must be positive metres, got {half:?}"),
+                );
+            }
+            for (k, p) in label.view_points.iter().enumerate() {
+                self.point(&format!("{path}.view_points[{k}]"), *p);
+            }
+        }
+    }
+
     fn rooms(&mut self, rooms: &[RoomSpec]) {
         if rooms.is_empty() {
-            self.issue("world.rooms", "a world needs at least one room");
+            self.issue(
+                "world.rooms",
+                "a world needs at least one room (or a scene mesh, world.mesh)",
+            );
         }
         for (i, room) in rooms.iter().enumerate() {
             let path = format!("world.rooms[{i}]");
@@ -439,10 +505,18 @@ impl Checker {
             ),
             (Some(target), true) => {
                 self.non_empty("task.target", target);
-                if !target.trim().is_empty() && s.goal_objects().is_empty() {
+                if !target.trim().is_empty()
+                    && s.goal_objects().is_empty()
+                    && s.goal_labels().is_empty()
+                {
+                    let list = if s.world.mesh.is_some() {
+                        "world.mesh.labels"
+                    } else {
+                        "world.objects"
+                    };
                     self.issue(
                         "task.target",
-                        format!("no object in world.objects answers to `{target}` (category or aliases), so success cannot be measured"),
+                        format!("no object in {list} answers to `{target}` (category or aliases), so success cannot be measured"),
                     );
                 }
             }
@@ -696,6 +770,43 @@ impl Checker {
             self.non_empty(&format!("expect.events[{i}].kind"), &event.kind);
             if let Some(reason) = &event.reason {
                 self.label(&format!("expect.events[{i}].reason"), reason);
+            }
+        }
+    }
+}
+
+impl Checker {
+    /// Each rule once, and only rules that score this kind of task.
+    fn protocols(&mut self, s: &Scenario) {
+        for (i, name) in s.protocols.iter().enumerate() {
+            let path = format!("protocols[{i}]");
+            if s.protocols[..i].contains(name) {
+                self.issue(&path, format!("`{}` is listed twice", name.as_str()));
+            }
+            let fits = match s.task.kind {
+                TaskKind::Instruction => name.is_instruction(),
+                TaskKind::Objectnav => !name.is_instruction(),
+                TaskKind::Combined => false,
+            };
+            if !fits {
+                let wanted: Vec<&str> = ProtocolName::ALL
+                    .iter()
+                    .filter(|p| p.is_instruction() == (s.task.kind == TaskKind::Instruction))
+                    .map(|p| p.as_str())
+                    .collect();
+                self.issue(
+                    &path,
+                    if s.task.kind == TaskKind::Combined {
+                        "no benchmark protocol scores a combined task".to_string()
+                    } else {
+                        format!(
+                            "`{}` does not score a {} task (use {})",
+                            name.as_str(),
+                            s.task.kind.as_str(),
+                            wanted.join(", ")
+                        )
+                    },
+                );
             }
         }
     }
