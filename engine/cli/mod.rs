@@ -44,7 +44,7 @@ enum Command {
         #[command(subcommand)]
         which: BenchCommand,
     },
-    /// Write the episode viewer (a run folder) or the evaluation report (an eval folder).
+    /// Write the episode viewer (a run folder), the evaluation report (an eval folder) or the ablation report (an `eval --ablate` folder).
     Report { dir: PathBuf },
     /// Render what the current prompt flow would send at a recorded decision (--send: and send it).
     Prompt(PromptArgs),
@@ -186,11 +186,7 @@ fn dispatch(command: Command) -> Result<ExitCode> {
         Command::Merge(a) => eval_cmd::run_merge(&a).map(|()| ExitCode::SUCCESS),
         Command::Rescore(a) => eval_cmd::run_rescore(&a).map(|()| ExitCode::SUCCESS),
         Command::Report { dir } => {
-            let out = if dir.join("summary.json").exists() {
-                crate::report::write_eval_report(&dir)?
-            } else {
-                crate::report::write_episode_viewer(&dir)?
-            };
+            let out = crate::report::write_report(&dir)?;
             println!("{}", out.display());
             Ok(ExitCode::SUCCESS)
         }

@@ -3,9 +3,10 @@
 
 use std::path::{Path, PathBuf};
 
+use super::ablation_report::is_ablation_dir;
 use super::dashboard::render_dashboard;
 use super::dashboard_input::DashboardInput;
-use super::{ReportError, write_episode_viewer, write_eval_report};
+use super::{ReportError, write_ablation_report, write_episode_viewer, write_eval_report};
 
 /// `<run_dir>/dashboard/step-NNNN.png` for a decision number (the viewer looks here).
 pub fn dashboard_path(run_dir: &Path, decision: u32) -> PathBuf {
@@ -63,16 +64,19 @@ pub fn dashboard_frames(run_dir: &Path) -> Result<Vec<PathBuf>, ReportError> {
 }
 
 /// `harnessvln report DIR`: the episode viewer for a run folder (has `events.jsonl`),
-/// the evaluation report for an eval folder (has `episodes/`).
+/// the evaluation report for an eval folder (has `episodes/`), the ablation report for an
+/// `eval --ablate` folder (has `base/`, `mem/`, ... eval folders).
 pub fn write_report(dir: &Path) -> Result<PathBuf, ReportError> {
     if dir.join("events.jsonl").is_file() {
         write_episode_viewer(dir)
     } else if dir.join("episodes").is_dir() {
         write_eval_report(dir)
+    } else if is_ablation_dir(dir) {
+        write_ablation_report(dir)
     } else {
         Err(ReportError::Invalid {
             what: "report",
-            detail: "neither a run folder (events.jsonl) nor an eval folder (episodes/)".into(),
+            detail: "neither a run folder (events.jsonl), an eval folder (episodes/) nor an ablation folder (base/, mem/, mem-graph/, full/)".into(),
             path: dir.to_path_buf(),
         })
     }

@@ -1,23 +1,29 @@
 //! report subsystem: the per-decision dashboard image (and GIF), the self-contained
-//! episode viewer HTML and the evaluation report HTML.
+//! episode viewer HTML, and the evaluation and ablation report HTML.
 
+mod ablation_report;
+mod budget;
 mod dashboard;
 mod dashboard_input;
 mod draw;
 mod error;
+mod eval_data;
+mod eval_page;
 mod eval_report;
-mod eval_stats;
 mod files;
 mod gif;
 mod html;
 mod layout;
 mod map_panel;
+mod page;
 mod panels;
+mod provenance_view;
 mod run_folder;
 mod svg;
 mod text;
 mod viewer;
 
+pub use ablation_report::write_ablation_report;
 pub use dashboard::render_dashboard;
 pub use dashboard_input::{
     CELL_FREE, CELL_OCCUPIED, CELL_UNKNOWN, CheckResult, DashboardInput, HarnessView, MapGrid,

@@ -4,6 +4,7 @@
 mod common;
 mod fixtures;
 
+mod ablation;
 mod browser;
 mod dashboard;
 mod eval_report;
