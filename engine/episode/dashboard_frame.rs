@@ -4,7 +4,7 @@ use crate::harness::Harness;
 use crate::record::RunDir;
 use crate::report::{
     CheckResult, DashboardInput, HarnessView, MapGrid, NavMapView, RgbView, RunStatus,
-    StopCheckView, TaskView, TodoView, render_dashboard,
+    StopCheckView, TaskView, TodoView, action_line, render_dashboard,
 };
 use crate::score::Oracle;
 
@@ -36,9 +36,15 @@ pub fn dashboard_input(h: &Harness, oracle: &Oracle) -> DashboardInput {
         .and_then(Value::as_str)
         .unwrap_or("-")
         .to_string();
-    let args = line.get("args").map(|a| a.to_string()).unwrap_or_default();
-    let action = format!("{tool} {args}");
-    let frame_id = h.latest_views.first().cloned();
+    let action = action_line(&tool, line.get("args").unwrap_or(&Value::Null));
+    // The view the grounding box was found on, when it is among the latest views: the box
+    // belongs to that frame, not to the first view of the set.
+    let grounded = h
+        .last_grounding
+        .as_ref()
+        .map(|g| &g.observation_id)
+        .filter(|id| h.latest_views.contains(id));
+    let frame_id = grounded.or(h.latest_views.first()).cloned();
     let rgb = frame_id
         .as_ref()
         .and_then(|id| h.frame(id))
@@ -73,7 +79,7 @@ pub fn dashboard_input(h: &Harness, oracle: &Oracle) -> DashboardInput {
                 "geometric",
                 s.get("geometric"),
                 format!(
-                    "{} depth {} std {} proj {}",
+                    "{}: {} (std {}), proj {}",
                     s.get("mode").and_then(Value::as_str).unwrap_or("-"),
                     fmt_m(s.get("depth_median_m")),
                     fmt_m(s.get("depth_std_m")),

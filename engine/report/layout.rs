@@ -53,7 +53,8 @@ impl Layout {
     /// and its key in the middle, harness state and TODO memory on the right.
     pub fn standard() -> Self {
         let (w, h) = (i64::from(WIDTH), i64::from(HEIGHT));
-        let top = 64;
+        // Status bar: the counters on one row, the current action on the next.
+        let top = 96;
         let col_w = [520, 500, w - 520 - 500 - 4 * GAP];
         let x = [GAP, 2 * GAP + col_w[0], 3 * GAP + col_w[0] + col_w[1]];
         let y0 = top + GAP;

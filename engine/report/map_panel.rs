@@ -55,7 +55,50 @@ fn finite(p: &[f64; 2]) -> bool {
     p[0].is_finite() && p[1].is_finite()
 }
 
-/// The world rectangle to show: the grid's extent plus every drawn point.
+/// Margin around the explored area, metres: room to see what lies just beyond it.
+const MARGIN_M: f64 = 0.75;
+/// Smallest window, metres, so a lone agent is not drawn at infinite zoom.
+const MIN_SPAN_M: f64 = 4.0;
+
+/// The world rectangle of the grid's known (free or occupied) cells, if any.
+fn explored_extent(g: &MapGrid) -> Option<([f64; 2], [f64; 2])> {
+    if !grid_valid(g) {
+        return None;
+    }
+    let w = g.width as usize;
+    let (mut c0, mut c1, mut r0, mut r1) = (usize::MAX, 0, usize::MAX, 0);
+    for (r, row) in g.cells.chunks(w).enumerate() {
+        let Some(first) = row
+            .iter()
+            .position(|&c| c == CELL_FREE || c == CELL_OCCUPIED)
+        else {
+            continue;
+        };
+        let last = row
+            .iter()
+            .rposition(|&c| c == CELL_FREE || c == CELL_OCCUPIED)
+            .unwrap_or(first);
+        c0 = c0.min(first);
+        c1 = c1.max(last);
+        r0 = r0.min(r);
+        r1 = r1.max(r);
+    }
+    (c0 <= c1).then(|| {
+        (
+            [
+                g.origin[0] + c0 as f64 * g.cell_m,
+                g.origin[1] + r0 as f64 * g.cell_m,
+            ],
+            [
+                g.origin[0] + (c1 + 1) as f64 * g.cell_m,
+                g.origin[1] + (r1 + 1) as f64 * g.cell_m,
+            ],
+        )
+    })
+}
+
+/// The world rectangle to show: the explored part of the grid and every drawn point, with
+/// a margin. The unexplored rest of the grid is left out, so the house fills the panel.
 fn bounds(m: &NavMapView) -> Option<([f64; 2], [f64; 2])> {
     let mut lo = [f64::INFINITY; 2];
     let mut hi = [f64::NEG_INFINITY; 2];
@@ -67,13 +110,9 @@ fn bounds(m: &NavMapView) -> Option<([f64; 2], [f64; 2])> {
             }
         }
     };
-    if grid_valid(&m.grid) {
-        let g = &m.grid;
-        add(g.origin);
-        add([
-            g.origin[0] + f64::from(g.width) * g.cell_m,
-            g.origin[1] + f64::from(g.height) * g.cell_m,
-        ]);
+    if let Some((a, b)) = explored_extent(&m.grid) {
+        add(a);
+        add(b);
     }
     let points = m
         .trajectory
@@ -90,10 +129,9 @@ fn bounds(m: &NavMapView) -> Option<([f64; 2], [f64; 2])> {
     if !lo[0].is_finite() || !hi[0].is_finite() {
         return None;
     }
-    // At least a 4 m window so a lone agent is not drawn at infinite zoom.
     for k in 0..2 {
         let c = (lo[k] + hi[k]) / 2.0;
-        let half = ((hi[k] - lo[k]) / 2.0).max(2.0) + 0.5;
+        let half = ((hi[k] - lo[k]) / 2.0 + MARGIN_M).max(MIN_SPAN_M / 2.0);
         lo[k] = c - half;
         hi[k] = c + half;
     }

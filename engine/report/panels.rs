@@ -5,7 +5,7 @@ use image::{Rgb, RgbImage};
 use super::dashboard_input::{CheckResult, HarnessView, RgbView, RunStatus, TaskView, TodoView};
 use super::draw::{Color, blit, fill_rect, resize_bilinear, stroke_rect};
 use super::layout::{self, ACCENT, BORDER, INK, MUTED, PAD, Rect, frame};
-use super::text::{Style, TextCursor, chars_fitting, draw_line};
+use super::text::{Style, TextCursor, chars_fitting, draw_line, wrap};
 
 const PASS: Color = Rgb([30, 140, 70]);
 const FAIL: Color = Rgb([200, 40, 40]);
@@ -53,21 +53,41 @@ pub fn run_status(img: &mut RgbImage, r: Rect, s: &RunStatus) {
             ACCENT,
         );
     }
-    let action_w = (r.x + r.w - 440 - x).max(0);
-    x += draw_line(img, x, y + 3, "action", &key, 12) + 6;
-    draw_line(
-        img,
-        x,
-        y,
-        &none_if_empty(&s.action),
-        &val,
-        chars_fitting(&val, action_w),
-    );
+    // The action has the second row to itself: one line in the large font when it fits,
+    // else wrapped onto two lines of the body font (panel 6 has the rest, if any).
+    let gx = r.x + r.w - 400;
+    let ay = y + 30;
+    let ax = r.x + 38 + draw_line(img, r.x + 38, ay + 3, "action", &key, 12) + 6;
+    let action = none_if_empty(&s.action);
+    let action_w = (r.x + r.w - 12 - ax).max(0);
+    if action.chars().count() <= chars_fitting(&val, action_w) {
+        draw_line(img, ax, ay, &action, &val, usize::MAX);
+    } else {
+        let body = Style::body(INK);
+        let width = chars_fitting(&body, action_w);
+        let lines = wrap(&action, width);
+        for (i, line) in lines.iter().take(2).enumerate() {
+            let more = i == 1 && lines.len() > 2;
+            let text = if more {
+                format!("{line}~")
+            } else {
+                line.clone()
+            };
+            // The "~" that marks more text may use one cell of the margin.
+            draw_line(
+                img,
+                ax,
+                ay - 2 + i as i64 * body.line_h(),
+                &text,
+                &body,
+                width + 1,
+            );
+        }
+    }
     let gd = match s.goal_distance_m {
         Some(d) if d.is_finite() => format!("{d:.2} m"),
         _ => "n/a".to_string(),
     };
-    let gx = r.x + r.w - 400;
     let w = draw_line(img, gx, y + 3, "goal dist.", &key, 12) + 6;
     let w2 = draw_line(img, gx + w, y, &gd, &val, 12) + 8;
     draw_line(
@@ -247,7 +267,10 @@ pub fn task(img: &mut RgbImage, r: Rect, t: &TaskView) {
     c.para(img, &label, &Style::body(INK), 0, lines_left);
     c.gap(8);
     c.line(img, "current action", &key);
-    c.para(img, &none_if_empty(&t.action), &Style::body(ACCENT), 16, 4);
+    // Wrapped onto every line the panel has left: an action is never cut short.
+    let action = Style::body(ACCENT);
+    let lines = (c.remaining() / action.line_h()).max(1) as usize;
+    c.para(img, &none_if_empty(&t.action), &action, 16, lines);
 }
 
 /// Colour of a TODO status; unknown statuses are grey.

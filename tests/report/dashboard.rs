@@ -1,7 +1,7 @@
 //! The dashboard renders all seven panels with content, survives degenerate
 //! input, and its frames turn into a GIF.
 
-use crate::fixtures::dashboard_fixture::dashboard_input;
+use crate::fixtures::dashboard_fixture::{dashboard_input, two_room_grid};
 use harnessvln::report::{
     DASHBOARD_HEIGHT, DASHBOARD_WIDTH, DashboardInput, MapGrid, RgbView, TodoView,
     render_dashboard, write_gif,
@@ -180,4 +180,100 @@ fn long_texts_are_wrapped_and_clipped_inside_their_panels() {
             "bottom margin drawn over at x={x}"
         );
     }
+}
+
+/// The map panel body in dashboard pixels (layout: middle column, under its title bar).
+const MAP_BODY: (u32, u32, u32, u32) = (544, 136, 484, 484);
+
+/// The two-room house (9 x 4 m) inside a 20 x 20 m grid that is mostly unexplored, as the
+/// harness allocates it.
+fn house_in_a_large_grid() -> MapGrid {
+    let house = two_room_grid();
+    let (w, h) = (400u32, 400u32);
+    let (ox, oy) = (100u32, 160u32);
+    let mut cells = vec![0u8; (w * h) as usize];
+    for j in 0..house.height {
+        for i in 0..house.width {
+            cells[((j + oy) * w + i + ox) as usize] = house.cells[(j * house.width + i) as usize];
+        }
+    }
+    MapGrid {
+        width: w,
+        height: h,
+        cell_m: house.cell_m,
+        origin: [-f64::from(ox) * house.cell_m, -f64::from(oy) * house.cell_m],
+        cells,
+    }
+}
+
+#[test]
+fn map_is_fitted_to_the_explored_area_and_keeps_its_scale_bar() {
+    let mut input = dashboard_input();
+    input.map.grid = house_in_a_large_grid();
+    let img = render_dashboard(&input);
+    let (bx, by, bw, bh) = MAP_BODY;
+    // Explored free space is drawn in this colour; find how much of the panel it spans.
+    let free = image::Rgb([252u8, 252, 250]);
+    let (mut x0, mut x1) = (u32::MAX, 0);
+    for y in by..by + bh {
+        for x in bx..bx + bw {
+            if *img.get_pixel(x, y) == free {
+                x0 = x0.min(x);
+                x1 = x1.max(x);
+            }
+        }
+    }
+    assert!(x0 < x1, "no explored space drawn");
+    let share = f64::from(x1 - x0) / f64::from(bw);
+    // 7.5 m explored of a 9 m + margins window: about three quarters of the width (the whole
+    // 20 m grid would give under 40 %).
+    assert!(
+        share > 0.65,
+        "explored area spans only {:.0} % of the panel",
+        share * 100.0
+    );
+    assert!(x0 > bx + 10, "no margin left of the explored area");
+    // The scale bar's white label box and its dark bar, bottom left.
+    assert_eq!(
+        *img.get_pixel(bx + 10, by + bh - 30),
+        image::Rgb([255, 255, 255])
+    );
+    let dark = (bx + 12..bx + 40)
+        .filter(|&x| img.get_pixel(x, by + bh - 14).0.iter().all(|&c| c < 80))
+        .count();
+    assert!(dark > 20, "scale bar missing: {dark} dark pixels");
+}
+
+fn differing(a: &RgbImage, b: &RgbImage, ys: std::ops::Range<u32>) -> usize {
+    ys.flat_map(|y| (0..DASHBOARD_WIDTH).map(move |x| (x, y)))
+        .filter(|&(x, y)| a.get_pixel(x, y) != b.get_pixel(x, y))
+        .count()
+}
+
+#[test]
+fn long_actions_are_wrapped_not_cut() {
+    // The end of the action must reach the image: changing only its last word changes pixels.
+    let render = |action: &str| {
+        let mut input = dashboard_input();
+        input.status.action = action.to_string();
+        input.task.action = action.to_string();
+        render_dashboard(&input)
+    };
+    let medium = "navigate_to target=[7.25, 2.85], standoff_m=0.60, todo_id=todo-1, \
+                  reason=the chair seen in the kitchen, place=pl-0003";
+    let a = render(&format!("{medium} alpha"));
+    let b = render(&format!("{medium} omega"));
+    assert!(differing(&a, &b, 0..96) > 20, "status bar cut the action");
+    let long = "navigate_to waypoints=[1.25, 2.50], [3.75, 2.50], [5.00, 2.25], [6.25, 2.00], \
+                [7.50, 1.75], [8.75, 1.50] note=through the door into the kitchen and along the \
+                counter, keeping clear of the island; then turn towards the window where the \
+                chair was last grounded "
+        .repeat(2);
+    let a = render(&format!("{long} alpha"));
+    let b = render(&format!("{long} omega"));
+    // Panel 6 (task and action) sits in the left column under the RGB panel.
+    assert!(
+        differing(&a, &b, 480..DASHBOARD_HEIGHT) > 20,
+        "panel 6 cut the action"
+    );
 }
