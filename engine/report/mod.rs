@@ -5,6 +5,7 @@ mod ablation_report;
 mod budget;
 mod dashboard;
 mod dashboard_input;
+mod decision_facts;
 mod draw;
 mod error;
 mod eval_data;

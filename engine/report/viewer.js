@@ -91,11 +91,24 @@
   var dashImg = add(dashCard, el("img", "dashboard"));
   dashImg.id = "dashboard";
   dashImg.alt = "dashboard frame";
-  var frameCard = section(left, "RGB frame", "frame-card");
-  var frameImg = add(frameCard, el("img", "frame"));
+  var frameCard = section(left, "RGB frames of this decision", "frame-card");
+  var viewBar = add(frameCard, el("div", "views"));
+  var prevView = add(viewBar, el("button", null, "\u25c0 view"));
+  prevView.id = "prev-view";
+  var thumbs = add(viewBar, el("span", "thumbs"));
+  var nextView = add(viewBar, el("button", null, "view \u25b6"));
+  nextView.id = "next-view";
+  var viewLabel = add(viewBar, el("span", "label"));
+  viewLabel.id = "view-label";
+  var frameWrap = add(frameCard, el("div", "frame-wrap"));
+  var frameImg = add(frameWrap, el("img", "frame"));
   frameImg.id = "frame";
   frameImg.alt = "RGB frame of this decision";
+  var boxLayer = add(frameWrap, el("div", "boxes"));
+  boxLayer.id = "boxes";
   var frameCaption = add(frameCard, el("div", "caption"));
+  frameCaption.id = "frame-caption";
+  var current = 0, currentView = 0;
   var mapCard = section(left, "Trajectory (poses of the recorded decisions)");
   var svgNS = "http://www.w3.org/2000/svg";
   var svg = document.createElementNS(svgNS, "svg");
@@ -159,6 +172,44 @@
     }
   }
 
+  // One of the decision's views, with the boxes found on that frame up to this decision.
+  function showView(k) {
+    var s = steps[current] || {}, ev = s.event || {}, views = s.views || [];
+    currentView = views.length ? (k + views.length) % views.length : 0;
+    var v = views[currentView] || { id: null, key: s.frame_key, boxes: [] };
+    var frame = v.key && images[v.key];
+    if (frame) { frameImg.src = frame; frameWrap.style.display = ""; }
+    else { frameImg.removeAttribute("src"); frameWrap.style.display = "none"; }
+    while (boxLayer.firstChild) boxLayer.removeChild(boxLayer.firstChild);
+    (v.boxes || []).forEach(function (b) {
+      var f = b.frac || [0, 0, 0, 0];
+      var d = add(boxLayer, el("div", "box " + b.kind + (b.step === current ? " now" : "")));
+      d.style.left = (100 * Math.min(f[0], f[2])) + "%";
+      d.style.top = (100 * Math.min(f[1], f[3])) + "%";
+      d.style.width = (100 * Math.abs(f[2] - f[0])) + "%";
+      d.style.height = (100 * Math.abs(f[3] - f[1])) + "%";
+      var stepOf = steps[b.step] && steps[b.step].event;
+      var when = stepOf && stepOf.decision !== undefined ? stepOf.decision : b.step;
+      add(d, el("span", null, b.label + (b.step === current ? "" : " (decision " + when + ")")));
+    });
+    while (thumbs.firstChild) thumbs.removeChild(thumbs.firstChild);
+    views.forEach(function (w, j) {
+      var t = add(thumbs, el("img", "thumb" + (j === currentView ? " on" : "") + ((w.boxes || []).length ? " has-box" : "")));
+      if (w.key && images[w.key]) t.src = images[w.key];
+      t.alt = w.id || "view";
+      t.title = w.id || "";
+      t.addEventListener("click", function () { showView(j); });
+    });
+    var several = views.length > 1;
+    prevView.disabled = nextView.disabled = !several;
+    viewLabel.textContent = views.length ? "view " + (currentView + 1) + " of " + views.length + "  \u00b7  " + (v.id || "?") : "no frame";
+    frameCaption.textContent = (v.id || ev.frame || "no frame") +
+      ((v.boxes || []).length ? "  \u00b7  boxes: " + v.boxes.map(function (b) { return b.label; }).join(", ") : "") +
+      (ev.goal_distance_m !== undefined ? "  \u00b7  goal distance " + fmt(ev.goal_distance_m) + " m (evaluator diagnostic)" : "");
+  }
+  prevView.addEventListener("click", function () { showView(currentView - 1); });
+  nextView.addEventListener("click", function () { showView(currentView + 1); });
+
   function show(i) {
     if (!steps.length) { decisionNum.textContent = "-"; stepNum.textContent = "-"; return; }
     i = Math.max(0, Math.min(steps.length - 1, i | 0));
@@ -173,12 +224,8 @@
     var dash = s.dashboard_key && images[s.dashboard_key];
     dashCard.style.display = dash ? "" : "none";
     if (dash) dashImg.src = dash; else dashImg.removeAttribute("src");
-    var frame = s.frame_key && images[s.frame_key];
-    if (frame) { frameImg.src = frame; frameImg.style.display = ""; }
-    else { frameImg.removeAttribute("src"); frameImg.style.display = "none"; }
-    frameCaption.textContent = (ev.frame || "no frame") + "  \u00b7  observations: " + fmt(ev.observation_ids) +
-      (ev.box ? "  \u00b7  box " + fmt(ev.box) : "") +
-      (ev.goal_distance_m !== undefined ? "  \u00b7  goal distance " + fmt(ev.goal_distance_m) + " m (evaluator diagnostic)" : "");
+    current = i;
+    showView(s.view || 0);
     drawTrajectory(i);
 
     clear(toolCard);
@@ -252,6 +299,8 @@
     if (e.target && (e.target.tagName === "TEXTAREA" || (e.target.tagName === "INPUT" && e.target !== slider))) return;
     if (e.key === "ArrowRight") { show(+slider.value + 1); e.preventDefault(); }
     if (e.key === "ArrowLeft") { show(+slider.value - 1); e.preventDefault(); }
+    if (e.key === "ArrowDown") { showView(currentView + 1); e.preventDefault(); }
+    if (e.key === "ArrowUp") { showView(currentView - 1); e.preventDefault(); }
   });
   function fromHash() {
     var m = /step=(\d+)/.exec(location.hash || "");

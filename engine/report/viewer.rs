@@ -9,6 +9,7 @@ use base64::Engine;
 use serde_json::{Value, json};
 
 use super::ReportError;
+use super::decision_facts::{BoxFact, DecisionFacts, decision_facts};
 use super::html::{escape, json_for_script};
 use super::run_folder::{read_events, read_json_opt, resolve_inside};
 
@@ -45,23 +46,27 @@ fn build_page(run_dir: &Path) -> Result<String, ReportError> {
         notes.push("events.jsonl has no decisions".into());
     }
     let mut images: BTreeMap<String, String> = BTreeMap::new();
+    let mut frames = FrameIndex::default();
     let mut steps = Vec::with_capacity(events.len());
     for (i, ev) in events.into_iter().enumerate() {
         let decision = ev
             .get("decision")
             .and_then(Value::as_u64)
             .unwrap_or(i as u64);
-        let frame_key = match ev.get("frame").and_then(Value::as_str) {
-            Some(rel) => embed(run_dir, rel, false, &mut images, &mut notes),
-            None => None,
-        };
+        let facts = decision_facts(&ev);
+        let (views, view) = frames.views(run_dir, i, &facts, &mut images, &mut notes);
+        let frame_key = views
+            .get(view)
+            .and_then(|v| v.get("key"))
+            .and_then(Value::as_str)
+            .map(str::to_string);
         let dash_rel = format!("dashboard/step-{decision:04}.png");
         let dash_key = if run_dir.join(&dash_rel).is_file() {
             embed(run_dir, &dash_rel, true, &mut images, &mut notes)
         } else {
             None
         };
-        steps.push(json!({"event": ev, "frame_key": frame_key, "dashboard_key": dash_key}));
+        steps.push(json!({"event": ev, "views": views, "view": view, "frame_key": frame_key, "dashboard_key": dash_key}));
     }
     let title = run
         .as_ref()
@@ -98,6 +103,101 @@ fn build_page(run_dir: &Path) -> Result<String, ReportError> {
         js = JS,
         js_hash = script_hash(JS),
     ))
+}
+
+/// The frames of the observations a decision shows, and the boxes found on each of them
+/// so far: a box belongs to the frame it was found on, whichever decision shows it.
+#[derive(Default)]
+struct FrameIndex {
+    /// Observation id -> (step index, box) for every box found up to now.
+    boxes: BTreeMap<String, Vec<(usize, BoxFact)>>,
+    /// The views of the last decision that took observations (a move shows them on).
+    last_views: Vec<String>,
+    /// Frame size in pixels by relative path, to place pixel boxes.
+    sizes: BTreeMap<String, Option<(u32, u32)>>,
+}
+
+fn stem(rel: &str) -> Option<String> {
+    Path::new(rel)
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+}
+
+impl FrameIndex {
+    fn frame_rel(run_dir: &Path, id: &str, named: Option<&str>) -> Option<String> {
+        let conventional = format!("frames/{id}.jpg");
+        if resolve_inside(run_dir, &conventional).is_some_and(|p| p.is_file()) {
+            return Some(conventional);
+        }
+        named
+            .filter(|rel| stem(rel).as_deref() == Some(id))
+            .map(str::to_string)
+    }
+
+    fn size(&mut self, run_dir: &Path, rel: &str) -> Option<(u32, u32)> {
+        *self.sizes.entry(rel.to_string()).or_insert_with(|| {
+            resolve_inside(run_dir, rel).and_then(|p| image::image_dimensions(p).ok())
+        })
+    }
+
+    /// The views of step `i` as JSON (`{id, key, boxes: [{kind, label, step, frac}]}`) and
+    /// the one to show first: the frame a box was found on at this step, else the frame of
+    /// the latest box, else the frame the line names.
+    fn views(
+        &mut self,
+        run_dir: &Path,
+        i: usize,
+        facts: &DecisionFacts,
+        images: &mut BTreeMap<String, String>,
+        notes: &mut Vec<String>,
+    ) -> (Vec<Value>, usize) {
+        for b in &facts.boxes {
+            self.boxes
+                .entry(b.observation_id.clone())
+                .or_default()
+                .push((i, b.clone()));
+        }
+        let ids: Vec<String> = if !facts.observation_ids.is_empty() {
+            facts.observation_ids.clone()
+        } else if !self.last_views.is_empty() {
+            self.last_views.clone()
+        } else {
+            facts.frame.as_deref().and_then(stem).into_iter().collect()
+        };
+        self.last_views = ids.clone();
+        let named = facts.frame.as_deref();
+        let mut out = Vec::with_capacity(ids.len());
+        let mut latest_box: Option<(usize, usize)> = None;
+        for (k, id) in ids.iter().enumerate() {
+            let rel = Self::frame_rel(run_dir, id, named);
+            let key = rel
+                .as_deref()
+                .and_then(|r| embed(run_dir, r, false, images, notes));
+            let size = rel.as_deref().and_then(|r| self.size(run_dir, r));
+            let mut boxes = Vec::new();
+            for (step, b) in self.boxes.get(id).into_iter().flatten() {
+                let frac = match (b.px, b.norm, size) {
+                    (Some(p), _, Some((w, h))) => {
+                        let (w, h) = (f64::from(w), f64::from(h));
+                        [p[0] / w, p[1] / h, p[2] / w, p[3] / h]
+                    }
+                    (_, Some(n), _) => n.map(|c| c / 1000.0),
+                    _ => continue,
+                };
+                if latest_box.is_none_or(|(s, _)| *step >= s) {
+                    latest_box = Some((*step, k));
+                }
+                boxes.push(json!({"kind": b.kind, "label": b.label, "step": step,
+                    "frac": frac.map(|c| c.clamp(0.0, 1.0))}));
+            }
+            out.push(json!({"id": id, "key": key, "boxes": boxes}));
+        }
+        let named_index = named
+            .and_then(stem)
+            .and_then(|s| ids.iter().position(|id| *id == s));
+        let view = latest_box.map(|(_, k)| k).or(named_index).unwrap_or(0);
+        (out, view)
+    }
 }
 
 /// CSP hash of the viewer script: only that exact script may run, so even a

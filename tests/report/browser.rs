@@ -1,10 +1,15 @@
-//! Issue 5 acceptance: the episode viewer in headless Chromium. Moving the slider
-//! (input event) and the arrow keys changes the shown decision, step number and frame;
-//! the planner reply with a script payload shows as text and nothing runs.
+//! The pages in headless Chromium. Issue 5: moving the viewer's slider (input event) and the
+//! arrow keys changes the shown decision, step number and frame; the planner reply with a
+//! script payload shows as text and nothing runs. Issue 14: the viewer's views and boxes,
+//! the evaluation and ablation reports rendered, sorted and linked.
 
+use crate::eval_report::fixture_eval;
+use crate::fixtures::ablation_fixture::write_ablation;
 use crate::fixtures::cdp::Browser;
-use crate::fixtures::run_fixture::{EVIL_REPLY, RunOptions, temp_dir, write_run};
-use harnessvln::report::write_episode_viewer;
+use crate::fixtures::run_fixture::{
+    EVIL_REPLY, RunOptions, temp_dir, write_multiview_run, write_run,
+};
+use harnessvln::report::{write_episode_viewer, write_report};
 use serde_json::{Value, json};
 
 fn text(b: &mut Browser, id: &str) -> String {
@@ -153,4 +158,201 @@ fn viewer_slider_and_keys_move_between_decisions_and_no_script_runs() {
     );
     drop(b);
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+fn distinct_colours(png: &[u8]) -> usize {
+    let img = image::load_from_memory(png)
+        .expect("screenshot is an image")
+        .to_rgb8();
+    img.pixels()
+        .map(|p| p.0)
+        .collect::<std::collections::HashSet<_>>()
+        .len()
+}
+
+fn open(dir: &std::path::Path, page: &std::path::Path, ready: &str) -> Browser {
+    let mut b = Browser::launch(&dir.join("chromium-profile")).unwrap_or_else(|e| panic!("{e}"));
+    b.call(
+        "Page.navigate",
+        json!({"url": format!("file://{}", page.display())}),
+    )
+    .expect("navigate");
+    b.wait_for(ready).expect("page ready");
+    b
+}
+
+/// Issue 14: a decision that took four views opens on the one its grounding box was found
+/// on, draws the box on that frame (and only there), and lets you flip through the views.
+#[test]
+fn viewer_opens_on_the_grounding_frame_and_flips_through_the_views() {
+    let dir = temp_dir("browser-views");
+    write_multiview_run(&dir);
+    let page = write_episode_viewer(&dir).expect("viewer");
+    let mut b = open(&dir, &page, "window.__viewerReady === true");
+    let boxes = |b: &mut Browser| {
+        b.eval("document.querySelectorAll('#boxes .box').length")
+            .expect("boxes")
+            .as_u64()
+            .unwrap_or(99)
+    };
+    // Where the box sits on the shown frame, as fractions of the image.
+    let placement = |b: &mut Browser| -> Vec<f64> {
+        let v = b
+            .eval("(function(){var i=document.getElementById('frame').getBoundingClientRect(), \
+                   r=document.querySelector('#boxes .box').getBoundingClientRect(); \
+                   return [(r.left-i.left)/i.width, (r.top-i.top)/i.height, r.width/i.width, r.height/i.height];})()")
+            .expect("placement");
+        v.as_array()
+            .expect("list")
+            .iter()
+            .map(|x| (x.as_f64().unwrap_or(f64::NAN) * 1000.0).round() / 1000.0)
+            .collect()
+    };
+    assert_eq!(text(&mut b, "decision-num"), "0");
+    assert_eq!(
+        frame_src(&mut b),
+        expected_frame(&dir, 3),
+        "not the grounding frame"
+    );
+    assert!(text(&mut b, "view-label").starts_with("view 3 of 4"));
+    assert_eq!(boxes(&mut b), 1);
+    assert_eq!(placement(&mut b), vec![0.25, 0.25, 0.375, 0.5]);
+    assert!(text(&mut b, "frame-caption").contains("chair 0.80"));
+    assert_eq!(
+        b.eval("document.querySelectorAll('img.thumb').length")
+            .expect("thumbs"),
+        json!(4)
+    );
+    let with_box = b.screenshot_png().expect("screenshot");
+    assert!(distinct_colours(&with_box) > 50, "blank screenshot");
+
+    // Flip to the previous view: another frame, and the box does not follow it there.
+    b.eval("document.getElementById('prev-view').click()")
+        .expect("prev view");
+    assert_eq!(frame_src(&mut b), expected_frame(&dir, 2));
+    assert_eq!(boxes(&mut b), 0);
+    assert!(
+        b.screenshot_png().expect("screenshot") != with_box,
+        "screenshot did not change with the view"
+    );
+    b.key("ArrowDown", 40).expect("ArrowDown");
+    assert_eq!(frame_src(&mut b), expected_frame(&dir, 3));
+    assert_eq!(boxes(&mut b), 1);
+
+    // A move takes no new views: the same four are shown, the box marked as older.
+    b.key("ArrowRight", 39).expect("ArrowRight");
+    assert_eq!(text(&mut b, "decision-num"), "1");
+    assert_eq!(frame_src(&mut b), expected_frame(&dir, 3));
+    assert!(text(&mut b, "boxes").contains("(decision 0)"));
+
+    // The stop request's box sits on the view it cites.
+    b.key("ArrowRight", 39).expect("ArrowRight");
+    assert_eq!(frame_src(&mut b), expected_frame(&dir, 6));
+    assert!(text(&mut b, "view-label").starts_with("view 2 of 4"));
+    assert_eq!(
+        b.eval("document.querySelector('#boxes .box').className")
+            .expect("class"),
+        json!("box stop now")
+    );
+    assert_eq!(placement(&mut b), vec![0.25, 0.25, 0.25, 0.5]);
+    drop(b);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+fn column(b: &mut Browser, col: usize) -> Vec<String> {
+    let v = b
+        .eval(&format!(
+            "Array.prototype.map.call(document.querySelectorAll('#episodes tbody tr'), function (r) {{ return r.cells[{col}].textContent; }})"
+        ))
+        .expect("column");
+    v.as_array()
+        .expect("list")
+        .iter()
+        .map(|x| x.as_str().unwrap_or_default().to_string())
+        .collect()
+}
+
+/// The evaluation report in Chromium: its hash-pinned script runs (the CSP lets nothing
+/// else), the charts render, the episode list sorts by failure category, and every viewer
+/// link points at a file.
+#[test]
+fn eval_report_renders_sorts_by_failure_and_links_every_viewer() {
+    let eval = fixture_eval("browser-eval");
+    let page = write_report(&eval).expect("report");
+    let mut b = open(&eval, &page, "window.__reportReady === true");
+    for id in [
+        "provenance",
+        "families",
+        "taxonomy-chart",
+        "budget-table",
+        "episodes",
+    ] {
+        assert_eq!(
+            b.eval(&format!("!!document.getElementById('{id}')"))
+                .expect("element"),
+            json!(true),
+            "{id} missing"
+        );
+    }
+    // Taxonomy, two families and all in the budget section.
+    let charts = b
+        .eval("document.querySelectorAll('svg.chart').length")
+        .expect("charts");
+    assert!(charts.as_u64().unwrap_or(0) >= 5, "{charts}");
+    let shot = b.screenshot_png().expect("screenshot");
+    assert!(distinct_colours(&shot) > 50, "blank screenshot");
+
+    let ids = column(&mut b, 0);
+    assert_eq!(ids, ["ep-evil", "ins-1", "obj-1", "obj-2"]);
+    b.eval("document.querySelectorAll('#episodes thead th')[3].click()")
+        .expect("sort by failure");
+    let failures = column(&mut b, 3);
+    assert_eq!(failures[2..], ["success", "success"], "{failures:?}");
+    assert_eq!(failures[1], "never stopped");
+    // Ties keep the episode order.
+    assert_eq!(column(&mut b, 0)[2..], ["ins-1", "obj-1"]);
+    b.eval("document.querySelectorAll('#episodes thead th')[3].click()")
+        .expect("reverse");
+    assert_eq!(column(&mut b, 3)[..2], ["success", "success"]);
+
+    let hrefs = b
+        .eval("Array.prototype.map.call(document.querySelectorAll('a[href]'), function (a) { return a.getAttribute('href'); })")
+        .expect("links");
+    let hrefs: Vec<String> = hrefs
+        .as_array()
+        .expect("list")
+        .iter()
+        .filter_map(|h| h.as_str().map(str::to_string))
+        .collect();
+    assert_eq!(hrefs, ["episodes/obj-1/viewer.html"]);
+    for h in &hrefs {
+        assert!(eval.join(h).is_file(), "{h} does not exist");
+    }
+    assert!(
+        !b.events.iter().any(|(m, _)| m == "Runtime.exceptionThrown"),
+        "script error in the page"
+    );
+    drop(b);
+    let _ = std::fs::remove_dir_all(&eval);
+}
+
+/// The ablation page in Chromium: the table and three grouped bar charts, drawn.
+#[test]
+fn ablation_report_renders_its_table_and_charts() {
+    let tmp = temp_dir("browser-ablation");
+    let dir = write_ablation(&tmp);
+    let page = write_report(&dir).expect("report");
+    let mut b = open(&tmp, &page, "window.__reportReady === true");
+    let bars = b
+        .eval("document.querySelectorAll('#ablation-chart rect.bar').length")
+        .expect("bars");
+    assert_eq!(bars, json!(36));
+    let tall = b
+        .eval("Array.prototype.filter.call(document.querySelectorAll('#ablation-chart rect.bar'), function (r) { return r.getBoundingClientRect().height > 50; }).length")
+        .expect("drawn bars");
+    assert!(tall.as_u64().unwrap_or(0) >= 12, "bars not drawn: {tall}");
+    let shot = b.screenshot_png().expect("screenshot");
+    assert!(distinct_colours(&shot) > 50, "blank screenshot");
+    drop(b);
+    let _ = std::fs::remove_dir_all(&tmp);
 }

@@ -115,19 +115,41 @@ fn frames_outside_the_run_folder_are_not_embedded() {
             dashboards: false,
         },
     );
-    let secret = dir
+    // A frame outside the run folder, named like the observation so it would be picked.
+    let outside = dir
         .parent()
         .expect("parent")
-        .join(format!("secret-{}.jpg", std::process::id()));
+        .join(format!("secret-{}", std::process::id()));
+    std::fs::create_dir_all(&outside).expect("outside dir");
+    let secret = outside.join("ob-000001.jpg");
     crate::fixtures::run_fixture::write_frame(&secret, 9);
+    std::fs::remove_file(dir.join("frames/ob-000001.jpg")).expect("drop own frame");
     let log = std::fs::read_to_string(dir.join("events.jsonl")).expect("log");
-    let name = secret.file_name().and_then(|n| n.to_str()).expect("name");
-    let log = log.replacen("frames/ob-000001.jpg", &format!("../{name}"), 1);
+    let outside_name = outside.file_name().and_then(|n| n.to_str()).expect("name");
+    let log = log
+        .replacen(
+            "\"frame\":\"frames/ob-000001.jpg\"",
+            &format!("\"frame\":\"../{outside_name}/ob-000001.jpg\""),
+            1,
+        )
+        // An observation id that walks out of frames/ is not followed either.
+        .replacen(
+            "\"observation_ids\":[\"ob-000002\"]",
+            "\"observation_ids\":[\"../../secret\"]",
+            1,
+        );
     std::fs::write(dir.join("events.jsonl"), log).expect("rewrite log");
+    let walked = dir.parent().expect("parent").join("secret.jpg");
+    crate::fixtures::run_fixture::write_frame(&walked, 9);
     let html = std::fs::read_to_string(write_episode_viewer(&dir).expect("viewer")).expect("read");
     let data = script_json(&html, "viewer-data");
     assert_eq!(data["steps"][0]["frame_key"], Value::Null);
+    assert_eq!(data["steps"][1]["frame_key"], Value::Null);
     assert!(data["notes"].to_string().contains("outside the run folder"));
+    let images = script_json(&html, "viewer-images");
+    assert_eq!(images.as_object().map(|o| o.len()), Some(0), "{images}");
+    let _ = std::fs::remove_dir_all(&outside);
+    let _ = std::fs::remove_file(&walked);
     let _ = std::fs::remove_file(&secret);
     let _ = std::fs::remove_dir_all(&dir);
 }
