@@ -13,7 +13,7 @@ BIN := target/release/harnessvln
 DEMO ?= scenarios/smoke/objectnav-next-room.yaml
 CARGO_FLAGS := --release --locked
 
-.PHONY: setup build demo test test-deps lint rust-tests python-tests doctor
+.PHONY: setup build demo test test-deps lint rust-tests python-tests doctor docs-images
 
 $(VENV_STAMP): python_tools/requirements.txt
 	$(PYO3_PYTHON) -m venv $(VENV)
@@ -47,3 +47,10 @@ python-tests: setup
 	$(VENV)/bin/python -m pytest -q python_tools/tests
 
 test: build test-deps lint rust-tests python-tests
+
+# The README's pictures under docs/: the reports of two finished eval folders (a val-suite
+# eval and an --ablate one) shot in headless Chromium, and the demo's decision-6 dashboard.
+VAL ?= runs/val
+ABLATE ?= runs/ablate-small
+docs-images: build test-deps
+	cargo run $(CARGO_FLAGS) --example docs_images -- --val $(VAL) --ablate $(ABLATE) --out docs
