@@ -4,7 +4,7 @@ use crate::harness::Harness;
 use crate::record::RunDir;
 use crate::report::{
     CheckResult, DashboardInput, HarnessView, MapGrid, NavMapView, RgbView, RunStatus,
-    StopCheckView, TaskView, TodoView, render_dashboard,
+    StopCheckView, TaskView, TodoView, action_line, render_dashboard,
 };
 use crate::score::Oracle;
 
@@ -34,12 +34,20 @@ pub fn dashboard_input(h: &Harness, oracle: &Oracle) -> DashboardInput {
     let tool = line
         .and_then(|l| l.tool.clone())
         .unwrap_or_else(|| "-".into());
-    let args = line
-        .and_then(|l| l.args.as_ref())
-        .map(|a| a.to_string())
-        .unwrap_or_default();
-    let action = format!("{tool} {args}");
-    let frame_id = h.views().latest().first().cloned();
+    let no_args = Value::Null;
+    let action = action_line(
+        &tool,
+        line.and_then(|l| l.args.as_ref()).unwrap_or(&no_args),
+    );
+    // The view the grounding box was found on, when it is among the latest views: the box
+    // belongs to that frame, not to the first view of the set.
+    let latest = h.views().latest();
+    let grounded = h
+        .targets()
+        .grounding()
+        .map(|g| &g.observation_id)
+        .filter(|id| latest.contains(id));
+    let frame_id = grounded.or(latest.first()).cloned();
     let rgb = frame_id
         .as_ref()
         .and_then(|id| h.views().frame(id))
@@ -74,7 +82,7 @@ pub fn dashboard_input(h: &Harness, oracle: &Oracle) -> DashboardInput {
                 "geometric",
                 s.get("geometric"),
                 format!(
-                    "{} depth {} std {} proj {}",
+                    "{}: {} (std {}), proj {}",
                     s.get("mode").and_then(Value::as_str).unwrap_or("-"),
                     fmt_m(s.get("depth_median_m")),
                     fmt_m(s.get("depth_std_m")),
