@@ -4,53 +4,24 @@ Two tables with different meanings:
 - ALIASES: names for the *same* thing; a query matches a category when both resolve to the
   same canonical name.
 - LOOKALIKES: *different* things a real detector confuses (an armchair is not a chair).
-  They never match; the noisy profile uses them to produce plausible wrong detections.
+  They never match; the noisy profiles use them to produce plausible wrong detections.
+Both live in vocabulary.json, which the generator reads too.
 """
 
 from __future__ import annotations
 
+import json
+import os
 import re
 
-ALIASES = {
-    "sofa": ["couch", "settee", "loveseat"],
-    "tv": ["television", "tv monitor", "tv screen", "monitor", "telly"],
-    "plant": ["potted plant", "house plant", "houseplant", "flower pot", "pot plant"],
-    "picture": ["painting", "frame", "picture frame", "photo", "poster", "artwork"],
-    "chair": ["dining chair", "kitchen chair", "office chair", "desk chair"],
-    "armchair": ["arm chair", "easy chair", "recliner"],
-    "table": ["dining table", "kitchen table", "coffee table"],
-    "bed": ["double bed", "single bed"],
-    "toilet": ["wc", "toilet bowl"],
-    "sink": ["washbasin", "basin", "wash basin"],
-    "refrigerator": ["fridge", "freezer"],
-    "cabinet": ["cupboard", "wardrobe", "closet"],
-    "shelf": ["bookshelf", "bookcase", "shelves"],
-    "lamp": ["floor lamp", "table lamp", "light"],
-    "counter": ["countertop", "kitchen counter", "kitchen island"],
-    "door": ["doorway"],
-    "stool": ["bar stool", "footstool"],
-}
+# One data file for the Python detector and the Rust generator (engine/bench/catalog.rs).
+VOCABULARY_FILE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "vocabulary.json")
 
-LOOKALIKES = {
-    "chair": ["armchair", "stool", "sofa"],
-    "armchair": ["chair", "sofa"],
-    "sofa": ["armchair", "bed"],
-    "stool": ["chair", "table"],
-    "table": ["desk", "counter", "stool"],
-    "desk": ["table", "counter"],
-    "counter": ["table", "cabinet"],
-    "tv": ["picture", "mirror", "window"],
-    "picture": ["tv", "mirror", "window"],
-    "mirror": ["picture", "window"],
-    "bed": ["sofa"],
-    "plant": ["vase", "lamp"],
-    "cabinet": ["shelf", "refrigerator", "counter"],
-    "shelf": ["cabinet"],
-    "refrigerator": ["cabinet"],
-    "toilet": ["sink", "bathtub"],
-    "sink": ["toilet", "bathtub"],
-    "lamp": ["plant"],
-}
+with open(VOCABULARY_FILE, encoding="utf-8") as _f:
+    _DATA = json.load(_f)
+
+ALIASES = {k: list(v) for k, v in _DATA["aliases"].items()}
+LOOKALIKES = {k: list(v) for k, v in _DATA["lookalikes"].items()}
 
 _ARTICLES = {"a", "an", "the", "some", "any", "my"}
 

@@ -1,6 +1,12 @@
 //! Furniture by room type with realistic sizes, and the category vocabulary the generator draws
-//! targets from. Category names are those of `python_tools/vocabulary.py` (canonical names,
-//! its alias and look-alike tables), so detector matching and ground truth agree.
+//! targets from. The vocabulary (canonical names, aliases, look-alikes) is read from
+//! `python_tools/vocabulary.json`, the file the Python detector matches with, so detector
+//! matching and ground truth agree by construction.
+
+use std::collections::BTreeMap;
+use std::sync::LazyLock;
+
+use serde::Deserialize;
 
 /// How an item sits in its room.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -219,62 +225,43 @@ pub fn items_for(room_type: &str) -> &'static [Item] {
     }
 }
 
+/// `python_tools/vocabulary.json`: the one vocabulary the Python detector matches with and the
+/// generator draws targets from.
+const VOCABULARY_JSON: &str = include_str!("../../python_tools/vocabulary.json");
+
+#[derive(Debug, Deserialize)]
+struct Vocabulary {
+    #[serde(borrow)]
+    lookalikes: BTreeMap<&'static str, Vec<&'static str>>,
+    #[serde(borrow)]
+    objectnav_categories: Vec<&'static str>,
+    #[serde(borrow)]
+    open_vocabulary: Vec<(&'static str, &'static str)>,
+}
+
+// The file is compiled in, so it cannot be missing; its shape is checked by a unit test.
+static VOCABULARY: LazyLock<Vocabulary> = LazyLock::new(|| {
+    serde_json::from_str(VOCABULARY_JSON).expect("python_tools/vocabulary.json is malformed")
+});
+
 /// HM3D-v2 ObjectNav's six fixed goal categories.
-pub const OBJECTNAV_CATEGORIES: &[&str] = &["chair", "bed", "plant", "toilet", "tv", "sofa"];
+pub fn objectnav_categories() -> &'static [&'static str] {
+    &VOCABULARY.objectnav_categories
+}
 
-/// Open-vocabulary names: (name the task uses, canonical category it refers to). Aliases come
-/// from `vocabulary.py` ALIASES; canonical names outside the HM3D-v2 six are listed as
-/// themselves.
-pub const OPEN_VOCABULARY: &[(&str, &str)] = &[
-    ("couch", "sofa"),
-    ("loveseat", "sofa"),
-    ("television", "tv"),
-    ("potted plant", "plant"),
-    ("house plant", "plant"),
-    ("fridge", "refrigerator"),
-    ("refrigerator", "refrigerator"),
-    ("wardrobe", "cabinet"),
-    ("cupboard", "cabinet"),
-    ("bookshelf", "shelf"),
-    ("washbasin", "sink"),
-    ("kitchen counter", "counter"),
-    ("dining table", "table"),
-    ("coffee table", "table"),
-    ("floor lamp", "lamp"),
-    ("bar stool", "stool"),
-    ("recliner", "armchair"),
-    ("easy chair", "armchair"),
-    ("office chair", "chair"),
-    ("desk", "desk"),
-    ("bathtub", "bathtub"),
-    ("mirror", "mirror"),
-    ("double bed", "bed"),
-    ("toilet bowl", "toilet"),
-];
+/// Open-vocabulary names: (name the task uses, canonical category it refers to), in the order
+/// the generator draws them. Each name is an alias of its category or the category itself.
+pub fn open_vocabulary() -> &'static [(&'static str, &'static str)] {
+    &VOCABULARY.open_vocabulary
+}
 
-/// `vocabulary.py` LOOKALIKES: different things a detector confuses with the key.
+/// Different things a detector confuses with `category` (they never match it).
 pub fn lookalikes(category: &str) -> &'static [&'static str] {
-    match category {
-        "chair" => &["armchair", "stool", "sofa"],
-        "armchair" => &["chair", "sofa"],
-        "sofa" => &["armchair", "bed"],
-        "stool" => &["chair", "table"],
-        "table" => &["desk", "counter", "stool"],
-        "desk" => &["table", "counter"],
-        "counter" => &["table", "cabinet"],
-        "tv" => &["picture", "mirror", "window"],
-        "picture" => &["tv", "mirror", "window"],
-        "mirror" => &["picture", "window"],
-        "bed" => &["sofa"],
-        "plant" => &["vase", "lamp"],
-        "cabinet" => &["shelf", "refrigerator", "counter"],
-        "shelf" => &["cabinet"],
-        "refrigerator" => &["cabinet"],
-        "toilet" => &["sink", "bathtub"],
-        "sink" => &["toilet", "bathtub"],
-        "lamp" => &["plant"],
-        _ => &[],
-    }
+    VOCABULARY
+        .lookalikes
+        .get(category)
+        .map(Vec::as_slice)
+        .unwrap_or(&[])
 }
 
 /// A colour word for instructions ("the green plant").
@@ -307,14 +294,14 @@ mod tests {
     #[test]
     fn every_objectnav_category_is_furnished_somewhere() {
         let all: Vec<&[Item]> = vec![LIVING_ROOM, KITCHEN, BEDROOM, BATHROOM, OFFICE, HALLWAY];
-        for cat in OBJECTNAV_CATEGORIES {
+        for cat in objectnav_categories() {
             assert!(
                 all.iter()
                     .any(|items| items.iter().any(|i| i.category == *cat)),
                 "{cat}"
             );
         }
-        for (_, canon) in OPEN_VOCABULARY {
+        for (_, canon) in open_vocabulary() {
             assert!(
                 all.iter()
                     .any(|items| items.iter().any(|i| i.category == *canon)),
@@ -323,5 +310,38 @@ mod tests {
         }
         assert_eq!(colour_word([0.1, 0.6, 0.2]), "green");
         assert_eq!(colour_word([0.75, 0.72, 0.68]), "beige");
+    }
+
+    /// The generator's tables are the shared file's, read from disk now (not only the copy
+    /// compiled in), and every open-vocabulary name is an alias in the table the Python
+    /// detector matches with, so a task's target is detectable under its name.
+    #[test]
+    fn vocabulary_is_the_shared_file_and_self_consistent() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/python_tools/vocabulary.json");
+        let on_disk: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(path).expect("read vocabulary.json"))
+                .expect("parse vocabulary.json");
+        assert_eq!(
+            on_disk["objectnav_categories"],
+            serde_json::json!(objectnav_categories())
+        );
+        let pairs: Vec<[&str; 2]> = open_vocabulary().iter().map(|(n, c)| [*n, *c]).collect();
+        assert_eq!(on_disk["open_vocabulary"], serde_json::json!(pairs));
+        for (key, list) in on_disk["lookalikes"].as_object().expect("lookalikes") {
+            assert_eq!(serde_json::json!(lookalikes(key)), *list, "{key}");
+        }
+        assert_eq!(lookalikes("chair"), ["armchair", "stool", "sofa"]);
+        assert!(lookalikes("no such thing").is_empty());
+        for (name, canon) in open_vocabulary() {
+            let aliases = on_disk["aliases"][canon].as_array().cloned().unwrap_or_default();
+            assert!(
+                name == canon || aliases.contains(&serde_json::json!(name)),
+                "open-vocabulary name `{name}` is not an alias of `{canon}`"
+            );
+            assert!(
+                !lookalikes(canon).contains(canon),
+                "`{canon}` is its own look-alike"
+            );
+        }
     }
 }

@@ -3,7 +3,7 @@
 //! RxR-like longer multi-segment instructions. Starts are placed far (geodesically) from the
 //! goal; instruction episodes carry the dense reference path they were written from.
 
-use super::catalog::{OBJECTNAV_CATEGORIES, OPEN_VOCABULARY, colour_word, lookalikes};
+use super::catalog::{colour_word, lookalikes, objectnav_categories, open_vocabulary};
 use super::grid::{NavGrid, densify, polyline_length};
 use super::house::House;
 use super::rng::SplitMix64;
@@ -183,7 +183,7 @@ impl EpisodeContext<'_> {
     }
 
     pub fn objectnav_v2(&self, rng: &mut SplitMix64) -> Option<Episode> {
-        let mut present: Vec<&str> = OBJECTNAV_CATEGORIES
+        let mut present: Vec<&str> = objectnav_categories()
             .iter()
             .copied()
             .filter(|c| self.house.objects.iter().any(|o| o.category == *c))
@@ -195,7 +195,7 @@ impl EpisodeContext<'_> {
     }
 
     pub fn objectnav_open_vocabulary(&self, rng: &mut SplitMix64) -> Option<Episode> {
-        let mut names: Vec<(&str, &str)> = OPEN_VOCABULARY
+        let mut names: Vec<(&str, &str)> = open_vocabulary()
             .iter()
             .copied()
             .filter(|(_, canon)| self.house.objects.iter().any(|o| o.category == *canon))
