@@ -10,12 +10,14 @@ footprint.py), which is deterministic and cannot tunnel through thin walls.
 from __future__ import annotations
 
 import math
+from collections import OrderedDict
 
 import numpy as np
 import pybullet as p
 import pybullet_data
 
 from footprint import Circle, Rect, rasterize
+from frame_id import frame_key
 from world_layout import EPS_M, parse_layout
 
 SIM_DEFAULTS = {
@@ -37,6 +39,9 @@ SWEEP_STEP_M = 0.02
 EYE_NUDGE_M = (3.7e-5, 5.3e-5)
 
 ACTIONS = ("MOVE_FORWARD", "TURN_LEFT", "TURN_RIGHT", "STOP")
+
+# Camera poses remembered for the sensor models (far more frames than the harness keeps).
+CAMERA_POSE_LOG = 1024
 
 # Floor slabs sit just below z = 0 so their top face is the floor the camera sees.
 FLOOR_SLAB_M = 0.02
@@ -71,6 +76,7 @@ class World:
         self._labels = {}
         self._gt = []
         self._obstacles = []  # (footprint, description) for collision and occupancy
+        self._camera_poses = None  # frame_key -> [x, y, z, yaw_rad], once a sensor asks
         try:
             self._build()
         except Exception:
@@ -295,7 +301,25 @@ class World:
         # Without the link flag pybullet already returns body ids, but mask the link bits in
         # case a caller's pybullet build packs (link + 1) << 24 into the value.
         seg = np.where(seg >= 0, seg & 0xFFFFFF, -1).astype("<i4", copy=False)
-        return {"width": w, "height": h, "rgb": rgb.tobytes(), "depth": depth.astype("<f4", copy=False).tobytes(), "seg": seg.tobytes()}
+        depth_bytes = depth.astype("<f4", copy=False).tobytes()
+        if self._camera_poses is not None:
+            eye = [self._x + EYE_NUDGE_M[0], self._y + EYE_NUDGE_M[1], float(s["sensor_height_m"])]
+            self._camera_poses[frame_key(depth_bytes)] = [*eye, math.radians(self._yaw_deg)]
+            while len(self._camera_poses) > CAMERA_POSE_LOG:
+                self._camera_poses.popitem(last=False)
+        return {"width": w, "height": h, "rgb": rgb.tobytes(), "depth": depth_bytes, "seg": seg.tobytes()}
+
+    def remember_camera_poses(self):
+        """From now on, remember where each rendered frame was taken (for sensor models whose
+        errors depend on the view; the agent never reads this)."""
+        if self._camera_poses is None:
+            self._camera_poses = OrderedDict()
+
+    def camera_pose_of(self, key):
+        """[x, y, z, yaw_rad] of the camera that rendered the frame with this frame_key, or
+        None for a frame this world did not render recently."""
+        pose = self._camera_poses.get(key) if self._camera_poses is not None else None
+        return list(pose) if pose is not None else None
 
     def labels(self):
         self._alive()

@@ -1,10 +1,12 @@
-"""Detector (clean, noisy, injected faults), vocabulary and depth_stats on hand-made frames."""
+"""Detector (clean, noisy, injected faults), profiles, vocabulary and depth_stats on hand-made frames."""
+
+import json
 
 import numpy as np
 import pytest
 
-from perception import Detector, depth_stats
-from vocabulary import canonical, is_lookalike, matches
+from perception import PROFILES, PROFILES_FILE, Detector, depth_stats, resolve_profile
+from vocabulary import ALIASES, LOOKALIKES, VOCABULARY_FILE, canonical, is_lookalike, matches
 
 W, H = 160, 120
 WALL = 100  # an unlabelled structure id (what World gives walls)
@@ -67,9 +69,14 @@ def test_lookalike_table():
 
 def test_noisy_lookalike_is_reported_as_the_query():
     profile = {"profile": "noisy", "miss_rate": 0.0, "false_positive_rate": 0.0, "lookalike_rate": 1.0}
-    det = Detector({1: "armchair", 2: "plant"}, profile, seed=1)
-    out = det.detect(*frame([(1, 30, 30, 70, 80, 2.0), (2, 100, 30, 120, 80, 2.0)]), "chair")
-    assert [d["box"] for d in out] == [[30, 30, 70, 80]] and out[0]["category"] == "chair"
+    f = frame([(1, 30, 30, 70, 80, 2.0), (2, 100, 30, 120, 80, 2.0)])
+    outs = [Detector({1: "armchair", 2: "plant"}, profile, seed).detect(*f, "chair") for seed in range(20)]
+    # Every look-alike is confusable at rate 1; only a view that gives it away hides it.
+    assert sum(bool(o) for o in outs) >= 12
+    for out in outs:
+        assert all(d["box"] == [30, 30, 70, 80] and d["category"] == "chair" for d in out)
+    none = {"profile": "noisy", "miss_rate": 0.0, "false_positive_rate": 0.0, "lookalike_rate": 0.0}
+    assert all(Detector({1: "armchair"}, none, seed).detect(*f, "chair") == [] for seed in range(20))
 
 
 def test_noisy_rates_at_the_extremes():
@@ -78,31 +85,55 @@ def test_noisy_rates_at_the_extremes():
     assert miss_all.detect(*frame(blocks), "chair") == []
     fp_all = Detector({1: "chair", 2: "plant"}, {"profile": "noisy", "miss_rate": 0.0, "false_positive_rate": 1.0, "lookalike_rate": 0.0}, 0)
     seg = np.frombuffer(frame(blocks)[0], dtype="<i4").reshape(H, W)
-    for _ in range(10):
-        out = fp_all.detect(*frame(blocks), "chair")
-        assert out[0]["box"] == [30, 30, 70, 80] or out[1]["box"] == [30, 30, 70, 80]
-        (fp,) = [d for d in out if d["box"] != [30, 30, 70, 80]]
-        x1, y1, x2, y2 = fp["box"]
-        ids = set(np.unique(seg[y1:y2, x1:x2]).tolist())
-        # Either the other object or a wall patch, never the target again.
-        assert fp["category"] == "chair" and (ids == {2} or (WALL in ids and y1 < H // 2))
+    out = fp_all.detect(*frame(blocks), "chair")
+    assert [d["box"] for d in out].count([30, 30, 70, 80]) == 1
+    fps = [d for d in out if d["box"] != [30, 30, 70, 80]]
+    assert len(fps) >= 4  # the wall offers a candidate patch in most grid cells
+    for fp in fps:
+        u, v = fp["anchor"]
+        assert fp["category"] == "chair" and seg[v, u] == WALL  # on structure, never an object
 
 
-def test_noisy_profile_is_reproducible_with_a_seed():
-    profile = {"profile": "noisy", "miss_rate": 0.3, "false_positive_rate": 0.4, "lookalike_rate": 0.3}
+def test_noisy_answers_are_a_function_of_seed_and_view_not_of_call_order():
+    profile = {"profile": "noisy", "miss_rate": 0.3, "false_positive_rate": 0.2, "lookalike_rate": 0.5}
     labels = {1: "chair", 2: "armchair", 3: "plant"}
     f = frame([(1, 10, 10, 50, 60, 2.0), (2, 60, 10, 100, 60, 2.5), (3, 110, 70, 150, 110, 1.0)])
+    det = Detector(labels, profile, 7)
+    first = det.detect(*f, "chair")
+    assert all(det.detect(*f, "chair") == first for _ in range(5))  # looking again: same answer
+    runs = [Detector(labels, profile, seed).detect(*f, "chair") for seed in range(30)]
+    assert runs[7] == first
+    # Across episodes (seeds) the noise really happens: misses, extra boxes, and both kinds.
+    assert any(all(d["box"] != [10, 10, 50, 60] for d in x) for x in runs)
+    assert any(len(x) > 1 for x in runs)
 
-    def run(seed):
-        det = Detector(labels, profile, seed)
-        return [det.detect(*f, "chair") for _ in range(30)]
 
-    a, b, c = run(7), run(7), run(8)
-    assert a == b
-    assert a != c
-    # The noise really happens: some frames miss the chair, some add extra boxes.
-    assert any(len(x) == 0 or all(d["box"] != [10, 10, 50, 60] for d in x) for x in a)
-    assert any(len(x) > 1 for x in a)
+def test_profiles_come_from_the_shared_data_file():
+    with open(PROFILES_FILE, encoding="utf-8") as fh:
+        table = json.load(fh)["profiles"]
+    assert PROFILES == table and set(table) == {"clean", "noisy", "hard"}
+    assert all(set(p) == set(table["clean"]) for p in table.values())
+    kind, params = resolve_profile({"profile": "noisy", "miss_rate": 0.5, "depth_noise_m": None})
+    assert kind == "noisy" and params == dict(table["noisy"], miss_rate=0.5)
+    assert resolve_profile({"profile": "clean", "miss_rate": 0.5}) == ("clean", table["clean"])
+    assert resolve_profile(None) == ("clean", table["clean"])
+    with pytest.raises(ValueError, match="perception.blur: unknown parameter"):
+        resolve_profile({"profile": "noisy", "blur": 1.0})
+    with pytest.raises(ValueError, match="perception.lookalike_rate: expected a finite number"):
+        resolve_profile({"profile": "noisy", "lookalike_rate": "high"})
+    with pytest.raises(ValueError, match="perception.verifier_error_close: must be <= verifier_error_far"):
+        resolve_profile({"profile": "noisy", "verifier_error_close": 0.9})
+
+
+def test_vocabulary_comes_from_the_shared_data_file():
+    with open(VOCABULARY_FILE, encoding="utf-8") as fh:
+        data = json.load(fh)
+    assert ALIASES == data["aliases"] and LOOKALIKES == data["lookalikes"]
+    # What the generator draws targets from resolves, here, to the category it means.
+    for name, canon in data["open_vocabulary"]:
+        assert canonical(name) == canon, name
+    for canon in data["objectnav_categories"]:
+        assert canonical(canon) == canon
 
 
 def test_clean_ignores_rates():
@@ -140,7 +171,7 @@ def test_injected_miss_and_bad_inputs():
         det.detect(f[0][:-4], *f[1:], "chair")
     with pytest.raises(ValueError, match="query must name"):
         det.detect(*f, "  the ")
-    with pytest.raises(ValueError, match="unknown profile 'fuzzy'"):
+    with pytest.raises(ValueError, match=r"unknown profile 'fuzzy' \(expected clean \| noisy \| hard\)"):
         Detector({}, {"profile": "fuzzy"}, 0)
     with pytest.raises(ValueError, match="miss_rate: must be in 0..1"):
         Detector({}, {"profile": "noisy", "miss_rate": 2}, 0)
