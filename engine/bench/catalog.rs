@@ -333,7 +333,10 @@ mod tests {
         assert_eq!(lookalikes("chair"), ["armchair", "stool", "sofa"]);
         assert!(lookalikes("no such thing").is_empty());
         for (name, canon) in open_vocabulary() {
-            let aliases = on_disk["aliases"][canon].as_array().cloned().unwrap_or_default();
+            let aliases = on_disk["aliases"][canon]
+                .as_array()
+                .cloned()
+                .unwrap_or_default();
             assert!(
                 name == canon || aliases.contains(&serde_json::json!(name)),
                 "open-vocabulary name `{name}` is not an alias of `{canon}`"

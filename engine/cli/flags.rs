@@ -15,7 +15,7 @@ pub struct EpisodeFlags {
     /// Stop validation on | off.
     #[arg(long, value_parser = parse_on_off)]
     pub stop_validation: Option<bool>,
-    /// Perception profile: clean | noisy.
+    /// Perception profile: clean | noisy | hard.
     #[arg(long)]
     pub profile: Option<String>,
     /// Step cap.

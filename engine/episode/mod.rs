@@ -12,7 +12,7 @@ pub use planner_host::{
     CapturedPrompt, PROMPT_CAPTURED, PlannerBackend, PlannerHost, PromptCapture,
 };
 pub use run::{
-    EpisodeOptions, EpisodeOutcome, RunError, apply_overrides, llm_config, run_episode,
-    scenario_registry, script_entries,
+    EpisodeOptions, EpisodeOutcome, RunError, apply_overrides, llm_config, perception_json,
+    run_episode, scenario_registry, script_entries,
 };
 pub use script_api::{API_FUNCTIONS, HarnessHandle, register_api};

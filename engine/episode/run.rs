@@ -60,6 +60,8 @@ pub enum RunError {
     Python(#[from] crate::python::PyToolError),
     #[error(transparent)]
     Tool(#[from] ToolLoadError),
+    #[error("perception profiles: {0}")]
+    Profiles(#[from] crate::python::ProfileError),
 }
 
 /// What a finished episode reports.
@@ -93,9 +95,10 @@ pub fn apply_overrides(s: &mut Scenario, o: &EpisodeOptions) -> Result<(), RunEr
         s.perception.profile = match p.as_str() {
             "clean" => PerceptionProfile::Clean,
             "noisy" => PerceptionProfile::Noisy,
+            "hard" => PerceptionProfile::Hard,
             other => {
                 return Err(RunError::Planner(format!(
-                    "unknown perception profile `{other}` (clean | noisy)"
+                    "unknown perception profile `{other}` (clean | noisy | hard)"
                 )));
             }
         };
@@ -142,16 +145,28 @@ fn task_view(s: &Scenario) -> TaskView {
     }
 }
 
-fn perception_json(s: &Scenario) -> Value {
+/// Every sensor-model parameter of the episode: its profile's row of
+/// `python_tools/perception_profiles.json` with the scenario's `perception:` overrides on top
+/// (not on `clean`, which the scenario checks refuse to override). Recorded in run.json and handed to the
+/// Python sensors.
+pub fn perception_json(s: &Scenario) -> Result<Value, RunError> {
     let p = &s.perception;
-    let noisy = p.profile == PerceptionProfile::Noisy;
-    json!({
-        "profile": if noisy { "noisy" } else { "clean" },
-        "miss_rate": p.miss_rate.unwrap_or(if noisy { 0.25 } else { 0.0 }),
-        "false_positive_rate": p.false_positive_rate.unwrap_or(if noisy { 0.15 } else { 0.0 }),
-        "lookalike_rate": p.lookalike_rate.unwrap_or(if noisy { 0.3 } else { 0.0 }),
-        "depth_noise_m": p.depth_noise_m.unwrap_or(if noisy { 0.05 } else { 0.0 }),
-    })
+    let name = p.profile.as_str();
+    let mut out = crate::python::perception_profile(name)?;
+    let overrides = [
+        ("miss_rate", p.miss_rate),
+        ("false_positive_rate", p.false_positive_rate),
+        ("lookalike_rate", p.lookalike_rate),
+        ("depth_noise_m", p.depth_noise_m),
+    ];
+    // Clean is exact whatever a scenario carries along (the Python side ignores them too).
+    for (key, value) in overrides.into_iter().filter(|_| name != "clean") {
+        if let Some(v) = value {
+            out.insert(key.to_string(), json!(v));
+        }
+    }
+    out.insert("profile".to_string(), json!(name));
+    Ok(Value::Object(out))
 }
 
 fn fault_plan(s: &Scenario) -> FaultPlan {
@@ -365,6 +380,7 @@ pub fn run_episode(
     )?;
     let (backend, planner_kind, model) = planner_backend(&scenario)?;
 
+    let perception = perception_json(&scenario)?;
     let provenance = json!({
         "run_id": run_root.file_name().map(|n| n.to_string_lossy().to_string()),
         "created_unix": std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map(|d| d.as_secs()).unwrap_or(0),
@@ -381,7 +397,7 @@ pub fn run_episode(
         "success_distance_m": scenario.success_distance_m(),
         "max_steps": scenario.max_steps(),
         "harness": scenario.harness,
-        "perception": perception_json(&scenario),
+        "perception": perception,
     });
     run_dir
         .write_json("run.json", &provenance)
@@ -396,7 +412,7 @@ pub fn run_episode(
     let detector_started = Instant::now();
     let detector = PyDetector::new(
         &world,
-        &perception_json(&scenario),
+        &perception,
         scenario.perception.seed.unwrap_or(scenario.seed),
     )?;
     // Importing cv2 and building the detector is Python time too.

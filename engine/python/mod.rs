@@ -2,12 +2,14 @@
 
 mod error;
 mod perception;
+mod profiles;
 mod runtime;
 mod user_tool;
 mod world;
 
 pub use error::{PyToolError, py_error};
-pub use perception::{DepthQuery, DepthStats, Detection, PyDetector};
+pub use perception::{DepthQuery, DepthStats, Detection, PyDetector, Verdict};
+pub use profiles::{ProfileError, perception_profile};
 pub use runtime::{
     PythonInfo, ensure_initialized, project_root, python_info, raise_injected_fault,
     venv_site_packages,

@@ -1,7 +1,7 @@
 use std::time::Instant;
 
 use pyo3::prelude::*;
-use pyo3::types::PyBytes;
+use pyo3::types::{PyBytes, PyDict};
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 
@@ -22,6 +22,16 @@ pub struct Detection {
     pub anchor: Option<[f64; 2]>,
 }
 
+/// The verifier's answer for one box: what an MLLM double-check says.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Verdict {
+    pub is_target: bool,
+    /// How sure the verifier says it is (the same whether it is right or wrong).
+    pub confidence: f64,
+    /// One sentence, e.g. "the box shows an armchair, not a chair".
+    pub reason: String,
+}
+
 /// Where and how to read depth: the patch around a pixel, with optional injected noise.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DepthQuery {
@@ -38,31 +48,59 @@ pub struct DepthStats {
     pub valid: u32,
 }
 
-/// Handle on `python_tools/perception.py:Detector`.
+/// Handle on `python_tools/perception.py:Detector` (detector, verifier and depth sensor of
+/// one episode).
 pub struct PyDetector {
     detector: Py<PyAny>,
-    module: Py<PyModule>,
+}
+
+fn le_bytes<T: Copy, const N: usize>(values: &[T], to: impl Fn(T) -> [u8; N]) -> Vec<u8> {
+    values.iter().flat_map(|v| to(*v)).collect()
+}
+
+fn to_json(py: Python<'_>, obj: &Bound<'_, PyAny>) -> PyResult<String> {
+    py.import("json")?.call_method1("dumps", (obj,))?.extract()
+}
+
+fn from_json<T: serde::de::DeserializeOwned>(text: &str) -> PyResult<T> {
+    serde_json::from_str(text).map_err(|e| pyo3::exceptions::PyValueError::new_err(e.to_string()))
 }
 
 impl PyDetector {
+    /// `profile` is the `perception:` parameter set (`episode::perception_json`); the sensors
+    /// place each frame in the world by the camera pose `world` remembers for it.
     pub fn new(world: &PyWorld, profile: &Value, seed: u64) -> Result<Self, PyToolError> {
         ensure_initialized()?;
         let labels = world.labels_object();
+        let world_obj = world.py_object();
         Python::attach(|py| {
-            let build = || -> PyResult<(Py<PyAny>, Py<PyModule>)> {
+            let build = || -> PyResult<Py<PyAny>> {
                 let module = py.import("perception")?;
                 let profile = py
                     .import("json")?
                     .call_method1("loads", (profile.to_string(),))?;
-                let detector =
-                    module
-                        .getattr("Detector")?
-                        .call1((labels.bind(py), profile, seed))?;
-                Ok((detector.unbind(), module.unbind()))
+                let kwargs = PyDict::new(py);
+                kwargs.set_item("world", world_obj.bind(py))?;
+                let detector = module
+                    .getattr("Detector")?
+                    .call((labels.bind(py), profile, seed), Some(&kwargs))?;
+                Ok(detector.unbind())
             };
             build()
-                .map(|(detector, module)| Self { detector, module })
+                .map(|detector| Self { detector })
                 .map_err(|e| py_error(py, e))
+        })
+    }
+
+    /// The parameters the Python sensors resolved from the profile (to check that both
+    /// sides read the same table).
+    pub fn params(&self) -> Result<Value, PyToolError> {
+        Python::attach(|py| {
+            let run = || -> PyResult<Value> {
+                let params = self.detector.bind(py).getattr("params")?;
+                from_json(&to_json(py, &params)?)
+            };
+            run().map_err(|e| py_error(py, e))
         })
     }
 
@@ -76,26 +114,19 @@ impl PyDetector {
         let started = Instant::now();
         let result = Python::attach(|py| {
             let run = || -> PyResult<Vec<Detection>> {
-                let seg: Vec<u8> = frame.seg.iter().flat_map(|v| v.to_le_bytes()).collect();
-                let depth: Vec<u8> = frame.depth_m.iter().flat_map(|v| v.to_le_bytes()).collect();
                 let out = self.detector.bind(py).call_method1(
                     "detect",
                     (
-                        PyBytes::new(py, &seg),
+                        PyBytes::new(py, &le_bytes(&frame.seg, i32::to_le_bytes)),
                         PyBytes::new(py, &frame.rgb),
-                        PyBytes::new(py, &depth),
+                        PyBytes::new(py, &le_bytes(&frame.depth_m, f32::to_le_bytes)),
                         frame.width,
                         frame.height,
                         query,
                         inject,
                     ),
                 )?;
-                let text: String = py
-                    .import("json")?
-                    .call_method1("dumps", (out,))?
-                    .extract()?;
-                serde_json::from_str(&text)
-                    .map_err(|e| pyo3::exceptions::PyValueError::new_err(e.to_string()))
+                from_json(&to_json(py, &out)?)
             };
             run().map_err(|e| py_error(py, e))
         });
@@ -103,6 +134,38 @@ impl PyDetector {
         result
     }
 
+    /// Ask the verifier whether `box_px` (`[x1, y1, x2, y2]` pixels) on `frame` shows `query`.
+    pub fn verify(
+        &self,
+        frame: &Frame,
+        box_px: [f64; 4],
+        query: &str,
+        timers: &mut PyTimers,
+    ) -> Result<Verdict, PyToolError> {
+        let started = Instant::now();
+        let result = Python::attach(|py| {
+            let run = || -> PyResult<Verdict> {
+                let out = self.detector.bind(py).call_method1(
+                    "verify",
+                    (
+                        PyBytes::new(py, &le_bytes(&frame.seg, i32::to_le_bytes)),
+                        PyBytes::new(py, &frame.rgb),
+                        PyBytes::new(py, &le_bytes(&frame.depth_m, f32::to_le_bytes)),
+                        frame.width,
+                        frame.height,
+                        box_px.to_vec(),
+                        query,
+                    ),
+                )?;
+                from_json(&to_json(py, &out)?)
+            };
+            run().map_err(|e| py_error(py, e))
+        });
+        timers.other += started.elapsed();
+        result
+    }
+
+    /// Median, std and valid count of the depth patch, as the profile's depth sensor reads it.
     pub fn depth_stats(
         &self,
         frame: &Frame,
@@ -118,17 +181,19 @@ impl PyDetector {
         let started = Instant::now();
         let result = Python::attach(|py| {
             let run = || -> PyResult<DepthStats> {
-                let depth: Vec<u8> = frame.depth_m.iter().flat_map(|v| v.to_le_bytes()).collect();
-                let out = self.module.bind(py).getattr("depth_stats")?.call1((
-                    PyBytes::new(py, &depth),
-                    frame.width,
-                    frame.height,
-                    u,
-                    v,
-                    patch,
-                    noise_m,
-                    seed,
-                ))?;
+                let out = self.detector.bind(py).call_method1(
+                    "depth_stats",
+                    (
+                        PyBytes::new(py, &le_bytes(&frame.depth_m, f32::to_le_bytes)),
+                        frame.width,
+                        frame.height,
+                        u,
+                        v,
+                        patch,
+                        noise_m,
+                        seed,
+                    ),
+                )?;
                 Ok(DepthStats {
                     median: out.get_item("median")?.extract()?,
                     std: out.get_item("std")?.extract()?,

@@ -180,6 +180,12 @@ impl PyWorld {
         })
     }
 
+    /// The Python world itself, for the sensor models (they read the camera pose of a frame
+    /// from it; the script API never sees it).
+    pub(crate) fn py_object(&self) -> Py<PyAny> {
+        Python::attach(|py| self.world.clone_ref(py))
+    }
+
     /// Evaluation only: the object list.
     pub fn gt_objects(&self) -> Result<Value, PyToolError> {
         Python::attach(|py| {

@@ -53,28 +53,47 @@ pub struct PlannerSpec {
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum PerceptionProfile {
-    /// Detections straight from segmentation; exact depth.
+    /// Detections straight from segmentation; exact depth; an exact verifier.
     #[default]
     Clean,
-    /// Misses, false positives, look-alikes and depth noise at the given rates.
+    /// The default benchmark noise: persistent look-alike confusions, view-dependent false
+    /// positives on structure, misses with distance and occlusion, depth noise, an imperfect
+    /// verifier (python_tools/perception_profiles.json; python_tools/README.md).
     Noisy,
+    /// Noisy with every failure stronger.
+    Hard,
 }
 
-/// Detector model handed to `python_tools/perception.py`.
+impl PerceptionProfile {
+    /// The name used in scenarios, on the command line and in `perception_profiles.json`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::Clean => "clean",
+            Self::Noisy => "noisy",
+            Self::Hard => "hard",
+        }
+    }
+}
+
+/// Sensor model handed to `python_tools/perception.py`: a profile, with some of its
+/// parameters overridden (each unset one keeps the profile's value).
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(default, deny_unknown_fields)]
 pub struct PerceptionSpec {
     pub profile: PerceptionProfile,
-    /// Probability in 0..1 that a visible target is not reported.
+    /// Probability in 0..1 that a close, fully visible target is not reported (misses grow
+    /// with distance and occlusion on top of it).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub miss_rate: Option<f64>,
-    /// Probability in 0..1 of a spurious detection per query.
+    /// Probability in 0..1 that a patch of wall or floor, seen from one view bin, hosts a
+    /// hallucinated box.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub false_positive_rate: Option<f64>,
-    /// Probability in 0..1 that a different object is reported as the target.
+    /// Share in 0..1 of look-alike objects (an armchair for "chair") the detector confuses
+    /// with the target, decided once per object and episode.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub lookalike_rate: Option<f64>,
-    /// Standard deviation of depth noise, metres.
+    /// Standard deviation of depth noise at 1 m, metres (it grows with range).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub depth_noise_m: Option<f64>,
     /// Detector seed; default the scenario seed.
