@@ -35,8 +35,10 @@ def scene(*objects):
 
 
 def view(make_world, spec, at, yaw_deg):
-    """(world, frame) with the camera at `at` facing yaw_deg."""
+    """(world, frame) with the camera at `at` facing yaw_deg, its pose remembered as it is
+    when the episode's noisy sensors exist before the first render."""
     w = make_world(spec, at, yaw=yaw_deg, **SIM)
+    w.remember_camera_poses()
     return w, w.render()
 
 
@@ -265,3 +267,24 @@ def test_depth_noise_grows_with_range_and_some_pixels_have_no_return(make_world)
         return np.mean([clean.depth_stats(f["depth"], W, H, u, v, k=3)["valid"] - det.depth_stats(f["depth"], W, H, u, v, k=3)["valid"] for v in rows])
 
     assert lost(int(us.min())) > 0.5 > lost(int(us.mean()))
+
+
+def test_views_are_placed_by_the_pose_the_world_remembers(make_world):
+    from frame_id import frame_key
+
+    w = make_world(scene(ARMCHAIR), [1.5, 2.0], yaw=30, **SIM)
+    before = w.render()
+    Detector(w.labels(), NOISY, 0, world=w)  # a noisy sensor asks the world to remember
+    assert w.camera_pose_of(frame_key(before["depth"])) is None
+    w.step("TURN_LEFT")
+    w.step("TURN_RIGHT")
+    f = w.render()
+    x, y, z, yaw = w.camera_pose_of(frame_key(f["depth"]))
+    assert (x, y, z) == pytest.approx((1.5, 2.0, 0.88), abs=1e-3) and yaw == pytest.approx(math.radians(30))
+    # The engine hands the depth back as float32 values re-encoded little-endian: same key.
+    again = np.frombuffer(f["depth"], dtype="<f4").astype(np.float32)
+    assert frame_key(again) == frame_key(f["depth"])
+    det = Detector(w.labels(), NOISY, 0, world=w)
+    assert det._view(again, W, H).known
+    assert not Detector(w.labels(), NOISY, 0)._view(again, W, H).known  # no world: origin, +x
+    assert w.camera_pose_of(12345) is None

@@ -40,6 +40,8 @@ fn verifier_answers_on_a_real_frame_and_both_sides_read_one_profile_table() {
     let perception = perception_json(&scenario).expect("profile table");
     let world_json = scenario.world_json().expect("world");
     let mut world = PyWorld::new(&world_json, &scenario.start_json(), &json!({})).expect("world");
+    // As in an episode, the sensors exist before the first frame, so its pose is known.
+    let first = PyDetector::new(&world, &perception, 0).expect("detector");
     let frame = world.render().expect("frame");
     let labels = world.labels().expect("labels");
     let (id, _) = labels
@@ -58,6 +60,10 @@ fn verifier_answers_on_a_real_frame_and_both_sides_read_one_profile_table() {
 
     let mut timers = PyTimers::default();
     let mut rejected = 0;
+    assert_eq!(
+        first.params().expect("params"),
+        Value::Object(expected.clone())
+    );
     for seed in 0..12 {
         let detector = PyDetector::new(&world, &perception, seed).expect("detector");
         assert_eq!(
@@ -118,13 +124,13 @@ fn clean_depth_is_exact_and_noisy_depth_is_noisy_but_repeatable() {
     let scenario = from_str(SCENE, "verifier-bridge.yaml").expect("scenario");
     let world_json = scenario.world_json().expect("world");
     let mut world = PyWorld::new(&world_json, &scenario.start_json(), &json!({})).expect("world");
-    let frame = world.render().expect("frame");
     let mut clean_scenario = scenario.clone();
     clean_scenario.perception = Default::default();
     let clean = PyDetector::new(&world, &perception_json(&clean_scenario).expect("clean"), 3)
         .expect("detector");
     let noisy =
         PyDetector::new(&world, &perception_json(&scenario).expect("noisy"), 3).expect("detector");
+    let frame = world.render().expect("frame");
     let q = harnessvln::python::DepthQuery {
         pixel: [320, 300],
         patch: 5,
