@@ -40,9 +40,6 @@ PROFILES_FILE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "percep
 with open(PROFILES_FILE, encoding="utf-8") as _f:
     PROFILES = json.load(_f)["profiles"]
 
-# Keys a scenario's `perception:` block may set on top of its profile.
-OVERRIDABLE = ("miss_rate", "false_positive_rate", "lookalike_rate", "depth_noise_m")
-
 # Parameters that are probabilities or shares in 0..1; every other one is a positive number
 # (depth_noise_m may be 0).
 _UNIT_PARAMS = {
