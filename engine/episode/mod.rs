@@ -15,6 +15,6 @@ pub use planner_host::{
 };
 pub use run::{
     EpisodeOptions, EpisodeOutcome, RunError, apply_overrides, check_replay_target, llm_config,
-    run_episode, scenario_registry, script_entries,
+    perception_json, run_episode, scenario_registry, script_entries,
 };
 pub use script_api::{API_FUNCTIONS, HarnessHandle, register_api};

@@ -1,4 +1,4 @@
-//! Episodes in the real pybullet world: every scenario file with its expectations, validation, observation cost, the ground-truth wall, user tools, script safety, hot reload, `harnessvln prompt`, run supervision, run folders and output bounds.
+//! Episodes in the real pybullet world: every scenario file with its expectations, validation, observation cost, the perception bridge, the ground-truth wall, user tools, script safety, hot reload, `harnessvln prompt`, run supervision, run folders and output bounds.
 
 #[path = "../common/mod.rs"]
 mod common;
@@ -8,6 +8,7 @@ mod hot_reload;
 mod no_ground_truth;
 mod observation_cost;
 mod output_bounds;
+mod perception_bridge;
 mod prompt_cmd;
 mod run_folders;
 mod scenarios;
