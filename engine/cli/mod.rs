@@ -223,6 +223,39 @@ fn dispatch(command: Command) -> Result<ExitCode> {
     }
 }
 
+/// An episode that failed after its run folder was started leaves a metrics.json with the
+/// error itself (the supervisor would only know the exit status), so the reason is printed
+/// once, by us, and recorded.
+fn record_worker_error(args: &RunArgs, error: &RunError) {
+    let Some(dir) = &args.out else { return };
+    if !dir.join(crate::record::RUN_FILE).is_file()
+        || dir.join(crate::record::METRICS_FILE).exists()
+    {
+        return;
+    }
+    let Ok(scenario) = crate::scenario::load(&args.scenario) else {
+        return;
+    };
+    let mut m = crate::supervise::error_metrics(
+        &scenario.name,
+        scenario.task.kind.as_str(),
+        &error.to_string(),
+    );
+    let last = crate::supervise::last_decision(&dir.join("events.jsonl"));
+    if let Some(obj) = m.as_object_mut() {
+        obj.insert(
+            "last_decision".into(),
+            last.map_or(serde_json::Value::Null, |l| l.decision.into()),
+        );
+        obj.insert(
+            "last_step".into(),
+            last.map_or(serde_json::Value::Null, |l| l.step.into()),
+        );
+    }
+    let run_dir = crate::record::RunDir { root: dir.clone() };
+    let _ = run_dir.write_json(crate::record::METRICS_FILE, &m);
+}
+
 /// The episode of `run`, in this process (`run_cmd::run` decides where it runs).
 fn run_in_process(args: &RunArgs) -> Result<ExitCode> {
     let outcome = match run_episode(&args.scenario, &args.options()) {
@@ -230,6 +263,7 @@ fn run_in_process(args: &RunArgs) -> Result<ExitCode> {
         // A scenario error already names the file (and line, and field).
         Err(e @ RunError::Scenario(_)) => return Err(e.into()),
         Err(e) => {
+            record_worker_error(args, &e);
             return Err(anyhow!(e).context(format!("running {}", args.scenario.display())));
         }
     };

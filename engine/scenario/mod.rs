@@ -31,7 +31,7 @@ pub use options::{
 pub use schema::json_schema;
 pub use spec::{Scenario, default_success_distance_m};
 pub use task::{AgentSpec, LimitsSpec, StartSpec, TaskKind, TaskSpec};
-pub use validate::{Issue, KNOWN_TOOLS};
+pub use validate::{Issue, known_tools};
 pub use world::{
     DoorSpec, MeshLabel, MeshSpec, MeshUp, ObjectSpec, RoomSpec, Shape, WallSpec, WorldSpec,
 };

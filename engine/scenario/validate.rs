@@ -8,17 +8,10 @@ use super::spec::Scenario;
 use super::task::TaskKind;
 use super::world::{DoorSpec, MeshSpec, ObjectSpec, RoomSpec, Shape};
 
-/// Tool names a fault may target; must match the tool registry (DESIGN.md §3).
-pub const KNOWN_TOOLS: [&str; 8] = [
-    "observe",
-    "observe_panorama",
-    "retrieve_memory",
-    "ground_target",
-    "query_depth",
-    "navigate_to",
-    "backtrack",
-    "request_stop",
-];
+/// Tool names a fault may target: the built-ins, from the one list the registry uses.
+pub fn known_tools() -> impl Iterator<Item = &'static str> {
+    crate::tool_api::ToolName::ALL.iter().map(|t| t.as_str())
+}
 
 /// Two coordinates closer than this are the same wall line (YAML decimals typed by hand).
 pub(super) const EDGE_TOL_M: f64 = 1e-6;
@@ -713,13 +706,13 @@ impl Checker {
                 _ => {}
             }
             if let Some(tool) = &fault.tool
-                && !KNOWN_TOOLS.contains(&tool.as_str())
+                && crate::tool_api::ToolName::parse(tool).is_none()
             {
                 self.issue(
                     format!("{path}.tool"),
                     format!(
                         "unknown tool `{tool}`, expected one of {}",
-                        KNOWN_TOOLS.join(", ")
+                        known_tools().collect::<Vec<_>>().join(", ")
                     ),
                 );
             }

@@ -56,6 +56,11 @@ fn every_error_is_printed_once() {
     let bad_start = smoke_variant(&tmp, "bad-start.yaml", |t| {
         t.replace("start: {at: [1.0, 2.5]", "start: {at: [3.5, 2.5]")
     });
+    // Inside the room but against its wall: only the world can tell, after the run began.
+    let wall_start = smoke_variant(&tmp, "wall-start.yaml", |t| {
+        t.replace("start: {at: [1.0, 2.5]", "start: {at: [0.12, 2.5]")
+    });
+    let wall_start = wall_start.to_str().unwrap();
     std::fs::write(tmp.join("broken.yaml"), "name: [unclosed\n").unwrap();
     std::fs::write(tmp.join("a-file"), "").unwrap();
     std::fs::write(tmp.join("bad.json"), "[{").unwrap();
@@ -70,6 +75,10 @@ fn every_error_is_printed_once() {
         (
             &["run", bad_start, "--out", "r", "--quiet"],
             "agent.start.at: the agent (radius 0.1 m) at [3.5, 2.5] overlaps world.objects[0]",
+        ),
+        (
+            &["run", wall_start, "--out", "w", "--quiet"],
+            "agent.start: [0.12, 2.5] collides with a wall",
         ),
         (
             &["run", misspelled, "--quiet"],
@@ -103,6 +112,16 @@ fn every_error_is_printed_once() {
             panic!("{args:?}: `{s}` appears twice in:\n{stderr}");
         }
     }
+    // The episode that failed after it began is recorded with its reason, not only its exit.
+    let recorded: Value =
+        serde_json::from_slice(&std::fs::read(tmp.join("w/metrics.json")).unwrap()).unwrap();
+    assert_eq!(recorded["failure_category"], "error");
+    assert!(
+        recorded["error"]
+            .as_str()
+            .is_some_and(|e| e.contains("collides with a wall")),
+        "{recorded}"
+    );
     // The missing file: what failed, then why, once.
     let out = harnessvln(&["run", "missing.yaml", "--quiet"], &tmp);
     assert_eq!(
