@@ -10,6 +10,7 @@ pub mod geometry;
 pub mod graph;
 pub mod harness;
 pub mod jpeg;
+pub mod limits;
 pub mod memory;
 pub mod perf;
 pub mod planner;

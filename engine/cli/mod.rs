@@ -103,7 +103,7 @@ pub struct RunArgs {
     pub force: bool,
     /// Wall-clock limit of the episode in seconds; past it the episode is killed and
     /// recorded as an error.
-    #[arg(long, value_name = "SECS", default_value_t = crate::record::limits::DEFAULT_RUN_TIMEOUT.as_secs_f64(), value_parser = run_cmd::parse_timeout)]
+    #[arg(long, value_name = "SECS", default_value_t = crate::limits::DEFAULT_RUN_TIMEOUT.as_secs_f64(), value_parser = run_cmd::parse_timeout)]
     pub timeout: f64,
     /// heuristic | llm | replay
     #[arg(long)]

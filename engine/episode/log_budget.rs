@@ -1,7 +1,7 @@
-//! The bound on `h.log`: so much text per decision and per run (record::limits), the cut
+//! The bound on `h.log`: so much text per decision and per run (crate::limits), the cut
 //! marked where it happens, so a script that logs in a loop cannot fill the disk.
 
-use crate::record::limits::{LOG_BYTES_PER_DECISION, LOG_BYTES_PER_RUN, LOG_ENTRY_OVERHEAD_BYTES};
+use crate::limits::{LOG_BYTES_PER_DECISION, LOG_BYTES_PER_RUN, LOG_ENTRY_OVERHEAD_BYTES};
 
 /// What a script has logged so far.
 #[derive(Debug, Default)]

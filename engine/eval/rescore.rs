@@ -15,6 +15,7 @@ use super::lenient::{flag, num};
 use super::options::EPISODES_DIR;
 use super::record::{METRICS_FILE, read_metrics};
 use super::runner::write_atomic;
+use crate::record::DecisionLine;
 use crate::score::metrics::{
     EpisodeInput, EpisodeMetrics, MetricsParams, Point, Summary, episode_metrics, summarize,
 };
@@ -82,16 +83,13 @@ fn per_step(dir: &Path, m: &Value, steps: u64) -> Result<Vec<(u64, Point)>> {
     })?;
     let mut out = vec![(0, traj[0])];
     for line in text.lines().filter(|l| !l.trim().is_empty()) {
-        let Ok(ev) = serde_json::from_str::<Value>(line) else {
+        // A line cut by a crash is not a decision line and is skipped.
+        let Ok(ev) = serde_json::from_str::<DecisionLine>(line) else {
             continue;
         };
-        let (Some(step), Some(pose)) = (ev.get("step").and_then(Value::as_u64), ev.get("pose"))
-        else {
-            continue;
-        };
-        let (x, y) = (num(pose, "x_m"), num(pose, "y_m"));
+        let (x, y) = (ev.pose.x_m, ev.pose.y_m);
         if x.is_finite() && y.is_finite() {
-            out.push((step, [x, y, traj[0][2]]));
+            out.push((u64::from(ev.step), [x, y, traj[0][2]]));
         }
     }
     if let Some(last) = traj.last() {

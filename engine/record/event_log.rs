@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 use serde::Serialize;
 use serde_json::{Value, json};
 
-use super::limits::EVENT_LINE_BYTES;
+use crate::limits::EVENT_LINE_BYTES;
 
 /// Append-only JSON Lines writer. Every line is flushed to the OS as it is written so a
 /// crash or kill loses at most the line being written. No line is longer than

@@ -3,7 +3,6 @@
 
 mod decision_line;
 mod event_log;
-pub mod limits;
 pub mod names;
 mod run_dir;
 

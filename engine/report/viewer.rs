@@ -12,6 +12,7 @@ use super::ReportError;
 use super::decision_facts::{BoxFact, DecisionFacts, decision_facts};
 use super::html::{escape, json_for_script};
 use super::run_folder::{read_events, read_json_opt, resolve_inside};
+use crate::record::DecisionLine;
 
 const CSS: &str = include_str!("viewer.css");
 const JS: &str = include_str!("viewer.js");
@@ -53,7 +54,14 @@ fn build_page(run_dir: &Path) -> Result<String, ReportError> {
             .get("decision")
             .and_then(Value::as_u64)
             .unwrap_or(i as u64);
-        let facts = decision_facts(&ev);
+        // A line that is not a decision line (an older or foreign log) is shown without views.
+        let facts = match serde_json::from_value::<DecisionLine>(ev.clone()) {
+            Ok(line) => decision_facts(&line),
+            Err(e) => {
+                notes.push(format!("events.jsonl decision {decision}: not a decision line ({e}); shown without its views"));
+                DecisionFacts::default()
+            }
+        };
         let (views, view) = frames.views(run_dir, i, &facts, &mut images, &mut notes);
         let frame_key = views
             .get(view)

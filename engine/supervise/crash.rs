@@ -8,7 +8,7 @@ use std::path::Path;
 use serde_json::{Map, Value};
 
 use super::worker::Ending;
-use crate::record::limits::EVENT_LINE_BYTES;
+use crate::limits::EVENT_LINE_BYTES;
 
 /// The failure category of an episode that did not run to its end (eval's taxonomy
 /// `Category::Error`).

@@ -8,7 +8,7 @@ use std::time::Duration;
 use serde_json::{Map, Value};
 
 use super::{Failure, Feedback, Status, ToolSpec};
-use crate::record::limits::{DEFAULT_TOOL_TIMEOUT, MAX_TOOL_TIMEOUT, TOOL_RESULT_BYTES};
+use crate::limits::{DEFAULT_TOOL_TIMEOUT, MAX_TOOL_TIMEOUT, TOOL_RESULT_BYTES};
 use crate::state::Frame;
 
 /// Which pixel arrays a tool wants; frames are converted only when asked for.

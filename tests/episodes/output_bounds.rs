@@ -4,7 +4,7 @@
 
 use std::path::Path;
 
-use harnessvln::record::limits::{EVENT_LINE_BYTES, LOG_BYTES_PER_DECISION, TOOL_RESULT_BYTES};
+use harnessvln::limits::{EVENT_LINE_BYTES, LOG_BYTES_PER_DECISION, TOOL_RESULT_BYTES};
 use serde_json::Value;
 
 use super::hostile::scenario;
