@@ -20,7 +20,12 @@ fn decide(h) {
     let goal = h.active_subgoal();           // progress memory
     let memory = h.retrieve(goal);           // retrieval set R_t
     let context = h.prompt("plan", memory);  // prompt flow (scripts/prompts/plan.rhai)
-    let proposal = h.plan("plan", context);  // LLM, heuristic.rhai or replay: same JSON
+    // Near the step cap the harness asks for the stop itself; it is checked like any other.
+    let proposal = if h.budget_auto_stop() {
+        #{ todo_updates: [], action: "request_stop", stop: true }
+    } else {
+        h.plan("plan", context)              // LLM, heuristic.rhai or replay: same JSON
+    };
     if type_of(proposal) == "map" && proposal.stop == true {
         // Stop verification (prompts/verify.rhai): identify and localise before asking.
         let verify = h.plan("verify", h.prompt("verify", memory));

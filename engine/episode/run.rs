@@ -459,6 +459,8 @@ pub fn run_episode(
         seed: scenario.seed,
         faults: fault_plan(&scenario),
         run_dir: Some(run_dir.clone()),
+        // Recorded and replayed MLLM runs verify with the verify prompt.
+        stop_verifier: planner_kind == "heuristic",
     })?;
     if transcript.is_some() || opts.capture.is_some() {
         // Only an MLLM looks at pictures; the heuristic reads state, so it keeps no history.
@@ -683,6 +685,7 @@ fn episode_trace(h: &Harness) -> EpisodeTrace {
             .reflection()
             .by_kind(crate::memory::FailureKind::StopRejected)
             .count(),
+        stop_counts: serde_json::to_value(h.stops().counts()).unwrap_or(Value::Null),
         py_timers: h.py_timers(),
         planner_s: h.timing().planner.as_secs_f64(),
     }

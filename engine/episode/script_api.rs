@@ -56,6 +56,7 @@ pub const API_FUNCTIONS: &[&str] = &[
     "steps",
     "max_steps",
     "budget_left",
+    "budget_auto_stop",
     "todos",
     "add_todo",
     "init_todos",
@@ -280,6 +281,9 @@ pub fn register_api(engine: &mut Engine) {
     });
     engine.register_fn("budget_left", |h: &mut HarnessHandle| {
         h.harness.borrow().budget_left() as i64
+    });
+    engine.register_fn("budget_auto_stop", |h: &mut HarnessHandle| {
+        h.harness.borrow_mut().budget_auto_stop_due()
     });
     engine.register_fn("todos", |h: &mut HarnessHandle| {
         to_dyn(&h.harness.borrow().progress().snapshot())

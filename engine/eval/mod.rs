@@ -11,6 +11,7 @@ mod provenance;
 pub mod record;
 mod rescore;
 mod runner;
+pub mod stops;
 mod suite;
 pub mod summary;
 pub mod tables;

@@ -119,6 +119,8 @@ pub struct EvalSummary {
     /// means. Absent when no episode names one.
     #[serde(skip_serializing_if = "BTreeMap::is_empty")]
     pub protocols: BTreeMap<String, ProtocolSummary>,
+    /// Stop requests, rejections by reason, verifier calls, backtracks, stop precision.
+    pub stops: super::stops::StopsSummary,
     pub provenance: Provenance,
 }
 
@@ -220,6 +222,7 @@ impl EvalSummary {
             failures: failure_counts(records.iter()),
             rotation: rotation_share(records),
             timing: timing_split(records),
+            stops: super::stops::stops_summary(records),
             protocols: protocol_means(records.iter())
                 .into_iter()
                 .map(|(name, mean)| {

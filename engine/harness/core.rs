@@ -6,6 +6,7 @@ use super::body::Body;
 use super::decision_record::DecisionRecord;
 use super::faults::{FaultPlan, FaultRule};
 use super::history::HistoryStore;
+use super::stop_ledger::StopLedger;
 use super::targets::Targets;
 use super::task::TaskView;
 use super::views::{Views, same_pose};
@@ -86,6 +87,10 @@ pub struct Harness {
     pub(super) started: Instant,
     pub(super) timing: Timing,
     pub(super) executor_counters: ExecutorCounters,
+    /// F_semantic asks the verifier sensor (the offline planner); an MLLM's verify prompt
+    /// is its own double-check.
+    pub(super) stop_verifier: bool,
+    pub(super) stops: StopLedger,
 }
 
 pub struct HarnessInit {
@@ -97,6 +102,7 @@ pub struct HarnessInit {
     pub seed: u64,
     pub faults: FaultPlan,
     pub run_dir: Option<RunDir>,
+    pub stop_verifier: bool,
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -124,6 +130,7 @@ impl Harness {
             seed,
             faults,
             run_dir,
+            stop_verifier,
         } = init;
         let pose = world.pose()?;
         let map = AgentMap::new(&cfg.map, &cfg.sim, pose.xy())?;
@@ -164,6 +171,8 @@ impl Harness {
             started: Instant::now(),
             timing: Timing::default(),
             executor_counters: ExecutorCounters::default(),
+            stop_verifier,
+            stops: StopLedger::default(),
         };
         h.map.clear_footprint(pose)?;
         Ok(h)
@@ -178,6 +187,15 @@ impl Harness {
 
     pub fn cfg(&self) -> &HarnessConfig {
         &self.cfg
+    }
+    pub fn stop_verifier(&self) -> bool {
+        self.stop_verifier
+    }
+    pub fn stops(&self) -> &StopLedger {
+        &self.stops
+    }
+    pub fn stops_mut(&mut self) -> &mut StopLedger {
+        &mut self.stops
     }
     pub fn switches(&self) -> Switches {
         self.switches
@@ -210,6 +228,34 @@ impl Harness {
 
     // --- observations -----------------------------------------------------------------
 
+    /// Near the step cap the loop asks for a stop itself so a target already reached is not
+    /// lost to the budget; the request is checked like any other (only with stop validation,
+    /// never inside the cooldown after a rejection). Counted and noted when due.
+    pub fn budget_auto_stop_due(&mut self) -> bool {
+        let cfg = &self.cfg.stop;
+        let left = self.budget_left();
+        let steps = self.steps();
+        let within =
+            |s: Option<u32>| s.is_some_and(|s| steps.saturating_sub(s) < cfg.cooldown_steps);
+        // Not inside the cooldown of a rejected stop, nor right after the last auto-stop
+        // (the planner's verification may have turned it into another action).
+        let cooling =
+            within(self.stops.last_rejection_step()) || within(self.stops.last_auto_stop_step());
+        let due = self.switches.stop_validation
+            && left > 0
+            && left <= cfg.budget_auto_stop_steps
+            && !cooling
+            && self.terminal.is_none();
+        if due {
+            self.stops.budget_auto_stop(steps);
+            self.record.note(
+                crate::record::EventNote::new("budget_auto_stop").detail(format!(
+                    "{left} steps left: the stop is requested and checked"
+                )),
+            );
+        }
+        due
+    }
     pub fn views(&self) -> &Views {
         &self.views
     }

@@ -13,6 +13,7 @@ mod history;
 mod line;
 mod memory_ops;
 mod sensing;
+mod stop_ledger;
 mod targets;
 mod task;
 mod views;
@@ -22,6 +23,7 @@ pub use core::{FrontierSummary, Harness, HarnessError, HarnessInit, Switches, Te
 pub use decision_record::DecisionRecord;
 pub use faults::{FaultPlan, FaultRule, injects, magnitude};
 pub use history::{HistoryImage, HistoryStore};
+pub use stop_ledger::{NotTarget, StopCounts, StopLedger};
 pub use targets::{Grounding, Targets};
 pub use task::TaskView;
 pub use views::{ObservationMeta, Views, same_pose};

@@ -6,7 +6,7 @@ use std::sync::Arc;
 use super::core::{Harness, HarnessError};
 use super::views::ObservationMeta;
 use crate::memory::PanoramaRecord;
-use crate::python::{DepthQuery, DepthStats, Detection, PyToolError};
+use crate::python::{DepthQuery, DepthStats, Detection, PyToolError, Verdict};
 use crate::state::{Action, Frame, Observation, Pose2, ViewLabel};
 
 impl Harness {
@@ -121,5 +121,19 @@ impl Harness {
         let stats = self.detector.depth_stats(frame, q, &mut timers);
         self.world.timers = timers;
         stats
+    }
+
+    /// The verifier sensor (an MLLM double-check) on a box of a frame; counted per episode.
+    pub fn verify_box(
+        &mut self,
+        frame: &Frame,
+        box_px: [f64; 4],
+        query: &str,
+    ) -> Result<Verdict, PyToolError> {
+        self.stops.verifier_called();
+        let mut timers = self.world.timers;
+        let verdict = self.detector.verify(frame, box_px, query, &mut timers);
+        self.world.timers = timers;
+        verdict
     }
 }

@@ -480,6 +480,36 @@ pub const CONFIG: &[FieldBound] = &[
         "a radius around the target",
     ),
     bound(
+        "config.stop.depth_clip_m",
+        Range::positive(20.0),
+        "m",
+        "within the depth range",
+    ),
+    bound(
+        "config.stop.projected_max_age_steps",
+        Range::closed(0.0, 100_000.0),
+        "steps",
+        "within an episode",
+    ),
+    bound(
+        "config.stop.cooldown_steps",
+        Range::closed(0.0, 1_000.0),
+        "steps",
+        "a short pause after a rejection",
+    ),
+    bound(
+        "config.stop.budget_auto_stop_steps",
+        Range::closed(0.0, 1_000.0),
+        "steps",
+        "the end of the step budget",
+    ),
+    bound(
+        "config.stop.not_target_radius_m",
+        Range::positive(5.0),
+        "m",
+        "a radius around an object",
+    ),
+    bound(
         "config.executor.arrive_tolerance_m",
         Range::closed(0.01, 5.0),
         "m",

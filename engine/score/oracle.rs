@@ -201,6 +201,7 @@ impl Oracle {
             "collisions": t.collisions,
             "decisions": t.decisions,
             "stop_rejections": t.stop_rejections,
+            "stop_counts": t.stop_counts,
             "timing": {"render_s": render_s, "python_s": python_s, "planner_s": planner_s, "harness_s": harness_s, "total_s": wall_s},
         });
         if let (Some(obj), Some(more)) = (v.as_object_mut(), extra.as_object()) {
@@ -270,6 +271,8 @@ pub struct EpisodeTrace {
     pub collisions: u32,
     pub decisions: u32,
     pub stop_rejections: usize,
+    /// Stop requests, rejections by reason, verifier calls, backtracks.
+    pub stop_counts: Value,
     pub py_timers: PyTimers,
     pub planner_s: f64,
 }

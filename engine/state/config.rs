@@ -166,6 +166,16 @@ pub struct StopConfig {
     pub depth_std_max_m: f64,
     pub depth_pass_m: f64,
     pub projected_target_pass_m: f64,
+    /// Depth at or beyond this is the sensor's clipped far plane: no evidence either way.
+    pub depth_clip_m: f64,
+    /// The projected-target fallback counts only for a target seen this many steps ago at most.
+    pub projected_max_age_steps: u32,
+    /// After a rejected stop, further requests within this many steps are refused unmeasured.
+    pub cooldown_steps: u32,
+    /// With this many steps left, the loop asks for a stop itself (still checked).
+    pub budget_auto_stop_steps: u32,
+    /// A grounding within this distance of an object the verifier refused is that object.
+    pub not_target_radius_m: f64,
 }
 
 impl Default for StopConfig {
@@ -175,6 +185,11 @@ impl Default for StopConfig {
             depth_std_max_m: 0.5,
             depth_pass_m: 2.5,
             projected_target_pass_m: 1.0,
+            depth_clip_m: 4.95,
+            projected_max_age_steps: 150,
+            cooldown_steps: 5,
+            budget_auto_stop_steps: 10,
+            not_target_radius_m: 0.75,
         }
     }
 }

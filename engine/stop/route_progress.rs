@@ -2,39 +2,39 @@
 
 use crate::memory::{TodoItem, TodoStatus};
 
-/// The route may end when every segment but the final one is settled (completed, or given
-/// up as blocked with a reason recorded in progress memory) and the final one is not given
-/// up. Returns the verdict and a detail for the stop record.
-pub fn route_progress(items: &[TodoItem]) -> (bool, String) {
-    let open: Vec<&TodoItem> = items
-        .iter()
-        .filter(|t| matches!(t.status, TodoStatus::Pending | TodoStatus::Active))
-        .collect();
-    match items.last() {
-        None => (true, "no route TODOs recorded".to_string()),
-        Some(last) if last.status == TodoStatus::Blocked => (
+/// F_progress of the route (paper section 3.4): the current evidence must support the final
+/// segment — the one the stop is about — so the final segment must not have been given up.
+/// Middle segments still open do not refuse the stop (the paper's prompt and ours: pending
+/// TODOs do not prevent a stop request); they become a note on the accepted stop.
+/// Returns the verdict, a detail for the stop record and the note.
+pub fn route_progress(items: &[TodoItem]) -> (bool, String, Option<String>) {
+    let Some(last) = items.last() else {
+        return (true, "no route TODOs recorded".to_string(), None);
+    };
+    if last.status == TodoStatus::Blocked {
+        return (
             false,
             format!(
                 "the final route segment {} was given up: {}",
                 last.todo_id,
                 last.reason.as_deref().unwrap_or("")
             ),
-        ),
-        Some(last) if open.is_empty() || (open.len() == 1 && open[0].todo_id == last.todo_id) => {
-            (true, "final route segment".to_string())
-        }
-        Some(_) => (
-            false,
-            format!(
-                "{} route segments still open: {}",
-                open.len(),
-                open.iter()
-                    .map(|t| t.todo_id.as_str())
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            ),
-        ),
+            None,
+        );
     }
+    let pending: Vec<&str> = items[..items.len() - 1]
+        .iter()
+        .filter(|t| matches!(t.status, TodoStatus::Pending | TodoStatus::Active))
+        .map(|t| t.todo_id.as_str())
+        .collect();
+    let note = (!pending.is_empty()).then(|| {
+        format!(
+            "{} middle route segment(s) still pending: {}",
+            pending.len(),
+            pending.join(", ")
+        )
+    });
+    (true, format!("final route segment {}", last.todo_id), note)
 }
 
 #[cfg(test)]
@@ -69,24 +69,34 @@ mod tests {
     }
 
     #[test]
-    fn an_open_middle_segment_refuses_with_its_id() {
+    fn an_open_middle_segment_is_a_note_not_a_refusal() {
         let items = [
             item("todo-1", Completed),
             item("todo-2", Pending),
             item("todo-3", Active),
         ];
-        let (ok, detail) = route_progress(&items);
-        assert!(!ok);
-        assert_eq!(detail, "2 route segments still open: todo-2, todo-3");
-        // The one open segment must be the final one, not any one.
+        let (ok, detail, note) = route_progress(&items);
+        assert!(ok);
+        assert_eq!(detail, "final route segment todo-3");
+        assert_eq!(
+            note.as_deref(),
+            Some("1 middle route segment(s) still pending: todo-2")
+        );
         let items = [item("todo-1", Active), item("todo-2", Completed)];
-        assert!(!route_progress(&items).0);
+        let (ok, _, note) = route_progress(&items);
+        assert!(ok);
+        assert!(note.is_some_and(|n| n.contains("todo-1")));
+        // Settled middle segments leave no note.
+        assert_eq!(
+            route_progress(&[item("todo-1", Blocked), item("todo-2", Active)]).2,
+            None
+        );
     }
 
     #[test]
     fn the_final_segment_cannot_be_given_up() {
         let items = [item("todo-1", Completed), item("todo-2", Blocked)];
-        let (ok, detail) = route_progress(&items);
+        let (ok, detail, _) = route_progress(&items);
         assert!(!ok);
         assert!(
             detail.contains("todo-2 was given up: no free space"),

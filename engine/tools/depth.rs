@@ -37,6 +37,17 @@ pub fn anchor(b: [f64; 4], w: u32, h: u32) -> [u32; 2] {
     [u as u32, v as u32]
 }
 
+/// Where the stop check reads depth on a planner's box: the midpoint of its bottom edge
+/// (one row inside), where an object meets the floor. The centre of a box around a chair
+/// or a table often falls through the object onto the wall behind it.
+pub fn bottom_anchor(b: [f64; 4], w: u32, h: u32) -> [u32; 2] {
+    let u = ((b[0] + b[2]) / 2.0).clamp(0.0, (w.saturating_sub(1)) as f64);
+    let v = (b[3] - 1.0)
+        .max(b[1])
+        .clamp(0.0, (h.saturating_sub(1)) as f64);
+    [u as u32, v as u32]
+}
+
 /// The pixel query_depth measures: a given box's anchor, a given pixel, the grounding's
 /// anchor, or the image centre.
 pub fn pixel_arg(args: &Value, frame: &Frame, g: Option<&Grounding>) -> [u32; 2] {
@@ -95,5 +106,16 @@ mod tests {
     fn anchors_are_box_centres_clamped_to_the_image() {
         assert_eq!(anchor([10.0, 20.0, 30.0, 60.0], 640, 480), [20, 40]);
         assert_eq!(anchor([630.0, 470.0, 900.0, 900.0], 640, 480), [639, 479]);
+    }
+
+    #[test]
+    fn stop_anchors_are_bottom_edge_midpoints_inside_the_box() {
+        assert_eq!(bottom_anchor([10.0, 20.0, 30.0, 60.0], 640, 480), [20, 59]);
+        assert_eq!(
+            bottom_anchor([600.0, 400.0, 700.0, 520.0], 640, 480),
+            [639, 479]
+        );
+        // A box one pixel high reads its own row.
+        assert_eq!(bottom_anchor([0.0, 100.0, 4.0, 101.0], 640, 480), [2, 100]);
     }
 }

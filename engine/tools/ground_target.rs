@@ -12,6 +12,7 @@ use crate::graph::EntityObservation;
 use crate::harness::{Grounding, Harness, HarnessError, injects};
 use crate::memory::TargetHypothesis;
 use crate::python::Detection;
+use crate::record::EventNote;
 use crate::scenario::FaultKind;
 use crate::tool_api::{Feedback, ToolName, ToolSpec};
 use crate::validate::Rejection;
@@ -58,7 +59,7 @@ fn ground(h: &mut Harness, args: &Value) -> Result<Feedback, HarnessError> {
         .find(|f| matches!(f.inject, FaultKind::FalsePositive | FaultKind::Miss))
         .map(|f| f.inject.as_str());
     let wanted_view = args.get("view").and_then(Value::as_str).map(str::to_string);
-    let mut best: Option<(String, Detection, f64)> = None;
+    let mut candidates: Vec<(String, Detection, f64)> = Vec::new();
     let views = h.views().latest().to_vec();
     for id in &views {
         let Some(meta) = h.views().meta(id) else {
@@ -79,47 +80,75 @@ fn ground(h: &mut Harness, args: &Value) -> Result<Feedback, HarnessError> {
         };
         for d in hits {
             let rank = d.score * (d.area_px as f64).sqrt();
-            if best.as_ref().is_none_or(|(_, _, r)| rank > *r) {
-                best = Some((id.clone(), d, rank));
-            }
+            candidates.push((id.clone(), d, rank));
         }
     }
-    let Some((obs_id, det, _)) = best else {
-        return Ok(Feedback::ok(tool)
-            .with("found", false)
-            .with("query", query.clone()));
-    };
-    let (Some(frame), Some(meta)) = (h.views().frame(&obs_id), h.views().meta(&obs_id).cloned())
-    else {
-        return Ok(Feedback::failed(
-            tool,
-            "frame_evicted",
-            format!("{obs_id} is no longer in memory; observe again"),
-        ));
-    };
-    let anchor_px = match det.anchor {
-        Some([u, v]) => [
-            (u.max(0.0) as u32).min(frame.width - 1),
-            (v.max(0.0) as u32).min(frame.height - 1),
-        ],
-        None => anchor(det.bbox_px, frame.width, frame.height),
-    };
-    let seed = h.seed();
-    let stats = match h.measure_depth(&frame, anchor_px, 0.0, seed) {
-        Ok(s) => s,
-        Err(e) => return Ok(python_failure(h, tool, &e)),
-    };
+    // Best first; a stable sort keeps the first of equal ranks, as a running maximum would.
+    candidates.sort_by(|a, b| b.2.total_cmp(&a.2));
     let camera = Camera::from_sim(&h.cfg().sim)?;
-    let depth_ok = stats.valid > 0 && stats.median < h.cfg().sim.depth_max_m - 1e-3;
-    let projected = depth_ok.then(|| {
-        let p = camera.pixel_to_world(
-            anchor_px[0] as f64,
-            anchor_px[1] as f64,
-            stats.median,
-            meta.camera_pose,
-        );
-        [p.x, p.y]
-    });
+    let mut skipped = 0usize;
+    let mut chosen = None;
+    for (obs_id, det, _) in candidates {
+        let (Some(frame), Some(meta)) =
+            (h.views().frame(&obs_id), h.views().meta(&obs_id).cloned())
+        else {
+            return Ok(Feedback::failed(
+                tool,
+                "frame_evicted",
+                format!("{obs_id} is no longer in memory; observe again"),
+            ));
+        };
+        let anchor_px = match det.anchor {
+            Some([u, v]) => [
+                (u.max(0.0) as u32).min(frame.width - 1),
+                (v.max(0.0) as u32).min(frame.height - 1),
+            ],
+            None => anchor(det.bbox_px, frame.width, frame.height),
+        };
+        let seed = h.seed();
+        let stats = match h.measure_depth(&frame, anchor_px, 0.0, seed) {
+            Ok(s) => s,
+            Err(e) => return Ok(python_failure(h, tool, &e)),
+        };
+        let depth_ok = stats.valid > 0 && stats.median < h.cfg().sim.depth_max_m - 1e-3;
+        let projected = depth_ok.then(|| {
+            let p = camera.pixel_to_world(
+                anchor_px[0] as f64,
+                anchor_px[1] as f64,
+                stats.median,
+                meta.camera_pose,
+            );
+            [p.x, p.y]
+        });
+        // Reflection: an object the verifier refused at stop time is not offered again.
+        let radius = h.cfg().stop.not_target_radius_m;
+        if projected.is_some_and(|xy| h.stops().is_not_target(&query, xy, radius)) {
+            skipped += 1;
+            continue;
+        }
+        chosen = Some((
+            obs_id, det, frame, meta, anchor_px, stats, depth_ok, projected,
+        ));
+        break;
+    }
+    if skipped > 0 {
+        h.record_mut()
+            .note(EventNote::new("not_target_skipped").detail(format!(
+                "{skipped} detection(s) of objects refused as not the {query}"
+            )));
+    }
+    let Some((obs_id, det, frame, meta, anchor_px, stats, depth_ok, projected)) = chosen else {
+        let mut fb = Feedback::ok(tool)
+            .with("found", false)
+            .with("query", query.clone());
+        if skipped > 0 {
+            fb = fb.with("skipped_not_target", skipped).with(
+                "note",
+                format!("{skipped} detection(s) of objects already refused as not the {query}"),
+            );
+        }
+        return Ok(fb);
+    };
     let bbox_2d = to_normalized(det.bbox_px, frame.width, frame.height);
     let mut grounding = Grounding {
         query: query.clone(),
@@ -173,6 +202,9 @@ fn ground(h: &mut Harness, args: &Value) -> Result<Feedback, HarnessError> {
         .with("projected_xy", json!(projected))
         .with("entity_id", json!(grounding.entity_id))
         .evidence(obs_id);
+    if skipped > 0 {
+        fb = fb.with("skipped_not_target", skipped);
+    }
     if projected.is_none() {
         fb = fb.with(
             "note",

@@ -117,10 +117,21 @@ fn object_step(s, target) {
     let last = feedback_tool(s);
     let have_fresh = g != () && g.fresh && g.query == target;
 
-    // A fresh grounding of the target: stop when close, else approach it.
+    // A fresh grounding of the target: stop when close, else approach it. Within the
+    // cooldown after a refused stop the same evidence would be refused again: get closer or
+    // look from elsewhere first.
     if have_fresh && last != "request_stop" {
         let close = g.depth_m != () && g.depth_m <= 0.9;
         let arrived = last == "ground_target" && last_nav_arrived(s);
+        let refused = stop_refused_recently(s);
+        if refused {
+            // Approach once; already there (or the approach failed): look from elsewhere.
+            let approached = last == "navigate_to";
+            if g.projected_xy != () && !approached {
+                return reply(updates, approach(s, g.projected_xy, 0.4));
+            }
+            return explore(s, updates);
+        }
         if close || arrived {
             if s.active.todo_id != "task" {
                 updates.push(#{ todo_id: s.active.todo_id, status: "completed",
@@ -138,11 +149,24 @@ fn object_step(s, target) {
     if last != "ground_target" && !(last == "navigate_to" && last_failed(s) && have_fresh) {
         return reply(updates, action("ground_target", #{ query: target }));
     }
-    // A remembered hypothesis that is not in view any more: go back to it.
-    if s.target != () && fb.measurements.found == false && last_nav_failed(s) == false {
+    // A remembered hypothesis that is not in view any more: go back to it, unless looking
+    // for it there kept finding nothing (the same views give the same answer: explore).
+    if s.target != () && fb.measurements.found == false && last_nav_failed(s) == false
+       && misses_in_recent(s, target) < 3 {
         return reply(updates, approach(s, s.target.position, 0.6));
     }
     explore(s, updates)
+}
+
+// A stop was refused within the harness's cooldown (5 steps): asking again from the same
+// evidence is refused unmeasured.
+fn stop_refused_recently(s) {
+    for f in s.recent {
+        if f.tool == "request_stop" && f.feedback.status != "ok" && s.steps - f.step < 5 {
+            return true;
+        }
+    }
+    false
 }
 
 // The most recent navigate_to feedback in working memory, or ().

@@ -48,6 +48,7 @@ fn trace(points: &[[f64; 2]], stopped: bool) -> EpisodeTrace {
         collisions: 0,
         decisions: 10,
         stop_rejections: 0,
+        stop_counts: serde_json::Value::Null,
         py_timers: PyTimers::default(),
         planner_s: 0.0,
     }
