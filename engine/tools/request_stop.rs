@@ -77,12 +77,14 @@ fn request_stop(h: &mut Harness, args: &Value) -> Result<Feedback, HarnessError>
     let mut checks = evaluate_stop(&inputs, &h.cfg().stop);
     // The verifier is the slow, precise check: asked only when the cheap ones leave the stop
     // standing on a fresh grounding, so a far box is refused by depth without spending a call.
-    if h.stop_verifier() && inputs.semantic && checks.geometric {
-        if let Some((is_target, detail)) = verify_grounding(h)? {
-            inputs.semantic = is_target;
-            inputs.semantic_detail = detail;
-            checks = evaluate_stop(&inputs, &h.cfg().stop);
-        }
+    if h.stop_verifier()
+        && inputs.semantic
+        && checks.geometric
+        && let Some((is_target, detail)) = verify_grounding(h)?
+    {
+        inputs.semantic = is_target;
+        inputs.semantic_detail = detail;
+        checks = evaluate_stop(&inputs, &h.cfg().stop);
     }
     checks.note = inputs_note;
     let checks_json = serde_json::to_value(&checks).unwrap_or(Value::Null);
