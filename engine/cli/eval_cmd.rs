@@ -12,6 +12,7 @@ use clap::Args;
 
 use super::output::{note, print_json, say};
 use crate::bench::generate;
+use crate::planner::{Price, PriceTable};
 use crate::eval::{
     Completeness, EpisodeRecord, EvalOptions, RunOverrides, RunnerCommand, Shard, merge, rescore,
     run_ablation, run_eval,
@@ -52,8 +53,27 @@ pub struct EvalArgs {
     /// Overrides applied to every episode.
     #[command(flatten)]
     pub episode: super::flags::EpisodeFlags,
+    /// heuristic | llm | replay (default: each scenario's `planner:`).
+    #[arg(long)]
+    pub planner: Option<String>,
     #[command(flatten)]
-    pub llm: super::flags::LlmLimitFlags,
+    pub endpoint: super::flags::EndpointFlags,
+    /// With --planner replay: the evaluation folder to replay; each episode replays its own
+    /// recorded calls (episodes/<id>/transcripts.jsonl), sending no request.
+    #[arg(long, value_name = "EVAL_DIR")]
+    pub from: Option<PathBuf>,
+    #[command(flatten)]
+    pub rate: super::flags::LlmRateFlags,
+    /// USD per million input (prompt) tokens, for every model; with --price-out.
+    #[arg(long, value_name = "USD", requires = "price_out", value_parser = parse_price)]
+    pub price_in: Option<f64>,
+    /// USD per million output (completion) tokens, for every model; with --price-in.
+    #[arg(long, value_name = "USD", requires = "price_in", value_parser = parse_price)]
+    pub price_out: Option<f64>,
+    /// A YAML price table: `input_usd_per_million`, `output_usd_per_million` and/or
+    /// `models: {NAME: {input_usd_per_million, output_usd_per_million}}`.
+    #[arg(long, value_name = "FILE", conflicts_with = "price_in")]
+    pub prices: Option<PathBuf>,
     /// Wall-clock limit per episode in seconds; a runner still going is killed and the
     /// episode recorded as an error.
     #[arg(long, default_value_t = crate::eval::DEFAULT_EPISODE_TIMEOUT.as_secs(), value_parser = clap::value_parser!(u64).range(1..))]
@@ -121,6 +141,26 @@ fn default_out(suite: &std::path::Path, shard: Option<Shard>) -> PathBuf {
     PathBuf::from("runs").join(format!("eval-{stem}{shard}"))
 }
 
+/// A price in USD per million tokens: finite, not negative.
+fn parse_price(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() && v >= 0.0 => Ok(v),
+        _ => Err(format!("expected USD per million tokens (>= 0), got `{s}`")),
+    }
+}
+
+fn price_table(a: &EvalArgs) -> Result<Option<PriceTable>> {
+    if let Some(path) = &a.prices {
+        return Ok(Some(PriceTable::load(path)?));
+    }
+    Ok(a.price_in.zip(a.price_out).map(|(i, o)| {
+        PriceTable::flat(Price {
+            input_usd_per_million: i,
+            output_usd_per_million: o,
+        })
+    }))
+}
+
 pub fn run_eval_cmd(a: &EvalArgs) -> Result<ExitCode> {
     let shard = a.shard.as_deref().map(Shard::parse).transpose()?;
     let opts = EvalOptions {
@@ -139,9 +179,17 @@ pub fn run_eval_cmd(a: &EvalArgs) -> Result<ExitCode> {
             profile: a.episode.profile.clone(),
             max_steps: a.episode.max_steps,
             seed: a.episode.seed,
-            llm_timeout_s: a.llm.llm_timeout,
-            llm_max_failures: a.llm.llm_max_failures,
+            llm_timeout_s: a.endpoint.limits.llm_timeout,
+            llm_max_failures: a.endpoint.limits.llm_max_failures,
+            planner: a.planner.clone(),
+            base_url: a.endpoint.base_url.clone(),
+            model: a.endpoint.model.clone(),
+            api_key_env: a.endpoint.api_key_env.clone(),
+            llm_concurrency: a.rate.llm_concurrency,
+            llm_rpm: a.rate.llm_rpm,
+            replay_from: a.from.clone(),
         },
+        prices: price_table(a)?,
         runner: RunnerCommand::current_exe()?,
         progress: !a.quiet,
         episode_timeout: std::time::Duration::from_secs(a.episode_timeout),
@@ -190,6 +238,9 @@ pub fn run_eval_cmd(a: &EvalArgs) -> Result<ExitCode> {
         fmt_pct(outcome.summary.timing.harness_pct),
         outcome.out.display()
     ));
+    if let Some(u) = &outcome.summary.usage {
+        human(&crate::eval::tables::usage_line(u));
+    }
     let errored: Vec<String> = errored_ids(&outcome.records).collect();
     if a.json {
         print_json(&serde_json::json!({

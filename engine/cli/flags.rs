@@ -54,6 +54,24 @@ pub struct LlmLimitFlags {
     pub llm_max_failures: Option<u32>,
 }
 
+/// Limits on LLM requests shared by every episode worker of an `eval` (with `run`, by every
+/// process given the same `--llm-gate` folder).
+#[derive(Args, Clone, Debug, Default)]
+pub struct LlmRateFlags {
+    /// Planner requests in flight at once, over all workers.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+    pub llm_concurrency: Option<u32>,
+    /// Planner requests started per minute, over all workers.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+    pub llm_rpm: Option<u32>,
+}
+
+impl LlmRateFlags {
+    pub fn is_set(&self) -> bool {
+        self.llm_concurrency.is_some() || self.llm_rpm.is_some()
+    }
+}
+
 /// A positive, finite number of seconds, at most a day.
 pub fn parse_seconds(s: &str) -> Result<f64, String> {
     let v: f64 = s

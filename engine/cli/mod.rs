@@ -16,7 +16,7 @@ mod output;
 mod prompt_cmd;
 mod run_cmd;
 
-use flags::{EndpointFlags, EpisodeFlags};
+use flags::{EndpointFlags, EpisodeFlags, LlmRateFlags};
 pub use prompt_cmd::{PromptArgs, PromptError, resolve_run, run_prompt};
 
 #[derive(Parser)]
@@ -114,6 +114,12 @@ pub struct RunArgs {
     #[arg(long)]
     pub from: Option<PathBuf>,
     #[command(flatten)]
+    pub rate: LlmRateFlags,
+    /// Folder shared by the processes under --llm-concurrency/--llm-rpm (default: one
+    /// private to this run).
+    #[arg(long, value_name = "DIR")]
+    pub llm_gate: Option<PathBuf>,
+    #[command(flatten)]
     pub episode: EpisodeFlags,
     /// Write a dashboard PNG per decision (dashboard/step-NNNN.png).
     #[arg(long)]
@@ -147,6 +153,7 @@ impl RunArgs {
             llm_timeout_s: self.endpoint.limits.llm_timeout,
             llm_max_failures: self.endpoint.limits.llm_max_failures,
             replay_from: self.from.clone(),
+            llm_gate: self.gate(),
             memory: self.episode.memory,
             graph: self.episode.graph,
             stop_validation: self.episode.stop_validation,
@@ -159,6 +166,23 @@ impl RunArgs {
             scripts_dir: self.scripts.clone(),
             capture: None,
         }
+    }
+}
+
+impl RunArgs {
+    /// The request limits, if any; without `--llm-gate` they hold within this process.
+    fn gate(&self) -> Option<crate::planner::GateConfig> {
+        if !self.rate.is_set() {
+            return None;
+        }
+        let dir = self.llm_gate.clone().unwrap_or_else(|| {
+            std::env::temp_dir().join(format!("harnessvln-gate-{}", std::process::id()))
+        });
+        Some(crate::planner::GateConfig {
+            dir,
+            concurrency: self.rate.llm_concurrency,
+            rpm: self.rate.llm_rpm,
+        })
     }
 }
 
@@ -371,14 +395,32 @@ mod tests {
         let overrides = crate::eval::RunOverrides {
             llm_timeout_s: Some(2.5),
             llm_max_failures: Some(4),
+            planner: Some("replay".into()),
+            base_url: Some("http://127.0.0.1:9/v1".into()),
+            model: Some("m".into()),
+            api_key_env: Some("K".into()),
+            llm_concurrency: Some(1),
+            llm_rpm: Some(30),
+            replay_from: Some(PathBuf::from("old-eval")),
             ..Default::default()
         };
         let mut argv = vec!["harnessvln".to_string(), "run".into(), "s.yaml".into()];
         argv.extend(overrides.args());
+        argv.extend(overrides.episode_args(std::path::Path::new("out"), "ep-1"));
         let Command::Run(args) = Cli::try_parse_from(argv).expect("parses").command else {
             panic!("not a run");
         };
         let o = args.options();
         assert_eq!((o.llm_timeout_s, o.llm_max_failures), (Some(2.5), Some(4)));
+        assert_eq!(o.planner.as_deref(), Some("replay"));
+        assert_eq!(o.base_url.as_deref(), Some("http://127.0.0.1:9/v1"));
+        assert_eq!((o.model.as_deref(), o.api_key_env.as_deref()), (Some("m"), Some("K")));
+        assert_eq!(
+            o.replay_from,
+            Some(PathBuf::from("old-eval").join("episodes").join("ep-1"))
+        );
+        let gate = o.llm_gate.expect("gate");
+        assert_eq!(gate.dir, PathBuf::from("out").join(crate::eval::LLM_GATE_DIR));
+        assert_eq!((gate.concurrency, gate.rpm), (Some(1), Some(30)));
     }
 }

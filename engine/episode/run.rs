@@ -10,7 +10,10 @@ use super::script_api::{HarnessHandle, register_api};
 use crate::harness::{
     FaultPlan, FaultRule, Harness, HarnessError, HarnessInit, HistoryStore, Switches, TaskView,
 };
-use crate::planner::{Availability, LlmClient, LlmConfig, ReplayPlanner, Transcript, Unavailable};
+use crate::planner::{
+    Availability, GateConfig, LlmClient, LlmConfig, ReplayPlanner, RequestGate, Transcript,
+    Unavailable, UsageReport, transcript::TRANSCRIPT_FILE,
+};
 use crate::python::{PyDetector, PyWorld, project_root};
 use crate::record::names::{terminal_name, terminal_text};
 use crate::record::{EventNote, RunDir, RunDirError, git_revision, sha256_hex};
@@ -37,6 +40,8 @@ pub struct EpisodeOptions {
     /// `--llm-max-failures`: failed calls in a row before `planner_unavailable`.
     pub llm_max_failures: Option<u32>,
     pub replay_from: Option<PathBuf>,
+    /// `--llm-concurrency/--llm-rpm` (with the folder shared by the processes under them).
+    pub llm_gate: Option<GateConfig>,
     pub memory: Option<bool>,
     pub graph: Option<bool>,
     pub stop_validation: Option<bool>,
@@ -249,7 +254,10 @@ pub fn llm_config(s: &Scenario) -> LlmConfig {
     cfg
 }
 
-fn planner_backend(s: &Scenario) -> Result<(PlannerBackend, String, Option<String>), RunError> {
+fn planner_backend(
+    s: &Scenario,
+    gate: Option<&GateConfig>,
+) -> Result<(PlannerBackend, String, Option<String>), RunError> {
     match s.planner.kind {
         PlannerKind::Heuristic => Ok((PlannerBackend::Heuristic, "heuristic".into(), None)),
         PlannerKind::Llm => {
@@ -258,7 +266,12 @@ fn planner_backend(s: &Scenario) -> Result<(PlannerBackend, String, Option<Strin
             let (reask_limit, native_tools, roles) =
                 (cfg.reask_limit, cfg.native_tools, cfg.roles.clone());
             let availability = Availability::new(cfg.max_consecutive_failures);
-            let client = LlmClient::new(cfg).map_err(|e| RunError::Planner(e.to_string()))?;
+            let mut client = LlmClient::new(cfg).map_err(|e| RunError::Planner(e.to_string()))?;
+            if let Some(g) = gate {
+                let gate =
+                    RequestGate::new(g.clone()).map_err(|e| RunError::Planner(e.to_string()))?;
+                client = client.with_gate(gate);
+            }
             Ok((
                 PlannerBackend::Chat {
                     backend: Box::new(client),
@@ -294,6 +307,32 @@ fn planner_backend(s: &Scenario) -> Result<(PlannerBackend, String, Option<Strin
             ))
         }
     }
+}
+
+/// run.json `planner`: kind and model, and for an MLLM where it was reached (the key's
+/// variable name, never the key) and the request limits it ran under.
+fn planner_provenance(
+    s: &Scenario,
+    kind: &str,
+    model: Option<&str>,
+    opts: &EpisodeOptions,
+) -> Value {
+    let mut p = json!({"kind": kind, "model": model});
+    if kind == "llm" {
+        let cfg = llm_config(s);
+        let endpoint = crate::planner::wire::chat_endpoint(&cfg.base_url)
+            .map(|e| crate::planner::wire::display_endpoint(&e))
+            .unwrap_or_default();
+        p["endpoint"] = json!(endpoint);
+        p["api_key_env"] = json!(cfg.api_key_env);
+        p["call_timeout_s"] = json!(cfg.call_timeout_s);
+        p["max_consecutive_failures"] = json!(cfg.max_consecutive_failures);
+        if let Some(g) = &opts.llm_gate {
+            p["llm_concurrency"] = json!(g.concurrency);
+            p["llm_rpm"] = json!(g.rpm);
+        }
+    }
+    p
 }
 
 /// The built-in tools plus the scenario's `tools:` files.
@@ -382,7 +421,7 @@ pub fn run_episode(
         &root,
         &script_entries(&scripts_dir, planner_script.as_deref()),
     )?;
-    let (backend, planner_kind, model) = planner_backend(&scenario)?;
+    let (backend, planner_kind, model) = planner_backend(&scenario, opts.llm_gate.as_ref())?;
     let scenario_text = std::fs::read(scenario_path).map_err(io_err(scenario_path))?;
 
     let perception = perception_json(&scenario)?;
@@ -406,7 +445,7 @@ pub fn run_episode(
         "script_sha256": scripts.hashes(),
         "tools": registry.user_tools().map(|t| t.spec.name.clone()).collect::<Vec<_>>(),
         "tool_sha256": tool_hashes(scenario_path, &scenario),
-        "planner": {"kind": planner_kind, "model": model},
+        "planner": planner_provenance(&scenario, &planner_kind, model.as_deref(), opts),
         "seed": scenario.seed,
         "success_distance_m": scenario.success_distance_m(),
         "max_steps": scenario.max_steps(),
@@ -508,6 +547,13 @@ pub fn run_episode(
     );
     if let Some(u) = &handle.planner.borrow().unavailable {
         metrics["planner_error"] = json!(u.error);
+    }
+    if planner_kind != "heuristic" {
+        // Every call is in the transcript (flushed as made), replayed ones marked so.
+        let entries =
+            crate::planner::transcript::read_transcript(&run_root.join(TRANSCRIPT_FILE))
+                .unwrap_or_default();
+        metrics["usage"] = json!(UsageReport::from_transcript(&entries));
     }
     run_dir
         .write_json("metrics.json", &metrics)

@@ -20,7 +20,7 @@ pub use ablate::{AblationOutcome, VARIANTS, run_ablation};
 pub use error::EvalError;
 pub use merge::{Completeness, MergeOutcome, merge, read_results};
 pub use options::{
-    DEFAULT_EPISODE_TIMEOUT, EPISODES_DIR, EvalOptions, RESULTS_FILE, RunOverrides, RunnerCommand,
+    DEFAULT_EPISODE_TIMEOUT, EPISODES_DIR, EvalOptions, LLM_GATE_DIR, RESULTS_FILE, RunOverrides, RunnerCommand,
     SUMMARY_FILE, episode_dir, episode_folder_name,
 };
 pub use provenance::Provenance;

@@ -56,7 +56,23 @@ pub struct RunOverrides {
     pub llm_timeout_s: Option<f64>,
     /// `--llm-max-failures` failed calls in a row.
     pub llm_max_failures: Option<u32>,
+    /// `--planner heuristic | llm | replay`.
+    pub planner: Option<String>,
+    pub base_url: Option<String>,
+    pub model: Option<String>,
+    /// The NAME of the variable holding the key (never the key).
+    pub api_key_env: Option<String>,
+    /// Requests in flight at once over all workers (`--llm-concurrency`).
+    pub llm_concurrency: Option<u32>,
+    /// Requests started per minute over all workers (`--llm-rpm`).
+    pub llm_rpm: Option<u32>,
+    /// With `--planner replay`: the eval folder whose episodes are replayed, each from its
+    /// own `episodes/<id>/transcripts.jsonl`.
+    pub replay_from: Option<PathBuf>,
 }
+
+/// The folder of the request gate shared by an evaluation's workers.
+pub const LLM_GATE_DIR: &str = ".llm-gate";
 
 fn on_off(b: bool) -> String {
     if b { "on".into() } else { "off".into() }
@@ -89,6 +105,43 @@ impl RunOverrides {
         if let Some(n) = self.llm_max_failures {
             a.extend(["--llm-max-failures".into(), n.to_string()]);
         }
+        for (flag, v) in [
+            ("--planner", &self.planner),
+            ("--base-url", &self.base_url),
+            ("--model", &self.model),
+            ("--api-key-env", &self.api_key_env),
+        ] {
+            if let Some(v) = v {
+                a.extend([flag.to_string(), v.clone()]);
+            }
+        }
+        for (flag, v) in [
+            ("--llm-concurrency", self.llm_concurrency),
+            ("--llm-rpm", self.llm_rpm),
+        ] {
+            if let Some(v) = v {
+                a.extend([flag.to_string(), v.to_string()]);
+            }
+        }
+        a
+    }
+
+    /// The flags that differ per episode: the gate folder every worker shares (under `out`)
+    /// and, in a replay, the recorded episode folder.
+    pub fn episode_args(&self, out: &Path, episode_id: &str) -> Vec<String> {
+        let mut a = Vec::new();
+        if self.llm_concurrency.is_some() || self.llm_rpm.is_some() {
+            a.extend([
+                "--llm-gate".into(),
+                out.join(LLM_GATE_DIR).display().to_string(),
+            ]);
+        }
+        if let Some(from) = &self.replay_from {
+            a.extend([
+                "--from".into(),
+                episode_dir(from, episode_id).display().to_string(),
+            ]);
+        }
         a
     }
 }
@@ -107,6 +160,8 @@ pub struct EvalOptions {
     /// Wall-clock limit per episode: a runner still going after it is killed and the episode
     /// recorded as an error, so one hung episode cannot stall a benchmark.
     pub episode_timeout: Duration,
+    /// Prices of the planner's tokens, for the cost in summary.json and the progress line.
+    pub prices: Option<crate::planner::PriceTable>,
 }
 
 /// Default per-episode wall-clock limit (an LLM episode of a few hundred decisions fits).

@@ -40,6 +40,12 @@ pub struct Provenance {
     /// Flags forwarded to every run (the variant of an ablation).
     pub overrides: Vec<String>,
     pub scenario_sha256: BTreeMap<String, String>,
+    /// `--planner replay --from`: the evaluation whose recordings were replayed.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub replayed_from: Option<String>,
+    /// The price table the cost was computed at (USD per million tokens).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub prices: Option<crate::planner::PriceTable>,
     #[serde(skip)]
     pub(crate) per_episode_max_steps: BTreeMap<String, u64>,
 }
@@ -86,6 +92,12 @@ impl Provenance {
             suite_episodes: suite.entries.iter().map(|e| e.id.clone()).collect(),
             git_rev: git_rev(),
             overrides: opts.overrides.args(),
+            replayed_from: opts
+                .overrides
+                .replay_from
+                .as_ref()
+                .map(|p| p.display().to_string()),
+            prices: opts.prices.clone(),
             ..Provenance::default()
         };
         let config = HarnessConfig::default();
@@ -121,12 +133,13 @@ impl Provenance {
                 .or_else(|| doc.get("seed").and_then(Value::as_u64))
                 .unwrap_or(0);
             push_unique(&mut p.seeds, seed);
-            let planner = doc
-                .get("planner")
-                .and_then(|pl| pl.get("kind"))
-                .and_then(Value::as_str)
-                .unwrap_or("heuristic")
-                .to_string();
+            let planner = opts.overrides.planner.clone().unwrap_or_else(|| {
+                doc.get("planner")
+                    .and_then(|pl| pl.get("kind"))
+                    .and_then(Value::as_str)
+                    .unwrap_or("heuristic")
+                    .to_string()
+            });
             push_unique(&mut p.planners, planner);
         }
         p.normalise();
@@ -171,6 +184,8 @@ impl Provenance {
                 .first()
                 .map(|p| p.overrides.clone())
                 .unwrap_or_default(),
+            replayed_from: known.iter().find_map(|p| p.replayed_from.clone()),
+            prices: known.iter().find_map(|p| p.prices.clone()),
             ..Provenance::default()
         };
         for k in &known {

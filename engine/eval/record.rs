@@ -76,16 +76,22 @@ impl EpisodeRecord {
         self.metrics.get("protocols").and_then(|p| p.get(name))
     }
 
+    /// The planner's usage (metrics.json `usage`); None for a heuristic run.
+    pub fn usage(&self) -> Option<crate::planner::UsageReport> {
+        serde_json::from_value(self.metrics.get("usage")?.clone()).ok()
+    }
+
     pub fn category(&self) -> Category {
         Category::parse(&self.failure_category)
     }
 
     /// What must agree for two records of one episode to be "the same result": everything
-    /// but wall-clock timing.
+    /// but wall-clock timing and what the planner calls cost (latencies, retries).
     pub fn comparable(&self) -> Value {
         let mut m = self.metrics.clone();
         if let Some(obj) = m.as_object_mut() {
             obj.remove("timing");
+            obj.remove("usage");
         }
         serde_json::json!({
             "episode_id": self.episode_id, "family": self.family, "task_kind": self.task_kind,

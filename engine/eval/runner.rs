@@ -26,6 +26,7 @@ use super::suite::{Suite, SuiteEntry};
 use super::summary::EvalSummary;
 use super::tables;
 use super::taxonomy::Category;
+use crate::planner::UsageReport;
 use crate::record::names::{terminal_name, terminal_text};
 
 const STDERR_TAIL_BYTES: usize = 4000;
@@ -71,9 +72,41 @@ struct Shared<'a> {
     results: Mutex<std::fs::File>,
     bar: ProgressBar,
     planned: &'a Provenance,
+    /// The planner usage of the episodes finished so far by this invocation.
+    spent: Mutex<(UsageReport, usize)>,
+    pending: usize,
 }
 
 impl Shared<'_> {
+    /// Adds a finished episode's usage to the running total; returns the progress note
+    /// (`$0.0123 so far, ~$0.0456 for the 3 left`), empty when no planner call was made.
+    fn spend(&self, rec: &EpisodeRecord) -> String {
+        let Ok(mut spent) = self.spent.lock() else {
+            return String::new();
+        };
+        if let Some(u) = rec.usage() {
+            spent.0.add(&u);
+        }
+        spent.1 += 1;
+        let (total, done) = (&spent.0, spent.1);
+        if total.is_empty() {
+            return String::new();
+        }
+        let left = self.pending.saturating_sub(done);
+        match super::summary::usage_cost(total, self.opts.prices.as_ref()).0 {
+            Some(usd) => format!(
+                " | {} so far, ~{} for the {left} left",
+                tables::usd(usd),
+                tables::usd(usd / done as f64 * left as f64)
+            ),
+            None => format!(
+                " | {} calls, {} tokens so far",
+                total.total.calls,
+                total.total.prompt_tokens + total.total.completion_tokens
+            ),
+        }
+    }
+
     fn run_one(&self, entry: &SuiteEntry) -> Result<EpisodeRecord> {
         let folder = episode_folder_name(&entry.id);
         let partial = self
@@ -102,6 +135,7 @@ impl Shared<'_> {
             .arg("--out")
             .arg(&partial)
             .args(self.opts.overrides.args())
+            .args(self.opts.overrides.episode_args(&self.opts.out, &entry.id))
             .arg("--quiet")
             .stdin(Stdio::null())
             .stdout(Stdio::null())
@@ -231,6 +265,57 @@ pub fn write_outputs(
     Ok(summary)
 }
 
+/// `--planner replay` needs `--from` (and `--from` needs replay), a source other than the
+/// output, and a recording for every episode to run, so nothing starts that would fail.
+fn check_replay(opts: &EvalOptions, entries: &[SuiteEntry]) -> Result<()> {
+    let o = &opts.overrides;
+    let replay = o.planner.as_deref() == Some("replay");
+    let from = match (&o.replay_from, replay) {
+        (None, false) => return Ok(()),
+        (None, true) => {
+            return Err(EvalError::Invalid(
+                "eval: --planner replay needs --from EVAL_DIR (an evaluation with recordings)"
+                    .into(),
+            ));
+        }
+        (Some(_), false) => {
+            return Err(EvalError::Invalid(
+                "eval: --from replays an evaluation; it goes with --planner replay".into(),
+            ));
+        }
+        (Some(from), true) => from,
+    };
+    let same = std::fs::canonicalize(from)
+        .ok()
+        .zip(std::fs::canonicalize(&opts.out).ok())
+        .is_some_and(|(a, b)| a == b);
+    if same {
+        return Err(EvalError::Invalid(format!(
+            "eval: the replayed evaluation {} and --out must be different folders",
+            from.display()
+        )));
+    }
+    let missing: Vec<&str> = entries
+        .iter()
+        .filter(|e| {
+            !episode_dir(from, &e.id)
+                .join(crate::planner::transcript::TRANSCRIPT_FILE)
+                .is_file()
+        })
+        .map(|e| e.id.as_str())
+        .collect();
+    if !missing.is_empty() {
+        return Err(EvalError::Invalid(format!(
+            "eval: {} has no recorded planner calls (episodes/<id>/transcripts.jsonl) for {} of {} episodes: {}",
+            from.display(),
+            missing.len(),
+            entries.len(),
+            missing.join(", ")
+        )));
+    }
+    Ok(())
+}
+
 pub fn run_eval(opts: &EvalOptions) -> Result<EvalOutcome> {
     if opts.jobs == 0 {
         return Err(EvalError::Invalid("eval: --jobs must be at least 1".into()));
@@ -249,6 +334,7 @@ pub fn run_eval(opts: &EvalOptions) -> Result<EvalOutcome> {
             opts.out.display()
         )));
     }
+    check_replay(opts, &entries)?;
     std::fs::create_dir_all(&episodes_dir).map_err(io("create directory", &episodes_dir))?;
     clean_partials(&episodes_dir)?;
 
@@ -287,6 +373,8 @@ pub fn run_eval(opts: &EvalOptions) -> Result<EvalOutcome> {
         results: Mutex::new(results),
         bar,
         planned: &planned,
+        spent: Mutex::new((UsageReport::default(), 0)),
+        pending: pending.len(),
     };
     let next = AtomicUsize::new(0);
     let failures: Mutex<Vec<EvalError>> = Mutex::new(Vec::new());
@@ -298,9 +386,10 @@ pub fn run_eval(opts: &EvalOptions) -> Result<EvalOutcome> {
                     let Some(entry) = pending.get(k) else { break };
                     match shared.run_one(entry) {
                         Ok(rec) => shared.bar.set_message(format!(
-                            "{} {}",
+                            "{} {}{}",
                             terminal_name(&rec.episode_id),
-                            rec.failure_category
+                            rec.failure_category,
+                            shared.spend(&rec)
                         )),
                         Err(e) => {
                             if let Ok(mut f) = failures.lock() {

@@ -10,6 +10,7 @@ use serde_json::Value;
 
 use super::provenance::Provenance;
 use super::record::EpisodeRecord;
+use crate::planner::{PriceTable, Usage, UsageReport};
 use crate::scenario::ProtocolName;
 use crate::score::metrics::{EpisodeMetrics, MeanMetrics, Summary, summarize};
 use crate::score::protocol::rule;
@@ -119,7 +120,81 @@ pub struct EvalSummary {
     /// means. Absent when no episode names one.
     #[serde(skip_serializing_if = "BTreeMap::is_empty")]
     pub protocols: BTreeMap<String, ProtocolSummary>,
+    /// What the planner's calls used and cost; absent when no episode made or replayed one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub usage: Option<EvalUsage>,
     pub provenance: Provenance,
+}
+
+/// One episode's planner usage and cost.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct EpisodeUsage {
+    pub episode_id: String,
+    #[serde(flatten)]
+    pub usage: Usage,
+    pub replayed_calls: u64,
+    /// None when the calls' models have no price.
+    pub cost_usd: Option<f64>,
+}
+
+/// The planner usage of an evaluation: totals (the sum of the episodes', which are the
+/// sums of their calls'), per role and model, per episode, and the money at the price
+/// table of the provenance.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct EvalUsage {
+    #[serde(flatten)]
+    pub total: UsageReport,
+    /// Episodes that reported usage.
+    pub num_episodes: usize,
+    /// USD; 0 when every call was replayed; None without prices for the models used.
+    pub cost_usd: Option<f64>,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub unpriced_models: Vec<String>,
+    /// Every call was answered from recordings: nothing was sent, nothing is owed.
+    pub replay_only: bool,
+    pub episodes: Vec<EpisodeUsage>,
+}
+
+/// The cost of `u` at `prices`: 0 without network calls, None when calls have no price.
+pub fn usage_cost(u: &UsageReport, prices: Option<&PriceTable>) -> (Option<f64>, Vec<String>) {
+    if u.total.calls == 0 {
+        return (Some(0.0), Vec::new());
+    }
+    match prices {
+        Some(p) => {
+            let c = p.cost(u);
+            let usd = c.unpriced_models.is_empty().then_some(c.usd);
+            (usd, c.unpriced_models)
+        }
+        None => (None, Vec::new()),
+    }
+}
+
+pub fn eval_usage(records: &[EpisodeRecord], prices: Option<&PriceTable>) -> Option<EvalUsage> {
+    let mut total = UsageReport::default();
+    let mut episodes = Vec::new();
+    for r in records {
+        let Some(u) = r.usage() else { continue };
+        total.add(&u);
+        episodes.push(EpisodeUsage {
+            episode_id: r.episode_id.clone(),
+            cost_usd: usage_cost(&u, prices).0,
+            usage: u.total,
+            replayed_calls: u.replayed_calls,
+        });
+    }
+    if episodes.is_empty() || total.is_empty() {
+        return None;
+    }
+    let (cost_usd, unpriced_models) = usage_cost(&total, prices);
+    Some(EvalUsage {
+        num_episodes: episodes.len(),
+        replay_only: total.total.calls == 0,
+        total,
+        cost_usd,
+        unpriced_models,
+        episodes,
+    })
 }
 
 fn finite_sum(values: impl Iterator<Item = f64>) -> (f64, usize) {
@@ -231,6 +306,7 @@ impl EvalSummary {
                     (name, ProtocolSummary { rule, mean })
                 })
                 .collect(),
+            usage: eval_usage(records, provenance.prices.as_ref()),
             provenance,
         }
     }

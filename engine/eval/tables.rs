@@ -149,7 +149,40 @@ pub fn markdown(s: &EvalSummary) -> String {
         t.push_str("\nObservation rotations: no steps recorded.\n");
     }
     t.push_str(&protocol_table(s));
+    if let Some(u) = &s.usage {
+        t.push('\n');
+        t.push_str(&usage_line(u));
+        t.push('\n');
+    }
     t
+}
+
+/// `$0.0123`: cents and a little below them, so small runs do not all show as $0.00.
+pub fn usd(v: f64) -> String {
+    format!("${v:.4}")
+}
+
+/// The planner's calls, tokens and cost in one sentence.
+pub fn usage_line(u: &super::summary::EvalUsage) -> String {
+    let t = &u.total.total;
+    if u.replay_only {
+        return format!(
+            "Planner: {} calls replayed from recordings, no request sent; cost {} (replay).",
+            u.total.replayed_calls,
+            usd(0.0)
+        );
+    }
+    let cost = match u.cost_usd {
+        Some(c) => format!("cost {}", usd(c)),
+        None if !u.unpriced_models.is_empty() => {
+            format!("cost unknown (no price for {})", u.unpriced_models.join(", "))
+        }
+        None => "cost not priced (--price-in/--price-out or --prices)".to_string(),
+    };
+    format!(
+        "Planner: {} calls ({} retries, {} failed), {} tokens in, {} tokens out, {:.1} s in calls; {cost}.",
+        t.calls, t.retries, t.failed_calls, t.prompt_tokens, t.completion_tokens, t.wall_s
+    )
 }
 
 pub fn csv(s: &EvalSummary) -> String {

@@ -15,6 +15,7 @@
 use super::availability::DEFAULT_MAX_CONSECUTIVE_FAILURES;
 use super::cache::request_hash;
 use super::call::{Attempt, CallOutcome, CallRecord, ChatBackend, LlmError, LlmFailure};
+use super::gate::RequestGate;
 use super::request::ChatRequest;
 use super::roles::RoleTable;
 use super::secret::Redactor;
@@ -118,6 +119,8 @@ pub struct LlmClient {
     call_timeout: Duration,
     http: reqwest::Client,
     runtime: tokio::runtime::Runtime,
+    /// Limit on requests shared with other processes (`eval --llm-concurrency/--llm-rpm`).
+    gate: Option<RequestGate>,
 }
 
 impl std::fmt::Debug for LlmClient {
@@ -188,7 +191,15 @@ impl LlmClient {
             call_timeout,
             http,
             runtime,
+            gate: None,
         })
+    }
+
+    /// Every attempt first takes its place under `gate` (time spent waiting there is not
+    /// charged to the call's timeout: the endpoint is not slow, we are queueing).
+    pub fn with_gate(mut self, gate: RequestGate) -> Self {
+        self.gate = Some(gate);
+        self
     }
 
     pub fn config(&self) -> &LlmConfig {
@@ -277,7 +288,7 @@ impl LlmClient {
         body: &[u8],
         key: Option<&str>,
         redactor: &Redactor,
-        deadline: Instant,
+        mut deadline: Instant,
         record: &mut CallRecord,
     ) -> Result<(Completion, usize), LlmError> {
         let auth = match key {
@@ -293,6 +304,15 @@ impl LlmClient {
         };
         let mut attempt = 0u32;
         loop {
+            // Held until this attempt's response is read (or it failed).
+            let pass = match &self.gate {
+                Some(g) => {
+                    let pass = g.acquire().map_err(|e| LlmError::Client(e.to_string()))?;
+                    deadline += pass.waited;
+                    Some(pass)
+                }
+                None => None,
+            };
             let t0 = Instant::now();
             let timeout = self
                 .attempt_timeout
@@ -301,6 +321,8 @@ impl LlmClient {
             let end = self
                 .attempt_once(body, auth.as_ref(), attempt as usize + 1, timeout, redactor)
                 .await;
+            // A request waiting out its backoff is not in flight.
+            drop(pass);
             let latency_ms = elapsed_ms(t0);
             match end {
                 AttemptEnd::Done(c, n) => {

@@ -11,6 +11,7 @@ pub mod availability;
 pub mod budget;
 pub mod cache;
 pub mod call;
+pub mod gate;
 pub mod llm;
 pub mod reask;
 pub mod replay;
@@ -21,6 +22,7 @@ pub mod schema;
 pub mod secret;
 pub mod session;
 pub mod transcript;
+pub mod usage;
 pub mod wire;
 
 pub use availability::{Availability, DEFAULT_MAX_CONSECUTIVE_FAILURES, Unavailable};
@@ -29,6 +31,7 @@ pub use cache::request_hash;
 pub use call::{
     Attempt, CallOutcome, CallRecord, CallSource, ChatBackend, LlmError, LlmFailure, ReplayReport,
 };
+pub use gate::{GateConfig, GateError, RequestGate};
 pub use llm::{DEFAULT_CALL_TIMEOUT_S, LlmClient, LlmConfig};
 pub use reask::{PlannerOutcome, plan_with_reask};
 pub use replay::ReplayPlanner;
@@ -38,4 +41,5 @@ pub use roles::{Role, RoleSettings, RoleTable, fallback_for};
 pub use schema::SchemaError;
 pub use secret::Redactor;
 pub use session::{Decision, PlannerSession, SessionError};
+pub use usage::{Cost, Price, PriceError, PriceTable, Usage, UsageReport};
 pub use transcript::{Transcript, TranscriptEntry, TranscriptError};

@@ -326,6 +326,7 @@ fn sh_eval(suite: &Path, out: &Path, shard: Option<Shard>) {
         runner: sh_runner(),
         progress: false,
         episode_timeout: harnessvln::eval::DEFAULT_EPISODE_TIMEOUT,
+        prices: None,
     })
     .unwrap();
 }

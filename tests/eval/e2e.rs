@@ -84,6 +84,7 @@ fn generated_episodes_run_for_real() {
         runner: real_runner(),
         progress: false,
         episode_timeout: harnessvln::eval::DEFAULT_EPISODE_TIMEOUT,
+        prices: None,
     })
     .unwrap();
     assert_eq!(outcome.records.len(), 4);

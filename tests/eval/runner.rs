@@ -71,6 +71,7 @@ fn options(suite: &Path, out: &Path, jobs: usize) -> EvalOptions {
         runner: runner(),
         progress: false,
         episode_timeout: DEFAULT_EPISODE_TIMEOUT,
+        prices: None,
     }
 }
 

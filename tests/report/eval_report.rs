@@ -183,6 +183,7 @@ fn step_budget_curve_of_a_real_eval_never_has_osr_below_sr_and_ends_at_the_table
         },
         progress: false,
         episode_timeout: DEFAULT_EPISODE_TIMEOUT,
+        prices: None,
     })
     .expect("eval");
     let out = tmp.join("out");
