@@ -403,6 +403,8 @@ pub fn run_eval(opts: &EvalOptions) -> Result<EvalOutcome> {
         }
     });
     shared.bar.finish();
+    // The gate's lock files mean nothing once every worker is gone.
+    let _ = std::fs::remove_dir_all(opts.out.join(super::options::LLM_GATE_DIR));
     if let Some(e) = failures
         .into_inner()
         .ok()

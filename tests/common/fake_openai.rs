@@ -9,7 +9,7 @@ use base64::engine::general_purpose::{STANDARD, STANDARD_NO_PAD, URL_SAFE, URL_S
 use serde_json::{Value, json};
 use std::io::{BufRead, BufReader, Read, Write};
 use std::net::{SocketAddr, TcpListener, TcpStream};
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
 use std::thread;
 use std::time::Duration;
@@ -134,6 +134,16 @@ pub struct FakeOpenAi {
     pub addr: SocketAddr,
     captured: Arc<Mutex<Vec<Captured>>>,
     stop: Arc<AtomicBool>,
+    flight: Arc<InFlight>,
+}
+
+/// Requests the server holds at once: counted from the moment a request is read until its
+/// answer starts (a `Sleep` step's wait included), so a client limit that is kept never
+/// shows as two, and two overlapping requests always do.
+#[derive(Default)]
+struct InFlight {
+    now: AtomicUsize,
+    peak: AtomicUsize,
 }
 
 impl FakeOpenAi {
@@ -159,23 +169,30 @@ impl FakeOpenAi {
         let captured = Arc::new(Mutex::new(Vec::new()));
         let stop = Arc::new(AtomicBool::new(false));
         let script: Arc<Responder> = Arc::new(Mutex::new(Box::new(responder)));
-        let (cap, st) = (captured.clone(), stop.clone());
+        let flight = Arc::new(InFlight::default());
+        let (cap, st, fl) = (captured.clone(), stop.clone(), flight.clone());
         thread::spawn(move || {
             for stream in listener.incoming() {
                 if st.load(Ordering::SeqCst) {
                     break;
                 }
                 let Ok(stream) = stream else { continue };
-                let (cap, script) = (cap.clone(), script.clone());
+                let (cap, script, fl) = (cap.clone(), script.clone(), fl.clone());
                 // One thread per connection so a sleeping reply does not stall retries.
-                thread::spawn(move || serve(stream, &cap, &script));
+                thread::spawn(move || serve(stream, &cap, &script, &fl));
             }
         });
         Self {
             addr,
             captured,
             stop,
+            flight,
         }
+    }
+
+    /// The most requests the server held at once so far.
+    pub fn peak_in_flight(&self) -> usize {
+        self.flight.peak.load(Ordering::SeqCst)
     }
 
     /// `http://127.0.0.1:PORT/v1`.
@@ -198,17 +215,25 @@ impl Drop for FakeOpenAi {
 
 type Responder = Mutex<Box<dyn Fn(&Captured) -> Scripted + Send + Sync>>;
 
-fn serve(stream: TcpStream, captured: &Mutex<Vec<Captured>>, script: &Responder) {
+fn serve(stream: TcpStream, captured: &Mutex<Vec<Captured>>, script: &Responder, flight: &InFlight) {
     let Some(req) = read_request(&stream) else {
         return;
     };
+    let now = flight.now.fetch_add(1, Ordering::SeqCst) + 1;
+    flight.peak.fetch_max(now, Ordering::SeqCst);
     // Take the step in arrival order, before recording, so order matches the script.
     let step = script.lock().ok().map(|r| r(&req));
     let auth = req.header("authorization").unwrap_or("").to_string();
     if let Ok(mut c) = captured.lock() {
         c.push(req);
     }
-    let step = step.unwrap_or_else(|| Scripted::status(500, "fake server: responder poisoned"));
+    let mut step =
+        step.unwrap_or_else(|| Scripted::status(500, "fake server: responder poisoned"));
+    while let Scripted::Sleep { ms, then } = step {
+        thread::sleep(Duration::from_millis(ms));
+        step = *then;
+    }
+    flight.now.fetch_sub(1, Ordering::SeqCst);
     respond(stream, step, &auth);
 }
 

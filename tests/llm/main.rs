@@ -6,6 +6,7 @@ mod common;
 mod client;
 mod context;
 mod episode;
+mod eval_llm;
 mod guard;
 mod record_replay;
 mod reply_props;
