@@ -12,11 +12,11 @@ use clap::Args;
 
 use super::output::{note, print_json, say};
 use crate::bench::generate;
-use crate::planner::{Price, PriceTable};
 use crate::eval::{
     Completeness, EpisodeRecord, EvalOptions, RunOverrides, RunnerCommand, Shard, merge, rescore,
     run_ablation, run_eval,
 };
+use crate::planner::{Price, PriceTable};
 
 #[derive(Debug, Args)]
 pub struct GenerateArgs {
@@ -106,6 +106,27 @@ pub struct RescoreArgs {
     /// Step cap to truncate the recorded trajectories at.
     #[arg(long)]
     pub max_steps: u64,
+}
+
+#[derive(Debug, Args)]
+pub struct CompareArgs {
+    /// The run before (an episode run folder or an eval folder).
+    pub a: PathBuf,
+    /// The run after (of the same kind).
+    pub b: PathBuf,
+    /// Print the comparison as one JSON document.
+    #[arg(long)]
+    pub json: bool,
+}
+
+pub fn run_compare(a: &CompareArgs) -> Result<()> {
+    let c = crate::eval::compare(&a.a, &a.b)?;
+    if a.json {
+        print_json(&c)?;
+    } else {
+        say(c.text().trim_end());
+    }
+    Ok(())
 }
 
 pub fn run_generate(a: &GenerateArgs) -> Result<()> {

@@ -66,6 +66,9 @@ enum Command {
     Merge(eval_cmd::MergeArgs),
     /// Re-score recorded trajectories truncated at a step cap.
     Rescore(eval_cmd::RescoreArgs),
+    /// What changed between two runs (two episode run folders or two eval folders):
+    /// outcome changes, SR/SPL deltas, the first decision where they part.
+    Compare(eval_cmd::CompareArgs),
 }
 
 #[derive(Subcommand)]
@@ -239,6 +242,7 @@ fn dispatch(command: Command) -> Result<ExitCode> {
         Command::Merge(a) => eval_cmd::run_merge(&a),
         Command::Import { which } => import_cmd::run_import(&which).map(|()| ExitCode::SUCCESS),
         Command::Rescore(a) => eval_cmd::run_rescore(&a).map(|()| ExitCode::SUCCESS),
+        Command::Compare(a) => eval_cmd::run_compare(&a).map(|()| ExitCode::SUCCESS),
         Command::Report { dir } => {
             let out = crate::report::write_report(&dir)?;
             output::say(&out.display().to_string());
@@ -414,13 +418,19 @@ mod tests {
         assert_eq!((o.llm_timeout_s, o.llm_max_failures), (Some(2.5), Some(4)));
         assert_eq!(o.planner.as_deref(), Some("replay"));
         assert_eq!(o.base_url.as_deref(), Some("http://127.0.0.1:9/v1"));
-        assert_eq!((o.model.as_deref(), o.api_key_env.as_deref()), (Some("m"), Some("K")));
+        assert_eq!(
+            (o.model.as_deref(), o.api_key_env.as_deref()),
+            (Some("m"), Some("K"))
+        );
         assert_eq!(
             o.replay_from,
             Some(PathBuf::from("old-eval").join("episodes").join("ep-1"))
         );
         let gate = o.llm_gate.expect("gate");
-        assert_eq!(gate.dir, PathBuf::from("out").join(crate::eval::LLM_GATE_DIR));
+        assert_eq!(
+            gate.dir,
+            PathBuf::from("out").join(crate::eval::LLM_GATE_DIR)
+        );
         assert_eq!((gate.concurrency, gate.rpm), (Some(1), Some(30)));
     }
 }

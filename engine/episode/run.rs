@@ -550,9 +550,8 @@ pub fn run_episode(
     }
     if planner_kind != "heuristic" {
         // Every call is in the transcript (flushed as made), replayed ones marked so.
-        let entries =
-            crate::planner::transcript::read_transcript(&run_root.join(TRANSCRIPT_FILE))
-                .unwrap_or_default();
+        let entries = crate::planner::transcript::read_transcript(&run_root.join(TRANSCRIPT_FILE))
+            .unwrap_or_default();
         metrics["usage"] = json!(UsageReport::from_transcript(&entries));
     }
     run_dir

@@ -3,6 +3,7 @@
 //! by `harnessvln run` children; scoring lives in `score`, generation in `bench`.
 
 mod ablate;
+pub mod compare;
 mod error;
 mod lenient;
 mod merge;
@@ -17,11 +18,12 @@ pub mod tables;
 pub mod taxonomy;
 
 pub use ablate::{AblationOutcome, VARIANTS, run_ablation};
+pub use compare::{Comparison, compare};
 pub use error::EvalError;
 pub use merge::{Completeness, MergeOutcome, merge, read_results};
 pub use options::{
-    DEFAULT_EPISODE_TIMEOUT, EPISODES_DIR, EvalOptions, LLM_GATE_DIR, RESULTS_FILE, RunOverrides, RunnerCommand,
-    SUMMARY_FILE, episode_dir, episode_folder_name,
+    DEFAULT_EPISODE_TIMEOUT, EPISODES_DIR, EvalOptions, LLM_GATE_DIR, RESULTS_FILE, RunOverrides,
+    RunnerCommand, SUMMARY_FILE, episode_dir, episode_folder_name,
 };
 pub use provenance::Provenance;
 pub use record::{EpisodeRecord, METRICS_FILE};

@@ -175,7 +175,10 @@ pub fn usage_line(u: &super::summary::EvalUsage) -> String {
     let cost = match u.cost_usd {
         Some(c) => format!("cost {}", usd(c)),
         None if !u.unpriced_models.is_empty() => {
-            format!("cost unknown (no price for {})", u.unpriced_models.join(", "))
+            format!(
+                "cost unknown (no price for {})",
+                u.unpriced_models.join(", ")
+            )
         }
         None => "cost not priced (--price-in/--price-out or --prices)".to_string(),
     };

@@ -230,7 +230,11 @@ mod tests {
         let b = gate.acquire().expect("2nd");
         assert!(a.waited < Duration::from_millis(200) && b.waited < Duration::from_millis(200));
         let c = gate.acquire().expect("3rd");
-        assert!(t0.elapsed() >= Duration::from_millis(390), "{:?}", t0.elapsed());
+        assert!(
+            t0.elapsed() >= Duration::from_millis(390),
+            "{:?}",
+            t0.elapsed()
+        );
         assert!(c.waited >= Duration::from_millis(300), "{:?}", c.waited);
     }
 }

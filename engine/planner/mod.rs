@@ -41,5 +41,5 @@ pub use roles::{Role, RoleSettings, RoleTable, fallback_for};
 pub use schema::SchemaError;
 pub use secret::Redactor;
 pub use session::{Decision, PlannerSession, SessionError};
-pub use usage::{Cost, Price, PriceError, PriceTable, Usage, UsageReport};
 pub use transcript::{Transcript, TranscriptEntry, TranscriptError};
+pub use usage::{Cost, Price, PriceError, PriceTable, Usage, UsageReport};

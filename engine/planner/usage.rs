@@ -69,10 +69,7 @@ impl UsageReport {
                 u.replayed_calls += 1;
             } else if !r.attempts.is_empty() {
                 u.total.add_call(r);
-                u.by_role
-                    .entry(r.role.to_string())
-                    .or_default()
-                    .add_call(r);
+                u.by_role.entry(r.role.to_string()).or_default().add_call(r);
                 u.by_model.entry(r.model.clone()).or_default().add_call(r);
             }
         }
@@ -173,11 +170,10 @@ impl PriceTable {
             path: path.to_path_buf(),
             cause,
         })?;
-        let table: PriceTable =
-            serde_yaml::from_str(&text).map_err(|e| PriceError::Parse {
-                path: path.to_path_buf(),
-                message: e.to_string(),
-            })?;
+        let table: PriceTable = serde_yaml::from_str(&text).map_err(|e| PriceError::Parse {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        })?;
         table.check().map_err(|e| PriceError::Parse {
             path: path.to_path_buf(),
             message: e.to_string(),
@@ -252,13 +248,25 @@ mod tests {
         )
         .expect("write");
         let t = PriceTable::load(&good).expect("loads");
-        assert_eq!(t.price_of("small").map(|p| p.input_usd_per_million), Some(0.15));
-        assert_eq!(t.price_of("other").map(|p| p.output_usd_per_million), Some(10.0));
+        assert_eq!(
+            t.price_of("small").map(|p| p.input_usd_per_million),
+            Some(0.15)
+        );
+        assert_eq!(
+            t.price_of("other").map(|p| p.output_usd_per_million),
+            Some(10.0)
+        );
         let bad = dir.join("bad.yaml");
-        std::fs::write(&bad, "models:\n  m: {input_usd_per_million: -1, output_usd_per_million: 1}\n")
-            .expect("write");
+        std::fs::write(
+            &bad,
+            "models:\n  m: {input_usd_per_million: -1, output_usd_per_million: 1}\n",
+        )
+        .expect("write");
         let e = PriceTable::load(&bad).expect_err("negative").to_string();
-        assert!(e.contains("bad.yaml") && e.contains("models.m.input_usd_per_million"), "{e}");
+        assert!(
+            e.contains("bad.yaml") && e.contains("models.m.input_usd_per_million"),
+            "{e}"
+        );
         let typo = dir.join("typo.yaml");
         std::fs::write(&typo, "input_usd_per_milion: 1\n").expect("write");
         let e = PriceTable::load(&typo).expect_err("typo").to_string();

@@ -215,7 +215,12 @@ impl Drop for FakeOpenAi {
 
 type Responder = Mutex<Box<dyn Fn(&Captured) -> Scripted + Send + Sync>>;
 
-fn serve(stream: TcpStream, captured: &Mutex<Vec<Captured>>, script: &Responder, flight: &InFlight) {
+fn serve(
+    stream: TcpStream,
+    captured: &Mutex<Vec<Captured>>,
+    script: &Responder,
+    flight: &InFlight,
+) {
     let Some(req) = read_request(&stream) else {
         return;
     };
@@ -227,8 +232,7 @@ fn serve(stream: TcpStream, captured: &Mutex<Vec<Captured>>, script: &Responder,
     if let Ok(mut c) = captured.lock() {
         c.push(req);
     }
-    let mut step =
-        step.unwrap_or_else(|| Scripted::status(500, "fake server: responder poisoned"));
+    let mut step = step.unwrap_or_else(|| Scripted::status(500, "fake server: responder poisoned"));
     while let Scripted::Sleep { ms, then } = step {
         thread::sleep(Duration::from_millis(ms));
         step = *then;

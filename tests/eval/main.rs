@@ -5,6 +5,7 @@ mod common;
 
 mod cli;
 mod cluster;
+mod compare;
 mod e2e;
 mod generate;
 mod metrics;

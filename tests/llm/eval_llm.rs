@@ -136,8 +136,7 @@ fn llm_flags(url: &str) -> Vec<String> {
 }
 
 fn read_json(path: &Path) -> Value {
-    let text =
-        std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     serde_json::from_str(&text).expect("JSON")
 }
 
@@ -168,7 +167,15 @@ fn eval_with_an_mllm_keeps_one_request_in_flight_prices_the_tokens_and_replays_f
     let out = dir.join("eval");
     let mut flags = llm_flags(&server.base_url());
     flags.extend(
-        ["--llm-concurrency", "1", "--price-in", "2.5", "--price-out", "10"].map(String::from),
+        [
+            "--llm-concurrency",
+            "1",
+            "--price-in",
+            "2.5",
+            "--price-out",
+            "10",
+        ]
+        .map(String::from),
     );
     let flags: Vec<&str> = flags.iter().map(String::as_str).collect();
     let output = eval(&suite, &out, &flags);
@@ -176,8 +183,15 @@ fn eval_with_an_mllm_keeps_one_request_in_flight_prices_the_tokens_and_replays_f
 
     // Two workers, one request at a time.
     let requests = server.requests().len();
-    assert!(requests >= 10, "both episodes called the planner: {requests}");
-    assert_eq!(server.peak_in_flight(), 1, "two requests were in flight at once");
+    assert!(
+        requests >= 10,
+        "both episodes called the planner: {requests}"
+    );
+    assert_eq!(
+        server.peak_in_flight(),
+        1,
+        "two requests were in flight at once"
+    );
 
     // The flags reached every episode and the provenance.
     let summary = read_json(&out.join("summary.json"));
@@ -189,7 +203,13 @@ fn eval_with_an_mllm_keeps_one_request_in_flight_prices_the_tokens_and_replays_f
         .iter()
         .filter_map(Value::as_str)
         .collect();
-    for f in ["--planner", "llm", "--model", "fake-model", "--llm-concurrency"] {
+    for f in [
+        "--planner",
+        "llm",
+        "--model",
+        "fake-model",
+        "--llm-concurrency",
+    ] {
         assert!(overrides.contains(&f), "{f} not in {overrides:?}");
     }
     assert!(overrides.contains(&server.base_url().as_str()));
@@ -218,17 +238,27 @@ fn eval_with_an_mllm_keeps_one_request_in_flight_prices_the_tokens_and_replays_f
         .sum();
     assert_eq!(per_episode, n * PROMPT_TOKENS);
     let roles = usage["by_role"].as_object().expect("by role");
-    let role_calls: u64 = roles.values().map(|r| r["calls"].as_u64().unwrap_or(0)).sum();
+    let role_calls: u64 = roles
+        .values()
+        .map(|r| r["calls"].as_u64().unwrap_or(0))
+        .sum();
     assert_eq!(role_calls, n);
     assert_eq!(roles["init"]["calls"], 2, "one init per episode");
     // Hand computed: 120,000 tokens in at $2.50/M = $0.30, 1,500 out at $10/M = $0.015,
     // so $0.315 a call.
     let cost = usage["cost_usd"].as_f64().expect("cost");
     let expected_cents = (31.5 * n as f64).round();
-    assert_eq!((cost * 100.0).round(), expected_cents, "cost {cost} for {n} calls");
+    assert_eq!(
+        (cost * 100.0).round(),
+        expected_cents,
+        "cost {cost} for {n} calls"
+    );
     let line = planner_line(&out);
     assert!(line.contains(&format!("{n} calls (1 retries")), "{line}");
-    assert!(line.contains(&format!("${:.2}", expected_cents / 100.0)), "{line}");
+    assert!(
+        line.contains(&format!("${:.2}", expected_cents / 100.0)),
+        "{line}"
+    );
 
     // Replay: the same table from the recordings, no request, no cost.
     let before = server.requests().len();
@@ -287,7 +317,12 @@ fn a_replay_without_recordings_is_refused_before_anything_runs() {
     let output = eval(
         &suite,
         &out,
-        &["--planner", "replay", "--from", empty.to_str().expect("path")],
+        &[
+            "--planner",
+            "replay",
+            "--from",
+            empty.to_str().expect("path"),
+        ],
     );
     assert_eq!(output.status.code(), Some(2));
     let err = String::from_utf8_lossy(&output.stderr);
