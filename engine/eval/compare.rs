@@ -113,7 +113,7 @@ pub fn decision_keys(run: &Path) -> Result<Vec<DecisionKey>> {
             detail: format!("line {}: not a decision line: {e}", n + 1),
         })?;
         let status = d.feedback.as_ref().and_then(|f| {
-            serde_json::to_value(&f.status)
+            serde_json::to_value(f.status)
                 .ok()
                 .and_then(|v| v.as_str().map(str::to_string))
         });
