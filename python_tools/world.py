@@ -1,9 +1,12 @@
 """The pybullet test world: rooms, walls, doors and objects from a scenario's `world:` dict,
 a kinematic disk agent, and an RGB-D + segmentation camera.
 
-Contract (ARCH.md "Python world"): World(spec, start, sim) with step/render/pose/labels/
-gt_objects/gt_occupancy/close. Each World owns one p.DIRECT client, so several worlds can
-live in one interpreter. The agent never steps physics: motion is a footprint test (see
+Contract (ARCH.md "Python world"): `open_world(spec, start, sim)` returns two objects, the
+agent's `World` (step/render/pose/labels/close: sensors and motion only) and the evaluator's
+`GroundTruth` (gt_objects/gt_occupancy). The World keeps no ground truth at all, so code that
+holds it cannot reach the object list even by mistake; `World(spec, start, sim)` builds the
+same world and drops the ground truth. Each World owns one p.DIRECT client, so several worlds
+can live in one interpreter. The agent never steps physics: motion is a footprint test (see
 footprint.py), which is deterministic and cannot tunnel through thin walls.
 """
 
@@ -63,8 +66,44 @@ def _quat(yaw_rad):
     return p.getQuaternionFromEuler([0.0, 0.0, yaw_rad])
 
 
+def open_world(spec, start, sim):
+    """Build the world once and split it: (World for the agent, GroundTruth for evaluation)."""
+    world = World.__new__(World)
+    truth = world._open(spec, start, sim)
+    return world, truth
+
+
+class GroundTruth:
+    """Evaluation only: the object list and the true occupancy of one world. Built by
+    `open_world` from the same footprints that block the agent, then independent of it."""
+
+    def __init__(self, bounds, footprints, objects):
+        self._bounds = bounds
+        self._footprints = footprints
+        self._objects = objects
+
+    def gt_objects(self):
+        return [dict(o, at=list(o["at"]), half_extents=list(o["half_extents"])) for o in self._objects]
+
+    def gt_occupancy(self, cell_m):
+        if isinstance(cell_m, bool) or not isinstance(cell_m, (int, float)) or not cell_m > 0:
+            raise ValueError(f"gt_occupancy: cell_m must be a positive number, got {cell_m!r}")
+        cell = float(cell_m)
+        bx0, by0, bx1, by1 = self._bounds
+        width = math.ceil((bx1 - bx0) / cell - EPS_M) + 2
+        height = math.ceil((by1 - by0) / cell - EPS_M) + 2
+        origin = [bx0 - cell, by0 - cell]
+        grid = rasterize(self._footprints, origin, cell, width, height)
+        return {"width": width, "height": height, "origin": origin, "cell_m": cell, "data": grid.tobytes()}
+
+
 class World:
     def __init__(self, spec, start, sim):
+        self._open(spec, start, sim)
+
+    def _open(self, spec, start, sim):
+        """Build the scene and place the agent; returns the GroundTruth, which this object
+        does not keep."""
         self._client = None
         self.sim = dict(SIM_DEFAULTS)
         if sim:
@@ -72,16 +111,16 @@ class World:
         self._check_sim()
         # A scene mesh (world.mesh) replaces rooms, walls and objects: see mesh_scene.py.
         is_mesh = isinstance(spec, dict) and spec.get("mesh") is not None
-        self.layout = MeshScene(spec, self.sim, start) if is_mesh else parse_layout(spec, pybullet_data.getDataPath())
-        x, y, yaw_deg = self._parse_start(start)
+        layout = MeshScene(spec, self.sim, start) if is_mesh else parse_layout(spec, pybullet_data.getDataPath())
+        x, y, yaw_deg = self._parse_start(layout, start)
 
         self._client = p.connect(p.DIRECT)
         self._labels = {}
-        self._gt = []
-        self._obstacles = []  # (footprint, description) for collision and occupancy
+        self._obstacles = []  # (footprint, description) for collision
+        objects = []
         self._camera_poses = None  # frame_key -> [x, y, z, yaw_rad], once a sensor asks
         try:
-            self._build()
+            self._build(layout, objects)
         except Exception:
             self.close()
             raise
@@ -91,6 +130,7 @@ class World:
             self.close()
             raise ValueError(f"agent.start: {[x, y]} collides with {hit}")
         self._x, self._y, self._yaw_deg = x, y, _wrap_deg(yaw_deg)
+        return GroundTruth(layout.bounds(), [fp for fp, _ in self._obstacles], objects)
 
     # ---- construction -------------------------------------------------------------------
 
@@ -112,7 +152,7 @@ class World:
                 f"sim.depth_min_m/depth_max_m: need 0 <= min < max, got {s['depth_min_m']}, {s['depth_max_m']}"
             )
 
-    def _parse_start(self, start):
+    def _parse_start(self, layout, start):
         if not isinstance(start, dict) or "at" not in start:
             raise ValueError(f"agent.start: expected {{at: [x, y], yaw: deg}}, got {start!r}")
         at = start["at"]
@@ -123,7 +163,7 @@ class World:
             yaw = float(start.get("yaw", 0.0))
         except (TypeError, ValueError) as err:
             raise ValueError(f"agent.start: not a number: {err}") from None
-        if self.layout.room_at(x, y) is None:
+        if layout.room_at(x, y) is None:
             raise ValueError(f"agent.start: {[x, y]} is not inside any room")
         return x, y, yaw
 
@@ -143,10 +183,11 @@ class World:
         vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=[*rgb, 1.0], physicsClientId=c)
         return self._body(col, vis, pos, yaw_rad)
 
-    def _build(self):
-        lay = self.layout
+    def _build(self, lay, objects):
+        """Create the bodies; the ground-truth object records go to `objects`."""
         if isinstance(lay, MeshScene):
-            self._labels, self._gt, self._obstacles = lay.build(self._client)
+            self._labels, gt, self._obstacles = lay.build(self._client)
+            objects.extend(gt)
             return
         for room in lay.rooms:
             hx, hy = (room.x1 - room.x0) / 2.0, (room.y1 - room.y0) / 2.0
@@ -162,7 +203,7 @@ class World:
             self._labels[body] = obj.category
             self._obstacles.append((footprint, f"object '{obj.category}' (world.objects[{obj.index}])"))
             ex, ey = footprint.world_half_extents()
-            self._gt.append(
+            objects.append(
                 {"id": body, "category": obj.category, "at": [footprint.cx, footprint.cy], "half_extents": [ex, ey]}
             )
 
@@ -330,24 +371,6 @@ class World:
     def labels(self):
         self._alive()
         return dict(self._labels)
-
-    # ---- ground truth (evaluation only) -------------------------------------------------
-
-    def gt_objects(self):
-        self._alive()
-        return [dict(o, at=list(o["at"]), half_extents=list(o["half_extents"])) for o in self._gt]
-
-    def gt_occupancy(self, cell_m):
-        self._alive()
-        if isinstance(cell_m, bool) or not isinstance(cell_m, (int, float)) or not cell_m > 0:
-            raise ValueError(f"gt_occupancy: cell_m must be a positive number, got {cell_m!r}")
-        cell = float(cell_m)
-        bx0, by0, bx1, by1 = self.layout.bounds()
-        width = math.ceil((bx1 - bx0) / cell - EPS_M) + 2
-        height = math.ceil((by1 - by0) / cell - EPS_M) + 2
-        origin = [bx0 - cell, by0 - cell]
-        grid = rasterize([fp for fp, _ in self._obstacles], origin, cell, width, height)
-        return {"width": width, "height": height, "origin": origin, "cell_m": cell, "data": grid.tobytes()}
 
     def close(self):
         if self._client is not None:

@@ -429,8 +429,10 @@ pub fn run_episode(
     let world_json = scenario
         .world_json()
         .map_err(|e| RunError::Planner(e.to_string()))?;
-    let mut world = PyWorld::new(&world_json, &scenario.start_json(), &sim)?;
-    let oracle = Oracle::new(&world, &scenario, &cfg)?;
+    let (mut world, truth) = PyWorld::open(&world_json, &scenario.start_json(), &sim)?;
+    // Ground truth goes to the oracle and is dropped here; the harness gets only `world`.
+    let oracle = Oracle::new(&truth, &scenario, &cfg)?;
+    drop(truth);
     let detector_started = Instant::now();
     let detector = PyDetector::new(
         &world,

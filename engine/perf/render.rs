@@ -72,7 +72,7 @@ fn open(file: &std::path::Path, labels: &Value) -> Result<(PyWorld, f64), PyTool
     let started = Instant::now();
     let spec = json!({"rooms": [], "mesh": {"file": file.display().to_string(), "up": "y", "floor": 0.3, "labels": labels}});
     let sim = serde_json::to_value(crate::state::SimConfig::default()).unwrap_or(Value::Null);
-    let world = PyWorld::new(&spec, &json!({"at": [3.0, 3.0], "yaw": 0.0}), &sim)?;
+    let (world, _truth) = PyWorld::open(&spec, &json!({"at": [3.0, 3.0], "yaw": 0.0}), &sim)?;
     Ok((world, started.elapsed().as_secs_f64()))
 }
 

@@ -1,6 +1,7 @@
 //! The pyo3 bridge: one embedded interpreter per process, pinned at build time.
 
 mod error;
+mod ground_truth;
 mod perception;
 mod profiles;
 mod runtime;
@@ -8,6 +9,7 @@ mod user_tool;
 mod world;
 
 pub use error::{PyToolError, py_error};
+pub use ground_truth::{GtOccupancy, PyGroundTruth};
 pub use perception::{DepthQuery, DepthStats, Detection, PyDetector, Verdict};
 pub use profiles::{ProfileError, perception_profile};
 pub use runtime::{
@@ -15,4 +17,4 @@ pub use runtime::{
     venv_site_packages,
 };
 pub use user_tool::{PyUserTool, load_python_tool};
-pub use world::{GtOccupancy, PyTimers, PyWorld, StepResult};
+pub use world::{PyTimers, PyWorld, StepResult};

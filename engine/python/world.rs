@@ -4,7 +4,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict};
 use serde_json::Value;
 
-use super::{PyToolError, ensure_initialized, py_error};
+use super::{PyGroundTruth, PyToolError, ensure_initialized, py_error};
 use crate::state::{Action, Frame, Pose2};
 
 /// Result of one environment action.
@@ -14,16 +14,6 @@ pub struct StepResult {
     pub pose: Pose2,
 }
 
-/// Ground-truth occupancy from the world (evaluation only).
-#[derive(Debug, Clone)]
-pub struct GtOccupancy {
-    pub width: usize,
-    pub height: usize,
-    pub origin_xy: [f64; 2],
-    pub cell_m: f64,
-    pub occupied: Vec<bool>,
-}
-
 /// Time spent inside Python, split so a run can report where the time goes.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct PyTimers {
@@ -31,19 +21,20 @@ pub struct PyTimers {
     pub other: Duration,
 }
 
-/// Handle on `python_tools/world.py:World`. Ground-truth accessors live here but are only
-/// called by the evaluator; the script API never holds a `PyWorld`.
+/// The agent's sensor handle on `python_tools/world.py:World`: motion, pose, frames and the
+/// detector's labels. It has no ground-truth accessor, and neither has the Python object it
+/// wraps; ground truth comes out of [`PyWorld::open`] as a separate [`PyGroundTruth`].
 pub struct PyWorld {
     world: Py<PyAny>,
     pub timers: PyTimers,
 }
 
-fn json_to_py<'py>(py: Python<'py>, value: &Value) -> PyResult<Bound<'py, PyAny>> {
+pub(super) fn json_to_py<'py>(py: Python<'py>, value: &Value) -> PyResult<Bound<'py, PyAny>> {
     py.import("json")?
         .call_method1("loads", (value.to_string(),))
 }
 
-fn py_to_json(py: Python<'_>, obj: &Bound<'_, PyAny>) -> PyResult<Value> {
+pub(super) fn py_to_json(py: Python<'_>, obj: &Bound<'_, PyAny>) -> PyResult<Value> {
     let text: String = py
         .import("json")?
         .call_method1("dumps", (obj,))?
@@ -52,28 +43,37 @@ fn py_to_json(py: Python<'_>, obj: &Bound<'_, PyAny>) -> PyResult<Value> {
 }
 
 impl PyWorld {
-    /// Start the interpreter (once per process) and build the scene; the time counts as
-    /// Python time, not the harness's.
-    pub fn new(spec: &Value, start: &Value, sim: &Value) -> Result<Self, PyToolError> {
+    /// Start the interpreter (once per process) and build the scene: the sensor handle for
+    /// the agent and the ground truth for the evaluator. The time counts as Python time, not
+    /// the harness's.
+    pub fn open(
+        spec: &Value,
+        start: &Value,
+        sim: &Value,
+    ) -> Result<(Self, PyGroundTruth), PyToolError> {
         let started = Instant::now();
         ensure_initialized()?;
         Python::attach(|py| {
-            let build = || -> PyResult<Py<PyAny>> {
+            let build = || -> PyResult<(Py<PyAny>, Py<PyAny>)> {
                 let module = py.import("world")?;
-                let world = module.getattr("World")?.call1((
+                let pair = module.getattr("open_world")?.call1((
                     json_to_py(py, spec)?,
                     json_to_py(py, start)?,
                     json_to_py(py, sim)?,
                 ))?;
-                Ok(world.unbind())
+                let (world, truth): (Bound<'_, PyAny>, Bound<'_, PyAny>) = pair.extract()?;
+                Ok((world.unbind(), truth.unbind()))
             };
             build()
-                .map(|world| Self {
-                    world,
-                    timers: PyTimers {
-                        render: Duration::ZERO,
-                        other: started.elapsed(),
-                    },
+                .map(|(world, truth)| {
+                    let sensors = Self {
+                        world,
+                        timers: PyTimers {
+                            render: Duration::ZERO,
+                            other: started.elapsed(),
+                        },
+                    };
+                    (sensors, PyGroundTruth::from_python(truth))
                 })
                 .map_err(|e| py_error(py, e))
         })
@@ -184,47 +184,6 @@ impl PyWorld {
     /// from it; the script API never sees it).
     pub(crate) fn py_object(&self) -> Py<PyAny> {
         Python::attach(|py| self.world.clone_ref(py))
-    }
-
-    /// Evaluation only: the object list.
-    pub fn gt_objects(&self) -> Result<Value, PyToolError> {
-        Python::attach(|py| {
-            self.world
-                .bind(py)
-                .call_method0("gt_objects")
-                .and_then(|l| py_to_json(py, &l))
-                .map_err(|e| py_error(py, e))
-        })
-    }
-
-    /// Evaluation only: top-down occupancy.
-    pub fn gt_occupancy(&self, cell_m: f64) -> Result<GtOccupancy, PyToolError> {
-        Python::attach(|py| {
-            let run = || -> PyResult<GtOccupancy> {
-                let out = self
-                    .world
-                    .bind(py)
-                    .call_method1("gt_occupancy", (cell_m,))?;
-                let width: usize = out.get_item("width")?.extract()?;
-                let height: usize = out.get_item("height")?.extract()?;
-                let origin: [f64; 2] = out.get_item("origin")?.extract()?;
-                let cell: f64 = out.get_item("cell_m")?.extract()?;
-                let data = out.get_item("data")?.cast_into::<PyBytes>()?;
-                if data.as_bytes().len() != width * height {
-                    return Err(pyo3::exceptions::PyValueError::new_err(
-                        "gt_occupancy size mismatch",
-                    ));
-                }
-                Ok(GtOccupancy {
-                    width,
-                    height,
-                    origin_xy: origin,
-                    cell_m: cell,
-                    occupied: data.as_bytes().iter().map(|&b| b != 0).collect(),
-                })
-            };
-            run().map_err(|e| py_error(py, e))
-        })
     }
 
     pub fn close(&mut self) {

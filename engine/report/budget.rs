@@ -135,8 +135,9 @@ fn oracle_of(dir: &Path) -> Result<Oracle, String> {
     };
     let sim = serde_json::to_value(&cfg.sim).map_err(|e| e.to_string())?;
     let spec = scenario.world_json().map_err(|e| e.to_string())?;
-    let world = PyWorld::new(&spec, &scenario.start_json(), &sim).map_err(|e| e.to_string())?;
-    Oracle::new(&world, &scenario, &cfg).map_err(|e| e.to_string())
+    let (_sensors, truth) =
+        PyWorld::open(&spec, &scenario.start_json(), &sim).map_err(|e| e.to_string())?;
+    Oracle::new(&truth, &scenario, &cfg).map_err(|e| e.to_string())
 }
 
 /// One episode at each budget, with the oracle's distance; `Err` says why it could not be

@@ -6,7 +6,7 @@ use serde_json::{Value, json};
 use super::goal_field::{GoalBox, GoalField};
 use super::metrics::{EpisodeInput, GoalDistance, MetricsParams, episode_metrics_with};
 use super::protocol::{ProtocolScorer, metrics_json};
-use crate::python::{PyTimers, PyToolError, PyWorld};
+use crate::python::{PyGroundTruth, PyTimers, PyToolError};
 use crate::scenario::{Scenario, TaskKind};
 use crate::state::{HarnessConfig, Pose2};
 
@@ -34,12 +34,12 @@ impl GoalDistance for FieldDistance<'_> {
 
 impl Oracle {
     pub fn new(
-        world: &PyWorld,
+        truth: &PyGroundTruth,
         scenario: &Scenario,
         cfg: &HarnessConfig,
     ) -> Result<Self, PyToolError> {
-        let occ = world.gt_occupancy(cfg.map.cell_m)?;
-        let objects = world.gt_objects()?;
+        let occ = truth.gt_occupancy(cfg.map.cell_m)?;
+        let objects = truth.gt_objects()?;
         let names: Vec<String> = scenario
             .target_names()
             .iter()

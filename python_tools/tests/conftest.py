@@ -47,3 +47,20 @@ def make_world():
     yield make
     for w in made:
         w.close()
+
+
+@pytest.fixture
+def open_world():
+    """Like make_world, but returns (World, GroundTruth) as the engine gets them."""
+    import world
+
+    made = []
+
+    def make(spec, at, yaw=0.0, **sim):
+        w, truth = world.open_world(copy.deepcopy(spec), {"at": list(at), "yaw": yaw}, sim)
+        made.append(w)
+        return w, truth
+
+    yield make
+    for w in made:
+        w.close()

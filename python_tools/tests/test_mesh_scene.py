@@ -37,8 +37,8 @@ def mesh_spec(path, up="y", labels=True, floor=FLOOR):
     return {"rooms": [], "mesh": mesh}
 
 
-def occupancy(world):
-    occ = world.gt_occupancy(0.05)
+def occupancy(truth):
+    occ = truth.gt_occupancy(0.05)
     grid = np.frombuffer(occ["data"], dtype=np.uint8).reshape(occ["height"], occ["width"])
     return grid, occ["origin"], occ["cell_m"]
 
@@ -49,20 +49,20 @@ def blocked_at(grid, origin, cell, x, y):
     return bool(grid[j, i])
 
 
-def test_y_up_and_z_up_files_make_the_same_world(make_world, house):
+def test_y_up_and_z_up_files_make_the_same_world(make_world, open_world, house):
     grids = []
     for up in ("y", "z"):
-        w = make_world(mesh_spec(house[up], up=up), [1.5, 2.5])
-        grids.append(occupancy(w))
+        w, truth = open_world(mesh_spec(house[up], up=up), [1.5, 2.5])
+        grids.append(occupancy(truth))
         assert sorted(w.labels().values()) == sorted(c for _, c, _ in mesh_fixture.labelled_objects())
     (a, oa, _), (b, ob, _) = grids
     assert oa == pytest.approx(ob) and a.shape == b.shape
     assert np.array_equal(a, b)
 
 
-def test_free_space_is_the_floor_between_walls_and_furniture(make_world, house):
-    w = make_world(mesh_spec(house["y"]), [1.5, 2.5])
-    grid, origin, cell = occupancy(w)
+def test_free_space_is_the_floor_between_walls_and_furniture(open_world, house):
+    w, truth = open_world(mesh_spec(house["y"]), [1.5, 2.5])
+    grid, origin, cell = occupancy(truth)
     assert cell == FREE_CELL_M
     free = lambda x, y: not blocked_at(grid, origin, cell, x, y)  # noqa: E731
     assert free(1.5, 2.5) and free(8.0, 0.6) and free(9.0, 7.0)
@@ -116,15 +116,15 @@ def test_the_floor_is_lowered_to_zero(make_world, house):
     assert depth[479, 320] == pytest.approx(0.88 / np.tan(vfov / 2), rel=0.03)
 
 
-def test_gt_objects_are_the_labelled_bodies(make_world, house):
-    w = make_world(mesh_spec(house["y"]), [1.5, 2.5])
-    gt = {o["category"]: o for o in w.gt_objects()}
+def test_gt_objects_are_the_labelled_bodies(open_world, house):
+    w, truth = open_world(mesh_spec(house["y"]), [1.5, 2.5])
+    gt = {o["category"]: o for o in truth.gt_objects()}
     assert gt["bed"]["at"] == pytest.approx([2.0, 7.5], abs=1e-3)
     assert gt["bed"]["half_extents"] == pytest.approx([1.0, 0.8], abs=1e-3)
     assert gt["bed"]["id"] in w.labels()
 
 
-def test_a_label_without_a_node_is_cut_by_its_box(tmp_path, make_world):
+def test_a_label_without_a_node_is_cut_by_its_box(tmp_path, open_world):
     # One merged mesh (an .obj has no nodes): the chair is cut out by a box around it.
     path = str(tmp_path / "house.obj")
     import trimesh
@@ -134,8 +134,8 @@ def test_a_label_without_a_node_is_cut_by_its_box(tmp_path, make_world):
     trimesh.load(glb, force="mesh").export(path)
     spec = {"rooms": [], "mesh": {"file": path, "up": "z", "floor": FLOOR, "labels": [
         {"category": "chair", "at": [8.0, 1.5], "z": 0.45, "half_extents": [0.3, 0.3, 0.46]}]}}
-    w = make_world(spec, [6.8, 1.5], yaw=0)
-    (chair,) = w.gt_objects()
+    w, truth = open_world(spec, [6.8, 1.5], yaw=0)
+    (chair,) = truth.gt_objects()
     assert chair["at"] == pytest.approx([8.0, 1.5], abs=0.01)
     assert chair["half_extents"] == pytest.approx([0.25, 0.25], abs=0.01)
     _, _, seg = decode(w.render())

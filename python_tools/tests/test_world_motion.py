@@ -104,10 +104,10 @@ def test_rotated_box_uses_its_rotated_footprint(make_world):
     assert collided and pose[1] == pytest.approx(3.3)
 
 
-def test_obj_mesh_rests_on_floor_and_blocks(make_world):
+def test_obj_mesh_rests_on_floor_and_blocks(open_world):
     spec = dict(EMPTY_ROOM, objects=[{"category": "cube", "mesh": "cube.obj", "at": [2.0, 2.0], "scale": 0.5, "color": [0.2, 0.2, 0.8]}])
-    w = make_world(spec, [1.0, 2.0], yaw=0)
-    (obj,) = w.gt_objects()
+    w, truth = open_world(spec, [1.0, 2.0], yaw=0)
+    (obj,) = truth.gt_objects()
     assert obj["half_extents"] == pytest.approx([0.25, 0.25], abs=0.01)
     collided, pose = walk(w, 4)
     assert collided and pose[0] == pytest.approx(1.5)

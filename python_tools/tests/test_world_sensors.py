@@ -63,9 +63,9 @@ def test_segmentation_ids_map_to_labels(make_world, example_spec):
     assert all(i not in labels for i in structure)
 
 
-def test_gt_objects(make_world, example_spec):
-    w = make_world(example_spec, [1.0, 1.0])
-    objs = {o["category"]: o for o in w.gt_objects()}
+def test_gt_objects(open_world, example_spec):
+    w, truth = open_world(example_spec, [1.0, 1.0])
+    objs = {o["category"]: o for o in truth.gt_objects()}
     assert {o["id"]: o["category"] for o in objs.values()} == w.labels()
     assert objs["chair"]["at"] == pytest.approx([7.5, 3.0]) and objs["chair"]["half_extents"] == pytest.approx([0.25, 0.25])
     assert objs["plant"]["half_extents"] == pytest.approx([0.2, 0.2])
@@ -74,9 +74,9 @@ def test_gt_objects(make_world, example_spec):
     assert objs["table"]["half_extents"] == pytest.approx([0.5, 0.75], abs=0.01)
 
 
-def test_gt_occupancy_marks_walls_objects_and_free_space(make_world, example_spec):
-    w = make_world(example_spec, [1.0, 1.0])
-    occ = w.gt_occupancy(0.05)
+def test_gt_occupancy_marks_walls_objects_and_free_space(open_world, example_spec):
+    _, truth = open_world(example_spec, [1.0, 1.0])
+    occ = truth.gt_occupancy(0.05)
     assert (occ["width"], occ["height"]) == (184, 84)  # 9.1 x 4.1 m of walls + one cell each side
     assert occ["origin"] == pytest.approx([-0.1, -0.1])
     grid = np.frombuffer(occ["data"], dtype=np.uint8).reshape(occ["height"], occ["width"])
@@ -94,17 +94,27 @@ def test_gt_occupancy_marks_walls_objects_and_free_space(make_world, example_spe
     assert at(1.0, 3.5) == 1  # plant
     assert grid[0].sum() == 0 and grid[:, 0].sum() == 0  # the margin is outside every wall
     with pytest.raises(ValueError, match="cell_m must be a positive number"):
-        w.gt_occupancy(0)
+        truth.gt_occupancy(0)
 
 
-def test_worlds_are_independent_and_deterministic(make_world, example_spec):
-    a = make_world(example_spec, [1.0, 1.0], yaw=30)
+def test_worlds_are_independent_and_deterministic(open_world, make_world, example_spec):
+    a, truth = open_world(example_spec, [1.0, 1.0], yaw=30)
     b = make_world(example_spec, [1.0, 1.0], yaw=30)
     first = a.render()
     assert b.render() == first
     b.close()
     assert a.render() == first  # closing one client leaves the other intact
-    assert all(type(v) is float for o in a.gt_objects() for v in o["at"] + o["half_extents"])
+    assert all(type(v) is float for o in truth.gt_objects() for v in o["at"] + o["half_extents"])
+
+
+def test_the_agents_world_holds_no_ground_truth(open_world, example_spec):
+    w, truth = open_world(example_spec, [1.0, 1.0])
+    assert [a for a in dir(w) if a.startswith("gt_")] == []
+    assert not hasattr(w, "layout"), "the parsed layout lists every object with its position"
+    assert all(not isinstance(v, type(truth)) for v in vars(w).values())
+    # Nothing the World keeps lists categories with positions (labels map body ids only).
+    assert all(not (isinstance(v, list) and v and isinstance(v[0], dict)) for v in vars(w).values())
+    assert {o["category"] for o in truth.gt_objects()} == {"chair", "plant", "table"}
 
 
 def test_render_returns_when_the_eye_lies_in_the_plane_of_a_face():

@@ -1,7 +1,9 @@
 //! No function reachable from a Rhai script returns ground truth. The scenario carries
 //! sentinel coordinates for the goal and the target object; a probing loop calls every
 //! function of the script API each decision and logs what it returned; none of the
-//! sentinels may appear in what the scripts saw.
+//! sentinels may appear in what the scripts saw. Below that, the Python world object the
+//! harness holds keeps no ground truth, and only the oracle and the runner name the
+//! ground-truth handle.
 
 use std::collections::BTreeSet;
 use std::process::Command;
@@ -152,4 +154,124 @@ fn the_probe_covers_every_registered_harness_function() {
             "the probe loop does not call h.{f}()"
         );
     }
+}
+
+/// The Python object behind the harness's `PyWorld` has no ground-truth accessor and keeps
+/// nothing that lists objects with positions; the separate ground-truth object does.
+#[test]
+fn the_sensor_world_object_has_no_ground_truth() {
+    use pyo3::prelude::*;
+
+    let dir = crate::common::scenario_run::temp_dir("no-gt-python");
+    let path = dir.join("probe.yaml");
+    std::fs::write(&path, SCENARIO).unwrap();
+    let scenario = harnessvln::scenario::load(&path).unwrap();
+    let args = serde_json::json!([scenario.world_json().unwrap(), scenario.start_json(), {}]);
+    harnessvln::python::ensure_initialized().unwrap();
+    Python::attach(|py| {
+        let json = py.import("json").unwrap();
+        let args = json.call_method1("loads", (args.to_string(),)).unwrap();
+        let pair = py
+            .import("world")
+            .unwrap()
+            .getattr("open_world")
+            .unwrap()
+            .call1((
+                args.get_item(0).unwrap(),
+                args.get_item(1).unwrap(),
+                args.get_item(2).unwrap(),
+            ))
+            .unwrap();
+        let world = pair.get_item(0).unwrap();
+        let truth = pair.get_item(1).unwrap();
+        let names: Vec<String> = world.dir().unwrap().extract().unwrap();
+        let reachable: Vec<&String> = names
+            .iter()
+            .filter(|n| n.starts_with("gt_") || n.contains("truth") || *n == "layout")
+            .collect();
+        assert!(reachable.is_empty(), "sensor world exposes {reachable:?}");
+        // What the world keeps, rendered as text, names no object position.
+        let kept: String = world
+            .getattr("__dict__")
+            .unwrap()
+            .call_method0("items")
+            .unwrap()
+            .try_iter()
+            .unwrap()
+            .map(|kv| {
+                let kv = kv.unwrap();
+                let name: String = kv.get_item(0).unwrap().extract().unwrap();
+                let value = kv.get_item(1).unwrap();
+                let text = json
+                    .call_method1("dumps", (value,))
+                    .map(|t| t.extract::<String>().unwrap())
+                    .unwrap_or_else(|_| format!("<{name}: not plain data>"));
+                format!("{name}={text}\n")
+            })
+            .collect();
+        for s in SENTINELS {
+            assert!(!kept.contains(s), "sensor world keeps {s}:\n{kept}");
+        }
+        let objects = json
+            .call_method1("dumps", (truth.call_method0("gt_objects").unwrap(),))
+            .unwrap()
+            .extract::<String>()
+            .unwrap();
+        assert!(
+            SENTINELS.iter().all(|s| objects.contains(s)),
+            "the ground-truth object must hold the sentinels: {objects}"
+        );
+        world.call_method0("close").unwrap();
+    });
+}
+
+/// Only the Python bridge, the oracle and the episode runner (which hands it from one to the
+/// other) may name the ground-truth handle; the harness, tools, validation and the script API
+/// never see the type, so they cannot be given one.
+#[test]
+fn only_the_oracle_and_the_runner_name_the_ground_truth_handle() {
+    let engine = crate::common::scenario_run::root().join("engine");
+    let allowed = [
+        "python/mod.rs",
+        "python/ground_truth.rs",
+        "python/world.rs",
+        "score/oracle.rs",
+        // The oracle's own parts: goal fields and protocol scorers read its occupancy.
+        "score/goal_field.rs",
+        "score/protocol.rs",
+        "episode/run.rs",
+    ];
+    let mut named = Vec::new();
+    let mut stack = vec![engine.clone()];
+    while let Some(dir) = stack.pop() {
+        for entry in std::fs::read_dir(&dir).unwrap() {
+            let path = entry.unwrap().path();
+            if path.is_dir() {
+                stack.push(path);
+            } else if path.extension().is_some_and(|e| e == "rs") {
+                let text = std::fs::read_to_string(&path).unwrap();
+                let rel = path
+                    .strip_prefix(&engine)
+                    .unwrap()
+                    .to_string_lossy()
+                    .to_string();
+                let mentions = ["PyGroundTruth", "gt_objects", "gt_occupancy", "GtOccupancy"]
+                    .iter()
+                    .any(|n| text.contains(n));
+                if mentions {
+                    named.push(rel);
+                }
+            }
+        }
+    }
+    named.sort();
+    let stray: Vec<&String> = named
+        .iter()
+        .filter(|n| !allowed.contains(&n.as_str()))
+        .collect();
+    assert!(
+        stray.is_empty(),
+        "ground truth named outside the oracle: {stray:?}"
+    );
+    assert!(named.iter().any(|n| n == "score/oracle.rs"), "{named:?}");
 }

@@ -39,7 +39,8 @@ fn verifier_answers_on_a_real_frame_and_both_sides_read_one_profile_table() {
     let scenario = from_str(SCENE, "verifier-bridge.yaml").expect("scenario");
     let perception = perception_json(&scenario).expect("profile table");
     let world_json = scenario.world_json().expect("world");
-    let mut world = PyWorld::new(&world_json, &scenario.start_json(), &json!({})).expect("world");
+    let (mut world, _truth) =
+        PyWorld::open(&world_json, &scenario.start_json(), &json!({})).expect("world");
     // As in an episode, the sensors exist before the first frame, so its pose is known.
     let first = PyDetector::new(&world, &perception, 0).expect("detector");
     let frame = world.render().expect("frame");
@@ -123,7 +124,8 @@ fn verifier_answers_on_a_real_frame_and_both_sides_read_one_profile_table() {
 fn clean_depth_is_exact_and_noisy_depth_is_noisy_but_repeatable() {
     let scenario = from_str(SCENE, "verifier-bridge.yaml").expect("scenario");
     let world_json = scenario.world_json().expect("world");
-    let mut world = PyWorld::new(&world_json, &scenario.start_json(), &json!({})).expect("world");
+    let (mut world, _truth) =
+        PyWorld::open(&world_json, &scenario.start_json(), &json!({})).expect("world");
     let mut clean_scenario = scenario.clone();
     clean_scenario.perception = Default::default();
     let clean = PyDetector::new(&world, &perception_json(&clean_scenario).expect("clean"), 3)

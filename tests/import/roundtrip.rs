@@ -6,7 +6,7 @@
 use std::f64::consts::FRAC_PI_2;
 use std::path::{Path, PathBuf};
 
-use harnessvln::python::{PyTimers, PyWorld};
+use harnessvln::python::{PyGroundTruth, PyTimers, PyWorld};
 use harnessvln::scenario::{self, Scenario};
 use harnessvln::score::{EpisodeTrace, Oracle};
 use harnessvln::state::Pose2;
@@ -27,12 +27,12 @@ fn imported(d: &Path, kind: &str, episodes: &Path, gt: Option<&Path>) -> PathBuf
     out
 }
 
-fn world_of(path: &Path) -> (Scenario, PyWorld) {
+fn world_of(path: &Path) -> (Scenario, PyWorld, PyGroundTruth) {
     let mut s = scenario::load(path).unwrap();
     s.resolve_mesh_file(path);
     let sim = serde_json::to_value(&s.config.sim).unwrap();
-    let world = PyWorld::new(&s.world_json().unwrap(), &s.start_json(), &sim).unwrap();
-    (s, world)
+    let (world, truth) = PyWorld::open(&s.world_json().unwrap(), &s.start_json(), &sim).unwrap();
+    (s, world, truth)
 }
 
 fn trace(points: &[[f64; 2]], stopped: bool) -> EpisodeTrace {
@@ -70,7 +70,7 @@ fn vlnce_start_goal_and_metrics_by_hand() {
 
     // Episode 2: habitat [1.5, 0.32, -4.0] with the identity rotation is our (1.5, 4.0)
     // facing +y.
-    let (_, mut w2) = world_of(&suite.join("r2r-2.yaml"));
+    let (_, mut w2, _) = world_of(&suite.join("r2r-2.yaml"));
     let pose = w2.pose().unwrap();
     assert!(
         near(pose.x_m, 1.5, 1e-9)
@@ -81,13 +81,13 @@ fn vlnce_start_goal_and_metrics_by_hand() {
 
     // Episode 1: habitat [1.5, 0.32, -2.5], rotation [0, -sin 45, 0, cos 45] (turned right
     // from -z to +x): our (1.5, 2.5) facing +x. Goal habitat [7.0, 0.32, -2.5] = our (7.0, 2.5).
-    let (s, mut world) = world_of(&suite.join("r2r-1.yaml"));
+    let (s, mut world, truth) = world_of(&suite.join("r2r-1.yaml"));
     let pose = world.pose().unwrap();
     assert!(
         near(pose.x_m, 1.5, 1e-9) && near(pose.y_m, 2.5, 1e-9) && near(pose.yaw_rad, 0.0, 1e-9),
         "{pose:?}"
     );
-    let oracle = Oracle::new(&world, &s, s.harness_config()).unwrap();
+    let oracle = Oracle::new(&truth, &s, s.harness_config()).unwrap();
 
     // A detour up to y = 4 and back, stopping 2 m short of the goal:
     // PL = 1.5 + 2.5 + 1.5 + 1.0 = 6.5 m; the shortest path l is the straight 5.5 m through
@@ -132,13 +132,13 @@ fn objectnav_view_point_rules_by_hand() {
     build_scene(&d.join("scenes"));
     let [.., objnav, _] = write_all(&d);
     let suite = imported(&d, "objectnav", &objnav, None);
-    let (s, mut world) = world_of(&suite.join("objnav-House-0.yaml"));
+    let (s, mut world, truth) = world_of(&suite.join("objnav-House-0.yaml"));
     let pose = world.pose().unwrap();
     assert!(
         near(pose.x_m, 1.5, 1e-9) && near(pose.y_m, 2.5, 1e-9) && near(pose.yaw_rad, 0.0, 1e-9),
         "{pose:?}"
     );
-    let oracle = Oracle::new(&world, &s, s.harness_config()).unwrap();
+    let oracle = Oracle::new(&truth, &s, s.harness_config()).unwrap();
 
     // Stopping 0.03 m from the view point (7.4, 1.5) of the chair at (8.0, 1.5): within 1.0 m
     // (paper) and 0.1 m (habitat).
