@@ -13,14 +13,25 @@ BIN := target/release/harnessvln
 DEMO ?= scenarios/smoke/objectnav-next-room.yaml
 CARGO_FLAGS := --release --locked
 
-.PHONY: setup build demo test test-deps lint rust-tests python-tests doctor docs-images
+.PHONY: setup build demo test test-deps egl-deps lint rust-tests python-tests doctor docs-images
 
 $(VENV_STAMP): python_tools/requirements.txt
 	$(PYO3_PYTHON) -m venv $(VENV)
 	$(VENV)/bin/pip install --disable-pip-version-check -q -r python_tools/requirements.txt
 	touch $@
 
-setup: $(VENV_STAMP)
+setup: $(VENV_STAMP) egl-deps
+
+# The EGL renderer inside the pybullet wheel needs libEGL and Mesa (llvmpipe draws without a
+# GPU). Installed on Debian when missing; where they cannot be installed, `sim.renderer: auto`
+# falls back to TinyRenderer and everything still works (`harnessvln doctor` says which).
+EGL_PACKAGES := libegl1 libegl-mesa0 libgl1-mesa-dri
+egl-deps:
+	@command -v dpkg >/dev/null 2>&1 || { echo "egl-deps: not Debian, skipped (TinyRenderer is used if EGL cannot load)"; exit 0; }; \
+	missing=$$(for p in $(EGL_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || echo $$p; done); \
+	[ -z "$$missing" ] || { echo "egl-deps: installing" $$missing; \
+	  { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing >/dev/null; } \
+	  || echo "egl-deps: could not install" $$missing "(TinyRenderer will be used)"; }
 
 build: setup
 	cargo build $(CARGO_FLAGS)

@@ -5,8 +5,18 @@ Contract (ARCH.md "Python world"): `open_world(spec, start, sim)` returns two ob
 agent's `World` (step/render/pose/labels/close: sensors and motion only) and the evaluator's
 `GroundTruth` (gt_objects/gt_occupancy). The World keeps no ground truth at all, so code that
 holds it cannot reach the object list even by mistake; `World(spec, start, sim)` builds the
-same world and drops the ground truth. Each World owns one p.DIRECT client, so several worlds
-can live in one interpreter. The agent never steps physics: motion is a footprint test (see
+same world and drops the ground truth. Each World owns its own p.DIRECT client(s), so several
+worlds can live in one interpreter.
+
+Frames come in two kinds (`render`, `render_depth`): observation frames (RGB + depth +
+segmentation at the configured size, for the detector, the planner and the run folder) and
+navigation frames (depth only, reduced, for the occupancy map). `sim.renderer` picks what
+draws observation frames: `tiny` (TinyRenderer), `egl` (the wheel's EGL plugin; an error if it
+cannot run) or `auto` (EGL if it loads and passes a self-check on this scene, else tiny). With
+EGL the scene is built a second time in a client of its own, because the plugin replaces
+TinyRenderer in the client it is loaded into. Depth frames for the map always come from
+TinyRenderer: it is the faster of the two at their size (`harnessvln bench render`), and the
+map then does not depend on which renderer draws observations. The agent never steps physics: motion is a footprint test (see
 footprint.py), which is deterministic and cannot tunnel through thin walls.
 """
 
@@ -19,6 +29,7 @@ import numpy as np
 import pybullet as p
 import pybullet_data
 
+import renderer
 from footprint import Circle, Rect, rasterize
 from frame_id import frame_key
 from mesh_scene import MeshScene
@@ -46,6 +57,12 @@ ACTIONS = ("MOVE_FORWARD", "TURN_LEFT", "TURN_RIGHT", "STOP")
 
 # Camera poses remembered for the sensor models (far more frames than the harness keeps).
 CAMERA_POSE_LOG = 1024
+# Without a renderer in `sim`, a World uses TinyRenderer only (the engine passes its config's
+# choice, `auto` by default); loading EGL costs about a second per world.
+DEFAULT_RENDERER = "tiny"
+# The self-check compares the start view at this reduction (cheap, and it exercises the same
+# alignment as full frames).
+SELF_CHECK_SCALE = 4
 
 # Floor slabs sit just below z = 0 so their top face is the floor the camera sees.
 FLOOR_SLAB_M = 0.02
@@ -105,9 +122,14 @@ class World:
         """Build the scene and place the agent; returns the GroundTruth, which this object
         does not keep."""
         self._client = None
+        self._egl_client = None
+        self._egl_quiet = False
         self.sim = dict(SIM_DEFAULTS)
-        if sim:
-            self.sim.update({k: v for k, v in dict(sim).items() if k in SIM_DEFAULTS})
+        sim = dict(sim) if sim else {}
+        requested = sim.get("renderer", DEFAULT_RENDERER)
+        if requested not in renderer.RENDERERS:
+            raise ValueError(f"sim.renderer: expected one of {', '.join(renderer.RENDERERS)}, got {requested!r}")
+        self.sim.update({k: v for k, v in sim.items() if k in SIM_DEFAULTS})
         self._check_sim()
         # A scene mesh (world.mesh) replaces rooms, walls and objects: see mesh_scene.py.
         is_mesh = isinstance(spec, dict) and spec.get("mesh") is not None
@@ -115,12 +137,11 @@ class World:
         x, y, yaw_deg = self._parse_start(layout, start)
 
         self._client = p.connect(p.DIRECT)
-        self._labels = {}
-        self._obstacles = []  # (footprint, description) for collision
-        objects = []
         self._camera_poses = None  # frame_key -> [x, y, z, yaw_rad], once a sensor asks
+        self._renderer = {"requested": requested, "active": "tiny", "reason": "sim.renderer: tiny"}
         try:
-            self._build(layout, objects)
+            # _obstacles: (footprint, description) for collision.
+            self._labels, self._obstacles, objects = self._build(self._client, layout)
         except Exception:
             self.close()
             raise
@@ -130,7 +151,41 @@ class World:
             self.close()
             raise ValueError(f"agent.start: {[x, y]} collides with {hit}")
         self._x, self._y, self._yaw_deg = x, y, _wrap_deg(yaw_deg)
+        if requested != "tiny":
+            self._start_egl(layout)
         return GroundTruth(layout.bounds(), [fp for fp, _ in self._obstacles], objects)
+
+    def _start_egl(self, layout):
+        """Build the scene again in an EGL client and keep it if it draws the start view as
+        TinyRenderer does; otherwise say why (and fail if EGL was asked for explicitly)."""
+        requested = self._renderer["requested"]
+        client = p.connect(p.DIRECT)
+        try:
+            ok, detail = renderer.load_egl(client)
+            if ok:
+                labels, _, _ = self._build(client, layout)
+                if labels != self._labels:
+                    ok, detail = False, "the EGL client numbered the bodies differently"
+            if ok:
+                gl = detail
+                tiny = self._draw(self._client, False, SELF_CHECK_SCALE, rgb=False, seg=True)
+                with renderer.captured_c_output():  # the first frame at a size prints the GL vendor
+                    egl = self._draw(client, True, SELF_CHECK_SCALE, rgb=False, seg=True)
+                depth_ok, seg_ok = renderer.agreement(tiny[1:], egl[1:], self.sim["depth_max_m"])
+                check = f"depth within {renderer.DEPTH_TOLERANCE_M * 100:.0f} cm on {depth_ok:.1%}, segmentation equal on {seg_ok:.1%} of the start view"
+                ok = min(depth_ok, seg_ok) >= renderer.MIN_AGREEMENT
+                detail = f"EGL on {gl}: {check}" if ok else f"EGL on {gl} failed the self-check against TinyRenderer: {check}"
+        except Exception as err:  # a broken GL stack must not end the episode under `auto`
+            ok, detail = False, f"EGL raised {type(err).__name__}: {err}"
+        if ok:
+            self._egl_client = client
+            self._renderer.update(active="egl", reason=f"sim.renderer: {requested}: {detail}")
+            return
+        renderer.disconnect_quietly(client)
+        if requested == "egl":
+            self.close()
+            raise RuntimeError(f"sim.renderer: egl: {detail}")
+        self._renderer["reason"] = f"sim.renderer: auto: TinyRenderer, because {detail}"
 
     # ---- construction -------------------------------------------------------------------
 
@@ -167,64 +222,64 @@ class World:
             raise ValueError(f"agent.start: {[x, y]} is not inside any room")
         return x, y, yaw
 
-    def _body(self, col, vis, pos, yaw_rad=0.0):
+    @staticmethod
+    def _body(c, col, vis, pos, yaw_rad=0.0):
         return p.createMultiBody(
             baseMass=0.0,
             baseCollisionShapeIndex=col,
             baseVisualShapeIndex=vis,
             basePosition=pos,
             baseOrientation=_quat(yaw_rad),
-            physicsClientId=self._client,
+            physicsClientId=c,
         )
 
-    def _box(self, half, rgb, pos, yaw_rad=0.0):
-        c = self._client
+    def _box(self, c, half, rgb, pos, yaw_rad=0.0):
         col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=c)
         vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=[*rgb, 1.0], physicsClientId=c)
-        return self._body(col, vis, pos, yaw_rad)
+        return self._body(c, col, vis, pos, yaw_rad)
 
-    def _build(self, lay, objects):
-        """Create the bodies; the ground-truth object records go to `objects`."""
+    def _build(self, c, lay):
+        """Create the bodies in client `c`. Returns (labels: body id -> category, obstacles:
+        (footprint, description), ground-truth object records)."""
+        labels, obstacles, objects = {}, [], []
         if isinstance(lay, MeshScene):
-            self._labels, gt, self._obstacles = lay.build(self._client)
-            objects.extend(gt)
-            return
+            labels, objects, obstacles = lay.build(c)
+            return labels, obstacles, objects
         for room in lay.rooms:
             hx, hy = (room.x1 - room.x0) / 2.0, (room.y1 - room.y0) / 2.0
             centre = [room.x0 + hx, room.y0 + hy, -FLOOR_SLAB_M / 2.0]
-            self._box([hx, hy, FLOOR_SLAB_M / 2.0], room.floor_color, centre)
+            self._box(c, [hx, hy, FLOOR_SLAB_M / 2.0], room.floor_color, centre)
         h = lay.wall_height
         for w in lay.walls:
             hx, hy = (w.x1 - w.x0) / 2.0, (w.y1 - w.y0) / 2.0
-            self._box([hx, hy, h / 2.0], lay.wall_color, [w.x0 + hx, w.y0 + hy, h / 2.0])
-            self._obstacles.append((Rect(w.x0 + hx, w.y0 + hy, hx, hy), f"a wall at x {w.x0:.2f}..{w.x1:.2f}, y {w.y0:.2f}..{w.y1:.2f}"))
+            self._box(c, [hx, hy, h / 2.0], lay.wall_color, [w.x0 + hx, w.y0 + hy, h / 2.0])
+            obstacles.append((Rect(w.x0 + hx, w.y0 + hy, hx, hy), f"a wall at x {w.x0:.2f}..{w.x1:.2f}, y {w.y0:.2f}..{w.y1:.2f}"))
         for obj in lay.objects:
-            body, footprint = self._object(obj)
-            self._labels[body] = obj.category
-            self._obstacles.append((footprint, f"object '{obj.category}' (world.objects[{obj.index}])"))
+            body, footprint = self._object(c, obj)
+            labels[body] = obj.category
+            obstacles.append((footprint, f"object '{obj.category}' (world.objects[{obj.index}])"))
             ex, ey = footprint.world_half_extents()
             objects.append(
                 {"id": body, "category": obj.category, "at": [footprint.cx, footprint.cy], "half_extents": [ex, ey]}
             )
+        return labels, obstacles, objects
 
-    def _object(self, obj):
-        c = self._client
+    def _object(self, c, obj):
         if obj.kind == "box":
             sx, sy, sz = obj.size
-            body = self._box([sx / 2.0, sy / 2.0, sz / 2.0], obj.color, [obj.x, obj.y, sz / 2.0], obj.yaw_rad)
+            body = self._box(c, [sx / 2.0, sy / 2.0, sz / 2.0], obj.color, [obj.x, obj.y, sz / 2.0], obj.yaw_rad)
             return body, Rect(obj.x, obj.y, sx / 2.0, sy / 2.0, obj.yaw_rad)
         if obj.kind == "cylinder":
             col = p.createCollisionShape(p.GEOM_CYLINDER, radius=obj.radius, height=obj.height, physicsClientId=c)
             vis = p.createVisualShape(
                 p.GEOM_CYLINDER, radius=obj.radius, length=obj.height, rgbaColor=[*obj.color, 1.0], physicsClientId=c
             )
-            body = self._body(col, vis, [obj.x, obj.y, obj.height / 2.0])
+            body = self._body(c, col, vis, [obj.x, obj.y, obj.height / 2.0])
             return body, Circle(obj.x, obj.y, obj.radius)
-        return self._mesh(obj)
+        return self._mesh(c, obj)
 
-    def _mesh(self, obj):
+    def _mesh(self, c, obj):
         """Load at the origin with no rotation to read the local AABB, then place it."""
-        c = self._client
         where = f"world.objects[{obj.index}].mesh"
         lift = 0.0
         try:
@@ -236,7 +291,7 @@ class World:
                 col = p.createCollisionShape(p.GEOM_MESH, fileName=obj.mesh_path, meshScale=scale, physicsClientId=c)
                 kw = {"rgbaColor": [*obj.color, 1.0]} if obj.color else {}
                 vis = p.createVisualShape(p.GEOM_MESH, fileName=obj.mesh_path, meshScale=scale, physicsClientId=c, **kw)
-                body = self._body(col, vis, [0, 0, 0])
+                body = self._body(c, col, vis, [0, 0, 0])
         except p.error as err:
             raise ValueError(f"{where}: pybullet could not load {obj.mesh_path}: {err}") from None
         links = range(-1, p.getNumJoints(body, physicsClientId=c))
@@ -298,7 +353,9 @@ class World:
 
     # ---- sensors ------------------------------------------------------------------------
 
-    def _camera(self):
+    def _camera(self, client, scale, gl):
+        """View and projection of the full-size camera, the projection shifted so a frame
+        reduced by `scale` (and an OpenGL one) samples the full-size TinyRenderer rays."""
         s = self.sim
         w, h = s["image_width"], s["image_height"]
         yaw = math.radians(self._yaw_deg)
@@ -308,11 +365,14 @@ class World:
         # lattice avoids it and is far below the depth noise and the 5 cm map cells.
         eye = [self._x + EYE_NUDGE_M[0], self._y + EYE_NUDGE_M[1], float(s["sensor_height_m"])]
         target = [eye[0] + math.cos(yaw), eye[1] + math.sin(yaw), eye[2]]
-        view = p.computeViewMatrix(eye, target, [0, 0, 1], physicsClientId=self._client)
+        view = p.computeViewMatrix(eye, target, [0, 0, 1], physicsClientId=client)
         # pybullet takes the *vertical* fov; square pixels fix it from the horizontal one.
         vfov = math.degrees(2.0 * math.atan(math.tan(math.radians(s["hfov_deg"]) / 2.0) * h / w))
         near, far = self._clip_planes()
-        proj = p.computeProjectionMatrixFOV(vfov, w / h, near, far, physicsClientId=self._client)
+        proj = list(p.computeProjectionMatrixFOV(vfov, w / h, near, far, physicsClientId=client))
+        dx, dy = renderer.projection_shift(w, h, scale, gl)
+        proj[8] += dx
+        proj[9] += dy
         return view, proj
 
     def _clip_planes(self):
@@ -323,31 +383,50 @@ class World:
         far = 2.0 * float(s["depth_max_m"]) + 1.0
         return near, far
 
-    def render(self):
-        self._alive()
+    def _draw(self, client, gl, scale, rgb, seg):
+        """(rgb or None, metric depth, seg or None) at the camera size divided by `scale`."""
         s = self.sim
-        w, h = s["image_width"], s["image_height"]
-        view, proj = self._camera()
-        _, _, rgba, zbuf, seg = p.getCameraImage(
+        w, h = s["image_width"] // scale, s["image_height"] // scale
+        view, proj = self._camera(client, scale, gl)
+        skip_seg = {} if seg else {"flags": p.ER_NO_SEGMENTATION_MASK}
+        _, _, rgba, zbuf, ids = p.getCameraImage(
             w,
             h,
             view,
             proj,
             lightDirection=[0.4, 0.6, 1.0],
-            renderer=p.ER_TINY_RENDERER,
-            physicsClientId=self._client,
+            renderer=p.ER_BULLET_HARDWARE_OPENGL if gl else p.ER_TINY_RENDERER,
+            physicsClientId=client,
+            **skip_seg,
         )
-        rgb = np.asarray(rgba, dtype=np.uint8).reshape(h, w, 4)[:, :, :3]
         # Linearise the [0, 1] depth buffer to metric z-depth (float32 keeps the render cheap
         # and is far below a millimetre of error inside the 5 m range).
         near, far = self._clip_planes()
         zb = np.asarray(zbuf, dtype=np.float32).reshape(h, w)
         depth = np.float32(far * near) / (np.float32(far) - np.float32(far - near) * zb)
         np.clip(depth, np.float32(s["depth_min_m"]), np.float32(s["depth_max_m"]), out=depth)
-        seg = np.asarray(seg, dtype=np.int32).reshape(h, w)
-        # Without the link flag pybullet already returns body ids, but mask the link bits in
-        # case a caller's pybullet build packs (link + 1) << 24 into the value.
-        seg = np.where(seg >= 0, seg & 0xFFFFFF, -1).astype("<i4", copy=False)
+        colour = np.asarray(rgba, dtype=np.uint8).reshape(h, w, 4)[:, :, :3] if rgb else None
+        if seg:
+            ids = np.asarray(ids, dtype=np.int32).reshape(h, w)
+            # Without the link flag pybullet already returns body ids, but mask the link bits
+            # in case a caller's pybullet build packs (link + 1) << 24 into the value.
+            ids = np.where(ids >= 0, ids & 0xFFFFFF, -1).astype("<i4", copy=False)
+        return colour, depth, ids if seg else None
+
+    def render(self):
+        """An observation frame: RGB, metric z-depth and segmentation at the configured size,
+        drawn by the active renderer (see `renderer_status`)."""
+        self._alive()
+        if self._egl_client is None:
+            rgb, depth, seg = self._draw(self._client, False, 1, rgb=True, seg=True)
+        elif self._egl_quiet:
+            rgb, depth, seg = self._draw(self._egl_client, True, 1, rgb=True, seg=True)
+        else:
+            with renderer.captured_c_output():  # the plugin prints the GL vendor on stdout once
+                rgb, depth, seg = self._draw(self._egl_client, True, 1, rgb=True, seg=True)
+            self._egl_quiet = True
+        s = self.sim
+        w, h = s["image_width"], s["image_height"]
         depth_bytes = depth.astype("<f4", copy=False).tobytes()
         if self._camera_poses is not None:
             eye = [self._x + EYE_NUDGE_M[0], self._y + EYE_NUDGE_M[1], float(s["sensor_height_m"])]
@@ -368,11 +447,35 @@ class World:
         pose = self._camera_poses.get(key) if self._camera_poses is not None else None
         return list(pose) if pose is not None else None
 
+    def render_depth(self, scale, egl=False):
+        """A map depth frame: metric z-depth only, (width / scale) x (height / scale), from
+        TinyRenderer; pixel (i, j) is the ray of full-size pixel (scale * i, scale * j).
+        `egl=True` draws it with the EGL client instead (`harnessvln bench render` does, to
+        show which is faster at this size)."""
+        self._alive()
+        w, h = self.sim["image_width"], self.sim["image_height"]
+        if isinstance(scale, bool) or not isinstance(scale, int) or scale < 1 or w % scale or h % scale:
+            raise ValueError(f"render_depth: scale must be a positive integer dividing {w}x{h}, got {scale!r}")
+        if egl and self._egl_client is None:
+            raise ValueError("render_depth: egl=True, but EGL is not active in this world")
+        client = self._egl_client if egl else self._client
+        _, depth, _ = self._draw(client, egl, scale, rgb=False, seg=False)
+        return {"width": w // scale, "height": h // scale, "scale": scale, "depth": depth.astype("<f4", copy=False).tobytes()}
+
+    def renderer_status(self):
+        """What draws observation frames: {requested, active, reason}."""
+        return dict(self._renderer)
+
     def labels(self):
         self._alive()
         return dict(self._labels)
 
     def close(self):
+        if self._egl_client is not None:
+            try:
+                renderer.disconnect_quietly(self._egl_client)
+            finally:
+                self._egl_client = None
         if self._client is not None:
             try:
                 p.disconnect(physicsClientId=self._client)

@@ -141,6 +141,7 @@ pub fn run_eval_cmd(a: &EvalArgs) -> Result<ExitCode> {
             seed: a.episode.seed,
             llm_timeout_s: a.llm.llm_timeout,
             llm_max_failures: a.llm.llm_max_failures,
+            renderer: a.episode.renderer,
         },
         runner: RunnerCommand::current_exe()?,
         progress: !a.quiet,
@@ -189,6 +190,26 @@ pub fn run_eval_cmd(a: &EvalArgs) -> Result<ExitCode> {
         outcome.skipped,
         fmt_pct(outcome.summary.timing.harness_pct),
         outcome.out.display()
+    ));
+    let t = &outcome.summary.timing;
+    let renderers: Vec<String> = t
+        .renderers
+        .iter()
+        .map(|(name, n)| format!("{name} x{n}"))
+        .collect();
+    human(&format!(
+        "time: render {}, other Python {}, planner {}, harness {}; frames per episode: {:.1} observation, {:.1} map depth; renderer: {}",
+        fmt_pct(t.render_pct),
+        fmt_pct(t.python_pct),
+        fmt_pct(t.planner_pct),
+        fmt_pct(t.harness_pct),
+        t.frames_per_episode.observation,
+        t.frames_per_episode.map_depth,
+        if renderers.is_empty() {
+            "not recorded".to_string()
+        } else {
+            renderers.join(", ")
+        }
     ));
     let errored: Vec<String> = errored_ids(&outcome.records).collect();
     if a.json {

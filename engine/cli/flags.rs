@@ -2,6 +2,8 @@
 
 use clap::Args;
 
+use crate::state::Renderer;
+
 /// Per-episode overrides of the scenario: harness switches, perception, step cap, seed
 /// (`run` applies them to one episode, `eval` to every episode of a suite).
 #[derive(Args, Clone, Debug, Default)]
@@ -24,6 +26,9 @@ pub struct EpisodeFlags {
     /// Seed.
     #[arg(long)]
     pub seed: Option<u64>,
+    /// What draws observation frames: auto | tiny | egl (default: the scenario's sim.renderer).
+    #[arg(long, value_parser = Renderer::parse)]
+    pub renderer: Option<Renderer>,
 }
 
 /// Where an LLM planner is reached (`run --planner llm`, `prompt --send`).

@@ -80,14 +80,19 @@ enum BenchCommand {
         #[arg(long, default_value_t = 400)]
         size: usize,
     },
-    /// Milliseconds per frame of scene meshes (the test house tessellated to each triangle
-    /// count; 0 = as built).
+    /// Rendering speed: TinyRenderer and EGL, observation and map depth frames, side by side
+    /// on one world; with --triangles also milliseconds per frame of scene meshes (the test
+    /// house tessellated to each triangle count; 0 = as built).
     Render {
-        #[arg(long, value_delimiter = ',', default_value = "0,100000,1000000")]
-        triangles: Vec<usize>,
-        /// Frames timed per scene (one turn of 30 degrees before each).
-        #[arg(long, default_value_t = 12)]
+        /// The scenario whose world is rendered (default: a generated val house).
+        #[arg(long)]
+        scenario: Option<PathBuf>,
+        /// Frames timed per renderer and frame kind, and per mesh size.
+        #[arg(long, alias = "views", default_value_t = 20)]
         frames: usize,
+        /// Scene-mesh sizes to time (triangles, comma-separated), e.g. 0,100000,1000000.
+        #[arg(long, value_delimiter = ',')]
+        triangles: Vec<usize>,
     },
 }
 
@@ -153,6 +158,7 @@ impl RunArgs {
             profile: self.episode.profile.clone(),
             max_steps: self.episode.max_steps,
             seed: self.episode.seed,
+            renderer: self.episode.renderer,
             dashboard: self.dashboard || self.gif,
             watch: self.watch,
             quiet: self.quiet,
@@ -302,6 +308,13 @@ fn doctor() -> Result<ExitCode> {
     }
     if missing.is_empty() {
         println!("ok: the embedded interpreter sees the project venv's packages");
+        match crate::python::probe_renderer(crate::state::SimConfig::default().renderer) {
+            Ok(status) => println!(
+                "renderer: {} (asked for: {}) — {}",
+                status.active, status.requested, status.reason
+            ),
+            Err(e) => println!("renderer: the probe world failed: {}", e.traceback),
+        }
         Ok(ExitCode::SUCCESS)
     } else {
         eprintln!(
@@ -333,8 +346,21 @@ fn bench(which: BenchCommand) -> Result<ExitCode> {
             println!("{report}");
             Ok(ExitCode::SUCCESS)
         }
-        BenchCommand::Render { triangles, frames } => {
-            let rows = crate::perf::render::run_render_bench(&triangles, frames)?;
+        BenchCommand::Render {
+            scenario,
+            frames,
+            triangles,
+        } => {
+            let scenario = scenario.unwrap_or_else(|| {
+                crate::python::project_root().join(crate::perf::render::DEFAULT_SCENARIO)
+            });
+            let report = crate::perf::render::run_render_bench(&scenario, frames)
+                .with_context(|| format!("bench render on {}", scenario.display()))?;
+            print!("{report}");
+            if triangles.is_empty() {
+                return Ok(ExitCode::SUCCESS);
+            }
+            let rows = crate::perf::render_mesh::run_render_bench(&triangles, frames)?;
             let base = rows.first().map_or(f64::NAN, |r| r.ms_per_frame);
             println!(
                 "{:>10} {:>11} {:>9} {:>10} {:>9}",

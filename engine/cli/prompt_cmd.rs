@@ -17,6 +17,7 @@ use crate::planner::{
     ChatRequest, ContentPart, ImageSlot, LlmClient, Role, fallback_for, plan_with_reask,
 };
 use crate::record::DecisionLine;
+use crate::state::Renderer;
 
 #[derive(Args, Clone, Debug)]
 pub struct PromptArgs {
@@ -182,6 +183,11 @@ fn rerun_options(dir: &Path, run_json: &Value, args: &PromptArgs, out: PathBuf) 
             .as_u64()
             .and_then(|n| u32::try_from(n).ok()),
         seed: run_json["seed"].as_u64(),
+        // The same renderer draws the re-run's frames (the planner's images).
+        renderer: run_json
+            .pointer("/renderer/active")
+            .and_then(Value::as_str)
+            .and_then(|r| Renderer::parse(r).ok()),
         quiet: true,
         scripts_dir: args.scripts.clone(),
         capture: Some((args.step, args.role.clone())),

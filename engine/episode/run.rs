@@ -17,6 +17,7 @@ use crate::record::{EventNote, RunDir, RunDirError, git_revision, sha256_hex};
 use crate::scenario::{PerceptionProfile, PlannerKind, Scenario};
 use crate::score::{EpisodeTrace, Oracle};
 use crate::script::{ScriptError, ScriptLimits, ScriptSet, describe_eval_error, new_engine};
+use crate::state::Renderer;
 use crate::tools::{
     ToolLoadError, ToolRegistry, builtin_registry, load_user_tools, resolve_tool_path,
 };
@@ -43,6 +44,8 @@ pub struct EpisodeOptions {
     pub profile: Option<String>,
     pub max_steps: Option<u32>,
     pub seed: Option<u64>,
+    /// `--renderer`: what draws observation frames (absent = the scenario's `sim.renderer`).
+    pub renderer: Option<Renderer>,
     pub dashboard: bool,
     pub watch: bool,
     pub quiet: bool,
@@ -119,6 +122,9 @@ pub fn apply_overrides(s: &mut Scenario, o: &EpisodeOptions) -> Result<(), RunEr
     }
     if let Some(seed) = o.seed {
         s.seed = seed;
+    }
+    if let Some(r) = o.renderer {
+        s.config.sim.renderer = r;
     }
     if let Some(kind) = &o.planner {
         s.planner.kind = match kind.as_str() {
@@ -430,6 +436,15 @@ pub fn run_episode(
         .world_json()
         .map_err(|e| RunError::Planner(e.to_string()))?;
     let (mut world, truth) = PyWorld::open(&world_json, &scenario.start_json(), &sim)?;
+    let renderer = world.renderer_status().clone();
+    if renderer.requested != renderer.active {
+        eprintln!("harnessvln: notice: {}", renderer.reason);
+    }
+    let mut provenance = provenance;
+    provenance["renderer"] = serde_json::to_value(&renderer).unwrap_or(Value::Null);
+    run_dir
+        .write_json("run.json", &provenance)
+        .map_err(io_err(&run_root))?;
     // Ground truth goes to the oracle and is dropped here; the harness gets only `world`.
     let oracle = Oracle::new(&truth, &scenario, &cfg)?;
     drop(truth);
@@ -504,7 +519,7 @@ pub fn run_episode(
 
     let h = handle.harness.borrow();
     let mut metrics = oracle.episode_metrics(
-        &episode_trace(&h),
+        &episode_trace(&h, &renderer.active),
         &scenario,
         started.elapsed().as_secs_f64(),
     );
@@ -670,8 +685,9 @@ fn end_episode_planner_unavailable(
 }
 
 /// What the oracle scores: the trajectory and the counters, read off the harness once.
-fn episode_trace(h: &Harness) -> EpisodeTrace {
+fn episode_trace(h: &Harness, renderer: &str) -> EpisodeTrace {
     EpisodeTrace {
+        renderer: renderer.to_string(),
         trajectory: h.body().trajectory().to_vec(),
         final_pose: h.pose(),
         stopped: h.terminal().is_some_and(|t| t.stopped),

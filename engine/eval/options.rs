@@ -56,6 +56,7 @@ pub struct RunOverrides {
     pub llm_timeout_s: Option<f64>,
     /// `--llm-max-failures` failed calls in a row.
     pub llm_max_failures: Option<u32>,
+    pub renderer: Option<crate::state::Renderer>,
 }
 
 fn on_off(b: bool) -> String {
@@ -88,6 +89,9 @@ impl RunOverrides {
         }
         if let Some(n) = self.llm_max_failures {
             a.extend(["--llm-max-failures".into(), n.to_string()]);
+        }
+        if let Some(r) = self.renderer {
+            a.extend(["--renderer".into(), r.as_str().to_string()]);
         }
         a
     }

@@ -76,6 +76,21 @@ impl EpisodeRecord {
         self.metrics.get("protocols").and_then(|p| p.get(name))
     }
 
+    /// Frames of a kind (`observation`, `map_depth`) the episode rendered.
+    pub fn frames(&self, kind: &str) -> f64 {
+        self.metrics
+            .pointer("/timing/frames")
+            .map_or(f64::NAN, |f| num(f, kind))
+    }
+
+    /// The renderer that drew the observation frames, if recorded.
+    pub fn renderer(&self) -> Option<String> {
+        self.metrics
+            .pointer("/timing/renderer")
+            .and_then(Value::as_str)
+            .map(str::to_string)
+    }
+
     pub fn category(&self) -> Category {
         Category::parse(&self.failure_category)
     }

@@ -104,6 +104,19 @@ pub struct TimingSplit {
     pub planner_pct: f64,
     pub harness_pct: f64,
     pub episodes: usize,
+    /// Mean frames rendered per episode, by kind (episodes that reported them).
+    pub frames_per_episode: FramesPerEpisode,
+    /// Episodes by the renderer that drew their observation frames.
+    pub renderers: BTreeMap<String, usize>,
+}
+
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct FramesPerEpisode {
+    /// Full RGB + depth + segmentation frames.
+    pub observation: f64,
+    /// Reduced depth frames for the occupancy map.
+    pub map_depth: f64,
+    pub episodes: usize,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -176,6 +189,24 @@ pub fn timing_split(records: &[EpisodeRecord]) -> TimingSplit {
         sum("harness_s"),
         sum("total_s"),
     );
+    let frames: Vec<(f64, f64)> = with
+        .iter()
+        .map(|r| (r.frames("observation"), r.frames("map_depth")))
+        .filter(|(o, n)| o.is_finite() && n.is_finite())
+        .collect();
+    let mean = |f: fn(&(f64, f64)) -> f64| {
+        if frames.is_empty() {
+            f64::NAN
+        } else {
+            frames.iter().map(f).sum::<f64>() / frames.len() as f64
+        }
+    };
+    let mut renderers = BTreeMap::new();
+    for r in &with {
+        if let Some(name) = r.renderer() {
+            *renderers.entry(name).or_insert(0) += 1;
+        }
+    }
     TimingSplit {
         render_s,
         python_s,
@@ -187,6 +218,12 @@ pub fn timing_split(records: &[EpisodeRecord]) -> TimingSplit {
         planner_pct: pct(planner_s, total_s),
         harness_pct: pct(harness_s, total_s),
         episodes: with.len(),
+        frames_per_episode: FramesPerEpisode {
+            observation: mean(|f| f.0),
+            map_depth: mean(|f| f.1),
+            episodes: frames.len(),
+        },
+        renderers,
     }
 }
 

@@ -10,7 +10,7 @@ use super::GeometryError;
 use super::camera::Camera;
 use super::grid::GridSpec;
 use super::raster::bresenham;
-use crate::state::{Frame, MapConfig, Observation, Pose2, SimConfig};
+use crate::state::{DepthFrame, Frame, MapConfig, Observation, Pose2, SimConfig};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
 #[repr(u8)]
@@ -49,6 +49,14 @@ pub struct AgentMap {
     known: usize,
     occupied: usize,
     revision: u64,
+}
+
+/// Depth samples of one frame: full size (`scale` 1) or reduced.
+struct DepthSamples<'a> {
+    width: u32,
+    height: u32,
+    scale: u32,
+    depth_m: &'a [f32],
 }
 
 /// One ray's 2-D trace, in global cells: free from the camera cell to `end`, with `end`
@@ -129,6 +137,11 @@ impl AgentMap {
 
     pub fn set_pixel_stride(&mut self, stride: u32) {
         self.pixel_stride = stride.max(1);
+    }
+
+    /// Every `pixel_stride`-th camera pixel in u and v is projected.
+    pub fn pixel_stride(&self) -> u32 {
+        self.pixel_stride
     }
 
     pub fn spec(&self) -> &GridSpec {
@@ -313,10 +326,57 @@ impl AgentMap {
         Ok(stats)
     }
 
+    /// Integrate a navigation frame (reduced depth) from the camera pose, then the agent
+    /// footprint. Same map as integrating the full frame when `scale` is the pixel stride.
+    pub fn integrate_navigation(
+        &mut self,
+        frame: &DepthFrame,
+        camera_pose: Pose2,
+        agent_pose: Pose2,
+    ) -> Result<IntegrateStats, GeometryError> {
+        let stats = self.integrate_depth(frame, camera_pose)?;
+        self.clear_footprint(agent_pose)?;
+        Ok(stats)
+    }
+
     /// Project a depth frame taken from `camera_pose` into the map.
     pub fn integrate(
         &mut self,
         frame: &Frame,
+        camera_pose: Pose2,
+    ) -> Result<IntegrateStats, GeometryError> {
+        self.integrate_samples(
+            &DepthSamples {
+                width: frame.width,
+                height: frame.height,
+                scale: 1,
+                depth_m: &frame.depth_m,
+            },
+            camera_pose,
+        )
+    }
+
+    /// Project a reduced depth frame: its pixel (i, j) is camera pixel (scale i, scale j),
+    /// so the pixel stride must be a multiple of the scale.
+    pub fn integrate_depth(
+        &mut self,
+        frame: &DepthFrame,
+        camera_pose: Pose2,
+    ) -> Result<IntegrateStats, GeometryError> {
+        self.integrate_samples(
+            &DepthSamples {
+                width: frame.width,
+                height: frame.height,
+                scale: frame.scale,
+                depth_m: &frame.depth_m,
+            },
+            camera_pose,
+        )
+    }
+
+    fn integrate_samples(
+        &mut self,
+        frame: &DepthSamples<'_>,
         camera_pose: Pose2,
     ) -> Result<IntegrateStats, GeometryError> {
         let (w, h) = (frame.width, frame.height);
@@ -327,7 +387,12 @@ impl AgentMap {
                 depth_len: frame.depth_m.len(),
             });
         }
-        if w != self.camera.width || h != self.camera.height {
+        let scale = frame.scale;
+        if scale == 0
+            || w.saturating_mul(scale) != self.camera.width
+            || h.saturating_mul(scale) != self.camera.height
+            || !self.pixel_stride.is_multiple_of(scale)
+        {
             return Err(GeometryError::FrameCameraMismatch {
                 frame_w: w,
                 frame_h: h,
@@ -362,7 +427,7 @@ impl AgentMap {
         // With the camera level, every pixel of an image column lies on one horizontal
         // bearing: the column's farthest ray carves the free space of all of them, so one
         // line is traced per column instead of one per pixel.
-        let mut farthest: Vec<Option<&Ray>> = vec![None; frame.width as usize];
+        let mut farthest: Vec<Option<&Ray>> = vec![None; self.camera.width as usize];
         let reach2 = |r: &Ray| {
             let (dx, dy) = (r.end[0] - start[0], r.end[1] - start[1]);
             dx * dx + dy * dy
@@ -410,7 +475,8 @@ impl AgentMap {
     }
 
     /// Classify the subsampled pixels into rays (global cells). Invalid depths are skipped.
-    fn trace_rays(&self, frame: &Frame, pose: Pose2) -> (Vec<Ray>, usize) {
+    /// `u` and `v` are camera pixels; a reduced frame holds every `scale`-th of them.
+    fn trace_rays(&self, frame: &DepthSamples<'_>, pose: Pose2) -> (Vec<Ray>, usize) {
         let cam = &self.camera;
         let (s, c) = pose.yaw_rad.sin_cos();
         let (fwd, right) = ([c, s], [s, -c]);
@@ -422,15 +488,20 @@ impl AgentMap {
         let cell = self.spec.cell_m;
         let global = |x: f64, y: f64| [(x / cell).floor() as i64, (y / cell).floor() as i64];
         let stride = self.pixel_stride as usize;
+        let scale = frame.scale as usize;
+        let step = stride / scale;
+        let fw = frame.width as usize;
         let mut rays = Vec::with_capacity(
-            (frame.width as usize / stride + 1) * (frame.height as usize / stride + 1),
+            (cam.width as usize / stride + 1) * (cam.height as usize / stride + 1),
         );
         let mut skipped = 0;
-        for v in (0..frame.height as usize).step_by(stride) {
+        for j in (0..frame.height as usize).step_by(step) {
+            let v = j * scale;
             let yc_per_d = (v as f64 - cam.cy) / cam.fy;
-            let row = &frame.depth_m[v * frame.width as usize..(v + 1) * frame.width as usize];
-            for u in (0..frame.width as usize).step_by(stride) {
-                let raw = row[u] as f64;
+            let row = &frame.depth_m[j * fw..(j + 1) * fw];
+            for i in (0..fw).step_by(step) {
+                let u = i * scale;
+                let raw = row[i] as f64;
                 if !raw.is_finite() || raw <= 0.0 {
                     skipped += 1;
                     continue;

@@ -42,17 +42,21 @@ impl HistoryStore {
         }
     }
 
-    /// Offer a forward view taken at `step`; stored only if `interval` steps have passed
-    /// since the last stored one.
+    /// Whether a forward view taken at `step` would be stored (`interval` steps have passed
+    /// since the last stored one).
+    pub fn wants(&self, step: u32) -> bool {
+        self.last_step
+            .is_none_or(|last| step >= last.saturating_add(self.interval))
+    }
+
+    /// Offer a forward view taken at `step`; stored only if it is `wants`ed.
     pub fn offer(
         &mut self,
         step: u32,
         observation_id: &str,
         frame: &Frame,
     ) -> Result<bool, ImageError> {
-        if let Some(last) = self.last_step
-            && step < last.saturating_add(self.interval)
-        {
+        if !self.wants(step) {
             return Ok(false);
         }
         let data_url = jpeg_data_url(&frame.rgb, frame.width, frame.height, self.max_side_px)?;

@@ -47,7 +47,15 @@ impl Harness {
             step: self.steps(),
             frame: frame.clone(),
         };
-        self.map.integrate_observation(&obs)?;
+        if self.world.observations_use_egl() {
+            // The map always integrates TinyRenderer depth, so the renderer that draws
+            // observation frames cannot change the map.
+            let depth = self.world.render_depth(self.navigation_scale())?;
+            self.map
+                .integrate_navigation(&depth, obs.camera_pose, obs.agent_pose)?;
+        } else {
+            self.map.integrate_observation(&obs)?;
+        }
         let frame_file = match (&self.run_dir, save_frame) {
             (Some(dir), true) => {
                 Some(dir.write_frame_jpeg(&id, frame.width, frame.height, &frame.rgb)?)
@@ -68,8 +76,45 @@ impl Harness {
         {
             history.offer(meta.step, &id, &frame)?;
         }
-        self.views.insert(meta, frame);
+        self.views.insert(meta, Some(frame));
         Ok(obs)
+    }
+
+    /// Map the forward view after a navigation move. The map needs depth only, so this
+    /// renders a reduced TinyRenderer depth frame, unless the planner's history keeps this
+    /// view (the planner never sees a reduced frame). It is registered like an observation
+    /// (id, evidence, a frame-cache slot), so ids and cache order do not depend on the kind.
+    pub fn capture_navigation(&mut self) -> Result<(), HarnessError> {
+        let pose = self.pose();
+        if self.views.history().is_some_and(|h| h.wants(self.steps())) {
+            return self.capture(ViewLabel::Forward, pose, false).map(|_| ());
+        }
+        let depth = self.world.render_depth(self.navigation_scale())?;
+        let id = self.ids.observation();
+        self.map.integrate_navigation(&depth, pose, pose)?;
+        let meta = ObservationMeta {
+            id: id.clone(),
+            view: ViewLabel::Forward.name(),
+            camera_pose: pose,
+            agent_pose: pose,
+            step: self.steps(),
+            frame_file: None,
+        };
+        self.evidence.insert(id);
+        self.views.insert(meta, None);
+        Ok(())
+    }
+
+    /// The map projects every `pixel_stride`-th pixel: render exactly those when the image
+    /// divides evenly, else full-size depth.
+    fn navigation_scale(&self) -> u32 {
+        let stride = self.map.pixel_stride();
+        let cam = self.map.camera();
+        if cam.width.is_multiple_of(stride) && cam.height.is_multiple_of(stride) {
+            stride
+        } else {
+            1
+        }
     }
 
     /// The views just taken become the current ones (pose-aligned with the agent now), the

@@ -26,7 +26,9 @@ const FRAME_CACHE: usize = 48;
 #[derive(Default)]
 pub struct Views {
     meta: BTreeMap<String, ObservationMeta>,
-    frames: VecDeque<(String, Arc<Frame>)>,
+    /// Recent frames by observation id; navigation views hold a slot without a frame (only
+    /// their reduced depth was rendered, and it went into the map).
+    frames: VecDeque<(String, Option<Arc<Frame>>)>,
     latest: Vec<String>,
     latest_pose: Option<Pose2>,
     history: Option<HistoryStore>,
@@ -50,7 +52,7 @@ impl Views {
             .iter()
             .rev()
             .find(|(fid, _)| fid == id)
-            .map(|(_, f)| f.clone())
+            .and_then(|(_, f)| f.clone())
     }
 
     /// The views of the last observe, forward first.
@@ -74,7 +76,7 @@ impl Views {
         self.history = Some(store);
     }
 
-    pub(super) fn insert(&mut self, meta: ObservationMeta, frame: Arc<Frame>) {
+    pub(super) fn insert(&mut self, meta: ObservationMeta, frame: Option<Arc<Frame>>) {
         let id = meta.id.clone();
         self.meta.insert(id.clone(), meta);
         self.frames.push_back((id, frame));

@@ -1,9 +1,10 @@
 //! Speed benchmarks behind `harnessvln bench`: ST-graph consolidation and retrieval at scale,
-//! our fast marching against scikit-fmm, and rendering scene meshes. Kept out of the
-//! subsystems they measure.
+//! our fast marching against scikit-fmm, the renderers by frame kind and scene meshes by size.
+//! Kept out of the subsystems they measure.
 
 pub mod fmm;
 pub mod render;
+pub mod render_mesh;
 pub mod retrieval;
 
 pub use fmm::{

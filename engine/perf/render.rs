@@ -1,116 +1,245 @@
-//! `harnessvln bench render`: what a scene mesh costs the renderer. The four-room house of
-//! `python_tools/mesh_fixture.py` is tessellated to each triangle count and loaded as a mesh
-//! world through the real world handle; the report gives the one-time conversion, the
-//! (cached) load, and milliseconds per RGB-D + segmentation frame against the untessellated
-//! house.
+//! `harnessvln bench render`: frames per second of each renderer for each frame kind, side by
+//! side in one process, on one scenario's world and the same views. The two worlds (forced
+//! `tiny`, forced `egl`) take the same actions and are rendered in turn at every view, so load
+//! from other processes falls on both alike. The first frame of each kind is a warm-up (EGL
+//! compiles its shaders on it) and is not counted.
 
-use std::path::PathBuf;
+use std::fmt;
+use std::path::Path;
 use std::time::Instant;
 
-use pyo3::prelude::*;
-use serde_json::{Value, json};
+use serde::Serialize;
+use serde_json::Value;
 
-use crate::python::{PyToolError, PyWorld, ensure_initialized, py_error};
-use crate::state::Action;
+use crate::python::{PyToolError, PyWorld};
+use crate::scenario::ScenarioError;
+use crate::state::{Action, Renderer};
 
 #[derive(Debug, thiserror::Error)]
 pub enum RenderBenchError {
-    #[error("render bench: {0}")]
+    #[error("{0}")]
+    Scenario(#[from] ScenarioError),
+    #[error("scenario world: {0}")]
+    World(#[from] serde_json::Error),
+    #[error("the world failed: {}", .0.traceback)]
     Python(#[from] PyToolError),
-    #[error("render bench: create {path}: {source}")]
-    Io {
-        path: PathBuf,
-        source: std::io::Error,
-    },
+    #[error("views must be at least 2 (one is a warm-up), got {0}")]
+    TooFewViews(usize),
 }
 
-#[derive(Debug, Clone, PartialEq)]
-pub struct RenderRow {
-    pub triangles: usize,
-    /// First load: reading the file, cutting labels, writing bodies, slicing free space.
-    pub convert_s: f64,
-    /// A later episode on the same scene (the conversion cached).
-    pub load_s: f64,
-    pub ms_per_frame: f64,
+/// One renderer drawing one frame kind.
+#[derive(Debug, Clone, Serialize)]
+pub struct RenderBenchRow {
+    pub renderer: &'static str,
+    pub kind: &'static str,
+    pub width: u32,
+    pub height: u32,
+    pub ms_median: f64,
+    pub fps: f64,
 }
 
-/// Write the house with about `triangles` triangles (0: as built) to `path`; returns the
-/// count and the scenario labels of its objects.
-fn build_scene(path: &std::path::Path, triangles: usize) -> Result<(usize, Value), PyToolError> {
-    ensure_initialized()?;
-    Python::attach(|py| {
-        let run = || -> PyResult<(usize, Value)> {
-            let fixture = py.import("mesh_fixture")?;
-            let count: usize = fixture
-                .getattr("build")?
-                .call1((path.display().to_string(), triangles))?
-                .extract()?;
-            let labels = fixture.getattr("scenario_labels")?.call0()?;
-            let text: String = py
-                .import("json")?
-                .call_method1("dumps", (labels,))?
-                .extract()?;
-            let labels: Value = serde_json::from_str(&text)
-                .map_err(|e| pyo3::exceptions::PyValueError::new_err(e.to_string()))?;
-            Ok((count, labels))
-        };
-        run().map_err(|e| py_error(py, e))
-    })
+#[derive(Debug, Clone, Serialize)]
+pub struct RenderBenchReport {
+    pub scenario: String,
+    /// Views timed per row (after the warm-up).
+    pub views: usize,
+    /// Seconds to open each world (EGL: plugin load, second scene, self-check).
+    pub open_s: Vec<(&'static str, f64)>,
+    pub egl: String,
+    pub rows: Vec<RenderBenchRow>,
 }
 
-/// Point the converted-scene cache at `dir` so the first load really converts.
-fn use_cache(dir: &std::path::Path) -> Result<(), PyToolError> {
-    Python::attach(|py| {
-        py.import("os")
-            .and_then(|os| os.getattr("environ"))
-            .and_then(|env| env.set_item("HARNESSVLN_MESH_CACHE", dir.display().to_string()))
-            .map_err(|e| py_error(py, e))
-    })
-}
+/// A generated val house (rooms, doors, furniture), relative to the project root.
+pub const DEFAULT_SCENARIO: &str = "scenarios/suites/val/gen-s0-h003-objnav-sofa.yaml";
 
-fn open(file: &std::path::Path, labels: &Value) -> Result<(PyWorld, f64), PyToolError> {
-    let started = Instant::now();
-    let spec = json!({"rooms": [], "mesh": {"file": file.display().to_string(), "up": "y", "floor": 0.3, "labels": labels}});
-    let sim = serde_json::to_value(crate::state::SimConfig::default()).unwrap_or(Value::Null);
-    let (world, _truth) = PyWorld::open(&spec, &json!({"at": [3.0, 3.0], "yaw": 0.0}), &sim)?;
-    Ok((world, started.elapsed().as_secs_f64()))
-}
+/// Map depth frames are the map's pixel stride (every 4th pixel in u and v).
+pub const MAP_DEPTH_SCALE: u32 = crate::geometry::DEFAULT_PIXEL_STRIDE;
 
-pub fn run_render_bench(
-    sizes: &[usize],
-    frames: usize,
-) -> Result<Vec<RenderRow>, RenderBenchError> {
-    let dir: PathBuf =
-        std::env::temp_dir().join(format!("harnessvln-render-bench-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).map_err(|source| RenderBenchError::Io {
-        path: dir.clone(),
-        source,
-    })?;
-    ensure_initialized()?;
-    use_cache(&dir.join("cache"))?;
-    let mut rows = Vec::new();
-    for &n in sizes {
-        let file = dir.join(format!("house-{n}.glb"));
-        let (triangles, labels) = build_scene(&file, n)?;
-        let (first, convert_s) = open(&file, &labels)?;
-        drop(first);
-        let (mut world, load_s) = open(&file, &labels)?;
-        // One warm-up frame, then a full turn of views (every heading sees other geometry).
-        world.render()?;
-        let started = Instant::now();
-        for _ in 0..frames.max(1) {
-            world.step(Action::TurnLeft)?;
-            world.render()?;
-        }
-        let render_s = started.elapsed().as_secs_f64();
-        rows.push(RenderRow {
-            triangles,
-            convert_s,
-            load_s,
-            ms_per_frame: 1000.0 * render_s / frames.max(1) as f64,
-        });
+impl RenderBenchReport {
+    fn ms(&self, renderer: &str, kind: &str) -> Option<f64> {
+        self.rows
+            .iter()
+            .find(|r| r.renderer == renderer && r.kind == kind)
+            .map(|r| r.ms_median)
     }
-    let _ = std::fs::remove_dir_all(&dir);
-    Ok(rows)
+
+    /// Named ratios of median frame times (how many times faster the second is).
+    pub fn ratios(&self) -> Vec<(String, f64)> {
+        let mut out = Vec::new();
+        let mut ratio = |label: &str, slow: Option<f64>, fast: Option<f64>| {
+            if let (Some(s), Some(f)) = (slow, fast)
+                && f > 0.0
+            {
+                out.push((label.to_string(), s / f));
+            }
+        };
+        ratio(
+            "observation frame, EGL vs TinyRenderer",
+            self.ms("tiny", "observation"),
+            self.ms("egl", "observation"),
+        );
+        ratio(
+            "navigation step, map depth vs the full frame it replaced (TinyRenderer)",
+            self.ms("tiny", "observation"),
+            self.ms("tiny", "map depth"),
+        );
+        ratio(
+            "map depth frame, TinyRenderer vs EGL",
+            self.ms("egl", "map depth"),
+            self.ms("tiny", "map depth"),
+        );
+        out
+    }
+}
+
+impl fmt::Display for RenderBenchReport {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(
+            f,
+            "scenario: {}; {} views per row",
+            self.scenario, self.views
+        )?;
+        writeln!(f, "egl: {}", self.egl)?;
+        for (renderer, s) in &self.open_s {
+            writeln!(f, "open world ({renderer}): {s:.2} s")?;
+        }
+        writeln!(
+            f,
+            "{:<6} {:<12} {:>9} {:>10} {:>8}",
+            "render", "frame kind", "size", "ms/frame", "fps"
+        )?;
+        for r in &self.rows {
+            writeln!(
+                f,
+                "{:<6} {:<12} {:>9} {:>10.1} {:>8.1}",
+                r.renderer,
+                r.kind,
+                format!("{}x{}", r.width, r.height),
+                r.ms_median,
+                r.fps
+            )?;
+        }
+        for (label, x) in self.ratios() {
+            writeln!(f, "{label}: {x:.2}x")?;
+        }
+        Ok(())
+    }
+}
+
+fn median_ms(mut xs: Vec<f64>) -> f64 {
+    xs.sort_by(f64::total_cmp);
+    let n = xs.len();
+    if n == 0 {
+        f64::NAN
+    } else if n % 2 == 1 {
+        xs[n / 2]
+    } else {
+        (xs[n / 2 - 1] + xs[n / 2]) / 2.0
+    }
+}
+
+/// Time both renderers on `views` views of the scenario's world (turning in place, a step
+/// forward every fourth view when it is free).
+pub fn run_render_bench(
+    scenario_path: &Path,
+    views: usize,
+) -> Result<RenderBenchReport, RenderBenchError> {
+    if views < 2 {
+        return Err(RenderBenchError::TooFewViews(views));
+    }
+    let scenario = crate::scenario::load(scenario_path)?;
+    // Start the interpreter first, so opening the first world times only the world.
+    crate::python::ensure_initialized()?;
+    let world_json = scenario.world_json()?;
+    let start = scenario.start_json();
+    let open = |renderer: Renderer| -> Result<(PyWorld, f64), PyToolError> {
+        let mut sim = scenario.config.sim.clone();
+        sim.renderer = renderer;
+        let sim = serde_json::to_value(&sim).unwrap_or(Value::Null);
+        let started = Instant::now();
+        let (world, _truth) = PyWorld::open(&world_json, &start, &sim)?;
+        Ok((world, started.elapsed().as_secs_f64()))
+    };
+    let (mut tiny, tiny_open_s) = open(Renderer::Tiny)?;
+    let mut open_s = vec![("tiny", tiny_open_s)];
+    let (mut egl, egl_note) = match open(Renderer::Egl) {
+        Ok((w, s)) => {
+            open_s.push(("egl", s));
+            let note = w.renderer_status().reason.clone();
+            (Some(w), note)
+        }
+        Err(e) => (None, format!("unavailable: {}", e.message)),
+    };
+    let cfg = &scenario.config.sim;
+    let (full_w, full_h) = (cfg.image_width, cfg.image_height);
+    let mut times: [Vec<f64>; 4] = Default::default();
+    let mut sizes = [(full_w, full_h); 4];
+    let time = |f: &mut dyn FnMut() -> Result<(u32, u32), PyToolError>| {
+        let started = Instant::now();
+        f().map(|size| (size, started.elapsed().as_secs_f64() * 1e3))
+    };
+    for view in 0..=views {
+        let mut runs: Vec<(usize, (u32, u32), f64)> = Vec::new();
+        let (size, ms) = time(&mut || tiny.render().map(|f| (f.width, f.height)))?;
+        runs.push((0, size, ms));
+        let (size, ms) = time(&mut || {
+            tiny.render_depth(MAP_DEPTH_SCALE)
+                .map(|f| (f.width, f.height))
+        })?;
+        runs.push((1, size, ms));
+        if let Some(w) = egl.as_mut() {
+            let (size, ms) = time(&mut || w.render().map(|f| (f.width, f.height)))?;
+            runs.push((2, size, ms));
+            let (size, ms) = time(&mut || {
+                w.render_depth_egl(MAP_DEPTH_SCALE)
+                    .map(|f| (f.width, f.height))
+            })?;
+            runs.push((3, size, ms));
+        }
+        if view > 0 {
+            for (i, size, ms) in runs {
+                sizes[i] = size;
+                times[i].push(ms);
+            }
+        }
+        let action = if view % 4 == 3 {
+            Action::MoveForward
+        } else {
+            Action::TurnLeft
+        };
+        tiny.step(action)?;
+        if let Some(w) = egl.as_mut() {
+            w.step(action)?;
+        }
+    }
+    let labels = [
+        ("tiny", "observation"),
+        ("tiny", "map depth"),
+        ("egl", "observation"),
+        ("egl", "map depth"),
+    ];
+    let rows = labels
+        .iter()
+        .zip(times)
+        .zip(sizes)
+        .filter(|((_, t), _)| !t.is_empty())
+        .map(|(((renderer, kind), t), (width, height))| {
+            let ms = median_ms(t);
+            RenderBenchRow {
+                renderer,
+                kind,
+                width,
+                height,
+                ms_median: ms,
+                fps: 1e3 / ms,
+            }
+        })
+        .collect();
+    Ok(RenderBenchReport {
+        scenario: scenario_path.display().to_string(),
+        views,
+        open_s,
+        egl: egl_note,
+        rows,
+    })
 }

@@ -17,4 +17,4 @@ pub use runtime::{
     venv_site_packages,
 };
 pub use user_tool::{PyUserTool, load_python_tool};
-pub use world::{PyTimers, PyWorld, StepResult};
+pub use world::{FrameCounts, PyTimers, PyWorld, RendererStatus, StepResult, probe_renderer};

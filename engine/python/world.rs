@@ -5,7 +5,7 @@ use pyo3::types::{PyBytes, PyDict};
 use serde_json::Value;
 
 use super::{PyGroundTruth, PyToolError, ensure_initialized, py_error};
-use crate::state::{Action, Frame, Pose2};
+use crate::state::{Action, DepthFrame, Frame, Pose2, Renderer};
 
 /// Result of one environment action.
 #[derive(Debug, Clone, Copy)]
@@ -14,11 +14,30 @@ pub struct StepResult {
     pub pose: Pose2,
 }
 
-/// Time spent inside Python, split so a run can report where the time goes.
+/// Time spent inside Python, split so a run can report where the time goes, and the frames
+/// rendered by kind.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct PyTimers {
     pub render: Duration,
     pub other: Duration,
+    pub frames: FrameCounts,
+}
+
+/// Frames rendered in an episode: observation frames (RGB + depth + segmentation, full size)
+/// and map depth frames (reduced depth only, after every navigation move, and with each
+/// observation when EGL draws those).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize)]
+pub struct FrameCounts {
+    pub observation: u32,
+    pub map_depth: u32,
+}
+
+/// Which renderer draws the world's observation frames, and why (`sim.renderer`).
+#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub struct RendererStatus {
+    pub requested: String,
+    pub active: String,
+    pub reason: String,
 }
 
 /// The agent's sensor handle on `python_tools/world.py:World`: motion, pose, frames and the
@@ -27,6 +46,7 @@ pub struct PyTimers {
 pub struct PyWorld {
     world: Py<PyAny>,
     pub timers: PyTimers,
+    renderer: RendererStatus,
 }
 
 pub(super) fn json_to_py<'py>(py: Python<'py>, value: &Value) -> PyResult<Bound<'py, PyAny>> {
@@ -54,7 +74,7 @@ impl PyWorld {
         let started = Instant::now();
         ensure_initialized()?;
         Python::attach(|py| {
-            let build = || -> PyResult<(Py<PyAny>, Py<PyAny>)> {
+            let build = || -> PyResult<(Py<PyAny>, Py<PyAny>, RendererStatus)> {
                 let module = py.import("world")?;
                 let pair = module.getattr("open_world")?.call1((
                     json_to_py(py, spec)?,
@@ -62,16 +82,21 @@ impl PyWorld {
                     json_to_py(py, sim)?,
                 ))?;
                 let (world, truth): (Bound<'_, PyAny>, Bound<'_, PyAny>) = pair.extract()?;
-                Ok((world.unbind(), truth.unbind()))
+                let status = py_to_json(py, &world.call_method0("renderer_status")?)?;
+                let status = serde_json::from_value(status).map_err(|e| {
+                    pyo3::exceptions::PyValueError::new_err(format!("renderer_status: {e}"))
+                })?;
+                Ok((world.unbind(), truth.unbind(), status))
             };
             build()
-                .map(|(world, truth)| {
+                .map(|(world, truth, renderer)| {
                     let sensors = Self {
                         world,
                         timers: PyTimers {
-                            render: Duration::ZERO,
                             other: started.elapsed(),
+                            ..PyTimers::default()
                         },
+                        renderer,
                     };
                     (sensors, PyGroundTruth::from_python(truth))
                 })
@@ -112,6 +137,7 @@ impl PyWorld {
         })
     }
 
+    /// An observation frame: RGB, depth and segmentation at the configured size.
     pub fn render(&mut self) -> Result<Frame, PyToolError> {
         let started = Instant::now();
         let result = Python::attach(|py| {
@@ -156,7 +182,69 @@ impl PyWorld {
             run().map_err(|e| py_error(py, e))
         });
         self.timers.render += started.elapsed();
+        if result.is_ok() {
+            self.timers.frames.observation += 1;
+        }
         result
+    }
+
+    /// A map depth frame: TinyRenderer depth only, the image reduced by `scale` (which must
+    /// divide it).
+    pub fn render_depth(&mut self, scale: u32) -> Result<DepthFrame, PyToolError> {
+        self.render_depth_with(scale, false)
+    }
+
+    /// The same depth frame drawn by the EGL client (for `harnessvln bench render`).
+    pub fn render_depth_egl(&mut self, scale: u32) -> Result<DepthFrame, PyToolError> {
+        self.render_depth_with(scale, true)
+    }
+
+    fn render_depth_with(&mut self, scale: u32, egl: bool) -> Result<DepthFrame, PyToolError> {
+        let started = Instant::now();
+        let result = Python::attach(|py| {
+            let run = || -> PyResult<DepthFrame> {
+                let out = self
+                    .world
+                    .bind(py)
+                    .call_method1("render_depth", (scale, egl))?;
+                let width: u32 = out.get_item("width")?.extract()?;
+                let height: u32 = out.get_item("height")?.extract()?;
+                let scale: u32 = out.get_item("scale")?.extract()?;
+                let depth_bytes = out.get_item("depth")?.cast_into::<PyBytes>()?;
+                if depth_bytes.as_bytes().len() != (width * height) as usize * 4 {
+                    return Err(pyo3::exceptions::PyValueError::new_err(format!(
+                        "render_depth returned a buffer of the wrong size for {width}x{height}"
+                    )));
+                }
+                let depth_m = depth_bytes
+                    .as_bytes()
+                    .chunks_exact(4)
+                    .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+                    .collect();
+                Ok(DepthFrame {
+                    width,
+                    height,
+                    scale,
+                    depth_m,
+                })
+            };
+            run().map_err(|e| py_error(py, e))
+        });
+        self.timers.render += started.elapsed();
+        if result.is_ok() {
+            self.timers.frames.map_depth += 1;
+        }
+        result
+    }
+
+    /// What draws observation frames and why (`sim.renderer`, the EGL self-check).
+    pub fn renderer_status(&self) -> &RendererStatus {
+        &self.renderer
+    }
+
+    /// Observation frames come from EGL (so they are not TinyRenderer's, which the map uses).
+    pub fn observations_use_egl(&self) -> bool {
+        self.renderer.active == "egl"
     }
 
     /// The detector's sensor model (body id -> category), handed to perception only.
@@ -191,6 +279,19 @@ impl PyWorld {
             let _ = self.world.bind(py).call_method0("close");
         });
     }
+}
+
+/// Which renderer a world asking for `requested` gets here, and why: opens a one-room world
+/// with one box (what `harnessvln doctor` reports).
+pub fn probe_renderer(requested: Renderer) -> Result<RendererStatus, PyToolError> {
+    let world = serde_json::json!({
+        "rooms": [{"name": "room", "type": "office", "min": [0, 0], "max": [4, 4]}],
+        "objects": [{"category": "chair", "shape": "box", "size": [0.5, 0.5, 0.9], "at": [3.0, 2.0]}],
+    });
+    let start = serde_json::json!({"at": [1.0, 2.0], "yaw": 0});
+    let sim = serde_json::json!({"renderer": requested.as_str()});
+    let (world, _truth) = PyWorld::open(&world, &start, &sim)?;
+    Ok(world.renderer_status().clone())
 }
 
 impl Drop for PyWorld {

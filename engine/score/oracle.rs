@@ -201,7 +201,8 @@ impl Oracle {
             "collisions": t.collisions,
             "decisions": t.decisions,
             "stop_rejections": t.stop_rejections,
-            "timing": {"render_s": render_s, "python_s": python_s, "planner_s": planner_s, "harness_s": harness_s, "total_s": wall_s},
+            "timing": {"render_s": render_s, "python_s": python_s, "planner_s": planner_s, "harness_s": harness_s, "total_s": wall_s,
+                       "frames": py.frames, "renderer": t.renderer},
         });
         if let (Some(obj), Some(more)) = (v.as_object_mut(), extra.as_object()) {
             for (k, val) in more {
@@ -272,4 +273,6 @@ pub struct EpisodeTrace {
     pub stop_rejections: usize,
     pub py_timers: PyTimers,
     pub planner_s: f64,
+    /// What drew the observation frames (`tiny` or `egl`).
+    pub renderer: String,
 }

@@ -37,6 +37,41 @@ pub struct SimConfig {
     pub hfov_deg: f64,
     pub depth_min_m: f64,
     pub depth_max_m: f64,
+    /// What draws observation frames (navigation depth frames are always TinyRenderer).
+    pub renderer: Renderer,
+}
+
+/// The pybullet renderer for observation frames: `tiny` (TinyRenderer, CPU, always there),
+/// `egl` (the EGL plugin inside the pybullet wheel; the episode fails if it cannot run) or
+/// `auto` (EGL when it loads and passes a self-check on the scene, else TinyRenderer with a
+/// one-line notice).
+#[derive(Debug, Clone, Copy, Default, Serialize, Deserialize, JsonSchema, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum Renderer {
+    #[default]
+    Auto,
+    Tiny,
+    Egl,
+}
+
+impl Renderer {
+    pub const ALL: [Renderer; 3] = [Renderer::Auto, Renderer::Tiny, Renderer::Egl];
+
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Renderer::Auto => "auto",
+            Renderer::Tiny => "tiny",
+            Renderer::Egl => "egl",
+        }
+    }
+
+    /// The `--renderer` value: one of `auto`, `tiny`, `egl`.
+    pub fn parse(s: &str) -> Result<Self, String> {
+        Self::ALL
+            .into_iter()
+            .find(|r| r.as_str() == s)
+            .ok_or_else(|| format!("expected auto, tiny or egl, got `{s}`"))
+    }
 }
 
 impl Default for SimConfig {
@@ -54,6 +89,7 @@ impl Default for SimConfig {
             hfov_deg: 79.0,
             depth_min_m: 0.1,
             depth_max_m: 5.0,
+            renderer: Renderer::Auto,
         }
     }
 }

@@ -6,9 +6,9 @@ mod observation;
 mod pose;
 
 pub use config::{
-    ContextConfig, ExecutorConfig, GraphConfig, HarnessConfig, MapConfig, MemoryConfig, SimConfig,
-    StopConfig,
+    ContextConfig, ExecutorConfig, GraphConfig, HarnessConfig, MapConfig, MemoryConfig, Renderer,
+    SimConfig, StopConfig,
 };
 pub use ids::IdGen;
-pub use observation::{Frame, Observation, ViewLabel};
+pub use observation::{DepthFrame, Frame, Observation, ViewLabel};
 pub use pose::{Action, Pose2, normalize_angle};

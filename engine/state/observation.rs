@@ -23,6 +23,17 @@ impl Frame {
     }
 }
 
+/// A navigation frame: metric depth only, the camera image reduced by `scale`, pixel (i, j)
+/// being the ray of camera pixel (scale * i, scale * j). What the occupancy map needs between
+/// observations, at a sixteenth of the pixels.
+#[derive(Debug, Clone)]
+pub struct DepthFrame {
+    pub width: u32,
+    pub height: u32,
+    pub scale: u32,
+    pub depth_m: Vec<f32>,
+}
+
 /// Which relative heading a view was taken at.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]

@@ -5,7 +5,7 @@ use serde_json::Value;
 
 use crate::executor::{ExecOutcome, ExecStep, NavigationExecutor};
 use crate::harness::{Harness, HarnessError};
-use crate::state::{Action, ViewLabel};
+use crate::state::Action;
 use crate::tool_api::Feedback;
 use crate::validate::NavPlan;
 
@@ -56,8 +56,7 @@ pub fn drive(
                     h.env_step(action, false)?
                 };
                 if !last_collided {
-                    let pose = h.pose();
-                    h.capture(ViewLabel::Forward, pose, false)?;
+                    h.capture_navigation()?;
                 }
                 h.targets_mut().set_planned_path(exec.path());
             }

@@ -141,3 +141,43 @@ def test_render_returns_when_the_eye_lies_in_the_plane_of_a_face():
     )
     assert out.returncode == 0, out.stderr
     assert "rendered 640 480" in out.stdout
+
+
+def test_map_depth_frames_are_every_fourth_pixel_of_the_full_frame(make_world, example_spec):
+    w = make_world(example_spec, [6.0, 3.0], yaw=150)
+    _, full, _ = decode(w.render())
+    f = w.render_depth(4)
+    assert (f["width"], f["height"], f["scale"]) == (160, 120, 4) and len(f["depth"]) == 160 * 120 * 4
+    small = np.frombuffer(f["depth"], dtype="<f4").reshape(120, 160)
+    assert np.abs(full[::4, ::4] - small).max() < 1e-3
+    for bad in (0, 3, 2.0, True):
+        with pytest.raises(ValueError, match="scale must be a positive integer dividing 640x480"):
+            w.render_depth(bad)
+    with pytest.raises(ValueError, match="EGL is not active"):
+        w.render_depth(4, egl=True)
+
+
+def test_renderer_choice_is_checked_and_reported(make_world, example_spec):
+    assert make_world(example_spec, [1.0, 1.0]).renderer_status() == {
+        "requested": "tiny", "active": "tiny", "reason": "sim.renderer: tiny"}
+    with pytest.raises(ValueError, match=r"sim\.renderer: expected one of auto, tiny, egl, got 'gpu'"):
+        make_world(example_spec, [1.0, 1.0], renderer="gpu")
+
+
+def test_egl_draws_what_tinyrenderer_draws_and_prints_nothing(make_world, example_spec, capfd):
+    import renderer
+
+    if renderer.plugin_path() is None:
+        pytest.skip("this pybullet wheel has no EGL plugin")
+    w = make_world(example_spec, [6.0, 2.0], yaw=180, renderer="auto")
+    status = w.renderer_status()
+    if status["active"] != "egl":
+        pytest.skip(status["reason"])  # no libEGL/Mesa here: auto fell back, which is the point
+    t = make_world(example_spec, [6.0, 2.0], yaw=180)
+    (_, de, se), (_, dt, st) = decode(w.render()), decode(t.render())
+    depth_ok, seg_ok = renderer.agreement((dt, st), (de, se), 5.0)
+    assert depth_ok >= 0.99 and seg_ok >= 0.99, (depth_ok, seg_ok)
+    assert set(w.labels()) & set(np.unique(se).tolist()), "an object is in view"
+    w.close()
+    out, _ = capfd.readouterr()
+    assert out == "", "the EGL plugin's messages must not reach stdout"
