@@ -774,6 +774,8 @@ mod tests {
                     leaves(v, format!("{path}.{k}"), out);
                 }
             }
+            // Named choices (sim.renderer) are enums, checked when the YAML is parsed.
+            serde_json::Value::String(_) => {}
             other => out.push((path, other.as_f64().unwrap_or(f64::NAN))),
         }
     }

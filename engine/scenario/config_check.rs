@@ -28,6 +28,8 @@ impl Checker {
                     self.config_leaves(v, &format!("{path}.{key}"), all_in_range);
                 }
             }
+            // Named choices (sim.renderer) are enums, checked when the YAML is parsed.
+            Value::String(_) => {}
             leaf => {
                 let Some(bound) = bounds::config_bound(path) else {
                     self.issue(path, "has no bound defined (engine/scenario/bounds.rs)");
