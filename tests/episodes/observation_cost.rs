@@ -65,3 +65,81 @@ fn a_panorama_costs_twelve_steps_and_ends_at_the_start_heading() {
     let rotations = metrics["rotation_steps"].as_u64().unwrap();
     assert!(rotations >= 24 && rotations.is_multiple_of(12), "{metrics}");
 }
+
+const REPEAT_PLANNER: &str = r#"
+fn plan(role, ctx) {
+    if role == "init" { return #{ todos: [] }; }
+    let d = ctx.state.decision;
+    if d == 0 || d == 2 { return #{ action: "observe" }; }
+    if d == 1 { return #{ action: "ground_target", args: #{ query: "chair" } }; }
+    if d == 3 { return #{ action: "navigate_to", args: #{ direction: "forward", distance_m: 0.5 } }; }
+    if d == 4 { return #{ action: "observe_panorama" }; }
+    #{ action: "request_stop", stop: true }
+}
+"#;
+
+/// The world is static: four views asked for where the latest four were taken (same place,
+/// same heading) come back as they are, without turning; after a move, or for a different
+/// view set, the agent turns and looks again.
+#[test]
+fn an_observation_where_nothing_moved_reuses_the_views_without_steps() {
+    let dir = crate::common::scenario_run::temp_dir("observation-reuse");
+    std::fs::write(dir.join("planner.rhai"), REPEAT_PLANNER).unwrap();
+    std::fs::write(dir.join("cost.yaml"), SCENARIO).unwrap();
+    let out_dir = dir.join("run");
+    let out = Command::new(env!("CARGO_BIN_EXE_harnessvln"))
+        .arg("run")
+        .arg(dir.join("cost.yaml"))
+        .arg("--out")
+        .arg(&out_dir)
+        .arg("--quiet")
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    // The lines as written to events.jsonl, read as JSON.
+    let events: Vec<serde_json::Value> =
+        harnessvln::score::read_events(&out_dir.join("events.jsonl"))
+            .unwrap()
+            .iter()
+            .map(|line| serde_json::to_value(line).unwrap())
+            .collect();
+    // The planner's decisions in order (ctx.state.decision counts from 0).
+    let decisions: Vec<&serde_json::Value> =
+        events.iter().filter(|e| e["tool"].is_string()).collect();
+    let by_decision = |d: usize| {
+        *decisions
+            .get(d)
+            .unwrap_or_else(|| panic!("no decision {d}"))
+    };
+    // Decision 0: the loop took four views (12 steps); the planner's observe reuses them.
+    let first = by_decision(0);
+    assert_eq!(first["tool"], "observe", "{first}");
+    let fb = &first["feedback"];
+    assert_eq!(fb["steps_used"], 0, "{first}");
+    assert_eq!(fb["measurements"]["reused"], true, "{first}");
+    assert_eq!(first["step"], 12, "{first}");
+    let loop_views = first["observation_ids"].clone();
+    assert_eq!(fb["measurements"]["observation_ids"], loop_views, "{first}");
+    let cited: Vec<&serde_json::Value> = fb["evidence_ids"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .take(4)
+        .collect();
+    let views: Vec<&serde_json::Value> = loop_views.as_array().unwrap().iter().collect();
+    assert_eq!(cited, views, "{first}");
+    // Decision 2, after a grounding (no motion): reused again.
+    assert_eq!(by_decision(2)["feedback"]["steps_used"], 0);
+    // Decision 4, after a move: the loop looks again; a panorama is a different set: 12 steps.
+    let pano = by_decision(4);
+    assert_eq!(pano["tool"], "observe_panorama", "{pano}");
+    assert_eq!(pano["feedback"]["steps_used"], 12, "{pano}");
+    assert!(
+        pano["feedback"]["measurements"]["reused"].is_null(),
+        "{pano}"
+    );
+}
