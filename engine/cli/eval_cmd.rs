@@ -209,6 +209,7 @@ pub fn run_eval_cmd(a: &EvalArgs) -> Result<ExitCode> {
             llm_concurrency: a.rate.llm_concurrency,
             llm_rpm: a.rate.llm_rpm,
             replay_from: a.from.clone(),
+            renderer: a.episode.renderer,
         },
         prices: price_table(a)?,
         runner: RunnerCommand::current_exe()?,
@@ -262,6 +263,26 @@ pub fn run_eval_cmd(a: &EvalArgs) -> Result<ExitCode> {
     if let Some(u) = &outcome.summary.usage {
         human(&crate::eval::tables::usage_line(u));
     }
+    let t = &outcome.summary.timing;
+    let renderers: Vec<String> = t
+        .renderers
+        .iter()
+        .map(|(name, n)| format!("{name} x{n}"))
+        .collect();
+    human(&format!(
+        "time: render {}, other Python {}, planner {}, harness {}; frames per episode: {:.1} observation, {:.1} map depth; renderer: {}",
+        fmt_pct(t.render_pct),
+        fmt_pct(t.python_pct),
+        fmt_pct(t.planner_pct),
+        fmt_pct(t.harness_pct),
+        t.frames_per_episode.observation,
+        t.frames_per_episode.map_depth,
+        if renderers.is_empty() {
+            "not recorded".to_string()
+        } else {
+            renderers.join(", ")
+        }
+    ));
     let errored: Vec<String> = errored_ids(&outcome.records).collect();
     if a.json {
         print_json(&serde_json::json!({

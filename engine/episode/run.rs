@@ -20,6 +20,7 @@ use crate::record::{EventNote, RunDir, RunDirError, git_revision, sha256_hex};
 use crate::scenario::{PerceptionProfile, PlannerKind, Scenario};
 use crate::score::{EpisodeTrace, Oracle};
 use crate::script::{ScriptError, ScriptLimits, ScriptSet, describe_eval_error, new_engine};
+use crate::state::Renderer;
 use crate::tools::{
     ToolLoadError, ToolRegistry, builtin_registry, load_user_tools, resolve_tool_path,
 };
@@ -48,6 +49,8 @@ pub struct EpisodeOptions {
     pub profile: Option<String>,
     pub max_steps: Option<u32>,
     pub seed: Option<u64>,
+    /// `--renderer`: what draws observation frames (absent = the scenario's `sim.renderer`).
+    pub renderer: Option<Renderer>,
     pub dashboard: bool,
     pub watch: bool,
     pub quiet: bool,
@@ -124,6 +127,9 @@ pub fn apply_overrides(s: &mut Scenario, o: &EpisodeOptions) -> Result<(), RunEr
     }
     if let Some(seed) = o.seed {
         s.seed = seed;
+    }
+    if let Some(r) = o.renderer {
+        s.config.sim.renderer = r;
     }
     if let Some(kind) = &o.planner {
         s.planner.kind = match kind.as_str() {
@@ -468,8 +474,19 @@ pub fn run_episode(
     let world_json = scenario
         .world_json()
         .map_err(|e| RunError::Planner(e.to_string()))?;
-    let mut world = PyWorld::new(&world_json, &scenario.start_json(), &sim)?;
-    let oracle = Oracle::new(&world, &scenario, &cfg)?;
+    let (mut world, truth) = PyWorld::open(&world_json, &scenario.start_json(), &sim)?;
+    let renderer = world.renderer_status().clone();
+    if renderer.requested != renderer.active {
+        eprintln!("harnessvln: notice: {}", renderer.reason);
+    }
+    let mut provenance = provenance;
+    provenance["renderer"] = serde_json::to_value(&renderer).unwrap_or(Value::Null);
+    run_dir
+        .write_json("run.json", &provenance)
+        .map_err(io_err(&run_root))?;
+    // Ground truth goes to the oracle and is dropped here; the harness gets only `world`.
+    let oracle = Oracle::new(&truth, &scenario, &cfg)?;
+    drop(truth);
     let detector_started = Instant::now();
     let detector = PyDetector::new(
         &world,
@@ -543,7 +560,7 @@ pub fn run_episode(
 
     let h = handle.harness.borrow();
     let mut metrics = oracle.episode_metrics(
-        &episode_trace(&h),
+        &episode_trace(&h, &renderer.active),
         &scenario,
         started.elapsed().as_secs_f64(),
     );
@@ -715,8 +732,9 @@ fn end_episode_planner_unavailable(
 }
 
 /// What the oracle scores: the trajectory and the counters, read off the harness once.
-fn episode_trace(h: &Harness) -> EpisodeTrace {
+fn episode_trace(h: &Harness, renderer: &str) -> EpisodeTrace {
     EpisodeTrace {
+        renderer: renderer.to_string(),
         trajectory: h.body().trajectory().to_vec(),
         final_pose: h.pose(),
         stopped: h.terminal().is_some_and(|t| t.stopped),

@@ -69,6 +69,7 @@ pub struct RunOverrides {
     /// With `--planner replay`: the eval folder whose episodes are replayed, each from its
     /// own `episodes/<id>/transcripts.jsonl`.
     pub replay_from: Option<PathBuf>,
+    pub renderer: Option<crate::state::Renderer>,
 }
 
 /// The folder of the request gate shared by an evaluation's workers.
@@ -122,6 +123,9 @@ impl RunOverrides {
             if let Some(v) = v {
                 a.extend([flag.to_string(), v.to_string()]);
             }
+        }
+        if let Some(r) = self.renderer {
+            a.extend(["--renderer".into(), r.as_str().to_string()]);
         }
         a
     }

@@ -6,7 +6,7 @@ use serde_json::{Value, json};
 use super::goal_field::{GoalBox, GoalField};
 use super::metrics::{EpisodeInput, GoalDistance, MetricsParams, episode_metrics_with};
 use super::protocol::{ProtocolScorer, metrics_json};
-use crate::python::{PyTimers, PyToolError, PyWorld};
+use crate::python::{PyGroundTruth, PyTimers, PyToolError};
 use crate::scenario::{Scenario, TaskKind};
 use crate::state::{HarnessConfig, Pose2};
 
@@ -34,12 +34,12 @@ impl GoalDistance for FieldDistance<'_> {
 
 impl Oracle {
     pub fn new(
-        world: &PyWorld,
+        truth: &PyGroundTruth,
         scenario: &Scenario,
         cfg: &HarnessConfig,
     ) -> Result<Self, PyToolError> {
-        let occ = world.gt_occupancy(cfg.map.cell_m)?;
-        let objects = world.gt_objects()?;
+        let occ = truth.gt_occupancy(cfg.map.cell_m)?;
+        let objects = truth.gt_objects()?;
         let names: Vec<String> = scenario
             .target_names()
             .iter()
@@ -202,7 +202,8 @@ impl Oracle {
             "decisions": t.decisions,
             "stop_rejections": t.stop_rejections,
             "stop_counts": t.stop_counts,
-            "timing": {"render_s": render_s, "python_s": python_s, "planner_s": planner_s, "harness_s": harness_s, "total_s": wall_s},
+            "timing": {"render_s": render_s, "python_s": python_s, "planner_s": planner_s, "harness_s": harness_s, "total_s": wall_s,
+                       "frames": py.frames, "renderer": t.renderer},
         });
         if let (Some(obj), Some(more)) = (v.as_object_mut(), extra.as_object()) {
             for (k, val) in more {
@@ -275,4 +276,6 @@ pub struct EpisodeTrace {
     pub stop_counts: Value,
     pub py_timers: PyTimers,
     pub planner_s: f64,
+    /// What drew the observation frames (`tiny` or `egl`).
+    pub renderer: String,
 }

@@ -63,9 +63,9 @@ def test_segmentation_ids_map_to_labels(make_world, example_spec):
     assert all(i not in labels for i in structure)
 
 
-def test_gt_objects(make_world, example_spec):
-    w = make_world(example_spec, [1.0, 1.0])
-    objs = {o["category"]: o for o in w.gt_objects()}
+def test_gt_objects(open_world, example_spec):
+    w, truth = open_world(example_spec, [1.0, 1.0])
+    objs = {o["category"]: o for o in truth.gt_objects()}
     assert {o["id"]: o["category"] for o in objs.values()} == w.labels()
     assert objs["chair"]["at"] == pytest.approx([7.5, 3.0]) and objs["chair"]["half_extents"] == pytest.approx([0.25, 0.25])
     assert objs["plant"]["half_extents"] == pytest.approx([0.2, 0.2])
@@ -74,9 +74,9 @@ def test_gt_objects(make_world, example_spec):
     assert objs["table"]["half_extents"] == pytest.approx([0.5, 0.75], abs=0.01)
 
 
-def test_gt_occupancy_marks_walls_objects_and_free_space(make_world, example_spec):
-    w = make_world(example_spec, [1.0, 1.0])
-    occ = w.gt_occupancy(0.05)
+def test_gt_occupancy_marks_walls_objects_and_free_space(open_world, example_spec):
+    _, truth = open_world(example_spec, [1.0, 1.0])
+    occ = truth.gt_occupancy(0.05)
     assert (occ["width"], occ["height"]) == (184, 84)  # 9.1 x 4.1 m of walls + one cell each side
     assert occ["origin"] == pytest.approx([-0.1, -0.1])
     grid = np.frombuffer(occ["data"], dtype=np.uint8).reshape(occ["height"], occ["width"])
@@ -94,17 +94,27 @@ def test_gt_occupancy_marks_walls_objects_and_free_space(make_world, example_spe
     assert at(1.0, 3.5) == 1  # plant
     assert grid[0].sum() == 0 and grid[:, 0].sum() == 0  # the margin is outside every wall
     with pytest.raises(ValueError, match="cell_m must be a positive number"):
-        w.gt_occupancy(0)
+        truth.gt_occupancy(0)
 
 
-def test_worlds_are_independent_and_deterministic(make_world, example_spec):
-    a = make_world(example_spec, [1.0, 1.0], yaw=30)
+def test_worlds_are_independent_and_deterministic(open_world, make_world, example_spec):
+    a, truth = open_world(example_spec, [1.0, 1.0], yaw=30)
     b = make_world(example_spec, [1.0, 1.0], yaw=30)
     first = a.render()
     assert b.render() == first
     b.close()
     assert a.render() == first  # closing one client leaves the other intact
-    assert all(type(v) is float for o in a.gt_objects() for v in o["at"] + o["half_extents"])
+    assert all(type(v) is float for o in truth.gt_objects() for v in o["at"] + o["half_extents"])
+
+
+def test_the_agents_world_holds_no_ground_truth(open_world, example_spec):
+    w, truth = open_world(example_spec, [1.0, 1.0])
+    assert [a for a in dir(w) if a.startswith("gt_")] == []
+    assert not hasattr(w, "layout"), "the parsed layout lists every object with its position"
+    assert all(not isinstance(v, type(truth)) for v in vars(w).values())
+    # Nothing the World keeps lists categories with positions (labels map body ids only).
+    assert all(not (isinstance(v, list) and v and isinstance(v[0], dict)) for v in vars(w).values())
+    assert {o["category"] for o in truth.gt_objects()} == {"chair", "plant", "table"}
 
 
 def test_render_returns_when_the_eye_lies_in_the_plane_of_a_face():
@@ -131,3 +141,43 @@ def test_render_returns_when_the_eye_lies_in_the_plane_of_a_face():
     )
     assert out.returncode == 0, out.stderr
     assert "rendered 640 480" in out.stdout
+
+
+def test_map_depth_frames_are_every_fourth_pixel_of_the_full_frame(make_world, example_spec):
+    w = make_world(example_spec, [6.0, 3.0], yaw=150)
+    _, full, _ = decode(w.render())
+    f = w.render_depth(4)
+    assert (f["width"], f["height"], f["scale"]) == (160, 120, 4) and len(f["depth"]) == 160 * 120 * 4
+    small = np.frombuffer(f["depth"], dtype="<f4").reshape(120, 160)
+    assert np.abs(full[::4, ::4] - small).max() < 1e-3
+    for bad in (0, 3, 2.0, True):
+        with pytest.raises(ValueError, match="scale must be a positive integer dividing 640x480"):
+            w.render_depth(bad)
+    with pytest.raises(ValueError, match="EGL is not active"):
+        w.render_depth(4, egl=True)
+
+
+def test_renderer_choice_is_checked_and_reported(make_world, example_spec):
+    assert make_world(example_spec, [1.0, 1.0]).renderer_status() == {
+        "requested": "tiny", "active": "tiny", "reason": "sim.renderer: tiny"}
+    with pytest.raises(ValueError, match=r"sim\.renderer: expected one of auto, tiny, egl, got 'gpu'"):
+        make_world(example_spec, [1.0, 1.0], renderer="gpu")
+
+
+def test_egl_draws_what_tinyrenderer_draws_and_prints_nothing(make_world, example_spec, capfd):
+    import renderer
+
+    if renderer.plugin_path() is None:
+        pytest.skip("this pybullet wheel has no EGL plugin")
+    w = make_world(example_spec, [6.0, 2.0], yaw=180, renderer="auto")
+    status = w.renderer_status()
+    if status["active"] != "egl":
+        pytest.skip(status["reason"])  # no libEGL/Mesa here: auto fell back, which is the point
+    t = make_world(example_spec, [6.0, 2.0], yaw=180)
+    (_, de, se), (_, dt, st) = decode(w.render()), decode(t.render())
+    depth_ok, seg_ok = renderer.agreement((dt, st), (de, se), 5.0)
+    assert depth_ok >= 0.99 and seg_ok >= 0.99, (depth_ok, seg_ok)
+    assert set(w.labels()) & set(np.unique(se).tolist()), "an object is in view"
+    w.close()
+    out, _ = capfd.readouterr()
+    assert out == "", "the EGL plugin's messages must not reach stdout"
