@@ -5,7 +5,7 @@ use serde_json::{Value, json};
 
 use super::python_faults::python_fault;
 use super::tool::{Builtin, spec};
-use super::views::{ViewSet, observe_views, reuse_latest_views};
+use super::views::{ViewSet, observe_views};
 use crate::harness::{Harness, HarnessError, injects};
 use crate::scenario::FaultKind;
 use crate::tool_api::{Feedback, ToolName, ToolSpec};
@@ -45,9 +45,6 @@ pub(super) fn observe_with_faults(
 ) -> Result<Feedback, HarnessError> {
     if injects(&h.take_faults(tool.as_str()), FaultKind::PythonException) {
         return Ok(python_fault(h, tool.as_str()));
-    }
-    if let Some(fb) = reuse_latest_views(h, tool.as_str(), set) {
-        return Ok(fb);
     }
     observe_views(h, set)
 }

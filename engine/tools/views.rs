@@ -24,51 +24,6 @@ impl ViewSet {
             _ => None,
         }
     }
-
-    /// The views, in the order they are taken.
-    pub fn labels(self) -> Vec<ViewLabel> {
-        match self {
-            ViewSet::Forward => vec![ViewLabel::Forward],
-            ViewSet::Four => vec![
-                ViewLabel::Forward,
-                ViewLabel::Left,
-                ViewLabel::Behind,
-                ViewLabel::Right,
-            ],
-            ViewSet::Panorama => (0..12).map(ViewLabel::Pano).collect(),
-        }
-    }
-}
-
-/// An observation asked for where the latest views were taken, same place and heading: the
-/// world is static, so the same views would come back. They are handed back without turning
-/// (no steps), marked `reused`; None when there is something new to see.
-pub fn reuse_latest_views(h: &Harness, tool: &str, set: ViewSet) -> Option<Feedback> {
-    if h.observation_stale() {
-        return None;
-    }
-    let wanted: Vec<String> = set.labels().iter().map(|l| l.name()).collect();
-    let views = h.views();
-    let latest: Vec<String> = views
-        .latest()
-        .iter()
-        .filter(|id| views.frame(id).is_some())
-        .filter_map(|id| views.meta(id).map(|m| m.view.clone()))
-        .collect();
-    if latest != wanted {
-        return None;
-    }
-    let ids = views.latest().to_vec();
-    let mut fb = Feedback::ok(tool)
-        .with("views", json!(wanted))
-        .with("observation_ids", json!(ids))
-        .with("explored_cells", h.map().explored_cells())
-        .with("reused", true)
-        .steps(0);
-    for id in &ids {
-        fb = fb.evidence(id.clone());
-    }
-    Some(fb)
 }
 
 /// Take views at relative headings by turning in place. Every 30-degree turn is an
@@ -86,7 +41,16 @@ pub fn observe_views(h: &mut Harness, set: ViewSet) -> Result<Feedback, HarnessE
         ViewSet::Four => (90.0 / h.cfg().sim.turn_deg).round() as u32,
         ViewSet::Panorama => 1,
     };
-    let labels = set.labels();
+    let labels: Vec<ViewLabel> = match set {
+        ViewSet::Forward => vec![ViewLabel::Forward],
+        ViewSet::Four => vec![
+            ViewLabel::Forward,
+            ViewLabel::Left,
+            ViewLabel::Behind,
+            ViewLabel::Right,
+        ],
+        ViewSet::Panorama => (0..12).map(ViewLabel::Pano).collect(),
+    };
     let needed = turns_per_view * labels.len() as u32;
     if needed > h.budget_left() {
         return Ok(Feedback::failed(
