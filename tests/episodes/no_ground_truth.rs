@@ -35,6 +35,7 @@ fn probe(h) {
     seen.push(h.failures());
     seen.push(h.tools());
     seen.push(h.terminal());
+    seen.push(h.budget_auto_stop());
     seen.push(h.prompt("plan", h.retrieve("chair")));
     seen.push(h.prompt("verify", #{}));
     seen.push(h.prompt("init", #{}));

@@ -296,9 +296,12 @@ fn api_key_reaches_the_server_but_no_file_of_the_run() {
 }
 
 /// Metrics without wall-clock fields.
+/// Metrics without what a replay changes by design: timing, and usage (a replay makes no
+/// calls; it counts them as replayed).
 fn untimed(mut m: Value) -> Value {
     if let Some(o) = m.as_object_mut() {
         o.remove("timing");
+        o.remove("usage");
     }
     m
 }
@@ -335,6 +338,12 @@ fn replay_of_a_loopback_run_repeats_actions_and_metrics_without_network() {
         "replayed tool/args sequence differs"
     );
     assert_eq!(untimed(metrics(&out)), untimed(metrics(&recorded)));
+    assert_eq!(
+        metrics(&out)["usage"]["replayed_calls"],
+        metrics(&recorded)["usage"]["calls"],
+        "every recorded call is replayed"
+    );
+    assert_eq!(metrics(&out)["usage"]["calls"], 0, "a replay sends nothing");
     assert!(
         replayed
             .iter()
