@@ -79,18 +79,17 @@ pub const PROMPT_CAPTURED: &str =
 /// The start of the script error `h.plan` raises once the endpoint is given up on.
 pub const PLANNER_UNAVAILABLE: &str = "planner unavailable";
 
-/// Prompt context as the prompt flows build it: `#{system, text, images: [ob ids], state}`.
-fn context_text(context: &Value) -> (String, String, Vec<String>) {
-    let system = context
-        .get("system")
-        .and_then(Value::as_str)
-        .unwrap_or("")
-        .to_string();
-    let text = context
-        .get("text")
-        .and_then(Value::as_str)
-        .unwrap_or("")
-        .to_string();
+/// Prompt context as the prompt flows build it: `#{system, text, tail, images: [ob ids],
+/// state}`. `text` is the stable part (task, instructions), `tail` what changes each step.
+fn context_parts(context: &Value) -> (String, String, String, Vec<String>) {
+    let field = |key: &str| {
+        context
+            .get(key)
+            .and_then(Value::as_str)
+            .unwrap_or("")
+            .to_string()
+    };
+    let (system, text, tail) = (field("system"), field("text"), field("tail"));
     let images = context
         .get("images")
         .and_then(Value::as_array)
@@ -100,7 +99,18 @@ fn context_text(context: &Value) -> (String, String, Vec<String>) {
                 .collect()
         })
         .unwrap_or_default();
-    (system, text, images)
+    (system, text, tail, images)
+}
+
+/// The prompt text as one string, for records (`text` then `tail`).
+fn context_text(context: &Value) -> (String, String, Vec<String>) {
+    let (system, text, tail, images) = context_parts(context);
+    let joined = if tail.is_empty() {
+        text
+    } else {
+        format!("{text}\n{tail}")
+    };
+    (system, joined, images)
 }
 
 /// A prompt flow asks for forward-view history with `history: true` in its context.
@@ -194,25 +204,49 @@ impl PlannerHost {
         role: Role,
         context: &Value,
     ) -> Result<(ChatRequest, TrimReport), String> {
-        let (system, text, image_ids) = context_text(context);
+        let (system, text, tail, image_ids) = context_parts(context);
         // Images are encoded while holding the harness; no Python is involved here.
+        // Order: stable text, history (oldest first, grouped by waypoint), the changing
+        // text, then the current views. Every image is preceded by a label naming its
+        // observation id, and sent once.
         let (parts, budget, tools) = {
             let h = handle.harness.borrow();
             let mut parts = vec![ContentPart::Text { text }];
             let budget = RequestBudget::from(&h.cfg().context);
-            if wants_history(context) {
+            if wants_history(context)
+                && let Some(store) = h.views().history()
+            {
                 // Paper: forward-view history, subsampled so it fits the image budget
                 // together with the current views.
-                if let Some(store) = h.views().history() {
-                    let cap = history_cap(&budget, image_ids.len());
-                    for (step, img) in store.select(h.steps(), cap) {
-                        parts.push(ContentPart::Image {
-                            data_url: img.data_url,
-                            caption: Some(format!("history step {step}")),
-                            slot: ImageSlot::History(step),
-                        });
+                let cap = history_cap(&budget, image_ids.len());
+                let mut waypoint: Option<crate::state::Pose2> = None;
+                let mut waypoints = 0;
+                for (step, img) in store.select(h.steps(), cap) {
+                    if image_ids.contains(&img.observation_id) {
+                        continue;
                     }
+                    let pose = h.views().meta(&img.observation_id).map(|m| m.agent_pose);
+                    let mut caption = String::new();
+                    if let Some(p) = pose
+                        && !waypoint.is_some_and(|w| w.dist_to(p.xy()) < 0.05)
+                    {
+                        waypoints += 1;
+                        waypoint = Some(p);
+                        caption = format!(
+                            "Waypoint {waypoints} (x {:.2} m, y {:.2} m):\n",
+                            p.x_m, p.y_m
+                        );
+                    }
+                    caption += &format!("History step {step} [{}]", img.observation_id);
+                    parts.push(ContentPart::Image {
+                        data_url: img.data_url,
+                        caption: Some(caption),
+                        slot: ImageSlot::History(step),
+                    });
                 }
+            }
+            if !tail.is_empty() {
+                parts.push(ContentPart::Text { text: tail });
             }
             for id in &image_ids {
                 let Some(frame) = h.views().frame(id) else {
@@ -230,14 +264,20 @@ impl PlannerHost {
                 .map_err(|e| e.to_string())?;
                 // The last views of the list are the current observation; the rest history.
                 let current = h.views().latest().contains(id);
-                let slot = if current {
-                    ImageSlot::Current
+                let (slot, caption) = if current {
+                    (
+                        ImageSlot::Current,
+                        format!("Current {} view [{}]", meta.view.to_uppercase(), meta.id),
+                    )
                 } else {
-                    ImageSlot::History(meta.step)
+                    (
+                        ImageSlot::History(meta.step),
+                        format!("{} view at step {} [{}]", meta.view, meta.step, meta.id),
+                    )
                 };
                 parts.push(ContentPart::Image {
                     data_url: url,
-                    caption: Some(format!("{} {} (step {})", meta.id, meta.view, meta.step)),
+                    caption: Some(caption),
                     slot,
                 });
             }

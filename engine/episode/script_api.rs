@@ -70,6 +70,8 @@ pub const API_FUNCTIONS: &[&str] = &[
     "places",
     "entities",
     "failures",
+    "todo_rejections",
+    "lean_json",
     "tools",
     "log",
 ];
@@ -221,7 +223,9 @@ pub fn register_api(engine: &mut Engine) {
         |h: &mut HarnessHandle, proposal: Dynamic| -> Fallible<()> {
             // A value that is not JSON carries no TODO updates; validate reports it.
             if let Ok(p) = from_dyn(&proposal) {
-                h.harness.borrow_mut().apply_todo_updates(&p);
+                let mut harness = h.harness.borrow_mut();
+                harness.record_reply_notes(&p);
+                harness.apply_todo_updates(&p);
             }
             Ok(())
         },
@@ -388,6 +392,17 @@ pub fn register_api(engine: &mut Engine) {
             .collect();
         to_dyn(&Value::Array(list))
     });
+    // The TODO ops the last reply had refused, as `#{code, reason, todo_id, index}`.
+    engine.register_fn("todo_rejections", |h: &mut HarnessHandle| {
+        to_dyn(&serde_json::to_value(h.harness.borrow().todo_rejections()).unwrap_or(Value::Null))
+    });
+    // JSON for prompt text, numbers rounded (see planner::lean).
+    engine.register_fn(
+        "lean_json",
+        |_h: &mut HarnessHandle, v: Dynamic| -> Fallible<String> {
+            Ok(crate::planner::lean::lean_json(&from_dyn(&v)?))
+        },
+    );
     engine.register_fn("tools", |h: &mut HarnessHandle| {
         to_dyn(&h.tools.openai_tools())
     });

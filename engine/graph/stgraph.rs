@@ -23,6 +23,9 @@ use crate::state::GraphConfig;
 
 use super::spatial::GridIndex;
 use super::text::{Vocab, tokenize};
+
+/// Longest place summary kept, in characters.
+pub const MAX_SUMMARY_CHARS: usize = 200;
 use super::types::*;
 
 /// Aliases kept per entity; bounds node size under a noisy detector.
@@ -212,6 +215,7 @@ impl StGraph {
             last_seen: obs.step,
             visits: 1,
             entity_count: 0,
+            summary: None,
         }));
         self.places.push(node);
         self.dense.push(k);
@@ -440,6 +444,25 @@ impl StGraph {
 
     pub fn entities(&self) -> impl Iterator<Item = &EntityNode> {
         (0..self.entities.len() as u32).map(|k| self.entity(k))
+    }
+
+    /// Annotates a place with the planner's description: kept on the node, and its words
+    /// join the place's tokens so retrieval can match them. Returns false for an unknown id.
+    pub fn annotate_place(&mut self, place_id: &str, summary: &str) -> bool {
+        let Some(&k) = self.place_index.get(place_id) else {
+            return false;
+        };
+        let summary: String = summary.trim().chars().take(MAX_SUMMARY_CHARS).collect();
+        if summary.is_empty() {
+            return false;
+        }
+        for w in tokenize(&summary) {
+            self.add_place_token(k, &w);
+        }
+        if let StNode::Place(p) = &mut self.graph[self.places[k as usize]] {
+            p.summary = Some(summary);
+        }
+        true
     }
 
     /// The place's token set (from landmark words and the entities seen there).

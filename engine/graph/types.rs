@@ -51,6 +51,9 @@ pub struct PlaceNode {
     pub visits: u32,
     /// Number of `Contains` edges leaving this place.
     pub entity_count: u32,
+    /// The planner's one-line description of the place (its `place_summary`), latest wins.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub summary: Option<String>,
 }
 
 /// An object or landmark hypothesis.

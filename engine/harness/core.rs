@@ -63,6 +63,8 @@ pub struct Harness {
     pub(super) targets: Targets,
     pub(super) working: WorkingMemory,
     pub(super) progress: ProgressMemory,
+    /// The TODO ops the planner's last reply had refused, told back in the next prompt.
+    pub(super) todo_rejections: Vec<crate::memory::Rejection>,
     pub(super) reflection: ReflectionMemory,
     /// Ids a TODO completion may cite: observations and successful tool results.
     pub(super) evidence: BTreeSet<String>,
@@ -145,6 +147,7 @@ impl Harness {
             views: Views::default(),
             targets: Targets::default(),
             progress: ProgressMemory::new(),
+            todo_rejections: Vec::new(),
             reflection: ReflectionMemory::new(),
             evidence: BTreeSet::new(),
             graph,
@@ -244,6 +247,10 @@ impl Harness {
     }
     pub fn progress(&self) -> &ProgressMemory {
         &self.progress
+    }
+    /// The TODO ops refused in the planner's last reply (empty once a reply had none).
+    pub fn todo_rejections(&self) -> &[crate::memory::Rejection] {
+        &self.todo_rejections
     }
     pub fn reflection(&self) -> &ReflectionMemory {
         &self.reflection

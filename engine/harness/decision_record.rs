@@ -17,6 +17,8 @@ pub struct DecisionRecord {
     pub stop_checks: Option<Value>,
     pub events: Vec<EventNote>,
     pub todo_updates: Vec<Value>,
+    /// The planner's free-text fields (progress_analysis, reasoning_todo, ...).
+    pub reasoning: Option<Value>,
     pub box_px: Option<[f64; 4]>,
     pub script_error: Option<String>,
 }

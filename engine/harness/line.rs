@@ -34,6 +34,7 @@ impl Harness {
             stop_checks: record.stop_checks,
             events: record.events,
             todo_updates: record.todo_updates,
+            reasoning: record.reasoning,
             executor: self.executor_counters,
             map: MapCounts {
                 explored_cells: self.map.explored_cells(),

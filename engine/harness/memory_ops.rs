@@ -4,7 +4,7 @@
 use serde_json::{Value, json};
 
 use super::core::Harness;
-use crate::memory::{FailureKind, NewFailure, parse_updates};
+use crate::memory::{AppliedOp, FailureKind, NewFailure, parse_ops, parse_updates};
 use crate::record::EventNote;
 use crate::tool_api::Feedback;
 
@@ -50,8 +50,9 @@ impl Harness {
         }
     }
 
-    /// Progress first (paper: update progress before acting): each TODO update is applied
-    /// or rejected with its reason, and rejections go to reflection memory.
+    /// Progress first (paper: update progress before acting): each TODO op (status
+    /// update, add, remove, rewrite) is applied or rejected with its reason; rejections go
+    /// to reflection memory and are kept for the next prompt.
     pub fn apply_todo_updates(&mut self, proposal: &Value) {
         if !self.switches.memory {
             return;
@@ -59,15 +60,22 @@ impl Harness {
         let Some(updates) = proposal.get("todo_updates") else {
             return;
         };
-        let parsed = parse_updates(updates);
-        let results = self.progress.apply_parsed(parsed, &self.evidence);
+        self.todo_rejections.clear();
+        let parsed = parse_ops(updates);
+        let results = self.progress.apply_ops(parsed, &self.evidence);
         for r in results {
             match r {
-                Ok(applied) => self
+                // A status update is logged in its original shape (no `op` field).
+                Ok(AppliedOp::Update(applied)) => self
                     .record
                     .todo_updates
                     .push(serde_json::to_value(&applied).unwrap_or(Value::Null)),
+                Ok(other) => self
+                    .record
+                    .todo_updates
+                    .push(serde_json::to_value(&other).unwrap_or(Value::Null)),
                 Err(rejection) => {
+                    self.todo_rejections.push(rejection.clone());
                     let failure = NewFailure::update_rejected(
                         &rejection,
                         self.active_subgoal_ref(),
@@ -92,6 +100,33 @@ impl Harness {
             }
         }
         self.on_subgoal_maybe_changed();
+    }
+
+    /// The plan reply's free-text fields go into the decision line; `place_summary` also
+    /// annotates the current ST-graph place (its words feed retrieval). Independent of the
+    /// memory switch: it is a record of what the planner said.
+    pub fn record_reply_notes(&mut self, proposal: &Value) {
+        let mut notes = serde_json::Map::new();
+        for key in crate::planner::schema::PLAN_NOTES {
+            if let Some(text) = proposal.get(key).and_then(Value::as_str)
+                && !text.trim().is_empty()
+            {
+                let text: String = text.trim().chars().take(2000).collect();
+                notes.insert(key.to_string(), Value::String(text));
+            }
+        }
+        if notes.is_empty() {
+            return;
+        }
+        if let (Some(Value::String(summary)), Some(place), true) = (
+            notes.get("place_summary"),
+            self.current_place.clone(),
+            self.switches.graph,
+        ) && self.graph.annotate_place(&place, summary)
+        {
+            notes.insert("place_id".into(), Value::String(place));
+        }
+        self.record.reasoning = Some(Value::Object(notes));
     }
 
     /// The init role's reply `{todos: [{text, kind}]}` becomes the TODO list; the first

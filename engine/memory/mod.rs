@@ -2,6 +2,7 @@
 //! progress memory (the TODO list and its invariants) and reflection memory (the
 //! authoritative failure record).
 
+mod ops;
 mod parse;
 mod progress;
 mod reflection;
@@ -11,9 +12,11 @@ mod working;
 #[cfg(test)]
 mod tests;
 
-pub use parse::{parse_updates, parse_updates_text};
+pub use ops::{AppliedOp, MAX_TODO_TEXT, MAX_TODOS, TodoOp};
+pub use parse::{parse_ops, parse_updates, parse_updates_text};
 pub use progress::{
-    AppliedUpdate, EvidenceLookup, ProgressMemory, TodoItem, TodoStatus, TodoUpdate,
+    AppliedUpdate, EvidenceLookup, ProgressMemory, STATUS_SPELLINGS, TodoItem, TodoStatus,
+    TodoUpdate,
 };
 pub use reflection::{FailureEvent, FailureKind, NewFailure, ReflectionMemory, SubgoalRef};
 pub use rejection::{RejectCode, Rejection};

@@ -3,7 +3,8 @@
 
 use serde_json::Value;
 
-use super::progress::{TodoStatus, TodoUpdate};
+use super::ops::TodoOp;
+use super::progress::{STATUS_SPELLINGS, TodoStatus, TodoUpdate};
 use super::rejection::{RejectCode, Rejection};
 
 /// Parses a raw planner reply. Text that is not JSON yields one `malformed_json`
@@ -22,6 +23,19 @@ pub fn parse_updates_text(reply: &str) -> Vec<Result<TodoUpdate, Rejection>> {
 /// updates) or the array itself. Each entry is parsed on its own, so one bad entry
 /// does not hide the good ones.
 pub fn parse_updates(v: &Value) -> Vec<Result<TodoUpdate, Rejection>> {
+    parse_entries(v, parse_one)
+}
+
+/// Like [`parse_updates`], with the `op` field read: `update` (the default), `add`,
+/// `remove`, `rewrite`; a few synonyms (`insert`, `delete`, `edit`) are accepted.
+pub fn parse_ops(v: &Value) -> Vec<Result<TodoOp, Rejection>> {
+    parse_entries(v, parse_op)
+}
+
+fn parse_entries<T>(
+    v: &Value,
+    parse: fn(&Value) -> Result<T, Rejection>,
+) -> Vec<Result<T, Rejection>> {
     let entries = match v {
         Value::Array(a) => a,
         Value::Object(o) => match o.get("todo_updates") {
@@ -47,8 +61,86 @@ pub fn parse_updates(v: &Value) -> Vec<Result<TodoUpdate, Rejection>> {
     entries
         .iter()
         .enumerate()
-        .map(|(i, e)| parse_one(e).map_err(|r| r.at_index(i)))
+        .map(|(i, e)| parse(e).map_err(|r| r.at_index(i)))
         .collect()
+}
+
+fn parse_op(e: &Value) -> Result<TodoOp, Rejection> {
+    let malformed = |why: String| Rejection::new(RejectCode::MalformedUpdate, why);
+    let Value::Object(o) = e else {
+        return Err(malformed(format!(
+            "update must be an object, got {}",
+            kind_of(e)
+        )));
+    };
+    let op = match o.get("op") {
+        None | Some(Value::Null) => "update".to_string(),
+        Some(Value::String(s)) => s.trim().to_ascii_lowercase(),
+        Some(other) => {
+            return Err(malformed(format!(
+                "op must be a string, got {}",
+                kind_of(other)
+            )));
+        }
+    };
+    let todo_id = || match o.get("todo_id") {
+        Some(Value::String(s)) if !s.trim().is_empty() => Ok(s.trim().to_string()),
+        Some(other) => Err(malformed(format!(
+            "todo_id must be a non-empty string, got {}",
+            kind_of(other)
+        ))),
+        None => Err(malformed(format!("a {op} op needs a todo_id"))),
+    };
+    // The text of a new or rewritten item; `content` is the other common spelling.
+    let text = || {
+        let v = o.get("text").or_else(|| o.get("content"));
+        match opt_string(v, "text").map_err(malformed)? {
+            Some(t) => Ok(t),
+            None => Err(Rejection::new(
+                RejectCode::EmptyText,
+                format!("a {op} op needs a text"),
+            )),
+        }
+    };
+    match op.as_str() {
+        "update" | "status" => parse_one(e).map(TodoOp::Update),
+        "add" | "insert" => {
+            let after = match o.get("after") {
+                None | Some(Value::Null) => None,
+                Some(Value::String(s)) if s.trim().is_empty() => None,
+                Some(Value::String(s)) => Some(s.trim().to_string()),
+                Some(other) => {
+                    return Err(malformed(format!(
+                        "after must be a todo_id string, got {}",
+                        kind_of(other)
+                    )));
+                }
+            };
+            let kind = opt_string(o.get("kind"), "kind")
+                .map_err(malformed)?
+                .unwrap_or_else(|| "route".to_string());
+            Ok(TodoOp::Add {
+                after,
+                text: text()?,
+                kind,
+            })
+        }
+        "remove" | "delete" => {
+            let todo_id = todo_id()?;
+            let reason = opt_string(o.get("reason"), "reason")
+                .map_err(|r| malformed(r).for_todo(&todo_id))?;
+            Ok(TodoOp::Remove { todo_id, reason })
+        }
+        "rewrite" | "edit" => {
+            let todo_id = todo_id()?;
+            let text = text().map_err(|r| r.for_todo(&todo_id))?;
+            Ok(TodoOp::Rewrite { todo_id, text })
+        }
+        other => Err(Rejection::new(
+            RejectCode::UnknownOp,
+            format!("op {other:?} is not one of update, add, remove, rewrite"),
+        )),
+    }
 }
 
 fn parse_one(e: &Value) -> Result<TodoUpdate, Rejection> {
@@ -73,7 +165,7 @@ fn parse_one(e: &Value) -> Result<TodoUpdate, Rejection> {
         Some(Value::String(s)) => TodoStatus::parse(s).ok_or_else(|| {
             Rejection::new(
                 RejectCode::UnknownStatus,
-                format!("status {s:?} is not one of pending, active, completed, blocked"),
+                format!("status {s:?} is not one of {STATUS_SPELLINGS}"),
             )
             .for_todo(&todo_id)
         })?,

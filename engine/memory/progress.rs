@@ -28,17 +28,40 @@ impl TodoStatus {
         }
     }
 
-    /// Parses the planner's spelling; anything else is `None` (the caller rejects it).
+    /// Parses the planner's spelling, including the synonyms an MLLM tends to write
+    /// (`done`, `in_progress`, `todo`...); anything else is `None` (the caller rejects it,
+    /// naming [`STATUS_SPELLINGS`]).
     pub fn parse(s: &str) -> Option<Self> {
-        match s.trim().to_ascii_lowercase().as_str() {
-            "pending" => Some(TodoStatus::Pending),
-            "active" => Some(TodoStatus::Active),
-            "completed" => Some(TodoStatus::Completed),
-            "blocked" => Some(TodoStatus::Blocked),
-            _ => None,
-        }
+        let key = s.trim().to_ascii_lowercase().replace(['-', ' '], "_");
+        STATUS_ALIASES
+            .iter()
+            .find(|(spelling, _)| *spelling == key)
+            .map(|(_, status)| *status)
     }
 }
+
+/// Accepted status spellings: the four states and their common synonyms. Separators
+/// (`-`, space) are read as `_`, case is ignored.
+pub const STATUS_ALIASES: [(&str, TodoStatus); 14] = [
+    ("pending", TodoStatus::Pending),
+    ("todo", TodoStatus::Pending),
+    ("open", TodoStatus::Pending),
+    ("not_started", TodoStatus::Pending),
+    ("active", TodoStatus::Active),
+    ("in_progress", TodoStatus::Active),
+    ("doing", TodoStatus::Active),
+    ("current", TodoStatus::Active),
+    ("completed", TodoStatus::Completed),
+    ("complete", TodoStatus::Completed),
+    ("done", TodoStatus::Completed),
+    ("finished", TodoStatus::Completed),
+    ("blocked", TodoStatus::Blocked),
+    ("unreachable", TodoStatus::Blocked),
+];
+
+/// The spellings listed in a rejection of an unknown status.
+pub const STATUS_SPELLINGS: &str = "pending, active, completed, blocked (or todo, open, not_started, \
+in_progress, doing, current, complete, done, finished, unreachable)";
 
 /// One subgoal. `todo_id` never changes and is never reused, whatever the list order.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -107,8 +130,10 @@ impl<F: Fn(&str) -> bool> EvidenceLookup for F {
 /// `todo-1`, `todo-2`, ... from a counter that only grows.
 #[derive(Debug, Clone, Default, Serialize)]
 pub struct ProgressMemory {
-    items: Vec<TodoItem>,
-    next_id: u64,
+    pub(super) items: Vec<TodoItem>,
+    /// Removed items (tombstones): their ids stay taken and name a clear rejection.
+    pub(super) removed: Vec<TodoItem>,
+    pub(super) next_id: u64,
 }
 
 impl ProgressMemory {
@@ -118,9 +143,17 @@ impl ProgressMemory {
 
     /// Appends a pending item and returns its id.
     pub fn add(&mut self, text: &str, kind: &str) -> String {
+        let item = self.new_item(text, kind);
+        let todo_id = item.todo_id.clone();
+        self.items.push(item);
+        todo_id
+    }
+
+    /// A fresh pending item under the next id (ids are never reused, tombstones included).
+    pub(super) fn new_item(&mut self, text: &str, kind: &str) -> TodoItem {
         self.next_id += 1;
         let todo_id = format!("todo-{}", self.next_id);
-        self.items.push(TodoItem {
+        TodoItem {
             todo_id: todo_id.clone(),
             text: text.trim().to_string(),
             status: TodoStatus::Pending,
@@ -128,8 +161,7 @@ impl ProgressMemory {
             evidence_ids: Vec::new(),
             reason: None,
             kind: kind.to_string(),
-        });
-        todo_id
+        }
     }
 
     pub fn items(&self) -> &[TodoItem] {
@@ -186,12 +218,7 @@ impl ProgressMemory {
     ) -> Result<AppliedUpdate, Rejection> {
         let reject =
             |code, reason: String| Err(Rejection::new(code, reason).for_todo(&update.todo_id));
-        let Some(pos) = self.items.iter().position(|i| i.todo_id == update.todo_id) else {
-            return reject(
-                RejectCode::UnknownTodo,
-                format!("no todo with id {:?}", update.todo_id),
-            );
-        };
+        let pos = self.locate(&update.todo_id)?;
         let mut dropped = Vec::new();
         match update.status {
             TodoStatus::Active => {

@@ -22,6 +22,16 @@ pub enum RejectCode {
     MalformedUpdate,
     /// The planner reply is not JSON at all.
     MalformedJson,
+    /// An op on an item that was removed (ids are never reused).
+    RemovedTodo,
+    /// Removing or rewriting a completed item.
+    CompletedKept,
+    /// An add or rewrite without text.
+    EmptyText,
+    /// An add to a full list.
+    TooManyTodos,
+    /// An `op` other than update, add, remove, rewrite.
+    UnknownOp,
 }
 
 impl RejectCode {
@@ -36,6 +46,11 @@ impl RejectCode {
             RejectCode::UnknownStatus => "unknown_status",
             RejectCode::MalformedUpdate => "malformed_update",
             RejectCode::MalformedJson => "malformed_json",
+            RejectCode::RemovedTodo => "removed_todo",
+            RejectCode::CompletedKept => "completed_kept",
+            RejectCode::EmptyText => "empty_text",
+            RejectCode::TooManyTodos => "too_many_todos",
+            RejectCode::UnknownOp => "unknown_op",
         }
     }
 }

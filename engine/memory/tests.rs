@@ -231,7 +231,7 @@ fn bad_planner_updates_are_rejected_with_reasons_never_panics() {
     let ev = evidence(&["ob-000001"]);
     let reply = json!({"todo_updates": [
         {"todo_id": "todo-9", "status": "active"},
-        {"todo_id": "todo-1", "status": "finished"},
+        {"todo_id": "todo-1", "status": "half-finished"},
         {"todo_id": "todo-1", "status": "completed", "result": "x", "evidence_ids": ["ob-424242"]},
         {"status": "active"},
         "todo-2 active",
@@ -400,4 +400,164 @@ fn snapshot_has_the_events_jsonl_shape() {
         assert!(first.get(key).is_some(), "missing {key}");
     }
     assert_eq!(first["status"], "pending");
+}
+
+fn ops(reply: serde_json::Value) -> Vec<Result<TodoOp, Rejection>> {
+    parse_ops(&reply)
+}
+
+#[test]
+fn add_after_inserts_with_a_fresh_id_then_activates_it() {
+    let mut p = three_todos();
+    let ev = evidence(&[]);
+    let out = p.apply_ops(
+        ops(json!({"todo_updates": [
+            {"op": "add", "after": "todo-1", "text": "  go through the door ", "kind": "route"},
+            {"todo_id": "todo-4", "status": "in_progress"}
+        ]})),
+        &ev,
+    );
+    assert!(out.iter().all(Result::is_ok), "{out:?}");
+    let ids: Vec<_> = p.items().iter().map(|i| i.todo_id.as_str()).collect();
+    assert_eq!(ids, ["todo-1", "todo-4", "todo-2", "todo-3"]);
+    assert_eq!(
+        p.get("todo-4").map(|i| i.text.as_str()),
+        Some("go through the door")
+    );
+    assert_eq!(p.active().map(|i| i.todo_id.as_str()), Some("todo-4"));
+    // No anchor: appended at the end.
+    let id = p
+        .add_after(None, "stop at the chair", "object")
+        .expect("add");
+    assert_eq!(id, "todo-5");
+    assert_eq!(p.items().last().map(|i| i.todo_id.as_str()), Some("todo-5"));
+}
+
+#[test]
+fn removed_ids_are_tombstones_never_reused() {
+    let mut p = three_todos();
+    let ev = evidence(&[]);
+    let out = p.apply_ops(
+        ops(json!([{"op": "remove", "todo_id": "todo-2", "reason": "the hallway is the bedroom"}])),
+        &ev,
+    );
+    assert!(out[0].is_ok(), "{out:?}");
+    assert!(p.get("todo-2").is_none());
+    assert_eq!(p.removed().len(), 1);
+    let again = p.apply_ops(
+        ops(json!([{"todo_id": "todo-2", "status": "active"},
+                   {"op": "add", "after": "todo-2", "text": "x"}])),
+        &ev,
+    );
+    for r in &again {
+        let e = r.as_ref().expect_err("removed item");
+        assert_eq!(e.code, RejectCode::RemovedTodo);
+        assert!(e.reason.contains("todo-2 was removed"), "{}", e.reason);
+    }
+    assert_eq!(
+        p.add("new", "route"),
+        "todo-4",
+        "the counter never goes back"
+    );
+}
+
+#[test]
+fn completed_items_are_neither_removed_nor_rewritten() {
+    let mut p = three_todos();
+    let ev = evidence(&["ob-000001"]);
+    let done = TodoUpdate {
+        result: Some("left the bedroom".into()),
+        evidence_ids: vec!["ob-000001".into()],
+        ..upd("todo-1", TodoStatus::Completed)
+    };
+    p.apply_update(&done, &ev).expect("complete");
+    let out = p.apply_ops(
+        ops(json!([{"op": "remove", "todo_id": "todo-1"},
+                   {"op": "rewrite", "todo_id": "todo-1", "text": "something else"}])),
+        &ev,
+    );
+    for r in &out {
+        assert_eq!(
+            r.as_ref().expect_err("completed").code,
+            RejectCode::CompletedKept
+        );
+    }
+    assert_eq!(
+        p.get("todo-1").map(|i| i.text.as_str()),
+        Some("leave the bedroom")
+    );
+    // A pending item is rewritten in place: same id, same status.
+    let out = p.apply_ops(
+        ops(json!([{"op": "rewrite", "todo_id": "todo-3", "content": "find the red chair"}])),
+        &ev,
+    );
+    assert!(out[0].is_ok());
+    let item = p.get("todo-3").expect("todo-3");
+    assert_eq!(
+        (item.text.as_str(), item.status),
+        ("find the red chair", TodoStatus::Pending)
+    );
+}
+
+#[test]
+fn bad_ops_are_rejected_with_their_reason() {
+    let mut p = three_todos();
+    let ev = evidence(&[]);
+    let out = p.apply_ops(
+        ops(json!([
+            {"op": "add", "text": "   "},
+            {"op": "add", "after": "todo-9", "text": "x"},
+            {"op": "rewrite", "todo_id": "todo-1"},
+            {"op": "merge", "todo_id": "todo-1"},
+            {"op": "remove"},
+            {"todo_id": "todo-1", "status": "sort of done"}
+        ])),
+        &ev,
+    );
+    let codes: Vec<_> = out
+        .iter()
+        .map(|r| r.as_ref().expect_err("bad").code)
+        .collect();
+    assert_eq!(
+        codes,
+        [
+            RejectCode::EmptyText,
+            RejectCode::UnknownTodo,
+            RejectCode::EmptyText,
+            RejectCode::UnknownOp,
+            RejectCode::MalformedUpdate,
+            RejectCode::UnknownStatus
+        ]
+    );
+    let status = out[5].as_ref().expect_err("status");
+    assert!(
+        status.reason.contains("in_progress"),
+        "lists the spellings: {}",
+        status.reason
+    );
+    assert_eq!(status.index, Some(5));
+    assert_eq!(p.items().len(), 3, "nothing was added");
+    // A full list refuses more.
+    let mut full = ProgressMemory::new();
+    for i in 0..MAX_TODOS {
+        full.add(&format!("item {i}"), "route");
+    }
+    let e = full.add_after(None, "one more", "route").expect_err("full");
+    assert_eq!(e.code, RejectCode::TooManyTodos);
+}
+
+#[test]
+fn status_aliases_map_to_the_four_states() {
+    for (spelling, status) in [
+        ("done", TodoStatus::Completed),
+        ("Complete", TodoStatus::Completed),
+        ("in_progress", TodoStatus::Active),
+        ("In Progress", TodoStatus::Active),
+        ("in-progress", TodoStatus::Active),
+        ("todo", TodoStatus::Pending),
+        ("unreachable", TodoStatus::Blocked),
+    ] {
+        assert_eq!(TodoStatus::parse(spelling), Some(status), "{spelling}");
+    }
+    assert_eq!(TodoStatus::parse("skipped"), None);
 }

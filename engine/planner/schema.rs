@@ -5,9 +5,6 @@
 use super::roles::Role;
 use serde_json::{Map, Value};
 
-/// TODO statuses a plan reply may set (paper: pending / active / completed / blocked).
-pub const TODO_STATUSES: [&str; 4] = ["pending", "active", "completed", "blocked"];
-
 /// What is wrong with a reply, at which field.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[error("field `{path}`: {problem}")]
@@ -143,15 +140,37 @@ fn check_view_and_box(obj: &Map<String, Value>) -> Result<(), SchemaError> {
     check_bbox(required(obj, "", "bbox_2d")?, "bbox_2d")
 }
 
+/// TODO ops besides status updates; their fields are checked by the progress memory,
+/// whose rejections reach the next prompt.
+pub const TODO_OPS: [&str; 4] = ["update", "add", "remove", "rewrite"];
+
 fn check_todo_update(v: &Value, path: &str) -> Result<(), SchemaError> {
     let obj = expect_object(v, path)?;
+    match obj.get("op") {
+        None | Some(Value::Null) => {}
+        Some(Value::String(op)) if op.trim().eq_ignore_ascii_case("update") => {}
+        Some(Value::String(_)) => return Ok(()),
+        Some(other) => {
+            return Err(err(
+                &join(path, "op"),
+                format!(
+                    "expected one of {}, found {}",
+                    TODO_OPS.join(", "),
+                    kind(other)
+                ),
+            ));
+        }
+    }
     expect_string(required(obj, path, "todo_id")?, &join(path, "todo_id"))?;
     let status_path = join(path, "status");
     let status = expect_string(required(obj, path, "status")?, &status_path)?;
-    if !TODO_STATUSES.contains(&status) {
+    if crate::memory::TodoStatus::parse(status).is_none() {
         return Err(err(
             &status_path,
-            format!("`{status}` is not one of {}", TODO_STATUSES.join(", ")),
+            format!(
+                "`{status}` is not one of {}",
+                crate::memory::STATUS_SPELLINGS
+            ),
         ));
     }
     optional_string_or_null(obj, path, "result")?;
@@ -168,12 +187,21 @@ fn check_todo_update(v: &Value, path: &str) -> Result<(), SchemaError> {
     Ok(())
 }
 
+/// Free-text fields of a plan reply: recorded in the decision line; `place_summary` also
+/// annotates the current ST-graph place.
+pub const PLAN_NOTES: [&str; 4] = [
+    "progress_analysis",
+    "reasoning_todo",
+    "reasoning_action",
+    "place_summary",
+];
+
 /// The reply shape in one line, for prompts and re-ask messages.
 pub fn shape_hint(role: Role) -> &'static str {
     match role {
         Role::Init => r#"{"todos": [{"text": string, "kind": string (optional)}]}"#,
         Role::Plan => {
-            r#"{"todo_updates": [{"todo_id": string, "status": "pending"|"active"|"completed"|"blocked", "result": string (optional), "evidence_ids": [string] (optional), "reason": string (optional)}], "action": string or object, "stop": boolean}"#
+            r#"{"progress_analysis": string, "todo_updates": [{"todo_id": string, "status": "pending"|"active"|"completed"|"blocked", "result": string (optional), "evidence_ids": [string] (optional), "reason": string (optional)} or {"op": "add", "after": todo_id (optional), "text": string} or {"op": "remove", "todo_id": string, "reason": string} or {"op": "rewrite", "todo_id": string, "text": string}], "reasoning_todo": string, "reasoning_action": string, "place_summary": string (optional), "action": string or object, "stop": boolean}"#
         }
         Role::Ground => {
             r#"{"target_view": string or null, "bbox_2d": [x1, y1, x2, y2] on 0..1000 or []}"#
@@ -193,6 +221,9 @@ pub fn check(role: Role, reply: &Value) -> Result<(), SchemaError> {
             let updates = required(obj, "", "todo_updates")?;
             for (i, u) in expect_array(updates, "todo_updates")?.iter().enumerate() {
                 check_todo_update(u, &format!("todo_updates[{i}]"))?;
+            }
+            for key in PLAN_NOTES {
+                optional_string_or_null(obj, "", key)?;
             }
             check_action(required(obj, "", "action")?, "action")?;
             match required(obj, "", "stop")? {
@@ -250,7 +281,9 @@ mod tests {
 
     #[test]
     fn plan_errors_name_the_field() {
-        let v = json!({"todo_updates": [{"todo_id": "todo-1", "status": "done"}], "action": "x", "stop": false});
+        let v = json!({"todo_updates": [{"todo_id": "todo-1", "status": "done"}, {"op": "add", "text": "x"}], "action": "x", "stop": false});
+        check(Role::Plan, &v).expect("an alias and an add op pass");
+        let v = json!({"todo_updates": [{"todo_id": "todo-1", "status": "kinda"}], "action": "x", "stop": false});
         let e = check(Role::Plan, &v).expect_err("bad status");
         assert_eq!(e.path, "todo_updates[0].status");
         let v = json!({"todo_updates": [], "action": "x", "stop": "no"});

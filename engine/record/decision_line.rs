@@ -56,6 +56,10 @@ pub struct DecisionLine {
     /// Applied TODO updates, and refused ones as `{"rejected": ...}`.
     #[serde(default)]
     pub todo_updates: Vec<Value>,
+    /// The planner reply's free-text fields (`progress_analysis`, `reasoning_todo`,
+    /// `reasoning_action`, `place_summary`), when it gave any.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reasoning: Option<Value>,
     #[serde(default)]
     pub executor: ExecutorCounters,
     #[serde(default)]

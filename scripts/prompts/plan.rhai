@@ -9,37 +9,55 @@ fn build(h, memory) {
     let feedback = h.last_feedback();
     let grounding = h.last_grounding();
 
+    // Stable first (task, instructions), then what changes every step, so a provider's
+    // prompt cache covers the prefix; the host puts history images between `text` and
+    // `tail` and the labelled current views last.
     let text = "Task: " + task_line(task) + "\n";
-    text += "Step " + h.steps() + " of " + h.max_steps() + ".\n";
-    text += "\nTODO list (address items by todo_id, not position):\n";
+    text += "\nProgress update: review all TODO items by their stable todo_id. Keep at most one item active. " +
+        "Mark an item completed only when supported by a concrete observed result and its evidence ids " +
+        "(the ids in the image labels, such as ob-000001, or a tool result id); give a reason for any blocked item. " +
+        "Revisit earlier items when later subgoals have already been completed. You may also edit the list: " +
+        "{\"op\": \"add\", \"after\": \"todo-2\", \"text\": \"...\"} inserts a pending item, " +
+        "{\"op\": \"remove\", \"todo_id\": \"todo-3\", \"reason\": \"...\"} drops one that no longer applies, " +
+        "{\"op\": \"rewrite\", \"todo_id\": \"todo-3\", \"text\": \"...\"} rewords one. Completed items stay as they are.\n" +
+        "Action selection: update progress first, then select one offered action by its id. Set stop to true " +
+        "when the endpoint has been reached; pending TODOs do not prevent a stop request.\n" +
+        "Reply with JSON only: {\"progress_analysis\": \"what the views show about each TODO\", " +
+        "\"todo_updates\": [{\"todo_id\": \"todo-1\", \"status\": \"completed\", " +
+        "\"result\": \"...\", \"evidence_ids\": [\"ob-000001\"]}], \"reasoning_todo\": \"why these updates\", " +
+        "\"place_summary\": \"one line describing this place\", \"reasoning_action\": \"why this action\", " +
+        "\"action\": \"<offered action id>\", \"stop\": false}\n";
+
+    let tail = "Step " + h.steps() + " of " + h.max_steps() + ".\n";
+    tail += "\nTODO list (address items by todo_id, not position):\n";
     for t in todos {
-        text += "- " + t.todo_id + " [" + t.status + "] " + t.text;
-        if t.result != () { text += " — result: " + t.result; }
-        text += "\n";
+        tail += "- " + t.todo_id + " [" + t.status + "] " + t.text;
+        if t.result != () { tail += " — result: " + t.result; }
+        tail += "\n";
     }
-    text += "\nCurrent views:\n";
-    for v in views { text += "- " + v.observation_id + " (" + v.view + ")\n"; }
+    let refused = h.todo_rejections();
+    if refused.len() > 0 {
+        tail += "\nYour last TODO updates that were refused (fix them or leave them):\n";
+        for r in refused {
+            let who = if r.todo_id != () { r.todo_id } else { "entry " + r.index };
+            tail += "- " + who + ": " + r.code + " — " + r.reason + "\n";
+        }
+    }
     if memory.text != () && memory.text != "" {
-        text += "\nRetrieved memory:\n" + memory.text + "\n";
+        tail += "\nRetrieved memory:\n" + memory.text + "\n";
     }
     if feedback != () {
-        text += "\nLast tool feedback: " + feedback.to_json() + "\n";
+        tail += "\nLast tool feedback: " + h.lean_json(feedback) + "\n";
     }
     let failures = h.failures();
     if failures.len() > 0 {
-        text += "\nRecent failures:\n";
-        for f in failures { text += "- " + f.event_id + " " + f.kind + ": " + f.detail + "\n"; }
+        tail += "\nRecent failures:\n";
+        for f in failures { tail += "- " + f.event_id + " " + f.kind + ": " + f.detail + "\n"; }
     }
-    text += "\nAvailable actions:\n";
-    for a in offered { text += "- \"" + a.id + "\": " + a.description + "\n"; }
-    text += "\nProgress update: review all TODO items by their stable todo_id. Keep at most one item active. " +
-        "Mark an item completed only when supported by a concrete observed result and its evidence ids " +
-        "(observation ids such as ob-000001); give a reason for any blocked item. Revisit earlier items when " +
-        "later subgoals have already been completed.\n" +
-        "Action selection: update progress first, then select one offered action by its id. Set stop to true " +
-        "when the endpoint has been reached; pending TODOs do not prevent a stop request.\n" +
-        "Reply with JSON only: {\"todo_updates\": [{\"todo_id\": \"todo-1\", \"status\": \"completed\", " +
-        "\"result\": \"...\", \"evidence_ids\": [\"ob-000001\"]}], \"action\": \"<offered action id>\", \"stop\": false}";
+    tail += "\nAvailable actions:\n";
+    for a in offered { tail += "- \"" + a.id + "\": " + a.description + "\n"; }
+    tail += "\nCurrent views (labelled images follow):\n";
+    for v in views { tail += "- " + v.observation_id + " (" + v.view + ")\n"; }
 
     let images = [];
     for v in views { images.push(v.observation_id); }
@@ -48,6 +66,7 @@ fn build(h, memory) {
         role: "plan",
         system: "You are the planner of an embodied navigation agent. The harness validates every proposal before it runs and only stops on evidence.",
         text: text,
+        tail: tail,
         images: images,
         history: true,                 // the host adds forward-view history for an MLLM
         state: #{
