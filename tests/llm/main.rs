@@ -7,6 +7,7 @@ mod client;
 mod context;
 mod episode;
 mod guard;
+mod protocol;
 mod record_replay;
 mod reply_props;
 mod session;
