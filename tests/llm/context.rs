@@ -23,15 +23,18 @@ fn plan_request_near(ev: &[DecisionLine], calls: &[Value], step: u64) -> (u64, u
         .filter(|(_, e)| planner(e)["role"] == "plan")
         .min_by_key(|(i, _)| planned_at(*i).abs_diff(step))
         .expect("a plan decision");
-    // Pair the decision with its transcript call by the prompt text it recorded.
+    // Pair the decision with its transcript call by the prompt text it recorded (the
+    // record joins the stable text and the step's tail; the tail names the step).
     let prompt = planner(best)["prompt"].as_str().unwrap_or("");
     let call = calls
         .iter()
         .find(|c| {
             c["role"] == "plan"
-                && c["request"]["text_parts"]
-                    .as_array()
-                    .is_some_and(|t| t.iter().any(|p| p.as_str() == Some(prompt)))
+                && c["request"]["text_parts"].as_array().is_some_and(|t| {
+                    t.iter()
+                        .filter_map(Value::as_str)
+                        .any(|p| p.starts_with("Step ") && prompt.ends_with(p))
+                })
         })
         .expect("transcript entry of that plan call");
     let all_text: usize = call["request"]["text_parts"]
