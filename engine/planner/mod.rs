@@ -12,6 +12,7 @@ pub mod budget;
 pub mod cache;
 pub mod call;
 pub mod gate;
+pub mod lean;
 pub mod llm;
 pub mod reask;
 pub mod replay;

@@ -36,6 +36,8 @@ fn probe(h) {
     seen.push(h.tools());
     seen.push(h.terminal());
     seen.push(h.budget_auto_stop());
+    seen.push(h.todo_rejections());
+    seen.push(h.lean_json(#{ dist_m: 0.28499205142822426 }));
     seen.push(h.prompt("plan", h.retrieve("chair")));
     seen.push(h.prompt("verify", #{}));
     seen.push(h.prompt("init", #{}));

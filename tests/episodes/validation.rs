@@ -40,7 +40,7 @@ fn plan(role, ctx) {
         #{ action: #{ tool: "query_depth", args: #{ observation_id: "ob-999999" } } },
         #{ todo_updates: [#{ todo_id: "todo-1", status: "completed", result: "done", evidence_ids: ["ob-424242"] }],
            action: "ground_target" },
-        #{ todo_updates: [#{ todo_id: "todo-9", status: "active" }, #{ todo_id: "todo-1", status: "finished" }],
+        #{ todo_updates: [#{ todo_id: "todo-9", status: "active" }, #{ todo_id: "todo-1", status: "maybe-later" }],
            action: "request_stop", stop: true },
         #{ action: #{ tool: "navigate_to", args: #{ entity_id: "en-0001" } } },
         #{ action: #{ tool: "navigate_to", args: #{ target: [3.0, 2.5], todo_id: "todo-7" } } },

@@ -8,6 +8,7 @@ mod context;
 mod episode;
 mod eval_llm;
 mod guard;
+mod protocol;
 mod record_replay;
 mod reply_props;
 mod session;
