@@ -17,6 +17,7 @@ fn retrieval(c: &mut Criterion) {
             text: "find the chair in the kitchen",
             now_step: now,
             agent_xy: None,
+            current_place: None,
         };
         c.bench_function(&format!("retrieve/{n}"), |b| {
             b.iter(|| std::hint::black_box(g.retrieve(&q)))

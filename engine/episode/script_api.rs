@@ -71,6 +71,7 @@ pub const API_FUNCTIONS: &[&str] = &[
     "places",
     "entities",
     "failures",
+    "not_targets",
     "todo_rejections",
     "lean_json",
     "tools",
@@ -395,6 +396,13 @@ pub fn register_api(engine: &mut Engine) {
             .map(|e| serde_json::to_value(e).unwrap_or(Value::Null))
             .collect();
         to_dyn(&Value::Array(list))
+    });
+    // Objects the stop verifier refused as not the target (entity-level reflection), as
+    // `#{query, position, entity_id, step}`.
+    engine.register_fn("not_targets", |h: &mut HarnessHandle| {
+        to_dyn(
+            &serde_json::to_value(h.harness.borrow().stops().not_targets()).unwrap_or(Value::Null),
+        )
     });
     // The TODO ops the last reply had refused, as `#{code, reason, todo_id, index}`.
     engine.register_fn("todo_rejections", |h: &mut HarnessHandle| {

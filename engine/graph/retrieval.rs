@@ -40,6 +40,10 @@ pub struct RetrievalQuery<'a> {
     pub text: &'a str,
     pub now_step: u32,
     pub agent_xy: Option<[f64; 2]>,
+    /// The place the agent stands at: what it shows is already in the current views, so
+    /// the readout leaves it out and adds its navigable neighbours (+1 hop) instead, as
+    /// the authors' implementation does.
+    pub current_place: Option<&'a str>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -270,6 +274,13 @@ impl StGraph {
             suffix[j] = suffix[j + 1] + order[j].1 * order[j].1;
         }
         let mut is_candidate = vec![false; self.places.len()];
+        let current = q
+            .current_place
+            .and_then(|id| self.place_index.get(id).copied());
+        if let Some(c) = current {
+            // Marked as seen so neither walk below scores it.
+            is_candidate[c as usize] = true;
+        }
         let mut top: Vec<(f64, u32)> = Vec::with_capacity(n_seeds + 1);
         for (j, &(t, _)) in order.iter().enumerate() {
             let r_bound = if scorer.norm > 0.0 {
@@ -314,9 +325,12 @@ impl StGraph {
 
         let seeds: Vec<u32> = top.iter().map(|&(_, k)| k).collect();
         let mut neighbours: Vec<(f64, u32, u32)> = Vec::new();
-        for &s in &seeds {
+        for &s in seeds.iter().chain(current.iter()) {
             for nb in self.navigable_neighbors(s) {
-                if !seeds.contains(&nb) && !neighbours.iter().any(|&(_, x, _)| x == nb) {
+                if Some(nb) != current
+                    && !seeds.contains(&nb)
+                    && !neighbours.iter().any(|&(_, x, _)| x == nb)
+                {
                     neighbours.push((scorer.score(nb).total, nb, s));
                 }
             }

@@ -177,10 +177,37 @@ const QUERY: RetrievalQuery<'static> = RetrievalQuery {
     text: "find the chair in the kitchen",
     now_step: 40,
     agent_xy: None,
+    current_place: None,
 };
 
 fn close(a: f64, b: f64) -> bool {
     (a - b).abs() < 1e-5
+}
+
+#[test]
+fn readout_leaves_out_the_current_place_and_adds_its_neighbours() {
+    // Same chain pl-0001 - pl-0002 - pl-0003 - pl-0004 and scores as the hand-computed
+    // ranking below (1.225, 0.106066, 0.651476, 0.45); one seed, room for four places.
+    let mut g = ranking_graph();
+    g.config.retrieval_seeds = 1;
+    g.config.retrieval_place_limit = 4;
+    let at_end = RetrievalQuery {
+        current_place: Some("pl-0004"),
+        ..QUERY
+    };
+    let set = g.retrieve(&at_end);
+    // Seed pl-0001; pl-0003 is two hops from it but one from where the agent stands.
+    assert_eq!(set.place_ids(), ["pl-0001", "pl-0003", "pl-0002"]);
+    assert_eq!(set.places[1].via.as_deref(), Some("pl-0004"));
+    assert_eq!(set.places[2].via.as_deref(), Some("pl-0001"));
+    // Standing at the best place: it is not its own memory; the next best seeds.
+    let at_best = RetrievalQuery {
+        current_place: Some("pl-0001"),
+        ..QUERY
+    };
+    let set = g.retrieve(&at_best);
+    assert_eq!(set.place_ids()[0], "pl-0003");
+    assert!(!set.place_ids().contains(&"pl-0001"));
 }
 
 #[test]
@@ -438,6 +465,7 @@ fn expansion_respects_small_limits() {
         text: "room",
         now_step: 3,
         agent_xy: Some([0.0, 0.0]),
+        current_place: None,
     };
     let set = g.retrieve(&q);
     assert_eq!(set.place_ids(), ["pl-0002", "pl-0003"]);
@@ -461,6 +489,7 @@ fn rendered_text_is_bounded_independent_of_graph_size() {
             text: "find the chair in the kitchen",
             now_step: 10 * n as u32,
             agent_xy: None,
+            current_place: None,
         };
         let set = g.retrieve(&q);
         assert_eq!(set.places.len(), 5);
@@ -479,6 +508,7 @@ fn rendered_text_is_bounded_independent_of_graph_size() {
         text: &long,
         now_step: 1,
         agent_xy: None,
+        current_place: None,
     };
     assert!(g.retrieve(&q).render_text().chars().count() <= bound);
 }
@@ -528,7 +558,7 @@ proptest! {
             g.annotate_failure(&place_target(&id), "g", "collision", 0, "ev").expect("known");
         }
         let text: Vec<&str> = query.iter().map(|&i| WORDS[i]).collect();
-        let q = RetrievalQuery { subgoal_key: "g", text: &text.join(" "), now_step: steps.len() as u32, agent_xy: None };
+        let q = RetrievalQuery { subgoal_key: "g", text: &text.join(" "), now_step: steps.len() as u32, agent_xy: None, current_place: None };
         let set = g.retrieve(&q);
         let ids = set.place_ids();
         prop_assert!(ids.len() <= limit);
@@ -553,7 +583,7 @@ proptest! {
         for (i, (x, y)) in xs.iter().enumerate() {
             g.consolidate(&obs(&format!("ob-{i}"), *x, *y, i as u32, &["hall"]), &[]).expect("c");
         }
-        let q = RetrievalQuery { subgoal_key: "g", text: "hall", now_step: xs.len() as u32, agent_xy: None };
+        let q = RetrievalQuery { subgoal_key: "g", text: "hall", now_step: xs.len() as u32, agent_xy: None, current_place: None };
         prop_assert!(g.retrieve(&q).places.len() <= 5);
     }
 }

@@ -51,6 +51,7 @@ impl Harness {
             text,
             now_step: self.steps(),
             agent_xy: Some(self.pose().xy()),
+            current_place: self.current_place.as_deref(),
         };
         let set = self.graph.retrieve(&q);
         let value = json!({

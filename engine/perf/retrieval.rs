@@ -230,6 +230,7 @@ pub fn run_retrieval_bench(sizes: &[usize]) -> Result<Vec<RetrievalBenchRow>, Gr
                 text: q,
                 now_step: now,
                 agent_xy: Some([0.0, 0.0]),
+                current_place: None,
             })
             .collect();
         let rendered_chars = queries

@@ -8,6 +8,7 @@ use super::tool::{Builtin, spec};
 use super::views::{ViewSet, observe_views};
 use crate::graph::FailureTarget;
 use crate::harness::{Harness, HarnessError};
+use crate::record::EventNote;
 use crate::tool_api::{Feedback, ToolName, ToolSpec};
 use crate::validate::{NavPlan, NavTarget, RejectReason, Rejection, check_reachable};
 
@@ -82,6 +83,12 @@ impl Builtin for Backtrack {
             .with("dist_m", dist)
         };
         fb.steps_used = driven.steps_used;
+        // An event, so a scenario can expect a return to a remembered place.
+        h.record_mut().note(
+            EventNote::new("backtracked")
+                .reason(if arrived { "arrived" } else { "not_arrived" })
+                .detail(format!("to {place_id} ({dist:.2} m away after the drive)")),
+        );
         if arrived {
             h.contradict_failures(&FailureTarget::Place { place_id });
         }

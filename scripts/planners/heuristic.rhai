@@ -116,6 +116,10 @@ fn object_step(s, target) {
     let fb = s.last_feedback;
     let last = feedback_tool(s);
     let have_fresh = g != () && g.fresh && g.query == target;
+    // Back at a remembered place: look around first (the return observed forward only).
+    if last == "backtrack" && fb.status == "ok" {
+        return reply(updates, "observe");
+    }
 
     // A fresh grounding of the target: stop when close, else approach it. Within the
     // cooldown after a refused stop the same evidence would be refused again: get closer or
@@ -155,7 +159,65 @@ fn object_step(s, target) {
        && misses_in_recent(s, target) < 3 {
         return reply(updates, approach(s, s.target.position, 0.6));
     }
+    // ST graph: another candidate grounded earlier (say before a look-alike was refused at
+    // stop time): return to the place it was seen from instead of re-exploring.
+    let c = graph_candidate(s, target);
+    if c != () {
+        return reply(updates, action("backtrack", #{ place_id: c.place_id }));
+    }
     explore(s, updates)
+}
+
+// The retrieved place holding the most confident candidate of `target` that is neither
+// refused as not the target nor where the agent stands, at a place with no failure
+// annotated for this subgoal, and not returned to already. () without the graph.
+fn graph_candidate(s, target) {
+    if s.retrieved == () { return (); }
+    let best = ();
+    for p in s.retrieved {
+        if p.failures.len() > 0 || backtracked_to(s, p.place_id) { continue; }
+        if p.distance_m != () && p.distance_m < 1.0 { continue; }
+        for e in p.entities {
+            if e.category != target || refused(s, e) || distance(s.pose, e.position) < 1.5 {
+                continue;
+            }
+            if best == () || e.confidence > best.confidence {
+                best = #{ place_id: p.place_id, confidence: e.confidence };
+            }
+        }
+    }
+    best
+}
+
+// The entity, or one within 0.6 m of it, was refused by the stop verifier.
+fn refused(s, e) {
+    if s.not_targets == () { return false; }
+    for n in s.not_targets {
+        if n.entity_id == e.entity_id { return true; }
+        let dx = n.position[0] - e.position[0];
+        let dy = n.position[1] - e.position[1];
+        if dx * dx + dy * dy < 0.36 { return true; }
+    }
+    false
+}
+
+fn backtracked_to(s, place_id) {
+    for f in s.recent {
+        if f.tool == "backtrack" && f.feedback.measurements.place_id == place_id { return true; }
+    }
+    false
+}
+
+// A dead end (navigations failing in a row): go back to the most relevant remembered place
+// without failures for this subgoal, the branch point to explore from. () without the graph.
+fn branch_point(s) {
+    if s.retrieved == () || failed_navs_since_a_move(s) < 2 { return (); }
+    for p in s.retrieved {
+        if p.failures.len() > 0 || backtracked_to(s, p.place_id) { continue; }
+        if p.distance_m != () && p.distance_m < 1.5 { continue; }
+        return p.place_id;
+    }
+    ()
 }
 
 // A stop was refused within the harness's cooldown (5 steps): asking again from the same
@@ -211,6 +273,20 @@ fn failed_navs_in_a_row(s) {
     count
 }
 
+// Failed or refused navigations since the last one that moved the agent (groundings and
+// observations in between do not count as progress).
+fn failed_navs_since_a_move(s) {
+    let n = s.recent.len();
+    let count = 0;
+    for i in 0..n {
+        let f = s.recent[n - 1 - i];
+        if f.tool != "navigate_to" && f.tool != "backtrack" { continue; }
+        if f.feedback.status == "ok" { break; }
+        count += 1;
+    }
+    count
+}
+
 // The last navigation was an approach made for the active subgoal and it arrived.
 fn last_nav_arrived(s) {
     let nav = last_nav(s);
@@ -244,6 +320,10 @@ fn distance(pose, xy) {
 // After failed navigations the next-ranked frontier is tried, so an unreachable one is not
 // proposed again and again.
 fn explore(s, updates) {
+    let back = branch_point(s);
+    if back != () {
+        return reply(updates, action("backtrack", #{ place_id: back }));
+    }
     let ranked = [];
     for f in s.frontiers {
         if f.dist_m < 0.6 { continue; }

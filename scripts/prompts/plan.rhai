@@ -49,6 +49,14 @@ fn build(h, memory) {
     if feedback != () {
         tail += "\nLast tool feedback: " + h.lean_json(feedback) + "\n";
     }
+    let refused_objects = h.not_targets();
+    if refused_objects.len() > 0 {
+        tail += "\nObjects already checked and refused as not the target (do not go back to them):\n";
+        for n in refused_objects {
+            tail += "- a " + n.query + " look-alike at (" + round2(n.position[0]) + ", " +
+                round2(n.position[1]) + "), step " + n.step + "\n";
+        }
+    }
     let failures = h.failures();
     if failures.len() > 0 {
         tail += "\nRecent failures:\n";
@@ -84,6 +92,8 @@ fn build(h, memory) {
             recent: h.recent_feedback(),
             views: views,
             places: memory.place_ids,
+            retrieved: memory.places,      // the retrieval set: places, entities, failures
+            not_targets: refused_objects,
             decision: h.decision()
         }
     }
@@ -96,3 +106,5 @@ fn task_line(task) {
     if task.instruction != () { return task.instruction; }
     "Find a " + task.target + "."
 }
+
+fn round2(x) { (x * 100.0).round() / 100.0 }
