@@ -70,6 +70,9 @@ pub struct EvalArgs {
     /// USD per million output (completion) tokens, for every model; with --price-in.
     #[arg(long, value_name = "USD", requires = "price_in", value_parser = parse_price)]
     pub price_out: Option<f64>,
+    /// USD per million cached prompt tokens (default: --price-in); with --price-in.
+    #[arg(long, value_name = "USD", requires = "price_in", value_parser = parse_price)]
+    pub price_cached: Option<f64>,
     /// A YAML price table: `input_usd_per_million`, `output_usd_per_million` and/or
     /// `models: {NAME: {input_usd_per_million, output_usd_per_million}}`.
     #[arg(long, value_name = "FILE", conflicts_with = "price_in")]
@@ -178,6 +181,7 @@ fn price_table(a: &EvalArgs) -> Result<Option<PriceTable>> {
         PriceTable::flat(Price {
             input_usd_per_million: i,
             output_usd_per_million: o,
+            cached_input_usd_per_million: a.price_cached,
         })
     }))
 }
@@ -206,6 +210,12 @@ pub fn run_eval_cmd(a: &EvalArgs) -> Result<ExitCode> {
             base_url: a.endpoint.base_url.clone(),
             model: a.endpoint.model.clone(),
             api_key_env: a.endpoint.api_key_env.clone(),
+            // Absolute, so every episode process finds it wherever it runs.
+            planner_config: a
+                .endpoint
+                .planner_config
+                .as_ref()
+                .map(|p| std::path::absolute(p).unwrap_or_else(|_| p.clone())),
             llm_concurrency: a.rate.llm_concurrency,
             llm_rpm: a.rate.llm_rpm,
             replay_from: a.from.clone(),

@@ -182,8 +182,14 @@ pub fn usage_line(u: &super::summary::EvalUsage) -> String {
         }
         None => "cost not priced (--price-in/--price-out or --prices)".to_string(),
     };
+    // Only where the provider reports its prompt cache.
+    let cached = if t.cached_tokens > 0 {
+        format!(" ({:.0}% cached)", t.cached_share * 100.0)
+    } else {
+        String::new()
+    };
     format!(
-        "Planner: {} calls ({} retries, {} failed), {} tokens in, {} tokens out, {:.1} s in calls; {cost}.",
+        "Planner: {} calls ({} retries, {} failed), {} tokens in{cached}, {} tokens out, {:.1} s in calls; {cost}.",
         t.calls, t.retries, t.failed_calls, t.prompt_tokens, t.completion_tokens, t.wall_s
     )
 }

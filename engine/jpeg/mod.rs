@@ -91,9 +91,31 @@ pub fn data_url_from_jpeg(jpeg: &[u8]) -> String {
     )
 }
 
+/// Width and height of the image in a `data:image/...;base64,` URL, read from its header
+/// (no pixels decoded); None when it is not one.
+pub fn data_url_size(url: &str) -> Option<[u32; 2]> {
+    let (_, b64) = url.strip_prefix("data:image/")?.split_once(";base64,")?;
+    let bytes = base64::engine::general_purpose::STANDARD.decode(b64).ok()?;
+    let (w, h) = image::ImageReader::new(std::io::Cursor::new(bytes))
+        .with_guessed_format()
+        .ok()?
+        .into_dimensions()
+        .ok()?;
+    Some([w, h])
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_size_of_a_data_url_is_read_from_its_header() {
+        let rgb = vec![90u8; 64 * 48 * 3];
+        let url = jpeg_data_url(&rgb, 64, 48, 32).expect("encode");
+        assert_eq!(data_url_size(&url), Some([32, 24]));
+        assert_eq!(data_url_size("data:image/jpeg;base64,AAAA"), None);
+        assert_eq!(data_url_size("https://example.com/a.jpg"), None);
+    }
 
     #[test]
     fn downscale_keeps_aspect() {

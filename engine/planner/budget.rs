@@ -174,7 +174,7 @@ pub fn enforce(
 }
 
 /// Removes the history image with the smallest step; returns its step and wire size.
-fn drop_oldest_history(req: &mut ChatRequest) -> Option<(u32, usize)> {
+pub(crate) fn drop_oldest_history(req: &mut ChatRequest) -> Option<(u32, usize)> {
     let mut best: Option<(u32, usize, usize)> = None;
     for (mi, m) in req.messages.iter().enumerate() {
         for (pi, p) in m.content.iter().enumerate() {

@@ -31,6 +31,33 @@ pub enum CallOutcome {
     BadResponse,
     /// The request never left: missing key, bad URL, over budget, async context.
     NotSent,
+    /// The provider's content-safety system refused the request or stopped the reply
+    /// (a 400 naming its content policy, or `finish_reason: content_filter`). Final for
+    /// the call: asking again would send the same content.
+    Refused,
+}
+
+/// A change the client made to a request the provider refused, before sending it again.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Repair {
+    /// Too many images: the oldest history images were dropped (current views kept).
+    /// `learned` when no error was needed: an earlier call of the run found the limit.
+    ImageLimit {
+        images_before: usize,
+        images_after: usize,
+        dropped_history_steps: Vec<u32>,
+        /// The limit the provider named, or the count that was accepted.
+        limit: Option<usize>,
+        learned: bool,
+    },
+    /// A parameter the provider does not support: left out (or the token cap renamed to
+    /// `replaced_by`) for the rest of the run.
+    UnknownParameter {
+        param: String,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        replaced_by: Option<String>,
+    },
 }
 
 /// Where the reply came from.
@@ -55,6 +82,10 @@ pub struct CallRecord {
     pub latency_ms: u64,
     pub prompt_tokens: Option<u64>,
     pub completion_tokens: Option<u64>,
+    /// Prompt tokens the provider served from its prompt cache
+    /// (`usage.prompt_tokens_details.cached_tokens`), when it says.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cached_tokens: Option<u64>,
     pub request_bytes: usize,
     pub response_bytes: usize,
     pub image_count: usize,
@@ -69,6 +100,13 @@ pub struct CallRecord {
     /// unavailable for the rest of the episode. Absent (false) in older transcripts.
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub final_failure: bool,
+    /// What the client changed after the provider refused the request (in order).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub repairs: Vec<Repair>,
+    /// The model answers boxes in pixels of an image this size `[width, height]`; the
+    /// reply's `bbox_2d` is scaled to 0..1000 before it is checked (replay does the same).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bbox_image_px: Option<[u32; 2]>,
 }
 
 impl CallRecord {
@@ -88,6 +126,7 @@ impl CallRecord {
             latency_ms: 0,
             prompt_tokens: None,
             completion_tokens: None,
+            cached_tokens: None,
             request_bytes,
             response_bytes: 0,
             image_count: req.image_count(),
@@ -97,6 +136,8 @@ impl CallRecord {
             outcome: CallOutcome::NotSent,
             error: None,
             final_failure: false,
+            repairs: Vec::new(),
+            bbox_image_px: None,
         }
     }
 
@@ -156,6 +197,8 @@ pub enum LlmError {
     },
     #[error("response from {endpoint} is not a chat completion: {message}")]
     BadResponse { endpoint: String, message: String },
+    #[error("refused by the provider's content policy ({endpoint}): {reason}")]
+    Refused { endpoint: String, reason: String },
     #[error("request over budget: {0}")]
     Budget(String),
     #[error("replay: {0}")]
@@ -185,6 +228,7 @@ impl LlmError {
             LlmError::Http { .. } => CallOutcome::HttpError,
             LlmError::Body { .. } => CallOutcome::BodyError,
             LlmError::BadResponse { .. } => CallOutcome::BadResponse,
+            LlmError::Refused { .. } => CallOutcome::Refused,
             _ => CallOutcome::NotSent,
         }
     }

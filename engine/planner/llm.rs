@@ -11,17 +11,32 @@
 //! A call is bounded as a whole: `call_timeout_s` covers every attempt and every wait, so
 //! a server that accepts connections and never answers costs one budget per call, not
 //! attempts x per-attempt timeout. 401, 403 and 404 are not retried.
+//!
+//! Some refusals are repaired within the call (`provider_error`): too many images (the
+//! oldest history images are dropped, current views kept), a parameter the model does not
+//! support (sent again without it, and never again in this run); a content-policy refusal
+//! ends the call. Each repair is recorded in the call's record.
 
 use super::availability::DEFAULT_MAX_CONSECUTIVE_FAILURES;
 use super::cache::request_hash;
-use super::call::{Attempt, CallOutcome, CallRecord, ChatBackend, LlmError, LlmFailure};
+use super::call::{Attempt, CallOutcome, CallRecord, ChatBackend, LlmError, LlmFailure, Repair};
 use super::gate::RequestGate;
-use super::request::ChatRequest;
-use super::roles::RoleTable;
+use super::options::{self, BboxScale, Refused, RequestOptions};
+use super::provider_error::{self, ProviderIssue};
+use super::request::{ChatRequest, ImageSlot};
+use super::roles::{Role, RoleTable};
 use super::secret::Redactor;
 use super::wire::{self, Completion};
 use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use std::sync::Mutex;
 use std::time::{Duration, Instant};
+
+/// Repairs tried within one call before its refusal is taken as final.
+const MAX_REPAIRS_PER_CALL: usize = 4;
+
+/// Sent with every request, so a provider's logs can tell this client apart.
+pub const USER_AGENT: &str = concat!("harnessvln/", env!("CARGO_PKG_VERSION"));
 
 /// Characters of an error body kept in records.
 const ERROR_BODY_CHARS: usize = 300;
@@ -66,6 +81,11 @@ pub struct LlmConfig {
     pub roles: RoleTable,
     /// Failed calls in a row after which the episode ends as `planner_unavailable`.
     pub max_consecutive_failures: u32,
+    /// A role's model where it is not `model`.
+    pub role_models: BTreeMap<Role, String>,
+    /// A role's request options (response format, reasoning, token field, bbox scale);
+    /// a role not listed uses the defaults.
+    pub role_options: BTreeMap<Role, RequestOptions>,
 }
 
 impl LlmConfig {
@@ -90,6 +110,15 @@ impl LlmConfig {
         let share_s = (budget_ms - reserve_ms) / attempts / 1000.0;
         share_s.min(self.timeout_s).max(MIN_ATTEMPT_TIMEOUT_S)
     }
+
+    /// The model `role`'s requests go to.
+    pub fn model_for(&self, role: Role) -> &str {
+        self.role_models.get(&role).unwrap_or(&self.model)
+    }
+
+    pub fn options_for(&self, role: Role) -> RequestOptions {
+        self.role_options.get(&role).copied().unwrap_or_default()
+    }
 }
 
 impl Default for LlmConfig {
@@ -107,6 +136,8 @@ impl Default for LlmConfig {
             native_tools: false,
             roles: RoleTable::default(),
             max_consecutive_failures: DEFAULT_MAX_CONSECUTIVE_FAILURES,
+            role_models: BTreeMap::new(),
+            role_options: BTreeMap::new(),
         }
     }
 }
@@ -121,6 +152,27 @@ pub struct LlmClient {
     runtime: tokio::runtime::Runtime,
     /// Limit on requests shared with other processes (`eval --llm-concurrency/--llm-rpm`).
     gate: Option<RequestGate>,
+    /// What the provider taught this run: parameters it refused, per model, and the most
+    /// images it takes in one request.
+    learned: Mutex<Learned>,
+}
+
+#[derive(Debug, Default)]
+struct Learned {
+    refused: Refused,
+    image_cap: Option<usize>,
+}
+
+/// A failed send, with what the provider's refusal asks for when it is a known one.
+struct SendError {
+    error: LlmError,
+    issue: Option<ProviderIssue>,
+}
+
+impl From<LlmError> for SendError {
+    fn from(error: LlmError) -> Self {
+        Self { error, issue: None }
+    }
 }
 
 impl std::fmt::Debug for LlmClient {
@@ -139,7 +191,7 @@ enum AttemptEnd {
         error: LlmError,
         retry_after_ms: Option<u64>,
     },
-    Fatal(LlmError),
+    Fatal(LlmError, Option<ProviderIssue>),
 }
 
 impl LlmClient {
@@ -173,7 +225,9 @@ impl LlmClient {
         let attempt_timeout = Duration::from_secs_f64(config.attempt_timeout_s());
         let call_timeout = Duration::from_secs_f64(config.call_timeout_s);
         // The whole-request timeout is set per attempt (it shrinks as the budget is used).
-        let mut builder = reqwest::Client::builder().connect_timeout(attempt_timeout);
+        let mut builder = reqwest::Client::builder()
+            .connect_timeout(attempt_timeout)
+            .user_agent(USER_AGENT);
         if wire::is_loopback(&endpoint) {
             builder = builder.no_proxy();
         }
@@ -192,6 +246,7 @@ impl LlmClient {
             http,
             runtime,
             gate: None,
+            learned: Mutex::new(Learned::default()),
         })
     }
 
@@ -220,17 +275,15 @@ impl LlmClient {
         r
     }
 
-    /// Sends `req`, retrying per the config within the call budget; blocks the calling
-    /// thread (see module doc). The record holds no trace of the key in any encoding.
+    /// Sends `req`, retrying per the config within the call budget and repairing what the
+    /// provider refuses (see the module doc); blocks the calling thread. The record holds
+    /// no trace of the key in any encoding.
     pub fn complete(&self, req: &ChatRequest) -> Result<CallRecord, LlmFailure> {
-        let req = self.effective_request(req);
-        let body = serde_json::to_vec(&req.to_wire(&self.config.model)).unwrap_or_default();
-        let mut record = CallRecord::start(
-            request_hash(&self.config.model, &req),
-            &req,
-            &self.config.model,
-            body.len(),
-        );
+        let mut req = self.effective_request(req);
+        let model = self.config.model_for(req.role).to_string();
+        let opts = self.config.options_for(req.role);
+        // The hash is of the request as the harness built it, so a replay finds it.
+        let mut record = CallRecord::start(request_hash(&model, &req), &req, &model, 0);
         if tokio::runtime::Handle::try_current().is_ok() {
             return Err(fail(
                 record,
@@ -243,29 +296,134 @@ impl LlmClient {
             Err(e) => return Err(fail(record, e, &Redactor::none())),
         };
         let redactor = Redactor::for_key(key.as_deref());
+        if let Some(cap) = self.learned().image_cap
+            && let Some(r) = drop_history_to(&mut req, cap, Some(cap), true)
+        {
+            record.repairs.push(r);
+        }
         let started = Instant::now();
-        let deadline = started + self.call_timeout;
-        let result = self.runtime.block_on(self.send_with_retries(
-            &body,
-            key.as_deref(),
-            &redactor,
-            deadline,
-            &mut record,
-        ));
+        let mut deadline = started + self.call_timeout;
+        let result = loop {
+            let body = self.body(&req, &model, &opts);
+            record.request_bytes = body.len();
+            record.image_count = req.image_count();
+            let sent = self.runtime.block_on(self.send_with_retries(
+                &body,
+                key.as_deref(),
+                &redactor,
+                &mut deadline,
+                &mut record,
+                req.image_count(),
+            ));
+            match sent {
+                Ok(done) => break Ok(done),
+                Err(SendError {
+                    error,
+                    issue: Some(issue),
+                }) => match self.repair(&mut req, &model, &opts, issue, &error, &mut record) {
+                    Ok(()) => continue,
+                    Err(e) => break Err(e),
+                },
+                Err(e) => break Err(e.error),
+            }
+        };
         record.latency_ms = elapsed_ms(started);
         match result {
             Ok((c, response_bytes)) => {
-                record.outcome = CallOutcome::Ok;
                 record.response_bytes = response_bytes;
-                record.reply_text = Some(c.text);
                 record.tool_name = c.tool_name;
                 record.finish_reason = c.finish_reason;
                 record.prompt_tokens = c.prompt_tokens;
                 record.completion_tokens = c.completion_tokens;
+                record.cached_tokens = c.cached_tokens;
+                if provider_error::is_filtered_finish(record.finish_reason.as_deref()) {
+                    let error = LlmError::Refused {
+                        endpoint: wire::display_endpoint(&self.endpoint),
+                        reason: "the reply was stopped by the provider's content filter (finish_reason content_filter)".into(),
+                    };
+                    return Err(fail(record, error, &redactor));
+                }
+                record.outcome = CallOutcome::Ok;
+                record.reply_text = Some(c.text);
+                if opts.bbox_scale == BboxScale::Pixels
+                    && matches!(req.role, Role::Ground | Role::Verify)
+                {
+                    record.bbox_image_px = current_image_size(&req);
+                }
                 record.redact(&redactor);
                 Ok(record)
             }
             Err(e) => Err(fail(record, e, &redactor)),
+        }
+    }
+
+    fn learned(&self) -> std::sync::MutexGuard<'_, Learned> {
+        // A panic elsewhere cannot leave this half-written: take it as it is.
+        self.learned
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+    }
+
+    /// The wire body of `req` for `model`: the role's options, less what was refused.
+    fn body(&self, req: &ChatRequest, model: &str, opts: &RequestOptions) -> Vec<u8> {
+        let mut body = req.to_wire(model);
+        options::apply(&mut body, req.role, model, opts, &self.learned().refused);
+        serde_json::to_vec(&body).unwrap_or_default()
+    }
+
+    /// Changes `req` (or what is sent with it) as the provider's refusal asks, recording
+    /// the repair; Err when it cannot be repaired (the refusal stands).
+    fn repair(
+        &self,
+        req: &mut ChatRequest,
+        model: &str,
+        opts: &RequestOptions,
+        issue: ProviderIssue,
+        error: &LlmError,
+        record: &mut CallRecord,
+    ) -> Result<(), LlmError> {
+        if record.repairs.len() >= MAX_REPAIRS_PER_CALL {
+            return Err(error.clone());
+        }
+        match issue {
+            ProviderIssue::ContentPolicy { reason } => Err(LlmError::Refused {
+                endpoint: wire::display_endpoint(&self.endpoint),
+                reason: wire::truncate(&reason, ERROR_BODY_CHARS),
+            }),
+            ProviderIssue::ImageLimit { limit } => {
+                let before = req.image_count();
+                // Without a number, halve the history each time.
+                let history = req
+                    .images()
+                    .filter(|(_, s)| matches!(s, ImageSlot::History(_)))
+                    .count();
+                let target = limit.unwrap_or(before - history.div_ceil(2));
+                let r = drop_history_to(req, target, limit, false).ok_or_else(|| error.clone())?;
+                // Later calls of the run start under the limit (or what was last tried).
+                self.learned().image_cap = Some(limit.unwrap_or(req.image_count()));
+                record.repairs.push(r);
+                Ok(())
+            }
+            ProviderIssue::UnknownParameter { param } => {
+                let mut learned = self.learned();
+                let sent = serde_json::to_value(req.to_wire(model)).ok().map(|mut b| {
+                    options::apply(&mut b, req.role, model, opts, &learned.refused);
+                    b
+                });
+                if !sent.is_some_and(|b| b.get(&param).is_some()) {
+                    return Err(error.clone());
+                }
+                learned.refused.insert(model, &param);
+                let replaced_by = if param == "max_tokens" || param == "max_completion_tokens" {
+                    options::token_field(opts, model, &learned.refused).map(str::to_string)
+                } else {
+                    None
+                };
+                record
+                    .repairs
+                    .push(Repair::UnknownParameter { param, replaced_by });
+                Ok(())
+            }
         }
     }
 
@@ -288,9 +446,10 @@ impl LlmClient {
         body: &[u8],
         key: Option<&str>,
         redactor: &Redactor,
-        mut deadline: Instant,
+        deadline: &mut Instant,
         record: &mut CallRecord,
-    ) -> Result<(Completion, usize), LlmError> {
+        images: usize,
+    ) -> Result<(Completion, usize), SendError> {
         let auth = match key {
             Some(k) => {
                 let mut v = reqwest::header::HeaderValue::from_str(&format!("Bearer {k}"))
@@ -308,7 +467,7 @@ impl LlmClient {
             let pass = match &self.gate {
                 Some(g) => {
                     let pass = g.acquire().map_err(|e| LlmError::Client(e.to_string()))?;
-                    deadline += pass.waited;
+                    *deadline += pass.waited;
                     Some(pass)
                 }
                 None => None,
@@ -319,7 +478,14 @@ impl LlmClient {
                 .min(deadline.saturating_duration_since(t0))
                 .max(Duration::from_secs_f64(MIN_ATTEMPT_TIMEOUT_S));
             let end = self
-                .attempt_once(body, auth.as_ref(), attempt as usize + 1, timeout, redactor)
+                .attempt_once(
+                    body,
+                    auth.as_ref(),
+                    attempt as usize + 1,
+                    timeout,
+                    redactor,
+                    images,
+                )
                 .await;
             // A request waiting out its backoff is not in flight.
             drop(pass);
@@ -334,9 +500,9 @@ impl LlmClient {
                     });
                     return Ok((c, n));
                 }
-                AttemptEnd::Fatal(e) => {
-                    record.attempts.push(attempt_of(&e, latency_ms, None));
-                    return Err(e);
+                AttemptEnd::Fatal(error, issue) => {
+                    record.attempts.push(attempt_of(&error, latency_ms, None));
+                    return Err(SendError { error, issue });
                 }
                 AttemptEnd::Retry {
                     error,
@@ -346,7 +512,7 @@ impl LlmClient {
                     let left = deadline.saturating_duration_since(Instant::now());
                     if attempt >= self.config.max_retries || Duration::from_millis(wait) >= left {
                         record.attempts.push(attempt_of(&error, latency_ms, None));
-                        return Err(error);
+                        return Err(error.into());
                     }
                     record
                         .attempts
@@ -377,6 +543,7 @@ impl LlmClient {
         attempts: usize,
         timeout: Duration,
         redactor: &Redactor,
+        images: usize,
     ) -> AttemptEnd {
         let endpoint = wire::display_endpoint(&self.endpoint);
         let mut rb = self
@@ -435,7 +602,10 @@ impl LlmClient {
                 Ok(Some(chunk)) => {
                     if bytes.len() + chunk.len() > MAX_RESPONSE_BYTES {
                         let message = format!("response larger than {MAX_RESPONSE_BYTES} bytes");
-                        return AttemptEnd::Fatal(LlmError::BadResponse { endpoint, message });
+                        return AttemptEnd::Fatal(
+                            LlmError::BadResponse { endpoint, message },
+                            None,
+                        );
                     }
                     bytes.extend_from_slice(&chunk);
                 }
@@ -449,10 +619,9 @@ impl LlmClient {
             }
         }
         if !(200..300).contains(&status) {
-            let text = wire::truncate(
-                &redactor.redact(&String::from_utf8_lossy(&bytes)),
-                ERROR_BODY_CHARS,
-            );
+            let full = redactor.redact(&String::from_utf8_lossy(&bytes));
+            let issue = provider_error::classify(status, &full, images);
+            let text = wire::truncate(&full, ERROR_BODY_CHARS);
             let error = LlmError::Http {
                 endpoint,
                 status,
@@ -467,15 +636,18 @@ impl LlmClient {
                     retry_after_ms,
                 }
             } else {
-                AttemptEnd::Fatal(error)
+                AttemptEnd::Fatal(error, issue)
             };
         }
         match wire::parse_completion(&bytes, self.config.native_tools) {
             Ok(c) => AttemptEnd::Done(c, bytes.len()),
-            Err(message) => AttemptEnd::Fatal(LlmError::BadResponse {
-                endpoint,
-                message: wire::truncate(&redactor.redact(&message), ERROR_BODY_CHARS),
-            }),
+            Err(message) => AttemptEnd::Fatal(
+                LlmError::BadResponse {
+                    endpoint,
+                    message: wire::truncate(&redactor.redact(&message), ERROR_BODY_CHARS),
+                },
+                None,
+            ),
         }
     }
 }
@@ -516,6 +688,41 @@ fn error_chain(e: &dyn std::error::Error) -> String {
         cur = c.source();
     }
     s
+}
+
+/// Drops the oldest history images of `req` until it holds at most `target` images (or no
+/// history is left); None when there was no history to drop.
+fn drop_history_to(
+    req: &mut ChatRequest,
+    target: usize,
+    limit: Option<usize>,
+    learned: bool,
+) -> Option<Repair> {
+    let images_before = req.image_count();
+    let mut dropped = Vec::new();
+    while req.image_count() > target {
+        match super::budget::drop_oldest_history(req) {
+            Some((step, _)) => dropped.push(step),
+            None => break,
+        }
+    }
+    if dropped.is_empty() {
+        return None;
+    }
+    Some(Repair::ImageLimit {
+        images_before,
+        images_after: req.image_count(),
+        dropped_history_steps: dropped,
+        limit,
+        learned,
+    })
+}
+
+/// Width and height of the request's first current view, as sent.
+fn current_image_size(req: &ChatRequest) -> Option<[u32; 2]> {
+    req.images()
+        .find(|(_, s)| *s == ImageSlot::Current)
+        .and_then(|(url, _)| crate::jpeg::data_url_size(url))
 }
 
 /// An attempt's record; its error text was redacted where it was made (`attempt_once`).

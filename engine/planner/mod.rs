@@ -14,6 +14,8 @@ pub mod call;
 pub mod gate;
 pub mod lean;
 pub mod llm;
+pub mod options;
+pub mod provider_error;
 pub mod reask;
 pub mod replay;
 pub mod reply;
@@ -30,13 +32,15 @@ pub use availability::{Availability, DEFAULT_MAX_CONSECUTIVE_FAILURES, Unavailab
 pub use budget::{BudgetError, RequestBudget, TrimReport, enforce, select_history};
 pub use cache::request_hash;
 pub use call::{
-    Attempt, CallOutcome, CallRecord, CallSource, ChatBackend, LlmError, LlmFailure, ReplayReport,
+    Attempt, CallOutcome, CallRecord, CallSource, ChatBackend, LlmError, LlmFailure, Repair,
+    ReplayReport,
 };
 pub use gate::{GateConfig, GateError, RequestGate};
-pub use llm::{DEFAULT_CALL_TIMEOUT_S, LlmClient, LlmConfig};
+pub use llm::{DEFAULT_CALL_TIMEOUT_S, LlmClient, LlmConfig, USER_AGENT};
+pub use options::{BboxScale, MaxTokensField, ReasoningEffort, RequestOptions, ResponseFormat};
 pub use reask::{PlannerOutcome, plan_with_reask};
 pub use replay::ReplayPlanner;
-pub use reply::{ReplyError, parse_reply};
+pub use reply::{ReplyError, parse_reply, parse_reply_in};
 pub use request::{ChatMessage, ChatRequest, ContentPart, ImageSlot, MessageRole};
 pub use roles::{Role, RoleSettings, RoleTable, fallback_for};
 pub use schema::SchemaError;

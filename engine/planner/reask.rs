@@ -3,7 +3,7 @@
 //! fails. Every call is recorded; the outcome says whether the fallback was used.
 
 use super::call::{CallRecord, ChatBackend};
-use super::reply::{ReplyError, extract_json, parse_reply};
+use super::reply::{ReplyError, extract_json, parse_reply_in};
 use super::request::{ChatMessage, ChatRequest, MessageRole};
 use super::roles::Role;
 use super::schema;
@@ -78,7 +78,7 @@ pub fn plan_with_reask(
         let text = record.reply_text.clone().unwrap_or_default();
         let parsed = match &record.tool_name {
             Some(name) => parse_tool_call(role, name, &text),
-            None => parse_reply(&text, role),
+            None => parse_reply_in(&text, role, record.bbox_image_px),
         };
         match parsed {
             Ok(v) => {

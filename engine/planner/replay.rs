@@ -19,6 +19,8 @@ pub struct ReplayPlanner {
     /// Unused entries per hash, in call order (a request may repeat).
     by_hash: HashMap<String, VecDeque<usize>>,
     by_role: HashMap<Role, Vec<usize>>,
+    /// The model each role's calls went to (a run may give roles their own).
+    role_model: HashMap<Role, String>,
     role_calls: HashMap<Role, usize>,
     sources: Vec<Option<CallSource>>,
 }
@@ -41,11 +43,16 @@ impl ReplayPlanner {
                 .push_back(i);
             by_role.entry(e.role).or_default().push(i);
         }
+        let mut role_model = HashMap::new();
+        for e in &entries {
+            role_model.entry(e.role).or_insert_with(|| e.model.clone());
+        }
         Self {
             model,
             entries,
             by_hash,
             by_role,
+            role_model,
             role_calls: HashMap::new(),
             sources: Vec::new(),
         }
@@ -80,10 +87,11 @@ impl ReplayPlanner {
         let nth = *self.role_calls.get(&req.role).unwrap_or(&0);
         self.role_calls.insert(req.role, nth + 1);
         // The live client drops tools unless native tool calling was on; try both forms.
-        let hash = request_hash(&self.model, req);
+        let model = self.role_model.get(&req.role).unwrap_or(&self.model);
+        let hash = request_hash(model, req);
         let mut stripped = req.clone();
         stripped.tools = None;
-        for h in [hash.clone(), request_hash(&self.model, &stripped)] {
+        for h in [hash.clone(), request_hash(model, &stripped)] {
             if let Some(i) = self.by_hash.get_mut(&h).and_then(VecDeque::pop_front) {
                 return (h, Some((i, CallSource::ReplayHash)));
             }

@@ -35,9 +35,39 @@ pub enum ReplyError {
 /// Parses `text` as `role`'s reply: extraction tolerant of fences and prose, then a
 /// strict schema check.
 pub fn parse_reply(text: &str, role: Role) -> Result<Value, ReplyError> {
-    let value = extract_json(text)?;
+    parse_reply_in(text, role, None)
+}
+
+/// As `parse_reply`, for a model that answers boxes in pixels of an image of
+/// `pixels = [width, height]`: `bbox_2d` is scaled to 0..1000 before the check (so a box
+/// outside the image is still refused).
+pub fn parse_reply_in(
+    text: &str,
+    role: Role,
+    pixels: Option<[u32; 2]>,
+) -> Result<Value, ReplyError> {
+    let mut value = extract_json(text)?;
+    if let Some(size) = pixels {
+        scale_bbox_to_1000(&mut value, size);
+    }
     schema::check(role, &value).map_err(|source| ReplyError::Schema { role, source })?;
     Ok(value)
+}
+
+/// `bbox_2d: [x1, y1, x2, y2]` in pixels of a `[w, h]` image to 0..1000, to 0.1. Anything
+/// else (no box, wrong length, not numbers) is left for the schema check to name.
+pub fn scale_bbox_to_1000(reply: &mut Value, [w, h]: [u32; 2]) {
+    let Some(items) = reply.get_mut("bbox_2d").and_then(Value::as_array_mut) else {
+        return;
+    };
+    if items.len() != 4 || w == 0 || h == 0 || !items.iter().all(Value::is_number) {
+        return;
+    }
+    for (i, item) in items.iter_mut().enumerate() {
+        let side = if i % 2 == 0 { w } else { h };
+        let v = item.as_f64().unwrap_or(0.0) * 1000.0 / f64::from(side);
+        *item = serde_json::json!((v * 10.0).round() / 10.0);
+    }
 }
 
 /// The JSON value in `text`: the whole text if it is JSON, else the first fenced block's
@@ -144,6 +174,22 @@ fn balanced_end(s: &str) -> Option<usize> {
 mod tests {
     use super::*;
     use serde_json::json;
+
+    #[test]
+    fn pixel_boxes_are_scaled_to_1000_before_the_check() {
+        let text = r#"{"target_view": "forward", "bbox_2d": [64, 48, 320, 240]}"#;
+        let v = parse_reply_in(text, Role::Ground, Some([640, 480])).expect("in the image");
+        assert_eq!(v["bbox_2d"], json!([100.0, 100.0, 500.0, 500.0]));
+        // Read as 0..1000 the same box is simply taken as given.
+        let v = parse_reply(text, Role::Ground).expect("valid either way");
+        assert_eq!(v["bbox_2d"], json!([64, 48, 320, 240]));
+        // Outside the image: refused after scaling, naming the coordinate.
+        let out = r#"{"target_view": "forward", "bbox_2d": [0, 0, 700, 10]}"#;
+        let e = parse_reply_in(out, Role::Ground, Some([640, 480])).expect_err("x2 > width");
+        assert!(e.to_string().contains("bbox_2d[2]"), "{e}");
+        let empty = r#"{"target_view": null, "bbox_2d": []}"#;
+        parse_reply_in(empty, Role::Ground, Some([640, 480])).expect("no box");
+    }
 
     const PLAN: &str = r#"{"todo_updates": [], "action": "observe", "stop": false}"#;
 

@@ -213,6 +213,68 @@ pub fn shape_hint(role: Role) -> &'static str {
     }
 }
 
+/// The reply schema of `role` for `response_format: json_schema` (OpenAI strict mode:
+/// every object lists all its properties as required and allows no others, so an optional
+/// field is nullable). It says the same as `check` in the subset strict mode accepts:
+/// actions are offered ids (strings), statuses and TODO ops are checked by the memory.
+pub fn strict_json_schema(role: Role) -> Value {
+    use serde_json::json;
+    let s = || json!({"type": "string"});
+    let s_or_null = || json!({"type": ["string", "null"]});
+    let bbox = || json!({"type": "array", "items": {"type": "number"}});
+    let object = |props: Vec<(&str, Value)>| {
+        let required: Vec<&str> = props.iter().map(|(k, _)| *k).collect();
+        let properties: Map<String, Value> =
+            props.into_iter().map(|(k, v)| (k.to_string(), v)).collect();
+        json!({"type": "object", "properties": properties, "required": required,
+               "additionalProperties": false})
+    };
+    match role {
+        Role::Init => object(vec![(
+            "todos",
+            json!({"type": "array", "items": object(vec![("text", s()), ("kind", s_or_null())])}),
+        )]),
+        Role::Plan => {
+            let update = object(vec![
+                (
+                    "op",
+                    json!({"type": ["string", "null"], "enum": ["update", "add", "remove", "rewrite", null]}),
+                ),
+                ("todo_id", s_or_null()),
+                ("status", s_or_null()),
+                ("result", s_or_null()),
+                (
+                    "evidence_ids",
+                    json!({"type": ["array", "null"], "items": {"type": "string"}}),
+                ),
+                ("reason", s_or_null()),
+                ("after", s_or_null()),
+                ("text", s_or_null()),
+            ]);
+            object(vec![
+                ("progress_analysis", s_or_null()),
+                ("todo_updates", json!({"type": "array", "items": update})),
+                ("reasoning_todo", s_or_null()),
+                ("place_summary", s_or_null()),
+                ("reasoning_action", s_or_null()),
+                ("action", s()),
+                ("stop", json!({"type": "boolean"})),
+            ])
+        }
+        Role::Ground => object(vec![("target_view", s_or_null()), ("bbox_2d", bbox())]),
+        Role::Verify => object(vec![
+            ("analysis", s()),
+            (
+                "decision",
+                json!({"type": "string", "enum": ["STOP", "CONTINUE"]}),
+            ),
+            ("target_view", s_or_null()),
+            ("bbox_2d", bbox()),
+        ]),
+        Role::Recover => object(vec![("action", s()), ("reason", s())]),
+    }
+}
+
 /// Checks a parsed reply against `role`'s schema.
 pub fn check(role: Role, reply: &Value) -> Result<(), SchemaError> {
     let obj = expect_object(reply, "(reply)")?;
@@ -353,5 +415,42 @@ mod tests {
                 .path,
             "(reply)"
         );
+    }
+
+    /// Strict mode's rules hold at every level, and the role's fallback reply uses only
+    /// properties the schema declares.
+    #[test]
+    fn strict_schemas_follow_strict_mode() {
+        fn walk(v: &Value, path: &str) {
+            if v["type"] == "object" {
+                let props = v["properties"].as_object().expect("properties");
+                let required: Vec<&str> = v["required"]
+                    .as_array()
+                    .expect("required")
+                    .iter()
+                    .filter_map(Value::as_str)
+                    .collect();
+                assert_eq!(required.len(), props.len(), "{path}");
+                assert!(
+                    props.keys().all(|k| required.contains(&k.as_str())),
+                    "{path}"
+                );
+                assert_eq!(v["additionalProperties"], false, "{path}");
+                for (k, p) in props {
+                    walk(p, &format!("{path}.{k}"));
+                }
+            }
+            if let Some(items) = v.get("items") {
+                walk(items, &format!("{path}[]"));
+            }
+        }
+        for role in Role::ALL {
+            let schema = strict_json_schema(role);
+            walk(&schema, role.as_str());
+            let fallback = crate::planner::roles::fallback_for(role);
+            for key in fallback.as_object().expect("object").keys() {
+                assert!(schema["properties"].get(key).is_some(), "{role}: {key}");
+            }
+        }
     }
 }

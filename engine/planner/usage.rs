@@ -23,6 +23,11 @@ pub struct Usage {
     pub failed_calls: u64,
     pub prompt_tokens: u64,
     pub completion_tokens: u64,
+    /// Prompt tokens the provider served from its prompt cache (part of `prompt_tokens`;
+    /// counted only where the provider reports them).
+    pub cached_tokens: u64,
+    /// `cached_tokens / prompt_tokens`, 0..1 (0 without prompt tokens).
+    pub cached_share: f64,
     /// Wall time of the calls, waits between attempts included.
     pub wall_s: f64,
 }
@@ -36,7 +41,19 @@ impl Usage {
         }
         self.prompt_tokens += r.prompt_tokens.unwrap_or(0);
         self.completion_tokens += r.completion_tokens.unwrap_or(0);
+        self.cached_tokens += r.cached_tokens.unwrap_or(0);
         self.wall_s += r.latency_ms as f64 / 1000.0;
+        self.update_share();
+    }
+
+    fn update_share(&mut self) {
+        self.cached_share = if self.prompt_tokens == 0 {
+            0.0
+        } else {
+            (self.cached_tokens.min(self.prompt_tokens) as f64 / self.prompt_tokens as f64 * 1e4)
+                .round()
+                / 1e4
+        };
     }
 
     pub fn add(&mut self, o: &Usage) {
@@ -45,7 +62,9 @@ impl Usage {
         self.failed_calls += o.failed_calls;
         self.prompt_tokens += o.prompt_tokens;
         self.completion_tokens += o.completion_tokens;
+        self.cached_tokens += o.cached_tokens;
         self.wall_s += o.wall_s;
+        self.update_share();
     }
 }
 
@@ -103,6 +122,10 @@ impl UsageReport {
 pub struct Price {
     pub input_usd_per_million: f64,
     pub output_usd_per_million: f64,
+    /// Prompt tokens read from the provider's cache, where they cost less; absent = the
+    /// input price.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cached_input_usd_per_million: Option<f64>,
 }
 
 /// A price for every model (`--price-in/--price-out`) and per model (a `--prices` file).
@@ -114,6 +137,9 @@ pub struct PriceTable {
     pub input_usd_per_million: Option<f64>,
     #[serde(default)]
     pub output_usd_per_million: Option<f64>,
+    /// With the two above: the price of cached prompt tokens (default the input price).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cached_input_usd_per_million: Option<f64>,
     #[serde(default)]
     pub models: BTreeMap<String, Price>,
 }
@@ -145,6 +171,11 @@ impl Price {
         for (name, v) in [
             ("input_usd_per_million", self.input_usd_per_million),
             ("output_usd_per_million", self.output_usd_per_million),
+            (
+                "cached_input_usd_per_million",
+                self.cached_input_usd_per_million
+                    .unwrap_or(self.input_usd_per_million),
+            ),
         ] {
             if !(v.is_finite() && v >= 0.0) {
                 return Err(PriceError::Invalid(format!(
@@ -155,8 +186,14 @@ impl Price {
         Ok(())
     }
 
+    /// Cached prompt tokens at the cached price, the rest of the prompt at the input price.
     pub fn usd(&self, u: &Usage) -> f64 {
-        (u.prompt_tokens as f64 * self.input_usd_per_million
+        let cached = u.cached_tokens.min(u.prompt_tokens);
+        let cached_price = self
+            .cached_input_usd_per_million
+            .unwrap_or(self.input_usd_per_million);
+        ((u.prompt_tokens - cached) as f64 * self.input_usd_per_million
+            + cached as f64 * cached_price
             + u.completion_tokens as f64 * self.output_usd_per_million)
             / 1e6
     }
@@ -186,6 +223,7 @@ impl PriceTable {
         PriceTable {
             input_usd_per_million: Some(price.input_usd_per_million),
             output_usd_per_million: Some(price.output_usd_per_million),
+            cached_input_usd_per_million: price.cached_input_usd_per_million,
             models: BTreeMap::new(),
         }
     }
@@ -195,10 +233,16 @@ impl PriceTable {
         Some(Price {
             input_usd_per_million: self.input_usd_per_million?,
             output_usd_per_million: self.output_usd_per_million?,
+            cached_input_usd_per_million: self.cached_input_usd_per_million,
         })
     }
 
     pub fn check(&self) -> Result<(), PriceError> {
+        if self.cached_input_usd_per_million.is_some() && self.input_usd_per_million.is_none() {
+            return Err(PriceError::Invalid(
+                "cached_input_usd_per_million goes with input_usd_per_million and output_usd_per_million".into(),
+            ));
+        }
         if self.input_usd_per_million.is_some() != self.output_usd_per_million.is_some() {
             return Err(PriceError::Invalid(
                 "input_usd_per_million and output_usd_per_million go together".into(),
@@ -294,11 +338,13 @@ mod tests {
         let t = PriceTable {
             input_usd_per_million: None,
             output_usd_per_million: None,
+            cached_input_usd_per_million: None,
             models: [(
                 "a".to_string(),
                 Price {
                     input_usd_per_million: 2.0,
                     output_usd_per_million: 8.0,
+                    cached_input_usd_per_million: None,
                 },
             )]
             .into(),
@@ -306,5 +352,36 @@ mod tests {
         let c = t.cost(&u);
         assert_eq!(c.usd, 6.0);
         assert_eq!(c.unpriced_models, ["b"]);
+    }
+
+    #[test]
+    fn cached_tokens_are_counted_shared_and_priced_apart() {
+        let mut u = Usage {
+            prompt_tokens: 800_000,
+            cached_tokens: 600_000,
+            completion_tokens: 100_000,
+            ..Usage::default()
+        };
+        u.update_share();
+        assert_eq!(u.cached_share, 0.75);
+        let mut sum = Usage::default();
+        sum.add(&u);
+        sum.add(&Usage {
+            prompt_tokens: 200_000,
+            ..Usage::default()
+        });
+        assert_eq!((sum.cached_tokens, sum.cached_share), (600_000, 0.6));
+        let p = Price {
+            input_usd_per_million: 2.0,
+            output_usd_per_million: 8.0,
+            cached_input_usd_per_million: Some(0.5),
+        };
+        // 200k uncached * $2/M + 600k cached * $0.5/M + 100k out * $8/M = 0.4 + 0.3 + 0.8.
+        assert!((p.usd(&u) - 1.5).abs() < 1e-12, "{}", p.usd(&u));
+        let plain = Price {
+            cached_input_usd_per_million: None,
+            ..p
+        };
+        assert!((plain.usd(&u) - 2.4).abs() < 1e-12);
     }
 }

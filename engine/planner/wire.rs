@@ -68,6 +68,8 @@ pub struct Completion {
     pub finish_reason: Option<String>,
     pub prompt_tokens: Option<u64>,
     pub completion_tokens: Option<u64>,
+    /// `usage.prompt_tokens_details.cached_tokens`: prompt tokens read from the cache.
+    pub cached_tokens: Option<u64>,
 }
 
 /// Reads `choices[0].message`: the first tool call's arguments when `native_tools` is on
@@ -98,7 +100,16 @@ pub fn parse_completion(body: &[u8], native_tools: bool) -> Result<Completion, S
         finish_reason,
         prompt_tokens: tokens("prompt_tokens"),
         completion_tokens: tokens("completion_tokens"),
+        cached_tokens: usage
+            .and_then(|u| u.pointer("/prompt_tokens_details/cached_tokens"))
+            .and_then(Value::as_u64),
     };
+    // A filtered reply may carry no content at all; the caller records the refusal.
+    if super::provider_error::is_filtered_finish(out.finish_reason.as_deref())
+        && message.get("content").is_none_or(Value::is_null)
+    {
+        return Ok(out);
+    }
     if native_tools
         && let Some(call) = message
             .get("tool_calls")
@@ -181,9 +192,26 @@ mod tests {
                         "usage":{"prompt_tokens":12,"completion_tokens":3}}"#;
         let c = parse_completion(body, false).expect("parse");
         assert_eq!(
-            (c.text.as_str(), c.prompt_tokens, c.completion_tokens),
-            ("hi", Some(12), Some(3))
+            (
+                c.text.as_str(),
+                c.prompt_tokens,
+                c.completion_tokens,
+                c.cached_tokens
+            ),
+            ("hi", Some(12), Some(3), None)
         );
+        let cached = br#"{"choices":[{"message":{"content":"hi"}}],
+                          "usage":{"prompt_tokens":12,"completion_tokens":3,"prompt_tokens_details":{"cached_tokens":8}}}"#;
+        assert_eq!(
+            parse_completion(cached, false)
+                .expect("parse")
+                .cached_tokens,
+            Some(8)
+        );
+        let filtered =
+            br#"{"choices":[{"message":{"content":null},"finish_reason":"content_filter"}]}"#;
+        let c = parse_completion(filtered, false).expect("a filtered reply is a completion");
+        assert_eq!(c.finish_reason.as_deref(), Some("content_filter"));
         let body = br#"{"choices":[{"message":{"content":null,"tool_calls":[{"type":"function",
                         "function":{"name":"observe","arguments":"{\"a\":1}"}}]}}]}"#;
         let c = parse_completion(body, true).expect("parse");
