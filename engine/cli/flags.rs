@@ -43,6 +43,10 @@ pub struct EndpointFlags {
     /// Name of the environment variable holding the API key (never the key itself).
     #[arg(long)]
     pub api_key_env: Option<String>,
+    /// A YAML file of planner settings (the keys of a scenario's `planner:` block: per-role
+    /// models, response_format, reasoning_effort, ...), over the scenario's own.
+    #[arg(long, value_name = "FILE.yaml")]
+    pub planner_config: Option<std::path::PathBuf>,
     #[command(flatten)]
     pub limits: LlmLimitFlags,
 }

@@ -158,6 +158,7 @@ impl RunArgs {
             base_url: self.endpoint.base_url.clone(),
             model: self.endpoint.model.clone(),
             api_key_env: self.endpoint.api_key_env.clone(),
+            planner_config: self.endpoint.planner_config.clone(),
             llm_timeout_s: self.endpoint.limits.llm_timeout,
             llm_max_failures: self.endpoint.limits.llm_max_failures,
             replay_from: self.from.clone(),

@@ -191,8 +191,15 @@ fn rerun_options(dir: &Path, run_json: &Value, args: &PromptArgs, out: PathBuf) 
         quiet: true,
         scripts_dir: args.scripts.clone(),
         capture: Some((args.step, args.role.clone())),
+        // The recorded run's planner settings, so its requests are rebuilt as they were.
+        planner_config: recorded_planner_config(dir),
         ..EpisodeOptions::default()
     }
+}
+
+/// The `--planner-config` file a run was given, as kept in its folder.
+fn recorded_planner_config(dir: &Path) -> Option<PathBuf> {
+    Some(dir.join("planner_config.yaml")).filter(|p| p.is_file())
 }
 
 /// A scratch folder for the re-run, removed when dropped.
@@ -362,8 +369,18 @@ fn send(
     request: &ChatRequest,
     role: Role,
 ) -> Result<Value, PromptError> {
-    let scenario = crate::scenario::load(dir.join("scenario.yaml"))
+    let mut scenario = crate::scenario::load(dir.join("scenario.yaml"))
         .map_err(|e| PromptError::Send(e.to_string()))?;
+    let planner_config = args
+        .endpoint
+        .planner_config
+        .clone()
+        .or_else(|| recorded_planner_config(dir));
+    if let Some(path) = planner_config {
+        let file = crate::scenario::load_planner_file(&path)
+            .map_err(|e| PromptError::Send(e.to_string()))?;
+        scenario.planner.overlay(&file.spec, file.sets_kind);
+    }
     let mut cfg = llm_config(&scenario);
     if let Some(u) = &args.endpoint.base_url {
         cfg.base_url = u.clone();

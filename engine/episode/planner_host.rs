@@ -338,6 +338,12 @@ impl PlannerHost {
             Some(fallback_for(role)),
             transcript.as_mut(),
         );
+        // The role's own model, where the run gives it one.
+        let model = outcome
+            .records
+            .last()
+            .map(|r| r.model.clone())
+            .unwrap_or(model);
         let latency: u64 = outcome.records.iter().map(|r| r.latency_ms).sum();
         let unavailable = outcome
             .records

@@ -11,8 +11,8 @@ use crate::harness::{
     FaultPlan, FaultRule, Harness, HarnessError, HarnessInit, HistoryStore, Switches, TaskView,
 };
 use crate::planner::{
-    Availability, GateConfig, LlmClient, LlmConfig, ReplayPlanner, RequestGate, Transcript,
-    Unavailable, UsageReport, transcript::TRANSCRIPT_FILE,
+    Availability, GateConfig, LlmClient, LlmConfig, ReplayPlanner, RequestGate, RequestOptions,
+    Role, Transcript, Unavailable, UsageReport, transcript::TRANSCRIPT_FILE,
 };
 use crate::python::{PyDetector, PyWorld, project_root};
 use crate::record::names::{terminal_name, terminal_text};
@@ -36,6 +36,9 @@ pub struct EpisodeOptions {
     pub base_url: Option<String>,
     pub model: Option<String>,
     pub api_key_env: Option<String>,
+    /// `--planner-config FILE.yaml`: planner settings laid over the scenario's `planner:`
+    /// block (the flags above win over both).
+    pub planner_config: Option<PathBuf>,
     /// `--llm-timeout`: bound in seconds on one planner call (scenario `call_timeout_s`).
     pub llm_timeout_s: Option<f64>,
     /// `--llm-max-failures`: failed calls in a row before `planner_unavailable`.
@@ -130,6 +133,10 @@ pub fn apply_overrides(s: &mut Scenario, o: &EpisodeOptions) -> Result<(), RunEr
     }
     if let Some(r) = o.renderer {
         s.config.sim.renderer = r;
+    }
+    if let Some(path) = &o.planner_config {
+        let file = crate::scenario::load_planner_file(path)?;
+        s.planner.overlay(&file.spec, file.sets_kind);
     }
     if let Some(kind) = &o.planner {
         s.planner.kind = match kind.as_str() {
@@ -257,6 +264,30 @@ pub fn llm_config(s: &Scenario) -> LlmConfig {
     if let Some(n) = s.planner.max_consecutive_failures {
         cfg.max_consecutive_failures = n;
     }
+    for role in Role::ALL {
+        let r = s.planner.role(role);
+        let mut sampling = cfg.roles.get(role);
+        if let Some(t) = r.temperature {
+            sampling.temperature = t;
+        }
+        if let Some(n) = r.max_tokens {
+            sampling.max_tokens = n;
+        }
+        cfg.roles.set(role, sampling);
+        if let Some(m) = r.model {
+            cfg.role_models.insert(role, m);
+        }
+        let options = RequestOptions {
+            response_format: r.response_format.unwrap_or_default(),
+            reasoning_effort: r.reasoning_effort,
+            enable_thinking: r.enable_thinking,
+            max_tokens_field: r.max_tokens_field.unwrap_or_default(),
+            bbox_scale: r.bbox_scale.unwrap_or_default(),
+        };
+        if options != RequestOptions::default() {
+            cfg.role_options.insert(role, options);
+        }
+    }
     cfg
 }
 
@@ -298,7 +329,8 @@ fn planner_backend(
                 .ok_or_else(|| RunError::Planner("replay needs --from runs/<id>".into()))?;
             let replay = ReplayPlanner::from_run_dir(Path::new(&from))
                 .map_err(|e| RunError::Planner(format!("replay from {from}: {e}")))?;
-            let cfg = LlmConfig::default();
+            // The run's sampling settings, so the requests hash as the recorded ones did.
+            let cfg = llm_config(s);
             Ok((
                 PlannerBackend::Chat {
                     backend: Box::new(replay),
@@ -333,10 +365,32 @@ fn planner_provenance(
         p["api_key_env"] = json!(cfg.api_key_env);
         p["call_timeout_s"] = json!(cfg.call_timeout_s);
         p["max_consecutive_failures"] = json!(cfg.max_consecutive_failures);
+        p["user_agent"] = json!(crate::planner::USER_AGENT);
+        // Each role's model, sampling and request options as sent.
+        let roles: serde_json::Map<String, Value> = Role::ALL
+            .iter()
+            .map(|&r| {
+                let sampling = cfg.roles.get(r);
+                let v = json!({
+                    "model": cfg.model_for(r),
+                    "temperature": sampling.temperature,
+                    "max_tokens": sampling.max_tokens,
+                    "options": cfg.options_for(r),
+                });
+                (r.to_string(), v)
+            })
+            .collect();
+        p["roles"] = Value::Object(roles);
         if let Some(g) = &opts.llm_gate {
             p["llm_concurrency"] = json!(g.concurrency);
             p["llm_rpm"] = json!(g.rpm);
         }
+    }
+    if let Some(path) = &opts.planner_config {
+        let sha = std::fs::read(path)
+            .map(|b| sha256_hex(&b))
+            .unwrap_or_default();
+        p["planner_config"] = json!({"path": path.display().to_string(), "sha256": sha});
     }
     p
 }
@@ -469,6 +523,13 @@ pub fn run_episode(
     run_dir
         .write_json("config.json", &cfg)
         .map_err(io_err(&run_root))?;
+    if let Some(path) = &opts.planner_config {
+        // Kept beside the scenario so the run says what its planner was told.
+        let bytes = std::fs::read(path).map_err(io_err(path))?;
+        run_dir
+            .write_atomic("planner_config.yaml", &bytes)
+            .map_err(io_err(&run_root))?;
+    }
 
     let sim = serde_json::to_value(&cfg.sim).unwrap_or(Value::Null);
     let world_json = scenario

@@ -62,6 +62,8 @@ pub struct RunOverrides {
     pub model: Option<String>,
     /// The NAME of the variable holding the key (never the key).
     pub api_key_env: Option<String>,
+    /// `--planner-config FILE.yaml`, handed to every episode.
+    pub planner_config: Option<PathBuf>,
     /// Requests in flight at once over all workers (`--llm-concurrency`).
     pub llm_concurrency: Option<u32>,
     /// Requests started per minute over all workers (`--llm-rpm`).
@@ -115,6 +117,9 @@ impl RunOverrides {
             if let Some(v) = v {
                 a.extend([flag.to_string(), v.clone()]);
             }
+        }
+        if let Some(p) = &self.planner_config {
+            a.extend(["--planner-config".into(), p.display().to_string()]);
         }
         for (flag, v) in [
             ("--llm-concurrency", self.llm_concurrency),

@@ -43,6 +43,10 @@ pub struct Provenance {
     /// `--planner replay --from`: the evaluation whose recordings were replayed.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub replayed_from: Option<String>,
+    /// `--planner-config`: sha256 of the file every episode was given (its path is in
+    /// `overrides`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub planner_config_sha256: Option<String>,
     /// The price table the cost was computed at (USD per million tokens).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub prices: Option<crate::planner::PriceTable>,
@@ -98,6 +102,12 @@ impl Provenance {
                 .as_ref()
                 .map(|p| p.display().to_string()),
             prices: opts.prices.clone(),
+            planner_config_sha256: opts
+                .overrides
+                .planner_config
+                .as_ref()
+                .and_then(|p| std::fs::read(p).ok())
+                .map(|b| crate::record::sha256_hex(&b)),
             ..Provenance::default()
         };
         let config = HarnessConfig::default();

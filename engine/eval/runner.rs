@@ -265,6 +265,16 @@ pub fn write_outputs(
     Ok(summary)
 }
 
+/// A `--planner-config` file is checked once, before any episode starts.
+fn check_planner_config(opts: &EvalOptions) -> Result<()> {
+    match &opts.overrides.planner_config {
+        Some(path) => crate::scenario::load_planner_file(path)
+            .map(|_| ())
+            .map_err(|e| EvalError::Invalid(format!("eval: --planner-config: {e}"))),
+        None => Ok(()),
+    }
+}
+
 /// `--planner replay` needs `--from` (and `--from` needs replay), a source other than the
 /// output, and a recording for every episode to run, so nothing starts that would fail.
 fn check_replay(opts: &EvalOptions, entries: &[SuiteEntry]) -> Result<()> {
@@ -335,6 +345,7 @@ pub fn run_eval(opts: &EvalOptions) -> Result<EvalOutcome> {
         )));
     }
     check_replay(opts, &entries)?;
+    check_planner_config(opts)?;
     std::fs::create_dir_all(&episodes_dir).map_err(io("create directory", &episodes_dir))?;
     clean_partials(&episodes_dir)?;
 

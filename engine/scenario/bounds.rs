@@ -696,7 +696,7 @@ pub const WORLD: &[FieldBound] = &[
         "a request must end",
     ),
     bound(
-        "planner.max_tokens",
+        "planner.max_tokens, planner.roles.*.max_tokens",
         PLANNER_MAX_TOKENS,
         "",
         "a reply budget",
@@ -707,7 +707,12 @@ pub const WORLD: &[FieldBound] = &[
         "",
         "each retry waits up to timeout_s",
     ),
-    bound("planner.temperature", TEMPERATURE, "", "the API's range"),
+    bound(
+        "planner.temperature, planner.roles.*.temperature",
+        TEMPERATURE,
+        "",
+        "the API's range",
+    ),
 ];
 
 /// Rules that tie fields together, for the README: fields, rule.

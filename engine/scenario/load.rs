@@ -13,7 +13,12 @@ use super::yaml_guard;
 
 /// Reads and checks the scenario at `path`.
 pub fn load(path: impl AsRef<Path>) -> Result<Scenario, ScenarioError> {
-    let path = path.as_ref();
+    let (text, file) = read_text(path.as_ref())?;
+    from_str(&text, &file)
+}
+
+/// The text of a YAML file (at most `FILE_BYTES_MAX`, UTF-8) and its name for messages.
+pub(super) fn read_text(path: &Path) -> Result<(String, String), ScenarioError> {
     let file = path.display().to_string();
     let read_error = |cause| ScenarioError::Read {
         path: path.to_path_buf(),
@@ -39,12 +44,31 @@ pub fn load(path: impl AsRef<Path>) -> Result<Scenario, ScenarioError> {
             message: "a scenario is UTF-8 text; this byte is not".to_string(),
         })
     })?;
-    from_str(&text, &file)
+    Ok((text, file))
 }
 
 /// Parses and checks scenario text; `file` is only used in messages and, without a `name:`
 /// key, for the scenario name (its stem).
 pub fn from_str(text: &str, file: &str) -> Result<Scenario, ScenarioError> {
+    let mut scenario: Scenario = parse(text, file)?;
+    if scenario.name.is_empty() {
+        scenario.name = Path::new(file)
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default();
+    }
+    let issues = validate::check(&scenario);
+    if issues.is_empty() {
+        return Ok(scenario);
+    }
+    Err(located(issues, text, file))
+}
+
+/// Guarded YAML to `T`, every problem with its line, column and field path.
+pub(super) fn parse<T: serde::de::DeserializeOwned>(
+    text: &str,
+    file: &str,
+) -> Result<T, ScenarioError> {
     if text.len() > FILE_BYTES_MAX {
         return Err(too_large(file));
     }
@@ -65,18 +89,12 @@ pub fn from_str(text: &str, file: &str) -> Result<Scenario, ScenarioError> {
         });
     }
     let deserializer = serde_yaml::Deserializer::from_str(text);
-    let mut scenario: Scenario = serde_path_to_error::deserialize(deserializer)
-        .map_err(|err| ScenarioError::Parse(parse_diagnostic(err, text, file)))?;
-    if scenario.name.is_empty() {
-        scenario.name = Path::new(file)
-            .file_stem()
-            .map(|s| s.to_string_lossy().into_owned())
-            .unwrap_or_default();
-    }
-    let issues = validate::check(&scenario);
-    if issues.is_empty() {
-        return Ok(scenario);
-    }
+    serde_path_to_error::deserialize(deserializer)
+        .map_err(|err| ScenarioError::Parse(parse_diagnostic(err, text, file)))
+}
+
+/// Semantic issues of `text` as diagnostics pointing at their fields.
+pub(super) fn located(issues: Vec<validate::Issue>, text: &str, file: &str) -> ScenarioError {
     let paths: Vec<String> = issues.iter().map(|i| i.path.clone()).collect();
     let positions = yaml_guard::locate_all(text, &paths);
     let diagnostics = issues
@@ -90,7 +108,7 @@ pub fn from_str(text: &str, file: &str) -> Result<Scenario, ScenarioError> {
             message: issue.message,
         })
         .collect();
-    Err(ScenarioError::Invalid(diagnostics))
+    ScenarioError::Invalid(diagnostics)
 }
 
 fn too_large(file: &str) -> ScenarioError {

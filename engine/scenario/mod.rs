@@ -14,6 +14,7 @@ mod fit;
 mod load;
 mod locate;
 mod options;
+mod planner_file;
 mod schema;
 mod spec;
 mod task;
@@ -26,8 +27,9 @@ pub use load::{from_str, load};
 pub use locate::locate;
 pub use options::{
     ExpectEvent, ExpectSpec, FaultKind, FaultSpec, HarnessSwitches, PerceptionProfile,
-    PerceptionSpec, PlannerKind, PlannerSpec, ProtocolName,
+    PerceptionSpec, PlannerKind, PlannerRoles, PlannerSpec, ProtocolName, RolePlannerSpec,
 };
+pub use planner_file::{PlannerFile, load_planner_file};
 pub use schema::json_schema;
 pub use spec::{Scenario, default_success_distance_m};
 pub use task::{AgentSpec, LimitsSpec, StartSpec, TaskKind, TaskSpec};

@@ -4,6 +4,8 @@
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
+use crate::planner::{BboxScale, MaxTokensField, ReasoningEffort, ResponseFormat, Role};
+
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum PlannerKind {
@@ -57,6 +59,174 @@ pub struct PlannerSpec {
     /// (default 3; `--llm-max-failures`). 401, 403 and 404 end it at once.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub max_consecutive_failures: Option<u32>,
+    /// llm: `none` | `json_object` | `json_schema` (strict, from the role's reply schema).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub response_format: Option<ResponseFormat>,
+    /// llm: `reasoning_effort` sent to reasoning models (none | minimal | low | medium | high).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub reasoning_effort: Option<ReasoningEffort>,
+    /// llm: thinking on or off for Qwen-style servers (`enable_thinking`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub enable_thinking: Option<bool>,
+    /// llm: the body field of the reply token cap: `max_tokens` | `max_completion_tokens`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub max_tokens_field: Option<MaxTokensField>,
+    /// llm: how the model writes `bbox_2d`: `normalized_1000` (0..1000) | `pixels` (of the
+    /// image sent; scaled to 0..1000 before the reply is checked).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub bbox_scale: Option<BboxScale>,
+    /// llm: per-role model and settings (init, plan, ground, verify, recover), over the
+    /// values above.
+    #[serde(default, skip_serializing_if = "PlannerRoles::is_empty")]
+    pub roles: PlannerRoles,
+}
+
+/// `planner.roles`: the roles that have settings of their own.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(default, deny_unknown_fields)]
+pub struct PlannerRoles {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub init: Option<RolePlannerSpec>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub plan: Option<RolePlannerSpec>,
+    /// Also spelled `grounding`, the paper's word.
+    #[serde(alias = "grounding", skip_serializing_if = "Option::is_none")]
+    pub ground: Option<RolePlannerSpec>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub verify: Option<RolePlannerSpec>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub recover: Option<RolePlannerSpec>,
+}
+
+impl PlannerRoles {
+    pub fn get(&self, role: Role) -> Option<&RolePlannerSpec> {
+        match role {
+            Role::Init => self.init.as_ref(),
+            Role::Plan => self.plan.as_ref(),
+            Role::Ground => self.ground.as_ref(),
+            Role::Verify => self.verify.as_ref(),
+            Role::Recover => self.recover.as_ref(),
+        }
+    }
+
+    pub fn set(&mut self, role: Role, spec: RolePlannerSpec) {
+        let slot = match role {
+            Role::Init => &mut self.init,
+            Role::Plan => &mut self.plan,
+            Role::Ground => &mut self.ground,
+            Role::Verify => &mut self.verify,
+            Role::Recover => &mut self.recover,
+        };
+        *slot = Some(spec);
+    }
+
+    /// The roles with settings, in `Role::ALL` order.
+    pub fn iter(&self) -> impl Iterator<Item = (Role, &RolePlannerSpec)> {
+        Role::ALL
+            .into_iter()
+            .filter_map(|r| self.get(r).map(|s| (r, s)))
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.iter().next().is_none()
+    }
+}
+
+/// One planner role's model and settings; each unset one is the planner block's.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(default, deny_unknown_fields)]
+pub struct RolePlannerSpec {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub model: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub temperature: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub max_tokens: Option<u32>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub response_format: Option<ResponseFormat>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub reasoning_effort: Option<ReasoningEffort>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub enable_thinking: Option<bool>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub max_tokens_field: Option<MaxTokensField>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub bbox_scale: Option<BboxScale>,
+}
+
+impl RolePlannerSpec {
+    /// `self` with `top`'s values where `self` has none.
+    pub fn or(&self, top: &RolePlannerSpec) -> RolePlannerSpec {
+        RolePlannerSpec {
+            model: self.model.clone().or_else(|| top.model.clone()),
+            temperature: self.temperature.or(top.temperature),
+            max_tokens: self.max_tokens.or(top.max_tokens),
+            response_format: self.response_format.or(top.response_format),
+            reasoning_effort: self.reasoning_effort.or(top.reasoning_effort),
+            enable_thinking: self.enable_thinking.or(top.enable_thinking),
+            max_tokens_field: self.max_tokens_field.or(top.max_tokens_field),
+            bbox_scale: self.bbox_scale.or(top.bbox_scale),
+        }
+    }
+}
+
+impl PlannerSpec {
+    /// The block's own model-wide values, in the shape of a role's.
+    pub fn model_wide(&self) -> RolePlannerSpec {
+        RolePlannerSpec {
+            model: None,
+            temperature: self.temperature,
+            max_tokens: self.max_tokens,
+            response_format: self.response_format,
+            reasoning_effort: self.reasoning_effort,
+            enable_thinking: self.enable_thinking,
+            max_tokens_field: self.max_tokens_field,
+            bbox_scale: self.bbox_scale,
+        }
+    }
+
+    /// `role`'s settings: its own, then the block's.
+    pub fn role(&self, role: Role) -> RolePlannerSpec {
+        let top = self.model_wide();
+        self.roles.get(role).map_or(top.clone(), |r| r.or(&top))
+    }
+
+    /// `file` over `self` (a `--planner-config` file over the scenario's block): every
+    /// value the file sets wins, role by role and field by field. `kind` only when the
+    /// file names it (`file_sets_kind`).
+    pub fn overlay(&mut self, file: &PlannerSpec, file_sets_kind: bool) {
+        if file_sets_kind {
+            self.kind = file.kind;
+        }
+        macro_rules! take {
+            ($($f:ident),*) => { $( if file.$f.is_some() { self.$f = file.$f.clone(); } )* };
+        }
+        take!(
+            base_url,
+            model,
+            api_key_env,
+            from,
+            script,
+            temperature,
+            max_tokens,
+            timeout_s,
+            max_retries,
+            call_timeout_s,
+            max_consecutive_failures,
+            response_format,
+            reasoning_effort,
+            enable_thinking,
+            max_tokens_field,
+            bbox_scale
+        );
+        for (role, spec) in file.roles.iter() {
+            let merged = match self.roles.get(role) {
+                Some(mine) => spec.or(mine),
+                None => spec.clone(),
+            };
+            self.roles.set(role, merged);
+        }
+    }
 }
 
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]

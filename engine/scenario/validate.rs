@@ -3,7 +3,9 @@
 //! same `a.b[0].c` form serde_path_to_error uses, so the loader can point at its line.
 
 use super::bounds::{self, Range};
-use super::options::{FaultSpec, PerceptionProfile, PlannerKind, ProtocolName};
+use super::options::{
+    FaultSpec, PerceptionProfile, PlannerKind, PlannerSpec, ProtocolName, RolePlannerSpec,
+};
 use super::spec::Scenario;
 use super::task::TaskKind;
 use super::world::{DoorSpec, MeshSpec, ObjectSpec, RoomSpec, Shape};
@@ -37,6 +39,14 @@ pub fn check(scenario: &Scenario) -> Vec<Issue> {
     c.expect(scenario);
     c.config(scenario);
     c.protocols(scenario);
+    c.issues
+}
+
+/// The problems of a `--planner-config` file's values, each on its own (what the kind
+/// needs is checked once the file is merged into a scenario's block).
+pub fn check_planner_file(p: &PlannerSpec) -> Vec<Issue> {
+    let mut c = Checker::default();
+    c.planner_fields(p, "");
     c.issues
 }
 
@@ -597,13 +607,19 @@ impl Checker {
         if p.kind == PlannerKind::Llm && p.model.is_none() {
             self.issue("planner.model", "the llm planner needs a model name");
         }
+        self.planner_fields(p, "planner.");
+    }
+
+    /// The checks of each planner field on its own, for a scenario's block (`prefix`
+    /// `planner.`) and a `--planner-config` file (no prefix).
+    fn planner_fields(&mut self, p: &PlannerSpec, prefix: &str) {
         if let Some(var) = &p.api_key_env
             && !is_env_var_name(var)
         {
             // Keys must come from the environment only; a value that is not a variable name
             // is most likely a pasted key, which must never land in a recorded scenario.
             self.issue(
-                "planner.api_key_env",
+                format!("{prefix}api_key_env"),
                 "must be the NAME of an environment variable (A-Z, 0-9, _), not a key",
             );
         }
@@ -611,21 +627,25 @@ impl Checker {
             && !(url.starts_with("http://") || url.starts_with("https://"))
         {
             self.issue(
-                "planner.base_url",
+                format!("{prefix}base_url"),
                 format!("must start with http:// or https://, got `{url}`"),
             );
         }
-        if let Some(t) = p.temperature {
-            self.within("planner.temperature", t, bounds::TEMPERATURE, "");
-        }
+        self.sampling(&p.model_wide(), prefix);
         if let Some(t) = p.timeout_s {
-            self.within("planner.timeout_s", t, bounds::PLANNER_TIMEOUT_S, "s");
-        }
-        if let Some(n) = p.max_tokens {
-            self.within_count("planner.max_tokens", n.into(), bounds::PLANNER_MAX_TOKENS);
+            self.within(
+                &format!("{prefix}timeout_s"),
+                t,
+                bounds::PLANNER_TIMEOUT_S,
+                "s",
+            );
         }
         if let Some(n) = p.max_retries {
-            self.within_count("planner.max_retries", n.into(), bounds::PLANNER_MAX_RETRIES);
+            self.within_count(
+                &format!("{prefix}max_retries"),
+                n.into(),
+                bounds::PLANNER_MAX_RETRIES,
+            );
         }
         for (name, value) in [
             ("base_url", &p.base_url),
@@ -635,8 +655,32 @@ impl Checker {
             ("script", &p.script),
         ] {
             if let Some(v) = value {
-                self.label(&format!("planner.{name}"), v);
+                self.label(&format!("{prefix}{name}"), v);
             }
+        }
+        for (role, r) in p.roles.iter() {
+            let at = format!("{prefix}roles.{role}.");
+            self.sampling(r, &at);
+            if let Some(m) = &r.model {
+                self.label(&format!("{at}model"), m);
+                if m.trim().is_empty() {
+                    self.issue(format!("{at}model"), "must not be empty");
+                }
+            }
+        }
+    }
+
+    /// Temperature and reply token cap, where set.
+    fn sampling(&mut self, r: &RolePlannerSpec, prefix: &str) {
+        if let Some(t) = r.temperature {
+            self.within(&format!("{prefix}temperature"), t, bounds::TEMPERATURE, "");
+        }
+        if let Some(n) = r.max_tokens {
+            self.within_count(
+                &format!("{prefix}max_tokens"),
+                n.into(),
+                bounds::PLANNER_MAX_TOKENS,
+            );
         }
     }
 
