@@ -45,7 +45,7 @@ fn suite(dir: &Path) -> PathBuf {
 /// The plan reply from the plan prompt alone (the two episodes run at once, so no reply may
 /// depend on call order): ground the chair, walk to it, ground it again, stop. The first
 /// grounding spends the 12 steps of one observation turn; the walk spends more.
-fn plan_for(text: &str) -> String {
+pub(crate) fn plan_for(text: &str) -> String {
     let step: u32 = text
         .lines()
         .find_map(|l| l.strip_prefix("Step "))
@@ -119,7 +119,7 @@ fn eval(suite: &Path, out: &Path, extra: &[&str]) -> Output {
     c.output().expect("spawn harnessvln eval")
 }
 
-fn llm_flags(url: &str) -> Vec<String> {
+pub(crate) fn llm_flags(url: &str) -> Vec<String> {
     [
         "--planner",
         "llm",
@@ -135,7 +135,7 @@ fn llm_flags(url: &str) -> Vec<String> {
     .collect()
 }
 
-fn read_json(path: &Path) -> Value {
+pub(crate) fn read_json(path: &Path) -> Value {
     let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     serde_json::from_str(&text).expect("JSON")
 }
@@ -150,7 +150,7 @@ fn results_table(out: &Path) -> String {
         .join("\n")
 }
 
-fn planner_line(out: &Path) -> String {
+pub(crate) fn planner_line(out: &Path) -> String {
     std::fs::read_to_string(out.join("table.md"))
         .expect("table.md")
         .lines()
