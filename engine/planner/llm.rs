@@ -406,11 +406,10 @@ impl LlmClient {
             }
             ProviderIssue::UnknownParameter { param } => {
                 let mut learned = self.learned();
-                let sent = serde_json::to_value(req.to_wire(model)).ok().map(|mut b| {
-                    options::apply(&mut b, req.role, model, opts, &learned.refused);
-                    b
-                });
-                if !sent.is_some_and(|b| b.get(&param).is_some()) {
+                // Only what the refused request carried can be left out.
+                let mut sent = req.to_wire(model);
+                options::apply(&mut sent, req.role, model, opts, &learned.refused);
+                if sent.get(&param).is_none() {
                     return Err(error.clone());
                 }
                 learned.refused.insert(model, &param);
