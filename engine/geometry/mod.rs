@@ -1,5 +1,5 @@
 //! geometry subsystem: grids on a fixed lattice, the pinhole camera, the agent's occupancy
-//! map, fast marching distance fields, frontiers and collision queries.
+//! map, fast marching distance fields, frontiers, collision queries and view novelty.
 
 mod camera;
 mod collision;
@@ -8,6 +8,7 @@ mod fmm;
 mod frontier;
 mod grid;
 mod inflate;
+mod novelty;
 mod occupancy;
 mod path;
 mod raster;
@@ -23,6 +24,7 @@ pub use fmm::{
 pub use frontier::{Frontier, frontiers, frontiers_in};
 pub use grid::GridSpec;
 pub use inflate::{InflatedGrid, Traversability};
+pub use novelty::{ViewNovelty, in_view, view_novelty};
 pub use occupancy::{
     AgentMap, CellState, DEFAULT_PIXEL_STRIDE, GROW_BLOCK_CELLS, INITIAL_SIDE_M, IntegrateStats,
     MAX_CELLS,
