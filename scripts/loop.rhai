@@ -13,7 +13,7 @@ fn init(h) {
 
 fn decide(h) {
     if h.observation_stale() {
-        h.invoke("observe", #{ views: "four" });
+        h.invoke("observe", #{});           // config.observe.views: novel unless set
     }
     h.record_event();                        // event memory
     h.consolidate_graph();                   // ST graph

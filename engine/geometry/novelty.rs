@@ -132,8 +132,14 @@ mod tests {
         let fov = 79f64.to_radians();
         let pose = Pose2::new(1.0, 1.0, std::f64::consts::FRAC_PI_2);
         assert!(in_view(pose, fov, 5.0, [1.0, 3.0]));
-        assert!(in_view(pose, fov, 5.0, [2.5, 3.0]), "37 degrees off the axis");
-        assert!(!in_view(pose, fov, 5.0, [3.0, 2.0]), "63 degrees off the axis");
+        assert!(
+            in_view(pose, fov, 5.0, [2.5, 3.0]),
+            "37 degrees off the axis"
+        );
+        assert!(
+            !in_view(pose, fov, 5.0, [3.0, 2.0]),
+            "63 degrees off the axis"
+        );
         assert!(!in_view(pose, fov, 5.0, [1.0, 6.5]), "beyond the range");
         assert!(!in_view(pose, fov, 5.0, [1.0, -1.0]), "behind");
     }

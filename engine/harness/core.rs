@@ -74,6 +74,9 @@ pub struct Harness {
     pub(super) current_place: Option<String>,
     pub(super) last_subgoal_key: Option<String>,
     pub(super) map: AgentMap,
+    /// The cells observation frames have reached (what perception has looked at), as
+    /// opposed to `map`, which navigation depth frames update too.
+    pub(super) coverage: AgentMap,
     /// Frontiers keyed by the map revision they were computed for (asked several times per
     /// decision, the map changes once per step).
     pub(super) frontier_cache: RefCell<Option<(u64, Vec<FrontierSummary>)>>,
@@ -136,6 +139,7 @@ impl Harness {
         } = init;
         let pose = world.pose()?;
         let map = AgentMap::new(&cfg.map, &cfg.sim, pose.xy())?;
+        let coverage = map.clone();
         let graph = StGraph::new(&cfg.graph)?;
         let events_log = match &run_dir {
             Some(dir) => Some(JsonlWriter::open(&dir.file("events.jsonl"))?),
@@ -162,6 +166,7 @@ impl Harness {
             current_place: None,
             last_subgoal_key: None,
             map,
+            coverage,
             frontier_cache: RefCell::new(None),
             tool_calls: BTreeMap::new(),
             faults,
@@ -263,11 +268,23 @@ impl Harness {
         &self.views
     }
 
-    /// The observation is pose-aligned with the agent now (same place, same heading).
+    /// The observation is pose-aligned with the agent now: taken here, relative to the
+    /// heading the current views are labelled from.
     pub fn is_fresh(&self, observation_id: &str) -> bool {
         self.views
             .meta(observation_id)
-            .is_some_and(|o| same_pose(o.agent_pose, self.pose()))
+            .is_some_and(|o| same_pose(o.agent_pose, self.reference_pose()))
+    }
+
+    /// The pose the current views' labels (forward, left, ...) and the planner's directions
+    /// are relative to: where the agent stood and faced when the latest views began, while
+    /// it has not moved since; else where it is now. The same as the pose unless a novel
+    /// observation left the agent facing its last view.
+    pub fn reference_pose(&self) -> Pose2 {
+        match self.views.latest_reference() {
+            Some(r) if !self.observation_stale() => r,
+            _ => self.pose(),
+        }
     }
 
     pub fn observation_stale(&self) -> bool {
@@ -309,6 +326,10 @@ impl Harness {
     }
     pub fn current_place(&self) -> Option<&str> {
         self.current_place.as_deref()
+    }
+    /// What observation frames have reached (engine/tools/view_plan.rs asks it).
+    pub fn coverage(&self) -> &AgentMap {
+        &self.coverage
     }
     pub fn map(&self) -> &AgentMap {
         &self.map

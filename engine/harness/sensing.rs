@@ -28,8 +28,8 @@ impl Harness {
         self.body.stepped(pose, false, true);
     }
 
-    /// Render at the current pose and register it as an observation: it enters the map,
-    /// becomes citable evidence, is saved to the run folder if asked and offered to the
+    /// Render at the current pose and register it as an observation: it enters the map and
+    /// the observation coverage, becomes citable evidence, is saved to the run folder if asked and offered to the
     /// forward-view history.
     pub fn capture(
         &mut self,
@@ -53,8 +53,10 @@ impl Harness {
             let depth = self.world.render_depth(self.navigation_scale())?;
             self.map
                 .integrate_navigation(&depth, obs.camera_pose, obs.agent_pose)?;
+            self.coverage.integrate_depth(&depth, obs.camera_pose)?;
         } else {
             self.map.integrate_observation(&obs)?;
+            self.coverage.integrate(&obs.frame, obs.camera_pose)?;
         }
         let frame_file = match (&self.run_dir, save_frame) {
             (Some(dir), true) => {
@@ -117,11 +119,11 @@ impl Harness {
         }
     }
 
-    /// The views just taken become the current ones (pose-aligned with the agent now), the
-    /// first of them working memory's current observation; a multi-view set is also kept
-    /// as a panorama record when event memory is on.
+    /// The views just taken become the current ones (pose-aligned with the agent now,
+    /// labelled relative to `start_pose`), the first of them working memory's current
+    /// observation; a multi-view set is also kept as a panorama record when event memory is on.
     pub fn views_taken(&mut self, ids: &[String], start_pose: Pose2, panorama: bool) {
-        self.views.set_latest(ids.to_vec(), self.pose());
+        self.views.set_latest(ids.to_vec(), self.pose(), start_pose);
         self.record.observation_ids.extend(ids.iter().cloned());
         if let Some(first) = ids.first() {
             self.working.set_current_observation(first);

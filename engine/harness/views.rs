@@ -31,6 +31,9 @@ pub struct Views {
     frames: VecDeque<(String, Option<Arc<Frame>>)>,
     latest: Vec<String>,
     latest_pose: Option<Pose2>,
+    /// Where the latest views' labels are relative to: the agent's pose when the set began
+    /// (a novel set may end facing another way).
+    latest_reference: Option<Pose2>,
     history: Option<HistoryStore>,
 }
 
@@ -64,6 +67,10 @@ impl Views {
         self.latest_pose
     }
 
+    pub fn latest_reference(&self) -> Option<Pose2> {
+        self.latest_reference
+    }
+
     pub fn history(&self) -> Option<&HistoryStore> {
         self.history.as_ref()
     }
@@ -85,9 +92,10 @@ impl Views {
         }
     }
 
-    pub(super) fn set_latest(&mut self, ids: Vec<String>, pose: Pose2) {
+    pub(super) fn set_latest(&mut self, ids: Vec<String>, pose: Pose2, reference: Pose2) {
         self.latest = ids;
         self.latest_pose = Some(pose);
+        self.latest_reference = Some(reference);
     }
 }
 

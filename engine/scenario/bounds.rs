@@ -599,6 +599,18 @@ pub const CONFIG: &[FieldBound] = &[
         "px",
         "images sent to the planner",
     ),
+    bound(
+        "config.observe.novel_min_cells",
+        Range::closed(0.0, 1_000_000.0),
+        "cells",
+        "a count of map cells",
+    ),
+    bound(
+        "config.observe.novel_min_fraction",
+        Range::closed(0.0, 1.0),
+        "",
+        "a share of a view's cells",
+    ),
 ];
 
 /// World and episode values for the README table (the checks use the constants directly).

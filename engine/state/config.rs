@@ -17,6 +17,7 @@ pub struct HarnessConfig {
     pub stop: StopConfig,
     pub executor: ExecutorConfig,
     pub context: ContextConfig,
+    pub observe: ObserveConfig,
 }
 
 /// Simulator and sensor (paper: "Simulation and Harness configuration").
@@ -92,6 +93,43 @@ impl Default for SimConfig {
             renderer: Renderer::Auto,
         }
     }
+}
+
+/// What the decision loop's observation takes (`observe` without `views`), and when a
+/// `novel` observation skips a side view: it would show fewer than `novel_min_cells`
+/// never-observed cells, or they are less than `novel_min_fraction` of the cells it reaches
+/// (and no remembered target lies in it). The four views leave 11-degree gaps between them,
+/// so after a walk a view back often has a third of its cells "unseen" in those slivers
+/// alone: half is the default share (README: "Observation rotations").
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema, PartialEq)]
+#[serde(default, deny_unknown_fields)]
+pub struct ObserveConfig {
+    pub views: ObserveViews,
+    pub novel_min_cells: u32,
+    pub novel_min_fraction: f64,
+}
+
+impl Default for ObserveConfig {
+    fn default() -> Self {
+        Self {
+            views: ObserveViews::Novel,
+            novel_min_cells: 100,
+            novel_min_fraction: 0.5,
+        }
+    }
+}
+
+/// `novel` (default): the forward view, plus each side view (left, behind, right) whose
+/// wedge the agent's map says still holds space no observation has shown, or a remembered
+/// target; taken in the fewest turns, without turning back to the start heading; at a pose
+/// already observed, all four. `four`: always the four views at 0/90/180/270 degrees, then
+/// back to the start heading (12 turns at 30 degrees).
+#[derive(Debug, Clone, Copy, Default, Serialize, Deserialize, JsonSchema, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum ObserveViews {
+    #[default]
+    Novel,
+    Four,
 }
 
 /// The agent's own occupancy map.

@@ -6,8 +6,8 @@ mod observation;
 mod pose;
 
 pub use config::{
-    ContextConfig, ExecutorConfig, GraphConfig, HarnessConfig, MapConfig, MemoryConfig, Renderer,
-    SimConfig, StopConfig,
+    ContextConfig, ExecutorConfig, GraphConfig, HarnessConfig, MapConfig, MemoryConfig,
+    ObserveConfig, ObserveViews, Renderer, SimConfig, StopConfig,
 };
 pub use ids::IdGen;
 pub use observation::{DepthFrame, Frame, Observation, ViewLabel};

@@ -65,7 +65,8 @@ pub struct Observation {
     pub id: String,
     pub view: ViewLabel,
     pub camera_pose: Pose2,
-    /// Agent pose when the observation action began (the agent returns to it).
+    /// Agent pose when the observation action began: the labels are relative to it (a fixed
+    /// view set turns back to it, a novel one ends facing its last view).
     pub agent_pose: Pose2,
     /// Environment step count at capture.
     pub step: u32,

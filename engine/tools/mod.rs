@@ -21,6 +21,7 @@ mod tool;
 mod update;
 mod user_load;
 mod user_tool;
+mod view_plan;
 mod views;
 
 use std::rc::Rc;

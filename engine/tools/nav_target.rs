@@ -81,7 +81,8 @@ pub fn resolve_target(h: &Harness, args: &Value) -> Result<NavTarget, Rejection>
     })
 }
 
-/// The farthest known-free point up to `want_m` along a direction relative to the heading.
+/// The farthest known-free point up to `want_m` along a direction relative to the heading
+/// the current views are labelled from (the planner's "left" is the left view).
 fn direction_target(h: &Harness, dir: &str, want_m: f64) -> Result<[f64; 2], Rejection> {
     let offset = match dir {
         "forward" => 0.0,
@@ -95,7 +96,7 @@ fn direction_target(h: &Harness, dir: &str, want_m: f64) -> Result<[f64; 2], Rej
             ));
         }
     };
-    let pose = h.pose();
+    let pose = h.reference_pose();
     let cfg = h.cfg();
     let map = h.map();
     let yaw = pose.yaw_rad + offset;

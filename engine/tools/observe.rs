@@ -1,5 +1,6 @@
-//! `observe`: the current RGB-D observation — the forward view, or four views at 0/90/180/270
-//! degrees (each 30-degree turn costs a step).
+//! `observe`: the current RGB-D observation — the forward view, four views at 0/90/180/270
+//! degrees, or the novel ones of them (each 30-degree turn costs a step). Without `views`,
+//! the scenario's `config.observe.views` (novel unless set).
 
 use serde_json::{Value, json};
 
@@ -8,6 +9,7 @@ use super::tool::{Builtin, spec};
 use super::views::{ViewSet, observe_views};
 use crate::harness::{Harness, HarnessError, injects};
 use crate::scenario::FaultKind;
+use crate::state::ObserveViews;
 use crate::tool_api::{Feedback, ToolName, ToolSpec};
 use crate::validate::Rejection;
 
@@ -19,17 +21,21 @@ impl Builtin for Observe {
     fn spec(&self) -> ToolSpec {
         spec(
             ToolName::Observe.as_str(),
-            "Capture the current RGB-D observation and agent pose (forward view, or four views at 0/90/180/270 degrees; each 30-degree turn costs one step).",
-            json!({"type": "object", "properties": {"views": {"enum": ["forward", "four"]}}, "additionalProperties": false}),
+            "Capture the current RGB-D observation and agent pose (forward view; four views at 0/90/180/270 degrees; or novel: forward plus the side views that would show unexplored space or a remembered target, all four at a pose already observed; each 30-degree turn costs one step).",
+            json!({"type": "object", "properties": {"views": {"enum": ["forward", "four", "novel"]}}, "additionalProperties": false}),
         )
     }
 
-    fn check(&self, _h: &Harness, args: &Value) -> Result<ViewSet, Rejection> {
+    fn check(&self, h: &Harness, args: &Value) -> Result<ViewSet, Rejection> {
+        let configured = match h.cfg().observe.views {
+            ObserveViews::Novel => ViewSet::Novel,
+            ObserveViews::Four => ViewSet::Four,
+        };
         Ok(args
             .get("views")
             .and_then(Value::as_str)
             .and_then(ViewSet::parse)
-            .unwrap_or(ViewSet::Four))
+            .unwrap_or(configured))
     }
 
     fn run(&self, h: &mut Harness, _args: &Value, set: ViewSet) -> Result<Feedback, HarnessError> {

@@ -5,6 +5,7 @@ use serde_json::json;
 
 use super::registry::ToolRegistry;
 use crate::harness::Harness;
+use crate::state::ObserveViews;
 use crate::tool_api::ToolName;
 use crate::validate::OfferedAction;
 
@@ -26,14 +27,35 @@ fn offer(
     }
 }
 
-pub fn offered_actions(h: &Harness, registry: &ToolRegistry) -> Vec<OfferedAction> {
-    let mut out = vec![
-        offer(
+/// Looking around as the scenario's `config.observe.views` does it: a novel observation
+/// where the agent has already looked takes all four views in 9 turns (it does not turn
+/// back), a fixed one always 12.
+fn observe_offer(h: &Harness) -> OfferedAction {
+    match h.cfg().observe.views {
+        ObserveViews::Four => offer(
             "observe",
             ToolName::Observe,
             json!({"views": "four"}),
             "look around (4 views, 12 steps)",
         ),
+        ObserveViews::Novel if h.observation_stale() => offer(
+            "observe",
+            ToolName::Observe,
+            json!({"views": "novel"}),
+            "look around (forward and the side views not seen yet, up to 9 steps)",
+        ),
+        ObserveViews::Novel => offer(
+            "observe",
+            ToolName::Observe,
+            json!({"views": "novel"}),
+            "look around again (4 views, 9 steps)",
+        ),
+    }
+}
+
+pub fn offered_actions(h: &Harness, registry: &ToolRegistry) -> Vec<OfferedAction> {
+    let mut out = vec![
+        observe_offer(h),
         offer(
             "observe_panorama",
             ToolName::ObservePanorama,

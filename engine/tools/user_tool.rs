@@ -63,7 +63,9 @@ impl Tool for UserTool {
 fn tool_context(h: &Harness, executor: &dyn ToolExecutor) -> ToolContext {
     let latest = h.views().latest().first();
     let meta = latest.and_then(|id| h.views().meta(id));
-    let pose = h.pose();
+    // The heading the current views are labelled from (and `direction` targets resolve
+    // against), so a tool's "left" is the planner's left view.
+    let pose = h.reference_pose();
     let task = h.task();
     let info = json!({
         "pose": {"x": pose.x_m, "y": pose.y_m, "yaw_deg": pose.yaw_rad.to_degrees()},

@@ -80,7 +80,8 @@ fn an_h_log_flood_is_cut_per_decision_with_a_marker() {
 #[test]
 fn a_huge_tool_result_is_bad_tool_output_naming_its_size() {
     let dir = temp_dir("huge-result");
-    let scenario = scenario(&dir, 600.0, &[("hostile", "huge"), ("huge", "-")], 24);
+    // Two looks of 9 steps each after the two calls, then a third: the budget ends it.
+    let scenario = scenario(&dir, 600.0, &[("hostile", "huge"), ("huge", "-")], 27);
     let out = dir.join("run");
     assert_ok(&run(&scenario, &out, &[]));
     let ev = events(&out);

@@ -229,7 +229,8 @@ fn python_and_rhai_tools_are_validated_dispatched_and_recorded_like_built_ins() 
         tb.contains(r#"raise ValueError(f"sensor offline at step {reading}")"#),
         "{tb}"
     );
-    assert!(tb.contains("sensor offline at step 12"), "{tb}");
+    // The loop's first look (four novel views, 9 turns) is all the steps so far.
+    assert!(tb.contains("sensor offline at step 9"), "{tb}");
     assert!(
         flaky.events.iter().any(|e| e.kind == "tool_failed"),
         "{flaky}"
