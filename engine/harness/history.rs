@@ -49,7 +49,8 @@ impl HistoryStore {
             .is_none_or(|last| step >= last.saturating_add(self.interval))
     }
 
-    /// Offer a forward view taken at `step`; stored only if it is `wants`ed.
+    /// Offer a forward view taken at `step`; stored only if it is `wants`ed and not the same
+    /// image as one already stored.
     pub fn offer(
         &mut self,
         step: u32,
@@ -60,6 +61,11 @@ impl HistoryStore {
             return Ok(false);
         }
         let data_url = jpeg_data_url(&frame.rgb, frame.width, frame.height, self.max_side_px)?;
+        // The world is static: back at a pose and heading already stored (a walk turning to
+        // where a look began), the view is the same image; it is not stored twice.
+        if self.frames.values().any(|f| f.data_url == data_url) {
+            return Ok(false);
+        }
         self.frames.insert(
             step,
             HistoryImage {
@@ -109,11 +115,12 @@ impl HistoryStore {
 mod tests {
     use super::*;
 
-    fn frame() -> Frame {
+    /// A uniform frame of grey `level`.
+    fn frame(level: u8) -> Frame {
         Frame {
             width: 8,
             height: 6,
-            rgb: vec![100; 8 * 6 * 3],
+            rgb: vec![level; 8 * 6 * 3],
             depth_m: vec![1.0; 48],
             seg: vec![-1; 48],
         }
@@ -126,9 +133,9 @@ mod tests {
             ..ContextConfig::default()
         };
         let mut store = HistoryStore::new(&cfg);
-        let f = frame();
         let mut stored = 0;
         for step in 0..1000 {
+            let f = frame((step * 16 % 256) as u8);
             if store
                 .offer(step, &format!("ob-{step}"), &f)
                 .expect("encode")
@@ -153,13 +160,23 @@ mod tests {
     #[test]
     fn second_view_within_interval_is_skipped() {
         let mut store = HistoryStore::new(&ContextConfig::default());
-        let f = frame();
-        assert!(store.offer(10, "a", &f).expect("encode"));
-        assert!(!store.offer(11, "b", &f).expect("encode"));
-        assert!(store.offer(12, "c", &f).expect("encode"));
+        assert!(store.offer(10, "a", &frame(0)).expect("encode"));
+        assert!(!store.offer(11, "b", &frame(64)).expect("encode"));
+        assert!(store.offer(12, "c", &frame(128)).expect("encode"));
         assert!(
             store.select(12, 10).iter().all(|(s, _)| *s == 10),
             "strictly before the current step"
         );
+    }
+
+    #[test]
+    fn the_same_image_again_is_not_stored_twice() {
+        let mut store = HistoryStore::new(&ContextConfig::default());
+        assert!(store.offer(0, "a", &frame(50)).expect("encode"));
+        assert!(store.offer(2, "b", &frame(150)).expect("encode"));
+        // Back where "a" was taken, facing the same way: the same picture.
+        assert!(!store.offer(4, "c", &frame(50)).expect("encode"));
+        assert_eq!(store.len(), 2);
+        assert!(store.offer(5, "d", &frame(250)).expect("encode"));
     }
 }
