@@ -688,7 +688,8 @@ fn drive_loop(
         }
     }
     // A planner that never spends steps (only rejected proposals, only retrievals) would
-    // loop forever: after this many idle decisions the episode ends as stuck.
+    // loop forever: after this many idle decisions the episode ends as stuck, or as
+    // out of budget when an action was refused for the steps it needed meanwhile.
     const MAX_IDLE_DECISIONS: u32 = 30;
     let max_decisions = handle
         .harness
@@ -698,6 +699,7 @@ fn drive_loop(
         .max(50);
     let mut idle = 0u32;
     let mut last_steps = 0u32;
+    let mut short_of_budget_while_idle = false;
     while !handle.harness.borrow().is_terminal() {
         if opts.watch {
             let (reloaded, errors) = handle.planner.borrow_mut().scripts.reload_changed(engine);
@@ -746,10 +748,25 @@ fn drive_loop(
         }
         idle = if h.steps() == last_steps { idle + 1 } else { 0 };
         last_steps = h.steps();
+        short_of_budget_while_idle =
+            idle > 0 && (short_of_budget_while_idle || refused_for_budget(&h));
         if h.decision() >= max_decisions || idle >= MAX_IDLE_DECISIONS {
-            h.end(false, "no_progress");
+            let reason = if short_of_budget_while_idle {
+                "step_budget"
+            } else {
+                "no_progress"
+            };
+            h.end(false, reason);
         }
     }
+}
+
+/// The last decision's action failed because fewer steps were left than it needs.
+fn refused_for_budget(h: &Harness) -> bool {
+    h.last_line()
+        .and_then(|l| l.feedback.as_ref())
+        .and_then(|f| f.failure.as_ref())
+        .is_some_and(|f| f.kind == "step_budget")
 }
 
 /// A script error ends the episode as failed (`script_error`) with the error recorded,

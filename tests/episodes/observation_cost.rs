@@ -255,6 +255,9 @@ fn assert_novel_run(run: &Path) -> Vec<DecisionLine> {
         assert_eq!(fb.failure_kind(), Some("step_budget"), "{short}");
         assert_eq!(fb.steps_used, 0, "{short}");
     }
+    // Idle after looks refused for the steps they need: the budget ended it, not a lack of
+    // progress.
+    assert_eq!(m["failure_category"].as_str(), Some("step_budget"), "{m}");
     ev
 }
 
