@@ -350,19 +350,31 @@ fn route_step(s, active) {
     let final_segment = is_last_route(s, active);
 
     // Landmark segments: ground the landmark, approach it, complete with the observation.
+    // The final one stays active until the stop is accepted: a refused stop (a look-alike,
+    // a hallucinated box) leaves it open, and the next grounding skips what was refused.
     if landmark != "" {
         let g = s.grounding;
+        if final_segment && last == "request_stop" && last_failed(s) {
+            return reply(updates, action("ground_target", #{ query: landmark }));
+        }
         if g != () && g.fresh && g.query == landmark {
             let near = g.depth_m != () && g.depth_m <= 1.5;
-            if near {
-                let done = #{ todo_id: active.todo_id, status: "completed",
-                              result: "reached the " + landmark, evidence_ids: [g.observation_id] };
-                if final_segment {
-                    updates.push(done);
-                    return #{ todo_updates: updates, action: "request_stop", stop: true,
-                              bbox_2d: g.bbox_2d, target_view: g.view };
+            if near && final_segment {
+                // Within the cooldown the same evidence is refused unmeasured: get closer
+                // once, else look from elsewhere.
+                if stop_refused_recently(s) {
+                    if g.projected_xy != () && last != "navigate_to" {
+                        return reply(updates, approach(s, g.projected_xy, 0.4));
+                    }
+                    return explore(s, updates);
                 }
-                updates.push(done);
+                return #{ todo_updates: updates, action: "request_stop", stop: true,
+                          bbox_2d: g.bbox_2d, target_view: g.view };
+            }
+            if near {
+                updates.push(#{ todo_id: active.todo_id, status: "completed",
+                                result: "reached the " + landmark,
+                                evidence_ids: [g.observation_id] });
                 return reply(updates, "observe");
             }
             if g.projected_xy != () && last != "navigate_to" {
