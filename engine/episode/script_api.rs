@@ -72,6 +72,7 @@ pub const API_FUNCTIONS: &[&str] = &[
     "entities",
     "failures",
     "not_targets",
+    "backtracked_places",
     "todo_rejections",
     "lean_json",
     "tools",
@@ -402,6 +403,13 @@ pub fn register_api(engine: &mut Engine) {
     engine.register_fn("not_targets", |h: &mut HarnessHandle| {
         to_dyn(
             &serde_json::to_value(h.harness.borrow().stops().not_targets()).unwrap_or(Value::Null),
+        )
+    });
+    // The `pl-` places backtracked to this episode, in order (repeats kept).
+    engine.register_fn("backtracked_places", |h: &mut HarnessHandle| {
+        to_dyn(
+            &serde_json::to_value(h.harness.borrow().stops().backtrack_places())
+                .unwrap_or(Value::Null),
         )
     });
     // The TODO ops the last reply had refused, as `#{code, reason, todo_id, index}`.

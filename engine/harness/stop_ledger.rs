@@ -31,6 +31,8 @@ pub struct StopLedger {
     last_rejection_step: Option<u32>,
     last_auto_stop_step: Option<u32>,
     not_targets: Vec<NotTarget>,
+    /// The places returned to, in order, for the whole episode (working memory forgets).
+    backtrack_places: Vec<String>,
 }
 
 impl StopLedger {
@@ -43,8 +45,12 @@ impl StopLedger {
     pub fn verifier_called(&mut self) {
         self.counts.verifier_calls += 1;
     }
-    pub fn backtracked(&mut self) {
+    pub fn backtracked(&mut self, place_id: &str) {
         self.counts.backtracks += 1;
+        self.backtrack_places.push(place_id.to_string());
+    }
+    pub fn backtrack_places(&self) -> &[String] {
+        &self.backtrack_places
     }
     pub fn budget_auto_stop(&mut self, step: u32) {
         self.counts.budget_auto_stops += 1;

@@ -51,7 +51,7 @@ impl Builtin for Backtrack {
         (place_id, position, plan): Self::Plan,
     ) -> Result<Feedback, HarnessError> {
         let tool = ToolName::Backtrack.as_str();
-        h.stops_mut().backtracked();
+        h.stops_mut().backtracked(&place_id);
         let driven = drive(h, tool, position, plan, 0)?;
         let dist = h.pose().dist_to(position);
         let observed = observe_views(h, ViewSet::Forward)?;

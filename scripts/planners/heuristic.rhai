@@ -86,7 +86,15 @@ fn plan_reply(s) {
     if active.kind == "route" { return route_step(s, active); }
     // Every route segment is done or given up: the route ends here.
     if s.task.target == () {
-        if feedback_tool(s) == "request_stop" && last_failed(s) { return reply([], "observe"); }
+        if feedback_tool(s) == "request_stop" && last_failed(s) {
+            // F_progress refused the stop because the final segment was given up: take it
+            // up again rather than asking from the same place until the budget ends.
+            let last_route = last_route_todo(s);
+            if s.last_feedback.failure.type == "stop_progress_failed" && last_route != () {
+                return reply([#{ todo_id: last_route, status: "active" }], "observe");
+            }
+            return reply([], "observe");
+        }
         return #{ todo_updates: [], action: "request_stop", stop: true };
     }
     object_step(s, s.task.target)
@@ -118,6 +126,11 @@ fn object_step(s, target) {
     let have_fresh = g != () && g.fresh && g.query == target;
     // Back at a remembered place: look around first (the return observed forward only).
     if last == "backtrack" && fb.status == "ok" {
+        // Revisiting with the whole house explored: the target was missed from afar, so
+        // look all around (four views) rather than only where the map has not seen.
+        if usable_frontiers(s) == 0 {
+            return reply(updates, action("observe", #{ views: "four" }));
+        }
         return reply(updates, "observe");
     }
 
@@ -201,7 +214,10 @@ fn refused(s, e) {
     false
 }
 
+// Returned to this episode already (the whole episode when the state carries it; working
+// memory alone forgets, and a candidate re-grounded there would draw the agent back again).
 fn backtracked_to(s, place_id) {
+    if s.backtracked != () { return s.backtracked.contains(place_id); }
     for f in s.recent {
         if f.tool == "backtrack" && f.feedback.measurements.place_id == place_id { return true; }
     }
@@ -248,15 +264,6 @@ fn misses_in_recent(s, query) {
         if f.tool == "ground_target" && f.feedback.status == "ok"
            && f.feedback.measurements.query == query
            && f.feedback.measurements.found == false { count += 1; }
-    }
-    count
-}
-
-// How many recent navigations were refused or failed.
-fn nav_failures_in_recent(s) {
-    let count = 0;
-    for f in s.recent {
-        if f.tool == "navigate_to" && f.feedback.status != "ok" { count += 1; }
     }
     count
 }
@@ -330,14 +337,45 @@ fn explore(s, updates) {
         ranked.push(#{ index: f.index, score: f.cells.to_float() / (1.0 + f.dist_m) });
     }
     ranked.sort(|a, b| if a.score > b.score { -1 } else if a.score < b.score { 1 } else { 0 });
-    if ranked.len() > 0 {
-        let pick = ranked[nav_failures_in_recent(s) % ranked.len()];
+    // Each frontier is tried once since the agent last moved; when all failed, they are
+    // out of reach from here.
+    let fails = failed_navs_since_a_move(s);
+    if ranked.len() > 0 && fails < ranked.len() {
+        let pick = ranked[fails];
         return reply(updates, action("navigate_to", #{ frontier: pick.index }));
     }
-    // No frontier: walk along the widest free direction, turning away from repeated failures.
+    // No frontier left, the target not found: go back to a remembered place not returned to
+    // yet and look again from there (detectors miss far targets).
+    let again = revisit_place(s);
+    if again != () {
+        return reply(updates, action("backtrack", #{ place_id: again }));
+    }
+    // No frontier: walk along the widest free direction, turning away from repeated failures;
+    // boxed in (the walks fail), look all around again instead of asking for free moves.
+    if failed_navs_since_a_move(s) >= 2 && feedback_tool(s) != "observe" {
+        return reply(updates, action("observe", #{ views: "four" }));
+    }
     let dirs = ["forward", "left", "right", "behind"];
     let k = s.decision % 4;
     reply(updates, action("navigate_to", #{ direction: dirs[k] }))
+}
+
+fn usable_frontiers(s) {
+    let n = 0;
+    for f in s.frontiers { if f.dist_m >= 0.6 { n += 1; } }
+    n
+}
+
+// A retrieved place at least 1.5 m away that the agent has not returned to. () without the
+// graph.
+fn revisit_place(s) {
+    if s.retrieved == () { return (); }
+    for p in s.retrieved {
+        if backtracked_to(s, p.place_id) { continue; }
+        if p.distance_m != () && p.distance_m < 1.5 { continue; }
+        return p.place_id;
+    }
+    ()
 }
 
 // Instruction following: one route segment at a time.
@@ -376,6 +414,11 @@ fn route_step(s, active) {
                                 result: "reached the " + landmark,
                                 evidence_ids: [g.observation_id] });
                 return reply(updates, "observe");
+            }
+            // The approach was refused or failed: grounding the same landmark again would
+            // propose the same approach; explore instead.
+            if last == "navigate_to" && last_failed(s) {
+                return explore(s, updates);
             }
             if g.projected_xy != () && last != "navigate_to" {
                 return reply(updates, approach(s, g.projected_xy, 0.8));
@@ -420,6 +463,12 @@ fn route_step(s, active) {
     let dir = direction_of(seg);
     let dist = distance_of(seg);
     reply(updates, action("navigate_to", #{ direction: dir, distance_m: dist }))
+}
+
+fn last_route_todo(s) {
+    let id = ();
+    for t in s.todos { if t.kind == "route" { id = t.todo_id; } }
+    id
 }
 
 fn is_last_route(s, active) {

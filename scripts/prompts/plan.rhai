@@ -94,6 +94,7 @@ fn build(h, memory) {
             places: memory.place_ids,
             retrieved: memory.places,      // the retrieval set: places, entities, failures
             not_targets: refused_objects,
+            backtracked: h.backtracked_places(),
             decision: h.decision()
         }
     }
