@@ -186,6 +186,7 @@ fn object_step(s, target) {
 // annotated for this subgoal, and not returned to already. () without the graph.
 fn graph_candidate(s, target) {
     if s.retrieved == () { return (); }
+    if backtrack_refused_here(s) { return (); }
     let best = ();
     for p in s.retrieved {
         if p.failures.len() > 0 || backtracked_to(s, p.place_id) { continue; }
@@ -214,6 +215,19 @@ fn refused(s, e) {
     false
 }
 
+// A backtrack was refused since the agent last moved (say the place carries a failure the
+// readout did not show): do not propose returning again from here.
+fn backtrack_refused_here(s) {
+    let n = s.recent.len();
+    for i in 0..n {
+        let f = s.recent[n - 1 - i];
+        if f.tool != "navigate_to" && f.tool != "backtrack" { continue; }
+        if moved(f) { return false; }
+        if f.tool == "backtrack" && f.feedback.status != "ok" { return true; }
+    }
+    false
+}
+
 // Returned to this episode already (the whole episode when the state carries it; working
 // memory alone forgets, and a candidate re-grounded there would draw the agent back again).
 fn backtracked_to(s, place_id) {
@@ -228,6 +242,7 @@ fn backtracked_to(s, place_id) {
 // without failures for this subgoal, the branch point to explore from. () without the graph.
 fn branch_point(s) {
     if s.retrieved == () || failed_navs_since_a_move(s) < 2 { return (); }
+    if backtrack_refused_here(s) { return (); }
     for p in s.retrieved {
         if p.failures.len() > 0 || backtracked_to(s, p.place_id) { continue; }
         if p.distance_m != () && p.distance_m < 1.5 { continue; }
@@ -294,6 +309,11 @@ fn failed_navs_since_a_move(s) {
     count
 }
 
+// A navigation that succeeded and spent steps (one already at its goal arrives in none).
+fn moved(f) {
+    f.feedback.status == "ok" && f.feedback.steps_used != () && f.feedback.steps_used > 0
+}
+
 // The last navigation was an approach made for the active subgoal and it arrived.
 fn last_nav_arrived(s) {
     let nav = last_nav(s);
@@ -344,12 +364,6 @@ fn explore(s, updates) {
         let pick = ranked[fails];
         return reply(updates, action("navigate_to", #{ frontier: pick.index }));
     }
-    // No frontier left, the target not found: go back to a remembered place not returned to
-    // yet and look again from there (detectors miss far targets).
-    let again = revisit_place(s);
-    if again != () {
-        return reply(updates, action("backtrack", #{ place_id: again }));
-    }
     // No frontier: walk along the widest free direction, turning away from repeated failures;
     // boxed in (the walks fail), look all around again instead of asking for free moves.
     if failed_navs_since_a_move(s) >= 2 && feedback_tool(s) != "observe" {
@@ -364,18 +378,6 @@ fn usable_frontiers(s) {
     let n = 0;
     for f in s.frontiers { if f.dist_m >= 0.6 { n += 1; } }
     n
-}
-
-// A retrieved place at least 1.5 m away that the agent has not returned to. () without the
-// graph.
-fn revisit_place(s) {
-    if s.retrieved == () { return (); }
-    for p in s.retrieved {
-        if backtracked_to(s, p.place_id) { continue; }
-        if p.distance_m != () && p.distance_m < 1.5 { continue; }
-        return p.place_id;
-    }
-    ()
 }
 
 // Instruction following: one route segment at a time.
