@@ -303,8 +303,9 @@ fn failed_navs_since_a_move(s) {
     for i in 0..n {
         let f = s.recent[n - 1 - i];
         if f.tool != "navigate_to" && f.tool != "backtrack" { continue; }
-        if f.feedback.status == "ok" { break; }
-        count += 1;
+        if moved(f) { break; }
+        // An ok navigation that spent no step (already at its goal) is neither.
+        if f.feedback.status != "ok" { count += 1; }
     }
     count
 }
