@@ -6,12 +6,11 @@
 //! four again, so looking never becomes free.
 
 use std::path::Path;
-use std::process::Command;
 
 use harnessvln::record::DecisionLine;
 use serde_json::Value;
 
-use crate::common::episode::{events, metrics};
+use crate::common::episode::{assert_ok, events, metrics, run};
 use crate::common::scenario_run::{copy_dir, root, temp_dir};
 
 const PLANNER: &str = r#"
@@ -43,19 +42,7 @@ fn a_panorama_and_four_views_cost_twelve_steps_each_and_end_at_the_start_heading
     std::fs::write(dir.join("planner.rhai"), PLANNER).unwrap();
     std::fs::write(dir.join("cost.yaml"), SCENARIO).unwrap();
     let out_dir = dir.join("run");
-    let out = Command::new(env!("CARGO_BIN_EXE_harnessvln"))
-        .arg("run")
-        .arg(dir.join("cost.yaml"))
-        .arg("--out")
-        .arg(&out_dir)
-        .arg("--quiet")
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert_ok(&run(&dir.join("cost.yaml"), &out_dir, &[]));
     let events = harnessvln::score::read_events(&out_dir.join("events.jsonl")).unwrap();
     let first = &events[0];
     assert_eq!(first.tool.as_deref(), Some("observe_panorama"), "{first}");
@@ -119,21 +106,8 @@ fn run_novel(tag: &str, scenario: &str) -> std::path::PathBuf {
     let path = dir.join("scenario.yaml");
     std::fs::write(&path, scenario).unwrap();
     let out_dir = dir.join("run");
-    let out = Command::new(env!("CARGO_BIN_EXE_harnessvln"))
-        .arg("run")
-        .arg(&path)
-        .arg("--out")
-        .arg(&out_dir)
-        .arg("--scripts")
-        .arg(&scripts)
-        .arg("--quiet")
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let scripts = scripts.to_str().expect("a UTF-8 temp path");
+    assert_ok(&run(&path, &out_dir, &["--scripts", scripts]));
     out_dir
 }
 
