@@ -192,6 +192,7 @@ pub fn perception_json(s: &Scenario) -> Result<Value, RunError> {
         ("miss_rate", p.miss_rate),
         ("false_positive_rate", p.false_positive_rate),
         ("lookalike_rate", p.lookalike_rate),
+        ("occlusion_miss", p.occlusion_miss),
         ("depth_noise_m", p.depth_noise_m),
     ];
     // Clean is exact whatever a scenario carries along (the Python side ignores them too).

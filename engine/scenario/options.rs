@@ -268,6 +268,10 @@ pub struct PerceptionSpec {
     /// hallucinated box.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub false_positive_rate: Option<f64>,
+    /// How much in 0..1 a hidden or image-cut outline raises the detector's miss chance
+    /// (a scenario about something else can take close-up misses out).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub occlusion_miss: Option<f64>,
     /// Share in 0..1 of look-alike objects (an armchair for "chair") the detector confuses
     /// with the target, decided once per object and episode.
     #[serde(skip_serializing_if = "Option::is_none")]

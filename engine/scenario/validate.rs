@@ -689,6 +689,7 @@ impl Checker {
         self.probability("perception.miss_rate", p.miss_rate);
         self.probability("perception.false_positive_rate", p.false_positive_rate);
         self.probability("perception.lookalike_rate", p.lookalike_rate);
+        self.probability("perception.occlusion_miss", p.occlusion_miss);
         if let Some(noise) = p.depth_noise_m {
             self.within(
                 "perception.depth_noise_m",
@@ -702,6 +703,7 @@ impl Checker {
                 ("miss_rate", p.miss_rate.is_some()),
                 ("false_positive_rate", p.false_positive_rate.is_some()),
                 ("lookalike_rate", p.lookalike_rate.is_some()),
+                ("occlusion_miss", p.occlusion_miss.is_some()),
                 ("depth_noise_m", p.depth_noise_m.is_some()),
             ];
             for (name, _) in rates.iter().filter(|(_, set)| *set) {

@@ -1,7 +1,9 @@
 # yaml-language-server: $schema=../scenario.schema.json
 # The paper's HM3D-OVON 1297 case: at the stop check the detector grounds a false positive
 # on the far wall; fresh depth there reads about 4.6 m, so the harness rejects the stop
-# (despite the projected navigation target being close) and the agent then succeeds.
+# (despite the projected navigation target being close) and the agent then succeeds. The
+# planner is one that stops on any box once its approach arrived, as the paper's MLLM did
+# (the offline planner would first check that the box is where it went).
 name: ovon1297-false-positive
 description: A false positive at stop time is rejected by fresh depth; the episode then succeeds.
 world:
@@ -13,6 +15,7 @@ world:
 agent:
   start: {at: [1.0, 1.5], yaw: 0}
 task: {kind: objectnav, target: picture}
+planner: {script: ../planners/trusting.rhai}
 faults:
   # Grounding calls: 1 at the start, 2 after the approach — that one is the false positive.
   - {tool: ground_target, call: 2, inject: false_positive}

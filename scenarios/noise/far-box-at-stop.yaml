@@ -2,7 +2,9 @@
 # Noisy perception plus a hallucinated box on the far wall at the stop check (the paper's
 # OVON 1297 failure): fresh depth at the box's bottom edge reads far beyond 2.5 m, so the
 # stop is rejected with the measured value before the verifier is even asked, and the agent
-# then stops at the real sink.
+# then stops at the real sink. The planner trusts its arrival, as the paper's MLLM did; the
+# close-up misses of an image-cut outline are off (occlusion_miss 0): this scenario is about
+# the far box, and that planner has no answer to a sink it cannot see from 0.8 m.
 name: far-box-at-stop
 description: Under noisy perception a far hallucinated box at stop time is rejected by fresh depth.
 world:
@@ -13,7 +15,8 @@ world:
 agent:
   start: {at: [1.0, 1.5], yaw: 0}
 task: {kind: objectnav, target: sink}
-perception: {profile: noisy, false_positive_rate: 0.0, miss_rate: 0.0}
+planner: {script: ../planners/trusting.rhai}
+perception: {profile: noisy, false_positive_rate: 0.0, miss_rate: 0.0, occlusion_miss: 0.0}
 faults:
   # Grounding calls: 1 at the start, 2 after the approach — that one is the false positive.
   - {tool: ground_target, call: 2, inject: false_positive}

@@ -139,7 +139,7 @@ fn object_step(s, target) {
     // look from elsewhere first.
     if have_fresh && last != "request_stop" {
         let close = g.depth_m != () && g.depth_m <= 0.9;
-        let arrived = last == "ground_target" && last_nav_arrived(s);
+        let arrived = last == "ground_target" && arrived_at_grounding(s, g);
         let refused = stop_refused_recently(s);
         if refused {
             // Approach once; already there (or the approach failed): look from elsewhere.
@@ -207,12 +207,15 @@ fn graph_candidate(s, target) {
 fn refused(s, e) {
     if s.not_targets == () { return false; }
     for n in s.not_targets {
-        if n.entity_id == e.entity_id { return true; }
-        let dx = n.position[0] - e.position[0];
-        let dy = n.position[1] - e.position[1];
-        if dx * dx + dy * dy < 0.36 { return true; }
+        if n.entity_id == e.entity_id || distance_xy(n.position, e.position) < 0.6 { return true; }
     }
     false
+}
+
+fn distance_xy(a, b) {
+    let dx = a[0] - b[0];
+    let dy = a[1] - b[1];
+    (dx * dx + dy * dy).sqrt()
 }
 
 // A backtrack was refused since the agent last moved (say the place carries a failure the
@@ -262,12 +265,12 @@ fn stop_refused_recently(s) {
     false
 }
 
-// The most recent navigate_to feedback in working memory, or ().
-fn last_nav(s) {
+// The most recent navigate_to or backtrack feedback in working memory, or ().
+fn last_movement(s) {
     let n = s.recent.len();
     for i in 0..n {
         let f = s.recent[n - 1 - i];
-        if f.tool == "navigate_to" { return f.feedback; }
+        if f.tool == "navigate_to" || f.tool == "backtrack" { return f.feedback; }
     }
     ()
 }
@@ -315,11 +318,17 @@ fn moved(f) {
     f.feedback.status == "ok" && f.feedback.steps_used != () && f.feedback.steps_used > 0
 }
 
-// The last navigation was an approach made for the active subgoal and it arrived.
-fn last_nav_arrived(s) {
-    let nav = last_nav(s);
-    if nav == () || nav.status != "ok" || nav.measurements.standoff_m == () { return false; }
-    nav.measurements.todo_id == s.active.todo_id
+// The last navigation was an approach made for the active subgoal, it arrived, and the
+// fresh grounding is the point it approached, within a metre (the anchor of a big object
+// shifts as less of it is in view); another box seen from there is a new hypothesis to
+// approach, not an arrival.
+fn arrived_at_grounding(s, g) {
+    let nav = last_movement(s);
+    if nav == () || nav.tool != "navigate_to" || nav.status != "ok"
+       || nav.measurements.standoff_m == () { return false; }
+    let subgoal = if nav.measurements.todo_id == () { "task" } else { nav.measurements.todo_id };
+    if subgoal != s.active.todo_id || g.projected_xy == () { return false; }
+    distance_xy(nav.measurements.requested_xy, g.projected_xy) <= 1.0
 }
 
 // Approach a grounded point for the active subgoal (the harness checks the todo_id).
