@@ -73,6 +73,7 @@ pub const API_FUNCTIONS: &[&str] = &[
     "failures",
     "not_targets",
     "backtracked_places",
+    "vanished_targets",
     "todo_rejections",
     "lean_json",
     "tools",
@@ -410,6 +411,13 @@ pub fn register_api(engine: &mut Engine) {
         to_dyn(
             &serde_json::to_value(h.harness.borrow().stops().backtrack_places())
                 .unwrap_or(Value::Null),
+        )
+    });
+    // Target hypotheses an approach arrived at and did not find again (inconsistent
+    // grounding), as `#{query, position, step}`; empty without event memory.
+    engine.register_fn("vanished_targets", |h: &mut HarnessHandle| {
+        to_dyn(
+            &serde_json::to_value(h.harness.borrow().targets().vanished()).unwrap_or(Value::Null),
         )
     });
     // The TODO ops the last reply had refused, as `#{code, reason, todo_id, index}`.

@@ -24,6 +24,6 @@ pub use decision_record::DecisionRecord;
 pub use faults::{FaultPlan, FaultRule, injects, magnitude};
 pub use history::{HistoryImage, HistoryStore};
 pub use stop_ledger::{NotTarget, StopCounts, StopLedger};
-pub use targets::{Grounding, Targets};
+pub use targets::{Grounding, Targets, Vanished};
 pub use task::TaskView;
 pub use views::{ObservationMeta, Views, same_pose};

@@ -1,5 +1,6 @@
 //! What the agent is aiming at: the last grounding on a view, the navigation target and the
-//! path the executor plans toward it.
+//! path the executor plans toward it, and the target hypotheses an approach arrived at but
+//! did not find again (inconsistent grounding, remembered so they are not approached again).
 
 /// The last grounding result: a target on a view, with its projected world point.
 #[derive(Debug, Clone, serde::Serialize)]
@@ -15,6 +16,18 @@ pub struct Grounding {
     pub projected_xy: Option<[f64; 2]>,
     pub entity_id: Option<String>,
     pub step: u32,
+    /// The box lies where an earlier approach arrived and found nothing.
+    pub vanished_before: bool,
+}
+
+/// A hypothesis of `query` at `position` that an approach arrived at, after which grounding
+/// from there found nothing (a hallucination vanishing close up, or a target the detector
+/// misses from close by: either way, walking there again gives the same answer).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Vanished {
+    pub query: String,
+    pub position: [f64; 2],
+    pub step: u32,
 }
 
 #[derive(Debug, Clone, Default)]
@@ -25,6 +38,9 @@ pub struct Targets {
     nav_requested: Option<[f64; 2]>,
     past_targets: Vec<[f64; 2]>,
     planned_path: Vec<[f64; 2]>,
+    /// The point the last navigation approached and arrived at (until the agent moves again).
+    approached: Option<[f64; 2]>,
+    vanished: Vec<Vanished>,
 }
 
 impl Targets {
@@ -62,9 +78,85 @@ impl Targets {
         self.past_targets.extend(self.nav_target.take());
         self.nav_target = Some(goal_xy);
         self.nav_requested = Some(requested_xy);
+        self.approached = None;
+    }
+
+    /// An approach (a point with a standoff) arrived near `requested_xy`.
+    pub fn arrived_at(&mut self, requested_xy: [f64; 2]) {
+        self.approached = Some(requested_xy);
+    }
+
+    /// The agent moved without approaching anything (say a backtrack).
+    pub fn moved_away(&mut self) {
+        self.approached = None;
+    }
+
+    /// The approached point, once: the first grounding after the arrival judges it.
+    pub fn take_approached(&mut self) -> Option<[f64; 2]> {
+        self.approached.take()
+    }
+
+    /// Remember a vanished hypothesis; false when one within `radius_m` is known already.
+    pub fn remember_vanished(&mut self, v: Vanished, radius_m: f64) -> bool {
+        if self.vanished_near(&v.query, v.position, radius_m).is_some() {
+            return false;
+        }
+        self.vanished.push(v);
+        true
+    }
+
+    pub fn vanished(&self) -> &[Vanished] {
+        &self.vanished
+    }
+
+    /// The vanished hypothesis of `query` within `radius_m` of `xy`, if any.
+    pub fn vanished_near(&self, query: &str, xy: [f64; 2], radius_m: f64) -> Option<&Vanished> {
+        self.vanished.iter().find(|v| {
+            v.query == query && (v.position[0] - xy[0]).hypot(v.position[1] - xy[1]) <= radius_m
+        })
     }
 
     pub fn set_planned_path(&mut self, path: &[[f64; 2]]) {
         self.planned_path = path.to_vec();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn vanished(x: f64, y: f64) -> Vanished {
+        Vanished {
+            query: "sofa".into(),
+            position: [x, y],
+            step: 10,
+        }
+    }
+
+    #[test]
+    fn an_approach_is_judged_by_the_first_grounding_after_it_and_forgotten_on_the_next_move() {
+        let mut t = Targets::default();
+        t.aim([1.0, 0.0], [1.5, 0.0]);
+        t.arrived_at([1.5, 0.0]);
+        assert_eq!(t.take_approached(), Some([1.5, 0.0]));
+        assert_eq!(t.take_approached(), None);
+        t.arrived_at([1.5, 0.0]);
+        t.aim([3.0, 0.0], [3.0, 0.0]);
+        assert_eq!(t.take_approached(), None);
+        t.arrived_at([1.5, 0.0]);
+        t.moved_away();
+        assert_eq!(t.take_approached(), None);
+    }
+
+    #[test]
+    fn a_vanished_hypothesis_is_found_nearby_for_its_query_and_kept_once() {
+        let mut t = Targets::default();
+        assert!(t.remember_vanished(vanished(2.0, 1.0), 0.75));
+        assert!(!t.remember_vanished(vanished(2.3, 1.2), 0.75));
+        assert!(t.remember_vanished(vanished(4.0, 1.0), 0.75));
+        assert_eq!(t.vanished().len(), 2);
+        assert!(t.vanished_near("sofa", [2.2, 1.4], 0.75).is_some());
+        assert!(t.vanished_near("sofa", [3.0, 1.0], 0.75).is_none());
+        assert!(t.vanished_near("chair", [2.0, 1.0], 0.75).is_none());
     }
 }

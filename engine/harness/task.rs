@@ -18,6 +18,15 @@ impl TaskView {
         self.kind == "objectnav"
     }
 
+    /// Whether `query` names the task's target (or one of its aliases), case aside.
+    pub fn names_target(&self, query: &str) -> bool {
+        let q = query.trim();
+        self.target
+            .iter()
+            .chain(&self.aliases)
+            .any(|t| t.trim().eq_ignore_ascii_case(q))
+    }
+
     /// One line for prompts and the dashboard.
     pub fn summary(&self) -> String {
         match (&self.instruction, &self.target) {

@@ -52,6 +52,7 @@ impl Builtin for Backtrack {
     ) -> Result<Feedback, HarnessError> {
         let tool = ToolName::Backtrack.as_str();
         h.stops_mut().backtracked(&place_id);
+        h.targets_mut().moved_away();
         let driven = drive(h, tool, position, plan, 0)?;
         let dist = h.pose().dist_to(position);
         let observed = observe_views(h, ViewSet::Forward)?;

@@ -1,6 +1,9 @@
 //! `ground_target`: find the query on the current views — the best box, its depth and the
 //! world point it projects to. A hit becomes an entity hypothesis in the graph and the
-//! target hypothesis in working memory.
+//! target hypothesis in working memory. Grounding the target right after an approach
+//! arrived judges that approach: nothing found means the hypothesis vanished (reflection
+//! memory, `inconsistent_grounding`), and a box where one vanished before is offered only
+//! when no other is, flagged.
 
 use serde_json::{Value, json};
 
@@ -9,8 +12,9 @@ use super::python_faults::{python_failure, python_fault};
 use super::tool::{Builtin, spec};
 use crate::geometry::Camera;
 use crate::graph::EntityObservation;
-use crate::harness::{Grounding, Harness, HarnessError, injects};
-use crate::memory::TargetHypothesis;
+use crate::graph::FailureTarget;
+use crate::harness::{Grounding, Harness, HarnessError, Vanished, injects};
+use crate::memory::{FailureKind, TargetHypothesis};
 use crate::python::Detection;
 use crate::record::EventNote;
 use crate::scenario::FaultKind;
@@ -86,8 +90,15 @@ fn ground(h: &mut Harness, args: &Value) -> Result<Feedback, HarnessError> {
     // Best first; a stable sort keeps the first of equal ranks, as a running maximum would.
     candidates.sort_by(|a, b| b.2.total_cmp(&a.2));
     let camera = Camera::from_sim(&h.cfg().sim)?;
+    let is_target = h.task().names_target(&query);
+    let approached = if is_target {
+        h.targets_mut().take_approached()
+    } else {
+        None
+    };
     let mut skipped = 0usize;
     let mut chosen = None;
+    let mut vanished_fallback = None;
     for (obs_id, det, _) in candidates {
         let (Some(frame), Some(meta)) =
             (h.views().frame(&obs_id), h.views().meta(&obs_id).cloned())
@@ -126,11 +137,20 @@ fn ground(h: &mut Harness, args: &Value) -> Result<Feedback, HarnessError> {
             skipped += 1;
             continue;
         }
-        chosen = Some((
+        let candidate = (
             obs_id, det, frame, meta, anchor_px, stats, depth_ok, projected,
-        ));
+        );
+        if is_target
+            && projected.is_some_and(|xy| h.targets().vanished_near(&query, xy, radius).is_some())
+        {
+            vanished_fallback = vanished_fallback.or(Some(candidate));
+            continue;
+        }
+        chosen = Some(candidate);
         break;
     }
+    let vanished_before = chosen.is_none() && vanished_fallback.is_some();
+    let chosen = chosen.or(vanished_fallback);
     if skipped > 0 {
         h.record_mut()
             .note(EventNote::new("not_target_skipped").detail(format!(
@@ -147,6 +167,10 @@ fn ground(h: &mut Harness, args: &Value) -> Result<Feedback, HarnessError> {
                 format!("{skipped} detection(s) of objects already refused as not the {query}"),
             );
         }
+        if let (Some(xy), true) = (approached, h.switches().memory) {
+            fb = fb.with("vanished_xy", json!(xy));
+            remember_vanished(h, &query, xy);
+        }
         return Ok(fb);
     };
     let bbox_2d = to_normalized(det.bbox_px, frame.width, frame.height);
@@ -162,6 +186,7 @@ fn ground(h: &mut Harness, args: &Value) -> Result<Feedback, HarnessError> {
         projected_xy: projected,
         entity_id: None,
         step: h.steps(),
+        vanished_before,
     };
     if let Some(xy) = projected {
         let aliases = h.task().aliases.clone();
@@ -205,6 +230,17 @@ fn ground(h: &mut Harness, args: &Value) -> Result<Feedback, HarnessError> {
     if skipped > 0 {
         fb = fb.with("skipped_not_target", skipped);
     }
+    if vanished_before {
+        h.record_mut()
+            .note(EventNote::new("vanished_box").detail(format!(
+                "the only {} box lies where an approach found nothing before",
+                grounding.query
+            )));
+        fb = fb.with("vanished_before", true).with(
+            "note",
+            "an approach arrived here before and found nothing; the only box offered",
+        );
+    }
     if projected.is_none() {
         fb = fb.with(
             "note",
@@ -212,4 +248,48 @@ fn ground(h: &mut Harness, args: &Value) -> Result<Feedback, HarnessError> {
         );
     }
     Ok(fb)
+}
+
+/// Inconsistent grounding: the approach to `xy` arrived and the target is not found from
+/// there. Reflection memory keeps the event; the hypothesis stops being the one to return
+/// to (working memory, and a failure on its graph entity for this subgoal).
+fn remember_vanished(h: &mut Harness, query: &str, xy: [f64; 2]) {
+    let radius = h.cfg().stop.not_target_radius_m;
+    let step = h.steps();
+    let near = |p: [f64; 2]| (p[0] - xy[0]).hypot(p[1] - xy[1]) <= radius;
+    let entity = h
+        .working()
+        .target()
+        .filter(|t| near(t.position) && !t.entity_id.is_empty())
+        .map(|t| t.entity_id.clone());
+    if h.working().target().is_some_and(|t| near(t.position)) {
+        h.working_mut().clear_target();
+    }
+    let vanished = Vanished {
+        query: query.to_string(),
+        position: xy,
+        step,
+    };
+    if !h.targets_mut().remember_vanished(vanished, radius) {
+        return;
+    }
+    let detail = format!(
+        "the {query} grounded at ({:.2}, {:.2}) was not found again once the approach arrived",
+        xy[0], xy[1]
+    );
+    let observation = h.views().latest().first().cloned();
+    let feedback = json!({"query": query, "position": xy});
+    let event_id = h.record_failure(
+        FailureKind::InconsistentGrounding,
+        feedback,
+        observation,
+        &detail,
+    );
+    if let Some(entity_id) = entity {
+        h.annotate_failure(
+            &FailureTarget::Entity { entity_id },
+            FailureKind::InconsistentGrounding.as_str(),
+            &event_id,
+        );
+    }
 }

@@ -92,6 +92,10 @@ impl Builtin for NavigateTo {
             line_of_sight(h.map(), h.pose().xy(), target.requested_xy),
         );
         h.targets_mut().aim(target.goal_xy, target.requested_xy);
+        if fb.is_ok() && target.standoff_m.is_some() {
+            // An approach that arrived: the next grounding tells whether it is still there.
+            h.targets_mut().arrived_at(target.requested_xy);
+        }
         if fb.is_ok()
             && let Some(entity_id) = &target.entity_id
         {

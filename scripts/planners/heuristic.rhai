@@ -123,7 +123,10 @@ fn object_step(s, target) {
     let g = s.grounding;
     let fb = s.last_feedback;
     let last = feedback_tool(s);
-    let have_fresh = g != () && g.fresh && g.query == target;
+    // A box where an approach arrived before and found nothing is not walked to again (the
+    // same walk gives the same answer); close enough, the stop check judges it.
+    let have_fresh = g != () && g.fresh && g.query == target
+        && (g.vanished_before != true || (g.depth_m != () && g.depth_m <= 0.9));
     // Back at a remembered place: look around first (the return observed forward only).
     if last == "backtrack" && fb.status == "ok" {
         // Revisiting with the whole house explored: the target was missed from afar, so
@@ -169,7 +172,7 @@ fn object_step(s, target) {
     // A remembered hypothesis that is not in view any more: go back to it, unless looking
     // for it there kept finding nothing (the same views give the same answer: explore).
     if s.target != () && fb.measurements.found == false && last_nav_failed(s) == false
-       && misses_in_recent(s, target) < 3 {
+       && misses_in_recent(s, target) < 3 && !vanished_at(s, s.target.position) {
         return reply(updates, approach(s, s.target.position, 0.6));
     }
     // ST graph: another candidate grounded earlier (say before a look-alike was refused at
@@ -203,11 +206,22 @@ fn graph_candidate(s, target) {
     best
 }
 
-// The entity, or one within 0.6 m of it, was refused by the stop verifier.
+// The entity, or one within 0.6 m of it, was refused by the stop verifier, or an approach
+// to it arrived and found nothing there.
 fn refused(s, e) {
-    if s.not_targets == () { return false; }
-    for n in s.not_targets {
-        if n.entity_id == e.entity_id || distance_xy(n.position, e.position) < 0.6 { return true; }
+    if s.not_targets != () {
+        for n in s.not_targets {
+            if n.entity_id == e.entity_id || distance_xy(n.position, e.position) < 0.6 { return true; }
+        }
+    }
+    vanished_at(s, e.position)
+}
+
+// An approach arrived near `xy` before and the target was not found from there.
+fn vanished_at(s, xy) {
+    if s.vanished == () { return false; }
+    for v in s.vanished {
+        if distance_xy(v.position, xy) < 0.75 { return true; }
     }
     false
 }

@@ -57,6 +57,14 @@ fn build(h, memory) {
                 round2(n.position[1]) + "), step " + n.step + "\n";
         }
     }
+    let vanished = h.vanished_targets();
+    if vanished.len() > 0 {
+        tail += "\nTarget hypotheses approached and not found again on arrival (boxes seen there again are likely false detections):\n";
+        for v in vanished {
+            tail += "- a " + v.query + " at (" + round2(v.position[0]) + ", " +
+                round2(v.position[1]) + "), step " + v.step + "\n";
+        }
+    }
     let failures = h.failures();
     if failures.len() > 0 {
         tail += "\nRecent failures:\n";
@@ -95,6 +103,7 @@ fn build(h, memory) {
             retrieved: memory.places,      // the retrieval set: places, entities, failures
             not_targets: refused_objects,
             backtracked: h.backtracked_places(),
+            vanished: vanished,
             decision: h.decision()
         }
     }
