@@ -8,7 +8,7 @@ use crate::harness::Harness;
 use crate::jpeg::jpeg_data_url;
 use crate::planner::budget::history_cap;
 use crate::planner::{
-    Availability, ChatBackend, ChatRequest, ContentPart, ImageSlot, RequestBudget, Role,
+    Availability, BboxScale, ChatBackend, ChatRequest, ContentPart, ImageSlot, RequestBudget, Role,
     Transcript, TrimReport, Unavailable, enforce, fallback_for, plan_with_reask,
 };
 use crate::script::{ScriptSet, describe_eval_error, from_dyn};
@@ -122,6 +122,15 @@ fn wants_history(context: &Value) -> bool {
 }
 
 impl PlannerHost {
+    /// How `role`'s replies write boxes (`normalized_1000` | `pixels`), for its prompt
+    /// flow; the offline planner and unknown roles use the harness's 0..1000.
+    pub fn bbox_scale(&self, role: &str) -> BboxScale {
+        match (&self.backend, Role::from_str(role)) {
+            (PlannerBackend::Chat { backend, .. }, Ok(role)) => backend.bbox_scale(role),
+            _ => BboxScale::Normalized1000,
+        }
+    }
+
     /// Ask the planner for `role`. Returns the proposal JSON and the record for events.jsonl.
     pub fn plan(
         handle: &PlanSession<'_>,

@@ -74,6 +74,7 @@ pub const API_FUNCTIONS: &[&str] = &[
     "not_targets",
     "backtracked_places",
     "vanished_targets",
+    "bbox_scale",
     "todo_rejections",
     "lean_json",
     "tools",
@@ -419,6 +420,13 @@ pub fn register_api(engine: &mut Engine) {
         to_dyn(
             &serde_json::to_value(h.harness.borrow().targets().vanished()).unwrap_or(Value::Null),
         )
+    });
+    // How the planner's `role` replies write `bbox_2d`: "normalized_1000" | "pixels".
+    engine.register_fn("bbox_scale", |h: &mut HarnessHandle, role: &str| {
+        match h.planner.borrow().bbox_scale(role) {
+            crate::planner::BboxScale::Pixels => "pixels".to_string(),
+            crate::planner::BboxScale::Normalized1000 => "normalized_1000".to_string(),
+        }
     });
     // The TODO ops the last reply had refused, as `#{code, reason, todo_id, index}`.
     engine.register_fn("todo_rejections", |h: &mut HarnessHandle| {

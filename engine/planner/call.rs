@@ -264,4 +264,8 @@ pub trait ChatBackend {
     fn redactor(&self) -> Redactor {
         Redactor::none()
     }
+    /// How `role`'s replies write `bbox_2d`, so its prompt asks for that scale.
+    fn bbox_scale(&self, _role: Role) -> super::options::BboxScale {
+        super::options::BboxScale::default()
+    }
 }

@@ -663,6 +663,10 @@ impl ChatBackend for LlmClient {
     fn redactor(&self) -> Redactor {
         Redactor::from_env(self.config.api_key_env.as_deref())
     }
+
+    fn bbox_scale(&self, role: Role) -> BboxScale {
+        self.config.options_for(role).bbox_scale
+    }
 }
 
 /// `[A-Za-z_][A-Za-z0-9_]*`: what a shell can export, and never what a key looks like

@@ -6,6 +6,7 @@ use super::cache::request_hash;
 use super::call::{
     CallOutcome, CallRecord, CallSource, ChatBackend, LlmError, LlmFailure, ReplayReport,
 };
+use super::options::BboxScale;
 use super::request::ChatRequest;
 use super::roles::Role;
 use super::transcript::{TRANSCRIPT_FILE, TranscriptEntry, TranscriptError, read_transcript};
@@ -112,6 +113,20 @@ impl ChatBackend for ReplayPlanner {
 
     fn replay_report(&self) -> Option<ReplayReport> {
         Some(self.report())
+    }
+
+    /// Pixels when the recording scaled this role's boxes from pixels (the prompts then
+    /// asked for pixels, and replaying asks the same).
+    fn bbox_scale(&self, role: Role) -> BboxScale {
+        let pixels = self
+            .entries
+            .iter()
+            .any(|e| e.role == role && e.record.bbox_image_px.is_some());
+        if pixels {
+            BboxScale::Pixels
+        } else {
+            BboxScale::Normalized1000
+        }
     }
 
     fn complete(&mut self, req: &ChatRequest) -> Result<CallRecord, LlmFailure> {

@@ -40,6 +40,7 @@ fn probe(h) {
     seen.push(h.not_targets());
     seen.push(h.backtracked_places());
     seen.push(h.vanished_targets());
+    seen.push(h.bbox_scale("ground"));
     seen.push(h.lean_json(#{ dist_m: 0.28499205142822426 }));
     seen.push(h.prompt("plan", h.retrieve("chair")));
     seen.push(h.prompt("verify", #{}));

@@ -354,3 +354,44 @@ fn replay_of_a_loopback_run_repeats_actions_and_metrics_without_network() {
             .expect("json");
     assert_eq!(run_json["planner"]["kind"], "replay");
 }
+
+/// The verify prompt's text as the loopback server received it.
+fn verify_prompt(server: &FakeOpenAi) -> String {
+    server
+        .requests()
+        .iter()
+        .flat_map(|r| {
+            let body = r.json();
+            body["messages"]
+                .as_array()
+                .cloned()
+                .unwrap_or_default()
+                .into_iter()
+                .map(|m| crate::common::episode::message_text(&m))
+                .collect::<Vec<_>>()
+        })
+        .find(|t| t.contains("Localization:"))
+        .unwrap_or_default()
+}
+
+#[test]
+fn the_verify_prompt_asks_for_boxes_in_the_scale_the_harness_reads() {
+    for (scale, want, not) in [
+        (None, "normalized [0,1000] scale", "in pixels"),
+        (Some("pixels"), "in pixels of the image", "[0,1000]"),
+    ] {
+        let script = RoleScript::objectnav();
+        let server = FakeOpenAi::start_responder(move |req| script.respond(req));
+        let dir = temp_dir("llm-bbox-scale");
+        let mut spec = llm_planner(&server.base_url(), 2.0, 1);
+        if let Some(s) = scale {
+            spec["roles"] = serde_json::json!({"verify": {"bbox_scale": s}});
+        }
+        let scenario = scenario_with(SMOKE, &dir, spec, 200);
+        let out = dir.join("run");
+        assert_ok(&run(&scenario, &out, &[]));
+        let text = verify_prompt(&server);
+        assert!(text.contains(want), "{scale:?}: want `{want}` in\n{text}");
+        assert!(!text.contains(not), "{scale:?}: `{not}` in\n{text}");
+    }
+}
