@@ -6,6 +6,8 @@ use std::collections::BTreeMap;
 
 use serde::Serialize;
 
+use super::targets::same_object;
+
 /// A grounded object the verifier said is not the target (entity-level reflection).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct NotTarget {
@@ -81,9 +83,9 @@ impl StopLedger {
     /// Whether a point of `query` lies within `radius_m` of an object refused as not the
     /// target (the same object seen again, wherever it was grounded from).
     pub fn is_not_target(&self, query: &str, xy: [f64; 2], radius_m: f64) -> bool {
-        self.not_targets.iter().any(|n| {
-            n.query == query && (n.position[0] - xy[0]).hypot(n.position[1] - xy[1]) <= radius_m
-        })
+        self.not_targets
+            .iter()
+            .any(|n| same_object(&n.query, n.position, query, xy, radius_m))
     }
 }
 

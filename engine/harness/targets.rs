@@ -30,6 +30,18 @@ pub struct Vanished {
     pub step: u32,
 }
 
+/// Whether a point of `query` at `xy` is the remembered object of `mark_query` at
+/// `mark_xy`: the same query within `radius_m` (the object seen again from elsewhere).
+pub fn same_object(
+    mark_query: &str,
+    mark_xy: [f64; 2],
+    query: &str,
+    xy: [f64; 2],
+    radius_m: f64,
+) -> bool {
+    mark_query == query && (mark_xy[0] - xy[0]).hypot(mark_xy[1] - xy[1]) <= radius_m
+}
+
 #[derive(Debug, Clone, Default)]
 pub struct Targets {
     grounding: Option<Grounding>,
@@ -111,9 +123,9 @@ impl Targets {
 
     /// The vanished hypothesis of `query` within `radius_m` of `xy`, if any.
     pub fn vanished_near(&self, query: &str, xy: [f64; 2], radius_m: f64) -> Option<&Vanished> {
-        self.vanished.iter().find(|v| {
-            v.query == query && (v.position[0] - xy[0]).hypot(v.position[1] - xy[1]) <= radius_m
-        })
+        self.vanished
+            .iter()
+            .find(|v| same_object(&v.query, v.position, query, xy, radius_m))
     }
 
     pub fn set_planned_path(&mut self, path: &[[f64; 2]]) {

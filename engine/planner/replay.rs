@@ -10,7 +10,7 @@ use super::options::BboxScale;
 use super::request::ChatRequest;
 use super::roles::Role;
 use super::transcript::{TRANSCRIPT_FILE, TranscriptEntry, TranscriptError, read_transcript};
-use std::collections::{HashMap, VecDeque};
+use std::collections::{HashMap, HashSet, VecDeque};
 use std::path::Path;
 
 #[derive(Debug)]
@@ -24,6 +24,8 @@ pub struct ReplayPlanner {
     role_model: HashMap<Role, String>,
     role_calls: HashMap<Role, usize>,
     sources: Vec<Option<CallSource>>,
+    /// Roles whose recorded boxes were scaled from pixels.
+    pixel_roles: HashSet<Role>,
 }
 
 impl ReplayPlanner {
@@ -48,6 +50,11 @@ impl ReplayPlanner {
         for e in &entries {
             role_model.entry(e.role).or_insert_with(|| e.model.clone());
         }
+        let pixel_roles = entries
+            .iter()
+            .filter(|e| e.record.bbox_image_px.is_some())
+            .map(|e| e.role)
+            .collect();
         Self {
             model,
             entries,
@@ -56,6 +63,7 @@ impl ReplayPlanner {
             role_model,
             role_calls: HashMap::new(),
             sources: Vec::new(),
+            pixel_roles,
         }
     }
 
@@ -118,11 +126,7 @@ impl ChatBackend for ReplayPlanner {
     /// Pixels when the recording scaled this role's boxes from pixels (the prompts then
     /// asked for pixels, and replaying asks the same).
     fn bbox_scale(&self, role: Role) -> BboxScale {
-        let pixels = self
-            .entries
-            .iter()
-            .any(|e| e.role == role && e.record.bbox_image_px.is_some());
-        if pixels {
+        if self.pixel_roles.contains(&role) {
             BboxScale::Pixels
         } else {
             BboxScale::Normalized1000
