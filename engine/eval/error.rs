@@ -67,3 +67,43 @@ pub(crate) fn io(
         cause,
     }
 }
+
+/// Why an episode's goal distances at each step budget could not be rebuilt exactly (the
+/// report then counts its recorded outcome from its last step). The report prints these
+/// after the episode's id, so they name the file of the episode's folder, not its path.
+#[derive(Debug, thiserror::Error)]
+pub enum RebuildError {
+    #[error("{0}")]
+    ReadMetrics(std::io::Error),
+    #[error("metrics.json: {0}")]
+    MetricsJson(serde_json::Error),
+    #[error("metrics.json has no step count")]
+    NoSteps,
+    #[error("metrics.json has no trajectory")]
+    NoTrajectory,
+    #[error("trajectory is not a list of [x, y(, z)]")]
+    BadTrajectory,
+    #[error("trajectory has {positions} positions for {steps} steps (one per step expected)")]
+    TrajectoryLength { positions: usize, steps: u64 },
+    #[error("metrics.json has no success_distance")]
+    NoSuccessDistance,
+    #[error("{0}")]
+    Scenario(crate::scenario::ScenarioError),
+    #[error("config.json: {0}")]
+    Config(serde_json::Error),
+    /// The simulator configuration or the world did not convert to JSON for the world.
+    #[error("{0}")]
+    WorldJson(serde_json::Error),
+    /// Opening the ground-truth world or building the oracle on it.
+    #[error("{0}")]
+    Oracle(crate::python::PyToolError),
+    #[error(
+        "rescored success {rescored}/oracle {rescored_oracle} differs from the recorded {recorded}/{recorded_oracle}"
+    )]
+    Differs {
+        rescored: bool,
+        rescored_oracle: bool,
+        recorded: bool,
+        recorded_oracle: bool,
+    },
+}

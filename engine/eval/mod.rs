@@ -1,8 +1,10 @@
 //! Evaluation at scale: suites, worker processes, shards, resume, merge, summaries and the
-//! paper's tables, failure taxonomy, ablations and step-budget rescoring. Episodes are run
-//! by `harnessvln run` children; scoring lives in `score`, generation in `bench`.
+//! paper's tables, failure taxonomy, ablations, step-budget rescoring and each episode's
+//! SR/OSR at step budgets. Episodes are run by `harnessvln run` children; scoring lives in
+//! `score`, generation in `bench`.
 
 mod ablate;
+mod at_budgets;
 pub mod compare;
 mod error;
 mod lenient;
@@ -19,8 +21,9 @@ pub mod tables;
 pub mod taxonomy;
 
 pub use ablate::{AblationOutcome, VARIANTS, run_ablation};
+pub use at_budgets::{AtBudgets, at_budgets, at_budgets_recorded, episode_at_budgets};
 pub use compare::{Comparison, compare};
-pub use error::EvalError;
+pub use error::{EvalError, RebuildError};
 pub use merge::{Completeness, MergeOutcome, merge, read_results};
 pub use options::{
     DEFAULT_EPISODE_TIMEOUT, EPISODES_DIR, EvalOptions, LLM_GATE_DIR, RESULTS_FILE, RunOverrides,

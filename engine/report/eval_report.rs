@@ -4,11 +4,12 @@
 use std::path::{Path, PathBuf};
 
 use super::ReportError;
-use super::budget::{self, at_budgets_recorded, episode_at_budgets, family_curves};
+use super::budget::{self, family_curves};
 use super::eval_data::{EvalData, read_eval};
 use super::eval_page::{BudgetView, Viewers, body};
 use super::page::{page, write_page};
 use super::viewer::write_episode_viewer;
+use crate::eval::{AtBudgets, at_budgets_recorded, episode_at_budgets};
 
 /// Write `<eval_dir>/report.html` and return its path.
 pub fn write_eval_report(eval_dir: &Path) -> Result<PathBuf, ReportError> {
@@ -69,7 +70,7 @@ fn step_cap(d: &EvalData) -> u64 {
 fn budget_view(d: &EvalData, notes: &mut Vec<String>) -> BudgetView {
     let budgets = budget::budgets(step_cap(d));
     let mut exact = 0;
-    let per_episode: Vec<(String, budget::AtBudgets)> = d
+    let per_episode: Vec<(String, AtBudgets)> = d
         .records
         .iter()
         .map(|r| {
