@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 
 use serde_json::Value;
 
-use super::error::{ImportError, Result};
+use super::error::{ImportError, MissingScene, Result};
 use super::habitat::OurPose;
 use crate::scenario::{MeshLabel, MeshUp, ProtocolName};
 
@@ -110,7 +110,7 @@ impl SceneResolver {
     }
 
     /// `DIR/<scene_id>` when that file exists.
-    pub fn resolve(&mut self, scene_id: &str) -> std::result::Result<PathBuf, String> {
+    pub fn resolve(&mut self, scene_id: &str) -> std::result::Result<PathBuf, MissingScene> {
         let root = &self.root;
         let found = self
             .known
@@ -120,11 +120,8 @@ impl SceneResolver {
                 p.is_file().then_some(p)
             })
             .clone();
-        found.ok_or_else(|| {
-            format!(
-                "scene file {} does not exist (scene_id resolves against --scenes)",
-                self.root.join(scene_id).display()
-            )
+        found.ok_or_else(|| MissingScene {
+            path: self.root.join(scene_id),
         })
     }
 }

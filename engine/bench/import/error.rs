@@ -34,6 +34,17 @@ pub enum ImportError {
     Invalid(String),
 }
 
+/// An episode's `scene_id` names no file under the scenes folder; the caller adds the
+/// episode and the field.
+#[derive(Debug, thiserror::Error)]
+#[error(
+    "scene file {} does not exist (scene_id resolves against --scenes)",
+    .path.display()
+)]
+pub struct MissingScene {
+    pub path: PathBuf,
+}
+
 pub type Result<T> = std::result::Result<T, ImportError>;
 
 pub(crate) fn io(

@@ -237,7 +237,7 @@ fn episode(
     })?;
     let scene_file = scenes
         .resolve(&e.scene_id)
-        .map_err(|m| err("scene_id", m))?;
+        .map_err(|m| err("scene_id", m.to_string()))?;
     let (prefix, goals) = scene_goals(&e.scene_id, maps);
     let children = e.children_object_categories.clone().unwrap_or_default();
     let wanted: Vec<&str> = std::iter::once(e.object_category.as_str())

@@ -231,7 +231,7 @@ pub fn import_vln(req: &VlnRequest<'_>) -> Result<(VlnFormat, Vec<ImportedEpisod
         let goal3 = point_from_habitat(goal.position);
         let scene_file = scenes
             .resolve(&e.scene_id)
-            .map_err(|m| err("scene_id", m))?;
+            .map_err(|m| err("scene_id", m.to_string()))?;
         let locations = match &gt {
             Some(gt) => Some(
                 &gt.get(&id)
