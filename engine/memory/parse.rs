@@ -94,7 +94,7 @@ fn parse_op(e: &Value) -> Result<TodoOp, Rejection> {
     // The text of a new or rewritten item; `content` is the other common spelling.
     let text = || {
         let v = o.get("text").or_else(|| o.get("content"));
-        match opt_string(v, "text").map_err(malformed)? {
+        match opt_string(v, "text")? {
             Some(t) => Ok(t),
             None => Err(Rejection::new(
                 RejectCode::EmptyText,
@@ -116,9 +116,7 @@ fn parse_op(e: &Value) -> Result<TodoOp, Rejection> {
                     )));
                 }
             };
-            let kind = opt_string(o.get("kind"), "kind")
-                .map_err(malformed)?
-                .unwrap_or_else(|| "route".to_string());
+            let kind = opt_string(o.get("kind"), "kind")?.unwrap_or_else(|| "route".to_string());
             Ok(TodoOp::Add {
                 after,
                 text: text()?,
@@ -127,8 +125,7 @@ fn parse_op(e: &Value) -> Result<TodoOp, Rejection> {
         }
         "remove" | "delete" => {
             let todo_id = todo_id()?;
-            let reason = opt_string(o.get("reason"), "reason")
-                .map_err(|r| malformed(r).for_todo(&todo_id))?;
+            let reason = opt_string(o.get("reason"), "reason").map_err(|r| r.for_todo(&todo_id))?;
             Ok(TodoOp::Remove { todo_id, reason })
         }
         "rewrite" | "edit" => {
@@ -177,10 +174,8 @@ fn parse_one(e: &Value) -> Result<TodoUpdate, Rejection> {
         }
         None => return Err(malformed("update has no status".into()).for_todo(&todo_id)),
     };
-    let result =
-        opt_string(o.get("result"), "result").map_err(|r| malformed(r).for_todo(&todo_id))?;
-    let reason =
-        opt_string(o.get("reason"), "reason").map_err(|r| malformed(r).for_todo(&todo_id))?;
+    let result = opt_string(o.get("result"), "result").map_err(|r| r.for_todo(&todo_id))?;
+    let reason = opt_string(o.get("reason"), "reason").map_err(|r| r.for_todo(&todo_id))?;
     let evidence_ids = match o.get("evidence_ids") {
         None | Some(Value::Null) => Vec::new(),
         Some(Value::String(s)) => vec![s.clone()],
@@ -212,13 +207,18 @@ fn parse_one(e: &Value) -> Result<TodoUpdate, Rejection> {
     })
 }
 
-fn opt_string(v: Option<&Value>, field: &str) -> Result<Option<String>, String> {
+/// An optional text field; anything but a string, number or boolean is a
+/// `malformed_update` naming the field.
+fn opt_string(v: Option<&Value>, field: &str) -> Result<Option<String>, Rejection> {
     match v {
         None | Some(Value::Null) => Ok(None),
         Some(Value::String(s)) => Ok(Some(s.clone())),
         // A planner may report a measurement as the result; keep it as text.
         Some(n @ Value::Number(_)) | Some(n @ Value::Bool(_)) => Ok(Some(n.to_string())),
-        Some(other) => Err(format!("{field} must be a string, got {}", kind_of(other))),
+        Some(other) => Err(Rejection::new(
+            RejectCode::MalformedUpdate,
+            format!("{field} must be a string, got {}", kind_of(other)),
+        )),
     }
 }
 
