@@ -165,7 +165,10 @@ pub enum LlmError {
     #[error("the API key in `{var}` has characters not allowed in an HTTP header")]
     BadKey { var: String },
     #[error("bad base URL `{url}`: {reason}")]
-    BadUrl { url: String, reason: String },
+    BadUrl {
+        url: String,
+        reason: super::wire::EndpointError,
+    },
     #[error("cannot start the HTTP client: {0}")]
     Client(String),
     #[error("complete() was called inside an async runtime; call it from a plain thread")]

@@ -643,7 +643,10 @@ impl LlmClient {
             Err(message) => AttemptEnd::Fatal(
                 LlmError::BadResponse {
                     endpoint,
-                    message: wire::truncate(&redactor.redact(&message), ERROR_BODY_CHARS),
+                    message: wire::truncate(
+                        &redactor.redact(&message.to_string()),
+                        ERROR_BODY_CHARS,
+                    ),
                 },
                 None,
             ),

@@ -4,20 +4,54 @@
 
 use serde_json::Value;
 
+/// Why a base URL gives no chat endpoint; the caller names the URL.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum EndpointError {
+    #[error("empty")]
+    Empty,
+    /// The URL parser's reason.
+    #[error("{0}")]
+    Unparsable(String),
+    #[error("scheme `{0}` is not http or https")]
+    Scheme(String),
+    #[error("no host")]
+    NoHost,
+}
+
+/// Why a response body is not a chat completion; the caller names the endpoint.
+#[derive(Debug, thiserror::Error)]
+pub enum CompletionError {
+    #[error("body is not JSON: {0}")]
+    NotJson(serde_json::Error),
+    /// Not cut here: the caller redacts the key first, then cuts to length.
+    #[error("server reported an error: {0}")]
+    Server(Value),
+    #[error("no choices[0] in the response")]
+    NoChoice,
+    #[error("no choices[0].message in the response")]
+    NoMessage,
+    #[error("tool_calls[0] has no function")]
+    NoFunction,
+    #[error("choices[0].message has no content")]
+    NoContent,
+    #[error("choices[0].message.content is {0}, not text")]
+    NotText(Value),
+}
+
 /// `.../chat/completions` for a base URL given with or without its version segment:
 /// `http://h:8000` and `http://h:8000/v1` both give `http://h:8000/v1/chat/completions`;
 /// a base ending in another version (`/api/paas/v4`) or in `/chat/completions` is kept.
-pub fn chat_endpoint(base_url: &str) -> Result<String, String> {
+pub fn chat_endpoint(base_url: &str) -> Result<String, EndpointError> {
     let base = base_url.trim().trim_end_matches('/');
     if base.is_empty() {
-        return Err("empty".into());
+        return Err(EndpointError::Empty);
     }
-    let url = reqwest::Url::parse(base).map_err(|e| e.to_string())?;
+    let url = reqwest::Url::parse(base).map_err(|e| EndpointError::Unparsable(e.to_string()))?;
     if url.scheme() != "http" && url.scheme() != "https" {
-        return Err(format!("scheme `{}` is not http or https", url.scheme()));
+        return Err(EndpointError::Scheme(url.scheme().to_string()));
     }
     if url.host_str().is_none() {
-        return Err("no host".into());
+        return Err(EndpointError::NoHost);
     }
     if base.ends_with("/chat/completions") {
         return Ok(base.to_string());
@@ -74,20 +108,17 @@ pub struct Completion {
 
 /// Reads `choices[0].message`: the first tool call's arguments when `native_tools` is on
 /// and the model made one, else the content (a string, or an array of text parts).
-pub fn parse_completion(body: &[u8], native_tools: bool) -> Result<Completion, String> {
-    let v: Value = serde_json::from_slice(body).map_err(|e| format!("body is not JSON: {e}"))?;
+pub fn parse_completion(body: &[u8], native_tools: bool) -> Result<Completion, CompletionError> {
+    let v: Value = serde_json::from_slice(body).map_err(CompletionError::NotJson)?;
     if let Some(err) = v.get("error") {
-        // Not cut here: the caller redacts the key first, then cuts to length.
-        return Err(format!("server reported an error: {err}"));
+        return Err(CompletionError::Server(err.clone()));
     }
     let choice = v
         .get("choices")
         .and_then(Value::as_array)
         .and_then(|c| c.first())
-        .ok_or("no choices[0] in the response")?;
-    let message = choice
-        .get("message")
-        .ok_or("no choices[0].message in the response")?;
+        .ok_or(CompletionError::NoChoice)?;
+    let message = choice.get("message").ok_or(CompletionError::NoMessage)?;
     let finish_reason = choice
         .get("finish_reason")
         .and_then(Value::as_str)
@@ -116,9 +147,7 @@ pub fn parse_completion(body: &[u8], native_tools: bool) -> Result<Completion, S
             .and_then(Value::as_array)
             .and_then(|c| c.first())
     {
-        let function = call
-            .get("function")
-            .ok_or("tool_calls[0] has no function")?;
+        let function = call.get("function").ok_or(CompletionError::NoFunction)?;
         out.tool_name = function
             .get("name")
             .and_then(Value::as_str)
@@ -138,8 +167,8 @@ pub fn parse_completion(body: &[u8], native_tools: bool) -> Result<Completion, S
             .filter_map(|p| p.get("text").and_then(Value::as_str))
             .collect::<Vec<_>>()
             .join(""),
-        Some(Value::Null) | None => return Err("choices[0].message has no content".into()),
-        Some(other) => return Err(format!("choices[0].message.content is {other}, not text")),
+        Some(Value::Null) | None => return Err(CompletionError::NoContent),
+        Some(other) => return Err(CompletionError::NotText(other.clone())),
     };
     Ok(out)
 }
