@@ -67,13 +67,18 @@ impl Renderer {
     }
 
     /// The `--renderer` value: one of `auto`, `tiny`, `egl`.
-    pub fn parse(s: &str) -> Result<Self, String> {
+    pub fn parse(s: &str) -> Result<Self, UnknownRenderer> {
         Self::ALL
             .into_iter()
             .find(|r| r.as_str() == s)
-            .ok_or_else(|| format!("expected auto, tiny or egl, got `{s}`"))
+            .ok_or_else(|| UnknownRenderer(s.to_string()))
     }
 }
+
+/// A `--renderer` value that names no renderer.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("expected auto, tiny or egl, got `{0}`")]
+pub struct UnknownRenderer(pub String);
 
 impl Default for SimConfig {
     fn default() -> Self {

@@ -7,7 +7,7 @@ mod pose;
 
 pub use config::{
     ContextConfig, ExecutorConfig, GraphConfig, HarnessConfig, MapConfig, MemoryConfig,
-    ObserveConfig, ObserveViews, Renderer, SimConfig, StopConfig,
+    ObserveConfig, ObserveViews, Renderer, SimConfig, StopConfig, UnknownRenderer,
 };
 pub use ids::IdGen;
 pub use observation::{DepthFrame, Frame, Observation, ViewLabel};
