@@ -7,5 +7,5 @@ mod lifeline;
 mod worker;
 
 pub use crash::{LastDecision, crash_metrics, error_metrics, last_decision};
-pub use lifeline::{DIE_WITH_PARENT_ENV, arm_from_env};
+pub use lifeline::{DIE_WITH_PARENT_ENV, LifelineError, arm_from_env};
 pub use worker::{Ending, is_worker, signal_name, spawn_worker, wait_with_limit};
