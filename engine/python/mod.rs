@@ -13,7 +13,7 @@ pub use ground_truth::{GtOccupancy, PyGroundTruth};
 pub use perception::{DepthQuery, DepthStats, Detection, PyDetector, Verdict};
 pub use profiles::{ProfileError, perception_profile};
 pub use runtime::{
-    PythonInfo, ensure_initialized, project_root, python_info, raise_injected_fault,
+    PackageError, PythonInfo, ensure_initialized, project_root, python_info, raise_injected_fault,
     venv_site_packages,
 };
 pub use user_tool::{PyUserTool, load_python_tool};

@@ -126,7 +126,24 @@ pub struct PythonInfo {
     pub build_interpreter: String,
     pub sys_path: Vec<String>,
     /// (package, version or the import error)
-    pub packages: Vec<(String, Result<String, String>)>,
+    pub packages: Vec<(String, Result<String, PackageError>)>,
+}
+
+/// Why a package's version is unknown: importing it, or asking its distribution, raised.
+#[derive(Debug, Clone, serde::Serialize, thiserror::Error)]
+#[serde(transparent)]
+#[error("{message}")]
+pub struct PackageError {
+    /// The Python exception, as `ExceptionType: message`.
+    pub message: String,
+}
+
+impl From<PyErr> for PackageError {
+    fn from(e: PyErr) -> Self {
+        PackageError {
+            message: e.to_string(),
+        }
+    }
 }
 
 pub fn python_info() -> Result<PythonInfo, PyToolError> {
@@ -141,10 +158,10 @@ pub fn python_info() -> Result<PythonInfo, PyToolError> {
                 ("opencv", "cv2"),
                 ("trimesh", "trimesh"),
             ] {
-                let version = match py.import(module) {
-                    Ok(m) => version_of(py, module, &m),
-                    Err(e) => Err(e.to_string()),
-                };
+                let version = py
+                    .import(module)
+                    .and_then(|m| version_of(py, module, &m))
+                    .map_err(PackageError::from);
                 packages.push((name.to_string(), version));
             }
             Ok(PythonInfo {
@@ -161,7 +178,7 @@ pub fn python_info() -> Result<PythonInfo, PyToolError> {
     })
 }
 
-fn version_of(py: Python<'_>, module: &str, m: &Bound<'_, PyModule>) -> Result<String, String> {
+fn version_of(py: Python<'_>, module: &str, m: &Bound<'_, PyModule>) -> PyResult<String> {
     if let Ok(v) = m.getattr("__version__").and_then(|v| v.extract::<String>()) {
         return Ok(v);
     }
@@ -169,7 +186,6 @@ fn version_of(py: Python<'_>, module: &str, m: &Bound<'_, PyModule>) -> Result<S
     py.import("importlib.metadata")
         .and_then(|md| md.call_method1("version", (module,)))
         .and_then(|v| v.extract::<String>())
-        .map_err(|e| e.to_string())
 }
 
 /// Fault injection: raise a real exception inside the interpreter (python_tools/faults.py)
