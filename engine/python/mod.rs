@@ -16,5 +16,5 @@ pub use runtime::{
     PackageError, PythonInfo, ensure_initialized, project_root, python_info, raise_injected_fault,
     venv_site_packages,
 };
-pub use user_tool::{PyUserTool, load_python_tool};
+pub use user_tool::{PyLoadError, PyUserTool, load_python_tool};
 pub use world::{FrameCounts, PyTimers, PyWorld, RendererStatus, StepResult, probe_renderer};

@@ -11,11 +11,37 @@ use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict};
 use serde_json::Value;
 
-use super::{ensure_initialized, py_error};
+use super::{PyToolError, ensure_initialized, py_error};
 use crate::tool_api::{
-    FrameNeeds, ToolContext, ToolExecutor, ToolRunError, ToolSpec, check_result_size,
-    parse_user_spec, timeout_error,
+    FrameNeeds, ToolContext, ToolExecutor, ToolRunError, ToolSpec, UserSpecError,
+    check_result_size, parse_user_spec, timeout_error,
 };
+
+/// Why a Python tool file did not load; the caller names the file.
+#[derive(Debug, thiserror::Error)]
+pub enum PyLoadError {
+    #[error("embedded Python failed to start: {0}")]
+    Start(PyToolError),
+    /// The import's traceback, without importlib's own frames.
+    #[error("cannot import: {0}")]
+    Import(String),
+    #[error("no `SPEC` dict (name, description, parameters)")]
+    NoSpec,
+    /// What `json.dumps(SPEC)` raised.
+    #[error("SPEC is not JSON-like: {0}")]
+    SpecNotJsonLike(PyErr),
+    #[error("SPEC is not JSON: {0}")]
+    SpecNotJson(serde_json::Error),
+    #[error("SPEC: {0}")]
+    Spec(UserSpecError),
+    #[error("no `run(args, context)` function")]
+    NoRun,
+    #[error("`run` is not a function")]
+    RunNotCallable,
+    /// What binding two arguments to `run`'s signature raised.
+    #[error("`run` must take (args, context): {0}")]
+    RunSignature(PyErr),
+}
 
 /// A loaded Python tool: its module's `run`, the frame arrays its spec asked for and the
 /// time one call may take.
@@ -50,8 +76,8 @@ fn json_loads<'py>(py: Python<'py>, v: &Value) -> PyResult<Bound<'py, PyAny>> {
 
 /// Import `path`, read its SPEC and check `run`. Errors say what is wrong; the caller adds
 /// the file name.
-pub fn load_python_tool(path: &Path) -> Result<(ToolSpec, PyUserTool), String> {
-    ensure_initialized().map_err(|e| format!("embedded Python failed to start: {e}"))?;
+pub fn load_python_tool(path: &Path) -> Result<(ToolSpec, PyUserTool), PyLoadError> {
+    ensure_initialized().map_err(PyLoadError::Start)?;
     let path_str = path.to_string_lossy().to_string();
     let seq = MODULE_SEQ.fetch_add(1, Ordering::Relaxed);
     let module_name = format!("harnessvln_user_tool_{seq}");
@@ -76,27 +102,20 @@ pub fn load_python_tool(path: &Path) -> Result<(ToolSpec, PyUserTool), String> {
         };
         let module = import().map_err(|e| {
             let err = py_error(py, e);
-            format!(
-                "cannot import: {}",
-                without_import_machinery(&err.traceback)
-            )
+            PyLoadError::Import(without_import_machinery(&err.traceback))
         })?;
-        let spec_obj = module
-            .getattr("SPEC")
-            .map_err(|_| "no `SPEC` dict (name, description, parameters)".to_string())?;
+        let spec_obj = module.getattr("SPEC").map_err(|_| PyLoadError::NoSpec)?;
         let spec_text: String = py
             .import("json")
             .and_then(|j| j.call_method1("dumps", (&spec_obj,)))
             .and_then(|t| t.extract())
-            .map_err(|e| format!("SPEC is not JSON-like: {e}"))?;
+            .map_err(PyLoadError::SpecNotJsonLike)?;
         let spec_value: Value =
-            serde_json::from_str(&spec_text).map_err(|e| format!("SPEC is not JSON: {e}"))?;
-        let parsed = parse_user_spec(&spec_value).map_err(|e| format!("SPEC: {e}"))?;
-        let run = module
-            .getattr("run")
-            .map_err(|_| "no `run(args, context)` function".to_string())?;
+            serde_json::from_str(&spec_text).map_err(PyLoadError::SpecNotJson)?;
+        let parsed = parse_user_spec(&spec_value).map_err(PyLoadError::Spec)?;
+        let run = module.getattr("run").map_err(|_| PyLoadError::NoRun)?;
         if !run.is_callable() {
-            return Err("`run` is not a function".into());
+            return Err(PyLoadError::RunNotCallable);
         }
         // Binding two placeholders proves the signature takes (args, context).
         let binds = py
@@ -104,7 +123,7 @@ pub fn load_python_tool(path: &Path) -> Result<(ToolSpec, PyUserTool), String> {
             .and_then(|i| i.call_method1("signature", (&run,)))
             .and_then(|s| s.call_method1("bind", (py.None(), py.None())));
         if let Err(e) = binds {
-            return Err(format!("`run` must take (args, context): {e}"));
+            return Err(PyLoadError::RunSignature(e));
         }
         Ok((
             parsed.spec,

@@ -11,4 +11,6 @@ pub use convert::{from_dyn, script_err, to_dyn};
 pub use engine::{ScriptLimits, new_engine};
 pub use error::{ScriptError, describe_eval_error};
 pub use scripts::{ScriptSet, ScriptSource};
-pub use user_tool::{RhaiUserTool, TOOL_VIEW_FUNCTIONS, ToolView, load_rhai_tool, new_tool_engine};
+pub use user_tool::{
+    RhaiLoadError, RhaiUserTool, TOOL_VIEW_FUNCTIONS, ToolView, load_rhai_tool, new_tool_engine,
+};

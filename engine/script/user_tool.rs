@@ -15,11 +15,35 @@ use rhai::{AST, Dynamic, Engine, EvalAltResult, Scope};
 use serde_json::Value;
 
 use super::convert::to_dyn;
-use super::{ScriptLimits, ScriptSet, describe_eval_error, new_engine};
+use super::{ScriptError, ScriptLimits, ScriptSet, describe_eval_error, new_engine};
 use crate::tool_api::{
-    FrameNeeds, ToolContext, ToolExecutor, ToolRunError, ToolSpec, check_result_size,
-    parse_user_spec, timeout_error,
+    FrameNeeds, ToolContext, ToolExecutor, ToolRunError, ToolSpec, UserSpecError,
+    check_result_size, parse_user_spec, timeout_error,
 };
+
+/// Why a Rhai tool file did not load; the caller names the file.
+#[derive(Debug, Clone, thiserror::Error)]
+pub enum RhaiLoadError {
+    /// The file did not read or compile (located in the file). Boxed, like `SpecCall`, to
+    /// keep the error small.
+    #[error("{0}")]
+    Compile(Box<ScriptError>),
+    #[error("script did not compile")]
+    NoScript,
+    #[error("no `fn spec()` returning #{{name, description, parameters}}")]
+    NoSpecFn,
+    #[error("no `fn run(h, args)`")]
+    NoRunFn,
+    #[error("spec(): {0}")]
+    SpecCall(Box<ScriptError>),
+    /// The conversion's reason (a script value holds no thread-safe error).
+    #[error("spec() returned a value that is not JSON-like: {0}")]
+    SpecNotJsonLike(String),
+    #[error("spec(): {0}")]
+    Spec(UserSpecError),
+    #[error("spec(): `needs` (pixel arrays) is for Python tools only")]
+    NeedsPixels,
+}
 
 thread_local! {
     /// When the running tool call must stop (SPEC `timeout_s`); None outside a call.
@@ -122,30 +146,30 @@ pub fn load_rhai_tool(
     engine: Rc<Engine>,
     path: &Path,
     display: &str,
-) -> Result<(ToolSpec, RhaiUserTool), String> {
+) -> Result<(ToolSpec, RhaiUserTool), RhaiLoadError> {
     let root = path.parent().unwrap_or(Path::new(""));
     let set = ScriptSet::load(&engine, root, &[("tool", path.to_path_buf())])
-        .map_err(|e| e.to_string())?;
-    let mut ast = set.ast("tool").cloned().ok_or("script did not compile")?;
+        .map_err(|e| RhaiLoadError::Compile(Box::new(e)))?;
+    let mut ast = set.ast("tool").cloned().ok_or(RhaiLoadError::NoScript)?;
     ast.set_source(display.to_string());
     let has = |name: &str, params: usize| {
         ast.iter_functions()
             .any(|f| f.name == name && f.params.len() == params)
     };
     if !has("spec", 0) {
-        return Err("no `fn spec()` returning #{name, description, parameters}".into());
+        return Err(RhaiLoadError::NoSpecFn);
     }
     if !has("run", 2) {
-        return Err("no `fn run(h, args)`".into());
+        return Err(RhaiLoadError::NoRunFn);
     }
     let spec = engine
         .call_fn::<Dynamic>(&mut Scope::new(), &ast, "spec", ())
-        .map_err(|e| format!("spec(): {}", describe_eval_error(display, &e)))?;
+        .map_err(|e| RhaiLoadError::SpecCall(Box::new(describe_eval_error(display, &e))))?;
     let spec = rhai::serde::from_dynamic::<Value>(&spec)
-        .map_err(|e| format!("spec() returned a value that is not JSON-like: {e}"))?;
-    let parsed = parse_user_spec(&spec).map_err(|e| format!("spec(): {e}"))?;
+        .map_err(|e| RhaiLoadError::SpecNotJsonLike(e.to_string()))?;
+    let parsed = parse_user_spec(&spec).map_err(RhaiLoadError::Spec)?;
     if parsed.needs.any() {
-        return Err("spec(): `needs` (pixel arrays) is for Python tools only".into());
+        return Err(RhaiLoadError::NeedsPixels);
     }
     Ok((
         parsed.spec,

@@ -12,6 +12,6 @@ pub use feedback::{Failure, Feedback, Status};
 pub use name::ToolName;
 pub use spec::{ToolOrigin, ToolSpec};
 pub use user::{
-    FrameNeeds, ToolContext, ToolExecutor, ToolRunError, UserToolSpec, check_result_size,
-    feedback_from_output, parse_user_spec, timeout_error,
+    FrameNeeds, ToolContext, ToolExecutor, ToolOutputError, ToolRunError, UserSpecError,
+    UserToolSpec, check_result_size, feedback_from_output, parse_user_spec, timeout_error,
 };

@@ -58,6 +58,67 @@ pub struct UserToolSpec {
     pub timeout: Duration,
 }
 
+/// Why a declared `SPEC` / `spec()` is refused; the loader names the file and the function.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum UserSpecError {
+    #[error("the spec must be a dict/map, got {0}")]
+    NotAMap(Value),
+    #[error("unknown spec key `{0}`, expected one of {keys}", keys = SPEC_KEYS.join(", "))]
+    UnknownKey(String),
+    #[error("spec.name: a string is required")]
+    NoName,
+    #[error("spec.name `{0}`: use 1-64 characters of A-Z a-z 0-9 _ -")]
+    BadName(String),
+    #[error("spec.description: a non-empty string is required")]
+    NoDescription,
+    #[error("spec.parameters: must be a JSON Schema with \"type\": \"object\", got {0}")]
+    NotAnObjectSchema(Value),
+    #[error("spec.needs: unknown entry {0}, expected \"depth\" or \"rgb\"")]
+    UnknownNeed(Value),
+    #[error("spec.needs: must be a list, got {0}")]
+    NeedsNotAList(Value),
+    #[error(
+        "spec.timeout_s: a number of seconds above 0 and at most {max} is required, got {value}",
+        max = MAX_TOOL_TIMEOUT.as_secs_f64()
+    )]
+    BadTimeout { value: Value },
+}
+
+/// Why a user tool's return value is off-contract; the tool reports it as
+/// `bad_tool_output`. A returned value it quotes is cut to 120 characters.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ToolOutputError {
+    #[error(
+        "the returned value is {bytes} bytes of JSON, over the limit of {TOOL_RESULT_BYTES} bytes; return measurements, not data"
+    )]
+    TooLarge { bytes: usize },
+    #[error("run must return a dict/map, got {}", short(.0))]
+    NotAMap(Value),
+    #[error("unknown key `{0}` in the returned value, expected {keys}", keys = OUTPUT_KEYS.join(", "))]
+    UnknownKey(String),
+    #[error("`measurements` must be a dict, got {}", short(.0))]
+    MeasurementsNotADict(Value),
+    #[error("`measurements` (a dict) is required")]
+    NoMeasurements,
+    #[error(
+        "`status` must be \"ok\" or \"failed\" (only the harness rejects), got {}",
+        short(.0)
+    )]
+    BadStatus(Value),
+    #[error("`failure.type` must be a non-empty string")]
+    NoFailureType,
+    #[error("status \"failed\" needs `failure: {{type, detail}}`")]
+    NoFailure,
+    #[error("`failure` is only allowed with status \"failed\"")]
+    FailureWithoutFailed,
+    #[error("evidence id {0} is not a string")]
+    EvidenceIdNotAString(Value),
+    #[error("evidence id `{0}` does not name an observation or tool result")]
+    UnknownEvidence(String),
+    #[error("`evidence_ids` must be a list, got {}", short(.0))]
+    EvidenceIdsNotAList(Value),
+}
+
 /// A call that ran past its time limit, as `ToolRunError`.
 pub fn timeout_error(timeout: Duration) -> ToolRunError {
     ToolRunError {
@@ -77,65 +138,56 @@ pub fn check_result_size(bytes: usize) -> Result<(), ToolRunError> {
     }
     Err(ToolRunError {
         kind: "bad_tool_output",
-        message: format!(
-            "the returned value is {bytes} bytes of JSON, over the limit of {TOOL_RESULT_BYTES} bytes; return measurements, not data"
-        ),
+        message: ToolOutputError::TooLarge { bytes }.to_string(),
         traceback: None,
     })
 }
 
-fn parse_timeout(value: Option<&Value>) -> Result<Duration, String> {
+fn parse_timeout(value: Option<&Value>) -> Result<Duration, UserSpecError> {
     let Some(value) = value.filter(|v| !v.is_null()) else {
         return Ok(DEFAULT_TOOL_TIMEOUT);
     };
     let max = MAX_TOOL_TIMEOUT.as_secs_f64();
     match value.as_f64() {
         Some(s) if s.is_finite() && s > 0.0 && s <= max => Ok(Duration::from_secs_f64(s)),
-        _ => Err(format!(
-            "spec.timeout_s: a number of seconds above 0 and at most {max} is required, got {value}"
-        )),
+        _ => Err(UserSpecError::BadTimeout {
+            value: value.clone(),
+        }),
     }
 }
 
 /// Check a user tool's declared `SPEC` / `spec()`. OpenAI function names allow
 /// `[A-Za-z0-9_-]{1,64}`, and their parameters must be an object schema.
-pub fn parse_user_spec(spec: &Value) -> Result<UserToolSpec, String> {
+pub fn parse_user_spec(spec: &Value) -> Result<UserToolSpec, UserSpecError> {
     let obj = spec
         .as_object()
-        .ok_or_else(|| format!("the spec must be a dict/map, got {spec}"))?;
+        .ok_or_else(|| UserSpecError::NotAMap(spec.clone()))?;
     if let Some(k) = obj.keys().find(|k| !SPEC_KEYS.contains(&k.as_str())) {
-        return Err(format!(
-            "unknown spec key `{k}`, expected one of {}",
-            SPEC_KEYS.join(", ")
-        ));
+        return Err(UserSpecError::UnknownKey(k.clone()));
     }
     let name = obj
         .get("name")
         .and_then(Value::as_str)
-        .ok_or("spec.name: a string is required")?;
+        .ok_or(UserSpecError::NoName)?;
     let name_ok = !name.is_empty()
         && name.len() <= 64
         && name
             .chars()
             .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-');
     if !name_ok {
-        return Err(format!(
-            "spec.name `{name}`: use 1-64 characters of A-Z a-z 0-9 _ -"
-        ));
+        return Err(UserSpecError::BadName(name.to_string()));
     }
     let description = obj
         .get("description")
         .and_then(Value::as_str)
         .filter(|d| !d.trim().is_empty())
-        .ok_or("spec.description: a non-empty string is required")?;
+        .ok_or(UserSpecError::NoDescription)?;
     let parameters = obj
         .get("parameters")
         .cloned()
         .unwrap_or_else(|| serde_json::json!({"type": "object", "properties": {}}));
     if parameters.get("type").and_then(Value::as_str) != Some("object") {
-        return Err(format!(
-            "spec.parameters: must be a JSON Schema with \"type\": \"object\", got {parameters}"
-        ));
+        return Err(UserSpecError::NotAnObjectSchema(parameters));
     }
     let mut needs = FrameNeeds::default();
     match obj.get("needs") {
@@ -145,15 +197,11 @@ pub fn parse_user_spec(spec: &Value) -> Result<UserToolSpec, String> {
                 match item.as_str() {
                     Some("depth") => needs.depth = true,
                     Some("rgb") => needs.rgb = true,
-                    _ => {
-                        return Err(format!(
-                            "spec.needs: unknown entry {item}, expected \"depth\" or \"rgb\""
-                        ));
-                    }
+                    _ => return Err(UserSpecError::UnknownNeed(item.clone())),
                 }
             }
         }
-        Some(other) => return Err(format!("spec.needs: must be a list, got {other}")),
+        Some(other) => return Err(UserSpecError::NeedsNotAList(other.clone())),
     }
     Ok(UserToolSpec {
         spec: ToolSpec {
@@ -168,43 +216,33 @@ pub fn parse_user_spec(spec: &Value) -> Result<UserToolSpec, String> {
 
 const OUTPUT_KEYS: &[&str] = &["status", "measurements", "evidence_ids", "failure"];
 
-/// Turn a user tool's return value into feedback. Anything off-contract is an error string
-/// (the caller reports it as `bad_tool_output`). Cited evidence must already exist, so a
+/// Turn a user tool's return value into feedback. Anything off-contract is an error (the
+/// caller reports it as `bad_tool_output`). Cited evidence must already exist, so a
 /// tool cannot invent provenance.
 pub fn feedback_from_output(
     tool: &str,
     body: &Value,
     evidence_exists: impl Fn(&str) -> bool,
-) -> Result<Feedback, String> {
-    check_result_size(body.to_string().len()).map_err(|e| e.message)?;
+) -> Result<Feedback, ToolOutputError> {
+    let bytes = body.to_string().len();
+    if bytes > TOOL_RESULT_BYTES {
+        return Err(ToolOutputError::TooLarge { bytes });
+    }
     let obj = body
         .as_object()
-        .ok_or_else(|| format!("run must return a dict/map, got {}", short(body)))?;
+        .ok_or_else(|| ToolOutputError::NotAMap(body.clone()))?;
     if let Some(k) = obj.keys().find(|k| !OUTPUT_KEYS.contains(&k.as_str())) {
-        return Err(format!(
-            "unknown key `{k}` in the returned value, expected {}",
-            OUTPUT_KEYS.join(", ")
-        ));
+        return Err(ToolOutputError::UnknownKey(k.clone()));
     }
     let measurements: Map<String, Value> = match obj.get("measurements") {
         Some(Value::Object(m)) => m.clone(),
-        Some(other) => {
-            return Err(format!(
-                "`measurements` must be a dict, got {}",
-                short(other)
-            ));
-        }
-        None => return Err("`measurements` (a dict) is required".into()),
+        Some(other) => return Err(ToolOutputError::MeasurementsNotADict(other.clone())),
+        None => return Err(ToolOutputError::NoMeasurements),
     };
     let status = match obj.get("status").map(|s| s.as_str()) {
         None | Some(Some("ok")) => Status::Ok,
         Some(Some("failed")) => Status::Failed,
-        Some(_) => {
-            return Err(format!(
-                "`status` must be \"ok\" or \"failed\" (only the harness rejects), got {}",
-                short(&obj["status"])
-            ));
-        }
+        Some(_) => return Err(ToolOutputError::BadStatus(obj["status"].clone())),
     };
     let failure = match (status, obj.get("failure")) {
         (Status::Failed, Some(f)) => {
@@ -218,14 +256,12 @@ pub fn feedback_from_output(
                     kind: kind.to_string(),
                     detail: detail.to_string(),
                 }),
-                None => return Err("`failure.type` must be a non-empty string".into()),
+                None => return Err(ToolOutputError::NoFailureType),
             }
         }
-        (Status::Failed, None) => {
-            return Err("status \"failed\" needs `failure: {type, detail}`".into());
-        }
+        (Status::Failed, None) => return Err(ToolOutputError::NoFailure),
         (_, Some(Value::Null) | None) => None,
-        (_, Some(_)) => return Err("`failure` is only allowed with status \"failed\"".into()),
+        (_, Some(_)) => return Err(ToolOutputError::FailureWithoutFailed),
     };
     let mut evidence_ids = Vec::new();
     match obj.get("evidence_ids") {
@@ -234,21 +270,14 @@ pub fn feedback_from_output(
             for id in ids {
                 let id = id
                     .as_str()
-                    .ok_or_else(|| format!("evidence id {id} is not a string"))?;
+                    .ok_or_else(|| ToolOutputError::EvidenceIdNotAString(id.clone()))?;
                 if !evidence_exists(id) {
-                    return Err(format!(
-                        "evidence id `{id}` does not name an observation or tool result"
-                    ));
+                    return Err(ToolOutputError::UnknownEvidence(id.to_string()));
                 }
                 evidence_ids.push(id.to_string());
             }
         }
-        Some(other) => {
-            return Err(format!(
-                "`evidence_ids` must be a list, got {}",
-                short(other)
-            ));
-        }
+        Some(other) => return Err(ToolOutputError::EvidenceIdsNotAList(other.clone())),
     }
     Ok(Feedback {
         tool: tool.to_string(),
@@ -290,7 +319,7 @@ mod tests {
         for bad in [json!(0), json!(-1), json!("10"), json!(1e9)] {
             let e = parse_user_spec(&json!({"name": "a", "description": "d", "timeout_s": bad}))
                 .unwrap_err();
-            assert!(e.contains("spec.timeout_s"), "{bad}: {e}");
+            assert!(e.to_string().contains("spec.timeout_s"), "{bad}: {e}");
         }
         assert!(parse_user_spec(&json!({"name": "a b", "description": "d"})).is_err());
         assert!(parse_user_spec(&json!({"name": "a", "description": " "})).is_err());
@@ -298,13 +327,13 @@ mod tests {
             &json!({"name": "a", "description": "d", "parameters": {"type": "array"}}),
         )
         .unwrap_err();
-        assert!(e.contains("spec.parameters"), "{e}");
+        assert!(e.to_string().contains("spec.parameters"), "{e}");
         let e = parse_user_spec(&json!({"name": "a", "description": "d", "needs": ["seg"]}))
             .unwrap_err();
-        assert!(e.contains("spec.needs"), "{e}");
+        assert!(e.to_string().contains("spec.needs"), "{e}");
         let e =
             parse_user_spec(&json!({"name": "a", "description": "d", "nedds": []})).unwrap_err();
-        assert!(e.contains("nedds"), "{e}");
+        assert!(e.to_string().contains("nedds"), "{e}");
     }
 
     #[test]
@@ -342,7 +371,7 @@ mod tests {
             ),
         ] {
             let e = feedback_from_output("t", &bad, known).unwrap_err();
-            assert!(e.contains(needle), "{bad}: {e}");
+            assert!(e.to_string().contains(needle), "{bad}: {e}");
         }
     }
 }

@@ -29,10 +29,10 @@ use std::rc::Rc;
 pub use depth::{anchor, to_normalized, to_pixels};
 pub use offered::offered_actions;
 pub use pipeline::{Dispatched, dispatch, validate};
-pub use registry::{RegisteredTool, ToolRegistry};
+pub use registry::{RegisterError, RegisteredTool, ToolRegistry};
 pub use tool::{Builtin, Tool};
 pub use update::update;
-pub use user_load::{ToolLoadError, load_user_tools, resolve_tool_path};
+pub use user_load::{ToolLoadError, ToolLoadProblem, load_user_tools, resolve_tool_path};
 pub use views::{ViewSet, observe_views};
 
 use crate::tool_api::{ToolOrigin, ToolSpec};

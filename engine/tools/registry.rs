@@ -6,6 +6,16 @@ use super::tool::Tool;
 use crate::tool_api::{ToolOrigin, ToolSpec};
 use crate::validate::{RejectReason, Rejection};
 
+/// Why a tool was not registered.
+#[derive(Debug, Clone, thiserror::Error)]
+pub enum RegisterError {
+    #[error("tool name `{name}` clashes with {} of that name", .existing.describe())]
+    NameClash { name: String, existing: ToolOrigin },
+    /// `detail` is the schema compiler's reason.
+    #[error("tool `{name}` has an invalid argument schema: {detail}")]
+    BadSchema { name: String, detail: String },
+}
+
 /// One registered tool: spec, origin, a compiled argument schema and the tool itself.
 pub struct RegisteredTool {
     pub spec: ToolSpec,
@@ -28,17 +38,23 @@ pub struct ToolRegistry {
 
 impl ToolRegistry {
     /// Register a tool under its spec's name; names are unique across origins.
-    pub fn register(&mut self, origin: ToolOrigin, tool: Rc<dyn Tool>) -> Result<(), String> {
+    pub fn register(
+        &mut self,
+        origin: ToolOrigin,
+        tool: Rc<dyn Tool>,
+    ) -> Result<(), RegisterError> {
         let spec = tool.spec();
         if let Some(existing) = self.get(&spec.name) {
-            return Err(format!(
-                "tool name `{}` clashes with {} of that name",
-                spec.name,
-                existing.origin.describe()
-            ));
+            return Err(RegisterError::NameClash {
+                name: spec.name,
+                existing: existing.origin,
+            });
         }
-        let validator = jsonschema::validator_for(&spec.parameters)
-            .map_err(|e| format!("tool `{}` has an invalid argument schema: {e}", spec.name))?;
+        let validator =
+            jsonschema::validator_for(&spec.parameters).map_err(|e| RegisterError::BadSchema {
+                name: spec.name.clone(),
+                detail: e.to_string(),
+            })?;
         self.tools.push(RegisteredTool {
             spec,
             origin,

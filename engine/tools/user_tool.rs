@@ -37,7 +37,7 @@ impl Tool for UserTool {
         let ctx = tool_context(h, self.executor.as_ref());
         Ok(match self.executor.run(args, &ctx) {
             Ok(body) => feedback_from_output(tool, &body, |id| h.is_evidence(id))
-                .unwrap_or_else(|e| Feedback::failed(tool, "bad_tool_output", e)),
+                .unwrap_or_else(|e| Feedback::failed(tool, "bad_tool_output", e.to_string())),
             Err(e) => {
                 let mut fb = Feedback::failed(tool, e.kind, e.message.clone());
                 if let Some(tb) = &e.traceback {
