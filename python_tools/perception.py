@@ -67,7 +67,7 @@ FAR_BAND_M = 0.3
 PATCH_HALF_PX = (2, 60)
 
 DEPTH_RANGE_M = (0.1, 5.0)
-# Camera model for frames without a world (the DESIGN §4 numbers).
+# Camera model for frames without a world (the docs/design.md §4 numbers).
 DEFAULT_HFOV_DEG = 79.0
 DEFAULT_SENSOR_HEIGHT_M = 0.88
 

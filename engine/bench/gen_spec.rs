@@ -1,4 +1,4 @@
-//! The subset of the DESIGN §9 scenario format the generator writes. Field names and order
+//! The subset of the docs/design.md §9 scenario format the generator writes. Field names and order
 //! follow §9 exactly; values are rounded at construction so the YAML is stable and readable.
 
 use serde::Serialize;

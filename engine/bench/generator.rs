@@ -1,6 +1,6 @@
 //! `harnessvln generate`: a deterministic benchmark of procedural houses with ObjectNav
 //! (HM3D-v2 categories and open-vocabulary names) and instruction (R2R- and RxR-like)
-//! episodes, one DESIGN §9 scenario file each, plus `suite.yaml` listing them.
+//! episodes, one docs/design.md §9 scenario file each, plus `suite.yaml` listing them.
 //! The same seed gives byte-identical files.
 
 use std::path::{Path, PathBuf};

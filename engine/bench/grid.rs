@@ -1,4 +1,4 @@
-//! A 2-D navigation grid of a house (DESIGN §4: 5 cm cells) with the agent radius inflated
+//! A 2-D navigation grid of a house (docs/design.md §4: 5 cm cells) with the agent radius inflated
 //! into obstacles, geodesic distance fields (8-neighbour Dijkstra), shortest paths and their
 //! simplification into waypoints. Used by the generator (start-goal geodesics, reference paths)
 //! and by rescoring (geodesic navigation error of a truncated trajectory).

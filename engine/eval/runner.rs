@@ -1,5 +1,5 @@
 //! `harnessvln eval`: run a suite's episodes as child processes of the episode runner
-//! (`harnessvln run`, one embedded interpreter each, DESIGN §7), at most `jobs` at once.
+//! (`harnessvln run`, one embedded interpreter each, docs/design.md §7), at most `jobs` at once.
 //!
 //! Crash safety: a child writes into a private `.partial-*` folder; only a finished episode is
 //! renamed to `episodes/<id>/` (rename is atomic on one filesystem) and then appended to

@@ -35,7 +35,7 @@ pub fn suite_hash(p: &Provenance) -> Option<String> {
 }
 
 /// The success criterion as the runs recorded it, per task kind (named `vlnce` where it is
-/// exactly that protocol of DESIGN.md §12).
+/// exactly that protocol of docs/design.md §12).
 pub fn protocol(p: &Provenance) -> String {
     let parts: Vec<String> = p
         .success_distance_m

@@ -1,4 +1,4 @@
-//! Scenario subsystem: the YAML format of DESIGN.md §9 (worlds, episodes, expectations,
+//! Scenario subsystem: the YAML format of docs/design.md §9 (worlds, episodes, expectations,
 //! injected faults) as typed, schema-checked Rust values.
 //!
 //! ```no_run

@@ -375,8 +375,8 @@ pub struct ExpectEvent {
     pub reason: Option<String>,
 }
 
-/// A named scoring rule of a benchmark (DESIGN §12). A scenario lists the ones it is scored
-/// by; the first is the one `success`, `spl` and `ne` of metrics.json report.
+/// A named scoring rule of a benchmark (docs/design.md §12). A scenario lists the ones it is
+/// scored by; the first is the one `success`, `spl` and `ne` of metrics.json report.
 #[derive(
     Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize, JsonSchema,
 )]

@@ -12,7 +12,7 @@ use super::task::{AgentSpec, LimitsSpec, TaskKind, TaskSpec};
 use super::world::{MeshLabel, ObjectSpec, WorldSpec};
 use crate::state::{HarnessConfig, Pose2};
 
-/// One episode: a world, a start, a task, and how to run and check it (DESIGN.md §9).
+/// One episode: a world, a start, a task, and how to run and check it (docs/design.md §9).
 /// Only `world`, `agent` and `task` are required.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]

@@ -1,4 +1,4 @@
-//! Episode metrics with the VLN-CE / habitat-lab conventions (DESIGN.md §5): PL, NE, oracle
+//! Episode metrics with the VLN-CE / habitat-lab conventions (docs/design.md §5): PL, NE, oracle
 //! NE, SR, OSR, SPL, steps, nDTW, SDTW, and their NaN-safe means.
 //!
 //! Conventions, each a place where implementations in the field differ:

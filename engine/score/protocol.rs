@@ -1,5 +1,5 @@
-//! Benchmark scoring protocols (DESIGN §12): each named rule fixes what counts as the goal,
-//! the success radius, whether STOP is required and the agent size the distances are
+//! Benchmark scoring protocols (docs/design.md §12): each named rule fixes what counts as the
+//! goal, the success radius, whether STOP is required and the agent size the distances are
 //! measured for. One episode may be scored by several; metrics.json keeps each under
 //! `protocols` and summary.json records every rule's parameters.
 

@@ -1,4 +1,4 @@
-"""Shared fixtures: python_tools on sys.path and the DESIGN §9 example world."""
+"""Shared fixtures: python_tools on sys.path and the docs/design.md §9 example world."""
 
 import copy
 import os
@@ -8,7 +8,7 @@ import pytest
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
-# The DESIGN §9 example scenario's `world:` dict.
+# The docs/design.md §9 example scenario's `world:` dict.
 EXAMPLE_WORLD = {
     "wall": {"height": 2.5, "thickness": 0.1, "color": [0.85, 0.85, 0.8]},
     "rooms": [

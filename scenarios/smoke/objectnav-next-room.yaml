@@ -1,5 +1,5 @@
 # yaml-language-server: $schema=../scenario.schema.json
-# The DESIGN.md §9 example: the chair is not visible from the start; the agent has to find the
+# The docs/design.md §9 example: the chair is not visible from the start; the agent has to find the
 # door on the right and search the kitchen.
 name: objectnav-next-room
 description: The chair is in the kitchen, through the door on the right.

@@ -1,4 +1,4 @@
-//! Metrics against hand-computed values (arithmetic in the comments), the DESIGN.md §5
+//! Metrics against hand-computed values (arithmetic in the comments), the docs/design.md §5
 //! conventions where implementations differ, and the `metrics FILE.json` format.
 
 use harnessvln::score::metrics::{

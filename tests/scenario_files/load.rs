@@ -74,7 +74,7 @@ fn misspelled_field_gives_file_line_column_and_path() {
     assert!(!text.contains(" at line "), "location printed once: {text}");
 }
 
-/// The example of DESIGN.md §9, verbatim: the format is a contract, so it must load as is.
+/// The example of docs/design.md §9, verbatim: the format is a contract, so it must load as is.
 const DESIGN_EXAMPLE: &str = r#"name: objectnav-next-room
 description: The chair is in the kitchen, through the door on the right.
 world:
@@ -112,7 +112,8 @@ expect:                                # optional; scenario tests check it
 
 #[test]
 fn design_example_loads_verbatim() {
-    let s = scenario::from_str(DESIGN_EXAMPLE, "DESIGN.md").expect("the contract example loads");
+    let s =
+        scenario::from_str(DESIGN_EXAMPLE, "docs/design.md").expect("the contract example loads");
     assert_eq!(s.name, "objectnav-next-room");
     assert_eq!(
         s.world.doors[0].between,
@@ -336,11 +337,11 @@ fn faults_need_exactly_one_trigger() {
         "{MINIMAL}faults:\n  - {{at_step: 30, tool: teleport, inject: python_exception}}\n"
     );
     assert!(invalid(&unknown_tool)[0].contains("faults[0].tool: unknown tool `teleport`"));
-    // The DESIGN.md §9 forms load.
+    // The docs/design.md §9 forms load.
     let ok = format!(
         "{MINIMAL}faults:\n  - {{tool: navigate_to, call: 2, inject: unreachable}}\n  - {{at_step: 30, tool: observe, inject: python_exception}}\n"
     );
-    let s = scenario::from_str(&ok, "t.yaml").expect("DESIGN fault forms load");
+    let s = scenario::from_str(&ok, "t.yaml").expect("the docs/design.md fault forms load");
     assert_eq!(s.faults.len(), 2);
 }
 

@@ -1,8 +1,8 @@
 //! The one place habitat coordinates become ours.
 //!
 //! Habitat's world is y up with the agent looking along its local -z; rotations are unit
-//! quaternions stored `[x, y, z, w]`. Ours (DESIGN §5) is z up with the floor in x/y and yaw
-//! counter-clockwise from +x. The map is a rotation about x: (x, y, z)_habitat ->
+//! quaternions stored `[x, y, z, w]`. Ours (docs/design.md §5) is z up with the floor in x/y
+//! and yaw counter-clockwise from +x. The map is a rotation about x: (x, y, z)_habitat ->
 //! (x, -z, y)_ours, which is right-handed (x cross -z = y); habitat's "forward" -z becomes our
 //! +y, so an agent with the identity rotation faces yaw 90 degrees.
 

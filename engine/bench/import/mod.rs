@@ -1,6 +1,6 @@
 //! `harnessvln import`: benchmark episode files researchers already have (VLN-CE R2R and RxR,
 //! habitat ObjectNav v1/v2 and HM3D-OVON) into a suite of scene-mesh scenarios that `eval`
-//! runs and scores by the benchmarks' own rules (DESIGN §12).
+//! runs and scores by the benchmarks' own rules (docs/design.md §12).
 //!
 //! Readers turn each file into [`ImportedEpisode`]s in our frame (the conversion is
 //! [`habitat::pose_from_habitat`], nowhere else); [`select`] picks the subset; [`write`]
