@@ -100,7 +100,7 @@ impl Default for SimConfig {
 /// never-observed cells, or they are less than `novel_min_fraction` of the cells it reaches
 /// (and no remembered target lies in it). The four views leave 11-degree gaps between them,
 /// so after a walk a view back often has a third of its cells "unseen" in those slivers
-/// alone: half is the default share (README: "Observation rotations").
+/// alone: half is the default share (docs/results.md: "Observation rotations").
 #[derive(Debug, Clone, Serialize, Deserialize, JsonSchema, PartialEq)]
 #[serde(default, deny_unknown_fields)]
 pub struct ObserveConfig {

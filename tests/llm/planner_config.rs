@@ -1,7 +1,7 @@
 //! `--planner-config FILE.yaml` through the real binary: per-role models and request
 //! options reach the wire and the run's provenance; bad values are refused at load with
-//! `file:line:col: field`, by `run` and by `eval` before any episode starts; the README's
-//! example loads as written.
+//! `file:line:col: field`, by `run` and by `eval` before any episode starts; the example in
+//! docs/mllm.md loads as written.
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -200,23 +200,24 @@ fn bad_planner_config_values_are_refused_at_load_with_file_line_col_and_field() 
     assert!(!out.join("episodes").join("one").exists());
 }
 
-/// The example between the README's `planner-config-example` markers loads as written.
+/// The example after the `planner-config-example` marker in docs/mllm.md loads as written.
 #[test]
-fn the_readme_planner_config_example_loads() {
-    let readme = std::fs::read_to_string(Path::new(PROJECT).join("README.md")).expect("README");
-    let start = readme
+fn the_documented_planner_config_example_loads() {
+    let page =
+        std::fs::read_to_string(Path::new(PROJECT).join("docs/mllm.md")).expect("docs/mllm.md");
+    let start = page
         .find("<!-- planner-config-example -->")
-        .expect("README marks its planner config example");
-    let block = &readme[start..];
+        .expect("docs/mllm.md marks its planner config example");
+    let block = &page[start..];
     let body = block
         .split("```yaml\n")
         .nth(1)
         .and_then(|b| b.split("\n```").next())
         .expect("a yaml block after the marker");
-    let dir = temp_dir("readme-planner-config");
+    let dir = temp_dir("docs-planner-config");
     let path = write(&dir, "example.yaml", body);
     let file = harnessvln::scenario::load_planner_file(&path)
-        .unwrap_or_else(|e| panic!("README example: {e}"));
+        .unwrap_or_else(|e| panic!("docs/mllm.md example: {e}"));
     assert!(
         !file.spec.roles.is_empty(),
         "the example shows per-role settings"
