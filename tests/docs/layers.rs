@@ -50,9 +50,8 @@ fn code_only(src: &str) -> String {
             i = k.min(n);
         } else if (c == 'r' || c == 'b')
             && (i == 0 || !ident(s[i - 1]))
-            && raw_string_end(&s, i).is_some()
+            && let Some(end) = raw_string_end(&s, i)
         {
-            let end = raw_string_end(&s, i).expect("checked");
             blank(&mut out, &s[i..end]);
             i = end;
         } else if c == '"' {
