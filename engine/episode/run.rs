@@ -14,7 +14,7 @@ use crate::planner::{
     Availability, GateConfig, LlmClient, LlmConfig, ReplayPlanner, RequestGate, RequestOptions,
     Role, Transcript, Unavailable, UsageReport, transcript::TRANSCRIPT_FILE,
 };
-use crate::python::{PyDetector, PyWorld, project_root};
+use crate::python::{PySensors, PyWorld, project_root};
 use crate::record::names::{terminal_name, terminal_text};
 use crate::record::{EventNote, RunDir, RunDirError, git_revision, sha256_hex};
 use crate::scenario::{PerceptionProfile, PlannerKind, Scenario};
@@ -77,7 +77,7 @@ pub enum RunError {
     #[error("run folder {path}: {cause}")]
     Io { path: String, cause: std::io::Error },
     #[error(transparent)]
-    Python(#[from] crate::python::PyToolError),
+    Python(#[from] crate::state::SensorError),
     #[error(transparent)]
     Tool(#[from] ToolLoadError),
     #[error(transparent)]
@@ -536,7 +536,7 @@ pub fn run_episode(
     let world_json = scenario
         .world_json()
         .map_err(|e| RunError::Planner(e.to_string()))?;
-    let (mut world, truth) = PyWorld::open(&world_json, &scenario.start_json(), &sim)?;
+    let (world, truth) = PyWorld::open(&world_json, &scenario.start_json(), &sim)?;
     let renderer = world.renderer_status().clone();
     if renderer.requested != renderer.active {
         eprintln!("harnessvln: notice: {}", renderer.reason);
@@ -546,17 +546,14 @@ pub fn run_episode(
     run_dir
         .write_json("run.json", &provenance)
         .map_err(io_err(&run_root))?;
-    // Ground truth goes to the oracle and is dropped here; the harness gets only `world`.
+    // Ground truth goes to the oracle and is dropped here; the harness gets only the sensors.
     let oracle = Oracle::new(&truth, &scenario, &cfg)?;
     drop(truth);
-    let detector_started = Instant::now();
-    let detector = PyDetector::new(
-        &world,
+    let sensors = PySensors::open(
+        world,
         &perception,
         scenario.perception.seed.unwrap_or(scenario.seed),
     )?;
-    // Importing cv2 and building the detector is Python time too.
-    world.timers.other += detector_started.elapsed();
     let switches = Switches {
         memory: scenario.harness.memory,
         graph: scenario.harness.graph,
@@ -572,8 +569,7 @@ pub fn run_episode(
         cfg: cfg.clone(),
         switches,
         task: task_view(&scenario),
-        world,
-        detector,
+        sensors: Box::new(sensors),
         seed: scenario.seed,
         faults: fault_plan(&scenario),
         run_dir: Some(run_dir.clone()),
@@ -828,7 +824,7 @@ fn episode_trace(h: &Harness, renderer: &str) -> EpisodeTrace {
             .by_kind(crate::memory::FailureKind::StopRejected)
             .count(),
         stop_counts: serde_json::to_value(h.stops().counts()).unwrap_or(Value::Null),
-        py_timers: h.py_timers(),
+        py_timers: h.sensor_timers(),
         planner_s: h.timing().planner.as_secs_f64(),
     }
 }

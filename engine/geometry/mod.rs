@@ -13,6 +13,8 @@ mod occupancy;
 mod path;
 mod raster;
 #[cfg(test)]
+pub(crate) mod test_sensors;
+#[cfg(test)]
 pub(crate) mod testworld;
 
 pub use camera::{Camera, PixelDepth};

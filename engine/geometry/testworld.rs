@@ -12,6 +12,8 @@ pub const WALL_HEIGHT_M: f64 = 2.5;
 pub struct BoxWorld {
     pub spec: GridSpec,
     pub occ: Vec<bool>,
+    /// Per cell: the object id painted there (segmentation), 0 for walls and free space.
+    pub label: Vec<i32>,
 }
 
 impl BoxWorld {
@@ -20,18 +22,32 @@ impl BoxWorld {
         Self {
             spec,
             occ: vec![false; spec.len()],
+            label: vec![0; spec.len()],
         }
     }
 
     /// Mark every cell whose centre lies inside `[min, max]`.
-    pub fn with_box(mut self, min: [f64; 2], max: [f64; 2]) -> Self {
+    pub fn with_box(self, min: [f64; 2], max: [f64; 2]) -> Self {
+        self.with_labelled_box(min, max, 0)
+    }
+
+    /// A box whose cells carry segmentation id `id` (an object the detector can see).
+    pub fn with_labelled_box(mut self, min: [f64; 2], max: [f64; 2], id: i32) -> Self {
         for i in 0..self.spec.len() {
             let c = self.spec.center(self.spec.cell_at(i));
             if c[0] >= min[0] && c[0] <= max[0] && c[1] >= min[1] && c[1] <= max[1] {
                 self.occ[i] = true;
+                self.label[i] = id;
             }
         }
         self
+    }
+
+    fn label_at(&self, xy: [f64; 2]) -> i32 {
+        match self.spec.cell_of(xy) {
+            Some(c) => self.label[self.spec.index(c)],
+            None => 0,
+        }
     }
 
     /// An empty rectangular room with walls of `thickness` just outside `[min, max]`.
@@ -89,9 +105,22 @@ impl BoxWorld {
 
 /// Render the z-depth image a camera at `pose` sees: full-height boxes and a floor.
 pub fn render_depth(world: &BoxWorld, cam: &Camera, pose: Pose2) -> Frame {
+    let mut frame = render_frame(world, cam, pose);
+    frame.rgb.clear();
+    frame.seg.clear();
+    frame
+}
+
+/// Segmentation of pixels that see no object (floor, walls, nothing).
+pub const SEG_NONE: i32 = -1;
+
+/// Render what a camera at `pose` sees: z-depth, segmentation (the hit box's id where it
+/// is an object, [`SEG_NONE`] elsewhere) and a grey image shaded by depth.
+pub fn render_frame(world: &BoxWorld, cam: &Camera, pose: Pose2) -> Frame {
     let (w, h) = (cam.width as usize, cam.height as usize);
     let (s, c) = pose.yaw_rad.sin_cos();
     let mut depth = vec![cam.depth_max_m as f32; w * h];
+    let mut seg = vec![SEG_NONE; w * h];
     for u in 0..w {
         let a = (u as f64 - cam.cx) / cam.fx;
         // Ray direction per unit of z-depth.
@@ -99,9 +128,12 @@ pub fn render_depth(world: &BoxWorld, cam: &Camera, pose: Pose2) -> Frame {
         let step = world.spec.cell_m / 4.0 / dir[0].hypot(dir[1]);
         let mut t = cam.depth_min_m * 0.5;
         let mut wall = f64::INFINITY;
+        let mut hit = 0;
         while t <= cam.depth_max_m {
-            if world.occupied([pose.x_m + t * dir[0], pose.y_m + t * dir[1]]) {
+            let xy = [pose.x_m + t * dir[0], pose.y_m + t * dir[1]];
+            if world.occupied(xy) {
                 wall = t;
+                hit = world.label_at(xy);
                 break;
             }
             t += step;
@@ -120,14 +152,24 @@ pub fn render_depth(world: &BoxWorld, cam: &Camera, pose: Pose2) -> Frame {
             };
             let d = floor.min(wall_here).clamp(cam.depth_min_m, cam.depth_max_m);
             depth[v * w + u] = d as f32;
+            if wall_here <= floor && hit > 0 {
+                seg[v * w + u] = hit;
+            }
         }
     }
+    let rgb = depth
+        .iter()
+        .flat_map(|d| {
+            let g = (255.0 * (1.0 - *d as f64 / cam.depth_max_m)).clamp(0.0, 255.0) as u8;
+            [g, g, g]
+        })
+        .collect();
     Frame {
         width: cam.width,
         height: cam.height,
-        rgb: Vec::new(),
+        rgb,
         depth_m: depth,
-        seg: Vec::new(),
+        seg,
     }
 }
 

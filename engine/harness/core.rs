@@ -14,9 +14,8 @@ use crate::executor::ExecutorCounters;
 use crate::geometry::{AgentMap, frontiers};
 use crate::graph::{EntityObservation, StGraph};
 use crate::memory::{ProgressMemory, ReflectionMemory, SubgoalRef, WorkingMemory};
-use crate::python::{PyDetector, PyTimers, PyToolError, PyWorld};
 use crate::record::{DecisionLine, JsonlWriter, RunDir};
-use crate::state::{HarnessConfig, IdGen, Pose2};
+use crate::state::{HarnessConfig, IdGen, Pose2, SensorError, SensorTimers, Sensors};
 
 /// Harness component switches, for the paper's cumulative ablation.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
@@ -56,8 +55,8 @@ pub struct Harness {
     pub(super) switches: Switches,
     pub(super) task: TaskView,
     pub(super) seed: u64,
-    pub(super) world: PyWorld,
-    pub(super) detector: PyDetector,
+    /// The world and perception, behind the one boundary (pybullet, or a Rust test world).
+    pub(super) sensors: Box<dyn Sensors>,
     pub(super) ids: IdGen,
     pub(super) body: Body,
     pub(super) views: Views,
@@ -102,8 +101,7 @@ pub struct HarnessInit {
     pub cfg: HarnessConfig,
     pub switches: Switches,
     pub task: TaskView,
-    pub world: PyWorld,
-    pub detector: PyDetector,
+    pub sensors: Box<dyn Sensors>,
     pub seed: u64,
     pub faults: FaultPlan,
     pub run_dir: Option<RunDir>,
@@ -113,7 +111,7 @@ pub struct HarnessInit {
 #[derive(Debug, thiserror::Error)]
 pub enum HarnessError {
     #[error("{0}")]
-    Python(#[from] PyToolError),
+    Sensor(#[from] SensorError),
     #[error("agent map: {0}")]
     Geometry(#[from] crate::geometry::GeometryError),
     #[error("graph: {0}")]
@@ -130,14 +128,13 @@ impl Harness {
             cfg,
             switches,
             task,
-            mut world,
-            detector,
+            mut sensors,
             seed,
             faults,
             run_dir,
             stop_verifier,
         } = init;
-        let pose = world.pose()?;
+        let pose = sensors.pose()?;
         let map = AgentMap::new(&cfg.map, &cfg.sim, pose.xy())?;
         let coverage = map.clone();
         let graph = StGraph::new(&cfg.graph)?;
@@ -152,8 +149,7 @@ impl Harness {
             switches,
             task,
             seed,
-            world,
-            detector,
+            sensors,
             ids: IdGen::default(),
             views: Views::default(),
             targets: Targets::default(),
@@ -458,8 +454,8 @@ impl Harness {
     pub fn elapsed_s(&self) -> f64 {
         self.started.elapsed().as_secs_f64()
     }
-    pub fn py_timers(&self) -> PyTimers {
-        self.world.timers
+    pub fn sensor_timers(&self) -> SensorTimers {
+        self.sensors.timers()
     }
     pub fn run_dir(&self) -> Option<&RunDir> {
         self.run_dir.as_ref()

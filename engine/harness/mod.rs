@@ -16,6 +16,8 @@ mod sensing;
 mod stop_ledger;
 mod targets;
 mod task;
+#[cfg(test)]
+pub(crate) mod test_support;
 mod views;
 
 pub use body::Body;

@@ -6,14 +6,16 @@ use std::sync::Arc;
 use super::core::{Harness, HarnessError};
 use super::views::ObservationMeta;
 use crate::memory::PanoramaRecord;
-use crate::python::{DepthQuery, DepthStats, Detection, PyToolError, Verdict};
-use crate::state::{Action, Frame, Observation, Pose2, ViewLabel};
+use crate::state::{
+    Action, DepthQuery, DepthStats, Detection, Frame, Observation, Pose2, SensorError, Verdict,
+    ViewLabel,
+};
 
 impl Harness {
     /// Send one action to the world, count it, track the trajectory. `rotation` marks
     /// observation turns so the summary can report their share of steps.
-    pub fn env_step(&mut self, action: Action, rotation: bool) -> Result<bool, PyToolError> {
-        let result = self.world.step(action)?;
+    pub fn env_step(&mut self, action: Action, rotation: bool) -> Result<bool, SensorError> {
+        let result = self.sensors.step(action)?;
         self.body.stepped(result.pose, rotation, result.collided);
         if self.body.steps() >= self.body.max_steps() && action != Action::Stop {
             self.end(false, "step_budget");
@@ -37,7 +39,7 @@ impl Harness {
         agent_pose: Pose2,
         save_frame: bool,
     ) -> Result<Observation, HarnessError> {
-        let frame = Arc::new(self.world.render()?);
+        let frame = Arc::new(self.sensors.render()?);
         let id = self.ids.observation();
         let obs = Observation {
             id: id.clone(),
@@ -47,10 +49,10 @@ impl Harness {
             step: self.steps(),
             frame: frame.clone(),
         };
-        if self.world.observations_use_egl() {
+        if self.sensors.observations_use_egl() {
             // The map always integrates TinyRenderer depth, so the renderer that draws
             // observation frames cannot change the map.
-            let depth = self.world.render_depth(self.navigation_scale())?;
+            let depth = self.sensors.render_depth(self.navigation_scale())?;
             self.map
                 .integrate_navigation(&depth, obs.camera_pose, obs.agent_pose)?;
             self.coverage.integrate_depth(&depth, obs.camera_pose)?;
@@ -91,7 +93,7 @@ impl Harness {
         if self.views.history().is_some_and(|h| h.wants(self.steps())) {
             return self.capture(ViewLabel::Forward, pose, false).map(|_| ());
         }
-        let depth = self.world.render_depth(self.navigation_scale())?;
+        let depth = self.sensors.render_depth(self.navigation_scale())?;
         let id = self.ids.observation();
         self.map.integrate_navigation(&depth, pose, pose)?;
         let meta = ObservationMeta {
@@ -137,37 +139,31 @@ impl Harness {
         }
     }
 
-    /// The test-world detector on a frame (Python time accounted).
+    /// The detector on a frame (sensor time accounted).
     pub fn detect(
         &mut self,
         frame: &Frame,
         query: &str,
         inject: Option<&str>,
-    ) -> Result<Vec<Detection>, PyToolError> {
-        let mut timers = self.world.timers;
-        let hits = self.detector.detect(frame, query, inject, &mut timers);
-        self.world.timers = timers;
-        hits
+    ) -> Result<Vec<Detection>, SensorError> {
+        self.sensors.detect(frame, query, inject)
     }
 
-    /// The depth tool on a frame: the configured patch at `pixel`, Python time accounted.
+    /// The depth tool on a frame: the configured patch at `pixel`, sensor time accounted.
     pub fn measure_depth(
         &mut self,
         frame: &Frame,
         pixel: [u32; 2],
         noise_m: f64,
         seed: u64,
-    ) -> Result<DepthStats, PyToolError> {
+    ) -> Result<DepthStats, SensorError> {
         let q = DepthQuery {
             pixel,
             patch: self.cfg.stop.depth_patch_px,
             noise_m,
             seed,
         };
-        let mut timers = self.world.timers;
-        let stats = self.detector.depth_stats(frame, q, &mut timers);
-        self.world.timers = timers;
-        stats
+        self.sensors.depth_stats(frame, q)
     }
 
     /// The verifier sensor (an MLLM double-check) on a box of a frame; counted per episode.
@@ -176,11 +172,15 @@ impl Harness {
         frame: &Frame,
         box_px: [f64; 4],
         query: &str,
-    ) -> Result<Verdict, PyToolError> {
+    ) -> Result<Verdict, SensorError> {
         self.stops.verifier_called();
-        let mut timers = self.world.timers;
-        let verdict = self.detector.verify(frame, box_px, query, &mut timers);
-        self.world.timers = timers;
-        verdict
+        self.sensors.verify(frame, box_px, query)
+    }
+}
+
+impl Harness {
+    /// Raise a scenario's injected exception inside the sensors (`Ok`: the hook did not).
+    pub fn raise_sensor_fault(&mut self, tool: &str) -> Result<(), SensorError> {
+        self.sensors.raise_fault(tool)
     }
 }

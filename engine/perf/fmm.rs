@@ -17,7 +17,8 @@ use pyo3::types::PyBytes;
 use serde::Serialize;
 
 use crate::geometry::{FmmOrder, GeometryError, fast_march};
-use crate::python::{PyToolError, ensure_initialized, py_error};
+use crate::python::{ensure_initialized, py_error};
+use crate::state::SensorError;
 
 /// Grid pitch of the benchmark, metres (the map resolution).
 pub const BENCH_CELL_M: f64 = 0.05;
@@ -35,13 +36,13 @@ pub enum BenchError {
     Geometry(#[from] GeometryError),
     /// The traceback already ends with the exception, so it is not also a `source()`.
     #[error("scikit-fmm run failed: {}", .0.traceback)]
-    Python(PyToolError),
+    Python(SensorError),
     #[error("scikit-fmm returned {got} values for a {size}x{size} grid")]
     Shape { size: usize, got: usize },
 }
 
-impl From<PyToolError> for BenchError {
-    fn from(e: PyToolError) -> Self {
+impl From<SensorError> for BenchError {
+    fn from(e: SensorError) -> Self {
         BenchError::Python(e)
     }
 }
@@ -261,7 +262,7 @@ fn run_skfmm(
     size: usize,
     dx: f64,
     reps: usize,
-) -> Result<(Vec<f64>, Vec<f64>, String), PyToolError> {
+) -> Result<(Vec<f64>, Vec<f64>, String), SensorError> {
     ensure_initialized()?;
     Python::attach(|py| {
         let inner = || -> PyResult<(Vec<f64>, Vec<f64>, String)> {

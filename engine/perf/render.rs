@@ -11,8 +11,9 @@ use std::time::Instant;
 use serde::Serialize;
 use serde_json::Value;
 
-use crate::python::{PyToolError, PyWorld};
+use crate::python::PyWorld;
 use crate::scenario::ScenarioError;
+use crate::state::SensorError;
 use crate::state::{Action, Renderer};
 
 #[derive(Debug, thiserror::Error)]
@@ -22,7 +23,7 @@ pub enum RenderBenchError {
     #[error("scenario world: {0}")]
     World(#[from] serde_json::Error),
     #[error("the world failed: {}", .0.traceback)]
-    Python(#[from] PyToolError),
+    Python(#[from] SensorError),
     #[error("views must be at least 2 (one is a warm-up), got {0}")]
     TooFewViews(usize),
 }
@@ -152,7 +153,7 @@ pub fn run_render_bench(
     crate::python::ensure_initialized()?;
     let world_json = scenario.world_json()?;
     let start = scenario.start_json();
-    let open = |renderer: Renderer| -> Result<(PyWorld, f64), PyToolError> {
+    let open = |renderer: Renderer| -> Result<(PyWorld, f64), SensorError> {
         let mut sim = scenario.config.sim.clone();
         sim.renderer = renderer;
         let sim = serde_json::to_value(&sim).unwrap_or(Value::Null);
@@ -174,7 +175,7 @@ pub fn run_render_bench(
     let (full_w, full_h) = (cfg.image_width, cfg.image_height);
     let mut times: [Vec<f64>; 4] = Default::default();
     let mut sizes = [(full_w, full_h); 4];
-    let time = |f: &mut dyn FnMut() -> Result<(u32, u32), PyToolError>| {
+    let time = |f: &mut dyn FnMut() -> Result<(u32, u32), SensorError>| {
         let started = Instant::now();
         f().map(|size| (size, started.elapsed().as_secs_f64() * 1e3))
     };

@@ -10,13 +10,14 @@ use std::time::Instant;
 use pyo3::prelude::*;
 use serde_json::{Value, json};
 
-use crate::python::{PyToolError, PyWorld, ensure_initialized, py_error};
+use crate::python::{PyWorld, ensure_initialized, py_error};
 use crate::state::Action;
+use crate::state::SensorError;
 
 #[derive(Debug, thiserror::Error)]
 pub enum RenderBenchError {
     #[error("render bench: {0}")]
-    Python(#[from] PyToolError),
+    Python(#[from] SensorError),
     #[error("render bench: create {path}: {source}")]
     Io {
         path: PathBuf,
@@ -36,7 +37,7 @@ pub struct RenderRow {
 
 /// Write the house with about `triangles` triangles (0: as built) to `path`; returns the
 /// count and the scenario labels of its objects.
-fn build_scene(path: &std::path::Path, triangles: usize) -> Result<(usize, Value), PyToolError> {
+fn build_scene(path: &std::path::Path, triangles: usize) -> Result<(usize, Value), SensorError> {
     ensure_initialized()?;
     Python::attach(|py| {
         let run = || -> PyResult<(usize, Value)> {
@@ -59,7 +60,7 @@ fn build_scene(path: &std::path::Path, triangles: usize) -> Result<(usize, Value
 }
 
 /// Point the converted-scene cache at `dir` so the first load really converts.
-fn use_cache(dir: &std::path::Path) -> Result<(), PyToolError> {
+fn use_cache(dir: &std::path::Path) -> Result<(), SensorError> {
     Python::attach(|py| {
         py.import("os")
             .and_then(|os| os.getattr("environ"))
@@ -68,7 +69,7 @@ fn use_cache(dir: &std::path::Path) -> Result<(), PyToolError> {
     })
 }
 
-fn open(file: &std::path::Path, labels: &Value) -> Result<(PyWorld, f64), PyToolError> {
+fn open(file: &std::path::Path, labels: &Value) -> Result<(PyWorld, f64), SensorError> {
     let started = Instant::now();
     let spec = json!({"rooms": [], "mesh": {"file": file.display().to_string(), "up": "y", "floor": 0.3, "labels": labels}});
     let sim = serde_json::to_value(crate::state::SimConfig::default()).unwrap_or(Value::Null);

@@ -1,17 +1,10 @@
 use pyo3::prelude::*;
 use pyo3::types::PyTracebackMethods;
 
-/// A Python exception carried into Rust with its formatted traceback, so a tool can
-/// report `failed` feedback instead of panicking.
-#[derive(Debug, Clone, thiserror::Error)]
-#[error("python error: {message}")]
-pub struct PyToolError {
-    pub message: String,
-    pub traceback: String,
-}
+use crate::state::SensorError;
 
-/// Convert a `PyErr` into a `PyToolError`, formatting the traceback while we hold the GIL.
-pub fn py_error(py: Python<'_>, err: PyErr) -> PyToolError {
+/// Convert a `PyErr` into a `SensorError`, formatting the traceback while we hold the GIL.
+pub fn py_error(py: Python<'_>, err: PyErr) -> SensorError {
     let message = err.to_string();
     let traceback = match err.traceback(py) {
         Some(tb) => match tb.format() {
@@ -20,5 +13,5 @@ pub fn py_error(py: Python<'_>, err: PyErr) -> PyToolError {
         },
         None => message.clone(),
     };
-    PyToolError { message, traceback }
+    SensorError { message, traceback }
 }

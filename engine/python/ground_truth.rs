@@ -6,8 +6,9 @@ use pyo3::prelude::*;
 use pyo3::types::PyBytes;
 use serde_json::Value;
 
+use super::py_error;
 use super::world::py_to_json;
-use super::{PyToolError, py_error};
+use crate::state::SensorError;
 
 /// Ground-truth occupancy from the world (evaluation only).
 #[derive(Debug, Clone)]
@@ -31,7 +32,7 @@ impl PyGroundTruth {
     }
 
     /// The object list: id, category, footprint centre and half extents.
-    pub fn gt_objects(&self) -> Result<Value, PyToolError> {
+    pub fn gt_objects(&self) -> Result<Value, SensorError> {
         Python::attach(|py| {
             self.truth
                 .bind(py)
@@ -42,7 +43,7 @@ impl PyGroundTruth {
     }
 
     /// Top-down occupancy of everything that blocks the agent.
-    pub fn gt_occupancy(&self, cell_m: f64) -> Result<GtOccupancy, PyToolError> {
+    pub fn gt_occupancy(&self, cell_m: f64) -> Result<GtOccupancy, SensorError> {
         Python::attach(|py| {
             let run = || -> PyResult<GtOccupancy> {
                 let out = self

@@ -5,16 +5,18 @@ mod ground_truth;
 mod perception;
 mod profiles;
 mod runtime;
+mod sensors;
 mod user_tool;
 mod world;
 
-pub use error::{PyToolError, py_error};
+pub use error::py_error;
 pub use ground_truth::{GtOccupancy, PyGroundTruth};
-pub use perception::{DepthQuery, DepthStats, Detection, PyDetector, Verdict};
+pub use perception::PyDetector;
 pub use profiles::{ProfileError, perception_profile};
 pub use runtime::{
-    PythonInfo, ensure_initialized, project_root, python_info, raise_injected_fault,
-    venv_site_packages,
+    PythonInfo, ensure_initialized, interpreter_started, project_root, python_info,
+    raise_injected_fault, venv_site_packages,
 };
+pub use sensors::PySensors;
 pub use user_tool::{PyUserTool, load_python_tool};
-pub use world::{FrameCounts, PyTimers, PyWorld, RendererStatus, StepResult, probe_renderer};
+pub use world::{PyWorld, RendererStatus, probe_renderer};

@@ -2,51 +2,10 @@ use std::time::Instant;
 
 use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict};
-use serde::{Deserialize, Serialize};
 use serde_json::Value;
 
-use super::world::PyTimers;
-use super::{PyToolError, PyWorld, ensure_initialized, py_error};
-use crate::state::Frame;
-
-/// One detector hit, in pixels.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Detection {
-    pub category: String,
-    pub score: f64,
-    #[serde(rename = "box")]
-    pub bbox_px: [f64; 4],
-    pub area_px: u64,
-    /// A pixel on the object itself (from its mask), where depth is read for projection.
-    #[serde(default)]
-    pub anchor: Option<[f64; 2]>,
-}
-
-/// The verifier's answer for one box: what an MLLM double-check says.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Verdict {
-    pub is_target: bool,
-    /// How sure the verifier says it is (the same whether it is right or wrong).
-    pub confidence: f64,
-    /// One sentence, e.g. "the box shows an armchair, not a chair".
-    pub reason: String,
-}
-
-/// Where and how to read depth: the patch around a pixel, with optional injected noise.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct DepthQuery {
-    pub pixel: [u32; 2],
-    pub patch: u32,
-    pub noise_m: f64,
-    pub seed: u64,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct DepthStats {
-    pub median: f64,
-    pub std: f64,
-    pub valid: u32,
-}
+use super::{PyWorld, ensure_initialized, py_error};
+use crate::state::{DepthQuery, DepthStats, Detection, Frame, SensorError, SensorTimers, Verdict};
 
 /// Handle on `python_tools/perception.py:Detector` (detector, verifier and depth sensor of
 /// one episode).
@@ -69,7 +28,7 @@ fn from_json<T: serde::de::DeserializeOwned>(text: &str) -> PyResult<T> {
 impl PyDetector {
     /// `profile` is the `perception:` parameter set (`episode::perception_json`); the sensors
     /// place each frame in the world by the camera pose `world` remembers for it.
-    pub fn new(world: &PyWorld, profile: &Value, seed: u64) -> Result<Self, PyToolError> {
+    pub fn new(world: &PyWorld, profile: &Value, seed: u64) -> Result<Self, SensorError> {
         ensure_initialized()?;
         let labels = world.labels_object();
         let world_obj = world.py_object();
@@ -94,7 +53,7 @@ impl PyDetector {
 
     /// The parameters the Python sensors resolved from the profile (to check that both
     /// sides read the same table).
-    pub fn params(&self) -> Result<Value, PyToolError> {
+    pub fn params(&self) -> Result<Value, SensorError> {
         Python::attach(|py| {
             let run = || -> PyResult<Value> {
                 let params = self.detector.bind(py).getattr("params")?;
@@ -109,8 +68,8 @@ impl PyDetector {
         frame: &Frame,
         query: &str,
         inject: Option<&str>,
-        timers: &mut PyTimers,
-    ) -> Result<Vec<Detection>, PyToolError> {
+        timers: &mut SensorTimers,
+    ) -> Result<Vec<Detection>, SensorError> {
         let started = Instant::now();
         let result = Python::attach(|py| {
             let run = || -> PyResult<Vec<Detection>> {
@@ -140,8 +99,8 @@ impl PyDetector {
         frame: &Frame,
         box_px: [f64; 4],
         query: &str,
-        timers: &mut PyTimers,
-    ) -> Result<Verdict, PyToolError> {
+        timers: &mut SensorTimers,
+    ) -> Result<Verdict, SensorError> {
         let started = Instant::now();
         let result = Python::attach(|py| {
             let run = || -> PyResult<Verdict> {
@@ -170,8 +129,8 @@ impl PyDetector {
         &self,
         frame: &Frame,
         q: DepthQuery,
-        timers: &mut PyTimers,
-    ) -> Result<DepthStats, PyToolError> {
+        timers: &mut SensorTimers,
+    ) -> Result<DepthStats, SensorError> {
         let DepthQuery {
             pixel: [u, v],
             patch,

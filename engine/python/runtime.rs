@@ -4,7 +4,8 @@ use std::sync::OnceLock;
 use pyo3::prelude::*;
 use pyo3::types::PyList;
 
-use super::{PyToolError, py_error};
+use super::py_error;
+use crate::state::SensorError;
 
 /// The project root: `HARNESSVLN_ROOT` if set, else the source tree the binary was built
 /// from (so `target/debug/harnessvln` works from any working directory).
@@ -23,11 +24,11 @@ pub fn venv_site_packages(root: &Path, major: u8, minor: u8) -> PathBuf {
         .join("site-packages")
 }
 
-static INIT: OnceLock<Result<(), PyToolError>> = OnceLock::new();
+static INIT: OnceLock<Result<(), SensorError>> = OnceLock::new();
 
 /// Start the interpreter once and put `python_tools/` and the venv's site-packages first on
 /// `sys.path` by absolute path. Safe to call many times.
-pub fn ensure_initialized() -> Result<(), PyToolError> {
+pub fn ensure_initialized() -> Result<(), SensorError> {
     INIT.get_or_init(|| {
         Python::initialize();
         Python::attach(|py| setup_sys_path(py).map_err(|e| py_error(py, e)))
@@ -129,7 +130,7 @@ pub struct PythonInfo {
     pub packages: Vec<(String, Result<String, String>)>,
 }
 
-pub fn python_info() -> Result<PythonInfo, PyToolError> {
+pub fn python_info() -> Result<PythonInfo, SensorError> {
     ensure_initialized()?;
     Python::attach(|py| {
         let inner = || -> PyResult<PythonInfo> {
@@ -174,7 +175,7 @@ fn version_of(py: Python<'_>, module: &str, m: &Bound<'_, PyModule>) -> Result<S
 
 /// Fault injection: raise a real exception inside the interpreter (python_tools/faults.py)
 /// so the failure path sees a genuine traceback.
-pub fn raise_injected_fault(tool: &str) -> Result<(), PyToolError> {
+pub fn raise_injected_fault(tool: &str) -> Result<(), SensorError> {
     ensure_initialized()?;
     Python::attach(|py| {
         py.import("faults")
@@ -182,4 +183,10 @@ pub fn raise_injected_fault(tool: &str) -> Result<(), PyToolError> {
             .map(|_| ())
             .map_err(|e| py_error(py, e))
     })
+}
+
+/// Whether this process has started an interpreter (asking does not start one), so a test
+/// can prove it ran on Rust sensors alone.
+pub fn interpreter_started() -> bool {
+    Python::try_attach(|_| ()).is_some()
 }

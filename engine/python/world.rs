@@ -1,36 +1,13 @@
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict};
 use serde_json::Value;
 
-use super::{PyGroundTruth, PyToolError, ensure_initialized, py_error};
-use crate::state::{Action, DepthFrame, Frame, Pose2, Renderer};
-
-/// Result of one environment action.
-#[derive(Debug, Clone, Copy)]
-pub struct StepResult {
-    pub collided: bool,
-    pub pose: Pose2,
-}
-
-/// Time spent inside Python, split so a run can report where the time goes, and the frames
-/// rendered by kind.
-#[derive(Debug, Clone, Copy, Default)]
-pub struct PyTimers {
-    pub render: Duration,
-    pub other: Duration,
-    pub frames: FrameCounts,
-}
-
-/// Frames rendered in an episode: observation frames (RGB + depth + segmentation, full size)
-/// and map depth frames (reduced depth only, after every navigation move, and with each
-/// observation when EGL draws those).
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize)]
-pub struct FrameCounts {
-    pub observation: u32,
-    pub map_depth: u32,
-}
+use super::{PyGroundTruth, ensure_initialized, py_error};
+use crate::state::{
+    Action, DepthFrame, Frame, Pose2, Renderer, SensorError, SensorTimers, StepResult,
+};
 
 /// Which renderer draws the world's observation frames, and why (`sim.renderer`).
 #[derive(Debug, Clone, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -45,7 +22,7 @@ pub struct RendererStatus {
 /// wraps; ground truth comes out of [`PyWorld::open`] as a separate [`PyGroundTruth`].
 pub struct PyWorld {
     world: Py<PyAny>,
-    pub timers: PyTimers,
+    pub timers: SensorTimers,
     renderer: RendererStatus,
 }
 
@@ -70,7 +47,7 @@ impl PyWorld {
         spec: &Value,
         start: &Value,
         sim: &Value,
-    ) -> Result<(Self, PyGroundTruth), PyToolError> {
+    ) -> Result<(Self, PyGroundTruth), SensorError> {
         let started = Instant::now();
         ensure_initialized()?;
         Python::attach(|py| {
@@ -92,9 +69,9 @@ impl PyWorld {
                 .map(|(world, truth, renderer)| {
                     let sensors = Self {
                         world,
-                        timers: PyTimers {
+                        timers: SensorTimers {
                             other: started.elapsed(),
-                            ..PyTimers::default()
+                            ..SensorTimers::default()
                         },
                         renderer,
                     };
@@ -104,7 +81,7 @@ impl PyWorld {
         })
     }
 
-    pub fn step(&mut self, action: Action) -> Result<StepResult, PyToolError> {
+    pub fn step(&mut self, action: Action) -> Result<StepResult, SensorError> {
         let started = Instant::now();
         let result = Python::attach(|py| {
             let run = || -> PyResult<StepResult> {
@@ -125,7 +102,7 @@ impl PyWorld {
         result
     }
 
-    pub fn pose(&mut self) -> Result<Pose2, PyToolError> {
+    pub fn pose(&mut self) -> Result<Pose2, SensorError> {
         Python::attach(|py| {
             let p: PyResult<[f64; 3]> = self
                 .world
@@ -138,7 +115,7 @@ impl PyWorld {
     }
 
     /// An observation frame: RGB, depth and segmentation at the configured size.
-    pub fn render(&mut self) -> Result<Frame, PyToolError> {
+    pub fn render(&mut self) -> Result<Frame, SensorError> {
         let started = Instant::now();
         let result = Python::attach(|py| {
             let run = || -> PyResult<Frame> {
@@ -190,16 +167,16 @@ impl PyWorld {
 
     /// A map depth frame: TinyRenderer depth only, the image reduced by `scale` (which must
     /// divide it).
-    pub fn render_depth(&mut self, scale: u32) -> Result<DepthFrame, PyToolError> {
+    pub fn render_depth(&mut self, scale: u32) -> Result<DepthFrame, SensorError> {
         self.render_depth_with(scale, false)
     }
 
     /// The same depth frame drawn by the EGL client (for `harnessvln bench render`).
-    pub fn render_depth_egl(&mut self, scale: u32) -> Result<DepthFrame, PyToolError> {
+    pub fn render_depth_egl(&mut self, scale: u32) -> Result<DepthFrame, SensorError> {
         self.render_depth_with(scale, true)
     }
 
-    fn render_depth_with(&mut self, scale: u32, egl: bool) -> Result<DepthFrame, PyToolError> {
+    fn render_depth_with(&mut self, scale: u32, egl: bool) -> Result<DepthFrame, SensorError> {
         let started = Instant::now();
         let result = Python::attach(|py| {
             let run = || -> PyResult<DepthFrame> {
@@ -248,7 +225,7 @@ impl PyWorld {
     }
 
     /// The detector's sensor model (body id -> category), handed to perception only.
-    pub fn labels(&self) -> Result<Value, PyToolError> {
+    pub fn labels(&self) -> Result<Value, SensorError> {
         Python::attach(|py| {
             self.world
                 .bind(py)
@@ -283,7 +260,7 @@ impl PyWorld {
 
 /// Which renderer a world asking for `requested` gets here, and why: opens a one-room world
 /// with one box (what `harnessvln doctor` reports).
-pub fn probe_renderer(requested: Renderer) -> Result<RendererStatus, PyToolError> {
+pub fn probe_renderer(requested: Renderer) -> Result<RendererStatus, SensorError> {
     let world = serde_json::json!({
         "rooms": [{"name": "room", "type": "office", "min": [0, 0], "max": [4, 4]}],
         "objects": [{"category": "chair", "shape": "box", "size": [0.5, 0.5, 0.9], "at": [3.0, 2.0]}],

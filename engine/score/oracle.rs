@@ -6,9 +6,10 @@ use serde_json::{Value, json};
 use super::goal_field::{GoalBox, GoalField};
 use super::metrics::{EpisodeInput, GoalDistance, MetricsParams, episode_metrics_with};
 use super::protocol::{ProtocolScorer, metrics_json};
-use crate::python::{PyGroundTruth, PyTimers, PyToolError};
+use crate::python::PyGroundTruth;
 use crate::scenario::{Scenario, TaskKind};
 use crate::state::{HarnessConfig, Pose2};
+use crate::state::{SensorError, SensorTimers};
 
 /// Evaluation ground truth for one episode.
 pub struct Oracle {
@@ -37,7 +38,7 @@ impl Oracle {
         truth: &PyGroundTruth,
         scenario: &Scenario,
         cfg: &HarnessConfig,
-    ) -> Result<Self, PyToolError> {
+    ) -> Result<Self, SensorError> {
         let occ = truth.gt_occupancy(cfg.map.cell_m)?;
         let objects = truth.gt_objects()?;
         let names: Vec<String> = scenario
@@ -274,7 +275,7 @@ pub struct EpisodeTrace {
     pub stop_rejections: usize,
     /// Stop requests, rejections by reason, verifier calls, backtracks.
     pub stop_counts: Value,
-    pub py_timers: PyTimers,
+    pub py_timers: SensorTimers,
     pub planner_s: f64,
     /// What drew the observation frames (`tiny` or `egl`).
     pub renderer: String,

@@ -4,6 +4,7 @@ mod config;
 mod ids;
 mod observation;
 mod pose;
+mod sensors;
 
 pub use config::{
     ContextConfig, ExecutorConfig, GraphConfig, HarnessConfig, MapConfig, MemoryConfig,
@@ -12,3 +13,7 @@ pub use config::{
 pub use ids::IdGen;
 pub use observation::{DepthFrame, Frame, Observation, ViewLabel};
 pub use pose::{Action, Pose2, normalize_angle};
+pub use sensors::{
+    DepthQuery, DepthStats, Detection, FrameCounts, SensorError, SensorTimers, Sensors, StepResult,
+    Verdict,
+};

@@ -1,6 +1,6 @@
 use serde::Serialize;
 
-use crate::python::DepthStats;
+use crate::state::DepthStats;
 use crate::state::StopConfig;
 
 /// What the harness measured when a stop was requested.

@@ -4,7 +4,7 @@
 use serde_json::{Value, json};
 
 use crate::harness::Grounding;
-use crate::python::DepthStats;
+use crate::state::DepthStats;
 use crate::state::Frame;
 use crate::tool_api::Feedback;
 

@@ -15,9 +15,9 @@ use crate::graph::EntityObservation;
 use crate::graph::FailureTarget;
 use crate::harness::{Grounding, Harness, HarnessError, Vanished, injects};
 use crate::memory::{FailureKind, TargetHypothesis};
-use crate::python::Detection;
 use crate::record::EventNote;
 use crate::scenario::FaultKind;
+use crate::state::Detection;
 use crate::tool_api::{Feedback, ToolName, ToolSpec};
 use crate::validate::Rejection;
 

@@ -3,6 +3,8 @@
 //! the actions offered to the planner, and the validate -> dispatch -> update pipeline.
 
 mod backtrack;
+#[cfg(test)]
+mod check_tests;
 mod depth;
 mod drive;
 mod ground_target;

@@ -3,11 +3,11 @@
 
 use crate::harness::Harness;
 use crate::memory::FailureKind;
-use crate::python::PyToolError;
+use crate::state::SensorError;
 use crate::tool_api::Feedback;
 
 /// A Python exception as `failed` feedback with its traceback, recorded in reflection.
-pub fn python_failure(h: &mut Harness, tool: &str, e: &PyToolError) -> Feedback {
+pub fn python_failure(h: &mut Harness, tool: &str, e: &SensorError) -> Feedback {
     let fb = Feedback::failed(tool, "python_exception", e.message.clone())
         .with("traceback", e.traceback.clone());
     h.record_failure(
@@ -21,7 +21,7 @@ pub fn python_failure(h: &mut Harness, tool: &str, e: &PyToolError) -> Feedback 
 
 /// Injected fault: really raise inside the embedded interpreter, so the traceback is real.
 pub fn python_fault(h: &mut Harness, tool: &str) -> Feedback {
-    match crate::python::raise_injected_fault(tool) {
+    match h.raise_sensor_fault(tool) {
         Err(e) => python_failure(h, tool, &e),
         Ok(()) => Feedback::failed(tool, "python_exception", "fault hook did not raise"),
     }

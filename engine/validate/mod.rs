@@ -18,3 +18,6 @@ pub use reachable::{NavPlan, NavTarget, check_reachable};
 pub use reason::{RejectReason, Rejection};
 pub use subgoal::check_subgoal;
 pub use token::{Checked, Plan, Stamp};
+
+#[cfg(test)]
+mod tests;

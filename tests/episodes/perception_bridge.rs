@@ -5,9 +5,10 @@
 use std::time::Duration;
 
 use harnessvln::episode::perception_json;
-use harnessvln::python::{PyDetector, PyTimers, PyWorld, perception_profile};
+use harnessvln::python::{PyDetector, PyWorld, perception_profile};
 use harnessvln::scenario::from_str;
 use harnessvln::state::Frame;
+use harnessvln::state::SensorTimers;
 use serde_json::{Value, json};
 
 // An armchair 0.9 m ahead: a look-alike of "chair", confused by the detector at rate 1; the
@@ -59,7 +60,7 @@ fn verifier_answers_on_a_real_frame_and_both_sides_read_one_profile_table() {
     let mut expected = perception.as_object().cloned().expect("map");
     expected.remove("profile");
 
-    let mut timers = PyTimers::default();
+    let mut timers = SensorTimers::default();
     let mut rejected = 0;
     assert_eq!(
         first.params().expect("params"),
@@ -133,13 +134,13 @@ fn clean_depth_is_exact_and_noisy_depth_is_noisy_but_repeatable() {
     let noisy =
         PyDetector::new(&world, &perception_json(&scenario).expect("noisy"), 3).expect("detector");
     let frame = world.render().expect("frame");
-    let q = harnessvln::python::DepthQuery {
+    let q = harnessvln::state::DepthQuery {
         pixel: [320, 300],
         patch: 5,
         noise_m: 0.0,
         seed: 0,
     };
-    let mut timers = PyTimers::default();
+    let mut timers = SensorTimers::default();
     let exact = clean.depth_stats(&frame, q, &mut timers).expect("depth");
     assert!(
         (exact.median - 0.875).abs() < 0.02 && exact.std < 1e-3,

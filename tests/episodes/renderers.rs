@@ -29,7 +29,7 @@ fn house() -> House {
     }
 }
 
-fn open(h: &House, renderer: Renderer) -> Result<PyWorld, harnessvln::python::PyToolError> {
+fn open(h: &House, renderer: Renderer) -> Result<PyWorld, harnessvln::state::SensorError> {
     let mut sim = h.cfg.sim.clone();
     sim.renderer = renderer;
     PyWorld::open(&h.world, &h.start, &serde_json::to_value(&sim).unwrap()).map(|(w, _)| w)

@@ -6,10 +6,11 @@
 use std::f64::consts::FRAC_PI_2;
 use std::path::{Path, PathBuf};
 
-use harnessvln::python::{PyGroundTruth, PyTimers, PyWorld};
+use harnessvln::python::{PyGroundTruth, PyWorld};
 use harnessvln::scenario::{self, Scenario};
 use harnessvln::score::{EpisodeTrace, Oracle};
 use harnessvln::state::Pose2;
+use harnessvln::state::SensorTimers;
 use serde_json::Value;
 
 use crate::fixtures::*;
@@ -49,7 +50,7 @@ fn trace(points: &[[f64; 2]], stopped: bool) -> EpisodeTrace {
         decisions: 10,
         stop_rejections: 0,
         stop_counts: serde_json::Value::Null,
-        py_timers: PyTimers::default(),
+        py_timers: SensorTimers::default(),
         planner_s: 0.0,
         renderer: "tiny".into(),
     }
