@@ -96,7 +96,7 @@ pub enum RebuildError {
     WorldJson(serde_json::Error),
     /// Opening the ground-truth world or building the oracle on it.
     #[error("{0}")]
-    Oracle(crate::python::PyToolError),
+    Oracle(crate::state::SensorError),
     #[error(
         "rescored success {rescored}/oracle {rescored_oracle} differs from the recorded {recorded}/{recorded_oracle}"
     )]

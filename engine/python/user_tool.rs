@@ -11,7 +11,8 @@ use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict};
 use serde_json::Value;
 
-use super::{PyToolError, ensure_initialized, py_error};
+use super::{ensure_initialized, py_error};
+use crate::state::SensorError;
 use crate::tool_api::{
     FrameNeeds, ToolContext, ToolExecutor, ToolRunError, ToolSpec, UserSpecError,
     check_result_size, parse_user_spec, timeout_error,
@@ -21,7 +22,7 @@ use crate::tool_api::{
 #[derive(Debug, thiserror::Error)]
 pub enum PyLoadError {
     #[error("embedded Python failed to start: {0}")]
-    Start(PyToolError),
+    Start(SensorError),
     /// The import's traceback, without importlib's own frames.
     #[error("cannot import: {0}")]
     Import(String),
