@@ -26,7 +26,7 @@ state="$SBATCH_STATE"
 array=""; dep=""; chdir="$PWD"; script=""
 for a in "$@"; do
   case "$a" in
-    --parsable|--export=ALL) ;;
+    --parsable|--export=ALL|--mem=*|--cpus-per-task=*) ;;
     --array=*) array="${a#--array=}" ;;
     --dependency=afterok:*) dep="${a#--dependency=afterok:}" ;;
     --chdir=*) chdir="${a#--chdir=}" ;;

@@ -11,4 +11,5 @@ mod generate;
 mod metrics;
 mod rescore;
 mod runner;
+mod submit_checks;
 mod tables;
