@@ -135,6 +135,9 @@ pub const DEPTH_NOISE_M: Range = Range::closed(0.0, 5.0);
 pub const PLANNER_TIMEOUT_S: Range = Range::positive(3600.0);
 pub const PLANNER_MAX_TOKENS: Range = Range::closed(1.0, 1_000_000.0);
 pub const PLANNER_MAX_RETRIES: Range = Range::closed(0.0, 20.0);
+/// One planner call, every attempt and wait included.
+pub const PLANNER_CALL_TIMEOUT_S: Range = Range::positive(3600.0);
+pub const PLANNER_MAX_CONSECUTIVE_FAILURES: Range = Range::closed(1.0, 100.0);
 pub const TEMPERATURE: Range = Range::closed(0.0, 2.0);
 
 // ---- counts and lengths (memory bounded by construction) -------------------------------
@@ -701,6 +704,12 @@ pub const WORLD: &[FieldBound] = &[
         "m",
         "noise within the depth range",
     ),
+];
+
+/// The bound of every number of a `planner:` block and a `--planner-config` file, by key
+/// (`planner.` + the key). A test checks that every number field of `PlannerSpec` has one.
+/// [`PLANNER_ROLE_KEYS`] are also allowed under `roles.<role>.` with the same bound.
+pub const PLANNER: &[FieldBound] = &[
     bound(
         "planner.timeout_s",
         PLANNER_TIMEOUT_S,
@@ -708,10 +717,10 @@ pub const WORLD: &[FieldBound] = &[
         "a request must end",
     ),
     bound(
-        "planner.max_tokens, planner.roles.*.max_tokens",
-        PLANNER_MAX_TOKENS,
-        "",
-        "a reply budget",
+        "planner.call_timeout_s",
+        PLANNER_CALL_TIMEOUT_S,
+        "s",
+        "one planner call, every attempt and wait included",
     ),
     bound(
         "planner.max_retries",
@@ -720,12 +729,29 @@ pub const WORLD: &[FieldBound] = &[
         "each retry waits up to timeout_s",
     ),
     bound(
-        "planner.temperature, planner.roles.*.temperature",
-        TEMPERATURE,
+        "planner.max_consecutive_failures",
+        PLANNER_MAX_CONSECUTIVE_FAILURES,
         "",
-        "the API's range",
+        "failed calls in a row before the episode ends",
     ),
+    bound(
+        "planner.max_tokens",
+        PLANNER_MAX_TOKENS,
+        "",
+        "a reply budget",
+    ),
+    bound("planner.temperature", TEMPERATURE, "", "the API's range"),
 ];
+
+/// Planner keys a role (`planner.roles.<role>.`) may set too, under the same bound.
+pub const PLANNER_ROLE_KEYS: &[&str] = &["max_tokens", "temperature"];
+
+/// The bound of a planner number by its key (`timeout_s`, `temperature`).
+pub fn planner_bound(key: &str) -> Option<&'static FieldBound> {
+    PLANNER
+        .iter()
+        .find(|b| b.field.strip_prefix("planner.") == Some(key))
+}
 
 /// Rules that tie fields together, for the README: fields, rule.
 pub const RULES: &[(&str, &str)] = &[
@@ -789,10 +815,15 @@ pub const MAP_CELLS_MAX: usize = MAX_CELLS;
 /// The generated section of `scenarios/README.md` (between its `bounds` markers).
 pub fn readme_section() -> String {
     let mut out = String::from("| field | allowed | unit | why |\n| --- | --- | --- | --- |\n");
-    for b in WORLD.iter().chain(CONFIG) {
+    for b in WORLD.iter().chain(PLANNER).chain(CONFIG) {
+        let key = b.field.strip_prefix("planner.").unwrap_or("");
+        let field = if PLANNER_ROLE_KEYS.contains(&key) {
+            format!("{}, planner.roles.*.{key}", b.field)
+        } else {
+            b.field.to_string()
+        };
         out.push_str(&format!(
-            "| `{}` | {} | {} | {} |\n",
-            b.field,
+            "| `{field}` | {} | {} | {} |\n",
             b.range.describe(),
             b.unit,
             b.why

@@ -1,10 +1,13 @@
 //! Range checks of the `config:` section: every field against its bound in
-//! [`bounds::CONFIG`], then the rules that tie fields together (and to the world's size).
+//! [`bounds::CONFIG`], then the rules that tie fields together (and to the world's size);
+//! and of every number of a planner block or `--planner-config` file against
+//! [`bounds::PLANNER`].
 
 use serde_json::Value;
 
 use super::bounds;
 use super::fit::world_extent_m;
+use super::options::PlannerSpec;
 use super::spec::Scenario;
 use super::validate::Checker;
 
@@ -41,6 +44,50 @@ impl Checker {
                 *all_in_range &= self.within(path, number, bound.range, bound.unit);
             }
         }
+    }
+
+    /// Every number of a planner block (`prefix` `planner.`) or `--planner-config` file (no
+    /// prefix), its roles' included, against its bound; a number with no bound is refused
+    /// too, so a new field cannot slip past the table.
+    pub(super) fn planner_numbers(&mut self, p: &PlannerSpec, prefix: &str) {
+        let Ok(Value::Object(top)) = serde_json::to_value(p) else {
+            self.issue(
+                prefix.trim_end_matches('.'),
+                "cannot be represented as numbers",
+            );
+            return;
+        };
+        for (key, v) in &top {
+            if key == "roles" {
+                let Value::Object(roles) = v else { continue };
+                for (role, fields) in roles {
+                    let Value::Object(fields) = fields else {
+                        continue;
+                    };
+                    for (k, v) in fields {
+                        let role_key = bounds::PLANNER_ROLE_KEYS.contains(&k.as_str());
+                        self.planner_number(&format!("{prefix}roles.{role}.{k}"), k, v, role_key);
+                    }
+                }
+            } else {
+                self.planner_number(&format!("{prefix}{key}"), key, v, true);
+            }
+        }
+    }
+
+    fn planner_number(&mut self, path: &str, key: &str, value: &Value, allowed: bool) {
+        // Names, choices and switches are checked elsewhere; non-finite floats serialize
+        // as null and are numbers out of every range.
+        if !(value.is_number() || value.is_null()) {
+            return;
+        }
+        let bound = bounds::planner_bound(key).filter(|_| allowed);
+        let Some(bound) = bound else {
+            self.issue(path, "has no bound defined (engine/scenario/bounds.rs)");
+            return;
+        };
+        let number = value.as_f64().unwrap_or(f64::NAN);
+        self.within(path, number, bound.range, bound.unit);
     }
 
     /// Rules between fields; each assumes its fields passed their own ranges.

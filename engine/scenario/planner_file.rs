@@ -23,6 +23,21 @@ pub struct PlannerFile {
 
 /// Reads and checks the planner config file at `path`.
 pub fn load_planner_file(path: &Path) -> Result<PlannerFile, ScenarioError> {
+    // A FIFO or device would block the open (or the read) until `--timeout`; only a
+    // regular file (or a link to one) is opened.
+    let meta = std::fs::metadata(path).map_err(|cause| ScenarioError::Read {
+        path: path.to_path_buf(),
+        cause,
+    })?;
+    if !meta.is_file() {
+        return Err(ScenarioError::Read {
+            path: path.to_path_buf(),
+            cause: std::io::Error::new(
+                std::io::ErrorKind::InvalidInput,
+                "not a regular file (a planner config is a YAML file)",
+            ),
+        });
+    }
     let (text, file) = read_text(path)?;
     let spec: PlannerSpec = parse(&text, &file)?;
     let issues = check_planner_file(&spec);

@@ -3,9 +3,7 @@
 //! same `a.b[0].c` form serde_path_to_error uses, so the loader can point at its line.
 
 use super::bounds::{self, Range};
-use super::options::{
-    FaultSpec, PerceptionProfile, PlannerKind, PlannerSpec, ProtocolName, RolePlannerSpec,
-};
+use super::options::{FaultSpec, PerceptionProfile, PlannerKind, PlannerSpec, ProtocolName};
 use super::spec::Scenario;
 use super::task::TaskKind;
 use super::world::{DoorSpec, MeshSpec, ObjectSpec, RoomSpec, Shape};
@@ -631,22 +629,8 @@ impl Checker {
                 format!("must start with http:// or https://, got `{url}`"),
             );
         }
-        self.sampling(&p.model_wide(), prefix);
-        if let Some(t) = p.timeout_s {
-            self.within(
-                &format!("{prefix}timeout_s"),
-                t,
-                bounds::PLANNER_TIMEOUT_S,
-                "s",
-            );
-        }
-        if let Some(n) = p.max_retries {
-            self.within_count(
-                &format!("{prefix}max_retries"),
-                n.into(),
-                bounds::PLANNER_MAX_RETRIES,
-            );
-        }
+        // Every number, the roles' too, against bounds::PLANNER.
+        self.planner_numbers(p, prefix);
         for (name, value) in [
             ("base_url", &p.base_url),
             ("model", &p.model),
@@ -660,27 +644,12 @@ impl Checker {
         }
         for (role, r) in p.roles.iter() {
             let at = format!("{prefix}roles.{role}.");
-            self.sampling(r, &at);
             if let Some(m) = &r.model {
                 self.label(&format!("{at}model"), m);
                 if m.trim().is_empty() {
                     self.issue(format!("{at}model"), "must not be empty");
                 }
             }
-        }
-    }
-
-    /// Temperature and reply token cap, where set.
-    fn sampling(&mut self, r: &RolePlannerSpec, prefix: &str) {
-        if let Some(t) = r.temperature {
-            self.within(&format!("{prefix}temperature"), t, bounds::TEMPERATURE, "");
-        }
-        if let Some(n) = r.max_tokens {
-            self.within_count(
-                &format!("{prefix}max_tokens"),
-                n.into(),
-                bounds::PLANNER_MAX_TOKENS,
-            );
         }
     }
 

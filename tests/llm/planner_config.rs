@@ -144,6 +144,11 @@ fn bad_planner_config_values_are_refused_at_load_with_file_line_col_and_field() 
             ":3:18: roles.plan.temperature: must lie in",
         ),
         (
+            "call.yaml",
+            "timeout_s: 10\ncall_timeout_s: -5\n",
+            ":2:17: call_timeout_s: must lie in (0, 3600] s, got -5",
+        ),
+        (
             "typo.yaml",
             "reasoning_efort: low\n",
             ":1:1: reasoning_efort: unknown field",
@@ -222,4 +227,33 @@ fn the_documented_planner_config_example_loads() {
         !file.spec.roles.is_empty(),
         "the example shows per-role settings"
     );
+}
+
+/// `--planner-config FIFO` blocked the worker until `--timeout`: a file that is not a regular
+/// file is refused before it is opened.
+#[test]
+fn a_planner_config_that_is_a_fifo_is_refused_without_blocking() {
+    let dir = temp_dir("planner-config-fifo");
+    let fifo = dir.join("planner.yaml");
+    let made = std::process::Command::new("mkfifo")
+        .arg(&fifo)
+        .status()
+        .expect("mkfifo");
+    assert!(made.success());
+    let (tx, rx) = std::sync::mpsc::channel();
+    let path = fifo.clone();
+    std::thread::spawn(move || {
+        let _ = tx.send(harnessvln::scenario::load_planner_file(&path).map(|_| ()));
+    });
+    let result = rx
+        .recv_timeout(std::time::Duration::from_secs(10))
+        .expect("load_planner_file blocked on a FIFO");
+    let err = result.expect_err("a FIFO was accepted");
+    assert!(
+        err.to_string().contains("not a regular file") && err.to_string().contains("planner.yaml"),
+        "{err}"
+    );
+    // A directory too.
+    let err = harnessvln::scenario::load_planner_file(&dir).expect_err("a directory");
+    assert!(err.to_string().contains("not a regular file"), "{err}");
 }

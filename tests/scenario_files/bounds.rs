@@ -407,3 +407,60 @@ fn readme_bounds_table_is_current() {
         path.display()
     );
 }
+
+/// `call_timeout_s: -5 | 0 | NaN | inf | 1e308` passed the planner check (while
+/// `timeout_s: -1` was refused) and every llm episode then ended in an unlocated error.
+#[test]
+fn planner_call_timeout_out_of_range_is_refused_with_its_location() {
+    for value in ["-5", "0", ".nan", ".inf", "1e308"] {
+        let text = format!(
+            "{BASE}planner: {{kind: llm, model: m, timeout_s: 10, call_timeout_s: {value}}}\n"
+        );
+        let errors = rejected(&text);
+        names(&errors, "planner.call_timeout_s", "must lie in (0, 3600] s");
+        // The same values in a --planner-config file, located there.
+        let dir = std::env::temp_dir().join(format!("hvln-planner-bounds-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let file = dir.join("p.yaml");
+        std::fs::write(&file, format!("timeout_s: 10\ncall_timeout_s: {value}\n")).unwrap();
+        let err = scenario::load_planner_file(&file).expect_err(value);
+        let want = format!("{}:2:17: call_timeout_s: must lie in", file.display());
+        assert!(err.to_string().contains(&want), "{value}: {err}");
+        std::fs::remove_dir_all(&dir).ok();
+    }
+}
+
+/// Every planner number (the roles' too) has a bound in bounds::PLANNER and is refused
+/// past it, NaN included, located at its line.
+#[test]
+fn every_planner_number_is_refused_outside_its_bound() {
+    for b in bounds::PLANNER {
+        let key = b.field.strip_prefix("planner.").expect("planner.");
+        let too_big = (b.range.max * 10.0 + 1.0).round();
+        for value in [format!("{too_big}"), "-1".to_string()] {
+            let text = format!("{BASE}planner: {{kind: llm, model: m, {key}: {value}}}\n");
+            let errors = rejected(&text);
+            assert!(
+                errors.iter().any(|(f, _)| f == b.field),
+                "{key} = {value}: {errors:#?}"
+            );
+        }
+        if bounds::PLANNER_ROLE_KEYS.contains(&key) {
+            let text = format!(
+                "{BASE}planner: {{kind: llm, model: m, roles: {{plan: {{{key}: {too_big}}}}}}}\n"
+            );
+            names(
+                &rejected(&text),
+                &format!("planner.roles.plan.{key}"),
+                "must lie in",
+            );
+        }
+    }
+    // Values inside every bound load.
+    let ok = format!(
+        "{BASE}planner: {{kind: llm, model: m, timeout_s: 30, call_timeout_s: 60, max_retries: 2, \
+         max_consecutive_failures: 3, max_tokens: 4096, temperature: 0.5, \
+         roles: {{plan: {{temperature: 0.1, max_tokens: 100}}}}}}\n"
+    );
+    scenario::from_str(&ok, "t.yaml").expect("in-range planner numbers load");
+}
