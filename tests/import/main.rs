@@ -7,6 +7,7 @@ mod common;
 
 mod e2e;
 mod fixtures;
+mod hostile;
 mod malformed;
 mod readers;
 mod roundtrip;

@@ -153,6 +153,7 @@ pub fn import(req: &ImportRequest) -> Result<ImportReport> {
         if n == 0 {
             return Err(ImportError::Invalid("--sample must be at least 1".into()));
         }
+        // Never more than the file holds: the draw allocates by the number taken.
         episodes = select::stratified(episodes, n, req.seed);
         let mut ids: Vec<String> = episodes.iter().map(|e| e.id.clone()).collect();
         ids.sort();
@@ -189,17 +190,15 @@ pub fn import(req: &ImportRequest) -> Result<ImportReport> {
         languages,
         scenes: shown(&req.scenes),
     };
-    let suite_file = write::write_suite(&req.out, &episodes, &source, &selection)?;
-    let sample = match sample {
-        Some(file) => {
-            let path = req.out.join("sample.json");
-            let text = serde_json::to_string_pretty(&file)
-                .map_err(|e| ImportError::Invalid(format!("{}: {e}", path.display())))?;
-            std::fs::write(&path, text + "\n").map_err(io("write", &path))?;
-            Some((path, file))
-        }
-        None => None,
-    };
+    let mut extra = Vec::new();
+    if let Some(file) = &sample {
+        let text = serde_json::to_string_pretty(file).map_err(|e| {
+            ImportError::Invalid(format!("{}: {e}", req.out.join("sample.json").display()))
+        })?;
+        extra.push(("sample.json", text + "\n"));
+    }
+    let suite_file = write::write_suite(&req.out, &episodes, &source, &selection, &extra)?;
+    let sample = sample.map(|file| (req.out.join("sample.json"), file));
     let multi_floor = episodes.iter().filter(|e| e.multi_floor).count();
     let mut written: Vec<(String, String)> = episodes
         .iter()

@@ -2,6 +2,8 @@
 //! `{split}.json.gz` plus per-scene `content/{scene}.json.gz` beside it, each holding
 //! `episodes` and `goals_by_category` keyed `"<scene basename>_<category>"`. OVON episodes add
 //! `children_object_categories` (their goals count too) and a `radius` per view point.
+//! The 2020 layout (habitat-challenge MP3D v1, e.g. `val_mini`) keeps each episode's goals
+//! inline, in its own `goals`, and may name the category only there.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -41,6 +43,8 @@ pub struct ViewPoint {
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 pub struct ObjectGoal {
     pub position: [f64; 3],
+    /// Missing in some inline (2020) goals; the label is then numbered by the goal.
+    #[serde(default)]
     pub object_id: Id,
     #[serde(default)]
     pub object_category: Option<String>,
@@ -66,7 +70,13 @@ pub struct ObjectnavEpisode {
     pub scene_id: String,
     pub start_position: [f64; 3],
     pub start_rotation: [f64; 4],
+    /// Empty when the file leaves it out (the 2020 layout may name it only in `goals`).
+    #[serde(default)]
     pub object_category: String,
+    /// The 2020 layout: this episode's goals inline (later files keep them in
+    /// `goals_by_category` and leave this empty).
+    #[serde(default)]
+    pub goals: Vec<ObjectGoal>,
     #[serde(default)]
     pub info: Option<ObjectnavInfo>,
     /// OVON: categories whose goals also count.
@@ -223,9 +233,18 @@ fn episode(
 ) -> Result<(ImportedEpisode, usize)> {
     let id = e.episode_id.to_string();
     let err = |field: &str, message: String| read::episode_error(path, index, &id, field, message);
-    if e.object_category.trim().is_empty() {
-        return Err(err("object_category", "is empty".into()));
-    }
+    let named = |c: &Option<String>| c.clone().filter(|c| !c.trim().is_empty());
+    let target = if !e.object_category.trim().is_empty() {
+        e.object_category.clone()
+    } else if let Some(c) = e.goals.iter().find_map(|g| named(&g.object_category)) {
+        c
+    } else {
+        return Err(err(
+            "object_category",
+            "missing field `object_category` (or empty), and no entry of the episode's `goals` names one".into(),
+        ));
+    };
+    check_distances(e, &err)?;
     let start = pose_from_habitat(e.start_position, e.start_rotation).ok_or_else(|| {
         err(
             "start_rotation",
@@ -238,27 +257,35 @@ fn episode(
     let scene_file = scenes
         .resolve(&e.scene_id)
         .map_err(|m| err("scene_id", m.to_string()))?;
-    let (prefix, goals) = scene_goals(&e.scene_id, maps);
     let children = e.children_object_categories.clone().unwrap_or_default();
-    let wanted: Vec<&str> = std::iter::once(e.object_category.as_str())
+    let wanted: Vec<&str> = std::iter::once(target.as_str())
         .chain(children.iter().map(String::as_str))
         .collect();
-    if !goals.iter().any(|(c, _)| c == &e.object_category) {
-        return Err(err(
-            "object_category",
-            format!(
-                "no goals for `{}`: goals_by_category has no key `{prefix}_{}`",
-                e.object_category, e.object_category
-            ),
-        ));
-    }
+    let goals: Vec<(String, &ObjectGoal)> = if e.goals.is_empty() {
+        let (prefix, goals) = scene_goals(&e.scene_id, maps);
+        if !goals.iter().any(|(c, _)| c == &target) {
+            return Err(err(
+                "object_category",
+                format!(
+                    "no goals for `{target}`: goals_by_category has no key `{prefix}_{target}`"
+                ),
+            ));
+        }
+        goals
+    } else {
+        // Inline goals are all this episode's.
+        e.goals.iter().map(|g| (target.clone(), g)).collect()
+    };
     // One label per object of the scene; an object listed under several keys answers to all.
     let mut labels: Vec<MeshLabel> = Vec::new();
     let mut off_floor = 0usize;
     let mut on_floor_view_points = 0usize;
     let mut goal_centre_on_floor = false;
-    for (key_category, goal) in &goals {
-        let object_id = goal.object_id.to_string();
+    for (k, (key_category, goal)) in goals.iter().enumerate() {
+        let object_id = match goal.object_id.to_string() {
+            id if id.is_empty() => format!("goal-{k}"),
+            id => id,
+        };
         let category = goal
             .object_category
             .clone()
@@ -338,7 +365,7 @@ fn episode(
             "ObjectNav"
         },
         e.scene_id,
-        e.object_category,
+        target,
         if children.is_empty() {
             String::new()
         } else {
@@ -357,7 +384,7 @@ fn episode(
             start,
             description,
             task: ImportedTask::Objectnav {
-                target: e.object_category.clone(),
+                target: target.clone(),
                 aliases: children,
             },
             labels,
@@ -371,4 +398,37 @@ fn episode(
         },
         off_floor,
     ))
+}
+
+/// Distances and radii are lengths: a negative one is refused (file, episode, field).
+fn check_distances(e: &ObjectnavEpisode, err: &impl Fn(&str, String) -> ImportError) -> Result<()> {
+    let mut lengths: Vec<(String, f64)> = Vec::new();
+    if let Some(info) = &e.info {
+        lengths.extend(
+            info.geodesic_distance
+                .map(|d| ("info.geodesic_distance".into(), d)),
+        );
+        lengths.extend(
+            info.euclidean_distance
+                .map(|d| ("info.euclidean_distance".into(), d)),
+        );
+    }
+    for (g, goal) in e.goals.iter().enumerate() {
+        for (v, vp) in goal.view_points.iter().enumerate() {
+            lengths.extend(
+                vp.radius
+                    .map(|r| (format!("goals[{g}].view_points[{v}].radius"), r)),
+            );
+        }
+    }
+    match lengths
+        .into_iter()
+        .find(|(_, v)| !(v.is_finite() && *v >= 0.0))
+    {
+        Some((field, v)) => Err(err(
+            &field,
+            format!("a length, must not be negative, got {v}"),
+        )),
+        None => Ok(()),
+    }
 }

@@ -18,6 +18,12 @@ pub enum Id {
     Int(i64),
 }
 
+impl Default for Id {
+    fn default() -> Self {
+        Id::Text(String::new())
+    }
+}
+
 impl std::fmt::Display for Id {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {

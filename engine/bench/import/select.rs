@@ -149,7 +149,9 @@ pub fn stratified(episodes: Vec<ImportedEpisode>, n: usize, seed: u64) -> Vec<Im
         rng.shuffle(group);
         group.reverse(); // pop() takes from the front of the shuffled order
     }
-    let mut out = Vec::with_capacity(n);
+    // `n` is the user's number (`--sample 100000000`); allocate by what the file holds.
+    let total: usize = scenes.iter().map(Vec::len).sum();
+    let mut out = Vec::with_capacity(n.min(total));
     while out.len() < n && scenes.iter().any(|g| !g.is_empty()) {
         for group in &mut scenes {
             if out.len() == n {

@@ -228,6 +228,22 @@ pub fn import_vln(req: &VlnRequest<'_>) -> Result<(VlnFormat, Vec<ImportedEpisod
             .goals
             .first()
             .ok_or_else(|| err("goals", "needs at least one goal {position, radius}".into()))?;
+        if let Some(r) = goal.radius
+            && !(r.is_finite() && r >= 0.0)
+        {
+            return Err(err(
+                "goals[0].radius",
+                format!("a length, must not be negative, got {r}"),
+            ));
+        }
+        if let Some(d) = e.info.as_ref().and_then(|i| i.geodesic_distance)
+            && !(d.is_finite() && d >= 0.0)
+        {
+            return Err(err(
+                "info.geodesic_distance",
+                format!("a length, must not be negative, got {d}"),
+            ));
+        }
         let goal3 = point_from_habitat(goal.position);
         let scene_file = scenes
             .resolve(&e.scene_id)

@@ -142,47 +142,147 @@ fn write_atomic(path: &Path, text: &str) -> Result<()> {
     std::fs::rename(&tmp, path).map_err(io("rename", path))
 }
 
-/// An output folder may be new, empty, or an earlier import (whose files are replaced);
-/// anything else is refused rather than mixed into.
-fn prepare(out: &Path) -> Result<()> {
+/// An output folder may be new, empty, or an earlier import (which is replaced once the new
+/// import has fully succeeded); anything else is refused rather than mixed into.
+fn check_out(out: &Path) -> Result<()> {
     if !out.exists() {
-        return std::fs::create_dir_all(out).map_err(io("create directory", out));
-    }
-    let entries: Vec<PathBuf> = std::fs::read_dir(out)
-        .map_err(io("list", out))?
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .collect();
-    if entries.is_empty() {
         return Ok(());
     }
-    let suite = out.join(SUITE_FILE);
-    let ours = std::fs::read_to_string(&suite)
-        .ok()
-        .and_then(|t| serde_yaml::from_str::<serde_yaml::Value>(&t).ok())
-        .is_some_and(|d| d.get("generator").and_then(|g| g.as_str()) == Some(GENERATOR));
-    if !ours {
+    if !out.is_dir() {
         return Err(ImportError::Invalid(format!(
-            "--out {}: the folder holds files that are not an imported suite; choose a new or empty folder",
+            "--out {}: not a folder; choose a new or empty folder",
             out.display()
         )));
     }
-    for p in entries {
-        let name = p.file_name().and_then(|n| n.to_str()).unwrap_or("");
-        if p.is_file() && (name.ends_with(".yaml") || name == "sample.json") {
-            std::fs::remove_file(&p).map_err(io("remove", &p))?;
-        }
+    let empty = std::fs::read_dir(out)
+        .map_err(io("list", out))?
+        .next()
+        .is_none();
+    if empty || is_imported_suite(out) {
+        return Ok(());
     }
-    Ok(())
+    Err(ImportError::Invalid(format!(
+        "--out {}: the folder holds files that are not an imported suite; choose a new or empty folder",
+        out.display()
+    )))
 }
 
-/// Write the suite; returns the path of `suite.yaml`.
+fn is_imported_suite(dir: &Path) -> bool {
+    std::fs::read_to_string(dir.join(SUITE_FILE))
+        .ok()
+        .and_then(|t| serde_yaml::from_str::<serde_yaml::Value>(&t).ok())
+        .is_some_and(|d| d.get("generator").and_then(|g| g.as_str()) == Some(GENERATOR))
+}
+
+/// Files of an earlier import the new one replaces (everything else in the folder is kept).
+fn replaced_by_import(path: &Path) -> bool {
+    let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
+    path.is_file() && (name.ends_with(".yaml") || name == "sample.json")
+}
+
+/// A sibling folder the suite is built in; removed unless [`Staging::swap_into`] moved it to
+/// the output, so a failed import leaves the earlier one as it was.
+struct Staging {
+    dir: PathBuf,
+    done: bool,
+}
+
+impl Staging {
+    fn new(out: &Path) -> Result<Self> {
+        let (parent, name) = sibling_parts(out)?;
+        std::fs::create_dir_all(&parent).map_err(io("create directory", &parent))?;
+        let dir = parent.join(format!(".{name}.import-{}", std::process::id()));
+        if dir.exists() {
+            std::fs::remove_dir_all(&dir).map_err(io("remove", &dir))?;
+        }
+        std::fs::create_dir(&dir).map_err(io("create directory", &dir))?;
+        Ok(Self { dir, done: false })
+    }
+
+    /// Replaces `out` with the staged folder: the earlier import's other files are carried
+    /// over, then the earlier folder is renamed aside, the new one renamed in, and the old
+    /// one removed. A failing step puts back what it moved.
+    fn swap_into(mut self, out: &Path) -> Result<()> {
+        if !out.exists() {
+            std::fs::rename(&self.dir, out).map_err(io("rename", out))?;
+            self.done = true;
+            return Ok(());
+        }
+        let (parent, name) = sibling_parts(out)?;
+        let mut carried: Vec<(PathBuf, PathBuf)> = Vec::new();
+        let entries: Vec<PathBuf> = std::fs::read_dir(out)
+            .map_err(io("list", out))?
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .collect();
+        let put_back = |carried: &[(PathBuf, PathBuf)]| {
+            for (from, to) in carried {
+                let _ = std::fs::rename(to, from);
+            }
+        };
+        for from in entries {
+            if replaced_by_import(&from) {
+                continue;
+            }
+            let Some(file) = from.file_name() else {
+                continue;
+            };
+            let to = self.dir.join(file);
+            if let Err(e) = std::fs::rename(&from, &to) {
+                put_back(&carried);
+                return Err(io("move", &from)(e));
+            }
+            carried.push((from, to));
+        }
+        let old = parent.join(format!(".{name}.replaced-{}", std::process::id()));
+        if old.exists() {
+            let _ = std::fs::remove_dir_all(&old);
+        }
+        if let Err(e) = std::fs::rename(out, &old) {
+            put_back(&carried);
+            return Err(io("rename", out)(e));
+        }
+        if let Err(e) = std::fs::rename(&self.dir, out) {
+            let _ = std::fs::rename(&old, out);
+            put_back(&carried);
+            return Err(io("rename", &self.dir)(e));
+        }
+        self.done = true;
+        std::fs::remove_dir_all(&old).map_err(io("remove", &old))
+    }
+}
+
+impl Drop for Staging {
+    fn drop(&mut self) {
+        if !self.done {
+            let _ = std::fs::remove_dir_all(&self.dir);
+        }
+    }
+}
+
+/// The output's parent folder and its own name (so the staging folder is on the same file
+/// system and a rename swaps it in).
+fn sibling_parts(out: &Path) -> Result<(PathBuf, String)> {
+    let abs = std::path::absolute(out).map_err(io("resolve", out))?;
+    match (abs.parent(), abs.file_name()) {
+        (Some(parent), Some(name)) => Ok((parent.to_path_buf(), name.to_string_lossy().into())),
+        _ => Err(ImportError::Invalid(format!(
+            "--out {}: name a folder (not `/` or `..`)",
+            out.display()
+        ))),
+    }
+}
+
+/// Write the suite, and `extra` files (name, text) beside it; returns the path of
+/// `suite.yaml`. Everything is written and checked in a sibling folder first: an earlier
+/// import in `out` is replaced only once the new one has fully succeeded.
 pub fn write_suite(
     out: &Path,
     episodes: &[ImportedEpisode],
     source: &SourceInfo,
     selection: &SelectionInfo,
+    extra: &[(&str, String)],
 ) -> Result<PathBuf> {
-    prepare(out)?;
+    check_out(out)?;
     let mut sorted: Vec<&ImportedEpisode> = episodes.iter().collect();
     sorted.sort_by(|a, b| a.id.cmp(&b.id));
     if let Some(w) = sorted.windows(2).find(|w| w[0].id == w[1].id) {
@@ -191,18 +291,34 @@ pub fn write_suite(
             w[0].id, w[0].source_id
         )));
     }
-    let mut entries = Vec::with_capacity(sorted.len());
+    // Checked before anything is written; the error names the episode file and the
+    // episode, not a scenario file that would never exist.
+    let mut texts = Vec::with_capacity(sorted.len());
     for e in &sorted {
         let file = format!("{}.yaml", e.id);
-        let path = out.join(&file);
         let text = scenario_yaml(e)?;
-        crate::scenario::from_str(&text, &path.display().to_string()).map_err(|err| {
+        crate::scenario::from_str(&text, &file).map_err(|err| {
+            let problems: Vec<String> = err
+                .diagnostics()
+                .iter()
+                .map(|d| format!("{}: {}", d.field, d.message))
+                .collect();
+            let problems = if problems.is_empty() {
+                err.to_string()
+            } else {
+                problems.join("; ")
+            };
             ImportError::Invalid(format!(
-                "episode {} ({}) does not make a valid scenario: {err}",
-                e.source_id, e.id
+                "{}: episode_id {} (suite id {}): does not make a valid scenario: {problems}",
+                source.episodes, e.source_id, e.id
             ))
         })?;
-        write_atomic(&path, &text)?;
+        texts.push((file, text));
+    }
+    let staging = Staging::new(out)?;
+    let mut entries = Vec::with_capacity(sorted.len());
+    for (e, (file, text)) in sorted.iter().zip(texts) {
+        write_atomic(&staging.dir.join(&file), &text)?;
         entries.push(OutEntry {
             id: &e.id,
             file,
@@ -215,18 +331,20 @@ pub fn write_suite(
         });
     }
     let suite = OutSuite {
-        name: out
-            .file_name()
-            .map(|n| n.to_string_lossy().into_owned())
-            .unwrap_or_else(|| "imported".into()),
+        name: sibling_parts(out)?.1,
         generator: GENERATOR,
         source,
         selection,
         episodes: entries,
     };
-    let path = out.join(SUITE_FILE);
-    let text = serde_yaml::to_string(&suite)
-        .map_err(|err| ImportError::Invalid(format!("{}: {err}", path.display())))?;
-    write_atomic(&path, &text)?;
-    Ok(path)
+    let staged = staging.dir.join(SUITE_FILE);
+    let text = serde_yaml::to_string(&suite).map_err(|err| {
+        ImportError::Invalid(format!("{}: {err}", out.join(SUITE_FILE).display()))
+    })?;
+    write_atomic(&staged, &text)?;
+    for (name, text) in extra {
+        write_atomic(&staging.dir.join(name), text)?;
+    }
+    staging.swap_into(out)?;
+    Ok(out.join(SUITE_FILE))
 }
