@@ -29,3 +29,12 @@ pub const MAX_TOOL_TIMEOUT: Duration = Duration::from_secs(3600);
 
 /// `harnessvln run`'s wall-clock limit for one episode when `--timeout` is not given.
 pub const DEFAULT_RUN_TIMEOUT: Duration = Duration::from_secs(3600);
+
+/// Wall-clock limit on one Rhai script call (a planner decision, a tool body): a script the
+/// operation and size limits let run slowly (each operation copying a large value) ends as
+/// `script_error` instead of running until `--timeout`.
+pub const SCRIPT_CALL_SECONDS: f64 = 10.0;
+
+/// Script `print`/`debug` text kept per engine (per run); each line is cut to what is left
+/// and after it one marker is written and later output dropped.
+pub const SCRIPT_OUTPUT_BYTES: usize = 64 * 1024;

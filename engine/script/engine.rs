@@ -1,6 +1,9 @@
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
+use std::io::Write;
+use std::rc::Rc;
+use std::time::{Duration, Instant};
 
-use rhai::{Engine, Position};
+use rhai::{Dynamic, Engine, Position};
 use serde::{Deserialize, Serialize};
 
 /// Explicit limits so a runaway script ends its decision with an error instead of
@@ -14,6 +17,8 @@ pub struct ScriptLimits {
     pub max_array_size: usize,
     pub max_map_size: usize,
     pub max_expr_depth: usize,
+    /// Wall-clock seconds one script call (a decision, a tool body) may take.
+    pub max_seconds_per_call: f64,
 }
 
 impl Default for ScriptLimits {
@@ -25,6 +30,7 @@ impl Default for ScriptLimits {
             max_array_size: 100_000,
             max_map_size: 10_000,
             max_expr_depth: 128,
+            max_seconds_per_call: crate::limits::SCRIPT_CALL_SECONDS,
         }
     }
 }
@@ -44,7 +50,78 @@ pub fn new_engine(limits: &ScriptLimits) -> Engine {
     // Scripts may not import files: every script the engine runs is named in the ScriptSet.
     engine.set_module_resolver(rhai::module_resolvers::DummyModuleResolver::new());
     track_positions(&mut engine);
+    time_limit(&mut engine, limits.max_seconds_per_call);
+    bounded_output(&mut engine, crate::limits::SCRIPT_OUTPUT_BYTES);
     engine
+}
+
+/// The clock is read once per this many operations (reading it costs ~25 ns).
+const CLOCK_EVERY_OPS: u64 = 64;
+
+/// What a script that ran past its time limit is told; the error's message.
+pub fn time_limit_message(seconds: f64) -> String {
+    format!("script ran past its {seconds} s time limit")
+}
+
+/// A wall-clock deadline per script call. Rhai counts operations from 1 in every call, so
+/// the first operation starts the clock; a later check past the limit terminates the call
+/// (`ErrorTerminated`, reported as `time_limit`).
+fn time_limit(engine: &mut Engine, seconds: f64) {
+    let limit = if seconds.is_finite() && seconds > 0.0 {
+        Duration::from_secs_f64(seconds.min(86_400.0))
+    } else {
+        Duration::from_secs_f64(crate::limits::SCRIPT_CALL_SECONDS)
+    };
+    let shown = limit.as_secs_f64();
+    let started = Cell::new(Instant::now());
+    engine.on_progress(move |ops| {
+        if ops == 1 {
+            started.set(Instant::now());
+            return None;
+        }
+        if ops % CLOCK_EVERY_OPS != 0 || started.get().elapsed() <= limit {
+            return None;
+        }
+        Some(Dynamic::from(time_limit_message(shown)))
+    });
+}
+
+/// `print` and `debug` go to stderr, at most `budget` bytes per engine: a line is cut to
+/// what is left, then one marker says later output is dropped.
+fn bounded_output(engine: &mut Engine, budget: usize) {
+    let left = Rc::new(Cell::new(budget));
+    let emit = move |text: &str, left: &Cell<usize>| {
+        let remaining = left.get();
+        if remaining == 0 {
+            return;
+        }
+        let mut stderr = std::io::stderr().lock();
+        if text.len() < remaining {
+            let _ = writeln!(stderr, "{text}");
+            left.set(remaining - text.len() - 1);
+        } else {
+            let mut cut = remaining;
+            while !text.is_char_boundary(cut) {
+                cut -= 1;
+            }
+            let _ = writeln!(
+                stderr,
+                "{}\n[script output past {budget} bytes dropped]",
+                &text[..cut]
+            );
+            left.set(0);
+        }
+    };
+    let print_left = left.clone();
+    engine.on_print(move |text| emit(text, &print_left));
+    engine.on_debug(move |text, source, pos| {
+        let line = match (source, pos.line()) {
+            (Some(src), Some(l)) => format!("{src}:{l}: {text}"),
+            (None, Some(l)) => format!("line {l}: {text}"),
+            _ => text.to_string(),
+        };
+        emit(&line, &left)
+    });
 }
 
 thread_local! {

@@ -70,6 +70,7 @@ pub fn describe_eval_error(default_file: &str, err: &EvalAltResult) -> ScriptErr
         EvalAltResult::ErrorTooManyOperations(_)
             | EvalAltResult::ErrorStackOverflow(_)
             | EvalAltResult::ErrorDataTooLarge(..)
+            | EvalAltResult::ErrorTerminated(..)
     );
     if limit {
         // Rhai moves a limit error to the call site at each function boundary (and to
@@ -85,12 +86,15 @@ pub fn describe_eval_error(default_file: &str, err: &EvalAltResult) -> ScriptErr
         EvalAltResult::ErrorTooManyOperations(_) => Some("too_many_operations".to_string()),
         EvalAltResult::ErrorStackOverflow(_) => Some("call_depth".to_string()),
         EvalAltResult::ErrorDataTooLarge(..) => Some("data_too_large".to_string()),
+        EvalAltResult::ErrorTerminated(..) => Some("time_limit".to_string()),
         EvalAltResult::ErrorRuntime(value, _) => value
             .read_lock::<rhai::Map>()
             .and_then(|m| m.get("code").map(|c| c.to_string())),
         _ => None,
     };
     let mut message = match current {
+        // The token is the reason (the time limit's message).
+        EvalAltResult::ErrorTerminated(token, _) => token.to_string(),
         EvalAltResult::ErrorRuntime(value, _) => match value.read_lock::<rhai::Map>() {
             Some(m) => m
                 .get("message")

@@ -16,6 +16,12 @@ fn planner_script(body: &str) -> String {
 /// Runs objectnav-in-view with `script` as its planner; returns the script path, the
 /// script_error detail and the metrics.
 fn run_with_planner(tag: &str, body: &str) -> (String, String, Value) {
+    let (path, detail, m, _) = run_with_planner_timed(tag, body, 120);
+    (path, detail, m)
+}
+
+/// As `run_with_planner`, within `limit_s` seconds; also returns the run's stderr.
+fn run_with_planner_timed(tag: &str, body: &str, limit_s: u64) -> (String, String, Value, String) {
     let dir = temp_dir(tag);
     let script = dir.join("runaway.rhai");
     std::fs::write(&script, planner_script(body)).expect("write planner");
@@ -26,8 +32,9 @@ fn run_with_planner(tag: &str, body: &str) -> (String, String, Value) {
     let output = run(&scenario, &out, &[]);
     assert_ok(&output);
     assert!(
-        started.elapsed().as_secs() < 120,
-        "the limit must end the decision promptly"
+        started.elapsed().as_secs() < limit_s,
+        "the limit must end the decision promptly (took {:?})",
+        started.elapsed()
     );
     let ev = events(&out);
     let detail = ev
@@ -36,7 +43,8 @@ fn run_with_planner(tag: &str, body: &str) -> (String, String, Value) {
         .find(|x| x.kind == "script_error")
         .and_then(|x| x.detail)
         .unwrap_or_else(|| panic!("no script_error event in {}", out.display()));
-    (script.display().to_string(), detail, metrics(&out))
+    let stderr = String::from_utf8_lossy(&output.stderr).into_owned();
+    (script.display().to_string(), detail, metrics(&out), stderr)
 }
 
 #[test]
@@ -78,4 +86,39 @@ fn huge_string_hits_the_size_limit() {
         "detail must name {path}:5: {detail}"
     );
     assert!(detail.to_lowercase().contains("too large"), "{detail}");
+}
+
+/// Bodies the operation limit let run until `--timeout` (each operation copies or prints a
+/// large value): they end within the per-call time limit, as a located script_error.
+#[test]
+fn slow_loops_end_at_the_script_time_limit() {
+    let cases = [
+        (
+            "rhai-push",
+            "    let a = [];\n    loop { a.push(a.len()); }",
+        ),
+        ("rhai-nest", "    let a = [];\n    loop { a = [a]; }"),
+        (
+            "rhai-debug",
+            "    let s = \"x\";\n    while s.len() < 524288 { s += s; }\n    loop { debug(s); }",
+        ),
+    ];
+    for (tag, body) in cases {
+        let (path, detail, m, stderr) = run_with_planner_timed(tag, body, 60);
+        assert_eq!(m["failure_category"], "error", "{tag}: metrics: {m}");
+        assert!(detail.contains(&path), "{tag}: names the planner: {detail}");
+        let d = detail.to_lowercase();
+        assert!(
+            d.contains("script ran past its 10 s time limit")
+                || d.contains("too large")
+                || d.contains("too many operations"),
+            "{tag}: {detail}"
+        );
+        // print/debug output is bounded (64 KiB per run, plus the run's own lines).
+        assert!(
+            stderr.len() < 256 * 1024,
+            "{tag}: {} bytes of stderr",
+            stderr.len()
+        );
+    }
 }
