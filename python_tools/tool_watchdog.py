@@ -10,11 +10,17 @@ its next bytecode, and a blocking sleep or read is woken (EINTR) first. Code tha
 back to the interpreter (a C loop holding the GIL, `os._exit`, a crash) cannot be stopped from
 inside: the process that supervises the episode (`harnessvln run --timeout`) is the backstop.
 
+A tool that forks (`os.fork()`, a daemonised helper) would leave its processes running after
+the call, copies of the whole engine among them. `children()` before the call and
+`end_children(before)` after it kill every process the call started (its children and their
+descendants, found through /proc) and reap the children.
+
 The handler stays installed and raises only while an expired call is current, so a signal
 that arrives late (after `disarm`) does nothing. Signals reach only the main thread: on any
 other thread `arm` returns None and the call runs without a limit.
 """
 
+import os
 import signal
 import threading
 
@@ -76,3 +82,79 @@ def disarm(call):
     _current = None
     if call is not None:
         call.done.set()
+
+
+def _parents():
+    """{pid: parent pid} of every process visible in /proc (Linux)."""
+    out = {}
+    try:
+        names = os.listdir("/proc")
+    except OSError:
+        return out
+    for name in names:
+        if not name.isdigit():
+            continue
+        try:
+            with open(f"/proc/{name}/stat", "rb") as f:
+                stat = f.read()
+        except OSError:
+            continue
+        # "pid (comm) state ppid ...": comm may hold spaces and parentheses.
+        fields = stat[stat.rfind(b")") + 2 :].split()
+        if len(fields) >= 2:
+            out[int(name)] = int(fields[1])
+    return out
+
+
+def children():
+    """The pids of this process's children now (what a tool call must leave running)."""
+    me = os.getpid()
+    return frozenset(pid for pid, parent in _parents().items() if parent == me)
+
+
+def _started_since(before):
+    """Children not in `before`, and all their descendants, deepest first."""
+    parents = _parents()
+    me = os.getpid()
+    roots = [pid for pid, parent in parents.items() if parent == me and pid not in before]
+    found, frontier = [], roots
+    while frontier:
+        found.extend(frontier)
+        wanted = set(frontier)
+        frontier = [pid for pid, parent in parents.items() if parent in wanted and pid not in found]
+    return roots, found[::-1]
+
+
+def end_children(before):
+    """Kill every process started since `children()` returned `before`, and reap ours.
+
+    Stopped first, so none can fork again between the scan and the kill; scanned again
+    until nothing new appears. Returns how many processes were killed.
+    """
+    if before is None:
+        return 0
+    killed = set()
+    roots_seen = set()
+    for _ in range(10):
+        roots, tree = _started_since(before)
+        roots_seen.update(roots)
+        fresh = [pid for pid in tree if pid not in killed]
+        if not fresh:
+            break
+        for pid in fresh:
+            try:
+                os.kill(pid, signal.SIGSTOP)
+            except OSError:
+                pass
+        for pid in fresh:
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except OSError:
+                pass
+            killed.add(pid)
+    for pid in roots_seen:
+        try:
+            os.waitpid(pid, 0)
+        except OSError:
+            pass
+    return len(killed)

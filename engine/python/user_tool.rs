@@ -175,6 +175,9 @@ impl ToolExecutor for PyUserTool {
             };
             let watchdog = py.import(WATCHDOG_MODULE).map_err(internal)?;
             let timeout_class = watchdog.getattr("ToolTimeout").map_err(internal)?;
+            // The processes running before the call; any the call starts (a fork) are
+            // killed after it (tool_watchdog.end_children).
+            let before = watchdog.call_method0("children").map_err(internal)?;
             let call = watchdog
                 .call_method1("arm", (self.timeout.as_secs_f64(),))
                 .map_err(internal)?;
@@ -183,6 +186,7 @@ impl ToolExecutor for PyUserTool {
             // late finds no current call and cannot raise (see tool_watchdog.disarm).
             let _ = watchdog.setattr("_current", py.None());
             let _ = watchdog.call_method1("disarm", (call,));
+            let _ = watchdog.call_method1("end_children", (before,));
             let text = text.map_err(|e| {
                 if e.err().is_instance(py, &timeout_class) {
                     return timeout_error(self.timeout);

@@ -54,3 +54,27 @@ def test_off_the_main_thread_there_is_no_limit():
     t.start()
     t.join()
     assert seen == [None]
+
+
+def test_processes_a_call_forks_are_killed_after_it():
+    import os
+    import time
+
+    before = tool_watchdog.children()
+    pid = os.fork()
+    if pid == 0:
+        # The forked child forks a grandchild; both sleep as a daemonised helper would.
+        if os.fork() == 0:
+            time.sleep(60)
+            os._exit(0)
+        time.sleep(60)
+        os._exit(0)
+    time.sleep(0.2)
+    assert pid in tool_watchdog.children()
+    killed = tool_watchdog.end_children(before)
+    assert killed == 2, killed
+    assert pid not in tool_watchdog.children()
+    # Reaped: the pid is gone, not a zombie.
+    assert not os.path.exists(f"/proc/{pid}")
+    # Processes running before the call are left alone.
+    assert tool_watchdog.end_children(tool_watchdog.children()) == 0

@@ -380,3 +380,77 @@ fn a_broken_or_clashing_tool_file_is_a_clear_error_naming_the_file() {
     assert!(stderr.contains("scenario.yaml:"), "{stderr}");
     assert!(stderr.contains("tools[0]"), "{stderr}");
 }
+
+const FORKER: &str = r#"
+import os
+import time
+
+SPEC = {"name": "forker", "description": "Leaves a sleeping child behind.",
+        "parameters": {"type": "object", "properties": {}}}
+
+
+def run(args, context):
+    pid = os.fork()
+    if pid == 0:
+        time.sleep(120)
+        os._exit(0)
+    with open(os.environ["FORKER_PID_FILE"], "a") as f:
+        f.write(f"{pid}\n")
+    return {"measurements": {"child": pid}}
+"#;
+
+const FORK_PLANNER: &str = r#"
+fn plan(role, ctx) {
+    if role == "init" { return #{ todos: [#{ text: "find a chair", kind: "object" }] }; }
+    if role == "verify" { return #{ analysis: "none", decision: "CONTINUE", target_view: (), bbox_2d: [] }; }
+    if ctx.state.decision < 2 { return #{ action: #{ tool: "forker", args: #{} } }; }
+    #{ action: "observe" }
+}
+"#;
+
+/// A user tool that calls `os.fork()` left its child running after the run: the processes
+/// a call starts are killed when it returns.
+#[test]
+fn a_child_a_python_tool_forks_is_gone_after_the_call() {
+    let dir = std::env::temp_dir().join(format!("harnessvln-forker-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("forker.py"), FORKER).unwrap();
+    std::fs::write(dir.join("planner.rhai"), FORK_PLANNER).unwrap();
+    let scenario = dir.join("scenario.yaml");
+    std::fs::write(
+        &scenario,
+        format!(
+            "{}planner: {{script: {}}}\ntools:\n  - {}\n",
+            SCENARIO.replace("max_steps: 36", "max_steps: 6"),
+            dir.join("planner.rhai").display(),
+            dir.join("forker.py").display()
+        ),
+    )
+    .unwrap();
+    let pids = dir.join("pids.txt");
+    let out = Command::new(env!("CARGO_BIN_EXE_harnessvln"))
+        .args(["run".as_ref(), scenario.as_os_str(), "--out".as_ref()])
+        .arg(dir.join("run"))
+        .arg("--quiet")
+        .env("FORKER_PID_FILE", &pids)
+        .current_dir(crate::common::scenario_run::root())
+        .output()
+        .expect("spawn harnessvln");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&pids).expect("the tool ran");
+    let children: Vec<u32> = text.lines().map(|l| l.parse().unwrap()).collect();
+    assert!(!children.is_empty());
+    for pid in children {
+        // Gone (or at most a zombie waiting for init to reap it).
+        let alive = std::fs::read_to_string(format!("/proc/{pid}/stat"))
+            .map(|s| !s[s.rfind(')').unwrap() + 2..].starts_with('Z'))
+            .unwrap_or(false);
+        assert!(!alive, "the tool's child {pid} still runs after the run");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
