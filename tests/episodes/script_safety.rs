@@ -107,11 +107,8 @@ fn slow_loops_end_at_the_script_time_limit() {
         let (path, detail, m, stderr) = run_with_planner_timed(tag, body, 60);
         assert_eq!(m["failure_category"], "error", "{tag}: metrics: {m}");
         assert!(detail.contains(&path), "{tag}: names the planner: {detail}");
-        let d = detail.to_lowercase();
         assert!(
-            d.contains("script ran past its 10 s time limit")
-                || d.contains("too large")
-                || d.contains("too many operations"),
+            detail.contains("script ran past its 10 s time limit"),
             "{tag}: {detail}"
         );
         // print/debug output is bounded (64 KiB per run, plus the run's own lines).
