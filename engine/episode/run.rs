@@ -11,8 +11,8 @@ use crate::harness::{
     FaultPlan, FaultRule, Harness, HarnessError, HarnessInit, HistoryStore, Switches, TaskView,
 };
 use crate::planner::{
-    Availability, GateConfig, LlmClient, LlmConfig, ReplayPlanner, RequestGate, RequestOptions,
-    Role, Transcript, Unavailable, UsageReport, transcript::TRANSCRIPT_FILE,
+    Availability, GateConfig, LlmClient, LlmConfig, ReplayPlanner, RequestGate, Role, Transcript,
+    Unavailable, UsageReport, transcript::TRANSCRIPT_FILE,
 };
 use crate::python::{PySensors, PyWorld, project_root};
 use crate::record::names::{terminal_name, terminal_text};
@@ -243,53 +243,7 @@ pub fn script_entries(
 
 /// The MLLM client settings of a scenario's `planner:` section (after overrides).
 pub fn llm_config(s: &Scenario) -> LlmConfig {
-    let mut cfg = LlmConfig::default();
-    if let Some(u) = &s.planner.base_url {
-        cfg.base_url = u.clone();
-    }
-    if let Some(m) = &s.planner.model {
-        cfg.model = m.clone();
-    }
-    if s.planner.api_key_env.is_some() {
-        cfg.api_key_env = s.planner.api_key_env.clone();
-    }
-    if let Some(t) = s.planner.timeout_s {
-        cfg.timeout_s = t;
-    }
-    if let Some(r) = s.planner.max_retries {
-        cfg.max_retries = r;
-    }
-    if let Some(t) = s.planner.call_timeout_s {
-        cfg.call_timeout_s = t;
-    }
-    if let Some(n) = s.planner.max_consecutive_failures {
-        cfg.max_consecutive_failures = n;
-    }
-    for role in Role::ALL {
-        let r = s.planner.role(role);
-        let mut sampling = cfg.roles.get(role);
-        if let Some(t) = r.temperature {
-            sampling.temperature = t;
-        }
-        if let Some(n) = r.max_tokens {
-            sampling.max_tokens = n;
-        }
-        cfg.roles.set(role, sampling);
-        if let Some(m) = r.model {
-            cfg.role_models.insert(role, m);
-        }
-        let options = RequestOptions {
-            response_format: r.response_format.unwrap_or_default(),
-            reasoning_effort: r.reasoning_effort,
-            enable_thinking: r.enable_thinking,
-            max_tokens_field: r.max_tokens_field.unwrap_or_default(),
-            bbox_scale: r.bbox_scale.unwrap_or_default(),
-        };
-        if options != RequestOptions::default() {
-            cfg.role_options.insert(role, options);
-        }
-    }
-    cfg
+    LlmConfig::from(&s.planner)
 }
 
 fn planner_backend(

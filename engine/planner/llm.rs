@@ -84,7 +84,7 @@ pub struct LlmConfig {
     /// A role's model where it is not `model`.
     pub role_models: BTreeMap<Role, String>,
     /// A role's request options (response format, reasoning, token field, bbox scale);
-    /// a role not listed uses the defaults.
+    /// an unset one, or a role not listed, uses the default.
     pub role_options: BTreeMap<Role, RequestOptions>,
 }
 
@@ -116,8 +116,13 @@ impl LlmConfig {
         self.role_models.get(&role).unwrap_or(&self.model)
     }
 
+    /// `role`'s request options with their defaults (what is sent).
     pub fn options_for(&self, role: Role) -> RequestOptions {
-        self.role_options.get(&role).copied().unwrap_or_default()
+        self.role_options
+            .get(&role)
+            .copied()
+            .unwrap_or_default()
+            .resolved()
     }
 }
 
@@ -345,7 +350,7 @@ impl LlmClient {
                 }
                 record.outcome = CallOutcome::Ok;
                 record.reply_text = Some(c.text);
-                if opts.bbox_scale == BboxScale::Pixels
+                if opts.bbox_scale() == BboxScale::Pixels
                     && matches!(req.role, Role::Ground | Role::Verify)
                 {
                     record.bbox_image_px = current_image_size(&req);
@@ -668,7 +673,7 @@ impl ChatBackend for LlmClient {
     }
 
     fn bbox_scale(&self, role: Role) -> BboxScale {
-        self.config.options_for(role).bbox_scale
+        self.config.options_for(role).bbox_scale()
     }
 }
 

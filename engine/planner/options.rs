@@ -85,19 +85,94 @@ pub enum BboxScale {
     Pixels,
 }
 
-/// The options of one role's requests, resolved (model-wide value, then the role's).
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+/// A role's request options, one struct wherever they are set: a scenario's or a
+/// `--planner-config` file's `planner:` block and each of its `roles:` (flattened into both,
+/// same keys), and the client's per-role table. Each unset one is the level above's, then
+/// the default (`resolved`).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 #[serde(default, deny_unknown_fields)]
 pub struct RequestOptions {
-    pub response_format: ResponseFormat,
+    /// llm: `none` | `json_object` | `json_schema` (strict, from the role's reply schema).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub response_format: Option<ResponseFormat>,
+    /// llm: `reasoning_effort` sent to reasoning models (none | minimal | low | medium | high).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub reasoning_effort: Option<ReasoningEffort>,
-    /// Sent as `enable_thinking` and `chat_template_kwargs.enable_thinking` (Qwen-style
-    /// servers: DashScope, vLLM, SGLang).
+    /// llm: thinking on or off for Qwen-style servers (`enable_thinking`).
+    // Sent as `enable_thinking` and `chat_template_kwargs.enable_thinking` (DashScope, vLLM,
+    // SGLang).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub enable_thinking: Option<bool>,
-    pub max_tokens_field: MaxTokensField,
-    pub bbox_scale: BboxScale,
+    /// llm: the body field of the reply token cap: `max_tokens` | `max_completion_tokens`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub max_tokens_field: Option<MaxTokensField>,
+    /// llm: how the model writes `bbox_2d`: `normalized_1000` (0..1000) | `pixels` (of the
+    /// image sent; scaled to 0..1000 before the reply is checked).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub bbox_scale: Option<BboxScale>,
+}
+
+impl RequestOptions {
+    /// The keys, as a planner block spells them.
+    pub const FIELDS: [&'static str; 5] = [
+        "response_format",
+        "reasoning_effort",
+        "enable_thinking",
+        "max_tokens_field",
+        "bbox_scale",
+    ];
+
+    /// `self` with `below`'s values where `self` has none.
+    pub fn or(self, below: RequestOptions) -> RequestOptions {
+        RequestOptions {
+            response_format: self.response_format.or(below.response_format),
+            reasoning_effort: self.reasoning_effort.or(below.reasoning_effort),
+            enable_thinking: self.enable_thinking.or(below.enable_thinking),
+            max_tokens_field: self.max_tokens_field.or(below.max_tokens_field),
+            bbox_scale: self.bbox_scale.or(below.bbox_scale),
+        }
+    }
+
+    /// Every option that has a default set to it (what is sent, as run.json records it);
+    /// `reasoning_effort` and `enable_thinking` stay unset unless given (then not sent).
+    pub fn resolved(self) -> RequestOptions {
+        RequestOptions {
+            response_format: Some(self.response_format()),
+            max_tokens_field: Some(self.max_tokens_field()),
+            bbox_scale: Some(self.bbox_scale()),
+            ..self
+        }
+    }
+
+    pub fn response_format(&self) -> ResponseFormat {
+        self.response_format.unwrap_or_default()
+    }
+
+    pub fn max_tokens_field(&self) -> MaxTokensField {
+        self.max_tokens_field.unwrap_or_default()
+    }
+
+    pub fn bbox_scale(&self) -> BboxScale {
+        self.bbox_scale.unwrap_or_default()
+    }
+
+    /// Reads the value of option `field` off `map` (a planner block being deserialized key
+    /// by key); false when `field` is not an option.
+    pub fn read_field<'de, A: serde::de::MapAccess<'de>>(
+        &mut self,
+        field: &str,
+        map: &mut A,
+    ) -> Result<bool, A::Error> {
+        match field {
+            "response_format" => self.response_format = map.next_value()?,
+            "reasoning_effort" => self.reasoning_effort = map.next_value()?,
+            "enable_thinking" => self.enable_thinking = map.next_value()?,
+            "max_tokens_field" => self.max_tokens_field = map.next_value()?,
+            "bbox_scale" => self.bbox_scale = map.next_value()?,
+            _ => return Ok(false),
+        }
+        Ok(true)
+    }
 }
 
 /// The body fields a provider may refuse as unknown or unsupported; each can be left out
@@ -136,7 +211,7 @@ pub fn token_field(
     model: &str,
     refused: &Refused,
 ) -> Option<&'static str> {
-    let want = options.max_tokens_field;
+    let want = options.max_tokens_field();
     for f in [want, want.other()] {
         if !refused.contains(model, f.as_str()) {
             return Some(f.as_str());
@@ -166,7 +241,7 @@ pub fn apply(
         obj.remove("temperature");
     }
     if sendable("response_format") {
-        match options.response_format {
+        match options.response_format() {
             ResponseFormat::None => {}
             ResponseFormat::JsonObject => {
                 obj.insert("response_format".into(), json!({"type": "json_object"}));
@@ -226,11 +301,11 @@ mod tests {
     #[test]
     fn options_reach_the_body_and_refused_ones_do_not() {
         let opts = RequestOptions {
-            response_format: ResponseFormat::JsonSchema,
+            response_format: Some(ResponseFormat::JsonSchema),
             reasoning_effort: Some(ReasoningEffort::Low),
             enable_thinking: Some(false),
-            max_tokens_field: MaxTokensField::MaxCompletionTokens,
-            bbox_scale: BboxScale::Pixels,
+            max_tokens_field: Some(MaxTokensField::MaxCompletionTokens),
+            bbox_scale: Some(BboxScale::Pixels),
         };
         let mut b = body();
         apply(&mut b, Role::Ground, "m", &opts, &Refused::default());

@@ -4,7 +4,7 @@
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
-use crate::planner::{BboxScale, MaxTokensField, ReasoningEffort, ResponseFormat, Role};
+use crate::planner::{LlmConfig, RequestOptions, Role};
 
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "lowercase")]
@@ -18,8 +18,21 @@ pub enum PlannerKind {
     Replay,
 }
 
+impl PlannerKind {
+    pub const ALL: [PlannerKind; 3] = [Self::Heuristic, Self::Llm, Self::Replay];
+
+    /// The name used in scenarios, on the command line and in run.json.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::Heuristic => "heuristic",
+            Self::Llm => "llm",
+            Self::Replay => "replay",
+        }
+    }
+}
+
 /// Which planner proposes the next tool call, and its options.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, JsonSchema)]
 #[serde(default, deny_unknown_fields)]
 pub struct PlannerSpec {
     pub kind: PlannerKind,
@@ -59,22 +72,10 @@ pub struct PlannerSpec {
     /// (default 3; `--llm-max-failures`). 401, 403 and 404 end it at once.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub max_consecutive_failures: Option<u32>,
-    /// llm: `none` | `json_object` | `json_schema` (strict, from the role's reply schema).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub response_format: Option<ResponseFormat>,
-    /// llm: `reasoning_effort` sent to reasoning models (none | minimal | low | medium | high).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub reasoning_effort: Option<ReasoningEffort>,
-    /// llm: thinking on or off for Qwen-style servers (`enable_thinking`).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub enable_thinking: Option<bool>,
-    /// llm: the body field of the reply token cap: `max_tokens` | `max_completion_tokens`.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub max_tokens_field: Option<MaxTokensField>,
-    /// llm: how the model writes `bbox_2d`: `normalized_1000` (0..1000) | `pixels` (of the
-    /// image sent; scaled to 0..1000 before the reply is checked).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub bbox_scale: Option<BboxScale>,
+    // llm: the request options of every role (`response_format`, `reasoning_effort`,
+    // `enable_thinking`, `max_tokens_field`, `bbox_scale`), keys of this block.
+    #[serde(flatten)]
+    pub options: RequestOptions,
     /// llm: per-role model and settings (init, plan, ground, verify, recover), over the
     /// values above.
     #[serde(default, skip_serializing_if = "PlannerRoles::is_empty")]
@@ -133,7 +134,7 @@ impl PlannerRoles {
 }
 
 /// One planner role's model and settings; each unset one is the planner block's.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, JsonSchema)]
 #[serde(default, deny_unknown_fields)]
 pub struct RolePlannerSpec {
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -142,16 +143,8 @@ pub struct RolePlannerSpec {
     pub temperature: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub max_tokens: Option<u32>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub response_format: Option<ResponseFormat>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub reasoning_effort: Option<ReasoningEffort>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub enable_thinking: Option<bool>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub max_tokens_field: Option<MaxTokensField>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub bbox_scale: Option<BboxScale>,
+    #[serde(flatten)]
+    pub options: RequestOptions,
 }
 
 impl RolePlannerSpec {
@@ -161,11 +154,7 @@ impl RolePlannerSpec {
             model: self.model.clone().or_else(|| top.model.clone()),
             temperature: self.temperature.or(top.temperature),
             max_tokens: self.max_tokens.or(top.max_tokens),
-            response_format: self.response_format.or(top.response_format),
-            reasoning_effort: self.reasoning_effort.or(top.reasoning_effort),
-            enable_thinking: self.enable_thinking.or(top.enable_thinking),
-            max_tokens_field: self.max_tokens_field.or(top.max_tokens_field),
-            bbox_scale: self.bbox_scale.or(top.bbox_scale),
+            options: self.options.or(top.options),
         }
     }
 }
@@ -177,11 +166,7 @@ impl PlannerSpec {
             model: None,
             temperature: self.temperature,
             max_tokens: self.max_tokens,
-            response_format: self.response_format,
-            reasoning_effort: self.reasoning_effort,
-            enable_thinking: self.enable_thinking,
-            max_tokens_field: self.max_tokens_field,
-            bbox_scale: self.bbox_scale,
+            options: self.options,
         }
     }
 
@@ -212,19 +197,253 @@ impl PlannerSpec {
             timeout_s,
             max_retries,
             call_timeout_s,
-            max_consecutive_failures,
-            response_format,
-            reasoning_effort,
-            enable_thinking,
-            max_tokens_field,
-            bbox_scale
+            max_consecutive_failures
         );
+        self.options = file.options.or(self.options);
         for (role, spec) in file.roles.iter() {
             let merged = match self.roles.get(role) {
                 Some(mine) => spec.or(mine),
                 None => spec.clone(),
             };
             self.roles.set(role, merged);
+        }
+    }
+}
+
+/// The MLLM client settings of a `planner:` block (after overrides): the block's endpoint
+/// and limits, and per role its sampling, model and request options (its own, then the
+/// block's). What the block leaves unset keeps the client's default.
+impl From<&PlannerSpec> for LlmConfig {
+    fn from(p: &PlannerSpec) -> LlmConfig {
+        let mut cfg = LlmConfig::default();
+        if let Some(u) = &p.base_url {
+            cfg.base_url = u.clone();
+        }
+        if let Some(m) = &p.model {
+            cfg.model = m.clone();
+        }
+        if p.api_key_env.is_some() {
+            cfg.api_key_env = p.api_key_env.clone();
+        }
+        if let Some(t) = p.timeout_s {
+            cfg.timeout_s = t;
+        }
+        if let Some(r) = p.max_retries {
+            cfg.max_retries = r;
+        }
+        if let Some(t) = p.call_timeout_s {
+            cfg.call_timeout_s = t;
+        }
+        if let Some(n) = p.max_consecutive_failures {
+            cfg.max_consecutive_failures = n;
+        }
+        for role in Role::ALL {
+            let r = p.role(role);
+            let mut sampling = cfg.roles.get(role);
+            if let Some(t) = r.temperature {
+                sampling.temperature = t;
+            }
+            if let Some(n) = r.max_tokens {
+                sampling.max_tokens = n;
+            }
+            cfg.roles.set(role, sampling);
+            if let Some(m) = r.model {
+                cfg.role_models.insert(role, m);
+            }
+            if r.options != RequestOptions::default() {
+                cfg.role_options.insert(role, r.options);
+            }
+        }
+        cfg
+    }
+}
+
+/// `PlannerSpec` and `RolePlannerSpec` are read key by key rather than by serde's derive:
+/// a derived `flatten` buffers the flattened keys, and their errors would lose the line,
+/// column and field path a scenario diagnostic gives. Errors are serde's own, raised
+/// where the derive raises them (an unknown key at the key, a bad value at the value).
+mod read {
+    use std::marker::PhantomData;
+
+    use serde::de::{self, DeserializeSeed, Deserializer, MapAccess, Visitor};
+
+    use super::{PlannerSpec, RolePlannerSpec};
+
+    /// A struct read one key at a time from a map.
+    pub(super) trait Fields: Default {
+        /// As a derive names it in "expected struct ...".
+        const EXPECTING: &'static str;
+        /// Every key, in declaration order (the "expected one of" list).
+        const FIELDS: &'static [&'static str];
+        fn read<'de, A: MapAccess<'de>>(
+            &mut self,
+            field: &'static str,
+            map: &mut A,
+        ) -> Result<(), A::Error>;
+    }
+
+    pub(super) fn deserialize<'de, T: Fields, D: Deserializer<'de>>(
+        d: D,
+        name: &'static str,
+    ) -> Result<T, D::Error> {
+        d.deserialize_struct(name, T::FIELDS, StructVisitor(PhantomData))
+    }
+
+    struct StructVisitor<T>(PhantomData<T>);
+
+    impl<'de, T: Fields> Visitor<'de> for StructVisitor<T> {
+        type Value = T;
+
+        fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+            f.write_str(T::EXPECTING)
+        }
+
+        fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<T, A::Error> {
+            let mut out = T::default();
+            let mut seen: Vec<&'static str> = Vec::new();
+            while let Some(field) = map.next_key_seed(FieldName(T::FIELDS))? {
+                if seen.contains(&field) {
+                    return Err(de::Error::duplicate_field(field));
+                }
+                seen.push(field);
+                out.read(field, &mut map)?;
+            }
+            Ok(out)
+        }
+    }
+
+    /// A key that must be one of the fields (else serde's "unknown field" error).
+    struct FieldName(&'static [&'static str]);
+
+    impl<'de> DeserializeSeed<'de> for FieldName {
+        type Value = &'static str;
+
+        fn deserialize<D: Deserializer<'de>>(self, d: D) -> Result<&'static str, D::Error> {
+            d.deserialize_identifier(self)
+        }
+    }
+
+    impl<'de> Visitor<'de> for FieldName {
+        type Value = &'static str;
+
+        fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+            f.write_str("field identifier")
+        }
+
+        fn visit_str<E: de::Error>(self, v: &str) -> Result<&'static str, E> {
+            self.0
+                .iter()
+                .find(|f| **f == v)
+                .copied()
+                .ok_or_else(|| E::unknown_field(v, self.0))
+        }
+    }
+
+    impl Fields for PlannerSpec {
+        const EXPECTING: &'static str = "struct PlannerSpec";
+        const FIELDS: &'static [&'static str] = &[
+            "kind",
+            "base_url",
+            "model",
+            "api_key_env",
+            "from",
+            "script",
+            "temperature",
+            "max_tokens",
+            "timeout_s",
+            "max_retries",
+            "call_timeout_s",
+            "max_consecutive_failures",
+            // RequestOptions::FIELDS
+            "response_format",
+            "reasoning_effort",
+            "enable_thinking",
+            "max_tokens_field",
+            "bbox_scale",
+            "roles",
+        ];
+
+        fn read<'de, A: MapAccess<'de>>(
+            &mut self,
+            field: &'static str,
+            map: &mut A,
+        ) -> Result<(), A::Error> {
+            match field {
+                "kind" => self.kind = map.next_value()?,
+                "base_url" => self.base_url = map.next_value()?,
+                "model" => self.model = map.next_value()?,
+                "api_key_env" => self.api_key_env = map.next_value()?,
+                "from" => self.from = map.next_value()?,
+                "script" => self.script = map.next_value()?,
+                "temperature" => self.temperature = map.next_value()?,
+                "max_tokens" => self.max_tokens = map.next_value()?,
+                "timeout_s" => self.timeout_s = map.next_value()?,
+                "max_retries" => self.max_retries = map.next_value()?,
+                "call_timeout_s" => self.call_timeout_s = map.next_value()?,
+                "max_consecutive_failures" => self.max_consecutive_failures = map.next_value()?,
+                "roles" => self.roles = map.next_value()?,
+                other => {
+                    self.options.read_field(other, map)?;
+                }
+            }
+            Ok(())
+        }
+    }
+
+    impl Fields for RolePlannerSpec {
+        const EXPECTING: &'static str = "struct RolePlannerSpec";
+        const FIELDS: &'static [&'static str] = &[
+            "model",
+            "temperature",
+            "max_tokens",
+            // RequestOptions::FIELDS
+            "response_format",
+            "reasoning_effort",
+            "enable_thinking",
+            "max_tokens_field",
+            "bbox_scale",
+        ];
+
+        fn read<'de, A: MapAccess<'de>>(
+            &mut self,
+            field: &'static str,
+            map: &mut A,
+        ) -> Result<(), A::Error> {
+            match field {
+                "model" => self.model = map.next_value()?,
+                "temperature" => self.temperature = map.next_value()?,
+                "max_tokens" => self.max_tokens = map.next_value()?,
+                other => {
+                    self.options.read_field(other, map)?;
+                }
+            }
+            Ok(())
+        }
+    }
+
+    impl<'de> serde::Deserialize<'de> for PlannerSpec {
+        fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+            deserialize(d, "PlannerSpec")
+        }
+    }
+
+    impl<'de> serde::Deserialize<'de> for RolePlannerSpec {
+        fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+            deserialize(d, "RolePlannerSpec")
+        }
+    }
+
+    #[cfg(test)]
+    mod tests {
+        use super::*;
+        use crate::planner::RequestOptions;
+
+        #[test]
+        fn both_blocks_take_every_request_option() {
+            for f in RequestOptions::FIELDS {
+                assert!(<PlannerSpec as Fields>::FIELDS.contains(&f), "{f}");
+                assert!(<RolePlannerSpec as Fields>::FIELDS.contains(&f), "{f}");
+            }
         }
     }
 }

@@ -83,11 +83,11 @@ fn role_options_and_models_reach_the_wire_with_a_user_agent() {
     cfg.role_options.insert(
         Role::Plan,
         RequestOptions {
-            response_format: ResponseFormat::JsonSchema,
+            response_format: Some(ResponseFormat::JsonSchema),
             reasoning_effort: Some(ReasoningEffort::Low),
             enable_thinking: Some(false),
-            max_tokens_field: MaxTokensField::MaxCompletionTokens,
-            bbox_scale: BboxScale::Normalized1000,
+            max_tokens_field: Some(MaxTokensField::MaxCompletionTokens),
+            bbox_scale: Some(BboxScale::Normalized1000),
         },
     );
     cfg.role_models.insert(Role::Recover, "small-model".into());
@@ -159,7 +159,7 @@ fn an_unknown_parameter_is_dropped_once_and_not_sent_again() {
         Role::Plan,
         RequestOptions {
             reasoning_effort: Some(ReasoningEffort::High),
-            response_format: ResponseFormat::JsonObject,
+            response_format: Some(ResponseFormat::JsonObject),
             ..RequestOptions::default()
         },
     );
@@ -380,7 +380,7 @@ fn pixel_boxes_are_scaled_to_1000_before_the_reply_is_checked() {
     cfg.role_options.insert(
         Role::Ground,
         RequestOptions {
-            bbox_scale: BboxScale::Pixels,
+            bbox_scale: Some(BboxScale::Pixels),
             ..RequestOptions::default()
         },
     );
