@@ -10,9 +10,7 @@ mod run;
 mod script_api;
 
 pub use log_budget::LogBudget;
-pub use planner_host::{
-    CapturedPrompt, PROMPT_CAPTURED, PlannerBackend, PlannerHost, PromptCapture,
-};
+pub use planner_host::{CapturedPrompt, PlanError, PlannerBackend, PlannerHost, PromptCapture};
 pub use run::{
     EpisodeOptions, EpisodeOutcome, RunError, apply_overrides, check_replay_target, llm_config,
     perception_json, run_episode, scenario_registry, script_entries,

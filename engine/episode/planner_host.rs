@@ -5,13 +5,15 @@ use rhai::{Dynamic, Engine};
 use serde_json::{Value, json};
 
 use crate::harness::Harness;
-use crate::jpeg::jpeg_data_url;
+use crate::jpeg::{ImageError, jpeg_data_url};
 use crate::planner::budget::history_cap;
+use crate::planner::roles::UnknownRole;
 use crate::planner::{
-    Availability, BboxScale, ChatBackend, ChatRequest, ContentPart, ImageSlot, RequestBudget, Role,
-    Transcript, TrimReport, Unavailable, enforce, fallback_for, plan_with_reask,
+    Availability, BboxScale, BudgetError, ChatBackend, ChatRequest, ContentPart, ImageSlot,
+    RequestBudget, Role, Transcript, TrimReport, Unavailable, enforce, fallback_for,
+    plan_with_reask,
 };
-use crate::script::{ScriptSet, describe_eval_error, from_dyn};
+use crate::script::{ScriptError, ScriptSet, describe_eval_error, from_dyn};
 use crate::tools::ToolRegistry;
 
 /// What a planner call reads: the harness (state and frames for the request), the tool
@@ -72,12 +74,54 @@ pub struct CapturedPrompt {
     pub trim: TrimReport,
 }
 
-/// The planner error that ends a re-run once the prompt is captured.
-pub const PROMPT_CAPTURED: &str =
-    "prompt captured for `harnessvln prompt`; episode stopped before planning";
+/// Why `h.plan(role, context)` has no proposal. It reaches the loop script as a script
+/// error (`code` `planner`) with this message; the loop driver reads how the episode ends
+/// from the host's state (`unavailable`, a captured prompt), never from the message.
+#[derive(Debug, thiserror::Error)]
+pub enum PlanError {
+    #[error(transparent)]
+    Role(#[from] UnknownRole),
+    #[error("no planner script loaded")]
+    NoPlannerScript,
+    /// The prompt context did not convert to a script value.
+    #[error("{0}")]
+    Context(Box<rhai::EvalAltResult>),
+    /// The planner script's `plan` failed.
+    #[error("{0}")]
+    Script(ScriptError),
+    /// The planner script's reply is not JSON-like.
+    #[error("{0}")]
+    Reply(Box<rhai::EvalAltResult>),
+    #[error("{0}")]
+    Image(#[from] ImageError),
+    #[error("request over budget: {0}")]
+    OverBudget(BudgetError),
+    #[error("chat planner expected")]
+    NotChat,
+    #[error("serializing {what}: {cause}")]
+    Serialize {
+        what: &'static str,
+        cause: serde_json::Error,
+    },
+    /// The endpoint was given up on (`PlannerHost::unavailable` holds why).
+    #[error("planner unavailable: {0}")]
+    Unavailable(String),
+    /// `harnessvln prompt` holds its request (`PromptCapture::captured`): the expected end
+    /// of a capture re-run, not a failure.
+    #[error("prompt captured for `harnessvln prompt`; episode stopped before planning")]
+    PromptCaptured,
+}
 
-/// The start of the script error `h.plan` raises once the endpoint is given up on.
-pub const PLANNER_UNAVAILABLE: &str = "planner unavailable";
+/// The message of a script error (`script_err` takes it as a string).
+impl From<PlanError> for String {
+    fn from(e: PlanError) -> String {
+        e.to_string()
+    }
+}
+
+fn to_json(what: &'static str, v: &impl serde::Serialize) -> Result<Value, PlanError> {
+    serde_json::to_value(v).map_err(|cause| PlanError::Serialize { what, cause })
+}
 
 /// Prompt context as the prompt flows build it: `#{system, text, tail, images: [ob ids],
 /// state}`. `text` is the stable part (task, instructions), `tail` what changes each step.
@@ -137,13 +181,9 @@ impl PlannerHost {
         engine: &Engine,
         role: &str,
         context: &Value,
-    ) -> Result<(Value, Value), String> {
+    ) -> Result<(Value, Value), PlanError> {
         if Self::capture_due(handle, role) {
-            let (request, trim) = Self::build_request(
-                handle,
-                Role::from_str(role).map_err(|e| e.to_string())?,
-                context,
-            )?;
+            let (request, trim) = Self::build_request(handle, Role::from_str(role)?, context)?;
             let (decision, step) = {
                 let h = handle.harness.borrow();
                 (h.decision() + 1, h.steps())
@@ -157,7 +197,7 @@ impl PlannerHost {
                     trim,
                 });
             }
-            return Err(PROMPT_CAPTURED.into());
+            return Err(PlanError::PromptCaptured);
         }
         let is_heuristic = matches!(handle.planner.borrow().backend, PlannerBackend::Heuristic);
         if is_heuristic {
@@ -179,7 +219,7 @@ impl PlannerHost {
         engine: &Engine,
         role: &str,
         context: &Value,
-    ) -> Result<(Value, Value), String> {
+    ) -> Result<(Value, Value), PlanError> {
         let (ast, display) = {
             let p = handle.planner.borrow();
             (
@@ -187,13 +227,13 @@ impl PlannerHost {
                 p.scripts.display("planner"),
             )
         };
-        let ast = ast.ok_or("no planner script loaded")?;
-        let ctx = rhai::serde::to_dynamic(context).map_err(|e| e.to_string())?;
+        let ast = ast.ok_or(PlanError::NoPlannerScript)?;
+        let ctx = rhai::serde::to_dynamic(context).map_err(PlanError::Context)?;
         let mut scope = rhai::Scope::new();
         let reply = engine
             .call_fn::<Dynamic>(&mut scope, &ast, "plan", (role.to_string(), ctx))
-            .map_err(|e| describe_eval_error(&display, &e).to_string())?;
-        let proposal = from_dyn(&reply).map_err(|e| e.to_string())?;
+            .map_err(|e| PlanError::Script(describe_eval_error(&display, &e)))?;
+        let proposal = from_dyn(&reply).map_err(PlanError::Reply)?;
         let (_, text, images) = context_text(context);
         let record = json!({
             "kind": "heuristic",
@@ -212,7 +252,7 @@ impl PlannerHost {
         handle: &PlanSession<'_>,
         role: Role,
         context: &Value,
-    ) -> Result<(ChatRequest, TrimReport), String> {
+    ) -> Result<(ChatRequest, TrimReport), PlanError> {
         let (system, text, tail, image_ids) = context_parts(context);
         // Images are encoded while holding the harness; no Python is involved here.
         // Order: stable text, history (oldest first, grouped by waypoint), the changing
@@ -269,8 +309,7 @@ impl PlannerHost {
                     frame.width,
                     frame.height,
                     h.cfg().context.image_max_side_px,
-                )
-                .map_err(|e| e.to_string())?;
+                )?;
                 // The last views of the list are the current observation; the rest history.
                 let current = h.views().latest().contains(id);
                 let (slot, caption) = if current {
@@ -311,8 +350,7 @@ impl PlannerHost {
         if native_tools {
             request.tools = tools.as_array().cloned();
         }
-        let trim = enforce(&budget, &mut request, &model)
-            .map_err(|e| format!("request over budget: {e}"))?;
+        let trim = enforce(&budget, &mut request, &model).map_err(PlanError::OverBudget)?;
         Ok((request, trim))
     }
 
@@ -320,8 +358,8 @@ impl PlannerHost {
         handle: &PlanSession<'_>,
         role_name: &str,
         context: &Value,
-    ) -> Result<(Value, Value), String> {
-        let role = Role::from_str(role_name).map_err(|e| e.to_string())?;
+    ) -> Result<(Value, Value), PlanError> {
+        let role = Role::from_str(role_name)?;
         let (_, text, _) = context_text(context);
         let (request, trim) = Self::build_request(handle, role, context)?;
         let mut p = handle.planner.borrow_mut();
@@ -337,7 +375,7 @@ impl PlannerHost {
             ..
         } = backend
         else {
-            return Err("chat planner expected".into());
+            return Err(PlanError::NotChat);
         };
         let model = backend.model().to_string();
         let outcome = plan_with_reask(
@@ -359,13 +397,23 @@ impl PlannerHost {
             .iter()
             .filter_map(|r| availability.observe(r))
             .last();
+        let outcomes = outcome
+            .records
+            .iter()
+            .map(|r| to_json("a call outcome", &r.outcome))
+            .collect::<Result<Vec<_>, _>>()?;
+        let attempts = outcome
+            .records
+            .iter()
+            .map(|r| to_json("a call's attempts", &r.attempts))
+            .collect::<Result<Vec<_>, _>>()?;
         let mut record = json!({
             "kind": "llm",
             "role": role_name,
             "model": model,
             "prompt": text,
             "images": request.image_count(),
-            "trimmed": serde_json::to_value(&trim).unwrap_or(Value::Null),
+            "trimmed": to_json("the trim report", &trim)?,
             "reply": outcome.records.last().and_then(|r| r.reply_text.clone()),
             "latency_ms": latency,
             "calls": outcome.records.len(),
@@ -374,21 +422,21 @@ impl PlannerHost {
             "error": outcome.error,
             "prompt_tokens": outcome.records.iter().filter_map(|r| r.prompt_tokens).sum::<u64>(),
             "completion_tokens": outcome.records.iter().filter_map(|r| r.completion_tokens).sum::<u64>(),
-            "outcomes": outcome.records.iter().map(|r| serde_json::to_value(r.outcome).unwrap_or(Value::Null)).collect::<Vec<_>>(),
+            "outcomes": outcomes,
             // Per call, each HTTP attempt (status or error, wait before the retry), so a
             // 429 that a retry absorbed is still visible in events.jsonl.
-            "attempts": outcome.records.iter().map(|r| serde_json::to_value(&r.attempts).unwrap_or(Value::Null)).collect::<Vec<_>>(),
+            "attempts": attempts,
             "failed_in_a_row": availability.failed_in_a_row(),
         });
         // The prompt and reply are written to events.jsonl: no key in any encoding.
         backend.redactor().redact_json(&mut record);
         if let Some(u) = unavailable {
             // No proposal: the decision ends here, and the loop driver ends the episode.
-            let message = format!("{PLANNER_UNAVAILABLE}: {}", u.error);
+            let error = PlanError::Unavailable(u.error.clone());
             p.unavailable = Some(u);
             drop(p);
             handle.harness.borrow_mut().record_mut().planner = Some(record);
-            return Err(message);
+            return Err(error);
         }
         let proposal = outcome.value.unwrap_or_else(|| fallback_for(role));
         Ok((proposal, record))
