@@ -10,6 +10,7 @@ use std::process::ExitCode;
 use anyhow::{Context, Result};
 use clap::Args;
 
+use super::flags::FlagValueError;
 use super::output::{note, print_json, say};
 use crate::bench::generate;
 use crate::eval::{
@@ -166,10 +167,10 @@ fn default_out(suite: &std::path::Path, shard: Option<Shard>) -> PathBuf {
 }
 
 /// A price in USD per million tokens: finite, not negative.
-fn parse_price(s: &str) -> Result<f64, String> {
+fn parse_price(s: &str) -> Result<f64, FlagValueError> {
     match s.trim().parse::<f64>() {
         Ok(v) if v.is_finite() && v >= 0.0 => Ok(v),
-        _ => Err(format!("expected USD per million tokens (>= 0), got `{s}`")),
+        _ => Err(FlagValueError::new("USD per million tokens (>= 0)", s)),
     }
 }
 

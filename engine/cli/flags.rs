@@ -81,24 +81,41 @@ impl LlmRateFlags {
     }
 }
 
-/// A positive, finite number of seconds, at most a day.
-pub fn parse_seconds(s: &str) -> Result<f64, String> {
-    let v: f64 = s
-        .trim()
-        .parse()
-        .map_err(|_| format!("expected seconds, got `{s}`"))?;
-    if v.is_finite() && v > 0.0 && v <= 86_400.0 {
-        Ok(v)
-    } else {
-        Err(format!("expected seconds in (0, 86400], got `{s}`"))
+/// A flag value of the wrong form or out of range; clap prints it after the flag.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("expected {expected}, got `{got}`")]
+pub struct FlagValueError {
+    pub expected: &'static str,
+    pub got: String,
+}
+
+impl FlagValueError {
+    pub fn new(expected: &'static str, got: &str) -> Self {
+        Self {
+            expected,
+            got: got.to_string(),
+        }
     }
 }
 
-pub fn parse_on_off(s: &str) -> Result<bool, String> {
+/// A positive, finite number of seconds, at most a day.
+pub fn parse_seconds(s: &str) -> Result<f64, FlagValueError> {
+    let v: f64 = s
+        .trim()
+        .parse()
+        .map_err(|_| FlagValueError::new("seconds", s))?;
+    if v.is_finite() && v > 0.0 && v <= 86_400.0 {
+        Ok(v)
+    } else {
+        Err(FlagValueError::new("seconds in (0, 86400]", s))
+    }
+}
+
+pub fn parse_on_off(s: &str) -> Result<bool, FlagValueError> {
     match s {
         "on" | "true" | "1" | "yes" => Ok(true),
         "off" | "false" | "0" | "no" => Ok(false),
-        other => Err(format!("expected on or off, got `{other}`")),
+        other => Err(FlagValueError::new("on or off", other)),
     }
 }
 
@@ -110,14 +127,18 @@ mod tests {
     fn on_off_words_parse_and_others_are_refused() {
         assert_eq!(parse_on_off("on"), Ok(true));
         assert_eq!(parse_on_off("no"), Ok(false));
-        assert!(parse_on_off("maybe").unwrap_err().contains("maybe"));
+        let err = parse_on_off("maybe").unwrap_err().to_string();
+        assert_eq!(err, "expected on or off, got `maybe`");
     }
 
     #[test]
     fn seconds_must_be_positive_and_finite() {
         assert_eq!(parse_seconds("2.5"), Ok(2.5));
         for bad in ["0", "-1", "nan", "inf", "1e9", "soon"] {
-            assert!(parse_seconds(bad).unwrap_err().contains(bad), "{bad}");
+            assert!(
+                parse_seconds(bad).unwrap_err().to_string().contains(bad),
+                "{bad}"
+            );
         }
     }
 }

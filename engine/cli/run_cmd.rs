@@ -11,6 +11,7 @@ use std::time::Duration;
 use anyhow::{Context, Result};
 
 use super::RunArgs;
+use super::flags::FlagValueError;
 use crate::record::{Claimed, METRICS_FILE, RUN_FILE, RunDir};
 use crate::supervise::{Ending, crash_metrics, is_worker, spawn_worker, wait_with_limit};
 
@@ -22,12 +23,10 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
 }
 
 /// `--timeout`: seconds, above 0.
-pub fn parse_timeout(text: &str) -> Result<f64, String> {
+pub fn parse_timeout(text: &str) -> Result<f64, FlagValueError> {
     match text.parse::<f64>() {
         Ok(s) if s.is_finite() && s > 0.0 && s <= 1e9 => Ok(s),
-        _ => Err(format!(
-            "expected a number of seconds above 0, got `{text}`"
-        )),
+        _ => Err(FlagValueError::new("a number of seconds above 0", text)),
     }
 }
 

@@ -162,13 +162,29 @@ pub fn dashboard_input(h: &Harness, oracle: &Oracle) -> DashboardInput {
     }
 }
 
+/// Why a dashboard frame was not written.
+#[derive(Debug, thiserror::Error)]
+pub enum DashboardError {
+    #[error("{0}")]
+    Folder(std::io::Error),
+    #[error("{}: {cause}", .path.display())]
+    Save {
+        path: std::path::PathBuf,
+        cause: image::ImageError,
+    },
+}
+
 /// Write `dashboard/step-NNNN.png` for the decision just recorded.
-pub fn write_dashboard(h: &Harness, oracle: &Oracle, run_dir: &RunDir) -> Result<(), String> {
+pub fn write_dashboard(
+    h: &Harness,
+    oracle: &Oracle,
+    run_dir: &RunDir,
+) -> Result<(), DashboardError> {
     let img = render_dashboard(&dashboard_input(h, oracle));
     let path = run_dir.file(&format!("dashboard/step-{:04}.png", h.decision()));
     if let Some(parent) = path.parent() {
-        std::fs::create_dir_all(parent).map_err(|e| e.to_string())?;
+        std::fs::create_dir_all(parent).map_err(DashboardError::Folder)?;
     }
     img.save(&path)
-        .map_err(|e| format!("{}: {e}", path.display()))
+        .map_err(|cause| DashboardError::Save { path, cause })
 }
