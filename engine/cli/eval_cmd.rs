@@ -10,7 +10,7 @@ use std::process::ExitCode;
 use anyhow::{Context, Result};
 use clap::Args;
 
-use super::flags::FlagValueError;
+use super::flags::{FlagValueError, run_overrides};
 use super::output::{note, print_json, say};
 use crate::bench::generate;
 use crate::eval::{
@@ -55,8 +55,8 @@ pub struct EvalArgs {
     #[command(flatten)]
     pub episode: super::flags::EpisodeFlags,
     /// heuristic | llm | replay (default: each scenario's `planner:`).
-    #[arg(long)]
-    pub planner: Option<String>,
+    #[arg(long, hide_possible_values = true)]
+    pub planner: Option<crate::scenario::PlannerKind>,
     #[command(flatten)]
     pub endpoint: super::flags::EndpointFlags,
     /// With --planner replay: the evaluation folder to replay; each episode replays its own
@@ -199,28 +199,19 @@ pub fn run_eval_cmd(a: &EvalArgs) -> Result<ExitCode> {
         shard,
         resume: a.resume,
         overrides: RunOverrides {
-            memory: a.episode.memory,
-            graph: a.episode.graph,
-            stop_validation: a.episode.stop_validation,
-            profile: a.episode.profile.clone(),
-            max_steps: a.episode.max_steps,
-            seed: a.episode.seed,
-            llm_timeout_s: a.endpoint.limits.llm_timeout,
-            llm_max_failures: a.endpoint.limits.llm_max_failures,
-            planner: a.planner.clone(),
-            base_url: a.endpoint.base_url.clone(),
-            model: a.endpoint.model.clone(),
-            api_key_env: a.endpoint.api_key_env.clone(),
             // Absolute, so every episode process finds it wherever it runs.
             planner_config: a
                 .endpoint
                 .planner_config
                 .as_ref()
                 .map(|p| std::path::absolute(p).unwrap_or_else(|_| p.clone())),
-            llm_concurrency: a.rate.llm_concurrency,
-            llm_rpm: a.rate.llm_rpm,
-            replay_from: a.from.clone(),
-            renderer: a.episode.renderer,
+            ..run_overrides(
+                &a.episode,
+                a.planner,
+                &a.endpoint,
+                &a.rate,
+                a.from.as_deref(),
+            )
         },
         prices: price_table(a)?,
         runner: RunnerCommand::current_exe()?,

@@ -1,7 +1,10 @@
 //! Command-line flags shared by several subcommands, declared once.
 
-use clap::Args;
+use clap::builder::PossibleValue;
+use clap::{Args, ValueEnum};
 
+use crate::eval::RunOverrides;
+use crate::scenario::{PerceptionProfile, PlannerKind};
 use crate::state::Renderer;
 
 /// Per-episode overrides of the scenario: harness switches, perception, step cap, seed
@@ -18,8 +21,8 @@ pub struct EpisodeFlags {
     #[arg(long, value_parser = parse_on_off)]
     pub stop_validation: Option<bool>,
     /// Perception profile: clean | noisy | hard.
-    #[arg(long)]
-    pub profile: Option<String>,
+    #[arg(long, hide_possible_values = true)]
+    pub profile: Option<PerceptionProfile>,
     /// Step cap.
     #[arg(long)]
     pub max_steps: Option<u32>,
@@ -75,9 +78,55 @@ pub struct LlmRateFlags {
     pub llm_rpm: Option<u32>,
 }
 
-impl LlmRateFlags {
-    pub fn is_set(&self) -> bool {
-        self.llm_concurrency.is_some() || self.llm_rpm.is_some()
+/// The overrides the flag groups of `run` and `eval` set (`--planner` and `--from` are
+/// each command's own flag).
+pub fn run_overrides(
+    episode: &EpisodeFlags,
+    planner: Option<PlannerKind>,
+    endpoint: &EndpointFlags,
+    rate: &LlmRateFlags,
+    replay_from: Option<&std::path::Path>,
+) -> RunOverrides {
+    RunOverrides {
+        memory: episode.memory,
+        graph: episode.graph,
+        stop_validation: episode.stop_validation,
+        profile: episode.profile,
+        max_steps: episode.max_steps,
+        seed: episode.seed,
+        renderer: episode.renderer,
+        planner,
+        base_url: endpoint.base_url.clone(),
+        model: endpoint.model.clone(),
+        api_key_env: endpoint.api_key_env.clone(),
+        planner_config: endpoint.planner_config.clone(),
+        llm_timeout_s: endpoint.limits.llm_timeout,
+        llm_max_failures: endpoint.limits.llm_max_failures,
+        llm_concurrency: rate.llm_concurrency,
+        llm_rpm: rate.llm_rpm,
+        replay_from: replay_from.map(std::path::Path::to_path_buf),
+    }
+}
+
+/// `--profile` takes the scenario names of the profiles.
+impl ValueEnum for PerceptionProfile {
+    fn value_variants<'a>() -> &'a [Self] {
+        &[Self::Clean, Self::Noisy, Self::Hard]
+    }
+
+    fn to_possible_value(&self) -> Option<PossibleValue> {
+        Some(PossibleValue::new(self.as_str()))
+    }
+}
+
+/// `--planner` takes the scenario names of the planner kinds.
+impl ValueEnum for PlannerKind {
+    fn value_variants<'a>() -> &'a [Self] {
+        &PlannerKind::ALL
+    }
+
+    fn to_possible_value(&self) -> Option<PossibleValue> {
+        Some(PossibleValue::new(self.as_str()))
     }
 }
 

@@ -114,8 +114,8 @@ pub struct RunArgs {
     #[arg(long, value_name = "SECS", default_value_t = crate::limits::DEFAULT_RUN_TIMEOUT.as_secs_f64(), value_parser = run_cmd::parse_timeout)]
     pub timeout: f64,
     /// heuristic | llm | replay
-    #[arg(long)]
-    pub planner: Option<String>,
+    #[arg(long, hide_possible_values = true)]
+    pub planner: Option<crate::scenario::PlannerKind>,
     #[command(flatten)]
     pub endpoint: EndpointFlags,
     /// Recorded run to replay (with --planner replay).
@@ -154,45 +154,20 @@ impl RunArgs {
         EpisodeOptions {
             out_dir: self.out.clone(),
             force: self.force,
-            planner: self.planner.clone(),
-            base_url: self.endpoint.base_url.clone(),
-            model: self.endpoint.model.clone(),
-            api_key_env: self.endpoint.api_key_env.clone(),
-            planner_config: self.endpoint.planner_config.clone(),
-            llm_timeout_s: self.endpoint.limits.llm_timeout,
-            llm_max_failures: self.endpoint.limits.llm_max_failures,
-            replay_from: self.from.clone(),
-            llm_gate: self.gate(),
-            memory: self.episode.memory,
-            graph: self.episode.graph,
-            stop_validation: self.episode.stop_validation,
-            profile: self.episode.profile.clone(),
-            max_steps: self.episode.max_steps,
-            seed: self.episode.seed,
-            renderer: self.episode.renderer,
+            overrides: flags::run_overrides(
+                &self.episode,
+                self.planner,
+                &self.endpoint,
+                &self.rate,
+                self.from.as_deref(),
+            ),
+            llm_gate_dir: self.llm_gate.clone(),
             dashboard: self.dashboard || self.gif,
             watch: self.watch,
             quiet: self.quiet,
             scripts_dir: self.scripts.clone(),
             capture: None,
         }
-    }
-}
-
-impl RunArgs {
-    /// The request limits, if any; without `--llm-gate` they hold within this process.
-    fn gate(&self) -> Option<crate::planner::GateConfig> {
-        if !self.rate.is_set() {
-            return None;
-        }
-        let dir = self.llm_gate.clone().unwrap_or_else(|| {
-            std::env::temp_dir().join(format!("harnessvln-gate-{}", std::process::id()))
-        });
-        Some(crate::planner::GateConfig {
-            dir,
-            concurrency: self.rate.llm_concurrency,
-            rpm: self.rate.llm_rpm,
-        })
     }
 }
 
@@ -460,7 +435,11 @@ mod tests {
         let overrides = crate::eval::RunOverrides {
             llm_timeout_s: Some(2.5),
             llm_max_failures: Some(4),
-            planner: Some("replay".into()),
+            planner: Some(crate::scenario::PlannerKind::Replay),
+            profile: Some(crate::scenario::PerceptionProfile::Noisy),
+            memory: Some(false),
+            max_steps: Some(40),
+            renderer: Some(crate::state::Renderer::Tiny),
             base_url: Some("http://127.0.0.1:9/v1".into()),
             model: Some("m".into()),
             api_key_env: Some("K".into()),
@@ -476,18 +455,14 @@ mod tests {
             panic!("not a run");
         };
         let o = args.options();
-        assert_eq!((o.llm_timeout_s, o.llm_max_failures), (Some(2.5), Some(4)));
-        assert_eq!(o.planner.as_deref(), Some("replay"));
-        assert_eq!(o.base_url.as_deref(), Some("http://127.0.0.1:9/v1"));
-        assert_eq!(
-            (o.model.as_deref(), o.api_key_env.as_deref()),
-            (Some("m"), Some("K"))
-        );
-        assert_eq!(
-            o.replay_from,
-            Some(PathBuf::from("old-eval").join("episodes").join("ep-1"))
-        );
-        let gate = o.llm_gate.expect("gate");
+        // One struct both ways: what eval forwards is what the episode gets, the replay
+        // source being the episode's own recording.
+        let expected = crate::eval::RunOverrides {
+            replay_from: Some(PathBuf::from("old-eval").join("episodes").join("ep-1")),
+            ..overrides
+        };
+        assert_eq!(o.overrides, expected);
+        let gate = o.gate().expect("gate");
         assert_eq!(
             gate.dir,
             PathBuf::from("out").join(crate::eval::LLM_GATE_DIR)

@@ -8,15 +8,17 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::str::FromStr;
 
-use clap::Args;
+use clap::{Args, ValueEnum};
 use serde_json::{Value, json};
 
 use crate::episode::{CapturedPrompt, EpisodeOptions, llm_config, run_episode};
+use crate::eval::RunOverrides;
 use crate::planner::cache::image_hash;
 use crate::planner::{
     ChatRequest, ContentPart, ImageSlot, LlmClient, Role, fallback_for, plan_with_reask,
 };
 use crate::record::DecisionLine;
+use crate::scenario::{PerceptionProfile, PlannerKind};
 use crate::state::Renderer;
 
 #[derive(Args, Clone, Debug)]
@@ -157,7 +159,12 @@ fn read_events(dir: &Path) -> Result<Vec<DecisionLine>, PromptError> {
 }
 
 /// Options that re-run the recorded episode as it was run.
-fn rerun_options(dir: &Path, run_json: &Value, args: &PromptArgs, out: PathBuf) -> EpisodeOptions {
+fn rerun_options(
+    dir: &Path,
+    run_json: &Value,
+    args: &PromptArgs,
+    out: PathBuf,
+) -> Result<EpisodeOptions, PromptError> {
     let kind = run_json
         .pointer("/planner/kind")
         .and_then(Value::as_str)
@@ -168,17 +175,31 @@ fn rerun_options(dir: &Path, run_json: &Value, args: &PromptArgs, out: PathBuf) 
             .pointer(&format!("/harness/{name}"))
             .and_then(Value::as_bool)
     };
-    EpisodeOptions {
-        out_dir: Some(out),
-        planner: Some(if replayed { "replay" } else { "heuristic" }.to_string()),
+    let profile = match run_json
+        .pointer("/perception/profile")
+        .and_then(Value::as_str)
+    {
+        None => None,
+        Some(name) => Some(
+            <PerceptionProfile as ValueEnum>::from_str(name, false).map_err(|_| {
+                folder_err(
+                    &dir.join("run.json"),
+                    format!("unknown perception profile `{name}` (clean | noisy | hard)"),
+                )
+            })?,
+        ),
+    };
+    let overrides = RunOverrides {
+        planner: Some(if replayed {
+            PlannerKind::Replay
+        } else {
+            PlannerKind::Heuristic
+        }),
         replay_from: replayed.then(|| dir.to_path_buf()),
         memory: switch("memory"),
         graph: switch("graph"),
         stop_validation: switch("stop_validation"),
-        profile: run_json
-            .pointer("/perception/profile")
-            .and_then(Value::as_str)
-            .map(str::to_string),
+        profile,
         max_steps: run_json["max_steps"]
             .as_u64()
             .and_then(|n| u32::try_from(n).ok()),
@@ -188,13 +209,18 @@ fn rerun_options(dir: &Path, run_json: &Value, args: &PromptArgs, out: PathBuf) 
             .pointer("/renderer/active")
             .and_then(Value::as_str)
             .and_then(|r| Renderer::parse(r).ok()),
+        // The recorded run's planner settings, so its requests are rebuilt as they were.
+        planner_config: recorded_planner_config(dir),
+        ..RunOverrides::default()
+    };
+    Ok(EpisodeOptions {
+        out_dir: Some(out),
+        overrides,
         quiet: true,
         scripts_dir: args.scripts.clone(),
         capture: Some((args.step, args.role.clone())),
-        // The recorded run's planner settings, so its requests are rebuilt as they were.
-        planner_config: recorded_planner_config(dir),
         ..EpisodeOptions::default()
-    }
+    })
 }
 
 /// The `--planner-config` file a run was given, as kept in its folder.
@@ -420,7 +446,7 @@ pub fn run_prompt(args: &PromptArgs) -> Result<(), PromptError> {
     let run_json = read_json(&dir.join("run.json"))?;
     let events = read_events(&dir)?;
     let scratch = Scratch::new();
-    let opts = rerun_options(&dir, &run_json, args, scratch.0.clone());
+    let opts = rerun_options(&dir, &run_json, args, scratch.0.clone())?;
     let outcome = run_episode(&dir.join("scenario.yaml"), &opts)
         .map_err(|e| PromptError::Rerun(e.to_string()))?;
     let captured = outcome.captured.ok_or_else(|| PromptError::NotReached {

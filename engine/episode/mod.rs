@@ -4,15 +4,17 @@
 
 mod dashboard_frame;
 mod log_budget;
+mod options;
 mod planner_host;
 mod progress;
 mod run;
 mod script_api;
 
 pub use log_budget::LogBudget;
+pub use options::EpisodeOptions;
 pub use planner_host::{CapturedPrompt, PlanError, PlannerBackend, PlannerHost, PromptCapture};
 pub use run::{
-    EpisodeOptions, EpisodeOutcome, RunError, apply_overrides, check_replay_target, llm_config,
-    perception_json, run_episode, scenario_registry, script_entries,
+    EpisodeOutcome, RunError, check_replay_target, llm_config, perception_json, run_episode,
+    scenario_registry, script_entries,
 };
 pub use script_api::{API_FUNCTIONS, HarnessHandle, register_api};

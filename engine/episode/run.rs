@@ -5,6 +5,7 @@ use std::time::Instant;
 
 use serde_json::{Value, json};
 
+use super::options::EpisodeOptions;
 use super::planner_host::{PlannerBackend, PlannerHost};
 use super::script_api::{HarnessHandle, register_api};
 use crate::harness::{
@@ -17,50 +18,12 @@ use crate::planner::{
 use crate::python::{PySensors, PyWorld, project_root};
 use crate::record::names::{terminal_name, terminal_text};
 use crate::record::{EventNote, RunDir, RunDirError, git_revision, sha256_hex};
-use crate::scenario::{PerceptionProfile, PlannerKind, Scenario};
+use crate::scenario::{PlannerKind, Scenario};
 use crate::score::{EpisodeTrace, Oracle};
 use crate::script::{ScriptError, ScriptLimits, ScriptSet, describe_eval_error, new_engine};
-use crate::state::Renderer;
 use crate::tools::{
     ToolLoadError, ToolRegistry, builtin_registry, load_user_tools, resolve_tool_path,
 };
-
-/// Command-line overrides of a scenario (the ablation and planner switches).
-#[derive(Debug, Clone, Default)]
-pub struct EpisodeOptions {
-    /// Run folder (`--out`); default `runs/<unique run id>`.
-    pub out_dir: Option<PathBuf>,
-    /// `--force`: an existing run folder at `out_dir` is cleared and reused.
-    pub force: bool,
-    pub planner: Option<String>,
-    pub base_url: Option<String>,
-    pub model: Option<String>,
-    pub api_key_env: Option<String>,
-    /// `--planner-config FILE.yaml`: planner settings laid over the scenario's `planner:`
-    /// block (the flags above win over both).
-    pub planner_config: Option<PathBuf>,
-    /// `--llm-timeout`: bound in seconds on one planner call (scenario `call_timeout_s`).
-    pub llm_timeout_s: Option<f64>,
-    /// `--llm-max-failures`: failed calls in a row before `planner_unavailable`.
-    pub llm_max_failures: Option<u32>,
-    pub replay_from: Option<PathBuf>,
-    /// `--llm-concurrency/--llm-rpm` (with the folder shared by the processes under them).
-    pub llm_gate: Option<GateConfig>,
-    pub memory: Option<bool>,
-    pub graph: Option<bool>,
-    pub stop_validation: Option<bool>,
-    pub profile: Option<String>,
-    pub max_steps: Option<u32>,
-    pub seed: Option<u64>,
-    /// `--renderer`: what draws observation frames (absent = the scenario's `sim.renderer`).
-    pub renderer: Option<Renderer>,
-    pub dashboard: bool,
-    pub watch: bool,
-    pub quiet: bool,
-    pub scripts_dir: Option<PathBuf>,
-    /// `harnessvln prompt`: (decision, role) at which to capture the request and stop.
-    pub capture: Option<(u32, String)>,
-}
 
 /// Each message is complete (it includes its cause), so a variant that prints its cause does
 /// not also report it as `source()`: an error chain printed link by link says it once.
@@ -100,75 +63,6 @@ fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> RunError + '_ {
         path: path.display().to_string(),
         cause,
     }
-}
-
-/// Apply command-line overrides to the loaded scenario.
-pub fn apply_overrides(s: &mut Scenario, o: &EpisodeOptions) -> Result<(), RunError> {
-    if let Some(m) = o.memory {
-        s.harness.memory = m;
-    }
-    if let Some(g) = o.graph {
-        s.harness.graph = g;
-    }
-    if let Some(v) = o.stop_validation {
-        s.harness.stop_validation = v;
-    }
-    if let Some(p) = &o.profile {
-        s.perception.profile = match p.as_str() {
-            "clean" => PerceptionProfile::Clean,
-            "noisy" => PerceptionProfile::Noisy,
-            "hard" => PerceptionProfile::Hard,
-            other => {
-                return Err(RunError::Planner(format!(
-                    "unknown perception profile `{other}` (clean | noisy | hard)"
-                )));
-            }
-        };
-    }
-    if let Some(n) = o.max_steps {
-        s.limits.max_steps = Some(n);
-    }
-    if let Some(seed) = o.seed {
-        s.seed = seed;
-    }
-    if let Some(r) = o.renderer {
-        s.config.sim.renderer = r;
-    }
-    if let Some(path) = &o.planner_config {
-        let file = crate::scenario::load_planner_file(path)?;
-        s.planner.overlay(&file.spec, file.sets_kind);
-    }
-    if let Some(kind) = &o.planner {
-        s.planner.kind = match kind.as_str() {
-            "heuristic" => PlannerKind::Heuristic,
-            "llm" => PlannerKind::Llm,
-            "replay" => PlannerKind::Replay,
-            other => {
-                return Err(RunError::Planner(format!(
-                    "unknown planner `{other}` (heuristic | llm | replay)"
-                )));
-            }
-        };
-    }
-    if o.base_url.is_some() {
-        s.planner.base_url = o.base_url.clone();
-    }
-    if o.model.is_some() {
-        s.planner.model = o.model.clone();
-    }
-    if o.api_key_env.is_some() {
-        s.planner.api_key_env = o.api_key_env.clone();
-    }
-    if o.llm_timeout_s.is_some() {
-        s.planner.call_timeout_s = o.llm_timeout_s;
-    }
-    if o.llm_max_failures.is_some() {
-        s.planner.max_consecutive_failures = o.llm_max_failures;
-    }
-    if let Some(from) = &o.replay_from {
-        s.planner.from = Some(from.display().to_string());
-    }
-    Ok(())
 }
 
 fn task_view(s: &Scenario) -> TaskView {
@@ -308,7 +202,8 @@ fn planner_provenance(
     s: &Scenario,
     kind: &str,
     model: Option<&str>,
-    opts: &EpisodeOptions,
+    gate: Option<&GateConfig>,
+    planner_config: Option<&Path>,
 ) -> Value {
     let mut p = json!({"kind": kind, "model": model});
     if kind == "llm" {
@@ -336,12 +231,12 @@ fn planner_provenance(
             })
             .collect();
         p["roles"] = Value::Object(roles);
-        if let Some(g) = &opts.llm_gate {
+        if let Some(g) = gate {
             p["llm_concurrency"] = json!(g.concurrency);
             p["llm_rpm"] = json!(g.rpm);
         }
     }
-    if let Some(path) = &opts.planner_config {
+    if let Some(path) = planner_config {
         let sha = std::fs::read(path)
             .map(|b| sha256_hex(&b))
             .unwrap_or_default();
@@ -408,13 +303,16 @@ pub fn run_episode(
 ) -> Result<EpisodeOutcome, RunError> {
     let started = Instant::now();
     let mut scenario = crate::scenario::load(scenario_path)?;
-    apply_overrides(&mut scenario, opts)?;
+    opts.overrides.apply(&mut scenario)?;
     scenario.resolve_mesh_file(scenario_path);
     // User tools, scripts and the planner load before anything is written, so a broken
     // file leaves no run folder.
     let registry = scenario_registry(scenario_path, &scenario)?;
     let root = project_root();
-    check_replay_target(opts.replay_from.as_deref(), opts.out_dir.as_deref())?;
+    check_replay_target(
+        opts.overrides.replay_from.as_deref(),
+        opts.out_dir.as_deref(),
+    )?;
     let scripts_dir = opts
         .scripts_dir
         .clone()
@@ -436,7 +334,8 @@ pub fn run_episode(
         &root,
         &script_entries(&scripts_dir, planner_script.as_deref()),
     )?;
-    let (backend, planner_kind, model) = planner_backend(&scenario, opts.llm_gate.as_ref())?;
+    let gate = opts.gate();
+    let (backend, planner_kind, model) = planner_backend(&scenario, gate.as_ref())?;
     let scenario_text = std::fs::read(scenario_path).map_err(io_err(scenario_path))?;
 
     let perception = perception_json(&scenario)?;
@@ -460,7 +359,13 @@ pub fn run_episode(
         "script_sha256": scripts.hashes(),
         "tools": registry.user_tools().map(|t| t.spec.name.clone()).collect::<Vec<_>>(),
         "tool_sha256": tool_hashes(scenario_path, &scenario),
-        "planner": planner_provenance(&scenario, &planner_kind, model.as_deref(), opts),
+        "planner": planner_provenance(
+            &scenario,
+            &planner_kind,
+            model.as_deref(),
+            gate.as_ref(),
+            opts.overrides.planner_config.as_deref(),
+        ),
         "seed": scenario.seed,
         "success_distance_m": scenario.success_distance_m(),
         "max_steps": scenario.max_steps(),
@@ -478,7 +383,7 @@ pub fn run_episode(
     run_dir
         .write_json("config.json", &cfg)
         .map_err(io_err(&run_root))?;
-    if let Some(path) = &opts.planner_config {
+    if let Some(path) = &opts.overrides.planner_config {
         // Kept beside the scenario so the run says what its planner was told.
         let bytes = std::fs::read(path).map_err(io_err(path))?;
         run_dir

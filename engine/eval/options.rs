@@ -6,6 +6,9 @@ use std::time::Duration;
 
 use super::error::{EvalError, Result};
 use super::suite::Shard;
+use crate::planner::GateConfig;
+use crate::scenario::{PerceptionProfile, PlannerKind, Scenario, ScenarioError};
+use crate::state::Renderer;
 
 pub const EPISODES_DIR: &str = "episodes";
 pub const RESULTS_FILE: &str = "results.jsonl";
@@ -43,45 +46,120 @@ impl RunnerCommand {
     }
 }
 
-/// Flags forwarded to every episode run (absent = the scenario's own setting).
+/// The folder of the request gate shared by an evaluation's workers.
+pub const LLM_GATE_DIR: &str = ".llm-gate";
+
+/// Command-line overrides of a scenario: the ablation switches, perception, step cap, seed,
+/// renderer and the planner's kind, endpoint and limits (absent = the scenario's own). One
+/// struct for both commands: `run` applies it to its episode, `eval` forwards it to every
+/// episode as `run` flags.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct RunOverrides {
     pub memory: Option<bool>,
     pub graph: Option<bool>,
     pub stop_validation: Option<bool>,
-    pub profile: Option<String>,
+    pub profile: Option<PerceptionProfile>,
     pub max_steps: Option<u32>,
     pub seed: Option<u64>,
-    /// `--llm-timeout` seconds per planner call.
-    pub llm_timeout_s: Option<f64>,
-    /// `--llm-max-failures` failed calls in a row.
-    pub llm_max_failures: Option<u32>,
+    /// `--renderer`: what draws observation frames (absent = the scenario's `sim.renderer`).
+    pub renderer: Option<Renderer>,
     /// `--planner heuristic | llm | replay`.
-    pub planner: Option<String>,
+    pub planner: Option<PlannerKind>,
     pub base_url: Option<String>,
     pub model: Option<String>,
     /// The NAME of the variable holding the key (never the key).
     pub api_key_env: Option<String>,
-    /// `--planner-config FILE.yaml`, handed to every episode.
+    /// `--planner-config FILE.yaml`: planner settings laid over the scenario's `planner:`
+    /// block (the flags above win over both).
     pub planner_config: Option<PathBuf>,
-    /// Requests in flight at once over all workers (`--llm-concurrency`).
+    /// `--llm-timeout`: bound in seconds on one planner call (scenario `call_timeout_s`).
+    pub llm_timeout_s: Option<f64>,
+    /// `--llm-max-failures`: failed calls in a row before `planner_unavailable`.
+    pub llm_max_failures: Option<u32>,
+    /// Requests in flight at once over all processes sharing the gate (`--llm-concurrency`).
     pub llm_concurrency: Option<u32>,
-    /// Requests started per minute over all workers (`--llm-rpm`).
+    /// Requests started per minute over all processes sharing the gate (`--llm-rpm`).
     pub llm_rpm: Option<u32>,
-    /// With `--planner replay`: the eval folder whose episodes are replayed, each from its
-    /// own `episodes/<id>/transcripts.jsonl`.
+    /// `--from`: with `run`, the run folder replayed; with `eval`, the evaluation folder whose
+    /// episodes are replayed, each from its own `episodes/<id>/transcripts.jsonl`.
     pub replay_from: Option<PathBuf>,
-    pub renderer: Option<crate::state::Renderer>,
 }
-
-/// The folder of the request gate shared by an evaluation's workers.
-pub const LLM_GATE_DIR: &str = ".llm-gate";
 
 fn on_off(b: bool) -> String {
     if b { "on".into() } else { "off".into() }
 }
 
 impl RunOverrides {
+    /// Lays the overrides over the loaded scenario (a `--planner-config` file first, then
+    /// the planner flags over it).
+    pub fn apply(&self, s: &mut Scenario) -> std::result::Result<(), ScenarioError> {
+        if let Some(m) = self.memory {
+            s.harness.memory = m;
+        }
+        if let Some(g) = self.graph {
+            s.harness.graph = g;
+        }
+        if let Some(v) = self.stop_validation {
+            s.harness.stop_validation = v;
+        }
+        if let Some(p) = self.profile {
+            s.perception.profile = p;
+        }
+        if let Some(n) = self.max_steps {
+            s.limits.max_steps = Some(n);
+        }
+        if let Some(seed) = self.seed {
+            s.seed = seed;
+        }
+        if let Some(r) = self.renderer {
+            s.config.sim.renderer = r;
+        }
+        if let Some(path) = &self.planner_config {
+            let file = crate::scenario::load_planner_file(path)?;
+            s.planner.overlay(&file.spec, file.sets_kind);
+        }
+        if let Some(kind) = self.planner {
+            s.planner.kind = kind;
+        }
+        if self.base_url.is_some() {
+            s.planner.base_url = self.base_url.clone();
+        }
+        if self.model.is_some() {
+            s.planner.model = self.model.clone();
+        }
+        if self.api_key_env.is_some() {
+            s.planner.api_key_env = self.api_key_env.clone();
+        }
+        if self.llm_timeout_s.is_some() {
+            s.planner.call_timeout_s = self.llm_timeout_s;
+        }
+        if self.llm_max_failures.is_some() {
+            s.planner.max_consecutive_failures = self.llm_max_failures;
+        }
+        if let Some(from) = &self.replay_from {
+            s.planner.from = Some(from.display().to_string());
+        }
+        Ok(())
+    }
+
+    /// The request limits, if any, held through the gate folder `dir` (default: one private
+    /// to this process).
+    pub fn gate(&self, dir: Option<&Path>) -> Option<GateConfig> {
+        if self.llm_concurrency.is_none() && self.llm_rpm.is_none() {
+            return None;
+        }
+        let dir = dir.map(Path::to_path_buf).unwrap_or_else(|| {
+            std::env::temp_dir().join(format!("harnessvln-gate-{}", std::process::id()))
+        });
+        Some(GateConfig {
+            dir,
+            concurrency: self.llm_concurrency,
+            rpm: self.llm_rpm,
+        })
+    }
+
+    /// The overrides as `run` flags (what `eval` hands every episode; `--from` is per
+    /// episode, see `episode_args`).
     pub fn args(&self) -> Vec<String> {
         let mut a = Vec::new();
         for (flag, v) in [
@@ -93,8 +171,8 @@ impl RunOverrides {
                 a.extend([flag.to_string(), on_off(v)]);
             }
         }
-        if let Some(p) = &self.profile {
-            a.extend(["--profile".into(), p.clone()]);
+        if let Some(p) = self.profile {
+            a.extend(["--profile".into(), p.as_str().to_string()]);
         }
         if let Some(n) = self.max_steps {
             a.extend(["--max-steps".into(), n.to_string()]);
@@ -108,8 +186,10 @@ impl RunOverrides {
         if let Some(n) = self.llm_max_failures {
             a.extend(["--llm-max-failures".into(), n.to_string()]);
         }
+        if let Some(k) = self.planner {
+            a.extend(["--planner".into(), k.as_str().to_string()]);
+        }
         for (flag, v) in [
-            ("--planner", &self.planner),
             ("--base-url", &self.base_url),
             ("--model", &self.model),
             ("--api-key-env", &self.api_key_env),

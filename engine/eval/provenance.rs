@@ -143,13 +143,17 @@ impl Provenance {
                 .or_else(|| doc.get("seed").and_then(Value::as_u64))
                 .unwrap_or(0);
             push_unique(&mut p.seeds, seed);
-            let planner = opts.overrides.planner.clone().unwrap_or_else(|| {
-                doc.get("planner")
-                    .and_then(|pl| pl.get("kind"))
-                    .and_then(Value::as_str)
-                    .unwrap_or("heuristic")
-                    .to_string()
-            });
+            let planner = opts
+                .overrides
+                .planner
+                .map(|k| k.as_str().to_string())
+                .unwrap_or_else(|| {
+                    doc.get("planner")
+                        .and_then(|pl| pl.get("kind"))
+                        .and_then(Value::as_str)
+                        .unwrap_or("heuristic")
+                        .to_string()
+                });
             push_unique(&mut p.planners, planner);
         }
         p.normalise();

@@ -279,7 +279,7 @@ fn check_planner_config(opts: &EvalOptions) -> Result<()> {
 /// output, and a recording for every episode to run, so nothing starts that would fail.
 fn check_replay(opts: &EvalOptions, entries: &[SuiteEntry]) -> Result<()> {
     let o = &opts.overrides;
-    let replay = o.planner.as_deref() == Some("replay");
+    let replay = o.planner == Some(crate::scenario::PlannerKind::Replay);
     let from = match (&o.replay_from, replay) {
         (None, false) => return Ok(()),
         (None, true) => {
