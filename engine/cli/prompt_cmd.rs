@@ -69,6 +69,15 @@ pub enum PromptError {
     },
     #[error("--send: {0}")]
     Send(String),
+    #[error("serializing {what}: {cause}")]
+    Serialize {
+        what: &'static str,
+        cause: serde_json::Error,
+    },
+}
+
+fn to_json(what: &'static str, v: &impl serde::Serialize) -> Result<Value, PromptError> {
+    serde_json::to_value(v).map_err(|cause| PromptError::Serialize { what, cause })
 }
 
 fn folder_err(path: &Path, message: impl Into<String>) -> PromptError {
@@ -248,7 +257,7 @@ impl Drop for Scratch {
 }
 
 /// The request as JSON for `--json` and the text rendering: messages, images, budget.
-fn describe(captured: &CapturedPrompt) -> Value {
+fn describe(captured: &CapturedPrompt) -> Result<Value, PromptError> {
     let req = &captured.request;
     let mut messages = Vec::new();
     let mut images = Vec::new();
@@ -267,7 +276,7 @@ fn describe(captured: &CapturedPrompt) -> Value {
         }
         messages.push(json!({"role": m.role, "text": text.join("\n")}));
     }
-    json!({
+    Ok(json!({
         "decision": captured.decision,
         "step": captured.step,
         "role": req.role,
@@ -275,9 +284,9 @@ fn describe(captured: &CapturedPrompt) -> Value {
         "max_tokens": req.max_tokens,
         "messages": messages,
         "images": images,
-        "image_ids_from_prompt_flow": captured.context.get("images").cloned().unwrap_or(Value::Null),
-        "trim": serde_json::to_value(&captured.trim).unwrap_or(Value::Null),
-    })
+        "image_ids_from_prompt_flow": captured.context.get("images").cloned().unwrap_or_default(),
+        "trim": to_json("the trim report", &captured.trim)?,
+    }))
 }
 
 fn render_text(run: &Path, d: &Value) -> String {
@@ -381,7 +390,7 @@ fn recorded_reply(events: &[DecisionLine], decision: u32, role: &str) -> Value {
     let Some(line) = events.iter().find(|e| e.decision == decision) else {
         return Value::Null;
     };
-    let planner = line.planner.clone().unwrap_or(Value::Null);
+    let planner = line.planner.clone().unwrap_or_default();
     if planner["role"].as_str() == Some(role) {
         json!({"kind": planner["kind"], "reply": planner["reply"], "tool": line.tool, "args": line.args})
     } else {
@@ -429,12 +438,17 @@ fn send(
         Some(fallback_for(role)),
         None,
     );
+    let outcomes = outcome
+        .records
+        .iter()
+        .map(|r| to_json("a call outcome", &r.outcome))
+        .collect::<Result<Vec<_>, _>>()?;
     Ok(json!({
         "reply": outcome.records.last().and_then(|r| r.reply_text.clone()),
         "parsed": outcome.value,
         "fallback_used": outcome.fallback_used,
         "error": outcome.error,
-        "outcomes": outcome.records.iter().map(|r| serde_json::to_value(r.outcome).unwrap_or(Value::Null)).collect::<Vec<_>>(),
+        "outcomes": outcomes,
         "latency_ms": outcome.records.iter().map(|r| r.latency_ms).sum::<u64>(),
     }))
 }
@@ -455,17 +469,19 @@ pub fn run_prompt(args: &PromptArgs) -> Result<(), PromptError> {
         run: dir.display().to_string(),
         decisions: events.len(),
     })?;
-    let mut description = describe(&captured);
+    let mut description = describe(&captured)?;
     if args.send {
         let sent = send(&dir, args, &captured.request, role)?;
         description["sent"] = sent;
         description["recorded"] = recorded_reply(&events, args.step, &args.role);
     }
     if args.json {
-        println!(
-            "{}",
-            super::output::json_text(&description).unwrap_or_default()
-        );
+        let text =
+            super::output::json_text(&description).map_err(|cause| PromptError::Serialize {
+                what: "the prompt description",
+                cause,
+            })?;
+        println!("{text}");
         return Ok(());
     }
     let mut text = render_text(&dir, &description);
