@@ -13,6 +13,7 @@ use crate::planner::{
     RequestBudget, Role, Transcript, TrimReport, Unavailable, enforce, fallback_for,
     plan_with_reask,
 };
+use crate::scenario::PlannerKind;
 use crate::script::{ScriptError, ScriptSet, describe_eval_error, from_dyn};
 use crate::tools::ToolRegistry;
 
@@ -44,7 +45,7 @@ pub struct PlannerHost {
     pub scripts: ScriptSet,
     pub backend: PlannerBackend,
     pub transcript: Option<Transcript>,
-    pub kind: String,
+    pub kind: PlannerKind,
     pub model: Option<String>,
     /// Set by `harnessvln prompt`: capture one request instead of sending it.
     pub capture: Option<PromptCapture>,
@@ -166,6 +167,38 @@ fn wants_history(context: &Value) -> bool {
 }
 
 impl PlannerHost {
+    /// `capture`: the (decision, role) of `harnessvln prompt`.
+    pub fn new(
+        scripts: ScriptSet,
+        backend: PlannerBackend,
+        transcript: Option<Transcript>,
+        kind: PlannerKind,
+        model: Option<String>,
+        capture: Option<(u32, String)>,
+    ) -> Self {
+        let capture = capture.map(|(decision, role)| PromptCapture {
+            decision,
+            role,
+            captured: None,
+        });
+        Self {
+            scripts,
+            backend,
+            transcript,
+            kind,
+            model,
+            capture,
+            unavailable: None,
+        }
+    }
+
+    /// `harnessvln prompt` holds its request (`plan` refused with
+    /// `PlanError::PromptCaptured`): the expected end of the re-run, not a script failure
+    /// to report.
+    pub fn prompt_captured(&self) -> bool {
+        self.capture.as_ref().is_some_and(|c| c.captured.is_some())
+    }
+
     /// How `role`'s replies write boxes (`normalized_1000` | `pixels`), for its prompt
     /// flow; the offline planner and unknown roles use the harness's 0..1000.
     pub fn bbox_scale(&self, role: &str) -> BboxScale {

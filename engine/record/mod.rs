@@ -4,6 +4,7 @@
 mod decision_line;
 mod event_log;
 pub mod names;
+pub mod provenance;
 mod run_dir;
 
 pub use decision_line::{DecisionLine, EventNote, MapCounts, Validation, read_decision_lines};

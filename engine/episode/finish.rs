@@ -1,0 +1,69 @@
+//! What a finished episode reports in metrics.json: the oracle's scores of the trajectory
+//! and counters read off the harness, the planner's error and token usage.
+
+use std::path::Path;
+use std::time::Instant;
+
+use serde_json::{Value, json};
+
+use super::error::RunError;
+use super::script_api::HarnessHandle;
+use crate::harness::Harness;
+use crate::planner::{UsageReport, transcript::TRANSCRIPT_FILE};
+use crate::python::RendererStatus;
+use crate::scenario::{PlannerKind, Scenario};
+use crate::score::{EpisodeTrace, Oracle};
+
+/// metrics.json of the episode that `handle` ran (`started` at its start, its run folder at
+/// `run_root`).
+pub(super) fn episode_metrics(
+    handle: &HarnessHandle,
+    oracle: &Oracle,
+    scenario: &Scenario,
+    renderer: &RendererStatus,
+    started: Instant,
+    run_root: &Path,
+) -> Result<Value, RunError> {
+    let h = handle.harness.borrow();
+    let mut metrics = oracle.episode_metrics(
+        &episode_trace(&h, &renderer.active)?,
+        scenario,
+        started.elapsed().as_secs_f64(),
+    );
+    let planner = handle.planner.borrow();
+    if let Some(u) = &planner.unavailable {
+        metrics["planner_error"] = json!(u.error);
+    }
+    if planner.kind != PlannerKind::Heuristic {
+        // Every call is in the transcript (flushed as made), replayed ones marked so.
+        let entries = crate::planner::transcript::read_transcript(&run_root.join(TRANSCRIPT_FILE))
+            .unwrap_or_default();
+        metrics["usage"] = json!(UsageReport::from_transcript(&entries));
+    }
+    Ok(metrics)
+}
+
+/// What the oracle scores: the trajectory and the counters, read off the harness once.
+fn episode_trace(h: &Harness, renderer: &str) -> Result<EpisodeTrace, RunError> {
+    let stop_counts =
+        serde_json::to_value(h.stops().counts()).map_err(RunError::serialize("the stop counts"))?;
+    Ok(EpisodeTrace {
+        renderer: renderer.to_string(),
+        trajectory: h.body().trajectory().to_vec(),
+        final_pose: h.pose(),
+        stopped: h.terminal().is_some_and(|t| t.stopped),
+        terminal_reason: h.terminal().map(|t| t.reason.clone()),
+        steps: h.steps(),
+        max_steps: h.max_steps(),
+        rotation_steps: h.body().rotation_steps(),
+        collisions: h.body().collisions(),
+        decisions: h.decision(),
+        stop_rejections: h
+            .reflection()
+            .by_kind(crate::memory::FailureKind::StopRejected)
+            .count(),
+        stop_counts,
+        py_timers: h.sensor_timers(),
+        planner_s: h.timing().planner.as_secs_f64(),
+    })
+}
