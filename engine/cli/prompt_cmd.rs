@@ -8,15 +8,17 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::str::FromStr;
 
-use clap::Args;
+use clap::{Args, ValueEnum};
 use serde_json::{Value, json};
 
 use crate::episode::{CapturedPrompt, EpisodeOptions, llm_config, run_episode};
+use crate::eval::RunOverrides;
 use crate::planner::cache::image_hash;
 use crate::planner::{
     ChatRequest, ContentPart, ImageSlot, LlmClient, Role, fallback_for, plan_with_reask,
 };
 use crate::record::DecisionLine;
+use crate::scenario::{PerceptionProfile, PlannerKind};
 use crate::state::Renderer;
 
 #[derive(Args, Clone, Debug)]
@@ -67,6 +69,15 @@ pub enum PromptError {
     },
     #[error("--send: {0}")]
     Send(String),
+    #[error("serializing {what}: {cause}")]
+    Serialize {
+        what: &'static str,
+        cause: serde_json::Error,
+    },
+}
+
+fn to_json(what: &'static str, v: &impl serde::Serialize) -> Result<Value, PromptError> {
+    serde_json::to_value(v).map_err(|cause| PromptError::Serialize { what, cause })
 }
 
 fn folder_err(path: &Path, message: impl Into<String>) -> PromptError {
@@ -157,7 +168,12 @@ fn read_events(dir: &Path) -> Result<Vec<DecisionLine>, PromptError> {
 }
 
 /// Options that re-run the recorded episode as it was run.
-fn rerun_options(dir: &Path, run_json: &Value, args: &PromptArgs, out: PathBuf) -> EpisodeOptions {
+fn rerun_options(
+    dir: &Path,
+    run_json: &Value,
+    args: &PromptArgs,
+    out: PathBuf,
+) -> Result<EpisodeOptions, PromptError> {
     let kind = run_json
         .pointer("/planner/kind")
         .and_then(Value::as_str)
@@ -168,17 +184,31 @@ fn rerun_options(dir: &Path, run_json: &Value, args: &PromptArgs, out: PathBuf) 
             .pointer(&format!("/harness/{name}"))
             .and_then(Value::as_bool)
     };
-    EpisodeOptions {
-        out_dir: Some(out),
-        planner: Some(if replayed { "replay" } else { "heuristic" }.to_string()),
+    let profile = match run_json
+        .pointer("/perception/profile")
+        .and_then(Value::as_str)
+    {
+        None => None,
+        Some(name) => Some(
+            <PerceptionProfile as ValueEnum>::from_str(name, false).map_err(|_| {
+                folder_err(
+                    &dir.join("run.json"),
+                    format!("unknown perception profile `{name}` (clean | noisy | hard)"),
+                )
+            })?,
+        ),
+    };
+    let overrides = RunOverrides {
+        planner: Some(if replayed {
+            PlannerKind::Replay
+        } else {
+            PlannerKind::Heuristic
+        }),
         replay_from: replayed.then(|| dir.to_path_buf()),
         memory: switch("memory"),
         graph: switch("graph"),
         stop_validation: switch("stop_validation"),
-        profile: run_json
-            .pointer("/perception/profile")
-            .and_then(Value::as_str)
-            .map(str::to_string),
+        profile,
         max_steps: run_json["max_steps"]
             .as_u64()
             .and_then(|n| u32::try_from(n).ok()),
@@ -188,13 +218,18 @@ fn rerun_options(dir: &Path, run_json: &Value, args: &PromptArgs, out: PathBuf) 
             .pointer("/renderer/active")
             .and_then(Value::as_str)
             .and_then(|r| Renderer::parse(r).ok()),
+        // The recorded run's planner settings, so its requests are rebuilt as they were.
+        planner_config: recorded_planner_config(dir),
+        ..RunOverrides::default()
+    };
+    Ok(EpisodeOptions {
+        out_dir: Some(out),
+        overrides,
         quiet: true,
         scripts_dir: args.scripts.clone(),
         capture: Some((args.step, args.role.clone())),
-        // The recorded run's planner settings, so its requests are rebuilt as they were.
-        planner_config: recorded_planner_config(dir),
         ..EpisodeOptions::default()
-    }
+    })
 }
 
 /// The `--planner-config` file a run was given, as kept in its folder.
@@ -222,7 +257,7 @@ impl Drop for Scratch {
 }
 
 /// The request as JSON for `--json` and the text rendering: messages, images, budget.
-fn describe(captured: &CapturedPrompt) -> Value {
+fn describe(captured: &CapturedPrompt) -> Result<Value, PromptError> {
     let req = &captured.request;
     let mut messages = Vec::new();
     let mut images = Vec::new();
@@ -241,7 +276,7 @@ fn describe(captured: &CapturedPrompt) -> Value {
         }
         messages.push(json!({"role": m.role, "text": text.join("\n")}));
     }
-    json!({
+    Ok(json!({
         "decision": captured.decision,
         "step": captured.step,
         "role": req.role,
@@ -249,9 +284,9 @@ fn describe(captured: &CapturedPrompt) -> Value {
         "max_tokens": req.max_tokens,
         "messages": messages,
         "images": images,
-        "image_ids_from_prompt_flow": captured.context.get("images").cloned().unwrap_or(Value::Null),
-        "trim": serde_json::to_value(&captured.trim).unwrap_or(Value::Null),
-    })
+        "image_ids_from_prompt_flow": captured.context.get("images").cloned().unwrap_or_default(),
+        "trim": to_json("the trim report", &captured.trim)?,
+    }))
 }
 
 fn render_text(run: &Path, d: &Value) -> String {
@@ -355,7 +390,7 @@ fn recorded_reply(events: &[DecisionLine], decision: u32, role: &str) -> Value {
     let Some(line) = events.iter().find(|e| e.decision == decision) else {
         return Value::Null;
     };
-    let planner = line.planner.clone().unwrap_or(Value::Null);
+    let planner = line.planner.clone().unwrap_or_default();
     if planner["role"].as_str() == Some(role) {
         json!({"kind": planner["kind"], "reply": planner["reply"], "tool": line.tool, "args": line.args})
     } else {
@@ -403,12 +438,17 @@ fn send(
         Some(fallback_for(role)),
         None,
     );
+    let outcomes = outcome
+        .records
+        .iter()
+        .map(|r| to_json("a call outcome", &r.outcome))
+        .collect::<Result<Vec<_>, _>>()?;
     Ok(json!({
         "reply": outcome.records.last().and_then(|r| r.reply_text.clone()),
         "parsed": outcome.value,
         "fallback_used": outcome.fallback_used,
         "error": outcome.error,
-        "outcomes": outcome.records.iter().map(|r| serde_json::to_value(r.outcome).unwrap_or(Value::Null)).collect::<Vec<_>>(),
+        "outcomes": outcomes,
         "latency_ms": outcome.records.iter().map(|r| r.latency_ms).sum::<u64>(),
     }))
 }
@@ -420,7 +460,7 @@ pub fn run_prompt(args: &PromptArgs) -> Result<(), PromptError> {
     let run_json = read_json(&dir.join("run.json"))?;
     let events = read_events(&dir)?;
     let scratch = Scratch::new();
-    let opts = rerun_options(&dir, &run_json, args, scratch.0.clone());
+    let opts = rerun_options(&dir, &run_json, args, scratch.0.clone())?;
     let outcome = run_episode(&dir.join("scenario.yaml"), &opts)
         .map_err(|e| PromptError::Rerun(e.to_string()))?;
     let captured = outcome.captured.ok_or_else(|| PromptError::NotReached {
@@ -429,17 +469,19 @@ pub fn run_prompt(args: &PromptArgs) -> Result<(), PromptError> {
         run: dir.display().to_string(),
         decisions: events.len(),
     })?;
-    let mut description = describe(&captured);
+    let mut description = describe(&captured)?;
     if args.send {
         let sent = send(&dir, args, &captured.request, role)?;
         description["sent"] = sent;
         description["recorded"] = recorded_reply(&events, args.step, &args.role);
     }
     if args.json {
-        println!(
-            "{}",
-            super::output::json_text(&description).unwrap_or_default()
-        );
+        let text =
+            super::output::json_text(&description).map_err(|cause| PromptError::Serialize {
+                what: "the prompt description",
+                cause,
+            })?;
+        println!("{text}");
         return Ok(());
     }
     let mut text = render_text(&dir, &description);
