@@ -237,6 +237,8 @@ struct Vocabulary {
     objectnav_categories: Vec<&'static str>,
     #[serde(borrow)]
     open_vocabulary: Vec<(&'static str, &'static str)>,
+    #[serde(borrow)]
+    landmarks: Vec<&'static str>,
 }
 
 // The file is compiled in, so it cannot be missing; its shape is checked by a unit test.
@@ -253,6 +255,12 @@ pub fn objectnav_categories() -> &'static [&'static str] {
 /// the generator draws them. Each name is an alias of its category or the category itself.
 pub fn open_vocabulary() -> &'static [(&'static str, &'static str)] {
     &VOCABULARY.open_vocabulary
+}
+
+/// The names a route instruction refers to a landmark by (whole words), for the offline
+/// planner's instruction parser.
+pub fn landmark_names() -> &'static [&'static str] {
+    &VOCABULARY.landmarks
 }
 
 /// Different things a detector confuses with `category` (they never match it).
@@ -327,6 +335,7 @@ mod tests {
         );
         let pairs: Vec<[&str; 2]> = open_vocabulary().iter().map(|(n, c)| [*n, *c]).collect();
         assert_eq!(on_disk["open_vocabulary"], serde_json::json!(pairs));
+        assert_eq!(on_disk["landmarks"], serde_json::json!(landmark_names()));
         for (key, list) in on_disk["lookalikes"].as_object().expect("lookalikes") {
             assert_eq!(serde_json::json!(lookalikes(key)), *list, "{key}");
         }

@@ -13,5 +13,6 @@ mod house;
 pub mod import;
 mod rng;
 
+pub use catalog::landmark_names;
 pub use error::BenchError;
 pub use generator::{GenerateReport, GeneratedEpisode, SUITE_FILE, generate};
