@@ -171,7 +171,8 @@ pub fn register_api(engine: &mut Engine) {
                 Some(m) => m.get("text").map(|t| t.to_string()).unwrap_or_default(),
                 None => goal.to_string(),
             };
-            Ok(to_dyn(&h.harness.borrow_mut().retrieve(&text)))
+            let set = h.harness.borrow_mut().retrieve(&text).map_err(harness_err)?;
+            Ok(to_dyn(&set))
         },
     );
     engine.register_fn(
@@ -230,7 +231,7 @@ pub fn register_api(engine: &mut Engine) {
             if let Ok(p) = from_dyn(&proposal) {
                 let mut harness = h.harness.borrow_mut();
                 harness.record_reply_notes(&p);
-                harness.apply_todo_updates(&p);
+                harness.apply_todo_updates(&p).map_err(harness_err)?;
             }
             Ok(())
         },

@@ -120,6 +120,9 @@ pub enum HarnessError {
     Io(#[from] std::io::Error),
     #[error("history image: {0}")]
     Image(#[from] crate::jpeg::ImageError),
+    /// A value for the event log or a script did not serialise.
+    #[error("serialise: {0}")]
+    Json(#[from] serde_json::Error),
 }
 
 impl Harness {

@@ -41,9 +41,9 @@ impl Harness {
     }
 
     /// RetrieveExperience: the bounded retrieval set for the active subgoal.
-    pub fn retrieve(&mut self, text: &str) -> Value {
+    pub fn retrieve(&mut self, text: &str) -> Result<Value, HarnessError> {
         if !self.switches.graph {
-            return json!({"place_ids": [], "text": "", "places": []});
+            return Ok(json!({"place_ids": [], "text": "", "places": []}));
         }
         let key = self.subgoal_key();
         let q = RetrievalQuery {
@@ -57,11 +57,11 @@ impl Harness {
         let value = json!({
             "place_ids": set.place_ids(),
             "text": set.render_text(),
-            "places": serde_json::to_value(&set.places).unwrap_or(Value::Null),
+            "places": serde_json::to_value(&set.places)?,
         });
         self.record.retrieval =
             Some(json!({"place_ids": value["place_ids"], "text": value["text"]}));
-        value
+        Ok(value)
     }
 
     /// A failure with spatial implications, annotated on its place or entity for the

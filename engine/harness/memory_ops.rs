@@ -3,7 +3,7 @@
 
 use serde_json::{Value, json};
 
-use super::core::Harness;
+use super::core::{Harness, HarnessError};
 use crate::memory::{AppliedOp, FailureKind, NewFailure, parse_ops, parse_updates};
 use crate::record::EventNote;
 use crate::tool_api::Feedback;
@@ -52,13 +52,14 @@ impl Harness {
 
     /// Progress first (paper: update progress before acting): each TODO op (status
     /// update, add, remove, rewrite) is applied or rejected with its reason; rejections go
-    /// to reflection memory and are kept for the next prompt.
-    pub fn apply_todo_updates(&mut self, proposal: &Value) {
+    /// to reflection memory and are kept for the next prompt. An op that does not serialise
+    /// for the event log is an error, not a null entry.
+    pub fn apply_todo_updates(&mut self, proposal: &Value) -> Result<(), HarnessError> {
         if !self.switches.memory {
-            return;
+            return Ok(());
         }
         let Some(updates) = proposal.get("todo_updates") else {
-            return;
+            return Ok(());
         };
         self.todo_rejections.clear();
         let parsed = parse_ops(updates);
@@ -69,11 +70,8 @@ impl Harness {
                 Ok(AppliedOp::Update(applied)) => self
                     .record
                     .todo_updates
-                    .push(serde_json::to_value(&applied).unwrap_or(Value::Null)),
-                Ok(other) => self
-                    .record
-                    .todo_updates
-                    .push(serde_json::to_value(&other).unwrap_or(Value::Null)),
+                    .push(serde_json::to_value(&applied)?),
+                Ok(other) => self.record.todo_updates.push(serde_json::to_value(&other)?),
                 Err(rejection) => {
                     self.todo_rejections.push(rejection.clone());
                     let failure = NewFailure::update_rejected(
@@ -94,12 +92,13 @@ impl Harness {
                         .detail(detail);
                     note.reason = Some(rejection.code.as_str().to_string());
                     self.record.note(note);
-                    let value = serde_json::to_value(&rejection).unwrap_or(Value::Null);
+                    let value = serde_json::to_value(&rejection)?;
                     self.record.todo_updates.push(json!({"rejected": value}));
                 }
             }
         }
         self.on_subgoal_maybe_changed();
+        Ok(())
     }
 
     /// The plan reply's free-text fields go into the decision line; `place_summary` also

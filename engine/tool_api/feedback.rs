@@ -95,7 +95,56 @@ impl Feedback {
         self.failure.as_ref().map(|f| f.kind.as_str())
     }
 
+    /// The feedback as JSON (the shape serde gives it, tested below), built from its fields:
+    /// strings, a number and JSON already, so no step can fail and nothing turns into null.
     pub fn to_json(&self) -> Value {
-        serde_json::to_value(self).unwrap_or(Value::Null)
+        let failure = match &self.failure {
+            Some(f) => {
+                let mut m = Map::new();
+                m.insert("type".into(), Value::String(f.kind.clone()));
+                m.insert("detail".into(), Value::String(f.detail.clone()));
+                Value::Object(m)
+            }
+            None => Value::Null,
+        };
+        let mut m = Map::new();
+        m.insert("tool".into(), Value::String(self.tool.clone()));
+        m.insert("status".into(), Value::from(self.status.as_str()));
+        m.insert(
+            "measurements".into(),
+            Value::Object(self.measurements.clone()),
+        );
+        m.insert("failure".into(), failure);
+        m.insert(
+            "evidence_ids".into(),
+            Value::from(self.evidence_ids.clone()),
+        );
+        m.insert("steps_used".into(), Value::from(self.steps_used));
+        Value::Object(m)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `to_json` is built by hand so it cannot fail; it must stay serde's shape.
+    #[test]
+    fn to_json_is_the_serde_shape() {
+        let cases = [
+            Feedback::ok("navigate_to")
+                .with("moved_m", 1.25)
+                .with(
+                    "executor",
+                    serde_json::json!({"type": "arrived", "dist_m": 0.1}),
+                )
+                .evidence("ev-000003")
+                .steps(7),
+            Feedback::failed("ground_target", "not_found", "no box"),
+            Feedback::rejected("request_stop", "stop_cooldown", "wait").with("found", false),
+        ];
+        for fb in cases {
+            assert_eq!(fb.to_json(), serde_json::to_value(&fb).unwrap(), "{fb:?}");
+        }
     }
 }

@@ -267,7 +267,8 @@ fn route_walked(give_up_final: bool) -> Harness {
     if give_up_final {
         h.apply_todo_updates(&json!({"todo_updates": [
             {"todo_id": "todo-2", "status": "blocked", "reason": "the wall cannot be reached"}
-        ]}));
+        ]}))
+        .expect("the updates serialise");
     }
     observe(&mut h);
     run(&mut h, call("navigate_to", json!({"target": [4.5, 2.0]})));

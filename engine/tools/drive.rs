@@ -1,8 +1,6 @@
 //! Driving the Navigation Executor along a validated plan: each action goes to the world,
 //! each new forward view into the map so replanning sees new obstacles.
 
-use serde_json::Value;
-
 use crate::executor::{ExecOutcome, ExecStep, NavigationExecutor};
 use crate::harness::{Harness, HarnessError};
 use crate::state::Action;
@@ -64,7 +62,7 @@ pub fn drive(
     };
     let c = exec.counters();
     h.add_executor_call(c);
-    let mut fb = outcome_feedback(tool, &outcome, h.steps() - steps_before)
+    let mut fb = outcome_feedback(tool, &outcome, h.steps() - steps_before)?
         .with("path_length_m", plan.path_length_m)
         .with("fmm_distance_m", plan.fmm_distance_m)
         .with("moved_m", start_pose.dist_to(h.pose().xy()))
@@ -76,14 +74,18 @@ pub fn drive(
     Ok(fb)
 }
 
-fn outcome_feedback(tool: &str, outcome: &ExecOutcome, steps: u32) -> Feedback {
+/// The executor's outcome goes into the feedback as `executor`; one that does not serialise
+/// is an error of the call, not a null.
+fn outcome_feedback(
+    tool: &str,
+    outcome: &ExecOutcome,
+    steps: u32,
+) -> Result<Feedback, serde_json::Error> {
     let fb = match outcome.failure_type() {
         None => Feedback::ok(tool).with("outcome", "arrived"),
         Some(kind) => Feedback::failed(tool, kind, outcome.detail()).with("outcome", kind),
     };
-    fb.with(
-        "executor",
-        serde_json::to_value(outcome).unwrap_or(Value::Null),
-    )
-    .steps(steps)
+    Ok(fb
+        .with("executor", serde_json::to_value(outcome)?)
+        .steps(steps))
 }

@@ -87,7 +87,7 @@ fn request_stop(h: &mut Harness, args: &Value) -> Result<Feedback, HarnessError>
         checks = evaluate_stop(&inputs, &h.cfg().stop);
     }
     checks.note = inputs_note;
-    let checks_json = serde_json::to_value(&checks).unwrap_or(Value::Null);
+    let checks_json = serde_json::to_value(&checks)?;
     h.record_mut().stop_checks = Some(checks_json.clone());
     if checks.accepted {
         let mode = serde_json::to_value(checks.mode)

@@ -31,7 +31,7 @@ impl Builtin for RetrieveMemory {
             .and_then(Value::as_str)
             .map(str::to_string)
             .unwrap_or_else(|| h.subgoal_text());
-        let set = h.retrieve(&text);
+        let set = h.retrieve(&text)?;
         Ok(Feedback::ok(ToolName::RetrieveMemory.as_str()).with("retrieval", set))
     }
 }
