@@ -5,6 +5,7 @@
 mod dashboard_frame;
 mod log_budget;
 mod planner_host;
+mod planner_state;
 mod progress;
 mod run;
 mod script_api;
@@ -13,6 +14,7 @@ pub use log_budget::LogBudget;
 pub use planner_host::{
     CapturedPrompt, PROMPT_CAPTURED, PlannerBackend, PlannerHost, PromptCapture,
 };
+pub use planner_state::PlannerState;
 pub use run::{
     EpisodeOptions, EpisodeOutcome, RunError, apply_overrides, check_replay_target, llm_config,
     perception_json, run_episode, scenario_registry, script_entries,

@@ -3,10 +3,15 @@ use std::rc::Rc;
 use std::time::Instant;
 
 use rhai::{Dynamic, Engine, EvalAltResult, NativeCallContext};
+use serde::Serialize;
 use serde_json::{Value, json};
 
 use super::log_budget::LogBudget;
 use super::planner_host::{PlanSession, PlannerHost};
+use super::planner_state::{
+    ActiveSubgoal, FrontierView, GroundingView, PlaceView, PlannerState, PoseView, Retrieval,
+    ViewRef, recent_feedback,
+};
 use crate::harness::Harness;
 use crate::script::{from_dyn, script_err, to_dyn};
 use crate::tool_api::{Feedback, Status};
@@ -33,6 +38,14 @@ fn harness_err(e: crate::harness::HarnessError) -> Box<EvalAltResult> {
 
 fn feedback_dyn(fb: &Feedback) -> Dynamic {
     to_dyn(&fb.to_json())
+}
+
+/// A read-only view as a script value. A value that does not serialise is an error the
+/// script sees (and the episode's events record), never a silent `()`.
+fn script_value<T: Serialize + ?Sized>(what: &str, v: &T) -> Fallible<Dynamic> {
+    let json =
+        serde_json::to_value(v).map_err(|e| script_err("serialize", format!("h.{what}(): {e}")))?;
+    rhai::serde::to_dynamic(&json).map_err(|e| script_err("serialize", format!("h.{what}(): {e}")))
 }
 
 /// Names of every function registered on `HarnessHandle`, kept in one list so the
@@ -79,6 +92,7 @@ pub const API_FUNCTIONS: &[&str] = &[
     "lean_json",
     "tools",
     "log",
+    "state",
 ];
 
 /// The checked proposal and the dispatched result as scripts see them: readable, but only
@@ -94,16 +108,16 @@ fn register_tokens(engine: &mut Engine) {
     engine.register_type_with_name::<Dispatched>("Feedback");
     engine.register_get("tool", |d: &mut Dispatched| d.feedback().tool.clone());
     engine.register_get("status", |d: &mut Dispatched| {
-        to_dyn(&json!(d.feedback().status))
+        script_value("status", &d.feedback().status)
     });
     engine.register_get("failure", |d: &mut Dispatched| {
-        to_dyn(&json!(d.feedback().failure))
+        script_value("failure", &d.feedback().failure)
     });
     engine.register_get("measurements", |d: &mut Dispatched| {
         to_dyn(&Value::Object(d.feedback().measurements.clone()))
     });
     engine.register_get("evidence_ids", |d: &mut Dispatched| {
-        to_dyn(&json!(d.feedback().evidence_ids))
+        script_value("evidence_ids", &d.feedback().evidence_ids)
     });
     engine.register_get("steps_used", |d: &mut Dispatched| {
         d.feedback().steps_used as i64
@@ -158,11 +172,7 @@ pub fn register_api(engine: &mut Engine) {
         },
     );
     engine.register_fn("active_subgoal", |h: &mut HarnessHandle| {
-        let hb = h.harness.borrow();
-        match hb.progress().active_or_next() {
-            Some(t) => to_dyn(&json!({"todo_id": t.todo_id, "text": t.text, "kind": t.kind, "status": t.status.as_str()})),
-            None => to_dyn(&json!({"todo_id": "task", "text": hb.task().summary(), "kind": "task", "status": "active"})),
-        }
+        script_value("active_subgoal", &ActiveSubgoal::of(&h.harness.borrow()))
     });
     engine.register_fn(
         "retrieve",
@@ -171,7 +181,11 @@ pub fn register_api(engine: &mut Engine) {
                 Some(m) => m.get("text").map(|t| t.to_string()).unwrap_or_default(),
                 None => goal.to_string(),
             };
-            let set = h.harness.borrow_mut().retrieve(&text).map_err(harness_err)?;
+            let set = h
+                .harness
+                .borrow_mut()
+                .retrieve(&text)
+                .map_err(harness_err)?;
             Ok(to_dyn(&set))
         },
     );
@@ -276,11 +290,10 @@ pub fn register_api(engine: &mut Engine) {
         h.harness.borrow().is_terminal()
     });
     engine.register_fn("task", |h: &mut HarnessHandle| {
-        to_dyn(&serde_json::to_value(h.harness.borrow().task()).unwrap_or(Value::Null))
+        script_value("task", h.harness.borrow().task())
     });
     engine.register_fn("pose", |h: &mut HarnessHandle| {
-        let p = h.harness.borrow().pose();
-        to_dyn(&json!({"x": p.x_m, "y": p.y_m, "yaw_deg": p.yaw_rad.to_degrees()}))
+        script_value("pose", &PoseView::of(&h.harness.borrow()))
     });
     engine.register_fn("steps", |h: &mut HarnessHandle| {
         h.harness.borrow().steps() as i64
@@ -295,7 +308,7 @@ pub fn register_api(engine: &mut Engine) {
         h.harness.borrow_mut().budget_auto_stop_due()
     });
     engine.register_fn("todos", |h: &mut HarnessHandle| {
-        to_dyn(&h.harness.borrow().progress().snapshot())
+        script_value("todos", h.harness.borrow().progress().items())
     });
     engine.register_fn(
         "add_todo",
@@ -309,30 +322,17 @@ pub fn register_api(engine: &mut Engine) {
         },
     );
     engine.register_fn("offered_actions", |h: &mut HarnessHandle| {
-        let offered = offered_actions(&h.harness.borrow(), &h.tools);
-        to_dyn(&serde_json::to_value(offered).unwrap_or(Value::Null))
+        script_value(
+            "offered_actions",
+            &offered_actions(&h.harness.borrow(), &h.tools),
+        )
     });
     engine.register_fn("frontiers", |h: &mut HarnessHandle| {
-        let hb = h.harness.borrow();
-        let pose = hb.pose();
-        let list: Vec<Value> = hb
-            .frontiers()
-            .iter()
-            .enumerate()
-            .map(|(i, (xy, size))| json!({"index": i, "x": xy[0], "y": xy[1], "cells": size, "dist_m": pose.dist_to(*xy)}))
-            .collect();
-        to_dyn(&Value::Array(list))
+        script_value("frontiers", &FrontierView::list(&h.harness.borrow()))
     });
+    // `()` before any grounding.
     engine.register_fn("last_grounding", |h: &mut HarnessHandle| {
-        let hb = h.harness.borrow();
-        match hb.targets().grounding() {
-            Some(g) => {
-                let mut v = serde_json::to_value(g).unwrap_or(Value::Null);
-                v["fresh"] = json!(hb.is_fresh(&g.observation_id));
-                to_dyn(&v)
-            }
-            None => Dynamic::UNIT,
-        }
+        script_value("last_grounding", &GroundingView::of(&h.harness.borrow()))
     });
     engine.register_fn("last_feedback", |h: &mut HarnessHandle| {
         h.harness
@@ -343,84 +343,62 @@ pub fn register_api(engine: &mut Engine) {
             .unwrap_or(Dynamic::UNIT)
     });
     engine.register_fn("recent_feedback", |h: &mut HarnessHandle| {
-        let hb = h.harness.borrow();
-        let mut list: Vec<Value> = hb
-            .working()
-            .feedback()
-            .map(|f| json!({"tool": f.tool, "step": f.step, "feedback": f.feedback}))
-            .collect();
-        if !hb.switches().memory {
-            // Without event memory only the last feedback is known.
-            list = list.split_off(list.len().saturating_sub(1));
-        }
-        to_dyn(&Value::Array(list))
+        script_value("recent_feedback", &recent_feedback(&h.harness.borrow()))
     });
+    // `()` without a hypothesis.
     engine.register_fn("target_hypothesis", |h: &mut HarnessHandle| {
-        h.harness
-            .borrow()
-            .working()
-            .target()
-            .map(|t| to_dyn(&serde_json::to_value(t).unwrap_or(Value::Null)))
-            .unwrap_or(Dynamic::UNIT)
+        script_value("target_hypothesis", &h.harness.borrow().working().target())
     });
     engine.register_fn("latest_views", |h: &mut HarnessHandle| {
-        let hb = h.harness.borrow();
-        let views: Vec<Value> = hb
-            .views()
-            .latest()
-            .iter()
-            .filter_map(|id| hb.views().meta(id))
-            .map(|o| json!({"observation_id": o.id, "view": o.view, "step": o.step, "frame": o.frame_file}))
-            .collect();
-        to_dyn(&Value::Array(views))
+        script_value("latest_views", &ViewRef::latest(&h.harness.borrow()))
     });
     engine.register_fn("decision", |h: &mut HarnessHandle| {
         h.harness.borrow().decision() as i64
     });
     engine.register_fn("places", |h: &mut HarnessHandle| {
-        let hb = h.harness.borrow();
-        let list: Vec<Value> = hb.graph().places().map(|p| json!({"place_id": p.place_id, "x": p.position[0], "y": p.position[1], "last_seen": p.last_seen, "visits": p.visits})).collect();
-        to_dyn(&Value::Array(list))
+        script_value("places", &PlaceView::list(&h.harness.borrow()))
     });
     engine.register_fn("entities", |h: &mut HarnessHandle| {
         let hb = h.harness.borrow();
-        let list: Vec<Value> = hb
-            .graph()
-            .entities()
-            .map(|e| serde_json::to_value(e).unwrap_or(Value::Null))
-            .collect();
-        to_dyn(&Value::Array(list))
+        let list: Vec<_> = hb.graph().entities().collect();
+        script_value("entities", &list)
     });
     engine.register_fn("failures", |h: &mut HarnessHandle| {
-        let hb = h.harness.borrow();
-        let list: Vec<Value> = hb
-            .reflection()
-            .recent(8)
-            .iter()
-            .map(|e| serde_json::to_value(e).unwrap_or(Value::Null))
-            .collect();
-        to_dyn(&Value::Array(list))
+        script_value("failures", h.harness.borrow().reflection().recent(8))
     });
     // Objects the stop verifier refused as not the target (entity-level reflection), as
     // `#{query, position, entity_id, step}`.
     engine.register_fn("not_targets", |h: &mut HarnessHandle| {
-        to_dyn(
-            &serde_json::to_value(h.harness.borrow().stops().not_targets()).unwrap_or(Value::Null),
-        )
+        script_value("not_targets", h.harness.borrow().stops().not_targets())
     });
     // The `pl-` places backtracked to this episode, in order (repeats kept).
     engine.register_fn("backtracked_places", |h: &mut HarnessHandle| {
-        to_dyn(
-            &serde_json::to_value(h.harness.borrow().stops().backtrack_places())
-                .unwrap_or(Value::Null),
+        script_value(
+            "backtracked_places",
+            h.harness.borrow().stops().backtrack_places(),
         )
     });
     // Target hypotheses an approach arrived at and did not find again (inconsistent
     // grounding), as `#{query, position, step}`; empty without event memory.
     engine.register_fn("vanished_targets", |h: &mut HarnessHandle| {
-        to_dyn(
-            &serde_json::to_value(h.harness.borrow().targets().vanished()).unwrap_or(Value::Null),
-        )
+        script_value("vanished_targets", h.harness.borrow().targets().vanished())
+    });
+    // The planner state (planner_state.rs) the prompt flows hand on and the offline planner
+    // decides from; `memory` is the retrieval set `h.retrieve` returned.
+    engine.register_fn(
+        "state",
+        |h: &mut HarnessHandle, memory: rhai::Map| -> Fallible<Dynamic> {
+            let memory = from_dyn(&Dynamic::from_map(memory))?;
+            let hb = h.harness.borrow();
+            let state = PlannerState::of(&hb, &h.tools, Retrieval::from_map(&memory));
+            script_value("state", &state)
+        },
+    );
+    // Without a retrieval set (say for init): `places` and `retrieved` are `()`.
+    engine.register_fn("state", |h: &mut HarnessHandle| -> Fallible<Dynamic> {
+        let hb = h.harness.borrow();
+        let state = PlannerState::of(&hb, &h.tools, Retrieval::default());
+        script_value("state", &state)
     });
     // How the planner's `role` replies write `bbox_2d`: "normalized_1000" | "pixels".
     engine.register_fn("bbox_scale", |h: &mut HarnessHandle, role: &str| {
@@ -431,7 +409,7 @@ pub fn register_api(engine: &mut Engine) {
     });
     // The TODO ops the last reply had refused, as `#{code, reason, todo_id, index}`.
     engine.register_fn("todo_rejections", |h: &mut HarnessHandle| {
-        to_dyn(&serde_json::to_value(h.harness.borrow().todo_rejections()).unwrap_or(Value::Null))
+        script_value("todo_rejections", h.harness.borrow().todo_rejections())
     });
     // JSON for prompt text, numbers rounded (see planner::lean).
     engine.register_fn(

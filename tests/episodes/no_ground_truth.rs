@@ -47,6 +47,8 @@ fn probe(h) {
     seen.push(h.prompt("init", #{}));
     seen.push(h.prompt("ground", #{}));
     seen.push(h.prompt("recover", #{}));
+    seen.push(h.state());
+    seen.push(h.state(h.retrieve("chair")));
     h.log(#{ seen: seen }.to_json());
 }
 
