@@ -5,8 +5,11 @@
 //   Instruction following: a rule-based parser turns the instruction into TODO subgoals
 //   (motion, turns, rooms, landmarks), each followed and completed with evidence.
 
+// `ctx.state` is the planner state every prompt flow hands on (h.state(), see
+// engine/episode/planner_state.rs): the harness's constants (`cooldowns`) and the shared
+// vocabulary (`vocabulary`, python_tools/vocabulary.json) come with it, not as copies here.
 fn plan(role, ctx) {
-    if role == "init" { return init_reply(ctx.state.task); }
+    if role == "init" { return init_reply(ctx.state); }
     if role == "verify" { return verify_reply(ctx.state); }
     if role == "ground" { return #{ target_view: (), bbox_2d: [] }; }
     if role == "recover" { return #{ action: "observe", reason: "look again after a failure" }; }
@@ -15,10 +18,11 @@ fn plan(role, ctx) {
 
 // ---------------------------------------------------------------- init: task -> TODOs
 
-fn init_reply(task) {
+fn init_reply(state) {
+    let task = state.task;
     let todos = [];
     if task.instruction != () {
-        for seg in split_instruction(task.instruction) {
+        for seg in split_instruction(task.instruction, state.vocabulary.landmarks) {
             todos.push(#{ text: seg, kind: "route" });
         }
     }
@@ -29,7 +33,7 @@ fn init_reply(task) {
 }
 
 // Split on the connectives route instructions use between segments.
-fn split_instruction(text) {
+fn split_instruction(text, landmarks) {
     let t = " " + text.to_lower() + " ";
     for sep in [" and then ", ", then ", " then ", ". ", "; ", ", and ", ", ", " and "] {
         t.replace(sep, "|");
@@ -39,15 +43,15 @@ fn split_instruction(text) {
     for part in t.split("|") {
         let p = part;
         p.trim();  // Rhai trims in place
-        if p.len() > 0 && asks_to_move(p) { out.push(p); }
+        if p.len() > 0 && asks_to_move(p, landmarks) { out.push(p); }
     }
     out
 }
 
 // Long (RxR-style) instructions narrate: "you are starting in the kitchen", "that is the end
 // of the route", "stand there for a moment". Only segments that ask for motion become TODOs.
-fn asks_to_move(seg) {
-    if landmark_of(seg) != "" { return true; }
+fn asks_to_move(seg, landmarks) {
+    if landmark_of(seg, landmarks) != "" { return true; }
     // "..., then stop right next to it": the stop belongs to the previous segment.
     if seg.starts_with("stop") { return false; }
     for verb in ["walk", "go ", "head", "turn", "continue", "keep", "move", "enter", "exit",
@@ -268,11 +272,12 @@ fn branch_point(s) {
     ()
 }
 
-// A stop was refused within the harness's cooldown (5 steps): asking again from the same
-// evidence is refused unmeasured.
+// A stop was refused within the harness's cooldown (config stop.cooldown_steps): asking
+// again from the same evidence is refused unmeasured.
 fn stop_refused_recently(s) {
     for f in s.recent {
-        if f.tool == "request_stop" && f.feedback.status != "ok" && s.steps - f.step < 5 {
+        if f.tool == "request_stop" && f.feedback.status != "ok"
+           && s.steps - f.step < s.cooldowns.stop_steps {
             return true;
         }
     }
@@ -408,7 +413,7 @@ fn usable_frontiers(s) {
 fn route_step(s, active) {
     let updates = activate_if_pending(s);
     let seg = active.text;
-    let landmark = landmark_of(seg);
+    let landmark = landmark_of(seg, s.vocabulary.landmarks);
     let fb = s.last_feedback;
     let last = feedback_tool(s);
     let final_segment = is_last_route(s, active);
@@ -536,13 +541,10 @@ fn parse_float_checked(w) {
     v
 }
 
-// The landmark a segment refers to, from the test world's object vocabulary. Whole words
-// only ("cabinet" is not a "bin", "armchair" is not a "chair").
-fn landmark_of(seg) {
-    let words = ["chair", "table", "plant", "sofa", "couch", "bed", "tv", "television", "toilet",
-                 "sink", "refrigerator", "fridge", "cabinet", "lamp", "desk", "bookshelf", "shelf",
-                 "picture", "painting", "trash can", "bin", "counter", "stool", "bench",
-                 "teddy", "teddy bear", "armchair", "wardrobe", "dresser", "oven", "bathtub"];
+// The landmark a segment refers to, from the shared vocabulary's landmark names
+// (`state.vocabulary.landmarks`). Whole words only ("cabinet" is not a "bin", "armchair"
+// is not a "chair").
+fn landmark_of(seg, words) {
     let t = " " + seg + " ";
     for p in [",", ";", ":", "."] { t.replace(p, " "); }
     let found = "";

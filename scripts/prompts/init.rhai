@@ -10,7 +10,7 @@ fn build(h, memory) {
         system: "You are the task initialiser of an embodied navigation agent.",
         text: text,
         images: [],
-        state: #{ task: task }
+        state: h.state()               // the planner state (no retrieval set yet)
     }
 }
 

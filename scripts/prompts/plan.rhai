@@ -1,13 +1,11 @@
 // Prompt flow: navigation planning — update progress first, then one offered action.
 // Follows the paper's prompt excerpt; the heuristic planner reads `state`, an MLLM reads
-// `text` and `images`.
+// `text` and `images`. Both come from one planner state, h.state(memory) (the harness's
+// typed view, engine/episode/planner_state.rs), so what the text says and what the offline
+// planner decides from cannot drift apart.
 fn build(h, memory) {
-    let task = h.task();
-    let todos = h.todos();
-    let offered = h.offered_actions();
-    let views = h.latest_views();
-    let feedback = h.last_feedback();
-    let grounding = h.last_grounding();
+    let s = h.state(memory);
+    let task = s.task;
 
     // Stable first (task, instructions), then what changes every step, so a provider's
     // prompt cache covers the prefix; the host puts history images between `text` and
@@ -28,9 +26,9 @@ fn build(h, memory) {
         "\"place_summary\": \"one line describing this place\", \"reasoning_action\": \"why this action\", " +
         "\"action\": \"<offered action id>\", \"stop\": false}\n";
 
-    let tail = "Step " + h.steps() + " of " + h.max_steps() + ".\n";
+    let tail = "Step " + s.steps + " of " + h.max_steps() + ".\n";
     tail += "\nTODO list (address items by todo_id, not position):\n";
-    for t in todos {
+    for t in s.todos {
         tail += "- " + t.todo_id + " [" + t.status + "] " + t.text;
         if t.result != () { tail += " — result: " + t.result; }
         tail += "\n";
@@ -46,21 +44,19 @@ fn build(h, memory) {
     if memory.text != () && memory.text != "" {
         tail += "\nRetrieved memory:\n" + memory.text + "\n";
     }
-    if feedback != () {
-        tail += "\nLast tool feedback: " + h.lean_json(feedback) + "\n";
+    if s.last_feedback != () {
+        tail += "\nLast tool feedback: " + h.lean_json(s.last_feedback) + "\n";
     }
-    let refused_objects = h.not_targets();
-    if refused_objects.len() > 0 {
+    if s.not_targets.len() > 0 {
         tail += "\nObjects already checked and refused as not the target (do not go back to them):\n";
-        for n in refused_objects {
+        for n in s.not_targets {
             tail += "- a " + n.query + " look-alike at (" + round2(n.position[0]) + ", " +
                 round2(n.position[1]) + "), step " + n.step + "\n";
         }
     }
-    let vanished = h.vanished_targets();
-    if vanished.len() > 0 {
+    if s.vanished.len() > 0 {
         tail += "\nTarget hypotheses approached and not found again on arrival (boxes seen there again are likely false detections):\n";
-        for v in vanished {
+        for v in s.vanished {
             tail += "- a " + v.query + " at (" + round2(v.position[0]) + ", " +
                 round2(v.position[1]) + "), step " + v.step + "\n";
         }
@@ -71,12 +67,12 @@ fn build(h, memory) {
         for f in failures { tail += "- " + f.event_id + " " + f.kind + ": " + f.detail + "\n"; }
     }
     tail += "\nAvailable actions:\n";
-    for a in offered { tail += "- \"" + a.id + "\": " + a.description + "\n"; }
+    for a in s.offered { tail += "- \"" + a.id + "\": " + a.description + "\n"; }
     tail += "\nCurrent views (labelled images follow):\n";
-    for v in views { tail += "- " + v.observation_id + " (" + v.view + ")\n"; }
+    for v in s.views { tail += "- " + v.observation_id + " (" + v.view + ")\n"; }
 
     let images = [];
-    for v in views { images.push(v.observation_id); }
+    for v in s.views { images.push(v.observation_id); }
 
     #{
         role: "plan",
@@ -85,27 +81,7 @@ fn build(h, memory) {
         tail: tail,
         images: images,
         history: true,                 // the host adds forward-view history for an MLLM
-        state: #{
-            task: task,
-            pose: h.pose(),
-            steps: h.steps(),
-            budget_left: h.budget_left(),
-            todos: todos,
-            active: h.active_subgoal(),
-            offered: offered,
-            frontiers: h.frontiers(),
-            grounding: grounding,
-            target: h.target_hypothesis(),
-            last_feedback: feedback,
-            recent: h.recent_feedback(),
-            views: views,
-            places: memory.place_ids,
-            retrieved: memory.places,      // the retrieval set: places, entities, failures
-            not_targets: refused_objects,
-            backtracked: h.backtracked_places(),
-            vanished: vanished,
-            decision: h.decision()
-        }
+        state: s                       // what the offline planner reads
     }
 }
 

@@ -19,6 +19,6 @@ fn build(h, memory) {
         system: "You verify stop requests of an embodied navigation agent.",
         text: text,
         images: images,
-        state: #{ task: task, grounding: h.last_grounding(), views: views, todos: h.todos() }
+        state: h.state(memory)         // the planner state, as for plan
     }
 }
