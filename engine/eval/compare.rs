@@ -23,7 +23,8 @@ const EVENTS_FILE: &str = "events.jsonl";
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct DecisionKey {
     pub tool: Option<String>,
-    pub args: Value,
+    /// None when the line has no args (null or absent: both read as None).
+    pub args: Option<Value>,
     /// The tool's feedback status (`ok`, `failed`...), None without feedback.
     pub status: Option<String>,
 }
@@ -119,7 +120,7 @@ pub fn decision_keys(run: &Path) -> Result<Vec<DecisionKey>> {
         });
         keys.push(DecisionKey {
             tool: d.tool,
-            args: d.args.unwrap_or(Value::Null),
+            args: d.args,
             status,
         });
     }
@@ -258,7 +259,9 @@ fn key_text(k: &Option<DecisionKey>) -> String {
         Some(k) => format!(
             "{} {} -> {}",
             k.tool.as_deref().unwrap_or("(no tool)"),
-            k.args,
+            k.args
+                .as_ref()
+                .map_or_else(|| "null".into(), Value::to_string),
             k.status.as_deref().unwrap_or("no feedback")
         ),
     }

@@ -9,6 +9,7 @@ use std::process::Command;
 use serde::{Deserialize, Serialize};
 use serde_yaml::Value;
 
+use super::error::{EvalError, Result, io};
 use super::options::{EvalOptions, episode_dir};
 use super::record::{EpisodeRecord, RUN_FILE};
 use super::suite::{Suite, SuiteEntry};
@@ -88,8 +89,13 @@ fn default_success_distance(kind: &str, config: &HarnessConfig) -> f64 {
 }
 
 impl Provenance {
-    /// From the scenario files and the forwarded flags, before anything runs.
-    pub fn planned(suite: &Suite, entries: &[SuiteEntry], opts: &EvalOptions) -> Provenance {
+    /// From the scenario files and the forwarded flags, before anything runs. A scenario
+    /// file that cannot be read or is not YAML is an error here, not a default step cap.
+    pub fn planned(
+        suite: &Suite,
+        entries: &[SuiteEntry],
+        opts: &EvalOptions,
+    ) -> Result<Provenance> {
         let mut p = Provenance {
             suite: suite.source.display().to_string(),
             shard: opts.shard.map(|s| format!("{}/{}", s.index, s.count)),
@@ -114,10 +120,11 @@ impl Provenance {
         let default_cap = u64::from(config.sim.max_steps);
         for e in entries {
             p.scenario_sha256.insert(e.id.clone(), e.sha256.clone());
-            let doc: Value = std::fs::read_to_string(&e.path)
-                .ok()
-                .and_then(|t| serde_yaml::from_str(&t).ok())
-                .unwrap_or(Value::Null);
+            let text = std::fs::read_to_string(&e.path).map_err(io("read scenario", &e.path))?;
+            let doc: Value = serde_yaml::from_str(&text).map_err(|cause| EvalError::Yaml {
+                path: e.path.clone(),
+                cause,
+            })?;
             let limits = doc.get("limits");
             let cap = opts
                 .overrides
@@ -153,7 +160,7 @@ impl Provenance {
             push_unique(&mut p.planners, planner);
         }
         p.normalise();
-        p
+        Ok(p)
     }
 
     fn normalise(&mut self) {

@@ -349,7 +349,7 @@ pub fn run_eval(opts: &EvalOptions) -> Result<EvalOutcome> {
     std::fs::create_dir_all(&episodes_dir).map_err(io("create directory", &episodes_dir))?;
     clean_partials(&episodes_dir)?;
 
-    let planned = Provenance::planned(&suite, &entries, opts);
+    let planned = Provenance::planned(&suite, &entries, opts)?;
     if opts.progress {
         eprintln!("{}", terminal_text(&planned.header()));
     }

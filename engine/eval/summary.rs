@@ -13,7 +13,7 @@ use super::record::EpisodeRecord;
 use crate::planner::{PriceTable, Usage, UsageReport};
 use crate::scenario::ProtocolName;
 use crate::score::metrics::{EpisodeMetrics, MeanMetrics, Summary, summarize};
-use crate::score::protocol::rule;
+use crate::score::protocol::{ProtocolRule, rule};
 
 /// Means of one scoring protocol's numbers over the episodes scored by it (NaN-safe).
 #[derive(Debug, Clone, Serialize, PartialEq)]
@@ -29,7 +29,7 @@ pub struct ProtocolMeans {
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct ProtocolSummary {
     /// The rule's parameters; null for a name this build does not know.
-    pub rule: Value,
+    pub rule: Option<ProtocolRule>,
     #[serde(flatten)]
     pub mean: ProtocolMeans,
 }
@@ -340,9 +340,7 @@ impl EvalSummary {
                 .map(|(name, mean)| {
                     let known: Option<ProtocolName> =
                         serde_json::from_value(Value::String(name.clone())).ok();
-                    let rule = known
-                        .map(|n| serde_json::to_value(rule(n)).unwrap_or(Value::Null))
-                        .unwrap_or(Value::Null);
+                    let rule = known.map(rule);
                     (name, ProtocolSummary { rule, mean })
                 })
                 .collect(),

@@ -100,9 +100,8 @@ fn protocol_table(s: &EvalSummary) -> String {
             .map(|n| {
                 let d = s.protocols[n]
                     .rule
-                    .get("description")
-                    .and_then(|d| d.as_str())
-                    .unwrap_or("unknown rule");
+                    .as_ref()
+                    .map_or("unknown rule", |r| r.description);
                 format!("`{n}`: {d}")
             })
             .collect::<Vec<_>>()

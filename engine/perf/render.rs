@@ -22,6 +22,8 @@ pub enum RenderBenchError {
     Scenario(#[from] ScenarioError),
     #[error("scenario world: {0}")]
     World(#[from] serde_json::Error),
+    #[error("simulator settings: {0}")]
+    Sim(serde_json::Error),
     #[error("the world failed: {}", .0.traceback)]
     Python(#[from] SensorError),
     #[error("views must be at least 2 (one is a warm-up), got {0}")]
@@ -153,17 +155,21 @@ pub fn run_render_bench(
     crate::python::ensure_initialized()?;
     let world_json = scenario.world_json()?;
     let start = scenario.start_json();
-    let open = |renderer: Renderer| -> Result<(PyWorld, f64), SensorError> {
+    // The world takes the simulator settings as JSON, one per renderer.
+    let sim_json = |renderer: Renderer| {
         let mut sim = scenario.config.sim.clone();
         sim.renderer = renderer;
-        let sim = serde_json::to_value(&sim).unwrap_or(Value::Null);
+        serde_json::to_value(&sim).map_err(RenderBenchError::Sim)
+    };
+    let (tiny_sim, egl_sim) = (sim_json(Renderer::Tiny)?, sim_json(Renderer::Egl)?);
+    let open = |sim: &Value| -> Result<(PyWorld, f64), SensorError> {
         let started = Instant::now();
-        let (world, _truth) = PyWorld::open(&world_json, &start, &sim)?;
+        let (world, _truth) = PyWorld::open(&world_json, &start, sim)?;
         Ok((world, started.elapsed().as_secs_f64()))
     };
-    let (mut tiny, tiny_open_s) = open(Renderer::Tiny)?;
+    let (mut tiny, tiny_open_s) = open(&tiny_sim)?;
     let mut open_s = vec![("tiny", tiny_open_s)];
-    let (mut egl, egl_note) = match open(Renderer::Egl) {
+    let (mut egl, egl_note) = match open(&egl_sim) {
         Ok((w, s)) => {
             open_s.push(("egl", s));
             let note = w.renderer_status().reason.clone();

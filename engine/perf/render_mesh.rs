@@ -18,6 +18,8 @@ use crate::state::SensorError;
 pub enum RenderBenchError {
     #[error("render bench: {0}")]
     Python(#[from] SensorError),
+    #[error("render bench: simulator settings: {0}")]
+    Sim(#[from] serde_json::Error),
     #[error("render bench: create {path}: {source}")]
     Io {
         path: PathBuf,
@@ -69,10 +71,10 @@ fn use_cache(dir: &std::path::Path) -> Result<(), SensorError> {
     })
 }
 
-fn open(file: &std::path::Path, labels: &Value) -> Result<(PyWorld, f64), SensorError> {
+fn open(file: &std::path::Path, labels: &Value) -> Result<(PyWorld, f64), RenderBenchError> {
     let started = Instant::now();
     let spec = json!({"rooms": [], "mesh": {"file": file.display().to_string(), "up": "y", "floor": 0.3, "labels": labels}});
-    let sim = serde_json::to_value(crate::state::SimConfig::default()).unwrap_or(Value::Null);
+    let sim = serde_json::to_value(crate::state::SimConfig::default())?;
     let (world, _truth) = PyWorld::open(&spec, &json!({"at": [3.0, 3.0], "yaw": 0.0}), &sim)?;
     Ok((world, started.elapsed().as_secs_f64()))
 }

@@ -102,6 +102,30 @@ pub struct EpisodeMetrics {
     pub sdtw: f64,
 }
 
+impl EpisodeMetrics {
+    /// metrics.json's fields, in the shape serde gives them (tested below), built from the
+    /// fields: a string and numbers (a non-finite one is null, as serde writes it), so no
+    /// step can fail.
+    pub fn to_json_map(&self) -> serde_json::Map<String, serde_json::Value> {
+        use serde_json::Value;
+        let mut m = serde_json::Map::new();
+        m.insert("episode_id".into(), Value::String(self.episode_id.clone()));
+        m.insert("path_length".into(), Value::from(self.path_length));
+        m.insert("ne".into(), Value::from(self.ne));
+        m.insert("oracle_ne".into(), Value::from(self.oracle_ne));
+        m.insert("success".into(), Value::from(u8::from(self.success)));
+        m.insert(
+            "oracle_success".into(),
+            Value::from(u8::from(self.oracle_success)),
+        );
+        m.insert("spl".into(), Value::from(self.spl));
+        m.insert("steps".into(), Value::from(self.steps));
+        m.insert("ndtw".into(), Value::from(self.ndtw));
+        m.insert("sdtw".into(), Value::from(self.sdtw));
+        m
+    }
+}
+
 /// Metrics of one episode with the default Euclidean goal distance.
 pub fn episode_metrics(input: &EpisodeInput, params: &MetricsParams) -> EpisodeMetrics {
     let goal = EuclideanToNearest {
@@ -248,5 +272,32 @@ mod flag {
             Flag::Number(1.0) => Ok(true),
             Flag::Number(n) => Err(de::Error::custom(format!("expected 0 or 1, got {n}"))),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `to_json_map` is built by hand so it cannot fail; it must stay serde's shape, a
+    /// non-finite number included.
+    #[test]
+    fn the_json_map_is_the_serde_shape() {
+        let m = EpisodeMetrics {
+            episode_id: "ep".into(),
+            path_length: 3.5,
+            ne: f64::INFINITY,
+            oracle_ne: 0.25,
+            success: false,
+            oracle_success: true,
+            spl: 0.0,
+            steps: 71,
+            ndtw: 0.8,
+            sdtw: f64::NAN,
+        };
+        assert_eq!(
+            serde_json::Value::Object(m.to_json_map()),
+            serde_json::to_value(&m).unwrap()
+        );
     }
 }

@@ -186,7 +186,7 @@ impl Oracle {
         let python_s = py.other.as_secs_f64();
         let planner_s = t.planner_s;
         let harness_s = (wall_s - render_s - python_s - planner_s).max(0.0);
-        let mut v = serde_json::to_value(&m).unwrap_or(Value::Null);
+        let mut obj = m.to_json_map();
         let extra = json!({
             "task_kind": self.kind.as_str(),
             "stopped": stopped,
@@ -206,16 +206,14 @@ impl Oracle {
             "timing": {"render_s": render_s, "python_s": python_s, "planner_s": planner_s, "harness_s": harness_s, "total_s": wall_s,
                        "frames": py.frames, "renderer": t.renderer},
         });
-        if let (Some(obj), Some(more)) = (v.as_object_mut(), extra.as_object()) {
-            for (k, val) in more {
-                obj.insert(k.clone(), val.clone());
-            }
-            if let Some(primary) = self.protocols.first() {
-                obj.insert("protocol".into(), primary.name.as_str().into());
-                obj.insert("protocols".into(), Value::Object(by_protocol));
-            }
+        if let Value::Object(more) = extra {
+            obj.extend(more);
         }
-        v
+        if let Some(primary) = self.protocols.first() {
+            obj.insert("protocol".into(), primary.name.as_str().into());
+            obj.insert("protocols".into(), Value::Object(by_protocol));
+        }
+        Value::Object(obj)
     }
 
     /// The success radius of the rule `success` reports.

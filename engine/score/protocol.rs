@@ -95,18 +95,6 @@ pub fn rule(name: ProtocolName) -> ProtocolRule {
     }
 }
 
-/// Every rule's parameters by name (summary.json's `protocols`).
-pub fn rules_json(names: impl IntoIterator<Item = ProtocolName>) -> Value {
-    let mut out = serde_json::Map::new();
-    for n in names {
-        out.insert(
-            n.as_str().into(),
-            serde_json::to_value(rule(n)).unwrap_or(Value::Null),
-        );
-    }
-    Value::Object(out)
-}
-
 /// One rule, ready to measure: its distance field on the true map.
 pub struct ProtocolScorer {
     pub name: ProtocolName,
