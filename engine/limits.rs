@@ -29,3 +29,12 @@ pub const MAX_TOOL_TIMEOUT: Duration = Duration::from_secs(3600);
 
 /// `harnessvln run`'s wall-clock limit for one episode when `--timeout` is not given.
 pub const DEFAULT_RUN_TIMEOUT: Duration = Duration::from_secs(3600);
+
+/// One frame (`frames/*.jpg`, a dashboard PNG) that `report` embeds in a viewer. A larger
+/// file is not read; the viewer notes it. Recorded frames are tens of kilobytes.
+pub const REPORT_FRAME_BYTES: u64 = 32 * 1024 * 1024;
+
+/// One JSON or JSONL file (`events.jsonl`, `results.jsonl`, `metrics.json`, ...) that
+/// `report`, `merge`, `compare` or `rescore` reads from a run or eval folder. A larger file
+/// is refused naming it, rather than read whole into memory.
+pub const RECORD_FILE_BYTES: u64 = 1024 * 1024 * 1024;

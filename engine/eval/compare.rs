@@ -10,12 +10,13 @@ use std::path::{Path, PathBuf};
 use serde::Serialize;
 use serde_json::Value;
 
-use super::error::{EvalError, Result, io};
+use super::error::{EvalError, Result};
 use super::lenient::num;
 use super::merge::read_results;
 use super::options::{RESULTS_FILE, episode_dir};
 use super::record::{METRICS_FILE, read_metrics};
 use crate::record::DecisionLine;
+use crate::record::untrusted::{is_real_dir, read_record_text};
 
 const EVENTS_FILE: &str = "events.jsonl";
 
@@ -51,8 +52,13 @@ pub struct EpisodeComparison {
     pub b: Outcome,
     /// Success or failure category differ.
     pub outcome_changed: bool,
-    /// None when the decisions agree (or a run has no events.jsonl).
+    /// None when the decisions agree, or when they could not be compared (see
+    /// `decisions_not_compared`).
     pub first_divergence: Option<Divergence>,
+    /// Why the decisions were not compared (a run's events.jsonl or episode folder is
+    /// missing or was refused); None when they were.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub decisions_not_compared: Option<String>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -102,7 +108,7 @@ fn outcome(metrics: &Value, category: &str) -> Outcome {
 /// an error naming file and line.
 pub fn decision_keys(run: &Path) -> Result<Vec<DecisionKey>> {
     let path = run.join(EVENTS_FILE);
-    let text = std::fs::read_to_string(&path).map_err(io("read", &path))?;
+    let text = read_record_text(&path)?;
     let mut keys = Vec::new();
     for (n, line) in text.lines().enumerate() {
         if line.trim().is_empty() {
@@ -136,14 +142,46 @@ pub fn first_divergence(a: &[DecisionKey], b: &[DecisionKey]) -> Option<Divergen
     })
 }
 
-fn divergence_of(a: &Path, b: &Path) -> Result<Option<Divergence>> {
-    if !(a.join(EVENTS_FILE).is_file() && b.join(EVENTS_FILE).is_file()) {
-        return Ok(None);
-    }
-    Ok(first_divergence(&decision_keys(a)?, &decision_keys(b)?))
+/// The first divergence of two runs, or why their decisions cannot be compared: a run
+/// without an event log (or whose log was refused) is never reported as "same decisions".
+type Decisions = std::result::Result<Option<Divergence>, String>;
+
+fn divergence_of(a: &Path, b: &Path) -> Result<Decisions> {
+    let keys = |side: &str, dir: &Path| -> Result<std::result::Result<Vec<DecisionKey>, String>> {
+        if !is_real_dir(dir) {
+            let what = if dir.is_symlink() {
+                "is a symlink (not followed)"
+            } else {
+                "is missing"
+            };
+            return Ok(Err(format!(
+                "{side}'s episode folder {what} ({})",
+                dir.display()
+            )));
+        }
+        match decision_keys(dir) {
+            Ok(k) => Ok(Ok(k)),
+            Err(EvalError::Untrusted(e)) if e.is_not_found() => Ok(Err(format!(
+                "{side} has no {EVENTS_FILE} ({})",
+                dir.join(EVENTS_FILE).display()
+            ))),
+            Err(EvalError::Untrusted(e)) => Ok(Err(format!("{side}: {e}"))),
+            Err(e) => Err(e),
+        }
+    };
+    let (ka, kb) = (keys("A", a)?, keys("B", b)?);
+    Ok(match (ka, kb) {
+        (Ok(ka), Ok(kb)) => Ok(first_divergence(&ka, &kb)),
+        (Err(e), Ok(_)) | (Ok(_), Err(e)) => Err(e),
+        (Err(ea), Err(eb)) => Err(format!("{ea}; {eb}")),
+    })
 }
 
-fn episode(id: String, a: Outcome, b: Outcome, first: Option<Divergence>) -> EpisodeComparison {
+fn episode(id: String, a: Outcome, b: Outcome, decisions: Decisions) -> EpisodeComparison {
+    let (first, not_compared) = match decisions {
+        Ok(first) => (first, None),
+        Err(why) => (None, Some(why)),
+    };
     let outcome_changed = a.failure_category != b.failure_category
         || (a.success.is_finite() && b.success.is_finite() && a.success != b.success);
     EpisodeComparison {
@@ -152,6 +190,7 @@ fn episode(id: String, a: Outcome, b: Outcome, first: Option<Divergence>) -> Epi
         b,
         outcome_changed,
         first_divergence: first,
+        decisions_not_compared: not_compared,
     }
 }
 
@@ -302,7 +341,10 @@ impl Comparison {
                     key_text(&d.a),
                     key_text(&d.b)
                 )),
-                None => t.push_str("; same decisions\n"),
+                None => match &e.decisions_not_compared {
+                    Some(why) => t.push_str(&format!("; decisions not compared: {why}\n")),
+                    None => t.push_str("; same decisions\n"),
+                },
             }
         }
         for (side, ids) in [("A", &self.only_in_a), ("B", &self.only_in_b)] {

@@ -50,6 +50,10 @@ pub enum EvalError {
     },
     #[error("bad run folder: {detail} ({path})")]
     RunFolder { path: PathBuf, detail: String },
+    /// A file of a run or eval folder refused as untrusted input (symlink, FIFO, too large);
+    /// the cause names the file.
+    #[error("{0}")]
+    Untrusted(#[from] crate::record::untrusted::UntrustedError),
     #[error("{0}")]
     Invalid(String),
 }

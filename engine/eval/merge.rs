@@ -11,9 +11,13 @@ use std::path::{Path, PathBuf};
 use super::error::{EvalError, Result, io};
 use super::options::{EPISODES_DIR, RESULTS_FILE, SUMMARY_FILE, episode_dir};
 use super::provenance::Provenance;
-use super::record::EpisodeRecord;
+use super::record::{EpisodeRecord, check_metric_ranges};
 use super::runner::{write_outputs, write_results};
 use super::summary::EvalSummary;
+use crate::record::names::terminal_name;
+use crate::record::untrusted::{
+    check_regular, is_real_dir, read_record_text, read_record_text_opt,
+};
 
 #[derive(Debug)]
 pub struct MergeOutcome {
@@ -41,21 +45,43 @@ pub enum Completeness {
 /// appended an episode twice before its final rebuild).
 pub fn read_results(dir: &Path) -> Result<Vec<EpisodeRecord>> {
     let path = dir.join(RESULTS_FILE);
-    let text = std::fs::read_to_string(&path).map_err(io("read results", &path))?;
+    let text = read_record_text(&path)?;
     let mut by_id: BTreeMap<String, EpisodeRecord> = BTreeMap::new();
     for (n, line) in text.lines().enumerate() {
         if line.trim().is_empty() {
             continue;
         }
-        let rec: EpisodeRecord = serde_json::from_str(line).map_err(|cause| EvalError::Json {
-            path: PathBuf::from(format!("{}:{}", path.display(), n + 1)),
-            cause,
+        let at = || PathBuf::from(format!("{}:{}", path.display(), n + 1));
+        let rec: EpisodeRecord =
+            serde_json::from_str(line).map_err(|cause| EvalError::Json { path: at(), cause })?;
+        check_metric_ranges(&rec.metrics).map_err(|detail| EvalError::RunFolder {
+            path: at(),
+            detail: format!("episode {}: {detail}", terminal_name(&rec.episode_id)),
         })?;
         by_id.insert(rec.episode_id.clone(), rec);
     }
     Ok(by_id.into_values().collect())
 }
 
+/// Refuse a tree with anything but real folders and regular files in it, before anything
+/// is written: a symlink would link or copy what it points to, outside the shard, into the
+/// merge, and a FIFO would block the copy.
+fn check_tree(from: &Path) -> Result<()> {
+    if !is_real_dir(from) {
+        check_regular(from, u64::MAX)?;
+    }
+    for item in std::fs::read_dir(from).map_err(io("list", from))? {
+        let src = item.map_err(io("list", from))?.path();
+        if is_real_dir(&src) {
+            check_tree(&src)?;
+        } else {
+            check_regular(&src, u64::MAX)?;
+        }
+    }
+    Ok(())
+}
+
+/// Copy a tree checked by [`check_tree`]: hard links where the filesystem allows, else copies.
 fn copy_tree(from: &Path, to: &Path) -> Result<()> {
     std::fs::create_dir_all(to).map_err(io("create directory", to))?;
     for item in std::fs::read_dir(from).map_err(io("list", from))? {
@@ -64,11 +90,14 @@ fn copy_tree(from: &Path, to: &Path) -> Result<()> {
             continue;
         };
         let dst = to.join(name);
-        if src.is_dir() {
+        if is_real_dir(&src) {
             copy_tree(&src, &dst)?;
-        } else if std::fs::hard_link(&src, &dst).is_err() {
-            // Different filesystems: fall back to a copy.
-            std::fs::copy(&src, &dst).map_err(io("copy", &src))?;
+        } else {
+            check_regular(&src, u64::MAX)?;
+            if std::fs::hard_link(&src, &dst).is_err() {
+                // Different filesystems: fall back to a copy.
+                std::fs::copy(&src, &dst).map_err(io("copy", &src))?;
+            }
         }
     }
     Ok(())
@@ -82,10 +111,8 @@ fn read_provenance(dir: &Path) -> Result<Option<Provenance>> {
         provenance: Provenance,
     }
     let path = dir.join(SUMMARY_FILE);
-    let text = match std::fs::read_to_string(&path) {
-        Ok(t) => t,
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
-        Err(e) => return Err(io("read summary", &path)(e)),
+    let Some(text) = read_record_text_opt(&path)? else {
+        return Ok(None);
     };
     let s: WithProvenance =
         serde_json::from_str(&text).map_err(|cause| EvalError::Json { path, cause })?;
@@ -212,12 +239,18 @@ pub fn merge(inputs: &[PathBuf], out: &Path, completeness: Completeness) -> Resu
             out.display()
         )));
     }
-    std::fs::create_dir_all(&episodes).map_err(io("create directory", &episodes))?;
+    // Every source folder is checked before anything is written.
+    let mut sources = Vec::new();
     for (id, (_, from)) in &merged {
         let src = episode_dir(from, id);
-        if src.is_dir() {
-            copy_tree(&src, &episode_dir(out, id))?;
+        if std::fs::symlink_metadata(&src).is_ok() {
+            check_tree(&src)?;
+            sources.push((src, episode_dir(out, id)));
         }
+    }
+    std::fs::create_dir_all(&episodes).map_err(io("create directory", &episodes))?;
+    for (src, dst) in &sources {
+        copy_tree(src, dst)?;
     }
     let records: Vec<EpisodeRecord> = merged.into_values().map(|(r, _)| r).collect();
     write_results(out, &records)?;

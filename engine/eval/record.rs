@@ -7,9 +7,10 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 
-use super::error::{EvalError, Result, io};
+use super::error::{EvalError, Result};
 use super::lenient::{flag, num};
 use super::taxonomy::{self, Category};
+use crate::record::untrusted::read_record_text;
 use crate::score::metrics::EpisodeMetrics;
 
 pub const METRICS_FILE: &str = "metrics.json";
@@ -123,7 +124,7 @@ pub fn is_complete(dir: &Path) -> bool {
 
 pub fn read_metrics(dir: &Path) -> Result<Value> {
     let path = dir.join(METRICS_FILE);
-    let text = std::fs::read_to_string(&path).map_err(io("read metrics", &path))?;
+    let text = read_record_text(&path).map_err(EvalError::Untrusted)?;
     let v: Value = serde_json::from_str(&text).map_err(|cause| EvalError::Json {
         path: path.clone(),
         cause,
@@ -139,12 +140,52 @@ pub fn read_metrics(dir: &Path) -> Result<Value> {
             detail: format!("metrics.json lacks {}", missing.join(", ")),
         });
     }
+    check_metric_ranges(&v).map_err(|detail| EvalError::RunFolder { path, detail })?;
     Ok(v)
+}
+
+/// Outcome keys: `true`/`false`, 0 or 1 (or absent/`null`).
+const FLAGS: &[&str] = &["success", "oracle_success", "stopped"];
+/// Rates in [0, 1] (or absent/`null`, an undefined value).
+const RATES: &[&str] = &["spl", "ndtw", "sdtw"];
+/// Non-negative quantities (or absent/`null`).
+const AMOUNTS: &[&str] = &[
+    "steps",
+    "ne",
+    "oracle_ne",
+    "path_length",
+    "rotation_steps",
+    "shortest_path_length",
+];
+
+/// Whether the numbers of a metrics object are in range, so a hand-edited or corrupted
+/// `success: 5` cannot become an SR of 500 %. `Err` names the key and its value.
+pub fn check_metric_ranges(m: &Value) -> std::result::Result<(), String> {
+    let value = |k: &str| m.get(k).filter(|v| !v.is_null());
+    for k in FLAGS {
+        match value(k) {
+            None | Some(Value::Bool(_)) => {}
+            Some(Value::Number(n)) if matches!(n.as_f64(), Some(x) if x == 0.0 || x == 1.0) => {}
+            Some(v) => return Err(format!("{k} is {v}, not true/false, 0 or 1")),
+        }
+    }
+    for (keys, lo, hi) in [(RATES, 0.0, 1.0), (AMOUNTS, 0.0, f64::INFINITY)] {
+        for k in keys {
+            match value(k) {
+                None => {}
+                Some(Value::Number(n))
+                    if n.as_f64()
+                        .is_some_and(|x| x.is_finite() && x >= lo - 1e-9 && x <= hi + 1e-9) => {}
+                Some(v) => return Err(format!("{k} is {v}, not a number in [{lo}, {hi}]")),
+            }
+        }
+    }
+    Ok(())
 }
 
 /// `run.json`'s step cap, if the run wrote one.
 pub fn run_max_steps(dir: &Path) -> Option<f64> {
-    let text = std::fs::read_to_string(dir.join(RUN_FILE)).ok()?;
+    let text = read_record_text(&dir.join(RUN_FILE)).ok()?;
     let v: Value = serde_json::from_str(&text).ok()?;
     let n = num(&v, "max_steps");
     n.is_finite().then_some(n)

@@ -14,8 +14,8 @@ use super::error::{EvalError, Result, io};
 use super::lenient::{flag, num};
 use super::options::EPISODES_DIR;
 use super::record::{METRICS_FILE, read_metrics};
-use super::runner::write_atomic;
 use crate::record::DecisionLine;
+use crate::record::untrusted::{is_real_dir, read_record_text, write_replacing};
 use crate::score::metrics::{
     EpisodeInput, EpisodeMetrics, MetricsParams, Point, Summary, episode_metrics, summarize,
 };
@@ -35,6 +35,18 @@ pub struct RescoreReport {
     /// Episodes whose recorded run was longer than the cap.
     pub episodes_cut: usize,
     pub episodes: Vec<EpisodeMetrics>,
+    /// Episode folders left out, each with why (no metrics.json, no trajectory, a symlink).
+    pub skipped: Vec<Skipped>,
+    /// One line saying what was left out, empty when nothing was.
+    pub notes: Vec<String>,
+}
+
+/// An episode folder `rescore` did not score.
+#[derive(Debug, Clone, Serialize)]
+pub struct Skipped {
+    /// Its folder name under `episodes/`.
+    pub folder: String,
+    pub reason: String,
 }
 
 fn point(v: &Value) -> Option<Point> {
@@ -75,7 +87,7 @@ fn per_step(dir: &Path, m: &Value, steps: u64) -> Result<Vec<(u64, Point)>> {
             .collect());
     }
     let events = dir.join("events.jsonl");
-    let text = std::fs::read_to_string(&events).map_err(|_| {
+    let text = read_record_text(&events).map_err(|_| {
         bad(format!(
             "trajectory has {} points for {steps} steps and there is no events.jsonl to map it",
             traj.len()
@@ -135,35 +147,59 @@ fn input(dir: &Path, m: &Value, cap: Option<u64>) -> Result<EpisodeInput> {
     })
 }
 
-/// The episode folders of RUN: RUN itself when it is one run folder, else RUN/episodes/*.
-pub fn episode_dirs(run: &Path) -> Result<Vec<PathBuf>> {
-    if run.join(METRICS_FILE).is_file() {
-        return Ok(vec![run.to_path_buf()]);
+/// The episode folders of RUN: RUN itself when it is one run folder, else RUN/episodes/*
+/// (real folders with a metrics.json; the others are returned as skipped, with why).
+pub fn episode_dirs(run: &Path) -> Result<(Vec<PathBuf>, Vec<Skipped>)> {
+    if std::fs::symlink_metadata(run.join(METRICS_FILE)).is_ok() {
+        return Ok((vec![run.to_path_buf()], Vec::new()));
     }
     let dir = run.join(EPISODES_DIR);
-    let mut dirs = Vec::new();
+    let (mut dirs, mut skipped) = (Vec::new(), Vec::new());
     for item in std::fs::read_dir(&dir).map_err(io("list episodes", &dir))? {
         let p = item.map_err(io("list episodes", &dir))?.path();
-        let hidden = p
+        let folder = p
             .file_name()
-            .and_then(|n| n.to_str())
-            .is_some_and(|n| n.starts_with('.'));
-        if p.is_dir() && !hidden && p.join(METRICS_FILE).is_file() {
-            dirs.push(p);
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        if folder.starts_with('.') {
+            continue;
         }
+        let reason = if p.is_symlink() {
+            "a symlink, not followed"
+        } else if !is_real_dir(&p) {
+            continue;
+        } else if std::fs::symlink_metadata(p.join(METRICS_FILE)).is_err() {
+            "no metrics.json (unfinished?)"
+        } else {
+            dirs.push(p);
+            continue;
+        };
+        skipped.push(Skipped {
+            folder,
+            reason: reason.into(),
+        });
     }
     dirs.sort();
-    Ok(dirs)
+    skipped.sort_by(|a, b| a.folder.cmp(&b.folder));
+    Ok((dirs, skipped))
 }
 
 pub fn rescore(run: &Path, max_steps: u64) -> Result<RescoreReport> {
     let params = MetricsParams::default();
     let (mut full, mut cut, mut episodes_cut) = (Vec::new(), Vec::new(), 0);
     let (mut rot, mut steps) = (0.0, 0.0);
-    for dir in episode_dirs(run)? {
+    let (dirs, mut skipped) = episode_dirs(run)?;
+    for dir in dirs {
         let m = read_metrics(&dir)?;
         // Episodes the runner could not run have no trajectory to rescore.
         if m.get("trajectory").is_none() {
+            skipped.push(Skipped {
+                folder: dir
+                    .file_name()
+                    .map(|n| n.to_string_lossy().into_owned())
+                    .unwrap_or_default(),
+                reason: "no trajectory in metrics.json (the runner could not run it?)".into(),
+            });
             continue;
         }
         let (r, s) = (num(&m, "rotation_steps"), num(&m, "steps"));
@@ -183,6 +219,19 @@ pub fn rescore(run: &Path, max_steps: u64) -> Result<RescoreReport> {
             detail: "no episode with a recorded trajectory".into(),
         });
     }
+    let notes = if skipped.is_empty() {
+        Vec::new()
+    } else {
+        let list: Vec<String> = skipped
+            .iter()
+            .map(|s| format!("{} ({})", s.folder, s.reason))
+            .collect();
+        vec![format!(
+            "{} episode folder(s) left out of the rescore: {}",
+            skipped.len(),
+            list.join(", ")
+        )]
+    };
     let report = RescoreReport {
         run: run.to_path_buf(),
         max_steps,
@@ -197,12 +246,16 @@ pub fn rescore(run: &Path, max_steps: u64) -> Result<RescoreReport> {
         },
         episodes_cut,
         episodes: cut,
+        skipped,
+        notes,
     };
     let path = run.join(format!("rescore-{max_steps}.json"));
     let text = serde_json::to_string_pretty(&report).map_err(|cause| EvalError::Json {
         path: path.clone(),
         cause,
     })?;
-    write_atomic(&path, format!("{text}\n").as_bytes())?;
+    // Renamed over the target, from a temp file created afresh: nothing planted in the
+    // folder (a symlink named like the output or its temp file) is written through.
+    write_replacing(&path, format!("{text}\n").as_bytes())?;
     Ok(report)
 }

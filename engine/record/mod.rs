@@ -5,6 +5,7 @@ mod decision_line;
 mod event_log;
 pub mod names;
 mod run_dir;
+pub mod untrusted;
 
 pub use decision_line::{DecisionLine, EventNote, MapCounts, Validation, read_decision_lines};
 pub use event_log::{JsonlWriter, bounded_line};

@@ -29,6 +29,13 @@ pub enum ReportError {
         path: PathBuf,
         cause: image::ImageError,
     },
+    /// A file of the folder refused as untrusted input (a symlink, a FIFO, too large...);
+    /// the cause names the file.
+    #[error("cannot use {what}: {cause}")]
+    Untrusted {
+        what: &'static str,
+        cause: crate::record::untrusted::UntrustedError,
+    },
     #[error("{what}: {detail} ({path})")]
     Invalid {
         what: &'static str,

@@ -12,10 +12,12 @@ use serde_json::Value;
 
 use super::ReportError;
 use super::run_folder::read_json_opt;
+use crate::eval::episode_folder_name;
 use crate::eval::record::{EpisodeMeta, from_run_folder};
 use crate::eval::{
     EPISODES_DIR, EpisodeRecord, EvalSummary, Provenance, RESULTS_FILE, SUMMARY_FILE, read_results,
 };
+use crate::record::untrusted::{is_real_dir, read_record_text};
 
 /// One evaluation folder, read.
 pub struct EvalData {
@@ -25,17 +27,18 @@ pub struct EvalData {
     /// Distinct values over the episodes' run.json, for the header.
     pub profiles: Vec<String>,
     pub switches: Vec<String>,
-    /// Episode folders (by id) that exist on disk.
+    /// Episode folders that exist on disk (real folders, not symlinks), by folder name.
     pub episode_dirs: BTreeMap<String, PathBuf>,
     pub notes: Vec<String>,
 }
 
 impl EvalData {
-    pub fn episode_dir(&self, id: &str) -> PathBuf {
+    /// The folder of episode `id`, named the way eval names it ([`episode_folder_name`]);
+    /// None when there is no such folder (or only a symlink, which is not followed).
+    pub fn episode_dir(&self, id: &str) -> Option<&Path> {
         self.episode_dirs
-            .get(id)
-            .cloned()
-            .unwrap_or_else(|| self.dir.join(EPISODES_DIR).join(id))
+            .get(&episode_folder_name(id))
+            .map(PathBuf::as_path)
     }
 }
 
@@ -44,7 +47,10 @@ pub fn is_eval_dir(dir: &Path) -> bool {
     dir.join(EPISODES_DIR).is_dir()
 }
 
-fn list_episode_dirs(dir: &Path) -> Result<BTreeMap<String, PathBuf>, ReportError> {
+fn list_episode_dirs(
+    dir: &Path,
+    notes: &mut Vec<String>,
+) -> Result<BTreeMap<String, PathBuf>, ReportError> {
     let ep_dir = dir.join(EPISODES_DIR);
     let entries = std::fs::read_dir(&ep_dir).map_err(|cause| ReportError::Read {
         what: "episodes folder",
@@ -56,7 +62,14 @@ fn list_episode_dirs(dir: &Path) -> Result<BTreeMap<String, PathBuf>, ReportErro
         let p = e.path();
         let name = e.file_name().to_string_lossy().into_owned();
         // `.partial-*` folders are episodes eval is still running (or abandoned).
-        if p.is_dir() && !name.starts_with('.') {
+        if name.starts_with('.') {
+            continue;
+        }
+        if p.is_symlink() {
+            notes.push(format!(
+                "episodes/{name} is a symlink; not followed, left out of the report"
+            ));
+        } else if is_real_dir(&p) {
             out.insert(name, p);
         }
     }
@@ -71,13 +84,13 @@ fn records_from_metrics(
 ) -> Vec<EpisodeRecord> {
     let mut out = Vec::new();
     for (id, dir) in dirs {
-        if !dir.join("metrics.json").is_file() {
+        if std::fs::symlink_metadata(dir.join("metrics.json")).is_err() {
             notes.push(format!(
                 "episode {id}: no metrics.json (unfinished?); left out of the numbers"
             ));
             continue;
         }
-        let kind = std::fs::read_to_string(dir.join("metrics.json"))
+        let kind = read_record_text(&dir.join("metrics.json"))
             .ok()
             .and_then(|t| serde_json::from_str::<Value>(&t).ok())
             .and_then(|m| m.get("task_kind").and_then(Value::as_str).map(String::from))
@@ -111,8 +124,8 @@ fn on_off(v: Option<&Value>) -> &'static str {
 
 /// Read `dir` as an evaluation folder.
 pub fn read_eval(dir: &Path) -> Result<EvalData, ReportError> {
-    let episode_dirs = list_episode_dirs(dir)?;
     let mut notes = Vec::new();
+    let episode_dirs = list_episode_dirs(dir, &mut notes)?;
     let summary_json = read_json_opt(&dir.join(SUMMARY_FILE), "summary.json")?;
     let records = if dir.join(RESULTS_FILE).is_file() {
         read_results(dir).map_err(|e| ReportError::Invalid {
@@ -127,11 +140,14 @@ pub fn read_eval(dir: &Path) -> Result<EvalData, ReportError> {
         );
         records_from_metrics(&episode_dirs, &mut notes)
     };
-    let known: BTreeSet<&str> = records.iter().map(|r| r.episode_id.as_str()).collect();
-    for id in episode_dirs.keys() {
-        if !known.contains(id.as_str()) && dir.join(RESULTS_FILE).is_file() {
+    let known: BTreeSet<String> = records
+        .iter()
+        .map(|r| episode_folder_name(&r.episode_id))
+        .collect();
+    for name in episode_dirs.keys() {
+        if !known.contains(name) && dir.join(RESULTS_FILE).is_file() {
             notes.push(format!(
-                "episode folder {id} is not in results.jsonl (unfinished?); left out of the numbers"
+                "episode folder {name} is not in results.jsonl (unfinished?); left out of the numbers"
             ));
         }
     }
@@ -153,7 +169,7 @@ pub fn read_eval(dir: &Path) -> Result<EvalData, ReportError> {
     };
     let runs: Vec<Value> = records
         .iter()
-        .filter_map(|r| episode_dirs.get(&r.episode_id))
+        .filter_map(|r| episode_dirs.get(&episode_folder_name(&r.episode_id)))
         .filter_map(|d| {
             read_json_opt(&d.join("run.json"), "run.json")
                 .ok()

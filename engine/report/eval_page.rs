@@ -260,7 +260,9 @@ fn episodes(h: &mut String, d: &EvalData, viewers: &Viewers) {
         let link = if viewers.get(&r.episode_id).copied().unwrap_or(false) {
             format!(
                 "<a href=\"episodes/{}/viewer.html\">viewer</a>",
-                escape(&url_segment(&r.episode_id))
+                escape(&url_segment(&crate::eval::episode_folder_name(
+                    &r.episode_id
+                )))
             )
         } else {
             "no event log".into()

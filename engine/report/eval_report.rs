@@ -10,6 +10,8 @@ use super::eval_page::{BudgetView, Viewers, body};
 use super::page::{page, write_page};
 use super::viewer::write_episode_viewer;
 use crate::eval::{AtBudgets, at_budgets_recorded, episode_at_budgets};
+use crate::limits::RECORD_FILE_BYTES;
+use crate::record::untrusted::{check_regular, is_real_file};
 
 /// Write `<eval_dir>/report.html` and return its path.
 pub fn write_eval_report(eval_dir: &Path) -> Result<PathBuf, ReportError> {
@@ -19,7 +21,9 @@ pub fn write_eval_report(eval_dir: &Path) -> Result<PathBuf, ReportError> {
         .records
         .iter()
         .map(|r| {
-            let ok = ensure_viewer(&data.episode_dir(&r.episode_id), &mut notes);
+            let ok = data
+                .episode_dir(&r.episode_id)
+                .is_some_and(|dir| ensure_viewer(dir, &mut notes));
             (r.episode_id.clone(), ok)
         })
         .collect();
@@ -40,10 +44,11 @@ fn dir_name(dir: &Path) -> String {
 }
 
 fn ensure_viewer(dir: &Path, notes: &mut Vec<String>) -> bool {
-    if dir.join("viewer.html").is_file() {
+    // Only a viewer.html that is a file of the folder counts; a symlink is replaced.
+    if is_real_file(&dir.join("viewer.html")) {
         return true;
     }
-    if !dir.join("events.jsonl").is_file() {
+    if std::fs::symlink_metadata(dir.join("events.jsonl")).is_err() {
         return false;
     }
     match write_episode_viewer(dir) {
@@ -75,8 +80,14 @@ fn budget_view(d: &EvalData, notes: &mut Vec<String>) -> BudgetView {
         .iter()
         .map(|r| {
             let m = r.metrics();
-            let dir = d.episode_dir(&r.episode_id);
-            let at = match episode_at_budgets(&dir, &budgets) {
+            // The rebuild reads metrics.json itself: only a regular file of a real folder.
+            let rebuilt = match d.episode_dir(&r.episode_id) {
+                None => Err("no episode folder".to_string()),
+                Some(dir) => check_regular(&dir.join("metrics.json"), RECORD_FILE_BYTES)
+                    .map_err(|e| e.to_string())
+                    .and_then(|_| episode_at_budgets(dir, &budgets).map_err(|e| e.to_string())),
+            };
+            let at = match rebuilt {
                 Ok(at) => {
                     exact += 1;
                     at

@@ -48,11 +48,9 @@ pub fn page(title: &str, body: &str) -> String {
 }
 
 pub fn write_page(path: &Path, what: &'static str, html: &str) -> Result<(), ReportError> {
-    std::fs::write(path, html).map_err(|cause| ReportError::Write {
-        what,
-        path: path.to_path_buf(),
-        cause,
-    })
+    // Renamed over the target: a symlink there is replaced, never written through.
+    crate::record::untrusted::write_replacing(path, html.as_bytes())
+        .map_err(|cause| ReportError::Untrusted { what, cause })
 }
 
 /// A two-column table of (label, value) rows, values escaped.

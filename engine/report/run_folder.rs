@@ -7,18 +7,17 @@ use std::path::{Component, Path, PathBuf};
 use serde_json::Value;
 
 use super::ReportError;
+use crate::record::untrusted::{read_record_text, read_record_text_opt};
 
 /// The decisions of `events.jsonl`, plus a note for each line that could not be parsed.
 /// An unparsable last line is what a crash mid-write leaves behind; it is skipped.
 pub fn read_events(path: &Path) -> Result<(Vec<Value>, Vec<String>), ReportError> {
     // Lossy: a crash mid-write can cut a multi-byte character, which must cost only
     // the last line, not the whole log.
-    let bytes = std::fs::read(path).map_err(|cause| ReportError::Read {
+    let text = read_record_text(path).map_err(|cause| ReportError::Untrusted {
         what: "event log",
-        path: path.to_path_buf(),
         cause,
     })?;
-    let text = String::from_utf8_lossy(&bytes);
     let lines: Vec<&str> = text.lines().collect();
     let last_nonempty = lines.iter().rposition(|l| !l.trim().is_empty());
     let mut events = Vec::new();
@@ -42,14 +41,11 @@ pub fn read_events(path: &Path) -> Result<(Vec<Value>, Vec<String>), ReportError
 
 /// An optional JSON file: `Ok(None)` if absent, an error if present but unreadable.
 pub fn read_json_opt(path: &Path, what: &'static str) -> Result<Option<Value>, ReportError> {
-    if !path.exists() {
+    let Some(text) =
+        read_record_text_opt(path).map_err(|cause| ReportError::Untrusted { what, cause })?
+    else {
         return Ok(None);
-    }
-    let text = std::fs::read_to_string(path).map_err(|cause| ReportError::Read {
-        what,
-        path: path.to_path_buf(),
-        cause,
-    })?;
+    };
     serde_json::from_str(&text)
         .map(Some)
         .map_err(|cause| ReportError::Json {

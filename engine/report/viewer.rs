@@ -12,7 +12,9 @@ use super::ReportError;
 use super::decision_facts::{BoxFact, DecisionFacts, decision_facts};
 use super::html::{escape, json_for_script};
 use super::run_folder::{read_events, read_json_opt, resolve_inside};
+use crate::limits::REPORT_FRAME_BYTES;
 use crate::record::DecisionLine;
+use crate::record::untrusted::{UntrustedError, inside, read_image, read_regular, write_replacing};
 
 const CSS: &str = include_str!("viewer.css");
 const JS: &str = include_str!("viewer.js");
@@ -24,9 +26,8 @@ const DASHBOARD_JPEG_QUALITY: u8 = 85;
 pub fn write_episode_viewer(run_dir: &Path) -> Result<PathBuf, ReportError> {
     let page = build_page(run_dir)?;
     let out = run_dir.join("viewer.html");
-    std::fs::write(&out, page).map_err(|cause| ReportError::Write {
+    write_replacing(&out, page.as_bytes()).map_err(|cause| ReportError::Untrusted {
         what: "episode viewer",
-        path: out.clone(),
         cause,
     })?;
     Ok(out)
@@ -69,17 +70,24 @@ fn build_page(run_dir: &Path) -> Result<String, ReportError> {
             .and_then(Value::as_str)
             .map(str::to_string);
         let dash_rel = format!("dashboard/step-{decision:04}.png");
-        let dash_key = if run_dir.join(&dash_rel).is_file() {
+        let dash_key = if std::fs::symlink_metadata(run_dir.join(&dash_rel)).is_ok() {
             embed(run_dir, &dash_rel, true, &mut images, &mut notes)
         } else {
             None
         };
         steps.push(json!({"event": ev, "views": views, "view": view, "frame_key": frame_key, "dashboard_key": dash_key}));
     }
-    let title = run
+    // An eval episode runs in a temporary folder, so its run id names that folder: the
+    // episode id is what the reader knows it by.
+    let title = metrics
         .as_ref()
-        .and_then(|r| r.get("run_id"))
+        .and_then(|m| m.get("episode_id"))
         .and_then(Value::as_str)
+        .or_else(|| {
+            run.as_ref()
+                .and_then(|r| r.get("run_id"))
+                .and_then(Value::as_str)
+        })
         .map(str::to_string)
         .unwrap_or_else(|| {
             run_dir
@@ -134,7 +142,10 @@ fn stem(rel: &str) -> Option<String> {
 impl FrameIndex {
     fn frame_rel(run_dir: &Path, id: &str, named: Option<&str>) -> Option<String> {
         let conventional = format!("frames/{id}.jpg");
-        if resolve_inside(run_dir, &conventional).is_some_and(|p| p.is_file()) {
+        // Whatever is there (a symlink, a FIFO...) is taken, for `embed` to refuse with a note.
+        if resolve_inside(run_dir, &conventional)
+            .is_some_and(|p| std::fs::symlink_metadata(p).is_ok())
+        {
             return Some(conventional);
         }
         named
@@ -144,7 +155,12 @@ impl FrameIndex {
 
     fn size(&mut self, run_dir: &Path, rel: &str) -> Option<(u32, u32)> {
         *self.sizes.entry(rel.to_string()).or_insert_with(|| {
-            resolve_inside(run_dir, rel).and_then(|p| image::image_dimensions(p).ok())
+            let bytes = read_image(run_dir, rel).ok()?.0;
+            image::ImageReader::new(Cursor::new(bytes))
+                .with_guessed_format()
+                .ok()?
+                .into_dimensions()
+                .ok()
         })
     }
 
@@ -227,16 +243,10 @@ fn embed(
     if images.contains_key(rel) {
         return Some(rel.to_string());
     }
-    let Some(path) = resolve_inside(run_dir, rel) else {
-        notes.push(format!(
-            "image path {rel:?} points outside the run folder; not embedded"
-        ));
-        return None;
-    };
     let url = if reencode {
-        dashboard_as_jpeg(&path)
+        dashboard_as_jpeg(run_dir, rel)
     } else {
-        data_url(&path)
+        data_url(run_dir, rel)
     };
     match url {
         Ok(url) => {
@@ -250,42 +260,29 @@ fn embed(
     }
 }
 
-fn data_url(path: &Path) -> Result<String, ReportError> {
-    let bytes = std::fs::read(path).map_err(|cause| ReportError::Read {
-        what: "frame",
-        path: path.to_path_buf(),
-        cause,
-    })?;
-    let mime = match path
-        .extension()
-        .and_then(|e| e.to_str())
-        .map(str::to_ascii_lowercase)
-        .as_deref()
-    {
-        Some("jpg" | "jpeg") => "image/jpeg",
-        Some("png") => "image/png",
-        Some("gif") => "image/gif",
-        _ => {
-            return Err(ReportError::Invalid {
-                what: "frame",
-                detail: "not a .jpg/.png/.gif image".into(),
-                path: path.to_path_buf(),
-            });
-        }
-    };
+fn untrusted(what: &'static str) -> impl FnOnce(UntrustedError) -> ReportError {
+    move |cause| ReportError::Untrusted { what, cause }
+}
+
+fn data_url(run_dir: &Path, rel: &str) -> Result<String, ReportError> {
+    let (bytes, mime) = read_image(run_dir, rel).map_err(untrusted("frame"))?;
     Ok(format!(
         "data:{mime};base64,{}",
         base64::engine::general_purpose::STANDARD.encode(bytes)
     ))
 }
 
-fn dashboard_as_jpeg(path: &Path) -> Result<String, ReportError> {
+fn dashboard_as_jpeg(run_dir: &Path, rel: &str) -> Result<String, ReportError> {
+    let path = run_dir.join(rel);
     let img_err = |cause| ReportError::Image {
         what: "dashboard",
-        path: path.to_path_buf(),
+        path: path.clone(),
         cause,
     };
-    let img = image::open(path).map_err(img_err)?.to_rgb8();
+    let bytes = inside(run_dir, rel)
+        .and_then(|p| read_regular(&p, REPORT_FRAME_BYTES))
+        .map_err(untrusted("dashboard"))?;
+    let img = image::load_from_memory(&bytes).map_err(img_err)?.to_rgb8();
     let mut buf = Cursor::new(Vec::new());
     image::codecs::jpeg::JpegEncoder::new_with_quality(&mut buf, DASHBOARD_JPEG_QUALITY)
         .encode_image(&img)

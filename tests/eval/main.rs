@@ -12,3 +12,4 @@ mod metrics;
 mod rescore;
 mod runner;
 mod tables;
+mod untrusted;

@@ -9,4 +9,5 @@ mod browser;
 mod dashboard;
 mod eval_report;
 mod files;
+mod untrusted;
 mod viewer;
