@@ -38,3 +38,12 @@ pub const SCRIPT_CALL_SECONDS: f64 = 10.0;
 /// Script `print`/`debug` text kept per engine (per run); each line is cut to what is left
 /// and after it one marker is written and later output dropped.
 pub const SCRIPT_OUTPUT_BYTES: usize = 64 * 1024;
+
+/// One frame (`frames/*.jpg`, a dashboard PNG) that `report` embeds in a viewer. A larger
+/// file is not read; the viewer notes it. Recorded frames are tens of kilobytes.
+pub const REPORT_FRAME_BYTES: u64 = 32 * 1024 * 1024;
+
+/// One JSON or JSONL file (`events.jsonl`, `results.jsonl`, `metrics.json`, ...) that
+/// `report`, `merge`, `compare` or `rescore` reads from a run or eval folder. A larger file
+/// is refused naming it, rather than read whole into memory.
+pub const RECORD_FILE_BYTES: u64 = 1024 * 1024 * 1024;

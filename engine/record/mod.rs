@@ -6,6 +6,7 @@ mod event_log;
 pub mod names;
 pub mod provenance;
 mod run_dir;
+pub mod untrusted;
 
 pub use decision_line::{DecisionLine, EventNote, MapCounts, Validation, read_decision_lines};
 pub use event_log::{JsonlWriter, bounded_line};

@@ -13,3 +13,4 @@ mod rescore;
 mod runner;
 mod submit_checks;
 mod tables;
+mod untrusted;
