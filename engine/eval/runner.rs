@@ -239,12 +239,9 @@ pub fn write_results(out: &Path, records: &[EpisodeRecord]) -> Result<()> {
 }
 
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    let tmp = path.with_extension(format!(
-        "{}.tmp",
-        path.extension().and_then(|e| e.to_str()).unwrap_or("")
-    ));
-    std::fs::write(&tmp, bytes).map_err(io("write", &tmp))?;
-    std::fs::rename(&tmp, path).map_err(io("rename", path))
+    // A fresh temp file renamed over the target: a symlink planted at the target or at a
+    // fixed temp name is replaced, never written through.
+    crate::record::untrusted::write_replacing(path, bytes).map_err(EvalError::from)
 }
 
 /// summary.json, table.md, table.csv for a set of records.
