@@ -140,7 +140,10 @@ pub fn read_metrics(dir: &Path) -> Result<Value> {
             detail: format!("metrics.json lacks {}", missing.join(", ")),
         });
     }
-    check_metric_ranges(&v).map_err(|detail| EvalError::RunFolder { path, detail })?;
+    check_metric_ranges(&v).map_err(|e| EvalError::RunFolder {
+        path,
+        detail: e.to_string(),
+    })?;
     Ok(v)
 }
 
@@ -158,15 +161,30 @@ const AMOUNTS: &[&str] = &[
     "shortest_path_length",
 ];
 
+/// A metric outside its range: the key, the value read and what it must be.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{key} is {value}, {expected}")]
+pub struct MetricOutOfRange {
+    pub key: &'static str,
+    pub value: Value,
+    pub expected: String,
+}
+
 /// Whether the numbers of a metrics object are in range, so a hand-edited or corrupted
 /// `success: 5` cannot become an SR of 500 %. `Err` names the key and its value.
-pub fn check_metric_ranges(m: &Value) -> std::result::Result<(), String> {
+pub fn check_metric_ranges(m: &Value) -> std::result::Result<(), MetricOutOfRange> {
     let value = |k: &str| m.get(k).filter(|v| !v.is_null());
     for k in FLAGS {
         match value(k) {
             None | Some(Value::Bool(_)) => {}
             Some(Value::Number(n)) if matches!(n.as_f64(), Some(x) if x == 0.0 || x == 1.0) => {}
-            Some(v) => return Err(format!("{k} is {v}, not true/false, 0 or 1")),
+            Some(v) => {
+                return Err(MetricOutOfRange {
+                    key: *k,
+                    value: v.clone(),
+                    expected: "not true/false, 0 or 1".into(),
+                });
+            }
         }
     }
     for (keys, lo, hi) in [(RATES, 0.0, 1.0), (AMOUNTS, 0.0, f64::INFINITY)] {
@@ -176,7 +194,13 @@ pub fn check_metric_ranges(m: &Value) -> std::result::Result<(), String> {
                 Some(Value::Number(n))
                     if n.as_f64()
                         .is_some_and(|x| x.is_finite() && x >= lo - 1e-9 && x <= hi + 1e-9) => {}
-                Some(v) => return Err(format!("{k} is {v}, not a number in [{lo}, {hi}]")),
+                Some(v) => {
+                    return Err(MetricOutOfRange {
+                        key: *k,
+                        value: v.clone(),
+                        expected: format!("not a number in [{lo}, {hi}]"),
+                    });
+                }
             }
         }
     }

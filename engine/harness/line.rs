@@ -22,7 +22,7 @@ impl Harness {
             observation_ids: record.observation_ids,
             frame,
             subgoal: self.active_subgoal_ref(),
-            todos: self.progress.snapshot(),
+            todos: self.progress.snapshot()?,
             graph: self.graph.counts(),
             retrieval: record.retrieval,
             planner: record.planner,

@@ -80,7 +80,7 @@ impl Harness {
                         self.pose(),
                         self.steps(),
                         self.elapsed_s(),
-                    );
+                    )?;
                     let detail = failure.detail.clone();
                     let event_id = self
                         .reflection

@@ -335,8 +335,8 @@ impl ProgressMemory {
     }
 
     /// The events.jsonl `todos` array.
-    pub fn snapshot(&self) -> serde_json::Value {
-        serde_json::to_value(&self.items).unwrap_or(serde_json::Value::Null)
+    pub fn snapshot(&self) -> Result<serde_json::Value, serde_json::Error> {
+        serde_json::to_value(&self.items)
     }
 }
 

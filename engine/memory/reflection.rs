@@ -99,17 +99,17 @@ impl NewFailure {
         location: Pose2,
         step: u32,
         t_s: f64,
-    ) -> Self {
-        Self {
+    ) -> Result<Self, serde_json::Error> {
+        Ok(Self {
             kind: FailureKind::UpdateRejected,
             subgoal,
             location,
             step,
             t_s,
-            feedback: serde_json::to_value(rejection).unwrap_or(serde_json::Value::Null),
+            feedback: serde_json::to_value(rejection)?,
             observation_id: None,
             detail: rejection.to_string(),
-        }
+        })
     }
 }
 

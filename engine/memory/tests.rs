@@ -290,7 +290,7 @@ fn rejections_go_to_reflection_memory() {
         if let Err(rej) = r {
             refl.record(
                 &mut ids,
-                NewFailure::update_rejected(&rej, None, pose, 12, 3.5),
+                NewFailure::update_rejected(&rej, None, pose, 12, 3.5).unwrap(),
             );
         }
     }
@@ -383,7 +383,7 @@ fn working_memory_is_bounded_by_config() {
         observation_id: Some("ob-000010".into()),
         step: 9,
     });
-    let snap = w.snapshot();
+    let snap = w.snapshot().unwrap();
     assert_eq!(snap["current_observation_id"], "ob-000010");
     assert_eq!(snap["target"]["category"], "chair");
     assert_eq!(snap["feedback"].as_array().map(|a| a.len()), Some(3));
@@ -394,7 +394,7 @@ fn working_memory_is_bounded_by_config() {
 #[test]
 fn snapshot_has_the_events_jsonl_shape() {
     let p = three_todos();
-    let snap = p.snapshot();
+    let snap = p.snapshot().unwrap();
     let first = &snap[0];
     for key in ["todo_id", "text", "status", "result", "evidence_ids"] {
         assert!(first.get(key).is_some(), "missing {key}");
