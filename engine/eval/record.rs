@@ -180,7 +180,7 @@ pub fn check_metric_ranges(m: &Value) -> std::result::Result<(), MetricOutOfRang
             Some(Value::Number(n)) if matches!(n.as_f64(), Some(x) if x == 0.0 || x == 1.0) => {}
             Some(v) => {
                 return Err(MetricOutOfRange {
-                    key: *k,
+                    key: k,
                     value: v.clone(),
                     expected: "not true/false, 0 or 1".into(),
                 });
@@ -196,7 +196,7 @@ pub fn check_metric_ranges(m: &Value) -> std::result::Result<(), MetricOutOfRang
                         .is_some_and(|x| x.is_finite() && x >= lo - 1e-9 && x <= hi + 1e-9) => {}
                 Some(v) => {
                     return Err(MetricOutOfRange {
-                        key: *k,
+                        key: k,
                         value: v.clone(),
                         expected: format!("not a number in [{lo}, {hi}]"),
                     });
