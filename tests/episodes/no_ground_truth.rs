@@ -234,8 +234,8 @@ fn the_sensor_world_object_has_no_ground_truth() {
     });
 }
 
-/// Only the Python bridge, the oracle and the episode runner (which hands it from one to the
-/// other) may name the ground-truth handle; the harness, tools, validation and the script API
+/// Only the Python bridge, the oracle and the episode start-up (which hands it from one to
+/// the other) may name the ground-truth handle; the harness, tools, validation and the script API
 /// never see the type, so they cannot be given one.
 #[test]
 fn only_the_oracle_and_the_runner_name_the_ground_truth_handle() {
@@ -248,7 +248,8 @@ fn only_the_oracle_and_the_runner_name_the_ground_truth_handle() {
         // The oracle's own parts: goal fields and protocol scorers read its occupancy.
         "score/goal_field.rs",
         "score/protocol.rs",
-        "episode/run.rs",
+        // Episode start-up opens the world and hands its truth to the oracle.
+        "episode/startup.rs",
     ];
     let mut named = Vec::new();
     let mut stack = vec![engine.clone()];
