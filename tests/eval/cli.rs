@@ -88,7 +88,7 @@ fn every_error_is_printed_once() {
         (&["tools", "missing.yaml"], "cannot read scenario"),
         (&["eval", "no-suite", "--quiet"], "read suite"),
         (&["eval", "no-suite", "--shard", "5/2"], "bad shard '5/2'"),
-        (&["merge", "no-shard", "--out", "m"], "read results"),
+        (&["merge", "no-shard", "--out", "m"], "cannot read"),
         (&["metrics", "missing.json"], "cannot read metrics input"),
         (&["metrics", "bad.json"], "bad.json:"),
         (&["report", "no-run"], "cannot read"),
