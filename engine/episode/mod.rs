@@ -13,6 +13,7 @@ mod planner_host;
 mod planner_setup;
 mod planner_state;
 mod progress;
+mod replay_settings;
 mod run;
 mod script_api;
 mod startup;

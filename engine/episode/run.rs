@@ -45,6 +45,7 @@ pub fn run_episode(
     let started = Instant::now();
     let mut scenario = crate::scenario::load(scenario_path)?;
     opts.overrides.apply(&mut scenario)?;
+    super::replay_settings::settle_replay(&mut scenario, &opts.overrides);
     scenario.resolve_mesh_file(scenario_path);
     // User tools, scripts and the planner load before anything is written, so a broken
     // file leaves no run folder.

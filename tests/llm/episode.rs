@@ -395,3 +395,49 @@ fn the_verify_prompt_asks_for_boxes_in_the_scale_the_harness_reads() {
         assert!(!text.contains(not), "{scale:?}: `{not}` in\n{text}");
     }
 }
+
+#[test]
+fn a_replay_runs_under_the_recorded_step_cap_unless_a_flag_says_otherwise() {
+    // Recorded under a step cap given as a flag only (the scenario says 200): it binds.
+    let script = RoleScript::objectnav();
+    let server = FakeOpenAi::start_responder(move |req| script.respond(req));
+    let dir = temp_dir("llm-replay-cap");
+    let scenario = scenario_with(SMOKE, &dir, llm_planner(&server.base_url(), 2.0, 1), 200);
+    let recorded = dir.join("run");
+    assert_ok(&run(&scenario, &recorded, &["--max-steps", "12"]));
+    drop(server);
+    let recorded_events = events(&recorded);
+    let from = recorded.to_str().expect("utf-8 path");
+
+    // Without the flag the replay takes the recorded cap: the same decisions and metrics.
+    let same = dir.join("same");
+    let output = run(&scenario, &same, &["--planner", "replay", "--from", from]);
+    assert_ok(&output);
+    assert_eq!(actions(&events(&same)), actions(&recorded_events));
+    assert_eq!(untimed(metrics(&same)), untimed(metrics(&recorded)));
+    let run_json: Value =
+        serde_json::from_str(&std::fs::read_to_string(same.join("run.json")).expect("run.json"))
+            .expect("json");
+    assert_eq!(run_json["max_steps"], 12);
+    assert!(
+        !String::from_utf8_lossy(&output.stderr).contains("decisions may part"),
+        "no notice without a differing flag"
+    );
+
+    // A flag that differs is applied, and said.
+    let other = dir.join("other");
+    let output = run(
+        &scenario,
+        &other,
+        &["--planner", "replay", "--from", from, "--max-steps", "200"],
+    );
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(
+        stderr.contains("replaying with --max-steps 200; recorded 12: decisions may part"),
+        "{stderr}"
+    );
+    let run_json: Value =
+        serde_json::from_str(&std::fs::read_to_string(other.join("run.json")).expect("run.json"))
+            .expect("json");
+    assert_eq!(run_json["max_steps"], 200);
+}
