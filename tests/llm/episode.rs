@@ -423,6 +423,14 @@ fn a_replay_runs_under_the_recorded_step_cap_unless_a_flag_says_otherwise() {
         !String::from_utf8_lossy(&output.stderr).contains("decisions may part"),
         "no notice without a differing flag"
     );
+    let compared = crate::common::episode::harnessvln()
+        .arg("compare")
+        .arg(&recorded)
+        .arg(&same)
+        .output()
+        .expect("compare");
+    let said = String::from_utf8_lossy(&compared.stdout);
+    assert!(said.contains("same decisions"), "{said}");
 
     // A flag that differs is applied, and said.
     let other = dir.join("other");
