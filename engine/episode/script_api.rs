@@ -13,7 +13,7 @@ use super::planner_state::{
     ViewRef, recent_feedback,
 };
 use crate::harness::Harness;
-use crate::script::{from_dyn, script_err, to_dyn};
+use crate::script::{from_dyn, outside_script, script_err, to_dyn};
 use crate::tool_api::{Feedback, Status};
 use crate::tools::{Dispatched, ToolRegistry, dispatch, offered_actions, update, validate};
 use crate::validate::Checked;
@@ -140,12 +140,15 @@ pub fn register_api(engine: &mut Engine) {
         |h: &mut HarnessHandle, tool: &str, args: rhai::Map| -> Fallible<Dynamic> {
             let args = from_dyn(&Dynamic::from_map(args))?;
             let mut hb = h.harness.borrow_mut();
-            let checked = validate(
-                &mut hb,
-                &h.tools,
-                &json!({"action": {"tool": tool, "args": args}}),
-            );
-            let out = dispatch(&mut hb, &h.tools, &checked).map_err(harness_err)?;
+            let out = outside_script(|| {
+                let checked = validate(
+                    &mut hb,
+                    &h.tools,
+                    &json!({"action": {"tool": tool, "args": args}}),
+                );
+                dispatch(&mut hb, &h.tools, &checked)
+            })
+            .map_err(harness_err)?;
             let fb = out.feedback();
             // A direct call (e.g. the loop's observe) is not the decision's proposal.
             hb.record_mut().proposal = None;
@@ -210,9 +213,10 @@ pub fn register_api(engine: &mut Engine) {
                 ));
             };
             let mut scope = rhai::Scope::new();
-            let out =
+            let out = outside_script(|| {
                 ctx.engine()
-                    .call_fn::<Dynamic>(&mut scope, &ast, "build", (h.clone(), memory));
+                    .call_fn::<Dynamic>(&mut scope, &ast, "build", (h.clone(), memory))
+            });
             h.harness.borrow_mut().add_script_time(started.elapsed());
             out
         },
@@ -231,7 +235,8 @@ pub fn register_api(engine: &mut Engine) {
                 tools: &h.tools,
                 planner: &h.planner,
             };
-            let out = PlannerHost::plan(&session, ctx.engine(), role, &context_json);
+            let out =
+                outside_script(|| PlannerHost::plan(&session, ctx.engine(), role, &context_json));
             h.harness.borrow_mut().add_planner_time(started.elapsed());
             let (proposal, record) = out.map_err(|e| script_err("planner", e))?;
             h.harness.borrow_mut().record_mut().planner = Some(record);
@@ -254,19 +259,23 @@ pub fn register_api(engine: &mut Engine) {
         "validate",
         |h: &mut HarnessHandle, proposal: Dynamic| -> Fallible<Checked> {
             let p = from_dyn(&proposal).unwrap_or_else(|e| json!({"malformed": e.to_string()}));
-            Ok(validate(&mut h.harness.borrow_mut(), &h.tools, &p))
+            Ok(outside_script(|| {
+                validate(&mut h.harness.borrow_mut(), &h.tools, &p)
+            }))
         },
     );
     engine.register_fn(
         "dispatch",
         |h: &mut HarnessHandle, checked: Checked| -> Fallible<Dispatched> {
-            dispatch(&mut h.harness.borrow_mut(), &h.tools, &checked).map_err(harness_err)
+            outside_script(|| dispatch(&mut h.harness.borrow_mut(), &h.tools, &checked))
+                .map_err(harness_err)
         },
     );
     engine.register_fn(
         "update",
         |h: &mut HarnessHandle, dispatched: Dispatched| -> Fallible<()> {
-            let applied = update(&mut h.harness.borrow_mut(), &dispatched).map_err(harness_err)?;
+            let applied = outside_script(|| update(&mut h.harness.borrow_mut(), &dispatched))
+                .map_err(harness_err)?;
             if applied {
                 Ok(())
             } else {

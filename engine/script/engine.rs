@@ -63,9 +63,29 @@ pub fn time_limit_message(seconds: f64) -> String {
     format!("script ran past its {seconds} s time limit")
 }
 
-/// A wall-clock deadline per script call. Rhai counts operations from 1 in every call, so
-/// the first operation starts the clock; a later check past the limit terminates the call
-/// (`ErrorTerminated`, reported as `time_limit`).
+thread_local! {
+    /// Time spent in engine work a script waits on (planner calls, tool runs), which the
+    /// script time limit does not count.
+    static OUTSIDE_SCRIPT: Cell<Duration> = const { Cell::new(Duration::ZERO) };
+}
+
+/// Run `f`, engine work a script call waits on (an MLLM call, a navigation, a prompt flow
+/// with its own limit), outside the calling script's time limit.
+pub fn outside_script<T>(f: impl FnOnce() -> T) -> T {
+    let started = Instant::now();
+    let out = f();
+    OUTSIDE_SCRIPT.with(|o| o.set(o.get() + started.elapsed()));
+    out
+}
+
+fn outside_so_far() -> Duration {
+    OUTSIDE_SCRIPT.with(Cell::get)
+}
+
+/// A wall-clock deadline per script call on the script's own time (what it spent waiting
+/// on the engine through [`outside_script`] aside). Rhai counts operations from 1 in every
+/// call, so the first operation starts the clock; a later check past the limit terminates
+/// the call (`ErrorTerminated`, reported as `time_limit`).
 fn time_limit(engine: &mut Engine, seconds: f64) {
     let limit = if seconds.is_finite() && seconds > 0.0 {
         Duration::from_secs_f64(seconds.min(86_400.0))
@@ -73,13 +93,18 @@ fn time_limit(engine: &mut Engine, seconds: f64) {
         Duration::from_secs_f64(crate::limits::SCRIPT_CALL_SECONDS)
     };
     let shown = limit.as_secs_f64();
-    let started = Cell::new(Instant::now());
+    let started = Cell::new((Instant::now(), outside_so_far()));
     engine.on_progress(move |ops| {
         if ops == 1 {
-            started.set(Instant::now());
+            started.set((Instant::now(), outside_so_far()));
             return None;
         }
-        if ops % CLOCK_EVERY_OPS != 0 || started.get().elapsed() <= limit {
+        if ops % CLOCK_EVERY_OPS != 0 {
+            return None;
+        }
+        let (at, outside_then) = started.get();
+        let waited = outside_so_far().saturating_sub(outside_then);
+        if at.elapsed().saturating_sub(waited) <= limit {
             return None;
         }
         Some(Dynamic::from(time_limit_message(shown)))

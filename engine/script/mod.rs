@@ -8,7 +8,7 @@ mod scripts;
 mod user_tool;
 
 pub use convert::{from_dyn, script_err, to_dyn};
-pub use engine::{ScriptLimits, new_engine};
+pub use engine::{ScriptLimits, new_engine, outside_script};
 pub use error::{ScriptError, describe_eval_error};
 pub use scripts::{ScriptSet, ScriptSource};
 pub use user_tool::{

@@ -115,13 +115,10 @@ fn viewer_slider_and_keys_move_between_decisions_and_no_script_runs() {
         json!(false)
     );
     assert!(text(&mut b, "planner-prompt").contains("<b>bold?</b>"));
+    // Titled with the episode id (not the run id, which here carries markup and in an
+    // eval is a worker's temporary folder name).
     let title = b.eval("document.title").expect("title");
-    assert!(
-        title
-            .as_str()
-            .is_some_and(|t| t.contains("</title><script>")),
-        "title: {title}"
-    );
+    assert_eq!(title, json!("HarnessVLN episode smoke-1"));
     assert_eq!(
         b.eval("typeof window.__alerted").expect("alert flag"),
         json!("undefined")
