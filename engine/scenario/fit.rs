@@ -59,6 +59,19 @@ impl Footprint {
         {
             return None;
         }
+        if object.model.is_some() {
+            // A library model fills its `size` box; without one its extent is known only
+            // once loaded.
+            let size = object.size?;
+            return size[..2]
+                .iter()
+                .all(|v| bounds::OBJECT_EXTENT_M.contains(*v))
+                .then(|| Footprint::Rect {
+                    centre,
+                    half: [size[0] / 2.0, size[1] / 2.0],
+                    yaw_rad: object.yaw.to_radians(),
+                });
+        }
         match (object.shape?, object.size, object.radius) {
             (Shape::Box, Some(size), _)
                 if size[..2]

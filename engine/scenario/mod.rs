@@ -26,8 +26,9 @@ pub use error::{DOCUMENT_FIELD, Diagnostic, ScenarioError};
 pub use load::{from_str, load};
 pub use locate::locate;
 pub use options::{
-    ExpectEvent, ExpectSpec, FaultKind, FaultSpec, HarnessSwitches, PerceptionProfile,
-    PerceptionSpec, PlannerKind, PlannerRoles, PlannerSpec, ProtocolName, RolePlannerSpec,
+    DetectorKind, ExpectEvent, ExpectSpec, FaultKind, FaultSpec, HarnessSwitches,
+    PerceptionProfile, PerceptionSpec, PlannerKind, PlannerRoles, PlannerSpec, ProtocolName,
+    RolePlannerSpec,
 };
 pub use planner_file::{PlannerFile, load_planner_file};
 pub use schema::json_schema;
@@ -35,5 +36,6 @@ pub use spec::{Scenario, default_success_distance_m};
 pub use task::{AgentSpec, LimitsSpec, StartSpec, TaskKind, TaskSpec};
 pub use validate::{Issue, known_tools};
 pub use world::{
-    DoorSpec, MeshLabel, MeshSpec, MeshUp, ObjectSpec, RoomSpec, Shape, WallSpec, WorldSpec,
+    DoorSpec, Furniture, MeshLabel, MeshSpec, MeshUp, ObjectSpec, RoomSpec, Shape, WallSpec,
+    WorldSpec,
 };

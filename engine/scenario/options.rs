@@ -473,12 +473,40 @@ impl PerceptionProfile {
     }
 }
 
+/// What answers `detect` and the offline verifier.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+pub enum DetectorKind {
+    /// The statistical model over the segmentation (its errors follow `profile`).
+    #[default]
+    #[serde(rename = "sensor-model")]
+    SensorModel,
+    /// NanoDet, a COCO-80 detector run on the rendered pixels (python_tools/detector; its
+    /// weights come from an npm package at set-up). A query outside COCO is answered by the
+    /// sensor model, and the result says so.
+    #[serde(rename = "nanodet")]
+    Nanodet,
+}
+
+impl DetectorKind {
+    pub const ALL: [DetectorKind; 2] = [DetectorKind::SensorModel, DetectorKind::Nanodet];
+
+    /// The name used in scenarios, on the command line and by the Python sensors.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::SensorModel => "sensor-model",
+            Self::Nanodet => "nanodet",
+        }
+    }
+}
+
 /// Sensor model handed to `python_tools/perception.py`: a profile, with some of its
-/// parameters overridden (each unset one keeps the profile's value).
+/// parameters overridden (each unset one keeps the profile's value), and the detector.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(default, deny_unknown_fields)]
 pub struct PerceptionSpec {
     pub profile: PerceptionProfile,
+    /// `sensor-model` (default) or `nanodet`.
+    pub detector: DetectorKind,
     /// Probability in 0..1 that a close, fully visible target is not reported (misses grow
     /// with distance and occlusion on top of it).
     #[serde(skip_serializing_if = "Option::is_none")]

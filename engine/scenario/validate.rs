@@ -187,6 +187,10 @@ impl Checker {
                 ("rooms", !s.world.rooms.is_empty()),
                 ("doors", !s.world.doors.is_empty()),
                 ("objects", !s.world.objects.is_empty()),
+                (
+                    "furniture",
+                    s.world.furniture != super::Furniture::Primitives,
+                ),
             ] {
                 if used {
                     self.issue(
@@ -385,6 +389,57 @@ impl Checker {
                 self.non_empty(&format!("{path}.aliases[{k}]"), alias);
             }
         }
+        if let Some(model) = &object.model {
+            self.library_model(&path, object, model);
+        } else {
+            self.primitive_or_mesh(&path, object);
+        }
+        self.within(
+            &format!("{path}.scale"),
+            object.scale,
+            bounds::MESH_SCALE,
+            "",
+        );
+        self.within(&format!("{path}.yaw"), object.yaw, bounds::YAW_DEG, "deg");
+        if let Some(rgb) = object.color {
+            self.color(&format!("{path}.color"), rgb);
+        }
+        self.inside_rooms(&format!("{path}.at"), object.at, rooms, "object");
+    }
+
+    /// `model: <catalog id>`: alone (no shape or mesh), optionally sized by `size`.
+    fn library_model(&mut self, path: &str, object: &ObjectSpec, model: &str) {
+        self.non_empty(&format!("{path}.model"), model);
+        if object.shape.is_some() || object.mesh.is_some() {
+            self.issue(
+                format!("{path}.model"),
+                "a library model is the object's shape: give model alone, not with shape or mesh",
+            );
+        }
+        if let Some(size) = object.size {
+            self.box_size(path, size);
+        }
+        self.forbid_size_fields(
+            path,
+            object,
+            "a library model (use size or scale)",
+            [false, true, true],
+        );
+    }
+
+    fn box_size(&mut self, path: &str, size: [f64; 3]) {
+        let ranges = [
+            bounds::OBJECT_EXTENT_M,
+            bounds::OBJECT_EXTENT_M,
+            bounds::OBJECT_HEIGHT_M,
+        ];
+        for (k, (v, range)) in size.iter().zip(ranges).enumerate() {
+            self.within(&format!("{path}.size[{k}]"), *v, range, "m");
+        }
+    }
+
+    fn primitive_or_mesh(&mut self, path: &str, object: &ObjectSpec) {
+        let path = path.to_string();
         match (object.shape, &object.mesh) {
             (Some(_), Some(_)) => self.issue(
                 format!("{path}.mesh"),
@@ -392,7 +447,7 @@ impl Checker {
             ),
             (None, None) => self.issue(
                 format!("{path}.shape"),
-                "needs a shape (box or cylinder) or a mesh",
+                "needs a shape (box or cylinder), a mesh or a library model",
             ),
             (None, Some(mesh)) => {
                 self.non_empty(&format!("{path}.mesh"), mesh);
@@ -409,16 +464,7 @@ impl Checker {
                         format!("{path}.size"),
                         "a box needs size: [sx, sy, sz] in metres",
                     ),
-                    Some(size) => {
-                        let ranges = [
-                            bounds::OBJECT_EXTENT_M,
-                            bounds::OBJECT_EXTENT_M,
-                            bounds::OBJECT_HEIGHT_M,
-                        ];
-                        for (k, (v, range)) in size.iter().zip(ranges).enumerate() {
-                            self.within(&format!("{path}.size[{k}]"), *v, range, "m");
-                        }
-                    }
+                    Some(size) => self.box_size(&path, size),
                 }
                 self.forbid_size_fields(&path, object, "a box (use size)", [false, true, true]);
             }
@@ -450,17 +496,6 @@ impl Checker {
                 );
             }
         }
-        self.within(
-            &format!("{path}.scale"),
-            object.scale,
-            bounds::MESH_SCALE,
-            "",
-        );
-        self.within(&format!("{path}.yaw"), object.yaw, bounds::YAW_DEG, "deg");
-        if let Some(rgb) = object.color {
-            self.color(&format!("{path}.color"), rgb);
-        }
-        self.inside_rooms(&format!("{path}.at"), object.at, rooms, "object");
     }
 
     /// Size fields that do not apply to a shape would be silently ignored; reject them.

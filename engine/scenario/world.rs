@@ -20,9 +20,32 @@ pub struct WorldSpec {
     pub doors: Vec<DoorSpec>,
     #[serde(default)]
     pub objects: Vec<ObjectSpec>,
+    /// What box and cylinder objects look like: themselves (`primitives`), or a textured
+    /// model of their category from the furniture library sized to their extents
+    /// (`library`; a category the library lacks stays a primitive).
+    #[serde(default, skip_serializing_if = "Furniture::is_primitives")]
+    pub furniture: Furniture,
     /// A scene mesh that is the whole world (instead of rooms, doors and objects).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub mesh: Option<MeshSpec>,
+}
+
+/// How the test world draws box and cylinder objects.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "lowercase")]
+pub enum Furniture {
+    /// Coloured boxes and cylinders (small unit worlds).
+    #[default]
+    Primitives,
+    /// Real furniture models (python_tools/furniture: the Debian package
+    /// sweethome3d-furniture, indexed at set-up), chosen by the scenario seed.
+    Library,
+}
+
+impl Furniture {
+    fn is_primitives(&self) -> bool {
+        *self == Furniture::Primitives
+    }
 }
 
 /// Up axis of a mesh file's coordinates.
@@ -175,6 +198,11 @@ pub struct ObjectSpec {
     /// A URDF from pybullet_data, e.g. `table/table.urdf`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub mesh: Option<String>,
+    /// A furniture library model by its catalog id (`harnessvln doctor` lists where the
+    /// index is; python_tools/furniture), sized to `size` when given, else the catalog's
+    /// dimensions times `scale`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub model: Option<String>,
     /// Centre on the floor plane `[x, y]`, metres.
     pub at: [f64; 2],
     /// Degrees, CCW from +x.

@@ -566,3 +566,50 @@ fn mesh_worlds_and_protocols_are_checked() {
         "{errors:?}"
     );
 }
+
+/// A library model is the object's shape: alone, optionally sized by `size`; with a shape,
+/// a cylinder's radius, or an empty id it is refused at its field.
+#[test]
+fn a_library_model_stands_alone_and_takes_only_a_size() {
+    let model = |object: &str| {
+        MINIMAL.replace(
+            "{category: chair, shape: box, size: [0.5, 0.5, 0.9], at: [7.5, 3.0]}",
+            object,
+        )
+    };
+    let ok = model("{category: chair, model: cat/chair-1, size: [0.5, 0.5, 0.9], at: [7.5, 3.0]}");
+    let s = scenario::from_str(&ok, "t.yaml").expect("a sized library model loads");
+    assert_eq!(s.world.objects[0].model.as_deref(), Some("cat/chair-1"));
+    scenario::from_str(
+        &model("{category: chair, model: cat/chair-1, at: [7.5, 3.0]}"),
+        "t.yaml",
+    )
+    .expect("an unsized library model loads (catalog dimensions)");
+    let both = invalid(&model(
+        "{category: chair, model: cat/chair-1, shape: box, size: [0.5, 0.5, 0.9], at: [7.5, 3.0]}",
+    ));
+    assert!(
+        both.iter()
+            .any(|e| e.contains("world.objects[0].model: a library model is the object's shape")),
+        "{both:?}"
+    );
+    let radius = invalid(&model(
+        "{category: chair, model: cat/chair-1, radius: 0.3, at: [7.5, 3.0]}",
+    ));
+    assert!(
+        radius.iter().any(|e| e.contains(
+            "world.objects[0].radius: does not apply to a library model (use size or scale)"
+        )),
+        "{radius:?}"
+    );
+    let empty = invalid(&model("{category: chair, model: '', at: [7.5, 3.0]}"));
+    assert!(
+        empty.iter().any(|e| e.contains("world.objects[0].model")),
+        "{empty:?}"
+    );
+    let furnished = MINIMAL.replace("world:\n", "world:\n  furniture: library\n");
+    let s = scenario::from_str(&furnished, "t.yaml").expect("furniture: library loads");
+    assert_eq!(s.world.furniture, harnessvln::scenario::Furniture::Library);
+    let unknown = MINIMAL.replace("world:\n", "world:\n  furniture: antique\n");
+    assert!(scenario::from_str(&unknown, "t.yaml").is_err());
+}
