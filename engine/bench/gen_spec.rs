@@ -11,6 +11,14 @@ pub struct GenScenario {
     pub agent: GenAgent,
     pub task: GenTask,
     pub limits: GenLimits,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub perception: Option<GenPerception>,
+}
+
+/// The detector a furnished suite is meant to be run with (`perception.detector`).
+#[derive(Debug, Clone, Serialize)]
+pub struct GenPerception {
+    pub detector: &'static str,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -19,6 +27,9 @@ pub struct GenWorld {
     pub rooms: Vec<GenRoom>,
     pub doors: Vec<GenDoor>,
     pub objects: Vec<GenObject>,
+    /// `library` when the house is furnished from the furniture library.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub furniture: Option<&'static str>,
 }
 
 #[derive(Debug, Clone, Serialize)]

@@ -9,10 +9,11 @@ use serde::Serialize;
 
 use super::episodes::{Episode, EpisodeContext};
 use super::error::{BenchError, Result, io};
-use super::gen_spec::{GenAgent, GenLimits, GenScenario, GenStart, GenTask, r2};
+use super::gen_spec::{GenAgent, GenLimits, GenPerception, GenScenario, GenStart, GenTask, r2};
 use super::grid::NavGrid;
 use super::house::{House, all_rooms_connected, generate_house};
 use super::rng::SplitMix64;
+use crate::scenario::{DetectorKind, Furniture};
 use crate::state::HarnessConfig;
 
 /// Agent radius plus this margin is the clearance of generated starts and paths, so a start
@@ -75,13 +76,26 @@ fn episode_id(seed: u64, house: usize, ep: &Episode) -> String {
     }
 }
 
+/// How a generated suite is dressed: the same houses and episodes for every choice, so a
+/// furnished suite compares episode for episode with the box suite of the same seed.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct GenerateOptions {
+    pub furniture: Furniture,
+    pub detector: DetectorKind,
+}
+
 fn scenario(
     id: &str,
     house_idx: usize,
     house: &House,
     ep: &Episode,
     max_steps: u32,
+    options: GenerateOptions,
 ) -> GenScenario {
+    let mut world = house.to_world();
+    if options.furniture == Furniture::Library {
+        world.furniture = Some("library");
+    }
     GenScenario {
         name: id.to_string(),
         description: format!(
@@ -89,7 +103,7 @@ fn scenario(
             house.rooms.len(),
             ep.description
         ),
-        world: house.to_world(),
+        world,
         agent: GenAgent {
             start: GenStart {
                 at: ep.start.map(r2),
@@ -105,6 +119,9 @@ fn scenario(
             reference_path: ep.reference_path.clone(),
         },
         limits: GenLimits { max_steps },
+        perception: (options.detector != DetectorKind::SensorModel).then(|| GenPerception {
+            detector: options.detector.as_str(),
+        }),
     }
 }
 
@@ -117,6 +134,16 @@ fn write_atomic(path: &Path, text: &str) -> Result<()> {
 /// Generate `houses` houses with four episodes each (ObjectNav, open-vocabulary ObjectNav,
 /// R2R-like, RxR-like) into `out`.
 pub fn generate(seed: u64, houses: usize, out: &Path) -> Result<GenerateReport> {
+    generate_with(seed, houses, out, GenerateOptions::default())
+}
+
+/// [`generate`], dressed as `options` says (furniture library, detector).
+pub fn generate_with(
+    seed: u64,
+    houses: usize,
+    out: &Path,
+    options: GenerateOptions,
+) -> Result<GenerateReport> {
     if houses == 0 {
         return Err(BenchError::Invalid(
             "generate: --houses must be at least 1".into(),
@@ -153,7 +180,7 @@ pub fn generate(seed: u64, houses: usize, out: &Path) -> Result<GenerateReport> 
         for ep in made.into_iter().flatten() {
             let id = episode_id(seed, h, &ep);
             let file = format!("{id}.yaml");
-            let doc = scenario(&id, h, &house, &ep, max_steps);
+            let doc = scenario(&id, h, &house, &ep, max_steps, options);
             let text = serde_yaml::to_string(&doc).map_err(|cause| BenchError::Yaml {
                 path: out.join(&file),
                 cause,
@@ -171,7 +198,10 @@ pub fn generate(seed: u64, houses: usize, out: &Path) -> Result<GenerateReport> 
     }
     let suite_file = out.join(SUITE_FILE);
     let suite = SuiteFileOut {
-        name: format!("gen-s{seed}"),
+        name: match options.furniture {
+            Furniture::Primitives => format!("gen-s{seed}"),
+            Furniture::Library => format!("gen-s{seed}-furnished"),
+        },
         generator: "harnessvln-generate-1",
         seed,
         houses,

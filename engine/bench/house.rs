@@ -175,6 +175,7 @@ impl House {
                 })
                 .collect(),
             objects: self.objects.iter().map(Furniture::to_spec).collect(),
+            furniture: None,
         }
     }
 }

@@ -15,4 +15,6 @@ mod rng;
 
 pub use catalog::landmark_names;
 pub use error::BenchError;
-pub use generator::{GenerateReport, GeneratedEpisode, SUITE_FILE, generate};
+pub use generator::{
+    GenerateOptions, GenerateReport, GeneratedEpisode, SUITE_FILE, generate, generate_with,
+};

@@ -12,7 +12,7 @@ use clap::Args;
 
 use super::flags::{FlagValueError, run_overrides};
 use super::output::{note, print_json, say};
-use crate::bench::generate;
+use crate::bench::generate_with;
 use crate::eval::{
     Completeness, EpisodeRecord, EvalOptions, RunOverrides, RunnerCommand, Shard, merge, rescore,
     run_ablation, run_eval,
@@ -30,6 +30,14 @@ pub struct GenerateArgs {
     /// Output folder for the scenario files and suite.yaml.
     #[arg(long)]
     pub out: PathBuf,
+    /// primitives (coloured boxes and cylinders) | library (textured models from the
+    /// furniture library, same houses and episodes).
+    #[arg(long, default_value = "primitives")]
+    pub furniture: crate::scenario::Furniture,
+    /// The detector the suite's episodes name (`perception.detector`; a flag of `eval`
+    /// still overrides it).
+    #[arg(long, default_value = "sensor-model")]
+    pub detector: crate::scenario::DetectorKind,
 }
 
 #[derive(Debug, Args)]
@@ -134,7 +142,11 @@ pub fn run_compare(a: &CompareArgs) -> Result<()> {
 }
 
 pub fn run_generate(a: &GenerateArgs) -> Result<()> {
-    let report = generate(a.seed, a.houses, &a.out)?;
+    let options = crate::bench::GenerateOptions {
+        furniture: a.furniture,
+        detector: a.detector,
+    };
+    let report = generate_with(a.seed, a.houses, &a.out, options)?;
     say(&format!(
         "generated {} episodes ({} objectnav, {} instruction) in {} houses: {}",
         report.episodes.len(),

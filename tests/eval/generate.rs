@@ -215,3 +215,39 @@ fn committed_val_suite_is_current() {
         "scenarios/suites/val is stale; regenerate it"
     );
 }
+
+/// A furnished suite is the box suite of the same seed, episode for episode: the same
+/// houses, starts and goals; only `world.furniture: library` and the detector it names
+/// are added, so the two compare by id.
+#[test]
+fn a_furnished_suite_is_the_box_suite_with_library_furniture_and_its_detector() {
+    use harnessvln::bench::{GenerateOptions, generate_with};
+    use harnessvln::scenario::{DetectorKind, Furniture};
+    let (boxes, furnished) = (tempdir("boxes"), tempdir("furnished"));
+    generate(5, 2, &boxes).unwrap();
+    let options = GenerateOptions {
+        furniture: Furniture::Library,
+        detector: DetectorKind::Nanodet,
+    };
+    let report = generate_with(5, 2, &furnished, options).unwrap();
+    assert_eq!(report.episodes.len(), 8);
+    for ((name_a, a), (name_b, b)) in files(&boxes).into_iter().zip(files(&furnished)) {
+        assert_eq!(name_a, name_b);
+        let (mut a, b): (Value, Value) = (
+            serde_yaml::from_slice(&a).unwrap(),
+            serde_yaml::from_slice(&b).unwrap(),
+        );
+        if name_a == "suite.yaml" {
+            assert_eq!(b["name"], Value::from("gen-s5-furnished"));
+            a["name"] = b["name"].clone();
+        } else {
+            assert_eq!(b["world"]["furniture"], Value::from("library"), "{name_a}");
+            assert_eq!(b["perception"]["detector"], Value::from("nanodet"));
+            a["world"]["furniture"] = Value::from("library");
+            a["perception"] = b["perception"].clone();
+            // Every furnished scenario still loads and validates.
+            harnessvln::scenario::load(&furnished.join(&name_b)).unwrap();
+        }
+        assert_eq!(a, b, "{name_a}: only furniture and detector differ");
+    }
+}
