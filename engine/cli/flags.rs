@@ -4,7 +4,7 @@ use clap::builder::PossibleValue;
 use clap::{Args, ValueEnum};
 
 use crate::eval::RunOverrides;
-use crate::scenario::{PerceptionProfile, PlannerKind};
+use crate::scenario::{DetectorKind, Furniture, PerceptionProfile, PlannerKind};
 use crate::state::Renderer;
 
 /// Per-episode overrides of the scenario: harness switches, perception, step cap, seed
@@ -23,6 +23,10 @@ pub struct EpisodeFlags {
     /// Perception profile: clean | noisy | hard.
     #[arg(long, hide_possible_values = true)]
     pub profile: Option<PerceptionProfile>,
+    /// What detects objects: sensor-model (over the segmentation) | nanodet (a real
+    /// COCO detector on the pixels).
+    #[arg(long)]
+    pub detector: Option<DetectorKind>,
     /// Step cap.
     #[arg(long)]
     pub max_steps: Option<u32>,
@@ -92,6 +96,7 @@ pub fn run_overrides(
         graph: episode.graph,
         stop_validation: episode.stop_validation,
         profile: episode.profile,
+        detector: episode.detector,
         max_steps: episode.max_steps,
         seed: episode.seed,
         renderer: episode.renderer,
@@ -116,6 +121,31 @@ impl ValueEnum for PerceptionProfile {
 
     fn to_possible_value(&self) -> Option<PossibleValue> {
         Some(PossibleValue::new(self.as_str()))
+    }
+}
+
+/// `--detector` takes the scenario names of the detectors.
+impl ValueEnum for DetectorKind {
+    fn value_variants<'a>() -> &'a [Self] {
+        &DetectorKind::ALL
+    }
+
+    fn to_possible_value(&self) -> Option<PossibleValue> {
+        Some(PossibleValue::new(self.as_str()))
+    }
+}
+
+/// `--furniture` takes the scenario names of the furniture choices.
+impl ValueEnum for Furniture {
+    fn value_variants<'a>() -> &'a [Self] {
+        &[Furniture::Primitives, Furniture::Library]
+    }
+
+    fn to_possible_value(&self) -> Option<PossibleValue> {
+        Some(PossibleValue::new(match self {
+            Furniture::Primitives => "primitives",
+            Furniture::Library => "library",
+        }))
     }
 }
 

@@ -353,6 +353,7 @@ fn doctor() -> Result<ExitCode> {
             ),
             Err(e) => println!("renderer: the probe world failed: {}", e.traceback),
         }
+        print_assets();
         Ok(ExitCode::SUCCESS)
     } else {
         eprintln!(
@@ -360,6 +361,24 @@ fn doctor() -> Result<ExitCode> {
             missing.join(", ")
         );
         Ok(ExitCode::from(1))
+    }
+}
+
+/// The real-pixel assets (furniture library, detector weights, texture support): each
+/// ready, or what to install. Missing ones do not fail `doctor`: the box world and the
+/// sensor model run without them.
+fn print_assets() {
+    match crate::python::asset_status() {
+        Ok(assets) => {
+            for a in assets {
+                let state = if a.ready { "ready" } else { "NOT SET UP" };
+                println!("{}: {state} — {}", a.name, a.detail);
+                if let (false, Some(fix)) = (a.ready, &a.fix) {
+                    println!("  fix: {fix}");
+                }
+            }
+        }
+        Err(e) => println!("assets: could not be checked: {e}\n{}", e.traceback),
     }
 }
 

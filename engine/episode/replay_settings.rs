@@ -8,7 +8,7 @@ use std::path::Path;
 use serde_json::Value;
 
 use crate::eval::RunOverrides;
-use crate::scenario::{PerceptionProfile, Scenario};
+use crate::scenario::{DetectorKind, PerceptionProfile, Scenario};
 
 /// What a recorded run.json says it ran under (absent where it does not say).
 #[derive(Debug, Default, PartialEq)]
@@ -16,6 +16,7 @@ struct Recorded {
     max_steps: Option<u32>,
     seed: Option<u64>,
     profile: Option<PerceptionProfile>,
+    detector: Option<DetectorKind>,
     memory: Option<bool>,
     graph: Option<bool>,
     stop_validation: Option<bool>,
@@ -29,6 +30,7 @@ fn recorded(run_json: &Value) -> Recorded {
             .and_then(|n| u32::try_from(n).ok()),
         seed: run_json["seed"].as_u64(),
         profile: serde_json::from_value(run_json["perception"]["profile"].clone()).ok(),
+        detector: serde_json::from_value(run_json["perception"]["detector"].clone()).ok(),
         memory: switch("memory"),
         graph: switch("graph"),
         stop_validation: switch("stop_validation"),
@@ -109,6 +111,15 @@ pub fn apply_recorded(s: &mut Scenario, o: &RunOverrides, from: &Path) -> Vec<St
         &mut notices,
     );
     s.perception.profile = profile.0;
+    let mut detector = Named(s.perception.detector);
+    settle(
+        "--detector",
+        o.detector.map(Named),
+        r.detector.map(Named),
+        &mut detector,
+        &mut notices,
+    );
+    s.perception.detector = detector.0;
     for (flag, given, rec, target) in [
         ("--memory", o.memory, r.memory, &mut s.harness.memory),
         ("--graph", o.graph, r.graph, &mut s.harness.graph),
@@ -147,6 +158,15 @@ pub fn apply_recorded(s: &mut Scenario, o: &RunOverrides, from: &Path) -> Vec<St
 struct ProfileName(PerceptionProfile);
 
 impl std::fmt::Display for ProfileName {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.0.as_str())
+    }
+}
+
+#[derive(PartialEq, Clone, Copy)]
+struct Named(DetectorKind);
+
+impl std::fmt::Display for Named {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(self.0.as_str())
     }

@@ -17,7 +17,7 @@ use super::planner_host::{CapturedPrompt, PlanError, PlannerHost};
 use super::planner_setup::{check_replay_target, llm_config, planner_backend};
 use super::progress::Progress;
 use super::script_api::HarnessHandle;
-use super::startup::{open_world, perception_json, start_harness};
+use super::startup::{open_world, perception_json, perception_record, start_harness};
 use crate::harness::{Harness, HistoryStore};
 use crate::planner::{Transcript, Unavailable};
 use crate::python::project_root;
@@ -100,7 +100,7 @@ pub fn run_episode(
         max_steps: scenario.max_steps(),
         harness: serde_json::to_value(&scenario.harness)
             .map_err(RunError::serialize("the harness switches"))?,
-        perception: perception.clone(),
+        perception: perception_record(&perception, &scenario)?,
         renderer: None,
     };
     let write_provenance = |p: &RunProvenance| {

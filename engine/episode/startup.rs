@@ -34,7 +34,19 @@ pub fn perception_json(s: &Scenario) -> Result<Value, RunError> {
         }
     }
     out.insert("profile".to_string(), json!(name));
+    out.insert("detector".to_string(), json!(p.detector.as_str()));
     Ok(Value::Object(out))
+}
+
+/// What run.json records of perception: the parameters and, for a real detector, where its
+/// weights came from (package, licences, sha256).
+pub fn perception_record(perception: &Value, s: &Scenario) -> Result<Value, RunError> {
+    let mut record = perception.clone();
+    if s.perception.detector != crate::scenario::DetectorKind::SensorModel {
+        record["detector_provenance"] =
+            crate::python::detector_provenance(s.perception.detector.as_str())?;
+    }
+    Ok(record)
 }
 
 /// The scenario's world, opened in Python, and its ground truth (for the oracle only); the

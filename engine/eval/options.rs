@@ -7,7 +7,7 @@ use std::time::Duration;
 use super::error::{EvalError, Result};
 use super::suite::Shard;
 use crate::planner::GateConfig;
-use crate::scenario::{PerceptionProfile, PlannerKind, Scenario, ScenarioError};
+use crate::scenario::{DetectorKind, PerceptionProfile, PlannerKind, Scenario, ScenarioError};
 use crate::state::Renderer;
 
 pub const EPISODES_DIR: &str = "episodes";
@@ -59,6 +59,8 @@ pub struct RunOverrides {
     pub graph: Option<bool>,
     pub stop_validation: Option<bool>,
     pub profile: Option<PerceptionProfile>,
+    /// `--detector sensor-model | nanodet`.
+    pub detector: Option<DetectorKind>,
     pub max_steps: Option<u32>,
     pub seed: Option<u64>,
     /// `--renderer`: what draws observation frames (absent = the scenario's `sim.renderer`).
@@ -104,6 +106,9 @@ impl RunOverrides {
         }
         if let Some(p) = self.profile {
             s.perception.profile = p;
+        }
+        if let Some(d) = self.detector {
+            s.perception.detector = d;
         }
         if let Some(n) = self.max_steps {
             s.limits.max_steps = Some(n);
@@ -173,6 +178,9 @@ impl RunOverrides {
         }
         if let Some(p) = self.profile {
             a.extend(["--profile".into(), p.as_str().to_string()]);
+        }
+        if let Some(d) = self.detector {
+            a.extend(["--detector".into(), d.as_str().to_string()]);
         }
         if let Some(n) = self.max_steps {
             a.extend(["--max-steps".into(), n.to_string()]);

@@ -1,5 +1,6 @@
 //! The pyo3 bridge: one embedded interpreter per process, pinned at build time.
 
+mod assets;
 mod error;
 mod ground_truth;
 mod perception;
@@ -9,6 +10,7 @@ mod sensors;
 mod user_tool;
 mod world;
 
+pub use assets::{AssetStatus, asset_status, detector_provenance};
 pub use error::py_error;
 pub use ground_truth::{GtOccupancy, PyGroundTruth};
 pub use perception::PyDetector;
