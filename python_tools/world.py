@@ -255,8 +255,10 @@ class World:
             self._box(c, [hx, hy, h / 2.0], lay.wall_color, [w.x0 + hx, w.y0 + hy, h / 2.0])
             obstacles.append((Rect(w.x0 + hx, w.y0 + hy, hx, hy), f"a wall at x {w.x0:.2f}..{w.x1:.2f}, y {w.y0:.2f}..{w.y1:.2f}"))
         for obj in lay.objects:
-            body, footprint = self._object(c, obj)
-            labels[body] = obj.category
+            bodies, footprint = self._object(c, obj, lay)
+            for b in bodies:
+                labels[b] = obj.category
+            body = bodies[0]
             obstacles.append((footprint, f"object '{obj.category}' (world.objects[{obj.index}])"))
             ex, ey = footprint.world_half_extents()
             objects.append(
@@ -264,7 +266,54 @@ class World:
             )
         return labels, obstacles, objects
 
-    def _object(self, c, obj):
+    def _object(self, c, obj, lay):
+        """Body ids the segmentation shows for `obj` (a library model may be several) and
+        its footprint."""
+        model = self._library_model(obj, lay)
+        if model is not None:
+            return self._library_object(c, obj, model)
+        body, footprint = self._primitive_or_mesh(c, obj)
+        return (body,), footprint
+
+    @staticmethod
+    def _library_model(obj, lay):
+        """The furniture library record `obj` is drawn as: its `model:`, or under
+        `furniture: library` one of its category chosen by the seed (a category the library
+        lacks stays a primitive)."""
+        if obj.kind == "model":
+            from furniture import library
+
+            try:
+                return library.entry(obj.model_id)
+            except (RuntimeError, ValueError) as err:
+                raise ValueError(f"world.objects[{obj.index}].model: {err}") from None
+        if lay.furniture != "library" or obj.kind not in ("box", "cylinder"):
+            return None
+        from furniture import library
+
+        try:
+            if obj.category not in library.categories():
+                return None
+        except RuntimeError as err:  # the library is not set up
+            raise ValueError(f"world.furniture: library: {err}") from None
+        # The salt is the object's place in the house, so two chairs of one house differ.
+        salt = f"{obj.index}:{obj.x:.2f}:{obj.y:.2f}"
+        return library.choose(obj.category, lay.furniture_seed, salt=salt, size=obj.extents())
+
+    def _library_object(self, c, obj, entry):
+        from furniture.load import load_model
+
+        size = obj.extents()
+        if size is None:
+            size = [d * obj.scale for d in entry["dimensions_m"]]
+        loaded = load_model(c, entry, obj.x, obj.y, obj.yaw_rad, size=size)
+        if obj.color and obj.kind == "model":
+            for b in loaded.bodies:
+                for link in range(-1, p.getNumJoints(b, physicsClientId=c)):
+                    p.changeVisualShape(b, link, rgbaColor=[*obj.color, 1.0], physicsClientId=c)
+        return tuple(loaded.bodies), loaded.footprint
+
+    def _primitive_or_mesh(self, c, obj):
         if obj.kind == "box":
             sx, sy, sz = obj.size
             body = self._box(c, [sx / 2.0, sy / 2.0, sz / 2.0], obj.color, [obj.x, obj.y, sz / 2.0], obj.yaw_rad)

@@ -56,7 +56,7 @@ class WallSegment:
 class ObjectSpec:
     index: int
     category: str
-    kind: str  # "box" | "cylinder" | "mesh"
+    kind: str  # "box" | "cylinder" | "mesh" | "model" (a furniture library model)
     x: float
     y: float
     yaw_rad: float
@@ -65,7 +65,17 @@ class ObjectSpec:
     radius: float = 0.0  # cylinder
     height: float = 0.0  # cylinder
     mesh_path: str = ""  # mesh: absolute path
-    scale: float = 1.0  # mesh
+    scale: float = 1.0  # mesh, model
+    model_id: str = ""  # model: catalog id in the furniture library
+
+    def extents(self):
+        """Full extents (sx, sy, sz) of a box or cylinder (what a library model standing in
+        for it is sized to), else None."""
+        if self.kind == "box":
+            return tuple(self.size)
+        if self.kind == "cylinder":
+            return (2.0 * self.radius, 2.0 * self.radius, self.height)
+        return tuple(self.size) if self.size else None
 
 
 @dataclass
@@ -76,6 +86,8 @@ class Layout:
     rooms: list = field(default_factory=list)
     walls: list = field(default_factory=list)
     objects: list = field(default_factory=list)
+    furniture: str = "primitives"  # | "library": boxes and cylinders drawn as library models
+    furniture_seed: int = 0  # draws the library models (the scenario seed)
 
     def bounds(self):
         """(x0, y0, x1, y1) of the rooms' union, including the outer walls' thickness."""
@@ -311,6 +323,20 @@ def _parse_objects(raw, data_dir):
             scale = _positive(o.get("scale", 1.0), f"{where}.scale")
             out.append(ObjectSpec(kind="mesh", color=color, mesh_path=full, scale=scale, **common))
             continue
+        if "model" in o:
+            model = o["model"]
+            if not isinstance(model, str) or not model.strip():
+                raise ValueError(f"{where}.model: expected a furniture library id, got {model!r}")
+            if "shape" in o:
+                raise ValueError(f"{where}: give either shape: {o['shape']} or model: {model}, not both")
+            size = ()
+            if "size" in o:
+                size = _vec(o["size"], 3, f"{where}.size")
+                for k, s in enumerate(size):
+                    _positive(s, f"{where}.size[{k}]")
+            scale = _positive(o.get("scale", 1.0), f"{where}.scale")
+            out.append(ObjectSpec(kind="model", color=color, size=size, scale=scale, model_id=model.strip(), **common))
+            continue
         shape = o.get("shape")
         if shape == "box":
             size = _vec(_require(o, "size", where), 3, f"{where}.size")
@@ -334,7 +360,7 @@ def _parse_objects(raw, data_dir):
         else:
             raise ValueError(
                 f"{where}: unknown shape {shape!r} for object '{category}' "
-                "(expected shape: box | cylinder, or mesh: <path>)"
+                "(expected shape: box | cylinder, mesh: <path> or model: <library id>)"
             )
     return out
 
@@ -349,7 +375,15 @@ def parse_layout(spec, data_dir):
     color = _color(wall["color"], "world.wall.color")
     rooms = _parse_rooms(spec.get("rooms"))
     cuts = _parse_doors(spec.get("doors"), rooms, thickness)
+    furniture = spec.get("furniture", "primitives")
+    if furniture not in ("primitives", "library"):
+        raise ValueError(f"world.furniture: expected primitives | library, got {furniture!r}")
+    seed = spec.get("furniture_seed", 0)
+    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+        raise ValueError(f"world.furniture_seed: expected a non-negative integer, got {seed!r}")
     return Layout(
+        furniture=furniture,
+        furniture_seed=seed,
         wall_height=height,
         wall_thickness=thickness,
         wall_color=color,

@@ -100,6 +100,8 @@ fn box_of(frame: &Frame, id: i32) -> Option<Detection> {
         bbox_px: [x1 as f64, y1 as f64, (x2 + 1) as f64, (y2 + 1) as f64],
         area_px: pixels.len() as u64,
         anchor: Some([au as f64 + 0.5, av as f64 + 0.5]),
+        answered_by: None,
+        label: None,
     })
 }
 

@@ -56,7 +56,12 @@ pub struct Scenario {
 impl Scenario {
     /// The `world:` section as the dict `python_tools/world.py` expects (degrees kept).
     pub fn world_json(&self) -> Result<Value, serde_json::Error> {
-        serde_json::to_value(&self.world)
+        let mut world = serde_json::to_value(&self.world)?;
+        if self.world.furniture == super::world::Furniture::Library {
+            // The library models standing in for boxes and cylinders are drawn by this seed.
+            world["furniture_seed"] = json!(self.seed);
+        }
+        Ok(world)
     }
 
     /// The start as `{"at": [x, y], "yaw": deg}` for `World(spec, start, sim)`.

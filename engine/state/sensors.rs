@@ -55,6 +55,13 @@ pub struct Detection {
     /// A pixel on the object itself (from its mask), where depth is read for projection.
     #[serde(default)]
     pub anchor: Option<[f64; 2]>,
+    /// What answered the query: `nanodet`, or `sensor-model` (absent: the sensor model, the
+    /// only detector then).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub answered_by: Option<String>,
+    /// The detector's own class name (`couch` for a sofa query).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub label: Option<String>,
 }
 
 /// The verifier's answer for one box: what an MLLM double-check says.

@@ -227,6 +227,12 @@ fn ground(h: &mut Harness, args: &Value) -> Result<Feedback, HarnessError> {
         .with("projected_xy", json!(projected))
         .with("entity_id", json!(grounding.entity_id))
         .evidence(obs_id);
+    if let Some(by) = &det.answered_by {
+        fb = fb.with("answered_by", by.clone());
+    }
+    if let Some(label) = &det.label {
+        fb = fb.with("detector_label", label.clone());
+    }
     if skipped > 0 {
         fb = fb.with("skipped_not_target", skipped);
     }
