@@ -12,8 +12,14 @@ Once per scene and label set (cached on disk, see `cache_root`):
   2. The triangles of each label are cut out into a body of their own, so pybullet's
      segmentation names them for the detector: a node whose bounding box holds the label's
      centre and is object-sized is taken whole, else the triangles whose centroid lies in the
-     label's box. The rest is grouped by colour.
-  3. Each group is written as an .obj and loaded as a visual and a concave collision shape.
+     label's box. The rest is grouped by base-colour texture (glTF `baseColorTexture` with
+     TEXCOORD_0 UVs, PNG/JPEG, or Basis/KTX2 when a transcoder is installed; see
+     `texture_status`), else by colour.
+  3. Each group is written as an .obj (with an .mtl naming its texture, a .png with the
+     material's base colour factor multiplied in) and loaded as a visual and a concave
+     collision shape. pybullet's OBJ loader takes one texture per file, so a labelled object
+     whose triangles carry several textures is one body whose visual is one mesh per texture
+     (both renderers read the texture from the .mtl).
 Once per floor: free space on a 5 cm grid. A cell is free when a downward ray from above the
 camera first meets a surface within CLIMB_M of the floor, and no wall crosses it: horizontal
 slices of the mesh between CLIMB_M and the top of the agent find the walls that vertical rays
@@ -25,6 +31,7 @@ occupied stay identical, as for the box worlds.
 from __future__ import annotations
 
 import hashlib
+import io
 import json
 import math
 import os
@@ -33,6 +40,9 @@ import tempfile
 import cv2
 import numpy as np
 import pybullet as p
+
+import gltf_textures
+from gltf_textures import texture_status  # noqa: F401  (the scene's texture report, for import/doctor)
 
 # trimesh is imported where a scene is read, so box worlds do not need it.
 
@@ -54,7 +64,7 @@ RAY_BATCH = 16000
 # few dozen bodies.
 COLOR_STEP = 1.0 / 8.0
 CACHE_ENV = "HARNESSVLN_MESH_CACHE"
-CACHE_VERSION = 1
+CACHE_VERSION = 2
 MESH_SUFFIXES = (".glb", ".gltf", ".obj", ".ply")
 DEFAULT_RGB = (0.7, 0.7, 0.7)
 
@@ -130,12 +140,42 @@ def _rgb_of(geometry):
     return DEFAULT_RGB
 
 
+def _is_gltf(path):
+    return path.lower().endswith((".glb", ".gltf"))
+
+
+def _load_scene(path):
+    """The file as a trimesh Scene; a glTF file's materials renamed to their index first (see
+    gltf_textures.tagged_scene_bytes) so each mesh can be matched to its texture."""
+    import trimesh
+
+    if not _is_gltf(path):
+        return trimesh.load(path, force="scene", process=False)
+    data, file_type = gltf_textures.tagged_scene_bytes(path)
+    resolver = trimesh.resolvers.FilePathResolver(path)
+    return trimesh.load(io.BytesIO(data), file_type=file_type, force="scene", process=False, resolver=resolver)
+
+
+def _uv_of(geometry):
+    """The mesh's TEXCOORD_0 per vertex (OBJ convention: v up from the image's bottom), or None."""
+    uv = getattr(geometry.visual, "uv", None)
+    if uv is None:
+        return None
+    uv = np.asarray(uv, dtype=np.float64)
+    if uv.shape != (len(geometry.vertices), 2) or not np.all(np.isfinite(uv)):
+        return None
+    return uv
+
+
 def _read_nodes(path, up):
-    """[(name, vertices (our frame, not lowered), faces, rgb)] of every mesh node of the file."""
+    """[(name, vertices (our frame, not lowered), faces, rgb, uv or None, glTF material index
+    or None, object)] of every mesh node of the file. `object` is the glTF node a primitive
+    belongs to (trimesh makes each primitive of a multi-material mesh a child node of its
+    own): a labelled object is cut out with all its primitives."""
     import trimesh
 
     try:
-        scene = trimesh.load(path, force="scene", process=False)
+        scene = _load_scene(path)
     except Exception as err:
         raise ValueError(f"world.mesh.file: trimesh could not read {path}: {err}") from None
     nodes = []
@@ -147,7 +187,12 @@ def _read_nodes(path, up):
         vertices = np.asarray(geometry.vertices, dtype=np.float64) @ transform[:3, :3].T + transform[:3, 3]
         if up == "y":
             vertices = vertices @ OURS_FROM_Y_UP.T
-        nodes.append((str(node), vertices, np.asarray(geometry.faces, dtype=np.int64), _rgb_of(geometry)))
+        faces = np.asarray(geometry.faces, dtype=np.int64)
+        material = gltf_textures.material_index(geometry)
+        obj = str(node)
+        if geometry.metadata.get("from_gltf_primitive"):
+            obj = str(scene.graph.transforms.parents.get(node, node))
+        nodes.append((str(node), vertices, faces, _rgb_of(geometry), _uv_of(geometry), material, obj))
     if not nodes:
         raise ValueError(f"world.mesh.file: {path} holds no triangles")
     return nodes
@@ -157,12 +202,24 @@ def _quantise(rgb):
     return tuple(round(round(c / COLOR_STEP) * COLOR_STEP, 4) for c in rgb)
 
 
-def _write_obj(path, vertices, faces):
+def _write_obj(path, vertices, faces, uv=None, texture=None):
+    """An .obj of the faces; with `uv` and `texture` (a .png beside it) also an .mtl naming
+    the texture."""
     used, inverse = np.unique(faces, return_inverse=True)
     local = inverse.reshape(faces.shape) + 1
+    textured = uv is not None and texture is not None
     with open(path, "w") as f:
+        if textured:
+            mtl = os.path.splitext(path)[0] + ".mtl"
+            with open(mtl, "w") as m:
+                m.write(f"newmtl part\nKa 0 0 0\nKd 1 1 1\nKs 0 0 0\nmap_Kd {texture}\n")
+            f.write(f"mtllib {os.path.basename(mtl)}\nusemtl part\n")
         f.write("".join(f"v {x:.5f} {y:.5f} {z:.5f}\n" for x, y, z in vertices[used]))
-        f.write("".join(f"f {a} {b} {c}\n" for a, b, c in local))
+        if textured:
+            f.write("".join(f"vt {s:.6f} {t:.6f}\n" for s, t in uv[used]))
+            f.write("".join(f"f {a}/{a} {b}/{b} {c}/{c}\n" for a, b, c in local))
+        else:
+            f.write("".join(f"f {a} {b} {c}\n" for a, b, c in local))
 
 
 def _label_box(label, floor):
@@ -172,16 +229,36 @@ def _label_box(label, floor):
     return np.array([cx - half[0], cy - half[1], cz - half[2]]), np.array([cx + half[0], cy + half[1], cz + half[2]])
 
 
+def _textures_of(path):
+    """{glTF material index: RGB image} of the file's decodable base-colour textures."""
+    if not _is_gltf(path):
+        return {}
+    try:
+        textures, _ = gltf_textures.material_textures(path)
+    except Exception:  # textures are cosmetic: a scene whose images cannot be read is drawn in colour
+        return {}
+    return textures
+
+
 def _convert(path, up, floor, labels, out_dir):
-    """Write the scene's bodies (.obj) and meta.json into out_dir."""
+    """Write the scene's bodies (.obj, .mtl, .png) and meta.json into out_dir."""
     nodes = _read_nodes(path, up)
-    vertices = np.concatenate([v for _, v, _, _ in nodes])
-    offsets = np.cumsum([0] + [len(v) for _, v, _, _ in nodes])
-    faces = np.concatenate([f + offsets[k] for k, (_, _, f, _) in enumerate(nodes)])
-    node_of_face = np.concatenate([np.full(len(f), k) for k, (_, _, f, _) in enumerate(nodes)])
+    textures = _textures_of(path)
+    vertices = np.concatenate([n[1] for n in nodes])
+    offsets = np.cumsum([0] + [len(n[1]) for n in nodes])
+    faces = np.concatenate([n[2] + offsets[k] for k, n in enumerate(nodes)])
+    node_of_face = np.concatenate([np.full(len(n[2]), k) for k, n in enumerate(nodes)])
+    uv = np.concatenate([n[4] if n[4] is not None else np.zeros((len(n[1]), 2)) for n in nodes])
     owner = np.full(len(faces), -1, dtype=np.int64)  # label index per face, -1 = scene
 
-    boxes = [(np.min(v, axis=0), np.max(v, axis=0)) for _, v, _, _ in nodes]
+    # Label fitting works on objects (a glTF node with all its primitives).
+    names = list(dict.fromkeys(n[6] for n in nodes))
+    object_of_node = np.array([names.index(n[6]) for n in nodes], dtype=np.int64)
+    object_of_face = object_of_node[node_of_face]
+    boxes = []
+    for k in range(len(names)):
+        member = np.concatenate([n[1] for j, n in enumerate(nodes) if object_of_node[j] == k])
+        boxes.append((np.min(member, axis=0), np.max(member, axis=0)))
     centroids = vertices[faces].mean(axis=1) if labels else None
     for i, label in enumerate(labels):
         centre = np.array([*label["at"], label["z"] + floor])
@@ -193,36 +270,76 @@ def _convert(path, up, floor, labels, out_dir):
             ]
             if fits:
                 k = min(fits, key=lambda k: float(np.prod(np.maximum(boxes[k][1] - boxes[k][0], 1e-3))))
-                owner[(node_of_face == k) & (owner < 0)] = i
+                owner[(object_of_face == k) & (owner < 0)] = i
                 continue
         lo, hi = _label_box(label, floor)
         inside = np.all((centroids >= lo) & (centroids <= hi), axis=1)
         owner[inside & (owner < 0)] = i
 
-    colours = [_quantise(rgb) for _, _, _, rgb in nodes]
-    groups = []  # (label index or None, rgb, face indices)
+    colours = [_quantise(n[3]) for n in nodes]
+    # What a node is drawn with: ("texture", material) when its material's texture decoded and
+    # it has UVs, else ("rgb", its quantised colour). Nodes of one look share a body.
+    looks = [
+        ("texture", n[5]) if n[5] in textures and n[4] is not None else ("rgb", colours[k]) for k, n in enumerate(nodes)
+    ]
+    distinct = sorted(set(looks))
+    look_ids = np.array([distinct.index(look) for look in looks], dtype=np.int64)
+    look_of_face = look_ids[node_of_face]
+
+    written = {}
+
+    def texture_file(material):
+        if material not in written:
+            written[material] = f"texture-{material:03d}.png"
+            image = textures[material]
+            cv2.imwrite(os.path.join(out_dir, written[material]), np.ascontiguousarray(image[:, :, ::-1]))
+        return written[material]
+
+    counter = [0]
+
+    def part(picked, look_id):
+        kind, value = distinct[look_id]
+        name = f"body-{counter[0]:03d}.obj"
+        counter[0] += 1
+        if kind == "texture":
+            tex = texture_file(value)
+            _write_obj(os.path.join(out_dir, name), vertices, faces[picked], uv=uv, texture=tex)
+            return {"file": name, "texture": tex, "rgb": [1.0, 1.0, 1.0]}
+        _write_obj(os.path.join(out_dir, name), vertices, faces[picked])
+        return {"file": name, "texture": None, "rgb": list(value)}
+
+    groups = []  # (label index or None, [face indices per look])
     scene_faces = np.nonzero(owner < 0)[0]
-    for colour in sorted(set(colours)):
-        members = [k for k, c in enumerate(colours) if c == colour]
-        picked = scene_faces[np.isin(node_of_face[scene_faces], members)]
+    for look_id in range(len(distinct)):
+        picked = scene_faces[look_of_face[scene_faces] == look_id]
         if len(picked):
-            groups.append((None, colour, picked))
+            groups.append((None, [(look_id, picked)]))
     for i in range(len(labels)):
         picked = np.nonzero(owner == i)[0]
         if len(picked):
-            # The label's colour: that of the node holding most of its triangles.
-            k = int(np.bincount(node_of_face[picked]).argmax())
-            groups.append((i, colours[k], picked))
+            ids = np.unique(look_of_face[picked])
+            groups.append((i, [(int(look_id), picked[look_of_face[picked] == look_id]) for look_id in ids]))
     chunks = []
-    for n, (label, colour, picked) in enumerate(groups):
-        name = f"body-{n:03d}.obj"
-        _write_obj(os.path.join(out_dir, name), vertices, faces[picked])
+    for label, looks_picked in groups:
+        multi = len(looks_picked) > 1
+        parts = [part(picked, look_id) for look_id, picked in looks_picked]
+        picked = np.concatenate([picked for _, picked in looks_picked])
+        collision = parts[0]["file"]
+        if multi:  # one collision mesh of all the label's triangles
+            collision = f"body-{counter[0]:03d}.obj"
+            counter[0] += 1
+            _write_obj(os.path.join(out_dir, collision), vertices, faces[picked])
+        if label is None:
+            rgb = parts[0]["rgb"]
+        else:  # the label's colour: that of the node holding most of its triangles
+            rgb = list(colours[int(np.bincount(node_of_face[picked]).argmax())])
         sub = vertices[np.unique(faces[picked])]
         chunks.append(
             {
-                "file": name,
+                "file": collision,
+                "parts": parts,
                 "label": label,
-                "rgb": list(colour),
+                "rgb": rgb,
                 "triangles": int(len(picked)),
                 "min": np.min(sub, axis=0).tolist(),
                 "max": np.max(sub, axis=0).tolist(),
@@ -232,6 +349,7 @@ def _convert(path, up, floor, labels, out_dir):
     meta = {
         "source": path,
         "triangles": int(len(faces)),
+        "textures": len(written),
         "bounds_min": np.min(vertices, axis=0).tolist(),
         "bounds_max": np.max(vertices, axis=0).tolist(),
         "chunks": chunks,
@@ -245,7 +363,9 @@ def _cache_key(path, up, floor, labels):
     st = os.stat(path)
     # Labels are cut out in the unlowered frame, so the floor only matters through them.
     boxes = [[lab["category"], *np.concatenate(_label_box(lab, floor)).round(3).tolist(), lab["half_extents"] is None] for lab in labels]
-    text = json.dumps([CACHE_VERSION, os.path.realpath(path), st.st_size, st.st_mtime_ns, up, boxes])
+    # Installing the Basis transcoder changes what the conversion draws.
+    basis = gltf_textures.transcoder_available()
+    text = json.dumps([CACHE_VERSION, os.path.realpath(path), st.st_size, st.st_mtime_ns, up, boxes, basis])
     return hashlib.sha256(text.encode()).hexdigest()[:32]
 
 
@@ -365,15 +485,37 @@ class MeshScene:
         for chunk in self.meta["chunks"]:
             obj = os.path.join(self.folder, chunk["file"])
             try:
-                vis = p.createVisualShape(p.GEOM_MESH, fileName=obj, rgbaColor=[*chunk["rgb"], 1.0], physicsClientId=client)
+                # A textured part is drawn white times its texture (its .mtl names it).
+                vis = [
+                    p.createVisualShape(
+                        p.GEOM_MESH,
+                        fileName=os.path.join(self.folder, part["file"]),
+                        rgbaColor=[*part["rgb"], 1.0],
+                        physicsClientId=client,
+                    )
+                    for part in chunk["parts"]
+                ]
                 col = p.createCollisionShape(p.GEOM_MESH, fileName=obj, flags=p.GEOM_FORCE_CONCAVE_TRIMESH, physicsClientId=client)
             except p.error as err:
                 raise ValueError(f"world.mesh.file: pybullet could not load the converted {obj}: {err}") from None
+            # Further parts (a labelled object of several textures) are fixed links without
+            # collision: segmentation gives their pixels the body's id.
+            extra = len(vis) - 1
             body = p.createMultiBody(
                 baseMass=0.0,
                 baseCollisionShapeIndex=col,
-                baseVisualShapeIndex=vis,
+                baseVisualShapeIndex=vis[0],
                 basePosition=[0.0, 0.0, -self.floor],
+                linkMasses=[0.0] * extra,
+                linkCollisionShapeIndices=[-1] * extra,
+                linkVisualShapeIndices=vis[1:],
+                linkPositions=[[0.0, 0.0, 0.0]] * extra,
+                linkOrientations=[[0.0, 0.0, 0.0, 1.0]] * extra,
+                linkInertialFramePositions=[[0.0, 0.0, 0.0]] * extra,
+                linkInertialFrameOrientations=[[0.0, 0.0, 0.0, 1.0]] * extra,
+                linkParentIndices=[0] * extra,
+                linkJointTypes=[p.JOINT_FIXED] * extra,
+                linkJointAxis=[[0.0, 0.0, 1.0]] * extra,
                 physicsClientId=client,
             )
             if chunk["label"] is not None:
