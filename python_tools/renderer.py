@@ -30,6 +30,13 @@ RENDERERS = ("auto", "tiny", "egl")
 # Self-check tolerances (the equivalence the harness relies on).
 DEPTH_TOLERANCE_M = 0.01
 MIN_AGREEMENT = 0.99
+# Colour (textured meshes): the two shade a face differently (up to ~15 % in brightness) and
+# TinyRenderer samples a texture at the nearest texel where OpenGL blends four, so colours are
+# compared as chromaticity (r, g, b) / (r + g + b), on the pixels both give to the same body.
+# Texels smaller than a pixel agree; where one spans many pixels (a tiny texture up close) the
+# blend along its edges does not, hence the lower share.
+CHROMA_TOLERANCE = 0.05
+MIN_COLOUR_AGREEMENT = 0.95
 
 
 def projection_shift(width, height, scale, gl):
@@ -117,3 +124,16 @@ def agreement(tiny, egl, depth_max_m):
     valid = dt < np.float32(depth_max_m) - np.float32(1e-3)
     depth_ok = float((np.abs(dt[valid] - de[valid]) <= DEPTH_TOLERANCE_M).mean()) if valid.any() else 1.0
     return depth_ok, float((st == se).mean())
+
+
+def colour_agreement(tiny_rgb, egl_rgb, same_body):
+    """Share of the `same_body` pixels (a boolean mask: both frames see the same body there)
+    whose chromaticity differs by at most CHROMA_TOLERANCE in every channel."""
+    if not same_body.any():
+        return 1.0
+
+    def chroma(rgb):
+        x = np.asarray(rgb, dtype=np.float32)[same_body]
+        return x / np.maximum(x.sum(axis=1, keepdims=True), np.float32(1.0))
+
+    return float((np.abs(chroma(tiny_rgb) - chroma(egl_rgb)).max(axis=1) <= CHROMA_TOLERANCE).mean())
