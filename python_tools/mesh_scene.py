@@ -292,7 +292,7 @@ def _convert(path, up, floor, labels, out_dir):
         if material not in written:
             written[material] = f"texture-{material:03d}.png"
             image = textures[material]
-            cv2.imwrite(os.path.join(out_dir, written[material]), np.ascontiguousarray(image[:, :, ::-1]))
+            cv2.imwrite(os.path.join(out_dir, written[material]), np.ascontiguousarray(image[:, :, ::-1]), [cv2.IMWRITE_PNG_COMPRESSION, 1])
         return written[material]
 
     counter = [0]
