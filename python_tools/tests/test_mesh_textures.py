@@ -332,3 +332,23 @@ def test_textured_conversion_writes_one_texture_per_material(room):
     # Two materials, two meshes of one body: the textured face and the plain rest.
     assert sorted(part["texture"] is not None for part in chair["parts"]) == [False, True]
     assert chair["file"] not in [part["file"] for part in chair["parts"]], "one collision mesh of both"
+
+
+def test_a_gltf_with_external_buffer_and_jpeg_renders_its_textures(make_world, room, tmp_path):
+    """The same room as .gltf: the buffer in a .bin beside it, the floor's checker a JPEG file."""
+    import cv2
+
+    tree, blob = gltf_textures.read_gltf(room)
+    folder = tmp_path / "split"
+    folder.mkdir()
+    (folder / "room.bin").write_bytes(blob)
+    tree["buffers"] = [{"uri": "room.bin", "byteLength": len(blob)}]
+    floor_image = tree["textures"][tree["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["index"]]["source"]
+    cv2.imwrite(str(folder / "floor tiles.jpg"), checker()[:, :, ::-1])
+    tree["images"][floor_image] = {"uri": "floor%20tiles.jpg", "mimeType": "image/jpeg"}
+    path = folder / "room.gltf"
+    path.write_text(json.dumps(tree))
+    assert texture_status(str(path))["textures"] == 4
+    w = make_world(room_spec(str(path)), START, yaw=0)
+    rgb, _, seg = decode(w.render())
+    check_textures(w, rgb, seg, basis=gltf_textures.transcoder_available())
