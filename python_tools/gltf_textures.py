@@ -7,7 +7,7 @@ KTX2 file instead, named by the texture's `KHR_texture_basisu` extension; those 
 transcoder (the `opengl_basisu` wheel), and without one the scene renders in base colours.
 
 `texture_status(path)` says which, reading the glTF JSON only (cheap enough for `doctor`).
-`material_textures(path)` decodes the textures of every material to RGB images with the
+`material_textures(path)` decodes the textures of the materials to RGB images with the
 factor multiplied in (8-bit, as pybullet draws texels: no colour management, the same way the
 untextured scene uses the factor as its colour). `tagged_scene_bytes(path)` is the file with
 every material renamed to its index, so the meshes trimesh reads can be matched to them.
@@ -190,41 +190,40 @@ def decode_image(data):
     return np.ascontiguousarray(img)
 
 
-def material_textures(path):
-    """{material index: RGB uint8 image with the base colour factor multiplied in} for every
-    material whose base-colour texture can be decoded here (TEXCOORD_0 only), and
-    {material index: why not} for the others that have one."""
+def material_textures(path, wanted=None):
+    """Yield (material index, RGB uint8 image with the base colour factor multiplied in) for
+    every material (of `wanted`, if given) whose base-colour texture can be decoded here
+    (TEXCOORD_0 only). Images are decoded one at a time, each once for all the materials that
+    use it, so a scan's many large textures are never all in memory."""
     tree, binary = read_gltf(path, with_bin=True)
-    out, skipped, decoded, buffers = {}, {}, {}, {}
+    by_source = {}
     can_basis = transcoder_available()
     for m, material in enumerate(tree.get("materials") or []):
-        texture, texcoord = _base_texture(tree, material)
-        if texture is None:
+        if wanted is not None and m not in wanted:
             continue
-        if texcoord != 0:
-            skipped[m] = f"its base-colour texture uses TEXCOORD_{texcoord}"
+        texture, texcoord = _base_texture(tree, material)
+        if texture is None or texcoord != 0:
             continue
         plain, basis = _sources(texture)
         if plain is not None and _image_is_basis(tree, plain):
             plain, basis = None, plain
         source = plain if plain is not None else (basis if can_basis else None)
-        if source is None:
-            skipped[m] = f"its texture is Basis Universal / KTX2 and {TRANSCODER} is not installed"
-            continue
+        if source is not None:
+            by_source.setdefault(source, []).append(m)
+    buffers = {}
+    for source, materials in by_source.items():
         try:
-            if source not in decoded:
-                decoded[source] = decode_image(_image_bytes(tree, binary, path, source, buffers))
-            img = decoded[source]
-        except Exception as err:  # a texture is cosmetic: an odd image leaves its base colour
-            skipped[m] = f"its image {source} could not be decoded: {err}"
+            img = decode_image(_image_bytes(tree, binary, path, source, buffers))
+        except Exception:  # a texture is cosmetic: an odd image leaves its materials their base colour
             continue
-        factor = (material.get("pbrMetallicRoughness") or {}).get("baseColorFactor") or [1.0, 1.0, 1.0, 1.0]
-        factor = np.clip(np.asarray(factor[:3], dtype=np.float32), 0.0, 1.0)
-        if np.all(factor == 1.0):
-            out[m] = img
-        else:
-            out[m] = np.clip(np.rint(img.astype(np.float32) * factor), 0, 255).astype(np.uint8)
-    return out, skipped
+        for m in materials:
+            pbr = tree["materials"][m].get("pbrMetallicRoughness") or {}
+            factor = pbr.get("baseColorFactor") or [1.0, 1.0, 1.0, 1.0]
+            factor = np.clip(np.asarray(factor[:3], dtype=np.float32), 0.0, 1.0)
+            if np.all(factor == 1.0):
+                yield m, img
+            else:
+                yield m, np.clip(np.rint(img.astype(np.float32) * factor), 0, 255).astype(np.uint8)
 
 
 def tagged_scene_bytes(path):

@@ -229,21 +229,26 @@ def _label_box(label, floor):
     return np.array([cx - half[0], cy - half[1], cz - half[2]]), np.array([cx + half[0], cy + half[1], cz + half[2]])
 
 
-def _textures_of(path):
-    """{glTF material index: RGB image} of the file's decodable base-colour textures."""
-    if not _is_gltf(path):
-        return {}
+def _write_textures(path, out_dir, wanted):
+    """{glTF material index: .png file in out_dir} of the `wanted` materials' base-colour
+    textures that decode."""
+    written = {}
+    if not _is_gltf(path) or not wanted:
+        return written
     try:
-        textures, _ = gltf_textures.material_textures(path)
+        for material, image in gltf_textures.material_textures(path, wanted):
+            name = f"texture-{material:03d}.png"
+            cv2.imwrite(os.path.join(out_dir, name), np.ascontiguousarray(image[:, :, ::-1]), [cv2.IMWRITE_PNG_COMPRESSION, 1])
+            written[material] = name
     except Exception:  # textures are cosmetic: a scene whose images cannot be read is drawn in colour
-        return {}
-    return textures
+        pass
+    return written
 
 
 def _convert(path, up, floor, labels, out_dir):
     """Write the scene's bodies (.obj, .mtl, .png) and meta.json into out_dir."""
     nodes = _read_nodes(path, up)
-    textures = _textures_of(path)
+    textures = _write_textures(path, out_dir, {n[5] for n in nodes if n[5] is not None and n[4] is not None})
     vertices = np.concatenate([n[1] for n in nodes])
     offsets = np.cumsum([0] + [len(n[1]) for n in nodes])
     faces = np.concatenate([n[2] + offsets[k] for k, n in enumerate(nodes)])
@@ -286,15 +291,6 @@ def _convert(path, up, floor, labels, out_dir):
     look_ids = np.array([distinct.index(look) for look in looks], dtype=np.int64)
     look_of_face = look_ids[node_of_face]
 
-    written = {}
-
-    def texture_file(material):
-        if material not in written:
-            written[material] = f"texture-{material:03d}.png"
-            image = textures[material]
-            cv2.imwrite(os.path.join(out_dir, written[material]), np.ascontiguousarray(image[:, :, ::-1]), [cv2.IMWRITE_PNG_COMPRESSION, 1])
-        return written[material]
-
     counter = [0]
 
     def part(picked, look_id):
@@ -302,7 +298,7 @@ def _convert(path, up, floor, labels, out_dir):
         name = f"body-{counter[0]:03d}.obj"
         counter[0] += 1
         if kind == "texture":
-            tex = texture_file(value)
+            tex = textures[value]
             _write_obj(os.path.join(out_dir, name), vertices, faces[picked], uv=uv, texture=tex)
             return {"file": name, "texture": tex, "rgb": [1.0, 1.0, 1.0]}
         _write_obj(os.path.join(out_dir, name), vertices, faces[picked])
@@ -349,7 +345,7 @@ def _convert(path, up, floor, labels, out_dir):
     meta = {
         "source": path,
         "triangles": int(len(faces)),
-        "textures": len(written),
+        "textures": len(textures),
         "bounds_min": np.min(vertices, axis=0).tolist(),
         "bounds_max": np.max(vertices, axis=0).tolist(),
         "chunks": chunks,
