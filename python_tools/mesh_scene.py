@@ -11,15 +11,17 @@ Once per scene and label set (cached on disk, see `cache_root`):
      (x, y, z) -> (x, -z, y): the inverse of habitat's own rotation of its stage.
   2. The triangles of each label are cut out into a body of their own, so pybullet's
      segmentation names them for the detector: a node whose bounding box holds the label's
-     centre and is object-sized is taken whole, else the triangles whose centroid lies in the
+     centre and is object-sized is taken whole (a glTF node with all its primitives), else the triangles whose centroid lies in the
      label's box. The rest is grouped by base-colour texture (glTF `baseColorTexture` with
      TEXCOORD_0 UVs, PNG/JPEG, or Basis/KTX2 when a transcoder is installed; see
      `texture_status`), else by colour.
   3. Each group is written as an .obj (with an .mtl naming its texture, a .png with the
      material's base colour factor multiplied in) and loaded as a visual and a concave
-     collision shape. pybullet's OBJ loader takes one texture per file, so a labelled object
-     whose triangles carry several textures is one body whose visual is one mesh per texture
-     (both renderers read the texture from the .mtl).
+     collision shape (both renderers read the texture from the .mtl). pybullet's OBJ loader
+     takes one texture per file, so a labelled object whose triangles carry several textures
+     is one body: the first texture's mesh its base visual, each further one a fixed link
+     without collision (segmentation gives the links the body's id), and one collision mesh
+     of all its triangles.
 Once per floor: free space on a 5 cm grid. A cell is free when a downward ray from above the
 camera first meets a surface within CLIMB_M of the floor, and no wall crosses it: horizontal
 slices of the mesh between CLIMB_M and the top of the agent find the walls that vertical rays
