@@ -400,6 +400,16 @@ class World:
                 self._x, self._y = self._x + dx, self._y + dy
         return {"collided": collided, "pose": self.pose()}
 
+    def place_agent(self, x, y, yaw_deg):
+        """Put the agent at (x, y) facing `yaw_deg` if its disk is free there; returns what it
+        would collide with (and stays put) otherwise. For tools that sample views of a world
+        (`bench detector`); an episode only ever moves by `step`."""
+        self._alive()
+        hit = self._collides(float(x), float(y))
+        if hit is None:
+            self._x, self._y, self._yaw_deg = float(x), float(y), _wrap_deg(float(yaw_deg))
+        return hit
+
     # ---- sensors ------------------------------------------------------------------------
 
     def _camera(self, client, scale, gl):
