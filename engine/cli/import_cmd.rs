@@ -87,6 +87,27 @@ fn request(c: &CommonArgs, kind: ImportKind) -> ImportRequest {
     }
 }
 
+/// A scene that will render without its textures (Basis/KTX2 without a transcoder, no
+/// textures at all) is said plainly, once per scene.
+fn say_untextured_scenes(scenes: &[PathBuf]) {
+    for scene in scenes.iter().filter(|p| p.is_file()) {
+        match crate::python::texture_status(scene) {
+            Ok(status) if status["textured"] == false => println!(
+                "note: {} renders untextured: {}",
+                scene.display(),
+                status["untextured_reason"]
+                    .as_str()
+                    .unwrap_or("no reason given")
+            ),
+            Ok(_) => {}
+            Err(e) => println!(
+                "note: could not check the textures of {}: {e}",
+                scene.display()
+            ),
+        }
+    }
+}
+
 pub fn run_import(cmd: &ImportCommand) -> Result<()> {
     let req = match cmd {
         ImportCommand::Vlnce(a) => request(
@@ -115,6 +136,7 @@ pub fn run_import(cmd: &ImportCommand) -> Result<()> {
             report.multi_floor
         );
     }
+    say_untextured_scenes(&report.scene_files);
     if let Some((path, sample)) = &report.sample {
         println!(
             "sample of {} (seed {}): ids sha256 {} -> {}",

@@ -52,3 +52,9 @@ pub fn asset_status() -> Result<Vec<AssetStatus>, SensorError> {
 pub fn detector_provenance(kind: &str) -> Result<Value, SensorError> {
     call_json("detector_provenance_json", (kind.to_string(),))
 }
+
+/// How a scene file will render: `{textured, untextured_reason, textures, basis}` (from its
+/// glTF JSON only).
+pub fn texture_status(path: &std::path::Path) -> Result<Value, SensorError> {
+    call_json("texture_status_json", (path.display().to_string(),))
+}

@@ -46,6 +46,14 @@ fn import_and_eval_every_format_on_a_mesh_scene() {
             "{name}: {}",
             String::from_utf8_lossy(&o.stderr)
         );
+        // The generated house has base colours only, and import says how it will render.
+        let stdout = String::from_utf8_lossy(&o.stdout);
+        assert!(
+            stdout.contains(
+                "House.basis.glb renders untextured: its materials have no base-colour textures"
+            ),
+            "{name}: {stdout}"
+        );
         let suite: serde_yaml::Value =
             serde_yaml::from_str(&std::fs::read_to_string(out.join("suite.yaml")).unwrap())
                 .unwrap();

@@ -68,6 +68,8 @@ pub struct ImportReport {
     pub in_file: usize,
     pub written: Vec<(String, String)>,
     pub multi_floor: usize,
+    /// The scene files the episodes use, each once, in order.
+    pub scene_files: Vec<PathBuf>,
     /// Lines worth telling the user (episodes filtered out, view points dropped).
     pub notes: Vec<String>,
     pub sample: Option<(PathBuf, SampleFile)>,
@@ -205,12 +207,15 @@ pub fn import(req: &ImportRequest) -> Result<ImportReport> {
         .map(|e| (e.id.clone(), e.family.to_string()))
         .collect();
     written.sort();
+    let scene_files: std::collections::BTreeSet<PathBuf> =
+        episodes.iter().map(|e| e.scene_file.clone()).collect();
     Ok(ImportReport {
         suite_file,
         format,
         in_file,
         written,
         multi_floor,
+        scene_files: scene_files.into_iter().collect(),
         notes,
         sample,
     })
