@@ -5,7 +5,9 @@ Two tables with different meanings:
   same canonical name.
 - LOOKALIKES: *different* things a real detector confuses (an armchair is not a chair).
   They never match; the noisy profiles use them to produce plausible wrong detections.
-Both live in vocabulary.json, which the generator reads too.
+Both live in vocabulary.json, which the generator reads too. So does COCO: the COCO-80
+classes the NanoDet detector reports, each mapped to the name it is matched under;
+coco_classes(query) says which of them answer a query.
 """
 
 from __future__ import annotations
@@ -22,6 +24,8 @@ with open(VOCABULARY_FILE, encoding="utf-8") as _f:
 
 ALIASES = {k: list(v) for k, v in _DATA["aliases"].items()}
 LOOKALIKES = {k: list(v) for k, v in _DATA["lookalikes"].items()}
+# COCO class name (as NanoDet reports it) -> the category it is matched under.
+COCO = dict(_DATA["coco"])
 
 _ARTICLES = {"a", "an", "the", "some", "any", "my"}
 
@@ -74,3 +78,18 @@ def matches(query, category):
 
 def is_lookalike(query, category):
     return canonical(category) in LOOKALIKES.get(canonical(query), [])
+
+
+def coco_classes(query):
+    """The COCO classes whose detections answer `query` (sorted): "sofa" and "couch" ->
+    ["couch"], "potted plant" -> ["potted plant"]; [] when the query is outside COCO
+    ("cabinet", "armchair"), so another detector must answer it."""
+    q = canonical(query)
+    if not q:
+        return []
+    return sorted(c for c, category in COCO.items() if canonical(category) == q)
+
+
+def coco_answers(coco_label, query):
+    """Whether a detection of COCO class `coco_label` answers `query`."""
+    return coco_label in COCO and matches(query, COCO[coco_label])
