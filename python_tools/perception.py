@@ -18,20 +18,30 @@ Views are placed in the world by the camera pose the world remembers for each fr
 the world did not render (hand-made test frames) is treated as taken at the origin, facing +x.
 
 Fault injection reproduces one specific failure on demand, under every profile.
+
+Which detector answers is a separate choice, `detector` (a constructor argument, or a
+`detector` key of the `perception:` dict, which resolve_profile accepts and leaves out of
+the numeric parameters): `sensor-model` (default, the model above) or `nanodet`, a real
+COCO-80 detector (python_tools/detector, set up by `make detector`) run on the RGB frame for
+queries a COCO class answers, with a real verifier (NanoDet again on a close-up of the box);
+queries outside COCO are still answered by the sensor model, and every box says which one
+answered it.
 """
 
 from __future__ import annotations
 
+import collections
 import hashlib
 import json
 import math
 import os
+import sys
 
 import cv2
 import numpy as np
 
 from frame_id import frame_key
-from vocabulary import canonical, is_lookalike, matches
+from vocabulary import canonical, coco_answers, coco_classes, is_lookalike, matches
 
 # Components smaller than this are not reported: a real detector does not fire on a few pixels.
 MIN_AREA_PX = 150
@@ -93,18 +103,89 @@ VERIFIER_MIN_COVERAGE = 0.2
 
 _MASK64 = (1 << 64) - 1
 
+# ---- the NanoDet detector (detector: nanodet) ----------------------------------------------
+
+DETECTORS = ("sensor-model", "nanodet")
+DEFAULT_DETECTOR = "sensor-model"
+# Boxes of a class answering the query are reported from this score. On renders of real
+# furniture models (tests/test_nanodet.py) true chair, bed and sofa boxes score 0.25-0.4 and
+# toilets and plants up to 0.7, so the usual 0.35 would drop half the true furniture; the
+# query filter (only classes answering it) keeps the other classes' low-score noise out.
+NANODET_DETECT_SCORE = 0.25
+# The verifier: the box grown by this share of its size on every side, made square (the net
+# sees a 416 x 416 input), is run through NanoDet again; what covers the crop's centre is
+# what the close-up shows. Measured on the renders (tests/test_nanodet.py): a margin of
+# 0.15 loses chairs (the close-up of a lone chair reads as a toilet), 0.8 loses beds; at 0.5
+# true chair, bed, toilet and plant boxes score 0.32-0.64 for their class, while on bare
+# walls and floor nothing answers any query and a look-alike's class stays under 0.2. The
+# target is confirmed from NANODET_VERIFY_SCORE, between the two.
+NANODET_VERIFY_MARGIN = 0.5
+NANODET_VERIFY_SCORE = 0.3
+# What else the close-up shows is named from this score.
+NANODET_PROBE_SCORE = 0.15
+# Raw detections are kept for this many recent frames (several queries on one frame run
+# the net once).
+NANODET_FRAME_CACHE = 8
+# A detection's anchor and area come from the depth frame: the box's pixels with a return
+# within this band beyond the box's near reading (its 20th percentile) are the object.
+NANODET_FOREGROUND_BAND_M = 0.5
+
+_DETECTOR_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), "detector")
+_NANODET = {}
+
+
+def _nanodet_module():
+    if _DETECTOR_DIR not in sys.path:
+        sys.path.insert(0, _DETECTOR_DIR)
+    import nanodet
+
+    return nanodet
+
+
+def _nanodet(model_dir=None):
+    """The process's NanoDet for model_dir (loaded once); a clear error naming `make
+    detector` when it is not set up."""
+    mod = _nanodet_module()
+    key = os.path.abspath(model_dir or mod.model_dir_default())
+    if key not in _NANODET:
+        _NANODET[key] = mod.NanoDet(key)
+    return _NANODET[key]
+
+
+def resolve_detector(profile=None, detector=None):
+    """Which detector answers: `detector` if given, else the profile dict's `detector`
+    key, else sensor-model."""
+    kind = detector if detector is not None else dict(profile or {}).get("detector")
+    if kind is None:
+        return DEFAULT_DETECTOR
+    if kind not in DETECTORS:
+        raise ValueError(f"perception.detector: unknown detector {kind!r} (expected {' | '.join(DETECTORS)})")
+    return kind
+
+
+def detector_provenance(kind=DEFAULT_DETECTOR, model_dir=None):
+    """What answered detections, for run.json: the sensor model's data file, or NanoDet's
+    package, hashes and licences (an error naming `make detector` when not set up)."""
+    kind = resolve_detector(detector=kind)
+    if kind == "sensor-model":
+        with open(PROFILES_FILE, "rb") as f:
+            digest = hashlib.sha256(f.read()).hexdigest()
+        return {"detector": "sensor-model", "profiles_file": "python_tools/perception_profiles.json", "profiles_sha256": digest}
+    return _nanodet(model_dir).provenance()
+
 
 def resolve_profile(profile):
     """(kind, parameters) for a `perception:` dict: the profile's row of
     perception_profiles.json with the dict's values on top. `clean` stays exact whatever a
     config carries along; unknown keys and out-of-range values are errors."""
     profile = dict(profile or {})
+    resolve_detector(profile)  # `detector` is a name, not a parameter: checked, then skipped
     kind = profile.get("profile", "clean")
     if kind not in PROFILES:
         raise ValueError(f"perception.profile: unknown profile {kind!r} (expected {' | '.join(PROFILES)})")
     params = dict(PROFILES[kind])
     for key, value in profile.items():
-        if key == "profile" or value is None:
+        if key in ("profile", "detector") or value is None:
             continue
         if key not in params:
             raise ValueError(f"perception.{key}: unknown parameter (expected one of {', '.join(sorted(params))})")
@@ -277,7 +358,7 @@ def _article(word):
 
 
 class Detector:
-    def __init__(self, labels, profile=None, seed=0, min_area_px=MIN_AREA_PX, world=None):
+    def __init__(self, labels, profile=None, seed=0, min_area_px=MIN_AREA_PX, world=None, detector=None, detector_dir=None):
         try:
             self.labels = {int(k): str(v) for k, v in dict(labels or {}).items()}
         except (TypeError, ValueError) as err:
@@ -297,6 +378,9 @@ class Detector:
         )
         if world is not None and self._views_matter:
             world.remember_camera_poses()
+        self.detector = resolve_detector(profile, detector)
+        self._net = _nanodet(detector_dir) if self.detector == "nanodet" else None
+        self._raw = collections.OrderedDict()  # rgb digest -> (raw detections, latency ms)
 
     # ---- detector ------------------------------------------------------------------------
 
@@ -312,6 +396,17 @@ class Detector:
             raise ValueError(f"detect: unknown inject {inject!r} (expected false_positive | miss)")
         if inject == "miss":
             return []
+        if self._net is not None:
+            rgb_arr = _frame(rgb, np.uint8, (h, w, 3), "rgb")
+            if inject is None and coco_classes(query):
+                return self._nanodet_detect(rgb_arr, depth, query)
+            dets = self._sensor_detect(seg, depth, depth_buf, w, h, query, inject)
+            for d in dets:
+                d["answered_by"] = "injected" if inject else "sensor-model"
+            return dets
+        return self._sensor_detect(seg, depth, depth_buf, w, h, query, inject)
+
+    def _sensor_detect(self, seg, depth, depth_buf, w, h, query, inject):
         visible = {int(i) for i in np.unique(seg) if int(i) in self.labels}
         targets = sorted(i for i in visible if matches(query, self.labels[i]))
         if inject == "false_positive":
@@ -329,6 +424,99 @@ class Detector:
             dets.extend(self._structure_false_positives(seg, depth, query, view))
         dets.sort(key=lambda d: -d["score"])
         return dets
+
+    # ---- NanoDet --------------------------------------------------------------------------
+
+    def _raw_detections(self, rgb_arr):
+        """(NanoDet's detections at NANODET_PROBE_SCORE, latency ms of the run) for a frame,
+        run once per frame."""
+        key = frame_key(rgb_arr.tobytes())
+        hit = self._raw.get(key)
+        if hit is None:
+            dets = self._net.detect(rgb_arr, score_threshold=NANODET_PROBE_SCORE)
+            hit = (dets, self._net.last_latency_ms)
+            self._raw[key] = hit
+            while len(self._raw) > NANODET_FRAME_CACHE:
+                self._raw.popitem(last=False)
+        else:
+            self._raw.move_to_end(key)
+        return hit
+
+    def _nanodet_detect(self, rgb_arr, depth, query):
+        raw, latency = self._raw_detections(rgb_arr)
+        h, w = depth.shape
+        out = []
+        for d in raw:
+            if d["score"] < NANODET_DETECT_SCORE or not coco_answers(d["label"], query):
+                continue
+            x1, y1, x2, y2 = d["box"]
+            box = [max(0, int(math.floor(x1))), max(0, int(math.floor(y1))), min(w, int(math.ceil(x2))), min(h, int(math.ceil(y2)))]
+            if (box[2] - box[0]) * (box[3] - box[1]) < self.min_area_px:
+                continue
+            area, anchor = self._depth_footprint(depth, box)
+            out.append({
+                "category": query, "score": round(float(d["score"]), 4), "box": box, "area_px": area, "anchor": anchor,
+                "answered_by": "nanodet", "coco_label": d["label"], "latency_ms": latency,
+            })
+        out.sort(key=lambda d: -d["score"])
+        return out
+
+    def _depth_footprint(self, depth, box):
+        """(area px, anchor [u, v]) of what a box shows, from depth: the pixels with a return
+        near the box's nearer readings are the object (what shows behind it is farther); the
+        anchor is their most interior pixel, so a depth patch there reads the object."""
+        x1, y1, x2, y2 = box
+        patch = depth[y1:y2, x1:x2]
+        lo, hi = (np.float32(x) for x in self.depth_range)
+        valid = (patch > lo) & (patch < hi)
+        if not valid.any():
+            return int(patch.size), [(x1 + x2) // 2, (y1 + y2) // 2]
+        near = float(np.percentile(patch[valid], 20))
+        fg = valid & (patch <= np.float32(near + NANODET_FOREGROUND_BAND_M))
+        n, lab, stats, _ = cv2.connectedComponentsWithStats(fg.astype(np.uint8), connectivity=8)
+        biggest = 1 + int(np.argmax(stats[1:, cv2.CC_STAT_AREA]))
+        comp = (lab == biggest).astype(np.uint8)
+        dist = cv2.distanceTransform(np.pad(comp, 1), cv2.DIST_L2, 5)[1:-1, 1:-1]
+        v, u = np.unravel_index(int(np.argmax(dist)), dist.shape)
+        return int(fg.sum()), [x1 + int(u), y1 + int(v)]
+
+    def _nanodet_verify(self, rgb_arr, box, query):
+        """NanoDet on a square close-up of the box: is a detection of a class answering the
+        query, covering the close-up's centre, at least NANODET_VERIFY_SCORE?"""
+        h, w = rgb_arr.shape[:2]
+        x1, y1, x2, y2 = box
+        bw, bh = x2 - x1, y2 - y1
+        side = max(bw, bh) * (1.0 + 2.0 * NANODET_VERIFY_MARGIN)
+        cx, cy = (x1 + x2) / 2.0, (y1 + y2) / 2.0
+        cx0, cy0 = max(0, int(round(cx - side / 2))), max(0, int(round(cy - side / 2)))
+        cx1, cy1 = min(w, int(round(cx + side / 2))), min(h, int(round(cy + side / 2)))
+        crop = np.ascontiguousarray(rgb_arr[cy0:cy1, cx0:cx1])
+        dets = self._net.detect(crop, score_threshold=NANODET_PROBE_SCORE)
+        latency = self._net.last_latency_ms
+        u, v = cx - cx0, cy - cy0
+        covering = [d for d in dets if d["box"][0] <= u <= d["box"][2] and d["box"][1] <= v <= d["box"][3]]
+        answering = [d for d in covering if coco_answers(d["label"], query)]
+        others = [d for d in covering if not coco_answers(d["label"], query)]
+        q = canonical(query)
+        best = max(answering, key=lambda d: d["score"], default=None)
+        other = max(others, key=lambda d: d["score"], default=None)
+        if best is not None and best["score"] >= NANODET_VERIFY_SCORE:
+            is_target, confidence = True, best["score"]
+            reason = f"the close-up shows {_article(q)} ({best['label']}, {best['score']:.2f})"
+        else:
+            is_target = False
+            confidence = 1.0 - (best["score"] if best else 0.0)
+            if other is not None:
+                reason = f"the close-up shows {_article(other['label'])} ({other['score']:.2f}), not {_article(q)}"
+            elif best is not None:
+                reason = f"the close-up shows {_article(q)} only faintly ({best['score']:.2f} < {NANODET_VERIFY_SCORE})"
+            else:
+                reason = f"the close-up shows nothing the detector knows: no {q}"
+        return {
+            "is_target": is_target, "confidence": round(float(confidence), 4), "reason": reason,
+            "answered_by": "nanodet", "latency_ms": latency,
+            "seen": [{"label": d["label"], "score": d["score"]} for d in covering[:5]],
+        }
 
     def _score(self, area_px, frame_px):
         # Bigger visible extent -> more confident, as with real detectors; saturates at
@@ -482,6 +670,13 @@ class Detector:
         if not isinstance(query, str) or not canonical(query):
             raise ValueError(f"verify: query must name an object category, got {query!r}")
         x1, y1, x2, y2 = _box_pixels(box, w, h)
+        if self._net is not None:
+            if coco_classes(query):
+                return self._nanodet_verify(_frame(rgb, np.uint8, (h, w, 3), "rgb"), (x1, y1, x2, y2), query)
+            return dict(self._sensor_verify(seg, depth, depth_buf, w, h, x1, y1, x2, y2, query), answered_by="sensor-model")
+        return self._sensor_verify(seg, depth, depth_buf, w, h, x1, y1, x2, y2, query)
+
+    def _sensor_verify(self, seg, depth, depth_buf, w, h, x1, y1, x2, y2, query):
         q = canonical(query)
         region = seg[y1:y2, x1:x2]
         box_px = region.size
