@@ -116,9 +116,11 @@ NANODET_DETECT_SCORE = 0.25
 # sees a 416 x 416 input), is run through NanoDet again; what covers the crop's centre is
 # what the close-up shows. Measured on the renders (tests/test_nanodet.py): a margin of
 # 0.15 loses chairs (the close-up of a lone chair reads as a toilet), 0.8 loses beds; at 0.5
-# true chair, bed, toilet and plant boxes score 0.32-0.64 for their class, while on bare
-# walls and floor nothing answers any query and a look-alike's class stays under 0.2. The
-# target is confirmed from NANODET_VERIFY_SCORE, between the two.
+# true chair, bed, toilet and plant boxes score 0.32-0.64 for their class and boxes on bare
+# walls and floor give nothing that answers any query. NANODET_VERIFY_SCORE sits just under
+# the weakest true chair; over 12 renders x 8 queries it confirms 8 of the 12 true pairs
+# (not the couch and bench models, which the net barely knows) and 2 of the 84 false ones
+# (a chair close-up also reads as a toilet 0.39, a couch as a bed 0.31: look-alikes).
 NANODET_VERIFY_MARGIN = 0.5
 NANODET_VERIFY_SCORE = 0.3
 # What else the close-up shows is named from this score.
