@@ -51,9 +51,11 @@ demo: build
 	$(BIN) doctor
 	$(BIN) run $(DEMO) --dashboard
 
-# Debian's Chromium drives the episode-viewer browser test.
+# Debian's Chromium drives the episode-viewer browser test; the NanoDet tests render real
+# furniture models from Debian's sweethome3d-furniture catalogs.
 test-deps:
 	@command -v chromium >/dev/null 2>&1 || { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null; }
+	@[ -d /usr/share/sweethome3d/furniture ] || { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq sweethome3d-furniture >/dev/null; }
 
 lint:
 	cargo fmt --check
@@ -62,7 +64,7 @@ lint:
 rust-tests: build test-deps
 	cargo nextest run $(CARGO_FLAGS) --no-fail-fast
 
-python-tests: setup
+python-tests: setup test-deps
 	$(VENV)/bin/python -m pytest -q python_tools/tests
 
 test: build test-deps lint rust-tests python-tests
