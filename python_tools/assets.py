@@ -68,14 +68,10 @@ def status_json(_unused=""):
 
 
 def detector_provenance(kind):
-    """Where the detector `kind` comes from, for run.json ({} for the sensor model)."""
-    if kind == "sensor-model":
-        return {}
-    if kind == "nanodet":
-        from detector import nanodet
+    """Where the detector `kind` comes from, for run.json (the one answer perception.py gives)."""
+    import perception
 
-        return nanodet.NanoDet().provenance()
-    raise ValueError(f"unknown detector {kind!r} (expected sensor-model | nanodet)")
+    return perception.detector_provenance(kind)
 
 
 def detector_provenance_json(kind):
