@@ -13,14 +13,14 @@ BIN := target/release/harnessvln
 DEMO ?= scenarios/smoke/objectnav-next-room.yaml
 CARGO_FLAGS := --release --locked
 
-.PHONY: setup build demo test test-deps egl-deps lint rust-tests python-tests doctor docs-images
+.PHONY: setup build demo test test-deps egl-deps furniture lint rust-tests python-tests doctor docs-images
 
 $(VENV_STAMP): python_tools/requirements.txt
 	$(PYO3_PYTHON) -m venv $(VENV)
 	$(VENV)/bin/pip install --disable-pip-version-check -q -r python_tools/requirements.txt
 	touch $@
 
-setup: $(VENV_STAMP) egl-deps
+setup: $(VENV_STAMP) egl-deps furniture
 
 # The EGL renderer inside the pybullet wheel needs libEGL and Mesa (llvmpipe draws without a
 # GPU). Installed on Debian when missing; where they cannot be installed, `sim.renderer: auto`
@@ -32,6 +32,28 @@ egl-deps:
 	[ -z "$$missing" ] || { echo "egl-deps: installing" $$missing; \
 	  { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing >/dev/null; } \
 	  || echo "egl-deps: could not install" $$missing "(TinyRenderer will be used)"; }
+
+# Textured furniture models (Sweet Home 3D's extra libraries, CC0 / CC-BY 3.0) for the test
+# world: the Debian package is installed when missing, then indexed once into .cache/furniture/
+# (python_tools/furniture/index.py: per-material OBJs, PNG textures, hulls, attribution.md).
+# Where the package cannot be installed, set-up still succeeds (the box world needs none of
+# it) and says what to install. The stamp is written by the indexer last, so a second `make`
+# does nothing and an interrupted index is redone.
+FURNITURE_PACKAGE := sweethome3d-furniture
+FURNITURE_CACHE := .cache/furniture
+FURNITURE_STAMP := $(FURNITURE_CACHE)/.complete
+FURNITURE_DIR := /usr/share/sweethome3d/furniture
+furniture: $(VENV_STAMP)
+	@[ -f $(FURNITURE_STAMP) ] && exit 0; \
+	have() { ls $(FURNITURE_DIR)/*.sh3f >/dev/null 2>&1; }; \
+	if ! have && command -v dpkg >/dev/null 2>&1; then \
+	  echo "furniture: installing $(FURNITURE_PACKAGE)"; \
+	  { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $(FURNITURE_PACKAGE) >/dev/null; } || true; \
+	fi; \
+	have || { echo "furniture: skipped, no catalogs in $(FURNITURE_DIR): install them with 'apt-get install $(FURNITURE_PACKAGE)' (as root; Debian), then run 'make furniture' (the box world works without them)"; exit 0; }; \
+	echo "furniture: indexing the catalogs into $(FURNITURE_CACHE)/"; \
+	mkdir -p $(FURNITURE_CACHE) && $(VENV)/bin/python python_tools/furniture/index.py --out $(FURNITURE_CACHE) \
+	  || echo "furniture: indexing failed (see above); run 'make furniture' again (the box world works without it)"
 
 build: setup
 	cargo build $(CARGO_FLAGS)
