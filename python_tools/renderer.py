@@ -117,3 +117,33 @@ def agreement(tiny, egl, depth_max_m):
     valid = dt < np.float32(depth_max_m) - np.float32(1e-3)
     depth_ok = float((np.abs(dt[valid] - de[valid]) <= DEPTH_TOLERANCE_M).mean()) if valid.any() else 1.0
     return depth_ok, float((st == se).mean())
+
+
+# Colour on textured models (furniture/render_check.py). The renderers light differently
+# (TinyRenderer's fixed ambient/diffuse/specular mix; the EGL plugin's shader with shadow
+# mapping) and filter textures differently (nearest texel vs OpenGL filtering), so colours
+# are compared after matching the model's overall brightness, per pixel within
+# RGB_TOLERANCE (of 255) on MIN_RGB_AGREEMENT of its pixels, and the texture pattern must
+# line up: luminance correlation at least MIN_RGB_CORRELATION (a flat colour, a missing or
+# shifted texture fails it).
+RGB_TOLERANCE = 32
+MIN_RGB_AGREEMENT = 0.9
+MIN_RGB_CORRELATION = 0.8
+
+
+def rgb_agreement(tiny_rgb, egl_rgb, mask):
+    """(share of `mask` pixels whose colours agree within RGB_TOLERANCE after brightness
+    matching, luminance correlation over the mask) of two RGB frames of the same view."""
+    if not mask.any():
+        return 0.0, 0.0
+    a = tiny_rgb[mask].astype(np.float64)
+    b = egl_rgb[mask].astype(np.float64)
+    gain = a.mean() / max(1e-6, b.mean())
+    b = np.clip(b * gain, 0.0, 255.0)
+    close = float((np.abs(a - b).max(axis=1) <= RGB_TOLERANCE).mean())
+    la, lb = a.mean(axis=1), b.mean(axis=1)
+    if la.std() < 1e-6 or lb.std() < 1e-6:
+        corr = 1.0 if np.allclose(la, lb, atol=RGB_TOLERANCE) else 0.0
+    else:
+        corr = float(np.corrcoef(la, lb)[0, 1])
+    return close, corr
