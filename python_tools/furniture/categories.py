@@ -17,9 +17,11 @@ import vocabulary  # noqa: E402
 
 
 def load_rules(path=RULES_FILE):
+    """(max elevation in metres, [(name regex, catalog category regex or None, target)])."""
     with open(path, encoding="utf-8") as f:
-        rules = json.load(f)["rules"]
-    return [
+        data = json.load(f)
+    rules = data["rules"]
+    return float(data.get("max_elevation_m", float("inf"))), [
         (re.compile(r["name"], re.I), re.compile(r["catalog_category"], re.I) if r.get("catalog_category") else None, r["to"])
         for r in rules
     ]
@@ -38,12 +40,15 @@ def canonical_names():
 _RULES = None
 
 
-def map_category(name, catalog_category):
-    """Our category for a catalog entry, or None."""
+def map_category(name, catalog_category, elevation_m=0.0):
+    """Our category for a catalog entry, or None (also for one mounted above the floor)."""
     global _RULES
     if _RULES is None:
         _RULES = load_rules()
-    for name_re, cat_re, to in _RULES:
+    max_elevation, rules = _RULES
+    if elevation_m > max_elevation:
+        return None
+    for name_re, cat_re, to in rules:
         if name_re.search(name or "") and (cat_re is None or cat_re.search(catalog_category or "")):
             return to
     return None
