@@ -195,9 +195,44 @@ def index_model(z, names, cat, entry, out_root, rel_dir):
     }
 
 
-def build(out=DEFAULT_CACHE, folder=catalog_mod.CATALOG_DIR, log=print, only=None):
+_ZIPS = {}  # per process: catalog path -> (ZipFile, lower-case name lookup)
+
+
+def _one(args):
+    """Index one model (in a worker process): (record, None) or (None, failure)."""
+    (cat, entry, sid), out = args
+    if cat.path not in _ZIPS:
+        z = zipfile.ZipFile(cat.path)
+        _ZIPS[cat.path] = (z, _zip_lookup(z))
+    z, names = _ZIPS[cat.path]
+    elevation = float(entry.get("elevation", 0) or 0) / 100.0
+    rec = {
+        "id": sid,
+        "catalog": cat.name,
+        "catalog_id": entry["id"],
+        "name": entry.get("name", ""),
+        "catalog_category": entry.get("category", ""),
+        "category": categories.map_category(entry.get("name", ""), entry.get("category", ""), elevation),
+        "tags": [t.strip() for t in entry.get("tags", "").split(",") if t.strip()],
+        "dimensions_m": [round(d, 4) for d in _dims_m(entry)],
+        "elevation_m": round(elevation, 4),
+        "door_or_window": entry.get("doorOrWindow", "false") == "true",
+        "creator": entry.get("creator", ""),
+        "licence": cat.licence,
+        "model_rotation": catalog_mod.model_rotation(entry),
+        "front_at_yaw0": FRONT_AT_YAW0,
+    }
+    try:
+        rec.update(index_model(z, names, cat, entry, out, f"models/{_safe(cat.name)}/{_safe(sid.split('/', 1)[1])}"))
+    except Exception as err:  # one broken model must not lose the others
+        return None, {"id": sid, "error": f"{type(err).__name__}: {err}"}
+    return rec, None
+
+
+def build(out=DEFAULT_CACHE, folder=catalog_mod.CATALOG_DIR, log=print, only=None, jobs=None):
     """Index every model of the catalogs in `folder` into `out`. Returns the index dict.
-    `only` (a set of stable ids) limits the models converted (for quick experiments)."""
+    `only` (a set of stable ids) limits the models converted (for quick experiments); `jobs`
+    worker processes (default: one per CPU)."""
     t0 = time.time()
     cats = catalog_mod.read_catalogs(folder)
     if not cats:
@@ -209,40 +244,30 @@ def build(out=DEFAULT_CACHE, folder=catalog_mod.CATALOG_DIR, log=print, only=Non
     if os.path.isdir(models_dir):
         shutil.rmtree(models_dir)
     os.makedirs(models_dir, exist_ok=True)
-    records, failures, seen = [], [], set()
+    tasks, seen = [], set()
     for cat in cats:
-        with zipfile.ZipFile(cat.path) as z:
-            names = _zip_lookup(z)
-            for entry in cat.models:
-                sid = stable_id(cat.name, entry["id"])
-                while sid in seen:
-                    sid += "-dup"
-                seen.add(sid)
-                if only is not None and sid not in only:
-                    continue
-                rec = {
-                    "id": sid,
-                    "catalog": cat.name,
-                    "catalog_id": entry["id"],
-                    "name": entry.get("name", ""),
-                    "catalog_category": entry.get("category", ""),
-                    "category": categories.map_category(entry.get("name", ""), entry.get("category", "")),
-                    "tags": [t.strip() for t in entry.get("tags", "").split(",") if t.strip()],
-                    "dimensions_m": [round(d, 4) for d in _dims_m(entry)],
-                    "elevation_m": round(float(entry.get("elevation", 0) or 0) / 100.0, 4),
-                    "door_or_window": entry.get("doorOrWindow", "false") == "true",
-                    "creator": entry.get("creator", ""),
-                    "licence": cat.licence,
-                    "model_rotation": catalog_mod.model_rotation(entry),
-                    "front_at_yaw0": FRONT_AT_YAW0,
-                }
-                try:
-                    rec.update(index_model(z, names, cat, entry, out, f"models/{_safe(cat.name)}/{_safe(sid.split('/', 1)[1])}"))
-                except Exception as err:  # one broken model must not lose the others
-                    failures.append({"id": sid, "error": f"{type(err).__name__}: {err}"})
-                    log(f"furniture index: skipped {sid}: {err}")
-                    continue
-                records.append(rec)
+        for entry in cat.models:
+            sid = stable_id(cat.name, entry["id"])
+            while sid in seen:
+                sid += "-dup"
+            seen.add(sid)
+            if only is None or sid in only:
+                tasks.append((cat, entry, sid))
+    jobs = max(1, int(jobs or os.cpu_count() or 1))
+    if jobs > 1 and len(tasks) > 1:
+        import multiprocessing
+
+        with multiprocessing.get_context("fork").Pool(jobs) as pool:
+            results = pool.map(_one, [(t, out) for t in tasks], chunksize=1)
+    else:
+        results = [_one((t, out)) for t in tasks]
+    records, failures = [], []
+    for rec, failure in results:
+        if failure:
+            failures.append(failure)
+            log(f"furniture index: skipped {failure['id']}: {failure['error']}")
+        else:
+            records.append(rec)
     index = {
         "version": INDEX_VERSION,
         "package": catalog_mod.PACKAGE,
@@ -289,9 +314,10 @@ def main(argv=None):
     ap.add_argument("--out", default=DEFAULT_CACHE)
     ap.add_argument("--catalogs", default=catalog_mod.CATALOG_DIR)
     ap.add_argument("--only", nargs="*", help="stable ids to convert (default: all)")
+    ap.add_argument("--jobs", type=int, default=None, help="worker processes (default: one per CPU)")
     args = ap.parse_args(argv)
     try:
-        build(args.out, args.catalogs, only=set(args.only) if args.only else None)
+        build(args.out, args.catalogs, only=set(args.only) if args.only else None, jobs=args.jobs)
     except RuntimeError as err:
         print(f"furniture index: {err}", file=sys.stderr)
         return 1

@@ -131,18 +131,26 @@ def part_arrays(tris, pos, uv, nrm, textured):
     return out_pos, out_uv, out_n, inverse.reshape(-1, 3)
 
 
-def _rows(prefix, arr):
-    return "\n".join(prefix + " ".join(f"{x:.6g}" for x in r) for r in arr)
+def _rows(prefix, arr, digits):
+    """OBJ lines at a fixed number of decimals, trailing zeros dropped (0.1 mm positions and
+    1e-4 texture coordinates are far below a pixel; normals need 3)."""
+    fmt = f"{{:.{digits}f}}"
+
+    def num(x):
+        t = fmt.format(x).rstrip("0").rstrip(".")
+        return "0" if t in ("", "-0") else t
+
+    return "\n".join(prefix + " ".join(num(x) for x in r) for r in arr)
 
 
 def write_part(path_obj, path_mtl, mtl_name, pos, uv, nrm, faces, rgb, texture):
     """One material as OBJ + MTL; `texture` a file name next to the OBJ or None."""
     import os
 
-    lines = [f"mtllib {os.path.basename(path_mtl)}", _rows("v ", np.round(pos, 5))]
+    lines = [f"mtllib {os.path.basename(path_mtl)}", _rows("v ", pos, 4)]
     if uv is not None:
-        lines.append(_rows("vt ", np.round(uv, 5)))
-    lines.append(_rows("vn ", np.round(nrm, 4)))
+        lines.append(_rows("vt ", uv, 4))
+    lines.append(_rows("vn ", nrm, 3))
     lines.append("usemtl part")
     f = faces + 1
     if uv is not None:
@@ -187,5 +195,5 @@ def convex_hull(points):
 
 def write_hull(path, verts, tris):
     with open(path, "w") as fh:
-        fh.write(_rows("v ", np.round(verts, 5)) + "\n")
+        fh.write(_rows("v ", verts, 5) + "\n")
         fh.write("\n".join(f"f {a + 1} {b + 1} {c + 1}" for a, b, c in tris) + "\n")
