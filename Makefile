@@ -38,13 +38,15 @@ egl-deps:
 # (python_tools/furniture/index.py: per-material OBJs, PNG textures, hulls, attribution.md).
 # Where the package cannot be installed, set-up still succeeds (the box world needs none of
 # it) and says what to install. The stamp is written by the indexer last, so a second `make`
-# does nothing and an interrupted index is redone.
+# does nothing and an interrupted index is redone; so is an index older than the code that
+# builds it (FURNITURE_SOURCES).
 FURNITURE_PACKAGE := sweethome3d-furniture
 FURNITURE_CACHE := .cache/furniture
 FURNITURE_STAMP := $(FURNITURE_CACHE)/.complete
 FURNITURE_DIR := /usr/share/sweethome3d/furniture
+FURNITURE_SOURCES := $(addprefix python_tools/furniture/,catalog.py categories.py categories.json objmesh.py index.py)
 furniture: $(VENV_STAMP)
-	@[ -f $(FURNITURE_STAMP) ] && exit 0; \
+	@[ -f $(FURNITURE_STAMP) ] && [ -z "$$(find $(FURNITURE_SOURCES) -newer $(FURNITURE_STAMP) 2>/dev/null)" ] && exit 0; \
 	have() { ls $(FURNITURE_DIR)/*.sh3f >/dev/null 2>&1; }; \
 	if ! have && command -v dpkg >/dev/null 2>&1; then \
 	  echo "furniture: installing $(FURNITURE_PACKAGE)"; \
