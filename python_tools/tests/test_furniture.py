@@ -222,3 +222,31 @@ def test_summary_and_attribution(ready):
     with open(library.attribution_file(), encoding="utf-8") as f:
         text = f.read()
     assert "| model | id | creator | catalog | licence |" in text and text.count("\n|") >= s["models"]
+
+
+def test_colour_check_rejects_a_lost_texture(ready, tmp_path):
+    """The colour comparison has teeth: the same model with its textures replaced by one flat
+    colour (what a renderer that dropped the texture would draw) fails it."""
+    import cv2
+    import renderer
+    from furniture import render_check
+
+    e = library.entry(render_check.DEFAULT_MODEL)
+    flat = str(tmp_path / "flat.png")
+    cv2.imwrite(flat, np.full((4, 4, 3), (60, 110, 150), np.uint8))
+    a, b = p.connect(p.DIRECT), p.connect(p.DIRECT)
+    try:
+        ba = render_check._scene(a, e, False).bodies[0]
+        bb = render_check._scene(b, e, False).bodies[0]
+        tex = p.loadTexture(flat, physicsClientId=b)
+        for link in range(-1, p.getNumJoints(bb, physicsClientId=b)):
+            p.changeVisualShape(bb, link, textureUniqueId=tex, physicsClientId=b)
+        ra, _, sa = render_check._draw(a, e, False)
+        rb, _, sb = render_check._draw(b, e, False)
+        same = renderer.rgb_agreement(ra, ra, sa == ba)
+        assert same == (1.0, 1.0) or (same[0] == 1.0 and same[1] > 0.999)
+        close, corr = renderer.rgb_agreement(ra, rb, (sa == ba) & (sb == bb))
+        assert close < renderer.MIN_RGB_AGREEMENT or corr < renderer.MIN_RGB_CORRELATION, (close, corr)
+    finally:
+        p.disconnect(physicsClientId=a)
+        p.disconnect(physicsClientId=b)
