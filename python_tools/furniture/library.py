@@ -37,7 +37,11 @@ def status():
     stamp = os.path.join(root, index_mod.STAMP)
     installed = bool(catalog_mod.catalog_files())
     if os.path.exists(stamp) and os.path.exists(os.path.join(root, index_mod.INDEX_FILE)):
-        n = len(_index(root)["models"])
+        try:
+            n = len(_index(root)["models"])
+        except (RuntimeError, OSError, ValueError) as err:  # another indexer version, a torn file
+            return {"ready": False, "cache": root, "models": 0, "message": str(err) if isinstance(err, RuntimeError)
+                    else f"furniture library not set up: {root} cannot be read ({err}): run `make furniture`"}
         return {"ready": True, "cache": root, "models": n, "message": f"furniture library ready: {n} models in {root}"}
     if installed:
         why = f"the package {catalog_mod.PACKAGE} is installed but {root} is not built: run `make furniture`"
@@ -58,6 +62,8 @@ def _index(root=None):
     if hit is None or hit[0] != mtime:
         with open(os.path.join(root, index_mod.INDEX_FILE), encoding="utf-8") as f:
             data = json.load(f)
+        if data.get("version") != index_mod.INDEX_VERSION:
+            raise RuntimeError(f"furniture library not set up: {root} was built by another version of the indexer: run `make furniture`")
         for m in data["models"]:
             m["root"] = root
         data["by_id"] = {m["id"]: m for m in data["models"]}

@@ -250,3 +250,13 @@ def test_colour_check_rejects_a_lost_texture(ready, tmp_path):
     finally:
         p.disconnect(physicsClientId=a)
         p.disconnect(physicsClientId=b)
+
+
+def test_status_asks_for_a_rebuild_of_an_old_index(tmp_path, monkeypatch):
+    from furniture import index as index_mod
+
+    (tmp_path / index_mod.INDEX_FILE).write_text(json.dumps({"version": -1, "models": []}))
+    (tmp_path / index_mod.STAMP).write_text("-1\n")
+    monkeypatch.setenv(library.ENV_CACHE, str(tmp_path))
+    st = library.status()
+    assert not st["ready"] and "another version of the indexer" in st["message"] and "make furniture" in st["message"]
