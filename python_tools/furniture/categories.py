@@ -11,7 +11,8 @@ import sys
 
 _HERE = os.path.dirname(os.path.abspath(__file__))
 RULES_FILE = os.path.join(_HERE, "categories.json")
-sys.path.insert(0, os.path.dirname(_HERE)) if os.path.dirname(_HERE) not in sys.path else None
+if os.path.dirname(_HERE) not in sys.path:  # python_tools/, for vocabulary.py
+    sys.path.insert(0, os.path.dirname(_HERE))
 
 import vocabulary  # noqa: E402
 
