@@ -15,7 +15,7 @@ def _furniture():
     detail = s["message"]
     if s["ready"]:
         summary = library.summary()
-        cats = ", ".join(f"{k} {v}" for k, v in summary["by_category"].items() if k != "unmapped")
+        cats = ", ".join(f"{k} {v}" for k, v in summary["by_category"].items())
         detail = f"{summary['models']} models ({cats}); credits: {library.attribution_file()}"
     return {"name": "furniture library", "ready": s["ready"], "detail": detail, "fix": "make furniture"}
 

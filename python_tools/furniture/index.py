@@ -38,7 +38,7 @@ if __package__ in (None, ""):
 from furniture import catalog as catalog_mod  # noqa: E402
 from furniture import categories, objmesh  # noqa: E402
 
-INDEX_VERSION = 1
+INDEX_VERSION = 2
 TEXTURE_MAX_PX = 512
 # SH3D model frame (Y-up, front +Z) -> ours (Z-up, front -y).
 TO_Z_UP = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])
@@ -222,6 +222,10 @@ def _one(args):
         "model_rotation": catalog_mod.model_rotation(entry),
         "front_at_yaw0": FRONT_AT_YAW0,
     }
+    if rec["category"] is None:
+        # A world places models by category only: converting the ~590 it cannot use would
+        # triple the set-up time and the cache for nothing. They stay listed, unconverted.
+        return None, None
     try:
         rec.update(index_model(z, names, cat, entry, out, f"models/{_safe(cat.name)}/{_safe(sid.split('/', 1)[1])}"))
     except Exception as err:  # one broken model must not lose the others
@@ -261,9 +265,11 @@ def build(out=DEFAULT_CACHE, folder=catalog_mod.CATALOG_DIR, log=print, only=Non
             results = pool.map(_one, [(t, out) for t in tasks], chunksize=1)
     else:
         results = [_one((t, out)) for t in tasks]
-    records, failures = [], []
-    for rec, failure in results:
-        if failure:
+    records, failures, unmapped = [], [], []
+    for (cat, entry, sid), (rec, failure) in zip(tasks, results):
+        if rec is None and failure is None:
+            unmapped.append({"id": sid, "name": entry.get("name", ""), "catalog_category": entry.get("category", "")})
+        elif failure:
             failures.append(failure)
             log(f"furniture index: skipped {failure['id']}: {failure['error']}")
         else:
@@ -276,6 +282,7 @@ def build(out=DEFAULT_CACHE, folder=catalog_mod.CATALOG_DIR, log=print, only=Non
                       "licence": c.licence, "licence_text": c.licence_text, "models": len(c.models)} for c in cats],
         "frame": "z-up metres; at yaw 0 width along x, depth along y, front facing -y; footprint centred on the origin, base on z = 0",
         "models": records,
+        "unmapped": unmapped,
         "failures": failures,
         "seconds": round(time.time() - t0, 1),
     }
@@ -285,7 +292,8 @@ def build(out=DEFAULT_CACHE, folder=catalog_mod.CATALOG_DIR, log=print, only=Non
         f.write(attribution_markdown(index))
     with open(stamp, "w") as f:
         f.write(f"{INDEX_VERSION}\n")
-    log(f"furniture index: {len(records)} models ({len(failures)} skipped) into {out} in {index['seconds']} s")
+    log(f"furniture index: {len(records)} models ({len(unmapped)} without a vocabulary category not converted, "
+        f"{len(failures)} failed) into {out} in {index['seconds']} s")
     return index
 
 

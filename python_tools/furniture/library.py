@@ -133,14 +133,14 @@ def choose(category, seed, salt="", size=None):
 
 
 def summary():
-    """{models, mapped, by_category: {category or "unmapped": n}, by_licence: {licence: n},
-    by_catalog: {catalog: n}, failures}."""
+    """{models (converted, each with a category), unmapped (catalog models without a
+    vocabulary category, not converted), by_category, by_licence, by_catalog, failures}."""
     idx = _index()
     models = idx["models"]
     return {
         "models": len(models),
-        "mapped": sum(1 for m in models if m["category"]),
-        "by_category": dict(sorted(Counter(m["category"] or "unmapped" for m in models).items())),
+        "unmapped": len(idx.get("unmapped", [])),
+        "by_category": dict(sorted(Counter(m["category"] for m in models).items())),
         "by_licence": dict(sorted(Counter(m["licence"] for m in models).items())),
         "by_catalog": dict(sorted(Counter(m["catalog"] for m in models).items())),
         "failures": len(idx.get("failures", [])),

@@ -214,7 +214,9 @@ def test_unknown_id_and_empty_category_are_clear_errors(ready):
 def test_summary_and_attribution(ready):
     s = library.summary()
     assert s["models"] == sum(s["by_category"].values()) == sum(s["by_licence"].values())
-    assert s["models"] >= 800 and s["mapped"] >= 150
+    # Every catalog model is either converted (it has a category) or listed as unmapped.
+    assert s["models"] + s["unmapped"] + s["failures"] >= 800 and s["models"] >= 150
+    assert s["failures"] == 0
     assert set(s["by_licence"]) <= {"CC0-1.0", "CC-BY-3.0", "CC-BY-3.0-US"}
     lines = library.attribution()
     assert len(lines) == s["models"]
