@@ -13,14 +13,14 @@ BIN := target/release/harnessvln
 DEMO ?= scenarios/smoke/objectnav-next-room.yaml
 CARGO_FLAGS := --release --locked
 
-.PHONY: setup build demo test test-deps egl-deps lint rust-tests python-tests doctor docs-images
+.PHONY: setup build demo test test-deps egl-deps textures lint rust-tests python-tests doctor docs-images
 
 $(VENV_STAMP): python_tools/requirements.txt
 	$(PYO3_PYTHON) -m venv $(VENV)
 	$(VENV)/bin/pip install --disable-pip-version-check -q -r python_tools/requirements.txt
 	touch $@
 
-setup: $(VENV_STAMP) egl-deps
+setup: $(VENV_STAMP) egl-deps textures
 
 # The EGL renderer inside the pybullet wheel needs libEGL and Mesa (llvmpipe draws without a
 # GPU). Installed on Debian when missing; where they cannot be installed, `sim.renderer: auto`
@@ -32,6 +32,31 @@ egl-deps:
 	[ -z "$$missing" ] || { echo "egl-deps: installing" $$missing; \
 	  { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing >/dev/null; } \
 	  || echo "egl-deps: could not install" $$missing "(TinyRenderer will be used)"; }
+
+# Wall and floor textures for the test world (python_tools/surfaces.py): Sweet Home 3D's
+# default textures catalog (GNU GPL / CC-BY 3.0, Emmanuel Puybaret / eTeks), taken from the
+# Debian package's jar. The .deb is downloaded and unpacked, never installed (it depends on
+# Java). Where apt is not there or the download fails, set-up still succeeds and says what is
+# missing; the world then keeps its plain colours.
+TEXTURES_DIR := .cache/textures
+TEXTURES_STAMP := $(TEXTURES_DIR)/.stamp
+textures:
+	@[ -f $(TEXTURES_STAMP) ] && [ -f $(TEXTURES_DIR)/index.json ] && exit 0; \
+	command -v apt-get >/dev/null 2>&1 && command -v dpkg-deb >/dev/null 2>&1 \
+	  || { echo "textures: apt-get/dpkg-deb not found: no sweethome3d textures (the world keeps plain colours)"; exit 0; }; \
+	mkdir -p $(TEXTURES_DIR)/deb && cd $(TEXTURES_DIR) && \
+	deb=$$(ls sweethome3d_*.deb 2>/dev/null | head -n1); \
+	if [ -z "$$deb" ]; then \
+	  apt-get download -qq sweethome3d >/dev/null 2>&1 \
+	    || { apt-get update -qq >/dev/null 2>&1 && apt-get download -qq sweethome3d >/dev/null 2>&1; } \
+	    || { echo "textures: could not download the Debian package sweethome3d (apt-get download sweethome3d): no textures (the world keeps plain colours)"; exit 0; }; \
+	  deb=$$(ls sweethome3d_*.deb | head -n1); \
+	fi; \
+	dpkg-deb -x "$$deb" deb \
+	  && $(PYTHON) ../../python_tools/texture_catalog.py --root deb --out . \
+	  && rm -rf deb/usr/bin deb/usr/share/applications deb/usr/share/icons \
+	  && echo "$$deb" > .stamp \
+	  || echo "textures: could not unpack $$deb: no textures (the world keeps plain colours)"
 
 build: setup
 	cargo build $(CARGO_FLAGS)
