@@ -53,7 +53,7 @@ textures:
 	  deb=$$(ls sweethome3d_*.deb | head -n1); \
 	fi; \
 	dpkg-deb -x "$$deb" deb \
-	  && $(PYTHON) ../../python_tools/texture_catalog.py --root deb --out . \
+	  && $(PYTHON) $(CURDIR)/python_tools/texture_catalog.py --root deb --out . \
 	  && rm -rf deb/usr/bin deb/usr/share/applications deb/usr/share/icons \
 	  && echo "$$deb" > .stamp \
 	  || echo "textures: could not unpack $$deb: no textures (the world keeps plain colours)"

@@ -222,6 +222,22 @@ def wall_quads(w, height, tile, origin):
     return quads
 
 
+def _writable(cache_dir):
+    """cache_dir, or a folder under the system temp dir when it cannot be written (a
+    read-only checkout)."""
+    try:
+        os.makedirs(cache_dir, exist_ok=True)
+        if os.access(cache_dir, os.W_OK):
+            return cache_dir
+    except OSError:
+        pass
+    import tempfile
+
+    fallback = os.path.join(tempfile.gettempdir(), f"harnessvln-surfaces-{os.getuid()}")
+    os.makedirs(fallback, exist_ok=True)
+    return fallback
+
+
 def _pow2(n):
     return 1 << max(0, round(n) - 1).bit_length()
 
@@ -279,7 +295,7 @@ def build_surfaces(client, layout, seed=0, textures_dir=None, cache_dir=None, me
     if not st["ready"]:
         raise RuntimeError(f"surfaces: {st['detail']}; {st['fix']}")
     index = _load_index(textures_dir)
-    cache_dir = cache_dir or MESH_CACHE_DIR
+    cache_dir = _writable(cache_dir or MESH_CACHE_DIR)
     floor_ids, wall_id = choose(layout, seed)
     x0, y0, _, _ = layout.bounds()
     origin = (x0, y0)
