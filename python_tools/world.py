@@ -30,6 +30,7 @@ import pybullet as p
 import pybullet_data
 
 import renderer
+import surfaces
 from footprint import Circle, Rect, rasterize
 from frame_id import frame_key
 from mesh_scene import MeshScene
@@ -139,6 +140,9 @@ class World:
         self._client = p.connect(p.DIRECT)
         self._camera_poses = None  # frame_key -> [x, y, z, yaw_rad], once a sensor asks
         self._renderer = {"requested": requested, "active": "tiny", "reason": "sim.renderer: tiny"}
+        # Furnished worlds are lit to shade their models; box worlds keep the old light.
+        furnished = getattr(layout, "furniture", "primitives") == "library"
+        self._light = surfaces.light_settings() if furnished else {"lightDirection": [0.4, 0.6, 1.0]}
         try:
             # _obstacles: (footprint, description) for collision.
             self._labels, self._obstacles, objects = self._build(self._client, layout)
@@ -245,14 +249,23 @@ class World:
         if isinstance(lay, MeshScene):
             labels, objects, obstacles = lay.build(c)
             return labels, obstacles, objects
-        for room in lay.rooms:
-            hx, hy = (room.x1 - room.x0) / 2.0, (room.y1 - room.y0) / 2.0
-            centre = [room.x0 + hx, room.y0 + hy, -FLOOR_SLAB_M / 2.0]
-            self._box(c, [hx, hy, FLOOR_SLAB_M / 2.0], room.floor_color, centre)
+        # A furnished world gets textured floors and walls (same bodies, same order, so the
+        # objects keep their ids); a box world keeps its plain colours, frame for frame.
+        textured = lay.furniture == "library"
+        if textured:
+            if not surfaces.status()["ready"]:
+                raise ValueError(f"world.furniture: library: the wall and floor textures are not set up: {surfaces.FIX}")
+            surfaces.build_surfaces(c, lay, seed=lay.furniture_seed)
+        else:
+            for room in lay.rooms:
+                hx, hy = (room.x1 - room.x0) / 2.0, (room.y1 - room.y0) / 2.0
+                centre = [room.x0 + hx, room.y0 + hy, -FLOOR_SLAB_M / 2.0]
+                self._box(c, [hx, hy, FLOOR_SLAB_M / 2.0], room.floor_color, centre)
         h = lay.wall_height
         for w in lay.walls:
             hx, hy = (w.x1 - w.x0) / 2.0, (w.y1 - w.y0) / 2.0
-            self._box(c, [hx, hy, h / 2.0], lay.wall_color, [w.x0 + hx, w.y0 + hy, h / 2.0])
+            if not textured:
+                self._box(c, [hx, hy, h / 2.0], lay.wall_color, [w.x0 + hx, w.y0 + hy, h / 2.0])
             obstacles.append((Rect(w.x0 + hx, w.y0 + hy, hx, hy), f"a wall at x {w.x0:.2f}..{w.x1:.2f}, y {w.y0:.2f}..{w.y1:.2f}"))
         for obj in lay.objects:
             bodies, footprint = self._object(c, obj, lay)
@@ -453,7 +466,7 @@ class World:
             h,
             view,
             proj,
-            lightDirection=[0.4, 0.6, 1.0],
+            **self._light,
             renderer=p.ER_BULLET_HARDWARE_OPENGL if gl else p.ER_TINY_RENDERER,
             physicsClientId=client,
             **skip_seg,

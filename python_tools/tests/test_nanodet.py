@@ -11,7 +11,7 @@ import pytest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "detector"))
 
-import furniture  # noqa: E402
+import catalog_renders as furniture  # noqa: E402
 import nanodet  # noqa: E402
 import perception  # noqa: E402
 from perception import Detector, detector_provenance, resolve_detector, resolve_profile  # noqa: E402

@@ -36,8 +36,9 @@ def _require_textures():
 
 
 class TexturedWorld(world_mod.World):
-    """world.World with floors and walls from surfaces.build_surfaces (what world.py's
-    _build is meant to do once it adopts them)."""
+    """world.World with floors and walls from surfaces.build_surfaces and the box objects
+    kept (world.py textures its surfaces only with library furniture; this isolates the
+    surfaces)."""
 
     def _build(self, c, lay):
         built = surfaces.build_surfaces(c, lay, seed=0)
@@ -48,8 +49,8 @@ class TexturedWorld(world_mod.World):
             hx, hy = (w.x1 - w.x0) / 2.0, (w.y1 - w.y0) / 2.0
             obstacles.append((world_mod.Rect(w.x0 + hx, w.y0 + hy, hx, hy), "a wall"))
         for obj in lay.objects:
-            body, footprint = self._object(c, obj)
-            labels[body] = obj.category
+            bodies, footprint = self._object(c, obj, lay)
+            labels[bodies[0]] = obj.category
             obstacles.append((footprint, f"object '{obj.category}'"))
         return labels, obstacles, objects
 
@@ -207,3 +208,30 @@ def test_light_settings_shade_furniture(worlds):
     assert px.size > 200
     # two faces at least: the brightness histogram of the sofa is not one level
     assert px.max() - px.min() > 15.0
+
+
+def test_a_furnished_world_has_textured_floors_and_walls():
+    """world.py itself: `furniture: library` builds the surfaces (every floor and wall body
+    carries a texture) and lights them; a box world keeps its plain colours."""
+    _require_textures()
+    sc = _scenario()
+    spec = {**sc["world"], "furniture": "library"}
+    furnished = world_mod.World(spec, sc["agent"]["start"], {**SIM, "renderer": "tiny"})
+    plain = world_mod.World(sc["world"], sc["agent"]["start"], {**SIM, "renderer": "tiny"})
+    try:
+        def textured_structure(w):
+            """(structure bodies, those drawn from build_surfaces' textured meshes)."""
+            c = w._client
+            structure = [b for b in range(p.getNumBodies(physicsClientId=c)) if b not in w.labels()]
+            files = [d[4].decode() for b in structure for d in p.getVisualShapeData(b, physicsClientId=c)]
+            return len(structure), sum(1 for f in files if f.startswith(surfaces.MESH_CACHE_DIR))
+
+        lay = parse_layout(sc["world"], pybullet_data.getDataPath())
+        n, textured = textured_structure(furnished)
+        assert n == len(lay.rooms) + len(lay.walls) and textured == n
+        assert textured_structure(plain)[1] == 0
+        assert furnished._light == surfaces.light_settings()
+        assert plain._light == {"lightDirection": [0.4, 0.6, 1.0]}
+    finally:
+        furnished.close()
+        plain.close()
