@@ -48,6 +48,9 @@ pub struct EpisodeContext<'a> {
     pub grid: &'a NavGrid,
     pub objectnav_success_m: f64,
     pub min_geodesic_m: f64,
+    /// Instructions name objects by colour ("the blue sofa"): true for the box world, whose
+    /// colours are the scenario's; a furnished model has its own, so it is "the sofa".
+    pub colour_words: bool,
 }
 
 fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
@@ -233,7 +236,11 @@ impl EpisodeContext<'_> {
 
     fn phrase(&self, obj: usize) -> String {
         let o = &self.house.objects[obj];
-        format!("the {} {}", colour_word(o.color), o.category)
+        if self.colour_words {
+            format!("the {} {}", colour_word(o.color), o.category)
+        } else {
+            format!("the {}", o.category)
+        }
     }
 
     /// Rooms visited along a densified path, with the index where each is entered.

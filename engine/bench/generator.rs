@@ -92,10 +92,7 @@ fn scenario(
     max_steps: u32,
     options: GenerateOptions,
 ) -> GenScenario {
-    let mut world = house.to_world();
-    if options.furniture == Furniture::Library {
-        world.furniture = Some("library");
-    }
+    let world = house.to_world(options.furniture == Furniture::Library);
     GenScenario {
         name: id.to_string(),
         description: format!(
@@ -170,6 +167,7 @@ pub fn generate_with(
             grid: &grid,
             objectnav_success_m,
             min_geodesic_m: MIN_START_GOAL_GEODESIC_M,
+            colour_words: options.furniture == Furniture::Primitives,
         };
         let made = [
             ctx.objectnav_v2(&mut SplitMix64::fork(seed ^ 0xA1, h as u64)),

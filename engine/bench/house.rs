@@ -85,7 +85,9 @@ impl Furniture {
         }
     }
 
-    fn to_spec(&self) -> GenObject {
+    /// The scenario object; `furnished`: a mesh (pybullet_data's table) becomes a box of its
+    /// footprint, which the library then draws as a model of its category.
+    fn to_spec(&self, furnished: bool) -> GenObject {
         let color = Some(self.color.map(r2));
         let base = GenObject {
             category: self.category.clone(),
@@ -115,6 +117,11 @@ impl Furniture {
                 height: Some(r2(height)),
                 ..base
             },
+            Body::Mesh { scale, sx, sy, .. } if furnished => GenObject {
+                shape: Some("box".into()),
+                size: Some([sx * scale, sy * scale, URDF_TABLE_HEIGHT_M * scale].map(r2)),
+                ..base
+            },
             Body::Mesh { path, scale, .. } => GenObject {
                 mesh: Some(path.into()),
                 scale: Some(r2(scale)),
@@ -123,6 +130,9 @@ impl Furniture {
         }
     }
 }
+
+/// Height of pybullet_data's table.urdf top at scale 1 (its AABB reaches z = 0.626 m).
+const URDF_TABLE_HEIGHT_M: f64 = 0.63;
 
 #[derive(Debug, Clone)]
 pub struct House {
@@ -145,7 +155,8 @@ impl House {
         self.rooms.iter().position(|r| r.contains(p))
     }
 
-    pub fn to_world(&self) -> GenWorld {
+    /// The `world:` section; `furnished`: with library furniture (see [`Furniture::to_spec`]).
+    pub fn to_world(&self, furnished: bool) -> GenWorld {
         GenWorld {
             wall: GenWall {
                 height: 2.5,
@@ -174,8 +185,8 @@ impl House {
                     width: DOOR_WIDTH_M,
                 })
                 .collect(),
-            objects: self.objects.iter().map(Furniture::to_spec).collect(),
-            furniture: None,
+            objects: self.objects.iter().map(|o| o.to_spec(furnished)).collect(),
+            furniture: furnished.then_some("library"),
         }
     }
 }

@@ -216,9 +216,34 @@ fn committed_val_suite_is_current() {
     );
 }
 
+/// The committed furnished suite is `generate --seed 0 --houses 25 --furniture library
+/// --detector nanodet` (regenerated with the same variable as `val/`).
+#[test]
+fn committed_furnished_val_suite_is_current() {
+    use harnessvln::bench::{GenerateOptions, generate_with};
+    use harnessvln::scenario::{DetectorKind, Furniture};
+    let options = GenerateOptions {
+        furniture: Furniture::Library,
+        detector: DetectorKind::Nanodet,
+    };
+    let committed = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/suites/val-furnished");
+    if std::env::var_os("HARNESSVLN_UPDATE_SUITES").is_some() {
+        let _ = std::fs::remove_dir_all(&committed);
+        generate_with(0, 25, &committed, options).unwrap();
+    }
+    let fresh = tempdir("val-furnished");
+    generate_with(0, 25, &fresh, options).unwrap();
+    assert_eq!(
+        files(&committed),
+        files(&fresh),
+        "scenarios/suites/val-furnished is stale; regenerate it"
+    );
+}
+
 /// A furnished suite is the box suite of the same seed, episode for episode: the same
-/// houses, starts and goals; only `world.furniture: library` and the detector it names
-/// are added, so the two compare by id.
+/// houses, starts, goals and objects (category, place, footprint); only the furniture (the
+/// URDF table becomes a box of its footprint, drawn by the library), the detector, and
+/// the instructions' colour words (a library model has its own colours) differ.
 #[test]
 fn a_furnished_suite_is_the_box_suite_with_library_furniture_and_its_detector() {
     use harnessvln::bench::{GenerateOptions, generate_with};
@@ -231,23 +256,95 @@ fn a_furnished_suite_is_the_box_suite_with_library_furniture_and_its_detector() 
     };
     let report = generate_with(5, 2, &furnished, options).unwrap();
     assert_eq!(report.episodes.len(), 8);
+    // The generator's colour words (catalog.rs), longest first.
+    let colours = [
+        "light grey ",
+        "white ",
+        "black ",
+        "grey ",
+        "beige ",
+        "brown ",
+        "green ",
+        "blue ",
+        "red ",
+        "yellow ",
+        "purple ",
+    ];
+    let uncoloured = |v: &Value| {
+        let mut t = v.as_str().unwrap_or_default().to_string();
+        for c in colours {
+            t = t.replace(&format!("the {c}"), "the ");
+        }
+        Value::from(t)
+    };
+    let mut tables = 0;
     for ((name_a, a), (name_b, b)) in files(&boxes).into_iter().zip(files(&furnished)) {
         assert_eq!(name_a, name_b);
-        let (mut a, b): (Value, Value) = (
+        let (mut a, mut b): (Value, Value) = (
             serde_yaml::from_slice(&a).unwrap(),
             serde_yaml::from_slice(&b).unwrap(),
         );
         if name_a == "suite.yaml" {
             assert_eq!(b["name"], Value::from("gen-s5-furnished"));
             a["name"] = b["name"].clone();
-        } else {
-            assert_eq!(b["world"]["furniture"], Value::from("library"), "{name_a}");
-            assert_eq!(b["perception"]["detector"], Value::from("nanodet"));
-            a["world"]["furniture"] = Value::from("library");
-            a["perception"] = b["perception"].clone();
-            // Every furnished scenario still loads and validates.
-            harnessvln::scenario::load(&furnished.join(&name_b)).unwrap();
+            assert_eq!(a, b);
+            continue;
         }
-        assert_eq!(a, b, "{name_a}: only furniture and detector differ");
+        assert_eq!(b["world"]["furniture"], Value::from("library"), "{name_a}");
+        assert_eq!(b["perception"]["detector"], Value::from("nanodet"));
+        harnessvln::scenario::load(&furnished.join(&name_b)).unwrap();
+        let (oa, ob) = (
+            a["world"]["objects"].as_sequence().unwrap().clone(),
+            b["world"]["objects"].as_sequence().unwrap().clone(),
+        );
+        assert_eq!(oa.len(), ob.len());
+        for (x, y) in oa.iter().zip(&ob) {
+            for key in ["category", "at", "yaw"] {
+                assert_eq!(x[key], y[key], "{name_a}: {key}");
+            }
+            if x["mesh"] == Value::from("table/table.urdf") {
+                tables += 1;
+                let s = x["scale"].as_f64().unwrap();
+                let size = y["size"].as_sequence().unwrap();
+                assert_eq!(y["shape"], Value::from("box"));
+                assert!(
+                    (size[0].as_f64().unwrap() - 1.5 * s).abs() < 0.01,
+                    "{name_a}"
+                );
+                assert!(
+                    (size[1].as_f64().unwrap() - 1.0 * s).abs() < 0.01,
+                    "{name_a}"
+                );
+            } else {
+                assert_eq!(x, y, "{name_a}");
+            }
+        }
+        for key in ["instruction"] {
+            if !a["task"][key].is_null() {
+                assert_eq!(uncoloured(&a["task"][key]), b["task"][key], "{name_a}");
+                assert!(
+                    !colours.iter().any(|c| b["task"][key]
+                        .as_str()
+                        .unwrap()
+                        .contains(&format!("the {c}"))),
+                    "{name_a}: {}",
+                    b["task"][key].as_str().unwrap()
+                );
+            }
+        }
+        for (k, v) in [
+            ("world", "objects"),
+            ("world", "furniture"),
+            ("task", "instruction"),
+        ] {
+            a[k][v] = Value::Null;
+            b[k][v] = Value::Null;
+        }
+        for k in ["perception", "description"] {
+            a[k] = Value::Null;
+            b[k] = Value::Null;
+        }
+        assert_eq!(a, b, "{name_a}: houses, starts and goals are the same");
     }
+    assert!(tables > 0, "the houses have tables to furnish");
 }

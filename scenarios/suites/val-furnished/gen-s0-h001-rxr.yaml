@@ -1,0 +1,244 @@
+name: gen-s0-h001-rxr
+description: Generated house 1 (2 rooms). RXR instruction (76 words), 13 reference waypoints, geodesic 5.62 m.
+world:
+  wall:
+    height: 2.5
+    thickness: 0.1
+    color:
+    - 0.85
+    - 0.85
+    - 0.8
+  rooms:
+  - name: kitchen
+    type: kitchen
+    min:
+    - 0.0
+    - 0.0
+    max:
+    - 3.2
+    - 4.9
+  - name: living room
+    type: living_room
+    min:
+    - 3.2
+    - 0.0
+    max:
+    - 6.5
+    - 4.9
+  doors:
+  - between:
+    - kitchen
+    - living room
+    at:
+    - 3.2
+    - 3.35
+    width: 0.9
+  objects:
+  - category: counter
+    shape: box
+    size:
+    - 2.0
+    - 0.6
+    - 0.9
+    at:
+    - 1.25
+    - 4.5
+    yaw: 180.0
+    color:
+    - 0.75
+    - 0.74
+    - 0.7
+  - category: refrigerator
+    shape: box
+    size:
+    - 0.75
+    - 0.7
+    - 1.8
+    at:
+    - 2.3
+    - 0.45
+    yaw: 0.0
+    color:
+    - 0.89
+    - 0.87
+    - 0.85
+  - category: sink
+    shape: box
+    size:
+    - 0.6
+    - 0.5
+    - 0.9
+    at:
+    - 0.6
+    - 0.35
+    yaw: 0.0
+    color:
+    - 0.8
+    - 0.84
+    - 0.81
+  - category: table
+    shape: box
+    size:
+    - 1.2
+    - 0.8
+    - 0.5
+    at:
+    - 1.45
+    - 2.15
+    yaw: 90.0
+    color:
+    - 0.51
+    - 0.39
+    - 0.26
+  - category: chair
+    shape: box
+    size:
+    - 0.45
+    - 0.45
+    - 0.9
+    at:
+    - 1.15
+    - 3.45
+    yaw: 90.0
+    color:
+    - 0.5
+    - 0.32
+    - 0.17
+  - category: stool
+    shape: cylinder
+    radius: 0.18
+    height: 0.7
+    at:
+    - 2.3
+    - 1.9
+    yaw: 90.0
+    color:
+    - 0.35
+    - 0.29
+    - 0.31
+  - category: cabinet
+    shape: box
+    size:
+    - 1.0
+    - 0.45
+    - 1.9
+    at:
+    - 0.3
+    - 1.85
+    yaw: 90.0
+    color:
+    - 0.58
+    - 0.47
+    - 0.42
+  - category: sofa
+    shape: box
+    size:
+    - 2.0
+    - 0.9
+    - 0.85
+    at:
+    - 4.9
+    - 0.55
+    yaw: 0.0
+    color:
+    - 0.36
+    - 0.45
+    - 0.5
+  - category: tv
+    shape: box
+    size:
+    - 1.2
+    - 0.3
+    - 1.05
+    at:
+    - 4.65
+    - 4.65
+    yaw: 180.0
+    color:
+    - 0.04
+    - 0.09
+    - 0.09
+  - category: table
+    shape: box
+    size:
+    - 0.9
+    - 0.6
+    - 0.38
+    at:
+    - 5.05
+    - 1.8
+    yaw: 0.0
+    color:
+    - 0.55
+    - 0.36
+    - 0.21
+  - category: lamp
+    shape: cylinder
+    radius: 0.15
+    height: 1.6
+    at:
+    - 3.45
+    - 4.65
+    yaw: 0.0
+    color:
+    - 0.86
+    - 0.81
+    - 0.55
+  - category: shelf
+    shape: box
+    size:
+    - 1.0
+    - 0.35
+    - 1.8
+    at:
+    - 6.25
+    - 1.9
+    yaw: -90.0
+    color:
+    - 0.53
+    - 0.34
+    - 0.23
+  furniture: library
+agent:
+  start:
+    at:
+    - 5.35
+    - 3.4
+    yaw: -30.0
+task:
+  kind: instruction
+  instruction: You are starting in the living room. Turn around and walk over to the lamp and stand next to it for a moment. From there, head towards the doorway that leads out of this room. Go through the doorway into the kitchen and continue straight; you will pass the stool on your right. Keep walking through the kitchen until you reach the sink, then stop right next to it. That is the end of the route.
+  goal:
+  - 1.15
+  - 0.75
+  reference_path:
+  - - 5.35
+    - 3.4
+  - - 4.77
+    - 3.69
+  - - 4.2
+    - 3.98
+  - - 3.63
+    - 4.28
+  - - 3.38
+    - 3.58
+  - - 3.03
+    - 3.1
+  - - 2.68
+    - 2.63
+  - - 2.68
+    - 2.23
+  - - 2.68
+    - 1.83
+  - - 2.53
+    - 1.58
+  - - 2.06
+    - 1.29
+  - - 1.59
+    - 1.01
+  - - 1.15
+    - 0.75
+limits:
+  max_steps: 500
+perception:
+  detector: nanodet
