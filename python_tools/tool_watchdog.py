@@ -13,7 +13,10 @@ inside: the process that supervises the episode (`harnessvln run --timeout`) is 
 A tool that forks (`os.fork()`, a daemonised helper) would leave its processes running after
 the call, copies of the whole engine among them. `children()` before the call and
 `end_children(before)` after it kill every process the call started (its children and their
-descendants, found through /proc) and reap the children.
+descendants, found through /proc) and reap the children. A helper that double-forks (its
+parent exits at once, as a daemon does) would be re-parented to init and out of reach, so
+`children()` first makes this process a child subreaper (Linux `PR_SET_CHILD_SUBREAPER`):
+orphaned descendants are re-parented to it instead, and are found as its children.
 
 The handler stays installed and raises only while an expired call is current, so a signal
 that arrives late (after `disarm`) does nothing. Signals reach only the main thread: on any
@@ -106,8 +109,28 @@ def _parents():
     return out
 
 
+PR_SET_CHILD_SUBREAPER = 36
+_subreaper = False
+
+
+def _become_subreaper():
+    """Orphaned descendants (a double fork) come back to this process, not to init."""
+    global _subreaper
+    if _subreaper:
+        return
+    _subreaper = True
+    try:
+        import ctypes
+
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(PR_SET_CHILD_SUBREAPER, 1, 0, 0, 0)
+    except (OSError, AttributeError):
+        pass
+
+
 def children():
     """The pids of this process's children now (what a tool call must leave running)."""
+    _become_subreaper()
     me = os.getpid()
     return frozenset(pid for pid, parent in _parents().items() if parent == me)
 

@@ -78,3 +78,33 @@ def test_processes_a_call_forks_are_killed_after_it():
     assert not os.path.exists(f"/proc/{pid}")
     # Processes running before the call are left alone.
     assert tool_watchdog.end_children(tool_watchdog.children()) == 0
+
+
+def test_a_double_forked_daemon_is_killed_after_the_call(tmp_path):
+    """The helper's parent exits at once (a daemon's double fork, with setsid): the
+    grandchild is orphaned, yet comes back to this process and is killed."""
+    import os
+    import time
+
+    pid_file = tmp_path / "daemon.pid"
+    before = tool_watchdog.children()
+    pid = os.fork()
+    if pid == 0:
+        os.setsid()
+        if os.fork() == 0:
+            pid_file.write_text(str(os.getpid()))
+            time.sleep(60)
+            os._exit(0)
+        os._exit(0)
+    deadline = time.time() + 5
+    while not pid_file.exists() or not pid_file.read_text():
+        assert time.time() < deadline, "the daemon never started"
+        time.sleep(0.02)
+    daemon = int(pid_file.read_text())
+    assert os.path.exists(f"/proc/{daemon}")
+    tool_watchdog.end_children(before)
+    # Killed and reaped (it was re-parented to this process, the subreaper).
+    deadline = time.time() + 5
+    while os.path.exists(f"/proc/{daemon}"):
+        assert time.time() < deadline, f"the daemon {daemon} still runs after the call"
+        time.sleep(0.02)

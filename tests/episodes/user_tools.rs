@@ -396,7 +396,24 @@ def run(args, context):
         os._exit(0)
     with open(os.environ["FORKER_PID_FILE"], "a") as f:
         f.write(f"{pid}\n")
-    return {"measurements": {"child": pid}}
+    # A daemon's double fork: the middle process exits at once, orphaning the sleeper.
+    r, w = os.pipe()
+    middle = os.fork()
+    if middle == 0:
+        os.setsid()
+        daemon = os.fork()
+        if daemon == 0:
+            time.sleep(60)
+            os._exit(0)
+        os.write(w, f"{daemon}\n".encode())
+        os._exit(0)
+    os.close(w)
+    daemon = int(os.read(r, 64).decode())
+    os.close(r)
+    os.waitpid(middle, 0)
+    with open(os.environ["FORKER_PID_FILE"], "a") as f:
+        f.write(f"{daemon}\n")
+    return {"measurements": {"child": pid, "daemon": daemon}}
 "#;
 
 const FORK_PLANNER: &str = r#"
@@ -409,7 +426,8 @@ fn plan(role, ctx) {
 "#;
 
 /// A user tool that calls `os.fork()` left its child running after the run: the processes
-/// a call starts are killed when it returns.
+/// a call starts are killed when it returns, a double-forked daemon (orphaned at once)
+/// included.
 #[test]
 fn a_child_a_python_tool_forks_is_gone_after_the_call() {
     let dir = std::env::temp_dir().join(format!("harnessvln-forker-{}", std::process::id()));
