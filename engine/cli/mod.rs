@@ -285,6 +285,18 @@ fn run_in_process(args: &RunArgs) -> Result<ExitCode> {
         crate::report::write_gif(&frames, &outcome.run_dir.join("dashboard.gif"))?;
     }
     print_run_result(&outcome, args.json)?;
+    if outcome.metrics["failure_category"] == "error" {
+        // The episode ran to its end but in error (a script error): recorded, and said.
+        let error = outcome.metrics["error"]
+            .as_str()
+            .unwrap_or("the episode ended in error");
+        eprintln!(
+            "harnessvln: error: {}; recorded as failure_category error in {}",
+            crate::record::names::terminal_text(error),
+            outcome.run_dir.join(crate::record::METRICS_FILE).display()
+        );
+        return Ok(ExitCode::from(1));
+    }
     Ok(ExitCode::SUCCESS)
 }
 

@@ -30,6 +30,11 @@ pub(super) fn episode_metrics(
         scenario,
         started.elapsed().as_secs_f64(),
     );
+    // An episode the loop script ended in error says why, as a crashed worker's record does
+    // (`error`), so `run` can print it and `eval`'s record carries it.
+    if let Some(error) = script_error(&h) {
+        metrics["error"] = json!(error);
+    }
     let planner = handle.planner.borrow();
     if let Some(u) = &planner.unavailable {
         metrics["planner_error"] = json!(u.error);
@@ -41,6 +46,14 @@ pub(super) fn episode_metrics(
         metrics["usage"] = json!(UsageReport::from_transcript(&entries));
     }
     Ok(metrics)
+}
+
+/// The script error that ended the episode (the last decision line's), if one did.
+fn script_error(h: &Harness) -> Option<String> {
+    if h.terminal().is_none_or(|t| t.reason != "script_error") {
+        return None;
+    }
+    h.last_line().and_then(|l| l.script_error.clone())
 }
 
 /// What the oracle scores: the trajectory and the counters, read off the harness once.

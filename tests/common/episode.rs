@@ -241,6 +241,30 @@ pub fn assert_ok(out: &Output) {
     );
 }
 
+/// `run` of an episode that ended in error (a script error): exit status 1, and stderr
+/// says so, naming the error the run folder's metrics.json records and where. Returns the
+/// recorded error.
+pub fn assert_episode_error(out: &Output, run_dir: &Path) -> String {
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(
+        out.status.code(),
+        Some(1),
+        "an episode that ended in error exits 1\nstdout:\n{}\nstderr:\n{stderr}",
+        String::from_utf8_lossy(&out.stdout)
+    );
+    let m = metrics(run_dir);
+    assert_eq!(m["failure_category"], "error", "{m}");
+    let error = m["error"]
+        .as_str()
+        .unwrap_or_else(|| panic!("metrics.json records no error: {m}"))
+        .to_string();
+    assert!(
+        stderr.contains(&format!("harnessvln: error: {error}")) && stderr.contains("metrics.json"),
+        "stderr must name the error ({error}):\n{stderr}"
+    );
+    error
+}
+
 /// A decision's planner record (`null` when it made no planner call).
 pub fn planner(e: &DecisionLine) -> &Value {
     static NONE: Value = Value::Null;

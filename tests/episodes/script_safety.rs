@@ -1,8 +1,8 @@
 //! Rhai limits: a planner script that loops forever, recurses without end or builds a huge
 //! string ends its decision with a located error; the episode is recorded as failed
-//! (failure_category "error") and the process exits normally.
+//! (failure_category "error", with the error), and `run` exits 1 printing it.
 
-use crate::common::episode::{assert_ok, events, metrics, run, scenario_with};
+use crate::common::episode::{assert_episode_error, events, metrics, run, scenario_with};
 use crate::common::fake_openai::temp_dir;
 use serde_json::Value;
 
@@ -30,7 +30,7 @@ fn run_with_planner_timed(tag: &str, body: &str, limit_s: u64) -> (String, Strin
     let out = dir.join("run");
     let started = std::time::Instant::now();
     let output = run(&scenario, &out, &[]);
-    assert_ok(&output);
+    let recorded = assert_episode_error(&output, &out);
     assert!(
         started.elapsed().as_secs() < limit_s,
         "the limit must end the decision promptly (took {:?})",
@@ -43,6 +43,10 @@ fn run_with_planner_timed(tag: &str, body: &str, limit_s: u64) -> (String, Strin
         .find(|x| x.kind == "script_error")
         .and_then(|x| x.detail)
         .unwrap_or_else(|| panic!("no script_error event in {}", out.display()));
+    assert_eq!(
+        recorded, detail,
+        "metrics.json error is the script_error event's"
+    );
     let stderr = String::from_utf8_lossy(&output.stderr).into_owned();
     (script.display().to_string(), detail, metrics(&out), stderr)
 }
@@ -118,4 +122,15 @@ fn slow_loops_end_at_the_script_time_limit() {
             stderr.len()
         );
     }
+}
+
+/// `run` exited 0 when the episode ended in `script_error` and never printed the error: it
+/// now exits 1, with the error (as metrics.json records it) on stderr.
+#[test]
+fn a_script_error_makes_run_exit_1_and_print_the_error() {
+    let (_, detail, m, stderr) =
+        run_with_planner_timed("rhai-throw", "    throw \"no plan today\";", 120);
+    assert_eq!(m["error"], detail.as_str(), "{m}");
+    assert!(detail.contains("no plan today"), "{detail}");
+    assert!(stderr.contains("no plan today"), "{stderr}");
 }

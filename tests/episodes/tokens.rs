@@ -21,8 +21,9 @@ task: {kind: objectnav, target: chair}
 limits: {max_steps: 60}
 "#;
 
-/// Run the scenario with `loop_rhai` as the loop script; returns (exit ok, run folder, stderr).
-fn run_loop(tag: &str, loop_rhai: &str) -> (bool, std::path::PathBuf, String) {
+/// Run the scenario with `loop_rhai` as the loop script; returns (exit code, run folder,
+/// stderr).
+fn run_loop(tag: &str, loop_rhai: &str) -> (Option<i32>, std::path::PathBuf, String) {
     let root = crate::common::scenario_run::root();
     let dir = temp_dir(tag);
     let scripts = dir.join("scripts");
@@ -42,7 +43,7 @@ fn run_loop(tag: &str, loop_rhai: &str) -> (bool, std::path::PathBuf, String) {
         .output()
         .unwrap();
     (
-        out.status.success(),
+        out.status.code(),
         out_dir,
         String::from_utf8_lossy(&out.stderr).to_string(),
     )
@@ -52,7 +53,7 @@ fn run_loop(tag: &str, loop_rhai: &str) -> (bool, std::path::PathBuf, String) {
 fn a_proposal_checked_before_the_agent_moved_is_refused_as_stale() {
     // query_depth is checked on a fresh view, then the agent turns (an observe costs steps)
     // before the old token is dispatched.
-    let (ok, run, stderr) = run_loop(
+    let (code, run, stderr) = run_loop(
         "token-stale",
         r#"
 fn decide(h) {
@@ -66,7 +67,7 @@ fn decide(h) {
 }
 "#,
     );
-    assert!(ok, "{stderr}");
+    assert_eq!(code, Some(0), "{stderr}");
     let ev = events(&run);
     let first = &ev[0];
     assert_eq!(
@@ -88,7 +89,7 @@ fn decide(h) {
 
 #[test]
 fn a_checked_proposal_runs_once() {
-    let (ok, run, stderr) = run_loop(
+    let (code, run, stderr) = run_loop(
         "token-twice",
         r#"
 fn decide(h) {
@@ -101,7 +102,7 @@ fn decide(h) {
 }
 "#,
     );
-    assert!(ok, "{stderr}");
+    assert_eq!(code, Some(0), "{stderr}");
     let ev = events(&run);
     let logs: Vec<&str> = ev[0]
         .events
@@ -115,7 +116,7 @@ fn decide(h) {
 
 #[test]
 fn a_script_cannot_apply_feedback_it_made() {
-    let (ok, run, stderr) = run_loop(
+    let (code, run, stderr) = run_loop(
         "token-forged",
         r#"
 fn decide(h) {
@@ -125,9 +126,11 @@ fn decide(h) {
 }
 "#,
     );
+    // A script error ends the episode (recorded), and `run` exits 1 saying why.
+    assert_eq!(code, Some(1), "{stderr}");
     assert!(
-        ok,
-        "a script error ends the episode, not the process: {stderr}"
+        stderr.contains("harnessvln: error:") && stderr.contains("feedback"),
+        "{stderr}"
     );
     let ev = events(&run);
     let last = ev.last().unwrap();
@@ -148,7 +151,7 @@ fn decide(h) {
 
 #[test]
 fn feedback_is_applied_once() {
-    let (ok, run, stderr) = run_loop(
+    let (code, run, stderr) = run_loop(
         "token-update-twice",
         r#"
 fn decide(h) {
@@ -158,7 +161,11 @@ fn decide(h) {
 }
 "#,
     );
-    assert!(ok, "{stderr}");
+    assert_eq!(
+        code,
+        Some(1),
+        "the episode ended in a script error: {stderr}"
+    );
     let ev = events(&run);
     assert_eq!(
         ev.len(),

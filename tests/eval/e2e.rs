@@ -164,3 +164,72 @@ fn cli_eval_killed_midway_resumes_without_redoing_or_losing_episodes() {
     );
     assert_eq!(comparable(&a), comparable(&b));
 }
+
+/// `run` exits 1 when its episode ends in a script error; `eval` decides by the worker's
+/// metrics.json, so the episode is still a recorded failure (category `error`, with the
+/// script's message) beside the episode that ran normally, and nothing is lost.
+#[test]
+fn an_episode_ending_in_a_script_error_is_a_recorded_failure_of_the_eval() {
+    let tmp = tempdir("script-error");
+    let suite = tmp.join("suite");
+    std::fs::create_dir_all(&suite).unwrap();
+    let base = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/smoke/objectnav-in-view.yaml");
+    let text = std::fs::read_to_string(&base).unwrap();
+    let script = tmp.join("throws.rhai");
+    std::fs::write(
+        &script,
+        "fn plan(role, ctx) {\n    if role == \"init\" { return #{ todos: [] }; }\n    throw \"no plan today\";\n}\n",
+    )
+    .unwrap();
+    let erroring = text
+        .replace("name: objectnav-in-view", "name: throws")
+        .replace(
+            "planner: {kind: heuristic}",
+            &format!("planner: {{kind: heuristic, script: {}}}", script.display()),
+        );
+    assert_ne!(erroring, text);
+    std::fs::write(suite.join("throws.yaml"), erroring).unwrap();
+    std::fs::write(suite.join("fine.yaml"), text).unwrap();
+    let out = tmp.join("out");
+    let status = Command::new(BIN)
+        .arg("eval")
+        .arg(&suite)
+        .arg("--out")
+        .arg(&out)
+        .args(["--quiet", "--max-steps", "24"])
+        .stdout(Stdio::null())
+        .status()
+        .unwrap();
+    assert_eq!(
+        status.code(),
+        Some(1),
+        "an eval with an errored episode exits 1"
+    );
+    let results = std::fs::read_to_string(out.join("results.jsonl")).unwrap();
+    let records: Vec<serde_json::Value> = results
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(records.len(), 2, "{results}");
+    let throws = records
+        .iter()
+        .find(|r| r["episode_id"] == "throws")
+        .unwrap_or_else(|| panic!("{results}"));
+    assert_eq!(throws["failure_category"], "error", "{throws}");
+    assert!(
+        throws["error"]
+            .as_str()
+            .is_some_and(|e| e.contains("no plan today")),
+        "{throws}"
+    );
+    // Its own record, not the supervisor's crash record.
+    let folder = out.join("episodes/throws");
+    assert!(folder.join("events.jsonl").is_file());
+    assert!(!folder.join("eval-runner-stderr.txt").exists());
+    let fine = records
+        .iter()
+        .find(|r| r["episode_id"] == "objectnav-in-view")
+        .unwrap_or_else(|| panic!("{results}"));
+    assert_ne!(fine["failure_category"], "error", "{fine}");
+    let _ = std::fs::remove_dir_all(&tmp);
+}

@@ -223,7 +223,9 @@ def classify_run(rc, stdout, stderr, timed_out, file):
     bad = bad_outcome(rc, stderr, timed_out)
     if bad:
         return bad
-    if rc == 0:
+    # An episode that ran to its end in error (a script error) is recorded: `run` prints
+    # the metrics, says so on stderr and exits 1.
+    if rc == 0 or (rc == 1 and "recorded as failure_category error" in stderr):
         try:
             metrics = json.loads(stdout[: stdout.rindex("}") + 1])
         except ValueError:

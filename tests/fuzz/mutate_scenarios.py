@@ -238,7 +238,9 @@ def classify(path, proc_rc, stdout, stderr, timed_out):
         return "killed"
     if proc_rc == 101 or "panicked" in stderr:
         return "panic"
-    if proc_rc == 0:
+    # An episode that ran to its end in error (a script error) is recorded: `run` prints
+    # the metrics, says so on stderr and exits 1.
+    if proc_rc == 0 or (proc_rc == 1 and "recorded as failure_category error" in stderr):
         try:
             metrics = json.loads(stdout[: stdout.rindex("}") + 1])
         except ValueError:
