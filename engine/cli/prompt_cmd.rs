@@ -67,6 +67,12 @@ pub enum PromptError {
         run: String,
         decisions: usize,
     },
+    #[error("{run} has no decision {decision}: its events.jsonl holds {held} (decisions count from 1)", held = decisions_held(*.decisions))]
+    NoSuchDecision {
+        decision: u32,
+        run: String,
+        decisions: usize,
+    },
     #[error("--send: {0}")]
     Send(String),
     #[error("serializing {what}: {cause}")]
@@ -74,6 +80,14 @@ pub enum PromptError {
         what: &'static str,
         cause: serde_json::Error,
     },
+}
+
+fn decisions_held(n: usize) -> String {
+    match n {
+        0 => "no decisions".to_string(),
+        1 => "1 decision".to_string(),
+        n => format!("{n} decisions"),
+    }
 }
 
 fn to_json(what: &'static str, v: &impl serde::Serialize) -> Result<Value, PromptError> {
@@ -459,6 +473,15 @@ pub fn run_prompt(args: &PromptArgs) -> Result<(), PromptError> {
     let dir = resolve_run(&args.run, args.episode.as_deref())?;
     let run_json = read_json(&dir.join("run.json"))?;
     let events = read_events(&dir)?;
+    // The re-run would reach a decision the recorded episode never made (an empty or short
+    // log) and render a prompt for it as if it had been recorded.
+    if args.step == 0 || args.step as usize > events.len() {
+        return Err(PromptError::NoSuchDecision {
+            decision: args.step,
+            run: dir.display().to_string(),
+            decisions: events.len(),
+        });
+    }
     let scratch = Scratch::new();
     let opts = rerun_options(&dir, &run_json, args, scratch.0.clone())?;
     let outcome = run_episode(&dir.join("scenario.yaml"), &opts)

@@ -171,7 +171,7 @@ fn bad_requests_are_clear_errors() {
     let cases: [(&[&str], &str); 4] = [
         (
             &["--run", run_dir, "--step", "99"],
-            "made no `plan` planner call",
+            "has no decision 99: its events.jsonl holds ",
         ),
         (
             &["--run", run_dir, "--step", "1", "--role", "dance"],
@@ -200,6 +200,36 @@ fn bad_requests_are_clear_errors() {
         assert!(err.contains(expected), "{args:?}: stderr was {err}");
         assert!(!err.contains("panicked"));
     }
+    // A run whose event log is empty re-ran and rendered decision 3 as if it were recorded.
+    let empty = temp_dir("prompt-empty-log");
+    let status = std::process::Command::new("cp")
+        .arg("-r")
+        .arg(&out)
+        .arg(empty.join("run"))
+        .status()
+        .expect("cp");
+    assert!(status.success());
+    std::fs::write(empty.join("run/events.jsonl"), "").expect("empty the log");
+    let empty_run = empty.join("run");
+    for step in ["3", "0"] {
+        let o = prompt(&["--run", empty_run.to_str().unwrap(), "--step", step]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "--step {step}: {err}");
+        assert!(
+            err.contains(&format!(
+                "has no decision {step}: its events.jsonl holds no decisions"
+            )),
+            "--step {step}: {err}"
+        );
+        assert!(o.stdout.is_empty(), "no prompt is rendered");
+    }
+    let decisions = events(&out).len();
+    let o = prompt(&["--run", run_dir, "--step", &(decisions + 1).to_string()]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains(&format!("holds {decisions} decisions")),
+        "{err}"
+    );
     // An evaluation folder: one episode is picked without --episode, two need it.
     let eval = temp_dir("prompt-eval");
     let copy = |name: &str| {
