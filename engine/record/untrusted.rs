@@ -139,7 +139,25 @@ pub fn check_regular(path: &Path, limit: u64) -> Result<Metadata, UntrustedError
 /// was checked (same device and inode), so a swap in between is refused too.
 pub fn open_regular(path: &Path, limit: u64) -> Result<File, UntrustedError> {
     let before = check_regular(path, limit)?;
-    let f = File::open(path).map_err(io_err("open", path))?;
+    open_checked(path, &before)
+}
+
+/// The open of a file `check_regular` passed as `before`. It never blocks and never follows
+/// a symlink: a FIFO swapped in after the check would block a plain open until a writer
+/// came (`O_NONBLOCK` returns at once), a symlink swapped in fails (`O_NOFOLLOW`), and
+/// anything but the checked file is refused.
+fn open_checked(path: &Path, before: &Metadata) -> Result<File, UntrustedError> {
+    use std::os::unix::fs::OpenOptionsExt;
+    let f = OpenOptions::new()
+        .read(true)
+        .custom_flags(nix::libc::O_NONBLOCK | nix::libc::O_NOFOLLOW)
+        .open(path)
+        .map_err(|cause| match cause.raw_os_error() {
+            Some(nix::libc::ELOOP) => UntrustedError::Symlink {
+                path: path.to_path_buf(),
+            },
+            _ => io_err("open", path)(cause),
+        })?;
     let after = f.metadata().map_err(io_err("read", path))?;
     if after.dev() != before.dev() || after.ino() != before.ino() || !after.is_file() {
         return Err(UntrustedError::NotRegular {
@@ -321,6 +339,45 @@ mod tests {
         std::os::unix::fs::symlink(d.join("frames"), d.join("linked")).unwrap();
         assert!(matches!(
             read_jpeg(&d, "linked/e.jpg"),
+            Err(UntrustedError::Symlink { .. })
+        ));
+        let _ = std::fs::remove_dir_all(&d);
+    }
+
+    /// A FIFO (or a symlink) swapped in between the type check and the open: the open
+    /// returns at once and the swap is refused, with no writer ever coming.
+    #[test]
+    fn a_fifo_swapped_in_after_the_check_does_not_block_the_open() {
+        let d = scratch("swap");
+        let path = d.join("metrics.json");
+        std::fs::write(&path, b"{}").unwrap();
+        let checked = check_regular(&path, 1024).unwrap();
+        std::fs::remove_file(&path).unwrap();
+        nix_mkfifo(&path);
+        let (tx, rx) = std::sync::mpsc::channel();
+        let p = path.clone();
+        let c = checked.clone();
+        std::thread::spawn(move || {
+            let _ = tx.send(open_checked(&p, &c).map(|_| ()));
+        });
+        let opened = rx
+            .recv_timeout(std::time::Duration::from_secs(5))
+            .expect("the open of a swapped-in FIFO blocked");
+        assert!(
+            matches!(
+                opened,
+                Err(UntrustedError::NotRegular {
+                    kind: "file replaced while opened",
+                    ..
+                })
+            ),
+            "{opened:?}"
+        );
+        std::fs::remove_file(&path).unwrap();
+        std::fs::write(d.join("elsewhere.json"), b"{}").unwrap();
+        std::os::unix::fs::symlink(d.join("elsewhere.json"), &path).unwrap();
+        assert!(matches!(
+            open_checked(&path, &checked),
             Err(UntrustedError::Symlink { .. })
         ));
         let _ = std::fs::remove_dir_all(&d);
