@@ -178,6 +178,10 @@ pub fn run_episode(
     }
     let mut progress = Progress::new(scenario.max_steps(), opts.quiet);
     drive_loop(&engine, &handle, &oracle, opts, &mut progress, &run_dir);
+    // The map the agent built, for the viewer to draw the poses on.
+    if let Err(e) = super::map_record::write_map(&handle.harness.borrow(), &run_dir) {
+        progress.note(&format!("map not recorded: {e}"));
+    }
     progress.finish();
 
     let metrics = episode_metrics(&handle, &oracle, &scenario, &renderer, started, &run_root)?;

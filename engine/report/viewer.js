@@ -45,7 +45,8 @@
   // Header: run provenance, metrics, notes.
   var header = add(app, el("header"));
   var run = data.run || {};
-  add(header, el("h1", null, "Episode " + (run.run_id || "(no run.json)")));
+  // The episode id (an eval worker's run id names its temporary folder).
+  add(header, el("h1", null, "Episode " + (data.title || run.run_id || "(no run.json)")));
   var meta = add(header, el("div", "meta"));
   var planner = run.planner ? (run.planner.kind || "") + (run.planner.model ? " / " + run.planner.model : "") : "-";
   add(meta, kvTable({
@@ -146,6 +147,19 @@
     if (!pts.length) return;
     var xs = pts.map(function (p) { return p.x_m; }).concat(goals.map(function (g) { return g[0]; }));
     var ys = pts.map(function (p) { return p.y_m; }).concat(goals.map(function (g) { return g[1]; }));
+    // The agent's recorded occupancy map under the poses (explored free space, obstacles).
+    var m = data.map, mapSrc = m && images[m.key];
+    if (mapSrc) {
+      var im = document.createElementNS(svgNS, "image");
+      im.setAttribute("href", mapSrc);
+      im.setAttribute("x", m.x_m); im.setAttribute("y", -(m.y_m + m.height_m));
+      im.setAttribute("width", m.width_m); im.setAttribute("height", m.height_m);
+      im.setAttribute("preserveAspectRatio", "none");
+      im.setAttribute("class", "map");
+      svg.appendChild(im);
+      xs.push(m.x_m, m.x_m + m.width_m);
+      ys.push(m.y_m, m.y_m + m.height_m);
+    }
     var minx = Math.min.apply(null, xs) - 1, maxx = Math.max.apply(null, xs) + 1;
     var miny = Math.min.apply(null, ys) - 1, maxy = Math.max.apply(null, ys) + 1;
     svg.setAttribute("viewBox", minx + " " + (-maxy) + " " + (maxx - minx) + " " + (maxy - miny));

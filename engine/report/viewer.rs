@@ -12,6 +12,7 @@ use super::ReportError;
 use super::decision_facts::{BoxFact, DecisionFacts, decision_facts};
 use super::html::{escape, json_for_script};
 use super::run_folder::{read_events, read_json_opt, resolve_inside};
+use crate::episode::{MAP_FILE, MAP_IMAGE};
 use crate::limits::REPORT_FRAME_BYTES;
 use crate::record::DecisionLine;
 use crate::record::untrusted::{UntrustedError, inside, read_image, read_regular, write_replacing};
@@ -95,7 +96,9 @@ fn build_page(run_dir: &Path) -> Result<String, ReportError> {
                 .map(|n| n.to_string_lossy().into_owned())
                 .unwrap_or_default()
         });
-    let data = json!({"run": run, "metrics": metrics, "notes": notes, "steps": steps});
+    let map = map_layer(run_dir, &mut images, &mut notes);
+    let data = json!({"run": run, "metrics": metrics, "notes": notes, "steps": steps,
+                      "title": title, "map": map});
     let json_err = |cause| ReportError::Json {
         what: "viewer data",
         path: run_dir.to_path_buf(),
@@ -258,6 +261,51 @@ fn embed(
             None
         }
     }
+}
+
+/// The recorded occupancy map (map.json, map.png) the trajectory is drawn on: where the
+/// image lies in the world, or null when the run has none (an older run) or it is unusable
+/// (said in a note). The image is always `map.png`, whatever map.json names.
+fn map_layer(
+    run_dir: &Path,
+    images: &mut BTreeMap<String, String>,
+    notes: &mut Vec<String>,
+) -> Value {
+    let meta = match read_json_opt(&run_dir.join(MAP_FILE), "map.json") {
+        Ok(Some(m)) => m,
+        Ok(None) => return Value::Null,
+        Err(e) => {
+            notes.push(format!("map.json not used: {e}"));
+            return Value::Null;
+        }
+    };
+    let num = |v: &Value| v.as_f64().filter(|x| x.is_finite() && x.abs() < 1e6);
+    let cells = |key: &str| {
+        meta.get(key)
+            .and_then(Value::as_u64)
+            .filter(|n| (1..=16_384).contains(n))
+    };
+    let corner = meta.get("min_xy_m").and_then(Value::as_array);
+    let at = corner
+        .filter(|c| c.len() == 2)
+        .and_then(|c| Some([num(&c[0])?, num(&c[1])?]));
+    let cell_m = meta
+        .get("cell_m")
+        .and_then(num)
+        .filter(|c| *c > 0.0 && *c <= 10.0);
+    let (Some(at), Some(cell_m), Some(w), Some(h)) = (at, cell_m, cells("width"), cells("height"))
+    else {
+        notes.push(
+            "map.json not used: it needs min_xy_m [x, y], cell_m in (0, 10] and width, height in 1..=16384"
+                .into(),
+        );
+        return Value::Null;
+    };
+    let Some(key) = embed(run_dir, MAP_IMAGE, false, images, notes) else {
+        return Value::Null;
+    };
+    json!({"key": key, "x_m": at[0], "y_m": at[1],
+           "width_m": w as f64 * cell_m, "height_m": h as f64 * cell_m})
 }
 
 fn untrusted(what: &'static str) -> impl FnOnce(UntrustedError) -> ReportError {

@@ -157,6 +157,30 @@ fn import_and_eval_every_format_on_a_mesh_scene() {
         let r: Value = serde_json::from_str(line).unwrap();
         let m = &r["metrics"];
         assert!(m["steps"].as_u64().unwrap() > 0, "{}", r["episode_id"]);
+        // Its viewer draws the poses on the map the agent built in the mesh scene (it drew
+        // them on a blank canvas), and is titled with the episode id.
+        let id = r["episode_id"].as_str().unwrap();
+        let folder = out
+            .join("episodes")
+            .join(harnessvln::eval::episode_folder_name(id));
+        let viewer = harnessvln::report::write_episode_viewer(&folder).unwrap();
+        let html = std::fs::read_to_string(viewer).unwrap();
+        assert!(
+            html.contains(&format!("<title>HarnessVLN episode {id}</title>")),
+            "{id}"
+        );
+        let open = "<script type=\"application/json\" id=\"viewer-data\">";
+        let start = html.find(open).unwrap() + open.len();
+        let data: Value =
+            serde_json::from_str(&html[start..start + html[start..].find("</script>").unwrap()])
+                .unwrap();
+        assert_eq!(data["map"]["key"], "map.png", "{id}: {}", data["notes"]);
+        assert!(
+            data["map"]["width_m"].as_f64().unwrap() > 0.5,
+            "{id}: {}",
+            data["map"]
+        );
+        assert_eq!(data["title"], id);
         let names: Vec<&str> = m["protocols"]
             .as_object()
             .unwrap()

@@ -168,10 +168,112 @@ fn an_eval_episode_viewer_is_titled_with_the_episode_id() {
         metrics("r2r-2", "instruction", true, 8).to_string(),
     )
     .unwrap();
-    let (html, _) = viewer_within(&dir, Duration::from_secs(60));
+    let (html, data) = viewer_within(&dir, Duration::from_secs(60));
     assert!(
         html.contains("<title>HarnessVLN episode r2r-2</title>"),
         "titled with the episode id, not the worker's temporary folder"
+    );
+    // The page's heading ("Episode ...") is drawn from `title`, not from run.json's run_id.
+    assert_eq!(data["title"], "r2r-2");
+    assert!(
+        !html.contains("\"Episode \" + (run.run_id"),
+        "heading uses data.title"
+    );
+}
+
+/// A run's map as the engine records it: `w` x `h` cells of `cell_m` from `min`.
+fn write_map(dir: &Path, min: [f64; 2], cell_m: f64, w: u32, h: u32) {
+    let img = image::RgbaImage::from_pixel(w, h, image::Rgba([252, 252, 250, 255]));
+    img.save(dir.join("map.png")).unwrap();
+    std::fs::write(
+        dir.join("map.json"),
+        json!({"image": "map.png", "min_xy_m": min, "cell_m": cell_m, "width": w, "height": h})
+            .to_string(),
+    )
+    .unwrap();
+}
+
+/// The viewer of a mesh-scene episode drew the poses on a blank canvas: it now draws the
+/// occupancy map the run recorded (map.json, map.png) under them, placed in world metres.
+#[test]
+fn the_viewer_draws_the_poses_on_the_recorded_map() {
+    let dir = run("untrusted-map");
+    write_map(&dir, [-1.5, 0.5], 0.05, 80, 40);
+    let (_, data) = viewer_within(&dir, Duration::from_secs(60));
+    let map = &data["map"];
+    assert_eq!(map["key"], "map.png", "{map}");
+    assert_eq!(map["x_m"], -1.5);
+    assert_eq!(map["y_m"], 0.5);
+    assert!(
+        (map["width_m"].as_f64().unwrap() - 4.0).abs() < 1e-9,
+        "{map}"
+    );
+    assert!(
+        (map["height_m"].as_f64().unwrap() - 2.0).abs() < 1e-9,
+        "{map}"
+    );
+    let html = std::fs::read_to_string(dir.join("viewer.html")).unwrap();
+    let images = script_json(&html, "viewer-images");
+    assert!(
+        images["map.png"]
+            .as_str()
+            .is_some_and(|u| u.starts_with("data:image/png;base64,")),
+        "the map is embedded"
+    );
+    // A run without a map (recorded before maps were kept) has none, and no note.
+    std::fs::remove_file(dir.join("map.json")).unwrap();
+    let (_, data) = viewer_within(&dir, Duration::from_secs(60));
+    assert!(data["map"].is_null());
+    assert!(!notes(&data).contains("map"), "{}", notes(&data));
+}
+
+/// map.json and map.png are untrusted like the rest: a non-finite or absurd placement, a
+/// path of its own choosing, a map.png that is a symlink or not a PNG are notes, not a map.
+#[test]
+fn a_hostile_map_is_a_note_not_a_map() {
+    let dir = run("untrusted-map-hostile");
+    let outside = dir.parent().unwrap().join("secret.png");
+    write_map(dir.parent().unwrap(), [0.0, 0.0], 0.05, 4, 4);
+    std::fs::rename(dir.parent().unwrap().join("map.png"), &outside).unwrap();
+    let bad_metas = [
+        json!({"min_xy_m": [f64::MAX, 0.0], "cell_m": 0.05, "width": 4, "height": 4}).to_string(),
+        r#"{"min_xy_m": [0, 0], "cell_m": -1, "width": 4, "height": 4}"#.to_string(),
+        r#"{"min_xy_m": [0, 0], "cell_m": 0.05, "width": 100000000, "height": 4}"#.to_string(),
+        r#"{"min_xy_m": "here", "cell_m": 0.05, "width": 4, "height": 4}"#.to_string(),
+        "{not json".to_string(),
+    ];
+    write_map(&dir, [0.0, 0.0], 0.05, 4, 4);
+    for meta in &bad_metas {
+        std::fs::write(dir.join("map.json"), meta).unwrap();
+        let (_, data) = viewer_within(&dir, Duration::from_secs(60));
+        assert!(data["map"].is_null(), "{meta}: {}", data["map"]);
+        assert!(
+            notes(&data).contains("map.json not used"),
+            "{meta}: {}",
+            notes(&data)
+        );
+    }
+    // It names another image: ignored, map.png is the only one used.
+    std::fs::write(
+        dir.join("map.json"),
+        json!({"image": outside, "min_xy_m": [0.0, 0.0], "cell_m": 0.05, "width": 4, "height": 4})
+            .to_string(),
+    )
+    .unwrap();
+    std::fs::remove_file(dir.join("map.png")).unwrap();
+    std::os::unix::fs::symlink(&outside, dir.join("map.png")).unwrap();
+    let (html, data) = viewer_within(&dir, Duration::from_secs(60));
+    assert!(data["map"].is_null(), "{}", data["map"]);
+    assert!(notes(&data).contains("symlink"), "{}", notes(&data));
+    assert!(script_json(&html, "viewer-images").get("map.png").is_none());
+    std::fs::remove_file(dir.join("map.png")).unwrap();
+    std::fs::write(dir.join("map.png"), b"root:x:0:0").unwrap();
+    let (_, data) = viewer_within(&dir, Duration::from_secs(60));
+    assert!(data["map"].is_null());
+    assert!(
+        notes(&data).contains("not an image/png"),
+        "{}",
+        notes(&data)
     );
 }
 
