@@ -48,6 +48,15 @@ fn viewer_slider_and_keys_move_between_decisions_and_no_script_runs() {
             dashboards: true,
         },
     );
+    // The agent's recorded map, as a run writes it: the trajectory is drawn on it.
+    image::RgbaImage::from_pixel(60, 40, image::Rgba([252, 252, 250, 255]))
+        .save(dir.join("map.png"))
+        .expect("map.png");
+    std::fs::write(
+        dir.join("map.json"),
+        r#"{"image": "map.png", "min_xy_m": [-1.0, -1.0], "cell_m": 0.1, "width": 60, "height": 40}"#,
+    )
+    .expect("map.json");
     let page = write_episode_viewer(&dir).expect("write viewer");
     let mut b = match Browser::launch(&dir.join("chromium-profile")) {
         Ok(b) => b,
@@ -119,6 +128,17 @@ fn viewer_slider_and_keys_move_between_decisions_and_no_script_runs() {
     // eval is a worker's temporary folder name).
     let title = b.eval("document.title").expect("title");
     assert_eq!(title, json!("HarnessVLN episode smoke-1"));
+    assert_eq!(
+        b.eval("document.querySelector('header h1').textContent")
+            .expect("heading"),
+        json!("Episode smoke-1")
+    );
+    // The poses sit on the recorded map: an image under them, 6 m x 4 m from (-1, -1).
+    assert_eq!(
+        b.eval("(function(){var i=document.querySelector('svg.traj image.map'); return i && [i.getAttribute('x'), i.getAttribute('y'), i.getAttribute('width'), i.getAttribute('height'), i.getAttribute('href').slice(0, 22)].join(' ');})()")
+            .expect("map image"),
+        json!("-1 -3 6 4 data:image/png;base64,")
+    );
     assert_eq!(
         b.eval("typeof window.__alerted").expect("alert flag"),
         json!("undefined")
