@@ -502,9 +502,18 @@ class Detector:
         q = canonical(query)
         best = max(answering, key=lambda d: d["score"], default=None)
         other = max(others, key=lambda d: d["score"], default=None)
-        if best is not None and best["score"] >= NANODET_VERIFY_SCORE:
+        # The close-up must show the query more than anything else at its centre: a couch
+        # read as a "chair" at 0.35 that the close-up calls a couch at 0.5 is a couch.
+        outranked = other is not None and best is not None and other["score"] > best["score"]
+        if best is not None and best["score"] >= NANODET_VERIFY_SCORE and not outranked:
             is_target, confidence = True, best["score"]
             reason = f"the close-up shows {_article(q)} ({best['label']}, {best['score']:.2f})"
+        elif outranked and best["score"] >= NANODET_VERIFY_SCORE:
+            is_target, confidence = False, other["score"]
+            reason = (
+                f"the close-up shows {_article(other['label'])} ({other['score']:.2f}) more than "
+                f"{_article(q)} ({best['label']}, {best['score']:.2f})"
+            )
         else:
             is_target = False
             confidence = 1.0 - (best["score"] if best else 0.0)

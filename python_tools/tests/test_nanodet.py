@@ -289,3 +289,14 @@ def test_verifier_outside_coco_is_the_sensor_model(model_dir, renders):
     a = Detector(labels, {"profile": "noisy"}, 1).verify(*args, box, "armchair")
     b = Detector(labels, {"profile": "noisy"}, 1, detector="nanodet").verify(*args, box, "armchair")
     assert b.pop("answered_by") == "sensor-model" and a == b
+
+
+def test_verifier_refuses_a_box_another_class_outranks(model_dir, renders):
+    """The close-up must show the query more than anything else at its centre. The chair at
+    1.6 m reads as a toilet (0.39) above a chair (0.32): refused as a chair, with both named
+    (the price: this true chair is refused from here; from 2.5 m it is confirmed)."""
+    rgb, depth, seg = renders("chair", 1.6)
+    det = Detector({furniture.OBJECT_ID: "chair"}, {"profile": "clean"}, 0, detector="nanodet")
+    v = det.verify(*frame_args(rgb, depth, seg), mask_box(seg), "chair")
+    assert not v["is_target"], v
+    assert v["reason"].startswith("the close-up shows a toilet (") and "more than a chair (chair, " in v["reason"], v
