@@ -131,6 +131,11 @@ NANODET_FRAME_CACHE = 8
 # A detection's anchor and area come from the depth frame: the box's pixels with a return
 # within this band beyond the box's near reading (its 20th percentile) are the object.
 NANODET_FOREGROUND_BAND_M = 0.5
+# A NanoDet box whose foreground lies on the floor plane is the floor: a parquet floor reads
+# as a "dining table" or a "bed" (0.5-0.65 on the renders of furnished rooms). Objects stand
+# up from it; the map's obstacle band starts at the same height (config.map).
+NANODET_FLOOR_BAND_M = 0.1
+NANODET_MIN_RAISED_SHARE = 0.5
 
 _DETECTOR_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), "detector")
 _NANODET = {}
@@ -455,7 +460,9 @@ class Detector:
             box = [max(0, int(math.floor(x1))), max(0, int(math.floor(y1))), min(w, int(math.ceil(x2))), min(h, int(math.ceil(y2)))]
             if (box[2] - box[0]) * (box[3] - box[1]) < self.min_area_px:
                 continue
-            area, anchor = self._depth_footprint(depth, box)
+            area, anchor, raised = self._depth_footprint(depth, box)
+            if raised < NANODET_MIN_RAISED_SHARE:
+                continue  # what the box shows lies on the floor plane: it is the floor
             out.append({
                 "category": query, "score": round(float(d["score"]), 4), "box": box, "area_px": area, "anchor": anchor,
                 "answered_by": "nanodet", "coco_label": d["label"], "latency_ms": latency,
@@ -464,15 +471,16 @@ class Detector:
         return out
 
     def _depth_footprint(self, depth, box):
-        """(area px, anchor [u, v]) of what a box shows, from depth: the pixels with a return
-        near the box's nearer readings are the object (what shows behind it is farther); the
-        anchor is their most interior pixel, so a depth patch there reads the object."""
+        """(area px, anchor [u, v], raised share) of what a box shows, from depth: the pixels
+        with a return near the box's nearer readings are the object (what shows behind it is
+        farther); the anchor is their most interior pixel, so a depth patch there reads the
+        object; the raised share is how many of them stand above the floor band."""
         x1, y1, x2, y2 = box
         patch = depth[y1:y2, x1:x2]
         lo, hi = (np.float32(x) for x in self.depth_range)
         valid = (patch > lo) & (patch < hi)
         if not valid.any():
-            return int(patch.size), [(x1 + x2) // 2, (y1 + y2) // 2]
+            return int(patch.size), [(x1 + x2) // 2, (y1 + y2) // 2], 1.0
         near = float(np.percentile(patch[valid], 20))
         fg = valid & (patch <= np.float32(near + NANODET_FOREGROUND_BAND_M))
         n, lab, stats, _ = cv2.connectedComponentsWithStats(fg.astype(np.uint8), connectivity=8)
@@ -480,7 +488,13 @@ class Detector:
         comp = (lab == biggest).astype(np.uint8)
         dist = cv2.distanceTransform(np.pad(comp, 1), cv2.DIST_L2, 5)[1:-1, 1:-1]
         v, u = np.unravel_index(int(np.argmax(dist)), dist.shape)
-        return int(fg.sum()), [x1 + int(u), y1 + int(v)]
+        # Height above the floor of each foreground pixel (level camera, square pixels).
+        h, w = depth.shape
+        f = (w / 2.0) / math.tan(math.radians(self.hfov_deg) / 2.0)
+        rows = np.arange(y1, y2, dtype=np.float32)[:, None] - np.float32((h - 1) / 2.0)
+        height = np.float32(self.sensor_height_m) - rows * patch / np.float32(f)
+        raised = float((height[fg] > NANODET_FLOOR_BAND_M).mean())
+        return int(fg.sum()), [x1 + int(u), y1 + int(v)], raised
 
     def _nanodet_verify(self, rgb_arr, box, query):
         """NanoDet on a square close-up of the box: is a detection of a class answering the

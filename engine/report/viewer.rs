@@ -113,8 +113,9 @@ fn build_page(run_dir: &Path) -> Result<String, ReportError> {
             "<title>HarnessVLN episode {title}</title>\n<style>{css}</style></head>\n<body>\n",
             "<script type=\"application/json\" id=\"viewer-data\">{data}</script>\n",
             "<script type=\"application/json\" id=\"viewer-images\">{images}</script>\n",
-            "<div id=\"app\"></div>\n<script>{js}</script>\n</body></html>\n"
+            "<div id=\"app\"></div>\n<p class=\"credits\">{credits}</p>\n<script>{js}</script>\n</body></html>\n"
         ),
+        credits = escape(super::page::CREDITS),
         title = escape(&title),
         css = CSS,
         data = data_json,

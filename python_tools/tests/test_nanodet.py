@@ -217,10 +217,11 @@ def test_nanodet_couch_answers_a_sofa_query(model_dir, renders):
     rgb, depth, seg = renders(None, 0)
     det = Detector({}, {"profile": "clean"}, 0, detector="nanodet")
     key = perception.frame_key(rgb.tobytes())
-    det._raw[key] = ([{"label": "couch", "score": 0.6, "box": [100.0, 240.0, 400.0, 420.0]}, {"label": "bed", "score": 0.5, "box": [0.0, 0.0, 50.0, 50.0]}], 12.5)
+    # The box stands on the wall (above the horizon): a box on the floor plane is dropped.
+    det._raw[key] = ([{"label": "couch", "score": 0.6, "box": [100.0, 60.0, 400.0, 230.0]}, {"label": "bed", "score": 0.5, "box": [0.0, 0.0, 50.0, 50.0]}], 12.5)
     for q in ("sofa", "couch", "the loveseat"):
         (d,) = det.detect(*frame_args(rgb, depth, seg), q)
-        assert d["coco_label"] == "couch" and d["category"] == q and d["box"] == [100, 240, 400, 420] and d["latency_ms"] == 12.5
+        assert d["coco_label"] == "couch" and d["category"] == q and d["box"] == [100, 60, 400, 230] and d["latency_ms"] == 12.5
 
 
 def test_nanodet_plant_answers_potted_plant_queries(model_dir, renders):
@@ -300,3 +301,33 @@ def test_verifier_refuses_a_box_another_class_outranks(model_dir, renders):
     v = det.verify(*frame_args(rgb, depth, seg), mask_box(seg), "chair")
     assert not v["is_target"], v
     assert v["reason"].startswith("the close-up shows a toilet (") and "more than a chair (chair, " in v["reason"], v
+
+
+def test_a_box_on_the_parquet_floor_is_not_an_object(model_dir):
+    """In a furnished room NanoDet reads the textured floor as a dining table or a bed
+    (0.5-0.65). Those boxes show only floor-plane pixels and are dropped; the toilet that
+    stands on the same floor is kept."""
+    import world as world_mod
+    from furniture import library
+
+    if not library.status()["ready"]:
+        pytest.fail(library.status()["message"], pytrace=False)
+    entry = library.entry("BlendSwap-CC-0/toiletsUnit")
+    spec = {
+        "rooms": [{"name": "r", "type": "living_room", "min": [0, 0], "max": [6, 6]}],
+        "objects": [{"category": "toilet", "model": entry["id"], "at": [3.0, 4.0], "yaw": 0.0}],
+        "furniture": "library",
+    }
+    w = world_mod.World(spec, {"at": [3.0, 4.0 - entry["dimensions_m"][1] / 2 - 2.5], "yaw": 90.0}, {"renderer": "tiny"})
+    try:
+        f = w.render()
+        rgb = np.frombuffer(f["rgb"], np.uint8).reshape(f["height"], f["width"], 3)
+        raw = [d for d in nanodet.NanoDet().detect(rgb) if d["label"] in ("dining table", "bed")]
+        assert raw, "the floor no longer reads as a table or bed: this test lost its subject"
+        det = Detector(w.labels(), {"profile": "clean"}, 0, world=w, detector="nanodet")
+        args = (f["seg"], f["rgb"], f["depth"], f["width"], f["height"])
+        assert det.detect(*args, "table") == [] and det.detect(*args, "bed") == []
+        (toilet,) = det.detect(*args, "toilet")[:1]
+        assert toilet["answered_by"] == "nanodet"
+    finally:
+        w.close()

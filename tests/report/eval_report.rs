@@ -64,6 +64,11 @@ fn eval_report_of_bare_run_folders_has_table_taxonomy_budget_and_links() {
     for needle in ["src=\"http", "href=\"http", "@import", "url("] {
         assert!(!lower.contains(needle), "external reference {needle}");
     }
+    // The models, textures and detector weights are credited at the foot of the page.
+    assert!(
+        html.contains("Sweet Home 3D") && html.contains("NanoDet by RangiLyu (Apache-2.0)"),
+        "credits"
+    );
 
     // Per-family rows: objectnav SR 50.0, SPL (0.8 + 0) / 2, OSR 100, NE (0.5 + 4) / 2.
     let fam = cells_of_table(&html, "families");
