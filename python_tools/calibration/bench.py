@@ -6,15 +6,18 @@ frames of a second suite.
 
 from __future__ import annotations
 
+import hashlib
 import json
+import os
+import pickle
 import sys
 import time
 
 import perception
 
 from . import fit as fitting
-from .frames import DISTANCE_BINS_M, render_suite
-from .measure import model_records, nanodet_records, pose_logs, query_set, stats, truth_of, visible
+from .frames import DISTANCE_BINS_M, render_suite, scenario_files
+from .measure import MODEL_SEEDS, model_records, nanodet_records, pose_logs, query_set, replicate, stats, truth_of, visible
 
 PROGRESS_EVERY = 10
 TOLERANCE = 0.30
@@ -25,8 +28,31 @@ def _say(msg):
     sys.stderr.flush()
 
 
+# A folder to keep rendered frames in (with NanoDet's detections), so a rerun on the same
+# suite skips rendering; unset, nothing is kept.
+FRAMES_CACHE_ENV = "HARNESSVLN_CALIBRATION_FRAMES"
+
+
+def _cache_file(suite, frames_per_object):
+    folder = os.environ.get(FRAMES_CACHE_ENV)
+    if not folder:
+        return None
+    h = hashlib.sha256(repr((os.path.abspath(suite), frames_per_object)).encode())
+    for path in scenario_files(suite):
+        with open(path, "rb") as f:
+            h.update(f.read())
+    os.makedirs(folder, exist_ok=True)
+    return os.path.join(folder, f"frames-{h.hexdigest()[:16]}.pickle")
+
+
 def collect(suite, frames_per_object, model_dir=None):
     """Frames of a suite with NanoDet's raw detections, and the seconds spent."""
+    cache = _cache_file(suite, frames_per_object)
+    if cache and os.path.exists(cache):
+        with open(cache, "rb") as f:
+            frames, spent = pickle.load(f)
+        _say(f"bench detector: {suite}: {len(frames)} frames from {cache}")
+        return frames, spent
     net = perception._nanodet(model_dir)
     t0 = time.time()
     spent = {"nanodet_s": 0.0}
@@ -45,6 +71,9 @@ def collect(suite, frames_per_object, model_dir=None):
     for s in skipped:
         _say(f"bench detector: {suite}: left out {s}")
     spent["skipped_houses"] = skipped
+    if cache:
+        with open(cache, "wb") as f:
+            pickle.dump((frames, spent), f)
     spent["total_s"] = time.time() - t0
     _say(f"bench detector: {suite}: {len(frames)} frames in {spent['total_s']:.0f} s (NanoDet {spent['nanodet_s']:.0f} s)")
     return frames, spent
@@ -65,9 +94,12 @@ class Measured:
 
     def model(self, name, profile):
         t = time.time()
-        recs = model_records(self.frames, self.truths, self.queries, profile, self.logs)
-        self.stats[name] = stats(len(self.frames), self.objects, recs, self.queries)
-        _say(f"bench detector: sensor model {name} on {len(self.frames)} frames x {len(self.queries)} queries in {time.time() - t:.0f} s")
+        n, k = len(self.frames), MODEL_SEEDS
+        recs = model_records(self.frames, self.truths, self.queries, profile, self.logs, seeds=k)
+        self.stats[name] = stats(n * k, replicate(self.objects, n, k), recs, self.queries)
+        self.stats[name]["frames"] = n
+        self.stats[name]["episode_seeds"] = k
+        _say(f"bench detector: sensor model {name} on {n} frames x {len(self.queries)} queries x {k} episode seeds in {time.time() - t:.0f} s")
 
 
 def _f(v, digits=2):

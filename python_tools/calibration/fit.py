@@ -21,21 +21,24 @@ import perception
 from vocabulary import canonical, is_lookalike
 
 from .matching import classify
-from .measure import distance_bin, pose_logs
+from .measure import MODEL_SEEDS, distance_bin, episode_seed, pose_logs
 
 FITTED = ("miss_rate", "miss_far_rate", "lookalike_rate", "false_positive_rate", "score_min", "score_span")
-DECIMALS = 3
+# Significant digits of a fitted value.
+DIGITS = 3
 
 
 class Draws:
-    """The model's parameter-free draws on a set of frames."""
+    """The model's parameter-free draws on a set of frames, for `seeds` episodes per house."""
 
-    def __init__(self, frames, truths, objects, queries, base="noisy"):
+    def __init__(self, frames, truths, objects, queries, base="noisy", seeds=MODEL_SEEDS):
         self.base = dict(perception.PROFILES[base])
-        self.targets = []  # (bin, reportable, dist, occluded, u_miss, area share, wave)
-        self.pairs = []  # (reportable, dist, occluded, u_miss, u_confusable, affinity)
+        # (bin, reportable, dist, occluded, u_miss, area share, wave, structure boxes)
+        self.targets = []
+        # (reportable, dist, occluded, u_miss, u_confusable, affinity, structure boxes)
+        self.pairs = []
         self.fp_candidates = 0
-        self.n_frames = len(frames)
+        self.n_frames = len(frames) * seeds
         self.queries = list(queries)
         logs = pose_logs(frames)
         b = self.base
@@ -46,7 +49,7 @@ class Draws:
         for fi, (f, truth) in enumerate(zip(frames, truths)):
             det = dets.get(f.house)
             if det is None:
-                det = dets[f.house] = perception.Detector(f.labels, dict(b, profile=base, false_positive_rate=1.0), seed=f.house, world=logs[f.house])
+                det = dets[f.house] = perception.Detector(f.labels, dict(b, profile=base, false_positive_rate=1.0), seed=episode_seed(f.house, 0), world=logs[f.house])
             seg, depth_buf = f.seg(), f.depth_bytes()
             depth = f.depth()
             view = det._view(depth_buf, f.width, f.height)
@@ -54,31 +57,33 @@ class Draws:
                 mask = seg == body
                 comps = perception._components(mask, det.min_area_px)
                 geo = det._object_geometry(mask, depth, view, perception._bounds([c[0] for c in comps])) if comps else None
+                rep = geo is not None
+                dist, phi, occ = geo if rep else (tdist, 0.0, 1.0)
+                # Boxes of this object the matching counts as structure (a thin part alone).
+                struct = sum(1 for c in comps if classify(truth, c[0], cat)[0] == "structure")
+                area = max((c[1] for c in comps), default=0)
                 for q in queries:
                     if cat != q and not is_lookalike(q, cat):
                         continue
-                    if geo is None:
-                        dist, phi, occ, u = tdist, 0.0, 1.0, 0.0
-                    else:
-                        dist, phi, occ = geo
-                        u = perception._smooth_uniform(det.seed, ("miss", body, q), phi, dist)
-                    rep = geo is not None
-                    if cat == q:
-                        area = max(c[1] for c in comps) if comps else 0
-                        wave = perception._wave(det.seed, ("score", body, q), phi) if rep else 0.0
-                        self.targets.append((distance_bin(tdist), rep, dist, occ, u, area / seg.size, wave))
-                    else:
-                        qq = canonical(q)
-                        uc = perception._uniform(det.seed, "confusable", body, qq)
-                        aff = b["lookalike_affinity_min"] + (b["lookalike_affinity_max"] - b["lookalike_affinity_min"]) * perception._uniform(det.seed, "affinity", body, qq)
-                        if rep:
-                            aff += b["lookalike_view_spread"] * perception._wave(det.seed, ("affinity", body, qq), phi)
-                        self.pairs.append((rep, dist, occ, u, uc, aff))
-            # Structure candidates: where they fall does not depend on the query (only the
-            # draw does), so one query's candidates at rate 1 count for every query.
+                    qq = canonical(q)
+                    for k in range(seeds):
+                        seed = episode_seed(f.house, k)
+                        u = perception._smooth_uniform(seed, ("miss", body, qq), phi, dist) if rep else 0.0
+                        if cat == q:
+                            wave = perception._wave(seed, ("score", body, qq), phi) if rep else 0.0
+                            self.targets.append((distance_bin(tdist), rep, dist, occ, u, area / seg.size, wave, struct))
+                        else:
+                            uc = perception._uniform(seed, "confusable", body, qq)
+                            aff = b["lookalike_affinity_min"] + (b["lookalike_affinity_max"] - b["lookalike_affinity_min"]) * perception._uniform(seed, "affinity", body, qq)
+                            if rep:
+                                aff += b["lookalike_view_spread"] * perception._wave(seed, ("affinity", body, qq), phi)
+                            self.pairs.append((rep, dist, occ, u, uc, aff, struct))
+            # Structure candidates: where they fall does not depend on the query or the
+            # episode (only the draw does), so one query's candidates at rate 1 count for
+            # every query and seed.
             cands = det._structure_false_positives(seg, depth, queries[0], view)
             n = sum(1 for c in cands if classify(truth, c["box"], queries[0])[0] == "structure")
-            self.fp_candidates += n * len(queries)
+            self.fp_candidates += n * len(queries) * seeds
 
     @staticmethod
     def _p_miss(p, dist, occ):
@@ -91,19 +96,30 @@ class Draws:
         return not (pm > 0 and u < pm)
 
     def recall(self, p, bins):
-        xs = [self._found(p, r, d, o, u) for b, r, d, o, u, _, _ in self.targets if b in bins]
+        xs = [self._found(p, r, d, o, u) for b, r, d, o, u, _, _, _ in self.targets if b in bins]
         return sum(xs) / len(xs) if xs else None
+
+    def _confused(self, p, r, d, o, u, uc, a):
+        return uc < p["lookalike_rate"] and self._found(p, r, d, o, u) and a >= p["lookalike_threshold"]
 
     def lookalike_rate(self, p):
-        xs = [uc < p["lookalike_rate"] and self._found(p, r, d, o, u) and a >= p["lookalike_threshold"] for r, d, o, u, uc, a in self.pairs]
+        xs = [self._confused(p, *x[:6]) for x in self.pairs]
         return sum(xs) / len(xs) if xs else None
 
+    def object_structure_boxes(self, p):
+        """Structure false positives that are no hallucination: reported boxes of a thin part
+        of an object, which the matching cannot put on the object."""
+        n = sum(t[7] for t in self.targets if self._found(p, *t[1:5]))
+        return n + sum(x[6] for x in self.pairs if self._confused(p, *x[:6]))
+
     def fp_per_frame(self, p):
-        return p["false_positive_rate"] * self.fp_candidates / self.n_frames if self.n_frames else None
+        if not self.n_frames:
+            return None
+        return (self.object_structure_boxes(p) + p["false_positive_rate"] * self.fp_candidates) / self.n_frames
 
     def hit_scores(self, p):
         out = []
-        for b, r, d, o, u, share, wave in self.targets:
+        for b, r, d, o, u, share, wave, _ in self.targets:
             if self._found(p, r, d, o, u):
                 s = p["score_min"] + p["score_span"] * min(1.0, math.sqrt(share / p["score_full_area"]))
                 s *= 1.0 + p["score_jitter"] * max(-2.0, min(2.0, wave))
@@ -143,17 +159,20 @@ def fit(draws, measured, base="noisy"):
     if x is not None:
         p["lookalike_rate"] = x
     if draws.fp_candidates and measured["fp_per_frame"] is not None:
-        p["false_positive_rate"] = min(1.0, measured["fp_per_frame"] * draws.n_frames / draws.fp_candidates)
+        # Linear in the rate: each candidate patch hosts a box when its draw is under it.
+        extra = measured["fp_per_frame"] * draws.n_frames - draws.object_structure_boxes(p)
+        p["false_positive_rate"] = min(1.0, max(0.0, extra / draws.fp_candidates))
+        if extra <= 0:
+            notes.append("object boxes alone give the measured structure false positives: false_positive_rate 0")
     q_lo, _, q_hi = measured["score_quantiles"]
     if q_lo is not None:
         for _ in range(8):
             p["score_min"] = bisect(lambda v: float(np.quantile(draws.hit_scores(dict(p, score_min=v)), 0.1)), q_lo, 0.0, 1.0 - p["score_span"])
             p["score_span"] = bisect(lambda v: float(np.quantile(draws.hit_scores(dict(p, score_span=v)), 0.9)), q_hi, 0.0, 1.0 - p["score_min"])
     for k in FITTED:
-        p[k] = round(p[k], DECIMALS)
-        # Rounding must keep the profile valid (score_min + score_span <= 1).
-    if p["score_min"] + p["score_span"] > 1.0:
-        p["score_span"] = round(1.0 - p["score_min"], DECIMALS)
+        p[k] = float(f"{p[k]:.{DIGITS}g}")
+    if p["score_min"] + p["score_span"] > 1.0:  # rounding must keep the profile valid
+        p["score_span"] = float(f"{1.0 - p['score_min']:.{DIGITS}g}")
     for k in ("lookalike_rate", "miss_rate", "miss_far_rate"):
         if p[k] in (0.0, 1.0):
             notes.append(f"{k} hit the bound {p[k]}")

@@ -21,6 +21,14 @@ from .frames import DISTANCE_BINS_M
 from .matching import FrameTruth, classify
 
 QUANTILES = (0.1, 0.5, 0.9)
+# The sensor model decides a look-alike's confusion once per episode and object, so on a few
+# hundred frames one seed is a small sample: its statistics are pooled over this many
+# episode seeds per house (the measured detector is deterministic and counted once).
+MODEL_SEEDS = 3
+
+
+def episode_seed(house, k):
+    return house + 1000 * k
 
 
 def query_set(label_sets):
@@ -99,23 +107,32 @@ def pose_logs(frames):
     return logs
 
 
-def model_records(frames, truths, queries, profile, logs=None):
+def model_records(frames, truths, queries, profile, logs=None, seeds=1):
     """The sensor model under `profile` (a perception: dict) on every frame and query: one
-    Detector per house (seed = house index, as one episode per house)."""
+    Detector per house and episode seed (episode_seed(house, k), k < seeds). Episode k's
+    records carry frame index fi + k * len(frames) (see replicate)."""
     logs = logs or pose_logs(frames)
-    dets = {}
     out = []
-    for fi, (f, truth) in enumerate(zip(frames, truths)):
-        det = dets.get(f.house)
-        if det is None:
-            det = dets[f.house] = perception.Detector(f.labels, profile, seed=f.house, world=logs[f.house])
-        seg, depth = f.seg(), f.depth_bytes()
-        rgb = bytes(f.width * f.height * 3)
-        for q in queries:
-            for d in det.detect(seg, rgb, depth, f.width, f.height, q):
-                outcome, body, cat = classify(truth, d["box"], q)
-                out.append((fi, q, outcome, body, cat, float(d["score"])))
+    n = len(frames)
+    for k in range(seeds):
+        dets = {}
+        for fi, (f, truth) in enumerate(zip(frames, truths)):
+            det = dets.get(f.house)
+            if det is None:
+                det = dets[f.house] = perception.Detector(f.labels, profile, seed=episode_seed(f.house, k), world=logs[f.house])
+            seg, depth = f.seg(), f.depth_bytes()
+            rgb = bytes(f.width * f.height * 3)
+            for q in queries:
+                for d in det.detect(seg, rgb, depth, f.width, f.height, q):
+                    outcome, body, cat = classify(truth, d["box"], q)
+                    out.append((fi + k * n, q, outcome, body, cat, float(d["score"])))
     return out
+
+
+def replicate(objects, n_frames, seeds):
+    """The visible objects of `seeds` episodes over the same frames (frame indices as
+    model_records numbers them)."""
+    return [(o[0] + k * n_frames,) + tuple(o[1:]) for k in range(seeds) for o in objects]
 
 
 def _quantiles(xs):
