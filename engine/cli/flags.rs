@@ -20,7 +20,7 @@ pub struct EpisodeFlags {
     /// Stop validation on | off.
     #[arg(long, value_parser = parse_on_off)]
     pub stop_validation: Option<bool>,
-    /// Perception profile: clean | noisy | hard.
+    /// Perception profile: clean | noisy | hard | calibrated.
     #[arg(long, hide_possible_values = true)]
     pub profile: Option<PerceptionProfile>,
     /// What detects objects: sensor-model (over the segmentation) | nanodet (a real
@@ -116,7 +116,7 @@ pub fn run_overrides(
 /// `--profile` takes the scenario names of the profiles.
 impl ValueEnum for PerceptionProfile {
     fn value_variants<'a>() -> &'a [Self] {
-        &[Self::Clean, Self::Noisy, Self::Hard]
+        &[Self::Clean, Self::Noisy, Self::Hard, Self::Calibrated]
     }
 
     fn to_possible_value(&self) -> Option<PossibleValue> {

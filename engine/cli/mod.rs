@@ -97,6 +97,28 @@ enum BenchCommand {
         #[arg(long, value_delimiter = ',')]
         triangles: Vec<usize>,
     },
+    /// The real detector (NanoDet) against the sensor model on rendered views of a suite's
+    /// houses, furnished with library models: per class recall by distance, precision,
+    /// look-alike rate, structure false positives, score quantiles, measured next to the
+    /// `noisy` and `calibrated` profiles.
+    Detector {
+        /// A suite: a folder of scenario files or a suite.yaml.
+        suite: PathBuf,
+        /// Fit the `calibrated` profile on these frames and write it into
+        /// python_tools/perception_profiles.json (the other profiles stay byte for byte).
+        #[arg(long)]
+        fit: bool,
+        /// A second suite whose frames check the calibrated rates (within 30 % of measured).
+        #[arg(long, value_name = "SUITE2")]
+        check: Option<PathBuf>,
+        /// Views sampled per object (cycling distance bins 0.5-1.5, 1.5-3, 3-5 m), besides
+        /// the episode start views.
+        #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(1..=6))]
+        frames_per_object: u32,
+        /// Also write the statistics, tables and fitted profile as JSON.
+        #[arg(long, value_name = "FILE")]
+        json: Option<PathBuf>,
+    },
 }
 
 #[derive(Args, Clone)]
@@ -384,6 +406,24 @@ fn print_assets() {
 
 fn bench(which: BenchCommand) -> Result<ExitCode> {
     match which {
+        BenchCommand::Detector {
+            suite,
+            fit,
+            check,
+            frames_per_object,
+            json,
+        } => {
+            let args = crate::perf::detector::DetectorBenchArgs {
+                suite,
+                fit,
+                check,
+                frames_per_object: frames_per_object as usize,
+                json,
+            };
+            let report = crate::perf::detector::run_detector_bench(&args)?;
+            print!("{report}");
+            Ok(ExitCode::SUCCESS)
+        }
         BenchCommand::Retrieval { sizes } => {
             let rows = crate::perf::retrieval::run_retrieval_bench(&sizes)?;
             println!(

@@ -193,7 +193,9 @@ fn rerun_options(
             <PerceptionProfile as ValueEnum>::from_str(name, false).map_err(|_| {
                 folder_err(
                     &dir.join("run.json"),
-                    format!("unknown perception profile `{name}` (clean | noisy | hard)"),
+                    format!(
+                        "unknown perception profile `{name}` (clean | noisy | hard | calibrated)"
+                    ),
                 )
             })?,
         ),

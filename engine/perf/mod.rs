@@ -1,7 +1,9 @@
 //! Speed benchmarks behind `harnessvln bench`: ST-graph consolidation and retrieval at scale,
-//! our fast marching against scikit-fmm, the renderers by frame kind and scene meshes by size.
+//! our fast marching against scikit-fmm, the renderers by frame kind and scene meshes by size,
+//! the real detector against the sensor model (and the `calibrated` profile fitted from it).
 //! Kept out of the subsystems they measure.
 
+pub mod detector;
 pub mod fmm;
 pub mod render;
 pub mod render_mesh;

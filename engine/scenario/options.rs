@@ -460,6 +460,10 @@ pub enum PerceptionProfile {
     Noisy,
     /// Noisy with every failure stronger.
     Hard,
+    /// Noisy with its miss, look-alike and false-positive rates and score range fitted to the
+    /// real detector (NanoDet) on renders of furnished houses (`harnessvln bench detector
+    /// --fit`; python_tools/README.md).
+    Calibrated,
 }
 
 impl PerceptionProfile {
@@ -469,6 +473,7 @@ impl PerceptionProfile {
             Self::Clean => "clean",
             Self::Noisy => "noisy",
             Self::Hard => "hard",
+            Self::Calibrated => "calibrated",
         }
     }
 }
