@@ -1,4 +1,4 @@
-//! The perception profiles (`clean | noisy | hard`): one table,
+//! The perception profiles (`clean | noisy | hard | calibrated`): one table,
 //! `python_tools/perception_profiles.json`, read at run time from the same folder the Python
 //! sensors import from, so the numbers a run records are the ones its sensors use.
 
@@ -78,6 +78,7 @@ mod tests {
         };
         assert_eq!(keys("clean"), keys("noisy"));
         assert_eq!(keys("clean"), keys("hard"));
+        assert_eq!(keys("clean"), keys("calibrated"));
         let clean = perception_profile("clean").expect("clean");
         for key in [
             "miss_rate",
@@ -90,8 +91,9 @@ mod tests {
         }
         let err = perception_profile("fuzzy").unwrap_err();
         assert!(
-            err.to_string()
-                .starts_with("unknown perception profile `fuzzy` (expected clean | hard | noisy)"),
+            err.to_string().starts_with(
+                "unknown perception profile `fuzzy` (expected calibrated | clean | hard | noisy)"
+            ),
             "{err}"
         );
     }

@@ -111,7 +111,7 @@ def test_noisy_answers_are_a_function_of_seed_and_view_not_of_call_order():
 def test_profiles_come_from_the_shared_data_file():
     with open(PROFILES_FILE, encoding="utf-8") as fh:
         table = json.load(fh)["profiles"]
-    assert PROFILES == table and set(table) == {"clean", "noisy", "hard"}
+    assert PROFILES == table and set(table) == {"clean", "noisy", "hard", "calibrated"}
     assert all(set(p) == set(table["clean"]) for p in table.values())
     kind, params = resolve_profile({"profile": "noisy", "miss_rate": 0.5, "depth_noise_m": None})
     assert kind == "noisy" and params == dict(table["noisy"], miss_rate=0.5)
@@ -171,7 +171,7 @@ def test_injected_miss_and_bad_inputs():
         det.detect(f[0][:-4], *f[1:], "chair")
     with pytest.raises(ValueError, match="query must name"):
         det.detect(*f, "  the ")
-    with pytest.raises(ValueError, match=r"unknown profile 'fuzzy' \(expected clean \| noisy \| hard\)"):
+    with pytest.raises(ValueError, match=r"unknown profile 'fuzzy' \(expected clean \| noisy \| hard \| calibrated\)"):
         Detector({}, {"profile": "fuzzy"}, 0)
     with pytest.raises(ValueError, match="miss_rate: must be in 0..1"):
         Detector({}, {"profile": "noisy", "miss_rate": 2}, 0)

@@ -444,3 +444,90 @@ fn an_episode_id_too_long_for_a_file_name_still_gets_its_folder() {
     assert!(dir.file_name().unwrap().len() <= 96);
     assert!(tmp.join("out/episodes/ep-short/metrics.json").is_file());
 }
+
+/// `bench detector` on a one-house furnished suite: NanoDet and the sensor model on the same
+/// views, the measured-vs-modelled table on stdout, progress on stderr, the JSON beside it.
+/// Needs the furniture library and the detector (`make furniture detector`).
+#[test]
+fn bench_detector_prints_the_measured_vs_modelled_table() {
+    let root = root();
+    if !root.join(".cache/furniture/.complete").exists() || !root.join(".cache/detector").exists() {
+        eprintln!(
+            "skipped: the furniture library or the detector is not set up (make furniture detector)"
+        );
+        return;
+    }
+    let tmp = temp_dir("bench-detector");
+    let suite = tmp.join("suite");
+    let suite_s = suite.to_str().expect("utf-8 path");
+    let out = harnessvln(
+        &[
+            "generate",
+            "--seed",
+            "3",
+            "--houses",
+            "1",
+            "--furniture",
+            "library",
+            "--out",
+            suite_s,
+        ],
+        &root,
+    );
+    assert!(out.status.success(), "generate: {}", text(&out.stderr));
+    let json = tmp.join("bench.json");
+    let started = std::time::Instant::now();
+    let out = harnessvln(
+        &[
+            "bench",
+            "detector",
+            suite_s,
+            "--frames-per-object",
+            "1",
+            "--json",
+            json.to_str().expect("utf-8 path"),
+        ],
+        &root,
+    );
+    let (stdout, stderr) = (text(&out.stdout), text(&out.stderr));
+    assert!(out.status.success(), "bench detector: {stderr}");
+    assert!(
+        started.elapsed().as_secs() < 60,
+        "took {:?}",
+        started.elapsed()
+    );
+    assert!(stdout.contains("== measured vs modelled:"), "{stdout}");
+    for header in [
+        "class",
+        "detector",
+        "recall by bin",
+        "precision",
+        "look-alike",
+        "structure FP",
+        "hit score q10/50/90",
+    ] {
+        assert!(stdout.contains(header), "no column {header}: {stdout}");
+    }
+    // One row per detector for the pooled classes: NanoDet, noisy and calibrated.
+    for det in ["measured", "noisy", "calibrated"] {
+        assert!(
+            stdout
+                .lines()
+                .any(|l| l.starts_with("(all)") && l.split_whitespace().nth(1) == Some(det)),
+            "no (all) row for {det}: {stdout}"
+        );
+    }
+    assert!(
+        stderr.contains("frames in"),
+        "no progress on stderr: {stderr}"
+    );
+    assert!(!stdout.contains("pybullet build time"), "{stdout}");
+    let doc: Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("JSON");
+    assert!(doc["frames"].as_u64().unwrap_or(0) >= 4, "{doc}");
+    assert!(
+        doc["stats"]["measured"]["all"]["fp_per_frame"].is_number(),
+        "{doc}"
+    );
+    let _ = std::fs::remove_dir_all(&tmp);
+}
