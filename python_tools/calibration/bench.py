@@ -112,24 +112,35 @@ def _q(qs):
 
 def tables(all_stats, queries, n_frames, suite, title):
     """Text tables (title, columns, rows) of one suite from its statistics: per class and
-    pooled, one row per detector (measured = NanoDet, then the sensor-model profiles)."""
+    pooled, one row per detector (measured = NanoDet, then the sensor-model profiles). The
+    models' counts are per episode (their statistics pool MODEL_SEEDS episodes); objects and
+    look-alike pairs are the frames' own."""
     names = list(all_stats)
     bins = " / ".join(f"{lo:g}-{hi:g}" for lo, hi in DISTANCE_BINS_M)
     cols = ["class", "detector", f"objects {bins} m", "recall by bin", "precision", "look-alike", "structure FP", "hit score q10/50/90"]
     rows = []
+    meas = all_stats["measured"]
+
+    def count(n, k):
+        return str(n) if k == 1 else f"{n / k:.1f}"
+
     for q in list(queries) + ["(all)"]:
         for n in names:
-            s = all_stats[n]["all"] if q == "(all)" else all_stats[n]["classes"][q]
-            fp = _f(s["fp_per_frame"]) + " /frame" if q == "(all)" else str(s["structure_fp"])
-            look = f"{_f(s['lookalike_rate'])} of {s['lookalike_pairs']}"
-            rows.append([q, n, "/".join(str(x) for x in s["objects_by_bin"]), "/".join(_f(x) for x in s["recall_by_bin"]), _f(s["precision"]), look, fp, _q(s["score_quantiles"])])
+            s, m = (all_stats[n]["all"], meas["all"]) if q == "(all)" else (all_stats[n]["classes"][q], meas["classes"][q])
+            k = all_stats[n].get("episode_seeds", 1)
+            fp = _f(s["fp_per_frame"]) + " /frame" if q == "(all)" else count(s["structure_fp"], k)
+            look = f"{_f(s['lookalike_rate'])} of {m['lookalike_pairs']}"
+            rows.append([q, n, "/".join(str(x) for x in m["objects_by_bin"]), "/".join(_f(x) for x in s["recall_by_bin"]), _f(s["precision"]), look, fp, _q(s["score_quantiles"])])
     out = [{"title": f"{title}: {n_frames} frames of {suite}, queries {', '.join(queries)}", "columns": cols, "rows": rows}]
-    conf = all_stats["measured"]["confusions"]
     crow = []
-    for c in conf[:15]:
-        crow.append([f"reported {c['reported']} for {c['object']}", "yes" if c["lookalike"] else "no", str(c["count"])]
-                    + [str(next((x["count"] for x in all_stats[n]["confusions"] if x["reported"] == c["reported"] and x["object"] == c["object"]), 0)) for n in names[1:]])
-    out.append({"title": f"{title}: confusions NanoDet makes (count of detections), and the models' counts", "columns": ["confusion", "vocabulary look-alike", "measured"] + names[1:], "rows": crow})
+    for c in meas["confusions"][:15]:
+        row = [f"reported {c['reported']} for {c['object']}", "yes" if c["lookalike"] else "no", str(c["count"])]
+        for n in names[1:]:
+            k = all_stats[n].get("episode_seeds", 1)
+            got = next((x["count"] for x in all_stats[n]["confusions"] if x["reported"] == c["reported"] and x["object"] == c["object"]), 0)
+            row.append(count(got, k))
+        crow.append(row)
+    out.append({"title": f"{title}: confusions NanoDet makes (detections; the models' per episode)", "columns": ["confusion", "vocabulary look-alike", "measured"] + names[1:], "rows": crow})
     return out
 
 
@@ -202,6 +213,16 @@ def run(suite, fit=False, check=None, frames_per_object=2, json_path=None):
     return text
 
 
+def retable(res):
+    """A saved result's tables rebuilt from its statistics (the fit and held-out tables)."""
+    t = tables(res["stats"], res["queries"], res["frames"], res["suite"], "fit" if "written" in res else "measured vs modelled")
+    if "check" in res:
+        c = res["check"]
+        t += tables(c["stats"], res["queries"], c["frames"], c["suite"], "held out")
+    comp = [x for x in res["tables"] if "calibrated vs measured" in x["title"]]
+    return dict(res, tables=t[:2] + comp[:1] + t[2:] + comp[1:])
+
+
 def print_tables(result_json):
     """Plain-text rendering of the tables (the CLI prints the same layout)."""
     res = json.loads(result_json)
@@ -222,5 +243,10 @@ if __name__ == "__main__":
     ap.add_argument("--check")
     ap.add_argument("--frames-per-object", type=int, default=2)
     ap.add_argument("--json")
+    ap.add_argument("--from-json", action="store_true", help="reprint the tables of a saved --json result (SUITE is that file)")
     a = ap.parse_args()
-    print_tables(run(a.suite, a.fit, a.check, a.frames_per_object, a.json))
+    if a.from_json:
+        with open(a.suite, encoding="utf-8") as f:
+            print_tables(json.dumps(retable(json.load(f))))
+    else:
+        print_tables(run(a.suite, a.fit, a.check, a.frames_per_object, a.json))
