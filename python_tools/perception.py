@@ -3,7 +3,7 @@ segmentation channel, a verifier that double-checks one box, and depth statistic
 
 They are sensor models: they see the frame and `labels` (body id -> category, what a trained
 detector "knows"), never the goal or the object list. Their errors follow the profile in
-perception_profiles.json (clean | noisy | hard; python_tools/README.md documents every
+perception_profiles.json (clean | noisy | hard | calibrated; python_tools/README.md documents every
 parameter) and fail the way real ones do:
 - the detector (GroundingDINO-like) is wrong *persistently*: whether a given look-alike is
   confused with the query is decided once per episode and object, and how it looks from here
