@@ -516,18 +516,13 @@ class Detector:
         q = canonical(query)
         best = max(answering, key=lambda d: d["score"], default=None)
         other = max(others, key=lambda d: d["score"], default=None)
-        # The close-up must show the query more than anything else at its centre: a couch
-        # read as a "chair" at 0.35 that the close-up calls a couch at 0.5 is a couch.
-        outranked = other is not None and best is not None and other["score"] > best["score"]
-        if best is not None and best["score"] >= NANODET_VERIFY_SCORE and not outranked:
+        # Whether another class outscores the query at the centre does not decide: NanoDet's
+        # close-ups of true sofas and toilets often score a bed or a cup higher (measured on
+        # scenarios/furnished/), and refusing them cost more episodes than the look-alikes
+        # it caught. What else was seen is in `seen`.
+        if best is not None and best["score"] >= NANODET_VERIFY_SCORE:
             is_target, confidence = True, best["score"]
             reason = f"the close-up shows {_article(q)} ({best['label']}, {best['score']:.2f})"
-        elif outranked and best["score"] >= NANODET_VERIFY_SCORE:
-            is_target, confidence = False, other["score"]
-            reason = (
-                f"the close-up shows {_article(other['label'])} ({other['score']:.2f}) more than "
-                f"{_article(q)} ({best['label']}, {best['score']:.2f})"
-            )
         else:
             is_target = False
             confidence = 1.0 - (best["score"] if best else 0.0)

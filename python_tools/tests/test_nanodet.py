@@ -292,15 +292,14 @@ def test_verifier_outside_coco_is_the_sensor_model(model_dir, renders):
     assert b.pop("answered_by") == "sensor-model" and a == b
 
 
-def test_verifier_refuses_a_box_another_class_outranks(model_dir, renders):
-    """The close-up must show the query more than anything else at its centre. The chair at
-    1.6 m reads as a toilet (0.39) above a chair (0.32): refused as a chair, with both named
-    (the price: this true chair is refused from here; from 2.5 m it is confirmed)."""
+def test_verifier_confirms_the_query_even_where_another_class_scores_higher(model_dir, renders):
+    """The chair at 1.6 m reads as a toilet (0.39) above a chair (0.32): the close-up still
+    shows a chair above the threshold, so it is confirmed, and what else it saw is named."""
     rgb, depth, seg = renders("chair", 1.6)
     det = Detector({furniture.OBJECT_ID: "chair"}, {"profile": "clean"}, 0, detector="nanodet")
     v = det.verify(*frame_args(rgb, depth, seg), mask_box(seg), "chair")
-    assert not v["is_target"], v
-    assert v["reason"].startswith("the close-up shows a toilet (") and "more than a chair (chair, " in v["reason"], v
+    assert v["is_target"] and v["reason"].startswith("the close-up shows a chair (chair, "), v
+    assert [s["label"] for s in v["seen"]][:2] == ["toilet", "chair"], v
 
 
 def test_a_box_on_the_parquet_floor_is_not_an_object(model_dir):

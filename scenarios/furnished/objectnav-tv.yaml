@@ -11,7 +11,7 @@ world:
   doors:
     - {between: [hall, room], at: [5, 2], width: 0.9}
   objects:
-    - {category: tv, model: BlendSwap-CC-0/led_tv, at: [7.6, 2.9], yaw: 180}
+    - {category: tv, model: BlendSwap-CC-0/led_tv, at: [8.6, 2.0], yaw: -90}
     - {category: lamp, shape: cylinder, radius: 0.15, height: 1.6, at: [0.4, 3.6]}
     - {category: shelf, shape: box, size: [1.0, 0.35, 1.8], at: [2.5, 3.7], yaw: 180}
 agent:

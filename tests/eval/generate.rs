@@ -292,7 +292,7 @@ fn a_furnished_suite_is_the_box_suite_with_library_furniture_and_its_detector() 
         }
         assert_eq!(b["world"]["furniture"], Value::from("library"), "{name_a}");
         assert_eq!(b["perception"]["detector"], Value::from("nanodet"));
-        harnessvln::scenario::load(&furnished.join(&name_b)).unwrap();
+        harnessvln::scenario::load(furnished.join(&name_b)).unwrap();
         let (oa, ob) = (
             a["world"]["objects"].as_sequence().unwrap().clone(),
             b["world"]["objects"].as_sequence().unwrap().clone(),
@@ -302,7 +302,7 @@ fn a_furnished_suite_is_the_box_suite_with_library_furniture_and_its_detector() 
             for key in ["category", "at", "yaw"] {
                 assert_eq!(x[key], y[key], "{name_a}: {key}");
             }
-            if x["mesh"] == Value::from("table/table.urdf") {
+            if x["mesh"] == "table/table.urdf" {
                 tables += 1;
                 let s = x["scale"].as_f64().unwrap();
                 let size = y["size"].as_sequence().unwrap();
