@@ -12,10 +12,7 @@ use serde_json::json;
 
 use crate::geometry::CellState;
 use crate::harness::Harness;
-use crate::record::RunDir;
-
-pub const MAP_IMAGE: &str = "map.png";
-pub const MAP_FILE: &str = "map.json";
+use crate::record::{MAP_FILE, MAP_IMAGE, RunDir};
 
 const FREE: [u8; 4] = [252, 252, 250, 255];
 const OCCUPIED: [u8; 4] = [52, 56, 64, 255];

@@ -22,7 +22,6 @@ mod startup;
 pub use error::RunError;
 pub use load::{scenario_registry, script_entries};
 pub use log_budget::LogBudget;
-pub use map_record::{MAP_FILE, MAP_IMAGE};
 pub use options::EpisodeOptions;
 pub use planner_host::{CapturedPrompt, PlanError, PlannerBackend, PlannerHost, PromptCapture};
 pub use planner_setup::{check_replay_target, llm_config};

@@ -58,6 +58,10 @@ fn io_error(path: &Path) -> impl FnOnce(std::io::Error) -> RunDirError + '_ {
 
 /// The file every run writes first (provenance); its presence marks a run folder.
 pub const RUN_FILE: &str = "run.json";
+/// The agent's own occupancy map at the end of the run (one pixel per cell) and where it
+/// sits in the world (written by the episode, drawn by the viewer).
+pub const MAP_IMAGE: &str = "map.png";
+pub const MAP_FILE: &str = "map.json";
 /// The file a finished (or crashed, see `supervise`) run leaves.
 pub const METRICS_FILE: &str = "metrics.json";
 

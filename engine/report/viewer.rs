@@ -12,10 +12,10 @@ use super::ReportError;
 use super::decision_facts::{BoxFact, DecisionFacts, decision_facts};
 use super::html::{escape, json_for_script};
 use super::run_folder::{read_events, read_json_opt, resolve_inside};
-use crate::episode::{MAP_FILE, MAP_IMAGE};
 use crate::limits::REPORT_FRAME_BYTES;
 use crate::record::DecisionLine;
 use crate::record::untrusted::{UntrustedError, inside, read_image, read_regular, write_replacing};
+use crate::record::{MAP_FILE, MAP_IMAGE};
 
 const CSS: &str = include_str!("viewer.css");
 const JS: &str = include_str!("viewer.js");
