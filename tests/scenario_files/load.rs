@@ -307,10 +307,9 @@ fn objects_need_their_shape_fields() {
         "{errors:?}"
     );
     let neither = MINIMAL.replace("shape: box, size: [0.5, 0.5, 0.9], ", "");
-    assert!(
-        invalid(&neither)[0]
-            .contains("world.objects[0].shape: needs a shape (box or cylinder), a mesh or a library model")
-    );
+    assert!(invalid(&neither)[0].contains(
+        "world.objects[0].shape: needs a shape (box or cylinder), a mesh or a library model"
+    ));
     let outside = MINIMAL.replace("at: [7.5, 3.0]", "at: [12, 3.0]");
     let errors = invalid(&outside);
     assert!(
