@@ -59,6 +59,11 @@ fn verifier_answers_on_a_real_frame_and_both_sides_read_one_profile_table() {
     assert_eq!(perception["profile"], "noisy");
     let mut expected = perception.as_object().cloned().expect("map");
     expected.remove("profile");
+    // The detector is named, not a parameter: the sensors check it and leave it out.
+    assert_eq!(
+        expected.remove("detector"),
+        Some(Value::from("sensor-model"))
+    );
 
     let mut timers = SensorTimers::default();
     let mut rejected = 0;
