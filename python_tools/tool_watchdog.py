@@ -175,7 +175,9 @@ def end_children(before):
             except OSError:
                 pass
             killed.add(pid)
-    for pid in roots_seen:
+    # Reap the roots first: once one has exited, the descendants it leaves are re-parented
+    # to this process (the subreaper) and must be reaped too, or they stay as zombies.
+    for pid in list(roots_seen) + [p for p in killed if p not in roots_seen]:
         try:
             os.waitpid(pid, 0)
         except OSError:
