@@ -185,6 +185,6 @@ def run(model_json, feeds, outputs=None):
         elif op == "SparseToDense":
             out = [_sparse_to_dense(*args)]
         else:
-            raise NotImplementedError(f"{name}: op {op}")
+            raise ValueError(f"{name}: the reference interpreter has no op {op}")
         values[name] = out
     return {k: values[k][0] for k in outputs}
