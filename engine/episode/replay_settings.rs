@@ -102,24 +102,20 @@ pub fn apply_recorded(s: &mut Scenario, o: &RunOverrides, from: &Path) -> Vec<St
     );
     s.limits.max_steps = Some(max_steps);
     settle("--seed", o.seed, r.seed, &mut s.seed, &mut notices);
-    let mut profile = ProfileName(s.perception.profile);
     settle(
         "--profile",
-        o.profile.map(ProfileName),
-        r.profile.map(ProfileName),
-        &mut profile,
+        o.profile,
+        r.profile,
+        &mut s.perception.profile,
         &mut notices,
     );
-    s.perception.profile = profile.0;
-    let mut detector = Named(s.perception.detector);
     settle(
         "--detector",
-        o.detector.map(Named),
-        r.detector.map(Named),
-        &mut detector,
+        o.detector,
+        r.detector,
+        &mut s.perception.detector,
         &mut notices,
     );
-    s.perception.detector = detector.0;
     for (flag, given, rec, target) in [
         ("--memory", o.memory, r.memory, &mut s.harness.memory),
         ("--graph", o.graph, r.graph, &mut s.harness.graph),
@@ -152,22 +148,4 @@ pub fn apply_recorded(s: &mut Scenario, o: &RunOverrides, from: &Path) -> Vec<St
         (s.planner.kind, s.planner.from) = (kind, source);
     }
     notices
-}
-
-#[derive(PartialEq, Clone, Copy)]
-struct ProfileName(PerceptionProfile);
-
-impl std::fmt::Display for ProfileName {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.0.as_str())
-    }
-}
-
-#[derive(PartialEq, Clone, Copy)]
-struct Named(DetectorKind);
-
-impl std::fmt::Display for Named {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.0.as_str())
-    }
 }
