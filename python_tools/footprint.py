@@ -35,6 +35,15 @@ class Rect:
         qy = ly - max(-self.hy, min(self.hy, ly))
         return qx * qx + qy * qy < r * r
 
+    def closest_point(self, x, y):
+        """The point of the rectangle nearest (x, y) (on its edge when (x, y) is outside)."""
+        c, s = math.cos(self.yaw_rad), math.sin(self.yaw_rad)
+        dx, dy = x - self.cx, y - self.cy
+        lx, ly = c * dx + s * dy, -s * dx + c * dy
+        qx = max(-self.hx, min(self.hx, lx))
+        qy = max(-self.hy, min(self.hy, ly))
+        return (self.cx + c * qx - s * qy, self.cy + s * qx + c * qy)
+
     def world_half_extents(self):
         c, s = abs(math.cos(self.yaw_rad)), abs(math.sin(self.yaw_rad))
         return (c * self.hx + s * self.hy, s * self.hx + c * self.hy)
@@ -65,6 +74,12 @@ class Circle:
 
     def disk_hits(self, x, y, r):
         return math.hypot(x - self.cx, y - self.cy) < self.r + r
+
+    def closest_point(self, x, y):
+        d = math.hypot(x - self.cx, y - self.cy)
+        if d <= self.r:
+            return (x, y)
+        return (self.cx + (x - self.cx) * self.r / d, self.cy + (y - self.cy) * self.r / d)
 
     def world_half_extents(self):
         return (self.r, self.r)

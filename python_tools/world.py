@@ -381,10 +381,16 @@ class World:
             raise RuntimeError("World is closed")
 
     def _collides(self, x, y):
+        hit = self._contact(x, y)
+        return None if hit is None else hit[1]
+
+    def _contact(self, x, y):
+        """(point of the obstacle nearest the agent's disk at (x, y), its description) for the
+        first obstacle the disk overlaps, else None."""
         r = float(self.sim["agent_radius_m"])
         for fp, what in self._obstacles:
             if fp.disk_hits(x, y, r):
-                return what
+                return fp.closest_point(x, y), what
         return None
 
     def pose(self):
@@ -406,12 +412,18 @@ class World:
             dx, dy = step * math.cos(yaw), step * math.sin(yaw)
             n = max(1, math.ceil(step / SWEEP_STEP_M))
             for k in range(1, n + 1):
-                if self._collides(self._x + dx * k / n, self._y + dy * k / n) is not None:
+                hit = self._contact(self._x + dx * k / n, self._y + dy * k / n)
+                if hit is not None:
                     collided = True
+                    # A bumper knows where it was pressed: the map marks that point.
+                    contact = [float(hit[0][0]), float(hit[0][1])]
                     break
             if not collided:
                 self._x, self._y = self._x + dx, self._y + dy
-        return {"collided": collided, "pose": self.pose()}
+        out = {"collided": collided, "pose": self.pose()}
+        if collided:
+            out["contact"] = contact
+        return out
 
     def place_agent(self, x, y, yaw_deg):
         """Put the agent at (x, y) facing `yaw_deg` if its disk is free there; returns what it

@@ -7,9 +7,9 @@
 //! pessimistic planner could not plan into unexplored space at all. Wrong optimism is
 //! corrected by replanning as soon as newly seen obstacles touch the path.
 
-use super::NavigationExecutor;
 use super::marked::MarkedMap;
 use super::outcome::{ExecCounters, ExecOutcome, ExecStep, PlanInfo, UnreachableReason};
+use super::{Bump, NavigationExecutor};
 use crate::geometry::{
     AgentMap, CellState, FmmOrder, GridSpec, MarchBound, Traversability, descend, disk_free,
     disk_kernel, fast_march_until, path_length, sweep_free,
@@ -387,7 +387,7 @@ impl NavigationExecutor for FmmExecutor {
             .inspect_err(|o| self.done = Some(o.clone()))
     }
 
-    fn next_action(&mut self, map: &AgentMap, pose: Pose2, last_collided: bool) -> ExecStep {
+    fn next_action(&mut self, map: &AgentMap, pose: Pose2, bump: Bump) -> ExecStep {
         if let Some(done) = &self.done {
             return ExecStep::Done(done.clone());
         }
@@ -398,7 +398,7 @@ impl NavigationExecutor for FmmExecutor {
             });
         };
         let mut need_replan = false;
-        if last_collided {
+        if bump != Bump::Clear {
             self.counters.collisions += 1;
             if self.counters.collisions >= self.cfg.max_collisions {
                 return self.finish(ExecOutcome::Collision {
@@ -406,14 +406,18 @@ impl NavigationExecutor for FmmExecutor {
                     at_xy: pose.xy(),
                 });
             }
-            // Whatever stopped us lies within one step beyond the agent disk; mark the middle.
-            let ahead = map.agent_radius_m() + 0.5 * self.sim.forward_step_m;
-            let (s, c) = pose.yaw_rad.sin_cos();
-            let g = map
-                .spec()
-                .global_cell([pose.x_m + ahead * c, pose.y_m + ahead * s]);
-            if !self.marks.contains(&g) {
-                self.marks.push(g);
+            if bump == Bump::Unlocated {
+                // Whatever stopped us lies within one step beyond the agent disk; mark the
+                // middle. (A located bump is in the map already, at the point touched: a
+                // mark ahead of the agent could close a passage beside the obstacle.)
+                let ahead = map.agent_radius_m() + 0.5 * self.sim.forward_step_m;
+                let (s, c) = pose.yaw_rad.sin_cos();
+                let g = map
+                    .spec()
+                    .global_cell([pose.x_m + ahead * c, pose.y_m + ahead * s]);
+                if !self.marks.contains(&g) {
+                    self.marks.push(g);
+                }
             }
             need_replan = true;
         }

@@ -17,9 +17,21 @@ pub use outcome::{
 use crate::geometry::AgentMap;
 use crate::state::Pose2;
 
+/// What the last action's collision told the executor.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Bump {
+    /// The action was not blocked.
+    Clear,
+    /// Blocked where the world's bumper said; that point is already in the map.
+    Mapped,
+    /// Blocked at a point nobody located (an injected fault): the executor marks the cell
+    /// ahead of the agent for the rest of the call.
+    Unlocated,
+}
+
 /// A navigation executor. `begin` plans to a target; the caller then applies each
-/// `ExecStep::Act` to the environment and calls `next_action` with the new pose and whether
-/// that action collided, until `ExecStep::Done`.
+/// `ExecStep::Act` to the environment and calls `next_action` with the new pose and what
+/// that action bumped into, until `ExecStep::Done`.
 pub trait NavigationExecutor {
     fn begin(
         &mut self,
@@ -27,7 +39,7 @@ pub trait NavigationExecutor {
         pose: Pose2,
         target_xy: [f64; 2],
     ) -> Result<PlanInfo, ExecOutcome>;
-    fn next_action(&mut self, map: &AgentMap, pose: Pose2, last_collided: bool) -> ExecStep;
+    fn next_action(&mut self, map: &AgentMap, pose: Pose2, bump: Bump) -> ExecStep;
     /// Counters of the current call (since the last `begin`).
     fn counters(&self) -> ExecCounters;
     /// The current planned path (world waypoints, agent first), for dashboards.

@@ -74,12 +74,16 @@ fn run(
     let mut agent = KinematicAgent::new(start);
     let mut exec = FmmExecutor::new(cfg);
     let plan = exec.begin(&map, start, target)?;
-    let mut collided = false;
+    let mut bump = Bump::Clear;
     for _ in 0..1000 {
-        match exec.next_action(&map, agent.pose, collided) {
+        match exec.next_action(&map, agent.pose, bump) {
             ExecStep::Act(a) => {
                 assert_ne!(a, Action::Stop, "the executor never issues STOP");
-                collided = agent.step(world, a);
+                bump = if agent.step(world, a) {
+                    Bump::Unlocated
+                } else {
+                    Bump::Clear
+                };
                 if sensing == Sensing::Sensed {
                     sense(&mut map, agent.pose);
                 }
@@ -306,7 +310,7 @@ fn new_obstacle_on_the_path_triggers_a_replan() {
     let start = Pose2::new(0.5, 2.0, 0.0);
     exec.begin(&map, start, [3.5, 2.0]).unwrap();
     assert!(matches!(
-        exec.next_action(&map, start, false),
+        exec.next_action(&map, start, Bump::Clear),
         ExecStep::Act(Action::MoveForward)
     ));
     assert_eq!(exec.counters().replans, 0);
@@ -314,7 +318,7 @@ fn new_obstacle_on_the_path_triggers_a_replan() {
         map.mark_occupied([2.0, 1.8 + 0.05 * k as f64]).unwrap();
     }
     assert!(matches!(
-        exec.next_action(&map, start, false),
+        exec.next_action(&map, start, Bump::Clear),
         ExecStep::Act(_)
     ));
     assert_eq!(exec.counters().replans, 1);
@@ -362,7 +366,7 @@ fn misuse_and_bad_input_are_reported_not_panics() {
     let map = known_map(&w);
     let mut exec = FmmExecutor::new(&cfg);
     assert!(matches!(
-        exec.next_action(&map, Pose2::default(), false),
+        exec.next_action(&map, Pose2::default(), Bump::Clear),
         ExecStep::Done(ExecOutcome::Unreachable {
             reason: UnreachableReason::NotStarted,
             ..
@@ -382,8 +386,34 @@ fn misuse_and_bad_input_are_reported_not_panics() {
     exec.begin(&map, Pose2::new(1.0, 1.0, 0.0), [1.1, 1.0])
         .unwrap();
     assert!(matches!(
-        exec.next_action(&map, Pose2::new(1.0, 1.0, 0.0), false),
+        exec.next_action(&map, Pose2::new(1.0, 1.0, 0.0), Bump::Clear),
         ExecStep::Done(ExecOutcome::Arrived { .. })
     ));
     assert_eq!(exec.counters().actions, 0);
+}
+
+/// A bump the world located is already in the map: the executor replans on it but adds no
+/// mark of its own (a mark ahead of the agent would sit beside the obstacle, in the passage).
+/// An unlocated bump (an injected fault) still marks the cell ahead.
+#[test]
+fn only_an_unlocated_bump_marks_the_cell_ahead() {
+    let cfg = HarnessConfig::default();
+    let w = BoxWorld::room([0.0, 0.0], [4.0, 4.0], 0.1);
+    let map = known_map(&w);
+    let start = Pose2::new(0.5, 2.0, 0.0);
+    for (bump, marks) in [(Bump::Mapped, 0), (Bump::Unlocated, 1)] {
+        let mut exec = FmmExecutor::new(&cfg);
+        exec.begin(&map, start, [3.5, 2.0]).unwrap();
+        assert!(matches!(
+            exec.next_action(&map, start, Bump::Clear),
+            ExecStep::Act(_)
+        ));
+        assert!(matches!(
+            exec.next_action(&map, start, bump),
+            ExecStep::Act(_)
+        ));
+        assert_eq!(exec.counters().collisions, 1, "{bump:?}");
+        assert_eq!(exec.counters().replans, 1, "{bump:?}");
+        assert_eq!(exec.marks().len(), marks, "{bump:?}");
+    }
 }

@@ -111,6 +111,7 @@ impl Sensors for BoxSensors {
         Ok(StepResult {
             collided,
             pose: self.agent.pose,
+            contact_xy: self.agent.last_contact,
         })
     }
 

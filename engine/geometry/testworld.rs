@@ -80,7 +80,8 @@ impl BoxWorld {
     }
 
     /// Does a disk touch any occupied cell square?
-    pub fn disk_collides(&self, xy: [f64; 2], radius: f64) -> bool {
+    /// The point of the first occupied cell the disk overlaps that is nearest its centre.
+    pub fn disk_contact(&self, xy: [f64; 2], radius: f64) -> Option<[f64; 2]> {
         let h = self.spec.cell_m;
         let lo = self.spec.global_cell([xy[0] - radius, xy[1] - radius]);
         let hi = self.spec.global_cell([xy[0] + radius, xy[1] + radius]);
@@ -95,11 +96,11 @@ impl BoxWorld {
                 let qx = xy[0].clamp(gx as f64 * h, (gx + 1) as f64 * h);
                 let qy = xy[1].clamp(gy as f64 * h, (gy + 1) as f64 * h);
                 if (qx - xy[0]).hypot(qy - xy[1]) < radius {
-                    return true;
+                    return Some([qx, qy]);
                 }
             }
         }
-        false
+        None
     }
 }
 
@@ -181,6 +182,8 @@ pub struct KinematicAgent {
     pub sim: SimConfig,
     pub steps: u32,
     pub collisions: u32,
+    /// Where the last blocked move touched an obstacle.
+    pub last_contact: Option<[f64; 2]>,
 }
 
 impl KinematicAgent {
@@ -190,12 +193,14 @@ impl KinematicAgent {
             sim: SimConfig::default(),
             steps: 0,
             collisions: 0,
+            last_contact: None,
         }
     }
 
     /// Apply an action; returns whether it collided.
     pub fn step(&mut self, world: &BoxWorld, action: Action) -> bool {
         self.steps += 1;
+        self.last_contact = None;
         let turn = self.sim.turn_deg.to_radians();
         match action {
             Action::TurnLeft => {
@@ -211,7 +216,8 @@ impl KinematicAgent {
                 for k in 1..=n {
                     let f = self.sim.forward_step_m * k as f64 / n as f64;
                     let xy = [self.pose.x_m + f * c, self.pose.y_m + f * s];
-                    if world.disk_collides(xy, self.sim.agent_radius_m) {
+                    if let Some(c) = world.disk_contact(xy, self.sim.agent_radius_m) {
+                        self.last_contact = Some(c);
                         self.collisions += 1;
                         return true;
                     }

@@ -7,20 +7,44 @@ use super::core::{Harness, HarnessError};
 use super::views::ObservationMeta;
 use crate::memory::PanoramaRecord;
 use crate::state::{
-    Action, DepthQuery, DepthStats, Detection, Frame, Observation, Pose2, SensorError, Verdict,
-    ViewLabel,
+    Action, DepthQuery, DepthStats, Detection, Frame, Observation, Pose2, SensorError, StepResult,
+    Verdict, ViewLabel,
 };
+
+/// How far past a bump's contact point (in cells, away from the agent) the mark goes.
+const CONTACT_NUDGE_CELLS: f64 = 0.25;
 
 impl Harness {
     /// Send one action to the world, count it, track the trajectory. `rotation` marks
-    /// observation turns so the summary can report their share of steps.
-    pub fn env_step(&mut self, action: Action, rotation: bool) -> Result<bool, SensorError> {
-        let result = self.sensors.step(action)?;
+    /// observation turns so the summary can report their share of steps. A blocked move
+    /// whose contact point the world reports marks that point occupied in the map, so every
+    /// later plan and check knows what the depth sensor missed; the result's `contact_xy`
+    /// is None when it was not located (or could not be marked).
+    pub fn env_step(&mut self, action: Action, rotation: bool) -> Result<StepResult, SensorError> {
+        let before = self.body.pose();
+        let mut result = self.sensors.step(action)?;
         self.body.stepped(result.pose, rotation, result.collided);
+        result.contact_xy = match (result.collided, result.contact_xy) {
+            (true, Some(c)) => self.mark_contact(before.xy(), c).then_some(c),
+            _ => None,
+        };
         if self.body.steps() >= self.body.max_steps() && action != Action::Stop {
             self.end(false, "step_budget");
         }
-        Ok(result.collided)
+        Ok(result)
+    }
+
+    /// Mark the cell just beyond the contact point, seen from the agent (the point itself
+    /// lies on the obstacle's face, which may be a cell boundary). False if it cannot be.
+    fn mark_contact(&mut self, from: [f64; 2], contact: [f64; 2]) -> bool {
+        let (dx, dy) = (contact[0] - from[0], contact[1] - from[1]);
+        let n = dx.hypot(dy);
+        if !n.is_finite() || n <= 0.0 {
+            return false;
+        }
+        let nudge = CONTACT_NUDGE_CELLS * self.map.spec().cell_m / n;
+        let at = [contact[0] + dx * nudge, contact[1] + dy * nudge];
+        self.map.mark_occupied(at).is_ok()
     }
 
     /// An injected collision: the move is reported blocked and does not happen, but the
@@ -182,5 +206,54 @@ impl Harness {
     /// Raise a scenario's injected exception inside the sensors (`Ok`: the hook did not).
     pub fn raise_sensor_fault(&mut self, tool: &str) -> Result<(), SensorError> {
         self.sensors.raise_fault(tool)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::geometry::CellState;
+    use crate::geometry::test_sensors::BoxSensors;
+    use crate::geometry::testworld::BoxWorld;
+    use crate::harness::test_support::{harness, objectnav, test_config};
+    use crate::state::{Action, Pose2};
+
+    /// Walking into the west wall of a 6 x 4 m room (walls 0.1 m thick outside it, inner face x = 0)
+    /// from x = 0.3 facing -x: the move is blocked, the contact is on the wall's face, and
+    /// the cell just behind that face becomes occupied in the agent's map.
+    #[test]
+    fn a_located_bump_is_marked_in_the_map() {
+        let sensors = BoxSensors::new(
+            BoxWorld::room([0.0, 0.0], [6.0, 4.0], 0.1),
+            &test_config().sim,
+            Pose2::new(0.3, 2.0, std::f64::consts::PI),
+        );
+        let mut h = harness(sensors, objectnav("chair"));
+        let behind_face = [-0.01, 2.0];
+        let before = h.map().state_at(behind_face);
+        let r = h.env_step(Action::MoveForward, false).expect("step");
+        assert!(r.collided);
+        let c = r.contact_xy.expect("the test world locates its contacts");
+        assert!(c[0].abs() < 1e-9 && (c[1] - 2.0).abs() < 0.05, "{c:?}");
+        assert_ne!(
+            before,
+            CellState::Occupied,
+            "the wall was not mapped before the bump"
+        );
+        assert_eq!(h.map().state_at(behind_face), CellState::Occupied);
+        assert_eq!(h.pose().x_m, 0.3, "a blocked move does not happen");
+    }
+
+    #[test]
+    fn a_free_move_marks_nothing() {
+        let sensors = BoxSensors::new(
+            BoxWorld::room([0.0, 0.0], [6.0, 4.0], 0.1),
+            &test_config().sim,
+            Pose2::new(1.0, 2.0, 0.0),
+        );
+        let mut h = harness(sensors, objectnav("chair"));
+        let occupied = h.map().occupied_cells();
+        let r = h.env_step(Action::MoveForward, false).expect("step");
+        assert!(!r.collided && r.contact_xy.is_none());
+        assert_eq!(h.map().occupied_cells(), occupied);
     }
 }

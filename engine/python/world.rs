@@ -91,9 +91,14 @@ impl PyWorld {
                     .call_method1("step", (action.as_str(),))?;
                 let collided: bool = out.get_item("collided")?.extract()?;
                 let pose: [f64; 3] = out.get_item("pose")?.extract()?;
+                let contact_xy: Option<[f64; 2]> = match out.get_item("contact") {
+                    Ok(c) if !c.is_none() => Some(c.extract()?),
+                    _ => None,
+                };
                 Ok(StepResult {
                     collided,
                     pose: Pose2::new(pose[0], pose[1], pose[2]),
+                    contact_xy: contact_xy.filter(|c| c.iter().all(|v| v.is_finite())),
                 })
             };
             run().map_err(|e| py_error(py, e))

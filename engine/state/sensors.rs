@@ -24,6 +24,9 @@ pub struct SensorError {
 pub struct StepResult {
     pub collided: bool,
     pub pose: Pose2,
+    /// Where a blocked move touched the obstacle (world metres), when the world's bumper
+    /// says; None when not blocked or not located.
+    pub contact_xy: Option<[f64; 2]>,
 }
 
 /// Time spent inside the sensors, split so a run can report where the time goes, and the

@@ -1,7 +1,7 @@
 //! Driving the Navigation Executor along a validated plan: each action goes to the world,
 //! each new forward view into the map so replanning sees new obstacles.
 
-use crate::executor::{ExecOutcome, ExecStep, NavigationExecutor};
+use crate::executor::{Bump, ExecOutcome, ExecStep, NavigationExecutor};
 use crate::harness::{Harness, HarnessError};
 use crate::state::Action;
 use crate::tool_api::Feedback;
@@ -23,12 +23,12 @@ pub fn drive(
         plan,
     } = plan;
     h.targets_mut().set_planned_path(exec.path());
-    let mut last_collided = false;
+    let mut bump = Bump::Clear;
     let mut injected = inject_collisions;
     let max_actions = h.cfg().executor.max_actions_per_call;
     let mut actions = 0u32;
     let outcome = loop {
-        match exec.next_action(h.map(), h.pose(), last_collided) {
+        match exec.next_action(h.map(), h.pose(), bump) {
             ExecStep::Done(outcome) => break outcome,
             ExecStep::Act(action) => {
                 if h.budget_left() == 0 {
@@ -46,14 +46,18 @@ pub fn drive(
                     };
                 }
                 actions += 1;
-                last_collided = if injected > 0 && action == Action::MoveForward {
+                bump = if injected > 0 && action == Action::MoveForward {
                     injected -= 1;
                     h.injected_blocked_move();
-                    true
+                    Bump::Unlocated
                 } else {
-                    h.env_step(action, false)?
+                    match h.env_step(action, false)? {
+                        r if !r.collided => Bump::Clear,
+                        r if r.contact_xy.is_some() => Bump::Mapped,
+                        _ => Bump::Unlocated,
+                    }
                 };
-                if !last_collided {
+                if bump == Bump::Clear {
                     h.capture_navigation()?;
                 }
                 h.targets_mut().set_planned_path(exec.path());

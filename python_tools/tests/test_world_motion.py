@@ -21,6 +21,21 @@ def test_move_into_wall_does_not_move_and_reports_collision(make_world):
     out = w.step("MOVE_FORWARD")  # 0.0 would put the disk through the wall
     assert out["collided"] is True
     assert out["pose"] == before == pytest.approx([0.25, 2.0, math.pi])
+    # The bumper says where: the nearest point of the wall's face (x = 0.05) to the disk.
+    assert out["contact"] == pytest.approx([0.05, 2.0])
+
+
+def test_a_bump_beside_an_obstacle_reports_its_corner(make_world):
+    spec = dict(EMPTY_ROOM, objects=[{"category": "box", "shape": "box", "size": [0.4, 0.4, 0.5], "at": [1.0, 1.0]}])
+    # Walking +x at y = 1.28, the disk (r 0.1) grazes the box (x 0.8..1.2, y 0.8..1.2) near
+    # its corner: the contact is on the box's top edge y = 1.2, beside the agent, not ahead.
+    w = make_world(spec, [0.3, 1.28], yaw=0)
+    outs = [w.step("MOVE_FORWARD") for _ in range(3)]
+    hit = next(o for o in outs if o["collided"])
+    cx, cy = hit["contact"]
+    assert cy == pytest.approx(1.2)
+    assert 0.8 <= cx <= 1.2
+    assert "contact" not in outs[0]
 
 
 def test_long_step_cannot_tunnel_through_a_thin_wall(make_world):
