@@ -10,8 +10,8 @@ use super::stop_ledger::StopLedger;
 use super::targets::Targets;
 use super::task::TaskView;
 use super::views::{Views, same_pose};
-use crate::executor::ExecutorCounters;
-use crate::geometry::{AgentMap, frontiers};
+use crate::executor::{ExecutorCounters, FmmExecutor, NavigationExecutor};
+use crate::geometry::{AgentMap, disk_free, frontiers};
 use crate::graph::{EntityObservation, StGraph};
 use crate::memory::{ProgressMemory, ReflectionMemory, SubgoalRef, WorkingMemory};
 use crate::record::{DecisionLine, JsonlWriter, RunDir};
@@ -78,7 +78,8 @@ pub struct Harness {
     pub(super) coverage: AgentMap,
     /// Frontiers keyed by the map revision they were computed for (asked several times per
     /// decision, the map changes once per step).
-    pub(super) frontier_cache: RefCell<Option<(u64, Vec<FrontierSummary>)>>,
+    /// Frontiers keyed by (map revision, the agent's map cell): reachability depends on both.
+    pub(super) frontier_cache: RefCell<Option<((u64, [i64; 2]), Vec<FrontierSummary>)>>,
     pub(super) tool_calls: BTreeMap<String, u32>,
     pub(super) faults: FaultPlan,
     pub(super) terminal: Option<Terminal>,
@@ -339,20 +340,34 @@ impl Harness {
         self.evidence.contains(id)
     }
 
-    /// Frontiers of the agent's own map: (centroid, size in cells), largest first.
+    /// Frontiers of the agent's own map the executor can reach from here: (centroid, size
+    /// in cells), largest first. One the map says cannot be reached is not offered: a
+    /// proposal of it would only be refused as `unreachable_on_map`, decision after decision
+    /// (furniture leaves unseen pockets behind and under it that stay frontiers).
     pub fn frontiers(&self) -> Vec<FrontierSummary> {
-        let revision = self.map.revision();
-        if let Some((r, list)) = self.frontier_cache.borrow().as_ref()
-            && *r == revision
+        let pose = self.pose();
+        let key = (self.map.revision(), self.map.spec().global_cell(pose.xy()));
+        if let Some((k, list)) = self.frontier_cache.borrow().as_ref()
+            && *k == key
         {
             return list.clone();
         }
         let list: Vec<FrontierSummary> = frontiers(&self.map, MIN_FRONTIER_CELLS)
             .into_iter()
+            .filter(|f| self.reachable_on_map(pose, f.centroid_xy))
             .map(|f| (f.centroid_xy, f.size_cells))
             .collect();
-        *self.frontier_cache.borrow_mut() = Some((revision, list.clone()));
+        *self.frontier_cache.borrow_mut() = Some((key, list.clone()));
         list
+    }
+
+    /// Would the executor plan from `pose` to `xy`, and does the agent fit where it ends?
+    /// (What the validator's reachability check asks of a navigation target.)
+    fn reachable_on_map(&self, pose: Pose2, xy: [f64; 2]) -> bool {
+        let mut executor = FmmExecutor::new(&self.cfg);
+        executor
+            .begin(&self.map, pose, xy)
+            .is_ok_and(|plan| disk_free(&self.map, plan.target_xy, self.cfg.sim.agent_radius_m))
     }
 
     pub fn active_subgoal_ref(&self) -> Option<SubgoalRef> {
