@@ -67,7 +67,8 @@ enum Command {
     /// Re-score recorded trajectories truncated at a step cap.
     Rescore(eval_cmd::RescoreArgs),
     /// What changed between two runs (two episode run folders or two eval folders):
-    /// outcome changes, SR/SPL deltas, the first decision where they part.
+    /// outcome changes, SR/SPL deltas, the first decision where they part; for two eval
+    /// folders the exact McNemar p on success and paired-bootstrap 95% intervals.
     Compare(eval_cmd::CompareArgs),
 }
 

@@ -2,7 +2,8 @@
 //! after a prompt or script edit, a model swap, a flag. Works on two episode run folders or
 //! two eval folders: per episode the outcome change, the SR/SPL deltas, and the first
 //! decision where the two runs part (decision lines of events.jsonl compared by tool, args
-//! and feedback status).
+//! and feedback status). Two eval folders also get a paired test on success (exact
+//! McNemar) and paired-bootstrap intervals of the SR and SPL differences (`uncertainty`).
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -14,7 +15,9 @@ use super::error::{EvalError, Result};
 use super::lenient::num;
 use super::merge::read_results;
 use super::options::{RESULTS_FILE, episode_dir};
+use super::paired_text::paired_text;
 use super::record::{METRICS_FILE, read_metrics};
+use super::uncertainty::{Pair, PairedTest, paired_test};
 use crate::record::DecisionLine;
 use crate::record::untrusted::{is_real_dir, read_record_text};
 
@@ -87,6 +90,9 @@ pub struct Comparison {
     pub episodes: Vec<EpisodeComparison>,
     pub only_in_a: Vec<String>,
     pub only_in_b: Vec<String>,
+    /// Two eval folders: the paired statistics over the episodes both hold.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub paired: Option<PairedTest>,
 }
 
 fn is_episode_folder(dir: &Path) -> bool {
@@ -272,12 +278,22 @@ pub fn compare(a: &Path, b: &Path) -> Result<Comparison> {
         mean(episodes.iter().map(|e| e.a.spl)),
         mean(episodes.iter().map(|e| e.b.spl)),
     );
+    let paired = (kind == "eval").then(|| {
+        paired_test(episodes.iter().map(|e| Pair {
+            episode_id: &e.episode_id,
+            a_success: e.a.success,
+            b_success: e.b.success,
+            a_spl: e.a.spl,
+            b_spl: e.b.spl,
+        }))
+    });
     Ok(Comparison {
         a: a.to_path_buf(),
         b: b.to_path_buf(),
         kind,
         sr,
         spl,
+        paired,
         episodes,
         only_in_a,
         only_in_b,
@@ -324,6 +340,9 @@ impl Comparison {
             pct(self.spl.b),
             100.0 * self.spl.delta
         ));
+        if let Some(p) = &self.paired {
+            t.push_str(&paired_text(p, self.only_in_a.len(), self.only_in_b.len()));
+        }
         for e in &self.episodes {
             let head = if e.outcome_changed {
                 format!(

@@ -1,7 +1,7 @@
 //! Evaluation at scale: suites, worker processes, shards, resume, merge, summaries and the
 //! paper's tables, failure taxonomy, ablations, step-budget rescoring and each episode's
 //! SR/OSR at step budgets. Episodes are run by `harnessvln run` children; scoring lives in
-//! `score`, generation in `bench`.
+//! `score`, generation in `bench`; 95 % intervals and the paired test in `uncertainty`.
 
 mod ablate;
 mod at_budgets;
@@ -10,6 +10,7 @@ mod error;
 mod lenient;
 mod merge;
 mod options;
+mod paired_text;
 mod provenance;
 pub mod record;
 mod rescore;
@@ -19,6 +20,7 @@ mod suite;
 pub mod summary;
 pub mod tables;
 pub mod taxonomy;
+pub mod uncertainty;
 
 pub use ablate::{AblationOutcome, VARIANTS, run_ablation};
 pub use at_budgets::{AtBudgets, at_budgets, at_budgets_recorded, episode_at_budgets};

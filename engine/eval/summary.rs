@@ -1,7 +1,8 @@
 //! summary.json of an evaluation: the keys of `harnessvln metrics` (`num_episodes`, `mean`,
 //! `skipped`, `episodes`) plus per-family sections, failure taxonomy counts, the share of steps
 //! spent on observation rotations, where the wall time went, and provenance. Every mean and
-//! sum skips non-finite values (NaN-safe); NaN serialises as JSON null.
+//! sum skips non-finite values (NaN-safe); NaN serialises as JSON null. Each row's 95 %
+//! intervals (`ci95`) come from `uncertainty`, the method under `ci95_method`.
 
 use std::collections::BTreeMap;
 
@@ -10,6 +11,7 @@ use serde_json::Value;
 
 use super::provenance::Provenance;
 use super::record::EpisodeRecord;
+use super::uncertainty::{METHOD, Method, RowIntervals};
 use crate::planner::{PriceTable, Usage, UsageReport};
 use crate::scenario::ProtocolName;
 use crate::score::metrics::{EpisodeMetrics, MeanMetrics, Summary, summarize};
@@ -78,6 +80,8 @@ pub struct FamilySummary {
     /// Means per benchmark scoring protocol, for episodes scored by one.
     #[serde(skip_serializing_if = "BTreeMap::is_empty")]
     pub protocols: BTreeMap<String, ProtocolMeans>,
+    /// 95 % intervals of SR, OSR, SPL, NE, nDTW and SDTW.
+    pub ci95: RowIntervals,
 }
 
 /// Observation rotations over all environment steps, pooled over episodes (paper appendix
@@ -138,6 +142,9 @@ pub struct EvalSummary {
     /// What the planner's calls used and cost; absent when no episode made or replayed one.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub usage: Option<EvalUsage>,
+    /// 95 % intervals over all episodes.
+    pub ci95: RowIntervals,
+    pub ci95_method: Method,
     pub provenance: Provenance,
 }
 
@@ -314,6 +321,7 @@ fn family_summary(records: &[&EpisodeRecord]) -> FamilySummary {
         skipped: s.skipped,
         failures: failure_counts(records.iter().copied()),
         protocols: protocol_means(records.iter().copied()),
+        ci95: RowIntervals::of(&metrics),
     }
 }
 
@@ -326,6 +334,8 @@ impl EvalSummary {
         }
         EvalSummary {
             summary: summarize(&episodes),
+            ci95: RowIntervals::of(&episodes),
+            ci95_method: METHOD,
             episodes,
             families: by_family
                 .iter()
@@ -362,6 +372,7 @@ impl EvalSummary {
                 .iter()
                 .map(|(k, v)| (k.clone(), v.mean.clone()))
                 .collect(),
+            ci95: self.ci95.clone(),
         }
     }
 }

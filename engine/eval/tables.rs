@@ -1,12 +1,13 @@
 //! Markdown and CSV tables of an evaluation (SR, SPL, OSR, NE, nDTW, SDTW and Gap = OSR - SR
 //! per task family; percentages with one decimal), the failure taxonomy, and the cumulative
-//! ablation table shaped like the paper's Table 3. Pure functions of the summary, so the same
-//! inputs give byte-identical tables.
+//! ablation table shaped like the paper's Table 3, and each row's 95 % intervals. Pure
+//! functions of the summary, so the same inputs give byte-identical tables.
 
 use std::collections::BTreeSet;
 
 use super::summary::{EvalSummary, FamilySummary};
 use super::taxonomy::{ALL, Category};
+use super::uncertainty::{Interval, METHOD};
 
 /// `40.0`; not-a-number (no episode defined it) prints as `-` in Markdown and empty in CSV.
 fn pct(v: f64, nan: &str) -> String {
@@ -37,6 +38,64 @@ fn cells(f: &FamilySummary, nan: &str) -> [String; 8] {
         pct(m.sdtw, nan),
         pct(f.gap, nan),
     ]
+}
+
+/// `[86.3, 96.6]` from `show` of each end; `nan` where the interval is not defined.
+fn interval(i: &Interval, show: Show, nan: &str) -> String {
+    if i.is_defined() {
+        format!("[{}, {}]", show(i.lo, nan), show(i.hi, nan))
+    } else {
+        nan.to_string()
+    }
+}
+
+/// How a number prints (`pct`, `metres`), with the text for not-a-number.
+type Show = fn(f64, &str) -> String;
+
+/// SR, SPL, OSR, NE, nDTW, SDTW intervals in the first table's order and units.
+fn interval_cells(f: &FamilySummary) -> [(&Interval, Show); 6] {
+    let c = &f.ci95;
+    [
+        (&c.success, pct),
+        (&c.spl, pct),
+        (&c.oracle_success, pct),
+        (&c.ne, metres),
+        (&c.ndtw, pct),
+        (&c.sdtw, pct),
+    ]
+}
+
+/// The first table's rows again, each number's 95 % interval in its place.
+fn interval_table(s: &EvalSummary) -> String {
+    let mut t = String::from(
+        "\n| Family | Episodes | SR 95% | SPL 95% | OSR 95% | NE (m) 95% | nDTW 95% | SDTW 95% |\n",
+    );
+    t.push_str("|---|---:|---:|---:|---:|---:|---:|---:|\n");
+    for (name, f) in rows(s) {
+        t.push_str(&format!(
+            "| {name} | {} | {} |\n",
+            f.num_episodes,
+            interval_texts(&f, "-").join(" | ")
+        ));
+    }
+    t.push_str(&format!("\n{}\n", interval_caption()));
+    t
+}
+
+/// A row's SR, SPL, OSR, NE, nDTW, SDTW intervals as `[lo, hi]`, `nan` where undefined.
+pub fn interval_texts(f: &FamilySummary, nan: &str) -> Vec<String> {
+    interval_cells(f)
+        .iter()
+        .map(|(i, show)| interval(i, *show, nan))
+        .collect()
+}
+
+/// How the intervals were computed, in one sentence.
+pub fn interval_caption() -> String {
+    format!(
+        "95 % intervals: SR and OSR by the {}; SPL, NE, nDTW and SDTW by the {}, {} resamples, seed {}.",
+        METHOD.proportions, METHOD.means, METHOD.resamples, METHOD.seed
+    )
 }
 
 fn rows(s: &EvalSummary) -> Vec<(String, FamilySummary)> {
@@ -119,6 +178,7 @@ pub fn markdown(s: &EvalSummary) -> String {
         t.push_str(&format!("| {name} | {} |\n", cells(&f, "-").join(" | ")));
     }
     t.push_str("\nSR, SPL, OSR, nDTW, SDTW and Gap = OSR - SR in %; NE in metres; `-` = not defined for the family.\n");
+    t.push_str(&interval_table(s));
     let cats = categories(s);
     t.push_str("\n| Family | ");
     t.push_str(
@@ -201,6 +261,9 @@ pub fn csv(s: &EvalSummary) -> String {
         t.push(',');
         t.push_str(c.as_str());
     }
+    for m in ["sr", "spl", "osr", "ne_m", "ndtw", "sdtw"] {
+        t.push_str(&format!(",{m}_lo95,{m}_hi95"));
+    }
     for p in &protocols {
         t.push_str(&format!(",sr_{p},spl_{p}"));
     }
@@ -212,6 +275,19 @@ pub fn csv(s: &EvalSummary) -> String {
             cats.iter()
                 .map(|c| f.failures.get(c.as_str()).copied().unwrap_or(0).to_string()),
         );
+        for (i, show) in interval_cells(&f) {
+            let defined = i.is_defined();
+            line.push(if defined {
+                show(i.lo, "")
+            } else {
+                String::new()
+            });
+            line.push(if defined {
+                show(i.hi, "")
+            } else {
+                String::new()
+            });
+        }
         for p in &protocols {
             let m = f.protocols.get(p);
             line.push(m.map_or(String::new(), |m| pct(m.success, "")));

@@ -12,6 +12,7 @@ use super::page::{kv_table, metres, notes, pct, url_segment};
 use super::provenance_view;
 use super::svg::{PALETTE, Segment, Series, line_chart, stacked_bar, stacked_rows};
 use crate::eval::summary::FamilySummary;
+use crate::eval::tables::{interval_caption, interval_texts};
 use crate::eval::taxonomy::{ALL, Category};
 
 /// The step-budget curves and what the page should say about how exact they are.
@@ -123,7 +124,32 @@ fn families(h: &mut String, d: &EvalData) {
             pct(f.gap)
         );
     }
-    h.push_str("</tbody></table><p class=\"caption\">As in table.md: SR, SPL, OSR, nDTW, SDTW and Gap = OSR - SR in %; NE in metres; <code>-</code> = not defined for the family. Families are the suite's (its <code>family:</code>, else the task kind).</p></section>\n");
+    h.push_str("</tbody></table><p class=\"caption\">As in table.md: SR, SPL, OSR, nDTW, SDTW and Gap = OSR - SR in %; NE in metres; <code>-</code> = not defined for the family. Families are the suite's (its <code>family:</code>, else the task kind).</p>\n");
+    intervals(h, d);
+    h.push_str("</section>\n");
+}
+
+/// The same rows' 95 % intervals, as in table.md's second table.
+fn intervals(h: &mut String, d: &EvalData) {
+    h.push_str("<table class=\"grid\" id=\"families-ci95\"><thead><tr><th>Family</th><th>Episodes</th><th>SR 95%</th><th>SPL 95%</th><th>OSR 95%</th><th>NE (m) 95%</th><th>nDTW 95%</th><th>SDTW 95%</th></tr></thead><tbody>");
+    for (name, f) in family_rows(d) {
+        let class = if name == "all" { " class=\"all\"" } else { "" };
+        let _ = write!(
+            h,
+            "<tr{class}><td>{}</td><td>{}</td>",
+            escape(&name),
+            f.num_episodes
+        );
+        for cell in interval_texts(&f, "-") {
+            let _ = write!(h, "<td>{cell}</td>");
+        }
+        h.push_str("</tr>");
+    }
+    let _ = write!(
+        h,
+        "</tbody></table><p class=\"caption\">{}</p>",
+        escape(&interval_caption())
+    );
 }
 
 /// Table order, then categories this version does not know, as in table.md.

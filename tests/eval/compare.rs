@@ -1,6 +1,8 @@
 //! `harnessvln compare` on the real binary: two runs of one episode that differ by one edit
 //! of the planner script report the decision where they part; two evaluations that differ
-//! by the step cap report the outcome change and the SR/SPL deltas.
+//! by the step cap report the outcome change and the SR/SPL deltas; two evaluations of one
+//! suite get the exact McNemar p-value and paired-bootstrap intervals, over the episodes
+//! matched by id.
 
 use std::path::Path;
 use std::process::{Command, Output};
@@ -123,6 +125,15 @@ fn two_evaluations_compare_by_outcome_and_deltas() {
     assert_eq!(json["sr"]["b"], 0.0);
     assert_eq!(json["sr"]["delta"], -1.0);
     assert!(e["first_divergence"]["decision"].as_u64().is_some());
+    // One pair, A's success only: no evidence (p = 1), the difference is -100 points.
+    let p = &json["paired"];
+    assert_eq!(p["paired"], 1, "{json}");
+    assert_eq!(p["mcnemar"]["a_only"], 1);
+    assert_eq!(p["mcnemar"]["p_value"], 1.0);
+    assert_eq!(p["sr_difference_ci95"]["lo"], -1.0);
+    assert_eq!(p["sr_difference_ci95"]["hi"], -1.0);
+    let text = ok(harnessvln(&["compare", s(&a), s(&b)]));
+    assert!(text.contains("exact McNemar: p = 1.0000"), "{text}");
 
     // An eval folder against a run folder is refused, naming both.
     let run = a.join("episodes").join("objectnav-in-view");
@@ -133,4 +144,79 @@ fn two_evaluations_compare_by_outcome_and_deltas() {
         err.contains("is an eval folder") && err.contains("is an episode run folder"),
         "{err}"
     );
+}
+
+/// An eval folder of hand-made records, (episode id, success, SPL) each; without episode
+/// folders, so the decisions are reported as not compared.
+fn eval_folder(dir: &Path, outcomes: &[(String, bool, f64)]) {
+    std::fs::create_dir_all(dir).expect("eval folder");
+    let lines: Vec<String> = outcomes
+        .iter()
+        .map(|(id, success, spl)| {
+            serde_json::json!({
+                "episode_id": id, "family": "objectnav", "task_kind": "objectnav",
+                "scenario": "s.yaml", "scenario_sha256": "00",
+                "failure_category": if *success { "success" } else { "stopped_early" },
+                "metrics": {"episode_id": id, "success": u8::from(*success),
+                    "oracle_success": 1, "spl": spl, "ne": 1.0},
+            })
+            .to_string()
+        })
+        .collect();
+    std::fs::write(dir.join("results.jsonl"), lines.join("\n") + "\n").expect("results");
+}
+
+#[test]
+fn two_evaluations_get_mcnemar_and_paired_intervals_over_matched_episodes() {
+    let tmp = temp_dir("compare-paired");
+    let id = |k: usize| format!("e{k:02}");
+    // A solves e00 and e01 (SPL 0.6); B solves e01..e09 (SPL 0.4): discordant pairs 1 and 8.
+    let mut a: Vec<(String, bool, f64)> = (0..10)
+        .map(|k| (id(k), k < 2, if k < 2 { 0.6 } else { 0.0 }))
+        .collect();
+    let mut b: Vec<(String, bool, f64)> = (0..10)
+        .map(|k| (id(k), k >= 1, if k >= 1 { 0.4 } else { 0.0 }))
+        .collect();
+    a.push(("only-a".into(), true, 1.0));
+    b.push(("only-b".into(), false, 0.0));
+    let (da, db) = (tmp.join("a"), tmp.join("b"));
+    eval_folder(&da, &a);
+    eval_folder(&db, &b);
+
+    let json: Value = serde_json::from_str(&ok(harnessvln(&["compare", s(&da), s(&db), "--json"])))
+        .expect("json");
+    let p = &json["paired"];
+    assert_eq!(p["paired"], 10, "{json}");
+    assert_eq!(json["only_in_a"], serde_json::json!(["only-a"]));
+    assert_eq!(json["only_in_b"], serde_json::json!(["only-b"]));
+    let m = &p["mcnemar"];
+    assert_eq!(
+        (m["a_only"].as_u64(), m["b_only"].as_u64()),
+        (Some(1), Some(8))
+    );
+    // 2 (C(9,0) + C(9,1)) / 2^9.
+    assert_eq!(m["p_value"], 0.0390625);
+    // SR 20 -> 90 %; SPL 0.12 -> 0.36.
+    let diff = |k: &str| p[k].as_f64().expect(k);
+    assert!((diff("sr_difference") - 0.7).abs() < 1e-12);
+    assert!((diff("spl_difference") - 0.24).abs() < 1e-12);
+    let (lo, hi) = (
+        p["sr_difference_ci95"]["lo"].as_f64().unwrap(),
+        p["sr_difference_ci95"]["hi"].as_f64().unwrap(),
+    );
+    assert!(0.0 < lo && lo < 0.7 && 0.7 < hi && hi <= 1.0, "{p}");
+
+    let text = ok(harnessvln(&["compare", s(&da), s(&db)]));
+    for want in [
+        "paired: 10 episode(s) matched by id; unpaired: 1 only in A, 1 only in B",
+        "success, exact McNemar: p = 0.0391 (A only 1, B only 8, both 1, neither 0)",
+        "B - A, paired bootstrap 95% (2000 resamples, seed 26): SR +70.0 points [",
+        "; SPL +24.0 points [",
+        "only in A: only-a",
+        "only in B: only-b",
+    ] {
+        assert!(text.contains(want), "{want}\n{text}");
+    }
+    // The bootstrap is seeded: the same folders print the same bytes.
+    assert_eq!(ok(harnessvln(&["compare", s(&da), s(&db)])), text);
 }

@@ -13,4 +13,5 @@ mod rescore;
 mod runner;
 mod submit_checks;
 mod tables;
+mod uncertainty;
 mod untrusted;

@@ -92,6 +92,33 @@ fn tables_match_hand_computed_values() {
         md.contains("| all | 4 | 50.0 | 32.5 | 75.0 | 2.50 | 40.0 | 30.0 | 25.0 |"),
         "{md}"
     );
+    // The 95 % intervals, row for row: Wilson for SR and OSR (1/2 is [9.5, 90.5], 2/2
+    // [34.2, 100.0], scipy's binomtest); with two episodes a quarter of the bootstrap
+    // resamples repeat each one, so SPL, NE, nDTW and SDTW span the two values exactly.
+    assert!(
+        md.contains(
+            "| objectnav | 2 | [9.5, 90.5] | [0.0, 50.0] | [34.2, 100.0] | [0.40, 2.00] | - | - |"
+        ),
+        "{md}"
+    );
+    assert!(
+        md.contains("| r2r | 2 | [9.5, 90.5] | [0.0, 80.0] | [9.5, 90.5] | [1.50, 6.10] | [20.0, 60.0] | [0.0, 60.0] |"),
+        "{md}"
+    );
+    // all: SR 2/4 and OSR 3/4 by Wilson; SPL's lower end is 0 (a 1/16 chance of four zeros).
+    let all = md
+        .lines()
+        .filter(|l| l.starts_with("| all | 4 |"))
+        .nth(1)
+        .unwrap_or_else(|| panic!("{md}"));
+    assert!(
+        all.starts_with("| all | 4 | [15.0, 85.0] | [0.0, "),
+        "{all}"
+    );
+    assert!(all.contains("| [30.1, 95.4] |"), "{all}");
+    let ci = &summary.ci95;
+    assert!(ci.spl.contains(0.325) && ci.ne.contains(2.5) && ci.ndtw.contains(0.4));
+    assert!(md.contains("seed 26."), "{md}");
     // o2 stopped away from the goal (derived), r2 is the run's own category.
     assert_eq!(summary.failures.get("success"), Some(&2));
     assert_eq!(summary.failures.get("stopped_early"), Some(&1));
@@ -112,7 +139,9 @@ fn tables_match_hand_computed_values() {
         "{csv}"
     );
     assert!(
-        csv.contains("\nobjectnav,2,50.0,25.0,100.0,1.20,,,50.0,1,0,1,0,0,0,0,0\n"),
+        csv.contains(
+            "\nobjectnav,2,50.0,25.0,100.0,1.20,,,50.0,1,0,1,0,0,0,0,0,9.5,90.5,0.0,50.0,34.2,100.0,0.40,2.00,,,,\n"
+        ),
         "{csv}"
     );
     // Same inputs, same bytes.
@@ -130,10 +159,14 @@ fn tables_match_hand_computed_values() {
         "rotation",
         "timing",
         "provenance",
+        "ci95",
+        "ci95_method",
     ] {
         assert!(v.get(key).is_some(), "summary lacks {key}");
     }
     assert!(v["families"]["objectnav"]["mean"]["ndtw"].is_null());
+    assert!(v["families"]["objectnav"]["ci95"]["ndtw"]["lo"].is_null());
+    assert_eq!(v["families"]["r2r"]["ci95"]["ndtw"]["hi"], 0.6);
 }
 
 #[test]
@@ -145,6 +178,7 @@ fn empty_and_all_nan_aggregate_without_panicking() {
         "{md}"
     );
     assert!(summary.rotation.share_pct.is_nan());
+    assert!(md.contains("| all | 0 | - | - | - | - | - | - |\n"), "{md}");
 }
 
 fn tempdir(tag: &str) -> std::path::PathBuf {
