@@ -10,14 +10,13 @@ use std::process::ExitCode;
 use anyhow::{Context, Result};
 use clap::Args;
 
-use super::flags::{FlagValueError, run_overrides};
+use super::flags::run_overrides;
 use super::output::{note, print_json, say};
 use crate::bench::generate_with;
 use crate::eval::{
     Completeness, EpisodeRecord, EvalOptions, RunOverrides, RunnerCommand, Shard, merge, rescore,
     run_ablation, run_eval,
 };
-use crate::planner::{Price, PriceTable};
 
 #[derive(Debug, Args)]
 pub struct GenerateArgs {
@@ -71,21 +70,17 @@ pub struct EvalArgs {
     /// recorded calls (episodes/<id>/transcripts.jsonl), sending no request.
     #[arg(long, value_name = "EVAL_DIR")]
     pub from: Option<PathBuf>,
+    /// With --planner llm: a previous evaluation folder whose recorded calls answer this
+    /// one's, each episode from the folder of the same episode id: every request
+    /// byte-identical to the recorded call at the same position gets the recorded reply; from
+    /// an episode's first request that differs on, its calls go to the endpoint (prefix
+    /// reuse). The summary shows the calls reused and, with prices, the money saved.
+    #[arg(long, value_name = "EVAL_DIR", conflicts_with = "from")]
+    pub reuse: Option<PathBuf>,
     #[command(flatten)]
     pub rate: super::flags::LlmRateFlags,
-    /// USD per million input (prompt) tokens, for every model; with --price-out.
-    #[arg(long, value_name = "USD", requires = "price_out", value_parser = parse_price)]
-    pub price_in: Option<f64>,
-    /// USD per million output (completion) tokens, for every model; with --price-in.
-    #[arg(long, value_name = "USD", requires = "price_in", value_parser = parse_price)]
-    pub price_out: Option<f64>,
-    /// USD per million cached prompt tokens (default: --price-in); with --price-in.
-    #[arg(long, value_name = "USD", requires = "price_in", value_parser = parse_price)]
-    pub price_cached: Option<f64>,
-    /// A YAML price table: `input_usd_per_million`, `output_usd_per_million` and/or
-    /// `models: {NAME: {input_usd_per_million, output_usd_per_million}}`.
-    #[arg(long, value_name = "FILE", conflicts_with = "price_in")]
-    pub prices: Option<PathBuf>,
+    #[command(flatten)]
+    pub pricing: super::flags::PriceFlags,
     /// Wall-clock limit per episode in seconds; a runner still going is killed and the
     /// episode recorded as an error.
     #[arg(long, default_value_t = crate::eval::DEFAULT_EPISODE_TIMEOUT.as_secs(), value_parser = clap::value_parser!(u64).range(1..))]
@@ -178,27 +173,6 @@ fn default_out(suite: &std::path::Path, shard: Option<Shard>) -> PathBuf {
     PathBuf::from("runs").join(format!("eval-{stem}{shard}"))
 }
 
-/// A price in USD per million tokens: finite, not negative.
-fn parse_price(s: &str) -> Result<f64, FlagValueError> {
-    match s.trim().parse::<f64>() {
-        Ok(v) if v.is_finite() && v >= 0.0 => Ok(v),
-        _ => Err(FlagValueError::new("USD per million tokens (>= 0)", s)),
-    }
-}
-
-fn price_table(a: &EvalArgs) -> Result<Option<PriceTable>> {
-    if let Some(path) = &a.prices {
-        return Ok(Some(PriceTable::load(path)?));
-    }
-    Ok(a.price_in.zip(a.price_out).map(|(i, o)| {
-        PriceTable::flat(Price {
-            input_usd_per_million: i,
-            output_usd_per_million: o,
-            cached_input_usd_per_million: a.price_cached,
-        })
-    }))
-}
-
 pub fn run_eval_cmd(a: &EvalArgs) -> Result<ExitCode> {
     let shard = a.shard.as_deref().map(Shard::parse).transpose()?;
     let opts = EvalOptions {
@@ -223,9 +197,10 @@ pub fn run_eval_cmd(a: &EvalArgs) -> Result<ExitCode> {
                 &a.endpoint,
                 &a.rate,
                 a.from.as_deref(),
+                a.reuse.as_deref(),
             )
         },
-        prices: price_table(a)?,
+        prices: a.pricing.table()?,
         runner: RunnerCommand::current_exe()?,
         progress: !a.quiet,
         episode_timeout: std::time::Duration::from_secs(a.episode_timeout),
@@ -276,6 +251,9 @@ pub fn run_eval_cmd(a: &EvalArgs) -> Result<ExitCode> {
     ));
     if let Some(u) = &outcome.summary.usage {
         human(&crate::eval::tables::usage_line(u));
+        if u.total.reused_calls > 0 {
+            human(&reuse_line(u, a.reuse.as_deref()));
+        }
     }
     let t = &outcome.summary.timing;
     let renderers: Vec<String> = t
@@ -309,6 +287,23 @@ pub fn run_eval_cmd(a: &EvalArgs) -> Result<ExitCode> {
         }))?;
     }
     Ok(exit_for_errors(&errored, &outcome.out))
+}
+
+/// `eval --reuse`: the calls answered from the recorded evaluation and what they saved.
+fn reuse_line(u: &crate::eval::summary::EvalUsage, from: Option<&std::path::Path>) -> String {
+    let saved = u.total.reused_usage();
+    let usd = match u.saved_usd {
+        Some(v) => format!(", ${v:.4} saved"),
+        None => String::new(),
+    };
+    format!(
+        "reuse: {} of {} calls answered from {}; saved {} prompt + {} completion tokens{usd}",
+        u.total.reused_calls,
+        u.total.reused_calls + u.total.total.calls,
+        from.map_or_else(|| "the recording".into(), |p| p.display().to_string()),
+        saved.prompt_tokens,
+        saved.completion_tokens,
+    )
 }
 
 fn errored_ids(records: &[EpisodeRecord]) -> impl Iterator<Item = String> + '_ {

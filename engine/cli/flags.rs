@@ -4,6 +4,7 @@ use clap::builder::PossibleValue;
 use clap::{Args, ValueEnum};
 
 use crate::eval::RunOverrides;
+use crate::planner::{Price, PriceTable};
 use crate::scenario::{DetectorKind, Furniture, PerceptionProfile, PlannerKind};
 use crate::state::Renderer;
 
@@ -82,14 +83,58 @@ pub struct LlmRateFlags {
     pub llm_rpm: Option<u32>,
 }
 
-/// The overrides the flag groups of `run` and `eval` set (`--planner` and `--from` are
-/// each command's own flag).
+/// What planner tokens cost (`eval`: the cost in summary.json; `run`: the cost and, with
+/// `--reuse`, the money saved, in the end-of-run summary).
+#[derive(Args, Clone, Debug, Default)]
+pub struct PriceFlags {
+    /// USD per million input (prompt) tokens, for every model; with --price-out.
+    #[arg(long, value_name = "USD", requires = "price_out", value_parser = parse_price)]
+    pub price_in: Option<f64>,
+    /// USD per million output (completion) tokens, for every model; with --price-in.
+    #[arg(long, value_name = "USD", requires = "price_in", value_parser = parse_price)]
+    pub price_out: Option<f64>,
+    /// USD per million cached prompt tokens (default: --price-in); with --price-in.
+    #[arg(long, value_name = "USD", requires = "price_in", value_parser = parse_price)]
+    pub price_cached: Option<f64>,
+    /// A YAML price table: `input_usd_per_million`, `output_usd_per_million` and/or
+    /// `models: {NAME: {input_usd_per_million, output_usd_per_million}}`.
+    #[arg(long, value_name = "FILE", conflicts_with = "price_in")]
+    pub prices: Option<std::path::PathBuf>,
+}
+
+impl PriceFlags {
+    /// The price table the flags give, if any.
+    pub fn table(&self) -> Result<Option<PriceTable>, crate::planner::PriceError> {
+        if let Some(path) = &self.prices {
+            return Ok(Some(PriceTable::load(path)?));
+        }
+        Ok(self.price_in.zip(self.price_out).map(|(i, o)| {
+            PriceTable::flat(Price {
+                input_usd_per_million: i,
+                output_usd_per_million: o,
+                cached_input_usd_per_million: self.price_cached,
+            })
+        }))
+    }
+}
+
+/// A price in USD per million tokens: finite, not negative.
+fn parse_price(s: &str) -> Result<f64, FlagValueError> {
+    match s.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() && v >= 0.0 => Ok(v),
+        _ => Err(FlagValueError::new("USD per million tokens (>= 0)", s)),
+    }
+}
+
+/// The overrides the flag groups of `run` and `eval` set (`--planner`, `--from` and
+/// `--reuse` are each command's own flags).
 pub fn run_overrides(
     episode: &EpisodeFlags,
     planner: Option<PlannerKind>,
     endpoint: &EndpointFlags,
     rate: &LlmRateFlags,
     replay_from: Option<&std::path::Path>,
+    reuse_from: Option<&std::path::Path>,
 ) -> RunOverrides {
     RunOverrides {
         memory: episode.memory,
@@ -110,6 +155,7 @@ pub fn run_overrides(
         llm_concurrency: rate.llm_concurrency,
         llm_rpm: rate.llm_rpm,
         replay_from: replay_from.map(std::path::Path::to_path_buf),
+        reuse_from: reuse_from.map(std::path::Path::to_path_buf),
     }
 }
 

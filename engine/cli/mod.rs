@@ -143,6 +143,15 @@ pub struct RunArgs {
     /// Recorded run to replay (with --planner replay).
     #[arg(long)]
     pub from: Option<PathBuf>,
+    /// With --planner llm: a recorded run folder (runs/<id>) whose calls answer this run's.
+    /// Every request byte-identical to the recorded call at the same position (same request
+    /// hash) gets the recorded reply, with no request sent; from the first request that
+    /// differs on, every call goes to the endpoint (prefix reuse: after a difference nothing
+    /// is reused). The summary shows the calls reused and, with prices, the money saved.
+    #[arg(long, value_name = "RUN_DIR", conflicts_with = "from")]
+    pub reuse: Option<PathBuf>,
+    #[command(flatten)]
+    pub pricing: flags::PriceFlags,
     #[command(flatten)]
     pub rate: LlmRateFlags,
     /// Folder shared by the processes under --llm-concurrency/--llm-rpm (default: one
@@ -182,6 +191,7 @@ impl RunArgs {
                 &self.endpoint,
                 &self.rate,
                 self.from.as_deref(),
+                self.reuse.as_deref(),
             ),
             llm_gate_dir: self.llm_gate.clone(),
             dashboard: self.dashboard || self.gif,
@@ -306,7 +316,8 @@ fn run_in_process(args: &RunArgs) -> Result<ExitCode> {
         frames.sort();
         crate::report::write_gif(&frames, &outcome.run_dir.join("dashboard.gif"))?;
     }
-    print_run_result(&outcome, args.json)?;
+    let prices = args.pricing.table()?;
+    print_run_result(&outcome, args.json, prices.as_ref())?;
     if outcome.metrics["failure_category"] == "error" {
         // The episode ran to its end but in error (a script error): recorded, and said.
         let error = outcome.metrics["error"]
@@ -324,7 +335,11 @@ fn run_in_process(args: &RunArgs) -> Result<ExitCode> {
 
 /// The episode's metrics summary on stdout; with `json` it also holds `run_dir` and is the
 /// only thing on stdout, else the run folder is named on stderr.
-fn print_run_result(outcome: &EpisodeOutcome, json: bool) -> Result<()> {
+fn print_run_result(
+    outcome: &EpisodeOutcome,
+    json: bool,
+    prices: Option<&crate::planner::PriceTable>,
+) -> Result<()> {
     let m = &outcome.metrics;
     let mut summary = serde_json::json!({
         "episode_id": m["episode_id"],
@@ -338,11 +353,15 @@ fn print_run_result(outcome: &EpisodeOutcome, json: bool) -> Result<()> {
         "failure_category": m["failure_category"],
         "timing": m["timing"],
     });
+    run_cmd::add_usage_summary(&mut summary, m, prices);
     if json {
         summary["run_dir"] = outcome.run_dir.display().to_string().into();
     }
     output::print_json(&summary)?;
     if !json {
+        if let Some(reuse) = summary.get("reuse") {
+            output::note(&run_cmd::reuse_line(reuse));
+        }
         output::note(&format!("run folder: {}", outcome.run_dir.display()));
     }
     Ok(())

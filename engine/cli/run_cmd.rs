@@ -12,10 +12,19 @@ use anyhow::{Context, Result};
 
 use super::RunArgs;
 use super::flags::FlagValueError;
+use crate::planner::{PriceTable, UsageReport};
 use crate::record::{Claimed, METRICS_FILE, RUN_FILE, RunDir};
 use crate::supervise::{Ending, crash_metrics, is_worker, spawn_worker, wait_with_limit};
 
 pub fn run(args: &RunArgs) -> Result<ExitCode> {
+    // Refused before anything runs: a bad price table, a reuse source the run would write.
+    args.pricing.table()?;
+    crate::episode::check_reuse_target(args.reuse.as_deref(), args.out.as_deref())
+        .map_err(|cause| crate::episode::RunError::Reuse {
+            from: args.reuse.clone().unwrap_or_default(),
+            cause,
+        })
+        .with_context(|| format!("running {}", args.scenario.display()))?;
     if is_worker() {
         return super::run_in_process(args);
     }
@@ -101,4 +110,59 @@ fn supervise(args: &RunArgs) -> Result<ExitCode> {
         root.join(METRICS_FILE).display()
     );
     Ok(ExitCode::from(ending.exit_code()))
+}
+
+/// With `--reuse`, the end-of-run summary's `reuse`: what was answered from the recording,
+/// where the run parted from it, and what the reused calls used when recorded (the saving;
+/// in USD with prices, next to what the sent calls cost).
+pub(super) fn add_usage_summary(
+    summary: &mut serde_json::Value,
+    metrics: &serde_json::Value,
+    prices: Option<&PriceTable>,
+) {
+    let Some(reuse) = metrics.get("reuse").filter(|r| r.is_object()) else {
+        return;
+    };
+    let usage: UsageReport = serde_json::from_value(metrics["usage"].clone()).unwrap_or_default();
+    let saved = usage.reused_report();
+    let priced = |u: &UsageReport| {
+        prices
+            .map(|p| p.cost(u))
+            .filter(|c| c.unpriced_models.is_empty())
+            .map(|c| c.usd)
+    };
+    let mut block = reuse.clone();
+    block["saved"] = serde_json::json!({
+        "calls": saved.total.calls,
+        "prompt_tokens": saved.total.prompt_tokens,
+        "completion_tokens": saved.total.completion_tokens,
+        "cached_tokens": saved.total.cached_tokens,
+        "wall_s": saved.total.wall_s,
+    });
+    block["saved_usd"] = priced(&saved).into();
+    block["spent_usd"] = priced(&usage).into();
+    summary["reuse"] = block;
+}
+
+/// The reuse summary as one line for the terminal.
+pub(super) fn reuse_line(reuse: &serde_json::Value) -> String {
+    let n = |k: &str| reuse[k].as_u64().unwrap_or(0);
+    let parted = match reuse["parted_at_decision"].as_u64() {
+        Some(d) => format!("parted from the recording at decision {d}"),
+        None if n("sent_calls") == 0 => "every request matched the recording".to_string(),
+        None => "parted from the recording".to_string(),
+    };
+    let saved = &reuse["saved"];
+    let usd = match reuse["saved_usd"].as_f64() {
+        Some(v) => format!(", ${v:.4} saved"),
+        None => String::new(),
+    };
+    format!(
+        "reuse: {} of {} calls answered from {} ({parted}); saved {} prompt + {} completion tokens{usd}",
+        n("reused_calls"),
+        n("reused_calls") + n("sent_calls"),
+        reuse["from"].as_str().unwrap_or("the recording"),
+        saved["prompt_tokens"].as_u64().unwrap_or(0),
+        saved["completion_tokens"].as_u64().unwrap_or(0),
+    )
 }

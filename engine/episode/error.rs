@@ -29,6 +29,12 @@ pub enum RunError {
         from: String,
         cause: TranscriptError,
     },
+    /// `--reuse FROM` cannot answer this run's calls.
+    #[error("planner: --reuse {}: {cause}", .from.display())]
+    Reuse {
+        from: PathBuf,
+        cause: super::reuse_source::ReuseError,
+    },
     /// `--from` and `--out` name one folder: the run would overwrite what it replays.
     #[error(
         "planner: replay source {} and --out must be different folders",

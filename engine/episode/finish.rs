@@ -44,6 +44,11 @@ pub(super) fn episode_metrics(
         let entries = crate::planner::transcript::read_transcript(&run_root.join(TRANSCRIPT_FILE))
             .unwrap_or_default();
         metrics["usage"] = json!(UsageReport::from_transcript(&entries));
+        if let super::PlannerBackend::Chat { backend, .. } = &planner.backend
+            && let Some(from) = backend.reuse_source()
+        {
+            metrics["reuse"] = json!(crate::planner::ReuseReport::of_transcript(from, &entries));
+        }
     }
     Ok(metrics)
 }

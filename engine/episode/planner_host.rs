@@ -395,12 +395,16 @@ impl PlannerHost {
         let role = Role::from_str(role_name)?;
         let (_, text, _) = context_text(context);
         let (request, trim) = Self::build_request(handle, role, context)?;
+        let decision = handle.harness.borrow().decision() + 1;
         let mut p = handle.planner.borrow_mut();
         let PlannerHost {
             backend,
             transcript,
             ..
         } = &mut *p;
+        if let Some(t) = transcript.as_mut() {
+            t.set_decision(decision);
+        }
         let PlannerBackend::Chat {
             backend,
             reask_limit,

@@ -1,11 +1,16 @@
 //! The planner a run's scenario asks for: the offline heuristic, an MLLM client (behind the
-//! request gate when limits are shared) or a replay of a recorded transcript.
+//! request gate when limits are shared), that client answering first from a recorded run
+//! (`--reuse`), or a replay of a recorded transcript.
 
 use std::path::Path;
 
 use super::error::RunError;
 use super::planner_host::PlannerBackend;
-use crate::planner::{Availability, GateConfig, LlmClient, LlmConfig, ReplayPlanner, RequestGate};
+use super::reuse_source::{ReuseError, read_recorded_run};
+use crate::planner::{
+    Availability, ChatBackend, GateConfig, LlmClient, LlmConfig, ReplayPlanner, RequestGate,
+    ReusePlanner,
+};
 use crate::scenario::{PlannerKind, Scenario};
 
 /// The MLLM client settings of a scenario's `planner:` section (after overrides).
@@ -13,11 +18,19 @@ pub fn llm_config(s: &Scenario) -> LlmConfig {
     LlmConfig::from(&s.planner)
 }
 
-/// The backend of `s`'s planner and the model it names (for a replay, the recording).
+/// The backend of `s`'s planner and the model it names (for a replay, the recording);
+/// `reuse`: the recorded run whose calls answer this one's while the requests match.
 pub(super) fn planner_backend(
     s: &Scenario,
     gate: Option<&GateConfig>,
+    reuse: Option<&Path>,
 ) -> Result<(PlannerBackend, Option<String>), RunError> {
+    if let Some(from) = reuse
+        && s.planner.kind != PlannerKind::Llm
+    {
+        let kind = s.planner.kind.as_str().to_string();
+        return Err(reuse_error(from, ReuseError::NotLlm { kind }));
+    }
     match s.planner.kind {
         PlannerKind::Heuristic => Ok((PlannerBackend::Heuristic, None)),
         PlannerKind::Llm => {
@@ -31,8 +44,16 @@ pub(super) fn planner_backend(
                 let gate = RequestGate::new(g.clone()).map_err(RunError::Gate)?;
                 client = client.with_gate(gate);
             }
+            let backend: Box<dyn ChatBackend> = match reuse {
+                Some(from) => {
+                    let recorded = read_recorded_run(from).map_err(|e| reuse_error(from, e))?;
+                    let from = from.display().to_string();
+                    Box::new(ReusePlanner::new(client, from, recorded))
+                }
+                None => Box::new(client),
+            };
             let backend = PlannerBackend::Chat {
-                backend: Box::new(client),
+                backend,
                 reask_limit,
                 native_tools,
                 roles,
@@ -64,6 +85,13 @@ pub(super) fn planner_backend(
             };
             Ok((backend, Some(from)))
         }
+    }
+}
+
+fn reuse_error(from: &Path, cause: ReuseError) -> RunError {
+    RunError::Reuse {
+        from: from.to_path_buf(),
+        cause,
     }
 }
 

@@ -58,7 +58,8 @@ pub fn run_episode(
     let (engine, scripts) =
         load_scripts(&root, opts.scripts_dir.as_deref(), scenario_path, &scenario)?;
     let gate = opts.gate();
-    let (backend, model) = planner_backend(&scenario, gate.as_ref())?;
+    let reuse = opts.overrides.reuse_from.as_deref();
+    let (backend, model) = planner_backend(&scenario, gate.as_ref(), reuse)?;
     let kind = scenario.planner.kind;
     let scenario_text = std::fs::read(scenario_path).map_err(io_err(scenario_path))?;
 

@@ -60,6 +60,10 @@ pub struct EpisodeComparison {
     /// missing or was refused); None when they were.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub decisions_not_compared: Option<String>,
+    /// The planner requests compared call by call (see `divergence`); None when neither
+    /// run has a transcript.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub requests: Option<super::divergence::RequestComparison>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -192,6 +196,7 @@ fn episode(id: String, a: Outcome, b: Outcome, decisions: Decisions) -> EpisodeC
         outcome_changed,
         first_divergence: first,
         decisions_not_compared: not_compared,
+        requests: None,
     }
 }
 
@@ -217,12 +222,13 @@ pub fn compare(a: &Path, b: &Path) -> Result<Comparison> {
             .and_then(Value::as_str)
             .unwrap_or("episode")
             .to_string();
-        let e = episode(
+        let mut e = episode(
             id,
             outcome(&ma, &category(&ma)),
             outcome(&mb, &category(&mb)),
             divergence_of(a, b)?,
         );
+        e.requests = super::divergence::compare_requests(a, b);
         (vec![e], Vec::new(), Vec::new(), "episode")
     } else if is_eval_folder(a) && is_eval_folder(b) {
         let index = |dir: &Path| -> Result<BTreeMap<String, super::EpisodeRecord>> {
@@ -235,12 +241,15 @@ pub fn compare(a: &Path, b: &Path) -> Result<Comparison> {
         let mut episodes = Vec::new();
         for (id, x) in &ra {
             let Some(y) = rb.get(id) else { continue };
-            episodes.push(episode(
+            let (da, db) = (episode_dir(a, id), episode_dir(b, id));
+            let mut e = episode(
                 id.clone(),
                 outcome(&x.metrics, &x.failure_category),
                 outcome(&y.metrics, &y.failure_category),
-                divergence_of(&episode_dir(a, id), &episode_dir(b, id))?,
-            ));
+                divergence_of(&da, &db)?,
+            );
+            e.requests = super::divergence::compare_requests(&da, &db);
+            episodes.push(e);
         }
         let only = |x: &BTreeMap<String, _>, y: &BTreeMap<String, super::EpisodeRecord>| {
             x.keys().filter(|k| !y.contains_key(*k)).cloned().collect()
@@ -348,6 +357,9 @@ impl Comparison {
                     Some(why) => t.push_str(&format!("; decisions not compared: {why}\n")),
                     None => t.push_str("; same decisions\n"),
                 },
+            }
+            if let Some(r) = &e.requests {
+                t.push_str(&format!("    {}\n", r.text()));
             }
         }
         for (side, ids) in [("A", &self.only_in_a), ("B", &self.only_in_b)] {

@@ -6,6 +6,7 @@
 mod ablate;
 mod at_budgets;
 pub mod compare;
+pub mod divergence;
 mod error;
 mod lenient;
 mod merge;
@@ -13,6 +14,7 @@ mod options;
 mod provenance;
 pub mod record;
 mod rescore;
+mod reuse_check;
 mod runner;
 pub mod stops;
 mod suite;

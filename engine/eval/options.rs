@@ -85,6 +85,10 @@ pub struct RunOverrides {
     /// `--from`: with `run`, the run folder replayed; with `eval`, the evaluation folder whose
     /// episodes are replayed, each from its own `episodes/<id>/transcripts.jsonl`.
     pub replay_from: Option<PathBuf>,
+    /// `--reuse`: with `run`, the recorded run whose calls answer this run's while the
+    /// requests are byte-identical; with `eval`, the evaluation whose episode folders do so
+    /// for the episodes of the same id.
+    pub reuse_from: Option<PathBuf>,
 }
 
 fn on_off(b: bool) -> String {
@@ -236,6 +240,12 @@ impl RunOverrides {
         if let Some(from) = &self.replay_from {
             a.extend([
                 "--from".into(),
+                episode_dir(from, episode_id).display().to_string(),
+            ]);
+        }
+        if let Some(from) = &self.reuse_from {
+            a.extend([
+                "--reuse".into(),
                 episode_dir(from, episode_id).display().to_string(),
             ]);
         }

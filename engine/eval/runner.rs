@@ -342,6 +342,7 @@ pub fn run_eval(opts: &EvalOptions) -> Result<EvalOutcome> {
         )));
     }
     check_replay(opts, &entries)?;
+    super::reuse_check::check_reuse(opts, &entries)?;
     check_planner_config(opts)?;
     std::fs::create_dir_all(&episodes_dir).map_err(io("create directory", &episodes_dir))?;
     clean_partials(&episodes_dir)?;

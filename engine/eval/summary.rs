@@ -148,8 +148,15 @@ pub struct EpisodeUsage {
     #[serde(flatten)]
     pub usage: Usage,
     pub replayed_calls: u64,
+    /// Calls answered from the evaluation `--reuse` named.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub reused_calls: u64,
     /// None when the calls' models have no price.
     pub cost_usd: Option<f64>,
+}
+
+fn is_zero(n: &u64) -> bool {
+    *n == 0
 }
 
 /// The planner usage of an evaluation: totals (the sum of the episodes', which are the
@@ -167,6 +174,10 @@ pub struct EvalUsage {
     pub unpriced_models: Vec<String>,
     /// Every call was answered from recordings: nothing was sent, nothing is owed.
     pub replay_only: bool,
+    /// With `--reuse`: what the reused calls cost when recorded, at the price table (None
+    /// without prices for their models).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub saved_usd: Option<f64>,
     pub episodes: Vec<EpisodeUsage>,
 }
 
@@ -196,15 +207,22 @@ pub fn eval_usage(records: &[EpisodeRecord], prices: Option<&PriceTable>) -> Opt
             cost_usd: usage_cost(&u, prices).0,
             usage: u.total,
             replayed_calls: u.replayed_calls,
+            reused_calls: u.reused_calls,
         });
     }
     if episodes.is_empty() || total.is_empty() {
         return None;
     }
     let (cost_usd, unpriced_models) = usage_cost(&total, prices);
+    let saved_usd = if total.reused_calls == 0 {
+        None
+    } else {
+        usage_cost(&total.reused_report(), prices).0
+    };
     Some(EvalUsage {
         num_episodes: episodes.len(),
-        replay_only: total.total.calls == 0,
+        replay_only: total.total.calls == 0 && total.reused_calls == 0,
+        saved_usd,
         total,
         cost_usd,
         unpriced_models,

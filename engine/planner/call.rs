@@ -69,6 +69,18 @@ pub enum CallSource {
     ReplayHash,
     /// Replayed by call order (nth call of this role) because no hash matched.
     ReplayOrder,
+    /// Answered from the recording `--reuse` names: the request was byte-identical to the
+    /// recorded call at the same position, and no earlier request of the run differed.
+    Reused,
+}
+
+/// The recorded call a reused one stands for.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct ReusedFrom {
+    /// The run folder the recording came from, as given to `--reuse`.
+    pub run: String,
+    /// The call's index in that run's transcripts.jsonl.
+    pub call: u64,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -107,6 +119,9 @@ pub struct CallRecord {
     /// reply's `bbox_2d` is scaled to 0..1000 before it is checked (replay does the same).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub bbox_image_px: Option<[u32; 2]>,
+    /// With source `reused`: the recorded call whose reply (and usage) this is.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reused_from: Option<ReusedFrom>,
 }
 
 impl CallRecord {
@@ -138,6 +153,7 @@ impl CallRecord {
             final_failure: false,
             repairs: Vec::new(),
             bbox_image_px: None,
+            reused_from: None,
         }
     }
 
@@ -261,6 +277,10 @@ pub trait ChatBackend {
     fn complete(&mut self, req: &ChatRequest) -> Result<CallRecord, LlmFailure>;
     /// How replayed calls were matched; None for backends that do not replay.
     fn replay_report(&self) -> Option<ReplayReport> {
+        None
+    }
+    /// The recorded run whose calls this backend reuses (`--reuse`), if any.
+    fn reuse_source(&self) -> Option<&str> {
         None
     }
     /// Finds this backend's API key in text before it is written anywhere.

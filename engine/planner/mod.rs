@@ -20,6 +20,7 @@ pub mod reask;
 pub mod replay;
 pub mod reply;
 pub mod request;
+pub mod reuse;
 pub mod roles;
 pub mod schema;
 pub mod secret;
@@ -33,7 +34,7 @@ pub use budget::{BudgetError, RequestBudget, TrimReport, enforce, select_history
 pub use cache::request_hash;
 pub use call::{
     Attempt, CallOutcome, CallRecord, CallSource, ChatBackend, LlmError, LlmFailure, Repair,
-    ReplayReport,
+    ReplayReport, ReusedFrom,
 };
 pub use gate::{GateConfig, GateError, RequestGate};
 pub use llm::{DEFAULT_CALL_TIMEOUT_S, LlmClient, LlmConfig, USER_AGENT};
@@ -42,6 +43,7 @@ pub use reask::{PlannerOutcome, plan_with_reask};
 pub use replay::ReplayPlanner;
 pub use reply::{ReplyError, parse_reply, parse_reply_in};
 pub use request::{ChatMessage, ChatRequest, ContentPart, ImageSlot, MessageRole};
+pub use reuse::{ReusePlanner, ReuseReport};
 pub use roles::{Role, RoleSettings, RoleTable, fallback_for};
 pub use schema::SchemaError;
 pub use secret::Redactor;

@@ -59,6 +59,10 @@ impl RequestSummary {
 pub struct TranscriptEntry {
     /// 0-based index of the call in the run.
     pub call: u64,
+    /// The decision the call was made for (numbered as in events.jsonl); absent in
+    /// transcripts written before it was recorded, and for calls made outside a run.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub decision: Option<u32>,
     pub role: Role,
     pub request_hash: String,
     pub model: String,
@@ -93,6 +97,8 @@ pub struct Transcript {
     path: PathBuf,
     file: File,
     next_call: u64,
+    /// The decision the next lines belong to (`set_decision`).
+    decision: Option<u32>,
 }
 
 impl Transcript {
@@ -118,6 +124,7 @@ impl Transcript {
             path,
             file,
             next_call: existing,
+            decision: None,
         })
     }
 
@@ -134,6 +141,12 @@ impl Transcript {
         self.next_call
     }
 
+    /// The lines written from now on are calls of `decision` (so a comparison of two runs
+    /// can say at which decision their requests part).
+    pub fn set_decision(&mut self, decision: u32) {
+        self.decision = Some(decision);
+    }
+
     /// Writes one line for the call `record` made with `req`, every string of it (prompt
     /// text, reply, errors) through `redactor`, and flushes it. Returns what was written.
     pub fn append(
@@ -144,6 +157,7 @@ impl Transcript {
     ) -> Result<TranscriptEntry, TranscriptError> {
         let mut entry = TranscriptEntry {
             call: self.next_call,
+            decision: self.decision,
             role: record.role,
             request_hash: record.request_hash.clone(),
             model: record.model.clone(),
@@ -200,15 +214,38 @@ pub fn read_transcript(path: &Path) -> Result<Vec<TranscriptEntry>, TranscriptEr
             line: i + 1,
             message: e.to_string(),
         })?;
-        if line.trim().is_empty() {
-            continue;
+        if let Some(entry) = parse_line(&line, i + 1, path)? {
+            out.push(entry);
         }
-        let entry = serde_json::from_str(&line).map_err(|e| TranscriptError::Read {
-            path: path.to_path_buf(),
-            line: i + 1,
-            message: e.to_string(),
-        })?;
-        out.push(entry);
     }
     Ok(out)
+}
+
+/// The entries of a transcript already read as `text` (from `path`, named in errors): how
+/// a folder read as untrusted input is parsed.
+pub fn parse_transcript(text: &str, path: &Path) -> Result<Vec<TranscriptEntry>, TranscriptError> {
+    let mut out = Vec::new();
+    for (i, line) in text.lines().enumerate() {
+        if let Some(entry) = parse_line(line, i + 1, path)? {
+            out.push(entry);
+        }
+    }
+    Ok(out)
+}
+
+fn parse_line(
+    line: &str,
+    number: usize,
+    path: &Path,
+) -> Result<Option<TranscriptEntry>, TranscriptError> {
+    if line.trim().is_empty() {
+        return Ok(None);
+    }
+    serde_json::from_str(line)
+        .map(Some)
+        .map_err(|e| TranscriptError::Read {
+            path: path.to_path_buf(),
+            line: number,
+            message: e.to_string(),
+        })
 }

@@ -78,13 +78,29 @@ pub struct UsageReport {
     pub by_model: BTreeMap<String, Usage>,
     /// Calls answered from a recording: no request was sent, nothing is owed.
     pub replayed_calls: u64,
+    /// Calls answered from the recording `--reuse` named (not in `replayed_calls`).
+    #[serde(skip_serializing_if = "is_zero")]
+    pub reused_calls: u64,
+    /// What the reused calls used when they were recorded, per model: the saving.
+    #[serde(skip_serializing_if = "BTreeMap::is_empty")]
+    pub reused_by_model: BTreeMap<String, Usage>,
+}
+
+fn is_zero(n: &u64) -> bool {
+    *n == 0
 }
 
 impl UsageReport {
     pub fn from_records<'a>(records: impl Iterator<Item = &'a CallRecord>) -> UsageReport {
         let mut u = UsageReport::default();
         for r in records {
-            if r.source != CallSource::Network {
+            if r.source == CallSource::Reused {
+                u.reused_calls += 1;
+                u.reused_by_model
+                    .entry(r.model.clone())
+                    .or_default()
+                    .add_call(r);
+            } else if r.source != CallSource::Network {
                 u.replayed_calls += 1;
             } else if !r.attempts.is_empty() {
                 u.total.add_call(r);
@@ -108,11 +124,33 @@ impl UsageReport {
             self.by_model.entry(k.clone()).or_default().add(v);
         }
         self.replayed_calls += o.replayed_calls;
+        self.reused_calls += o.reused_calls;
+        for (k, v) in &o.reused_by_model {
+            self.reused_by_model.entry(k.clone()).or_default().add(v);
+        }
     }
 
-    /// Whether any planner call was made or replayed.
+    /// Whether any planner call was made, replayed or reused.
     pub fn is_empty(&self) -> bool {
-        self.total.calls == 0 && self.replayed_calls == 0
+        self.total.calls == 0 && self.replayed_calls == 0 && self.reused_calls == 0
+    }
+
+    /// What the reused calls used when recorded (tokens, wall time), over all models.
+    pub fn reused_usage(&self) -> Usage {
+        let mut u = Usage::default();
+        for v in self.reused_by_model.values() {
+            u.add(v);
+        }
+        u
+    }
+
+    /// The reused calls as a report of their own, so a price table prices the saving.
+    pub fn reused_report(&self) -> UsageReport {
+        UsageReport {
+            total: self.reused_usage(),
+            by_model: self.reused_by_model.clone(),
+            ..UsageReport::default()
+        }
     }
 }
 

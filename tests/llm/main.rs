@@ -13,5 +13,6 @@ mod protocol;
 mod provider_options;
 mod record_replay;
 mod reply_props;
+mod reuse;
 mod session;
 mod usage_repair;
