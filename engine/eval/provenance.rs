@@ -44,6 +44,9 @@ pub struct Provenance {
     /// `--planner replay --from`: the evaluation whose recordings were replayed.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub replayed_from: Option<String>,
+    /// `--reuse`: the evaluation whose recorded calls answered the unchanged requests.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reused_from: Option<String>,
     /// `--planner-config`: sha256 of the file every episode was given (its path is in
     /// `overrides`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -105,6 +108,11 @@ impl Provenance {
             replayed_from: opts
                 .overrides
                 .replay_from
+                .as_ref()
+                .map(|p| p.display().to_string()),
+            reused_from: opts
+                .overrides
+                .reuse_from
                 .as_ref()
                 .map(|p| p.display().to_string()),
             prices: opts.prices.clone(),
@@ -206,6 +214,7 @@ impl Provenance {
                 .map(|p| p.overrides.clone())
                 .unwrap_or_default(),
             replayed_from: known.iter().find_map(|p| p.replayed_from.clone()),
+            reused_from: known.iter().find_map(|p| p.reused_from.clone()),
             prices: known.iter().find_map(|p| p.prices.clone()),
             ..Provenance::default()
         };

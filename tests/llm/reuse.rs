@@ -401,7 +401,9 @@ fn eval_reuse_answers_each_episode_from_its_own_recording() {
         assert_eq!(ma["success"], mb["success"]);
         assert_eq!(ma["spl"], mb["spl"]);
     }
-    let u = &read_json(&out.join("summary.json"))["usage"];
+    let summary = read_json(&out.join("summary.json"));
+    assert_eq!(summary["provenance"]["reused_from"], s(&recorded));
+    let u = &summary["usage"];
     assert_eq!(u["calls"], 0, "{u}");
     assert_eq!(u["reused_calls"], n);
     assert_eq!(u["replay_only"], false);
