@@ -6,6 +6,7 @@
 mod ablate;
 mod at_budgets;
 pub mod compare;
+pub mod divergence;
 mod error;
 mod lenient;
 mod merge;
@@ -14,6 +15,7 @@ mod paired_text;
 mod provenance;
 pub mod record;
 mod rescore;
+mod reuse_check;
 mod runner;
 pub mod stops;
 mod suite;
