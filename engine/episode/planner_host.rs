@@ -147,6 +147,17 @@ fn context_parts(context: &Value) -> (String, String, String, Vec<String>) {
     (system, text, tail, images)
 }
 
+/// The strings of a list the prompt flow returned under `key`, if it returned one.
+fn string_list(context: &Value, key: &str) -> Option<Vec<String>> {
+    let items = context.get(key)?.as_array()?;
+    Some(
+        items
+            .iter()
+            .filter_map(|v| v.as_str().map(str::to_string))
+            .collect(),
+    )
+}
+
 /// The prompt text as one string, for records (`text` then `tail`).
 fn context_text(context: &Value) -> (String, String, Vec<String>) {
     let (system, text, tail, images) = context_parts(context);
@@ -383,6 +394,8 @@ impl PlannerHost {
         if native_tools {
             request.tools = tools.as_array().cloned();
         }
+        request.send_each_image_once();
+        request.action_ids = string_list(context, "actions");
         let trim = enforce(&budget, &mut request, &model).map_err(PlanError::OverBudget)?;
         Ok((request, trim))
     }

@@ -372,8 +372,8 @@ impl LlmClient {
     /// The wire body of `req` for `model`: the role's options, less what was refused.
     fn body(&self, req: &ChatRequest, model: &str, opts: &RequestOptions) -> Vec<u8> {
         let mut body = req.to_wire(model);
-        options::apply(&mut body, req.role, model, opts, &self.learned().refused);
-        serde_json::to_vec(&body).unwrap_or_default()
+        options::apply(&mut body, req, model, opts, &self.learned().refused);
+        wire::body_bytes(&body)
     }
 
     /// Changes `req` (or what is sent with it) as the provider's refusal asks, recording
@@ -413,7 +413,7 @@ impl LlmClient {
                 let mut learned = self.learned();
                 // Only what the refused request carried can be left out.
                 let mut sent = req.to_wire(model);
-                options::apply(&mut sent, req.role, model, opts, &learned.refused);
+                options::apply(&mut sent, req, model, opts, &learned.refused);
                 if sent.get(&param).is_none() {
                     return Err(error.clone());
                 }

@@ -9,7 +9,7 @@ use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
 
-use super::roles::Role;
+use super::request::ChatRequest;
 
 /// `response_format` of a request.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
@@ -220,11 +220,11 @@ pub fn token_field(
     None
 }
 
-/// Writes `options` into `body` (from `ChatRequest::to_wire`) for a `role` request to
-/// `model`, leaving out the parameters in `refused`.
+/// Writes `options` into `body` (from `req.to_wire`) for `req` to `model`, leaving out the
+/// parameters in `refused`. A strict schema's `action` is one of `req.action_ids`.
 pub fn apply(
     body: &mut Value,
-    role: Role,
+    req: &ChatRequest,
     model: &str,
     options: &RequestOptions,
     refused: &Refused,
@@ -248,9 +248,9 @@ pub fn apply(
             }
             ResponseFormat::JsonSchema => {
                 let schema = json!({
-                    "name": format!("{role}_reply"),
+                    "name": format!("{}_reply", req.role),
                     "strict": true,
-                    "schema": super::schema::strict_json_schema(role),
+                    "schema": super::schema::strict_json_schema(req.role, req.action_ids.as_deref()),
                 });
                 obj.insert(
                     "response_format".into(),
@@ -280,6 +280,11 @@ pub fn apply(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::planner::roles::{Role, RoleTable};
+
+    fn req(role: Role) -> ChatRequest {
+        ChatRequest::new(role, RoleTable::default().get(role), "sys", vec![])
+    }
 
     fn body() -> Value {
         json!({"model": "m", "messages": [], "temperature": 0.7, "max_tokens": 100, "stream": false})
@@ -290,7 +295,7 @@ mod tests {
         let mut b = body();
         apply(
             &mut b,
-            Role::Plan,
+            &req(Role::Plan),
             "m",
             &RequestOptions::default(),
             &Refused::default(),
@@ -308,7 +313,7 @@ mod tests {
             bbox_scale: Some(BboxScale::Pixels),
         };
         let mut b = body();
-        apply(&mut b, Role::Ground, "m", &opts, &Refused::default());
+        apply(&mut b, &req(Role::Ground), "m", &opts, &Refused::default());
         assert_eq!(b["max_completion_tokens"], 100);
         assert!(b.get("max_tokens").is_none());
         assert_eq!(b["response_format"]["type"], "json_schema");
@@ -323,12 +328,12 @@ mod tests {
         refused.insert("m", "max_completion_tokens");
         refused.insert("m", "temperature");
         let mut b = body();
-        apply(&mut b, Role::Ground, "m", &opts, &refused);
+        apply(&mut b, &req(Role::Ground), "m", &opts, &refused);
         assert!(b.get("reasoning_effort").is_none() && b.get("temperature").is_none());
         assert_eq!(b["max_tokens"], 100, "falls back to the other field name");
         // Refusals are per model.
         let mut b = body();
-        apply(&mut b, Role::Ground, "other", &opts, &refused);
+        apply(&mut b, &req(Role::Ground), "other", &opts, &refused);
         assert_eq!(b["reasoning_effort"], "low");
     }
 }

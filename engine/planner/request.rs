@@ -64,6 +64,10 @@ pub struct ChatRequest {
     /// OpenAI function-calling tool definitions (`{"type":"function","function":{...}}`),
     /// supplied by the caller from the tool registry's schemas.
     pub tools: Option<Vec<Value>>,
+    /// The action ids the prompt offers (its `actions`): a strict reply schema makes
+    /// `action` one of them. Already in the prompt text, so not part of the request hash.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub action_ids: Option<Vec<String>>,
 }
 
 impl ChatRequest {
@@ -86,7 +90,55 @@ impl ChatRequest {
             temperature: settings.temperature,
             max_tokens: settings.max_tokens,
             tools: None,
+            action_ids: None,
         }
+    }
+
+    /// Sends each picture once: an image whose data URL equals an earlier one's is removed
+    /// and its label appended to the earlier one's (`History step 19 [ob-000015] = Current
+    /// FORWARD view [ob-000017]`), so the one copy names every id it stands for. The copy
+    /// kept is current if any of them was (the budget never trims it) and otherwise the
+    /// history of the newest step. Returns how many copies were removed.
+    pub fn send_each_image_once(&mut self) -> usize {
+        let mut first: std::collections::HashMap<String, (usize, usize)> = Default::default();
+        let mut repeats: Vec<((usize, usize), (usize, usize))> = Vec::new();
+        for (mi, m) in self.messages.iter().enumerate() {
+            for (pi, p) in m.content.iter().enumerate() {
+                if let ContentPart::Image { data_url, .. } = p {
+                    match first.get(data_url) {
+                        Some(&at) => repeats.push((at, (mi, pi))),
+                        None => {
+                            first.insert(data_url.clone(), (mi, pi));
+                        }
+                    }
+                }
+            }
+        }
+        for &((km, kp), (rm, rp)) in &repeats {
+            let ContentPart::Image {
+                caption: rc,
+                slot: rs,
+                ..
+            } = self.messages[rm].content[rp].clone()
+            else {
+                continue;
+            };
+            if let ContentPart::Image { caption, slot, .. } = &mut self.messages[km].content[kp] {
+                *caption = match (caption.take(), rc) {
+                    (Some(a), Some(b)) => Some(format!("{a} = {b}")),
+                    (a, b) => a.or(b),
+                };
+                *slot = match (*slot, rs) {
+                    (ImageSlot::History(a), ImageSlot::History(b)) => ImageSlot::History(a.max(b)),
+                    _ => ImageSlot::Current,
+                };
+            }
+        }
+        // Back to front, so the positions still to remove stay valid.
+        for &(_, (rm, rp)) in repeats.iter().rev() {
+            self.messages[rm].content.remove(rp);
+        }
+        repeats.len()
     }
 
     pub fn image_count(&self) -> usize {
@@ -208,5 +260,78 @@ mod tests {
             req.text_parts(),
             vec!["you are a navigator", "instruction", "[forward]"]
         );
+    }
+
+    fn image(url: &str, caption: &str, slot: ImageSlot) -> ContentPart {
+        ContentPart::Image {
+            data_url: format!("data:image/jpeg;base64,{url}"),
+            caption: Some(caption.into()),
+            slot,
+        }
+    }
+
+    #[test]
+    fn a_repeated_picture_is_sent_once_with_every_label() {
+        let mut req = ChatRequest::new(
+            Role::Plan,
+            RoleTable::default().plan,
+            "sys",
+            vec![
+                image(
+                    "AAAA",
+                    "History step 17 [ob-000014]",
+                    ImageSlot::History(17),
+                ),
+                image(
+                    "BBBB",
+                    "History step 19 [ob-000015]",
+                    ImageSlot::History(19),
+                ),
+                image(
+                    "CCCC",
+                    "History step 21 [ob-000016]",
+                    ImageSlot::History(21),
+                ),
+                image(
+                    "CCCC",
+                    "History step 23 [ob-000018]",
+                    ImageSlot::History(23),
+                ),
+                ContentPart::Text {
+                    text: "tail".into(),
+                },
+                image(
+                    "BBBB",
+                    "Current FORWARD view [ob-000017]",
+                    ImageSlot::Current,
+                ),
+                image("DDDD", "Current LEFT view [ob-000019]", ImageSlot::Current),
+            ],
+        );
+        assert_eq!(req.send_each_image_once(), 2);
+        assert_eq!(req.image_count(), 4);
+        let slots: Vec<ImageSlot> = req.images().map(|(_, s)| s).collect();
+        assert_eq!(
+            slots,
+            [
+                ImageSlot::History(17),
+                ImageSlot::Current,
+                ImageSlot::History(23),
+                ImageSlot::Current
+            ]
+        );
+        assert_eq!(
+            req.text_parts()[1..],
+            [
+                "History step 17 [ob-000014]",
+                "History step 19 [ob-000015] = Current FORWARD view [ob-000017]",
+                "History step 21 [ob-000016] = History step 23 [ob-000018]",
+                "tail",
+                "Current LEFT view [ob-000019]"
+            ]
+        );
+        let before = req.clone();
+        assert_eq!(req.send_each_image_once(), 0, "nothing left to merge");
+        assert_eq!(req, before);
     }
 }

@@ -209,17 +209,26 @@ pub fn shape_hint(role: Role) -> &'static str {
         Role::Verify => {
             r#"{"analysis": string, "decision": "STOP"|"CONTINUE", "target_view": string or null, "bbox_2d": [x1, y1, x2, y2] on 0..1000 or []}"#
         }
-        Role::Recover => r#"{"action": string or object, "reason": string}"#,
+        Role::Recover => r#"{"reason": string, "action": string or object}"#,
     }
 }
 
 /// The reply schema of `role` for `response_format: json_schema` (OpenAI strict mode:
 /// every object lists all its properties as required and allows no others, so an optional
 /// field is nullable). It says the same as `check` in the subset strict mode accepts:
-/// actions are offered ids (strings), statuses and TODO ops are checked by the memory.
-pub fn strict_json_schema(role: Role) -> Value {
+/// `action` is one of `action_ids` (the offered ids; any string without them), statuses and
+/// TODO ops are checked by the memory.
+///
+/// Properties are listed in the order the model should write them, which `required`
+/// keeps and the wire body follows (`wire::body_bytes`): reasoning and progress before the
+/// action, the decision before its box.
+pub fn strict_json_schema(role: Role, action_ids: Option<&[String]>) -> Value {
     use serde_json::json;
     let s = || json!({"type": "string"});
+    let action = || match action_ids {
+        Some(ids) if !ids.is_empty() => json!({"type": "string", "enum": ids}),
+        _ => s(),
+    };
     let s_or_null = || json!({"type": ["string", "null"]});
     let bbox = || json!({"type": "array", "items": {"type": "number"}});
     let object = |props: Vec<(&str, Value)>| {
@@ -257,7 +266,7 @@ pub fn strict_json_schema(role: Role) -> Value {
                 ("reasoning_todo", s_or_null()),
                 ("place_summary", s_or_null()),
                 ("reasoning_action", s_or_null()),
-                ("action", s()),
+                ("action", action()),
                 ("stop", json!({"type": "boolean"})),
             ])
         }
@@ -271,7 +280,7 @@ pub fn strict_json_schema(role: Role) -> Value {
             ("target_view", s_or_null()),
             ("bbox_2d", bbox()),
         ]),
-        Role::Recover => object(vec![("action", s()), ("reason", s())]),
+        Role::Recover => object(vec![("reason", s()), ("action", action())]),
     }
 }
 
@@ -417,6 +426,52 @@ mod tests {
         );
     }
 
+    /// Reasoning first, the action last; `decision` before `bbox_2d`; the action is an
+    /// offered id when the prompt offers ids.
+    #[test]
+    fn strict_schemas_put_reasoning_before_the_action() {
+        let order = |role: Role, ids: Option<&[String]>| -> Vec<String> {
+            let schema = strict_json_schema(role, ids);
+            schema["required"]
+                .as_array()
+                .expect("required")
+                .iter()
+                .filter_map(|k| k.as_str().map(str::to_string))
+                .collect()
+        };
+        assert_eq!(
+            order(Role::Plan, None),
+            [
+                "progress_analysis",
+                "todo_updates",
+                "reasoning_todo",
+                "place_summary",
+                "reasoning_action",
+                "action",
+                "stop"
+            ]
+        );
+        assert_eq!(
+            order(Role::Verify, None),
+            ["analysis", "decision", "target_view", "bbox_2d"]
+        );
+        assert_eq!(order(Role::Recover, None), ["reason", "action"]);
+        let ids = vec!["observe".to_string(), "navigate to left".to_string()];
+        for role in [Role::Plan, Role::Recover] {
+            let schema = strict_json_schema(role, Some(&ids));
+            assert_eq!(
+                schema["properties"]["action"],
+                serde_json::json!({"type": "string", "enum": ["observe", "navigate to left"]})
+            );
+            // No ids offered: any string (an empty enum is not a schema).
+            let schema = strict_json_schema(role, Some(&[]));
+            assert_eq!(
+                schema["properties"]["action"],
+                serde_json::json!({"type": "string"})
+            );
+        }
+    }
+
     /// Strict mode's rules hold at every level, and the role's fallback reply uses only
     /// properties the schema declares.
     #[test]
@@ -445,7 +500,7 @@ mod tests {
             }
         }
         for role in Role::ALL {
-            let schema = strict_json_schema(role);
+            let schema = strict_json_schema(role, None);
             walk(&schema, role.as_str());
             let fallback = crate::planner::roles::fallback_for(role);
             for key in fallback.as_object().expect("object").keys() {

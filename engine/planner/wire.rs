@@ -2,7 +2,8 @@
 //! Servers differ (OpenAI, vLLM, Ollama, llama.cpp, DashScope compatible mode), so both
 //! are lenient in the ways those servers actually differ.
 
-use serde_json::Value;
+use serde::ser::{Serialize, SerializeMap, SerializeSeq, Serializer};
+use serde_json::{Map, Value};
 
 /// Why a base URL gives no chat endpoint; the caller names the URL.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
@@ -92,6 +93,75 @@ pub fn is_loopback(endpoint: &str) -> bool {
         || host
             .parse::<std::net::IpAddr>()
             .is_ok_and(|ip| ip.is_loopback())
+}
+
+/// The bytes of a request body as sent. Structured outputs are generated in the order of
+/// the schema's properties, but a `serde_json::Map` iterates in sorted order (the crate is
+/// built without `preserve_order`, and the records keep sorted keys). So here, and only
+/// here, an object's `properties` go out in the order of its sibling `required` array,
+/// which lists the intended order (strict mode requires every property there); the
+/// properties it does not list follow in map order. Everything else is as `to_vec` writes it.
+pub fn body_bytes(body: &Value) -> Vec<u8> {
+    serde_json::to_vec(&InSchemaOrder(body)).unwrap_or_default()
+}
+
+struct InSchemaOrder<'a>(&'a Value);
+
+/// `properties` listed by `required` first.
+struct Properties<'a> {
+    props: &'a Map<String, Value>,
+    order: &'a [Value],
+}
+
+impl Serialize for InSchemaOrder<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        match self.0 {
+            Value::Object(map) => {
+                let order = map.get("required").and_then(Value::as_array);
+                let mut out = s.serialize_map(Some(map.len()))?;
+                for (k, v) in map {
+                    match (k.as_str(), v, order) {
+                        ("properties", Value::Object(props), Some(order)) => {
+                            out.serialize_entry(k, &Properties { props, order })?
+                        }
+                        _ => out.serialize_entry(k, &InSchemaOrder(v))?,
+                    }
+                }
+                out.end()
+            }
+            Value::Array(items) => {
+                let mut out = s.serialize_seq(Some(items.len()))?;
+                for v in items {
+                    out.serialize_element(&InSchemaOrder(v))?;
+                }
+                out.end()
+            }
+            scalar => scalar.serialize(s),
+        }
+    }
+}
+
+impl Serialize for Properties<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let listed: Vec<&str> = self
+            .order
+            .iter()
+            .filter_map(Value::as_str)
+            .filter(|k| self.props.contains_key(*k))
+            .collect();
+        let mut out = s.serialize_map(Some(self.props.len()))?;
+        for k in &listed {
+            if let Some(v) = self.props.get(*k) {
+                out.serialize_entry(k, &InSchemaOrder(v))?;
+            }
+        }
+        for (k, v) in self.props {
+            if !listed.contains(&k.as_str()) {
+                out.serialize_entry(k, &InSchemaOrder(v))?;
+            }
+        }
+        out.end()
+    }
 }
 
 /// What a completion carried.
@@ -185,6 +255,23 @@ pub fn truncate(s: &str, max_chars: usize) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn schema_properties_go_out_in_required_order() {
+        let body = serde_json::json!({"model": "m", "response_format": {"schema": {
+            "type": "object", "required": ["zeta", "alpha", "mid"],
+            "properties": {"alpha": {"type": "string"}, "mid": {"type": "object",
+                "required": ["b", "a"], "properties": {"a": 1, "b": 2, "c": 3}},
+                "zeta": {"type": "boolean"}, "extra": true}}}});
+        let text = String::from_utf8(body_bytes(&body)).expect("utf-8");
+        let at = |k: &str| text.find(&format!("\"{k}\":")).expect(k);
+        assert!(at("zeta") < at("alpha") && at("alpha") < at("mid") && at("mid") < at("extra"));
+        assert!(at("b") < at("a") && at("a") < at("c"), "{text}");
+        // The same JSON value, byte for byte as long.
+        let back: Value = serde_json::from_str(&text).expect("json");
+        assert_eq!(back, body);
+        assert_eq!(text.len(), body.to_string().len());
+    }
 
     #[test]
     fn endpoints() {

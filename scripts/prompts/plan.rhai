@@ -67,7 +67,11 @@ fn build(h, memory) {
         for f in failures { tail += "- " + f.event_id + " " + f.kind + ": " + f.detail + "\n"; }
     }
     tail += "\nAvailable actions:\n";
-    for a in s.offered { tail += "- \"" + a.id + "\": " + a.description + "\n"; }
+    let actions = [];
+    for a in s.offered {
+        tail += "- \"" + a.id + "\": " + a.description + "\n";
+        actions.push(a.id);
+    }
     tail += "\nCurrent views (labelled images follow):\n";
     for v in s.views { tail += "- " + v.observation_id + " (" + v.view + ")\n"; }
 
@@ -80,6 +84,7 @@ fn build(h, memory) {
         text: text,
         tail: tail,
         images: images,
+        actions: actions,              // the ids a reply's action is one of (strict schema enum)
         history: true,                 // the host adds forward-view history for an MLLM
         state: s                       // what the offline planner reads
     }
