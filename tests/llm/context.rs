@@ -22,7 +22,7 @@ fn is_image_label(part: &str) -> bool {
 
 /// The plan request made nearest env step `step` (a decision plans at the step the one
 /// before it ended on): (that step, prompt text chars, text chars of the request other
-/// than image labels (system prompt included), the longest image label, images).
+/// than image labels (system prompt included), the longest image label per id, images).
 fn plan_request_near(
     ev: &[DecisionLine],
     calls: &[Value],
@@ -60,10 +60,11 @@ fn plan_request_near(
         .filter(|p| !is_image_label(p))
         .map(|p| p.len())
         .sum();
+    // Per id it names: one picture standing for several ids carries all their labels.
     let longest_label = parts
         .iter()
         .filter(|p| is_image_label(p))
-        .map(|p| p.len())
+        .map(|p| p.len() / p.matches("[ob-").count().max(1))
         .max()
         .unwrap_or(0);
     (
