@@ -102,8 +102,10 @@ demo: build
 
 # Debian's Chromium drives the episode-viewer browser test; the NanoDet tests render real
 # furniture models from Debian's sweethome3d-furniture catalogs.
-test-deps:
+# Chromium for the viewer test; test-only Python packages (the OpenAI SDK) in the venv.
+test-deps: $(VENV_STAMP)
 	@command -v chromium >/dev/null 2>&1 || { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null; }
+	$(VENV)/bin/pip install --disable-pip-version-check -q -r python_tools/requirements-test.txt
 
 lint:
 	cargo fmt --check
