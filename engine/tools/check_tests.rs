@@ -14,19 +14,19 @@ use crate::harness::test_support::{
 use crate::scenario::FaultKind;
 use crate::tool_api::{Feedback, Status};
 
-fn call(tool: &str, args: Value) -> Value {
+pub(super) fn call(tool: &str, args: Value) -> Value {
     json!({"action": {"tool": tool, "args": args}})
 }
 
 /// The reason code validation gives a proposal ("ok" when it passes).
-fn verdict(h: &mut Harness, proposal: Value) -> String {
+pub(super) fn verdict(h: &mut Harness, proposal: Value) -> String {
     let registry = builtin_registry();
     let checked = validate(h, &registry, &proposal);
     checked.reason().to_string()
 }
 
 /// Validate, dispatch and apply a proposal, as the loop does; the feedback.
-fn run(h: &mut Harness, proposal: Value) -> Feedback {
+pub(super) fn run(h: &mut Harness, proposal: Value) -> Feedback {
     let registry = builtin_registry();
     let checked = validate(h, &registry, &proposal);
     let dispatched = dispatch(h, &registry, &checked).expect("dispatch");
@@ -35,7 +35,7 @@ fn run(h: &mut Harness, proposal: Value) -> Feedback {
     fb
 }
 
-fn observe(h: &mut Harness) -> Feedback {
+pub(super) fn observe(h: &mut Harness) -> Feedback {
     let fb = run(h, call("observe", json!({"views": "forward"})));
     assert_eq!(fb.status, Status::Ok, "{fb:?}");
     fb

@@ -14,6 +14,9 @@ mod observe;
 mod observe_panorama;
 mod offered;
 mod pipeline;
+mod pixel_target;
+#[cfg(test)]
+mod pixel_target_tests;
 mod python_faults;
 mod query_depth;
 mod registry;

@@ -1,8 +1,9 @@
-//! What a navigation argument points at: a world point, a grounded entity, a frontier, a
-//! graph place or a direction, and where the executor should stop for it.
+//! What a navigation argument points at: a world point, a pixel's floor point, a grounded
+//! entity, a frontier, a graph place or a direction, and where the executor should stop for it.
 
 use serde_json::Value;
 
+use super::pixel_target::PixelPoint;
 use crate::geometry::{CellState, disk_free};
 use crate::harness::Harness;
 use crate::validate::{NavTarget, RejectReason, Rejection};
@@ -12,9 +13,22 @@ const DIRECTION_DEFAULT_M: f64 = 2.0;
 /// How far short of a grounded entity an approach stops by default.
 const ENTITY_STANDOFF_M: f64 = 0.6;
 
-pub fn resolve_target(h: &Harness, args: &Value) -> Result<NavTarget, Rejection> {
+/// `pixel` is the pixel target already resolved from its depth reading, if the call has one.
+pub fn resolve_target(
+    h: &Harness,
+    args: &Value,
+    pixel: Option<&PixelPoint>,
+) -> Result<NavTarget, Rejection> {
     let standoff = args.get("standoff_m").and_then(Value::as_f64);
-    let (requested, kind, entity_id, place_id) = if let Some(t) = args.get("target") {
+    let (requested, kind, entity_id, place_id) = if let Some(p) = pixel {
+        (p.xy(), "pixel", None, None)
+    } else if args.get("pixel").is_some() {
+        // Only the sensing check reads the depth a pixel needs.
+        return Err(Rejection::new(
+            RejectReason::InvalidArguments,
+            "a pixel target is resolved from its depth reading, which this check did not take",
+        ));
+    } else if let Some(t) = args.get("target") {
         let xy: [f64; 2] = serde_json::from_value(t.clone())
             .map_err(|e| Rejection::new(RejectReason::InvalidArguments, e.to_string()))?;
         (xy, "point", None, None)
@@ -47,7 +61,7 @@ pub fn resolve_target(h: &Harness, args: &Value) -> Result<NavTarget, Rejection>
     } else {
         return Err(Rejection::new(
             RejectReason::InvalidArguments,
-            "navigate_to needs target, entity_id, frontier, place_id or direction",
+            "navigate_to needs target, entity_id, frontier, place_id, direction, or observation_id with pixel",
         ));
     };
     if !requested.iter().all(|v| v.is_finite()) {

@@ -1,11 +1,12 @@
-//! `navigate_to`: the Navigation Executor to a validated target — a world point, a grounded
-//! entity, a frontier, a map direction or a graph place. Validation resolves the target and
-//! plans the route; the run drives that plan.
+//! `navigate_to`: the Navigation Executor to a validated target — a world point, the floor
+//! point under a pixel of a recorded view, a grounded entity, a frontier, a map direction or
+//! a graph place. Validation resolves the target and plans the route; the run drives that plan.
 
 use serde_json::{Value, json};
 
 use super::drive::drive;
 use super::nav_target::resolve_target;
+use super::pixel_target::{PixelPoint, is_pixel_target, resolve_pixel};
 use super::python_faults::python_fault;
 use super::tool::{Builtin, spec};
 use crate::geometry::line_of_sight;
@@ -18,15 +19,17 @@ use crate::validate::{NavPlan, NavTarget, Rejection, check_reachable};
 pub struct NavigateTo;
 
 impl Builtin for NavigateTo {
-    type Plan = (NavTarget, NavPlan);
+    type Plan = (NavTarget, NavPlan, Option<PixelPoint>);
 
     fn spec(&self) -> ToolSpec {
         let evidence = json!({"type": "array", "items": {"type": "string"}});
         spec(
             ToolName::NavigateTo.as_str(),
-            "Invoke the Navigation Executor for a validated target: a world point, a grounded entity, a frontier, a map direction or a graph place.",
+            "Invoke the Navigation Executor for a validated target: a world point, a grounded entity, a frontier, a map direction, a graph place, or the floor point under a pixel of a recorded view (observation_id with pixel [u, v] in that view's full-size pixels, u right, v down; refused with the measured reason when the pixel is outside the image, has no valid depth or shows a wall).",
             json!({"type": "object", "properties": {
                 "target": {"type": "array", "items": {"type": "number"}, "minItems": 2, "maxItems": 2},
+                "observation_id": {"type": "string", "pattern": "^ob-[0-9]{6}$"},
+                "pixel": {"type": "array", "items": {"type": "integer"}, "minItems": 2, "maxItems": 2},
                 "entity_id": {"type": "string", "pattern": "^en-[0-9]+$"},
                 "frontier": {"type": "integer", "minimum": 0},
                 "direction": {"enum": ["forward", "left", "right", "behind"]},
@@ -40,16 +43,35 @@ impl Builtin for NavigateTo {
     }
 
     fn check(&self, h: &Harness, args: &Value) -> Result<Self::Plan, Rejection> {
-        let target = resolve_target(h, args)?;
+        let target = resolve_target(h, args, None)?;
         let plan = check_reachable(h, &target)?;
-        Ok((target, plan))
+        Ok((target, plan, None))
+    }
+
+    /// A pixel target reads its depth first; then the checks every target passes.
+    fn check_sensing(&self, h: &mut Harness, args: &Value) -> Result<Self::Plan, Rejection> {
+        if !is_pixel_target(args) {
+            return Builtin::check(self, h, args);
+        }
+        let pixel = resolve_pixel(h, args)?;
+        let target = resolve_target(h, args, Some(&pixel))?;
+        let plan = check_reachable(h, &target).map_err(|r| {
+            let [x, y] = pixel.xy();
+            let [u, v] = pixel.pixel;
+            let detail = format!(
+                "pixel ({u}, {v}) of {} is the floor point ({x:.2}, {y:.2}): {}",
+                pixel.observation_id, r.detail
+            );
+            Rejection::new(r.reason, detail)
+        })?;
+        Ok((target, plan, Some(pixel)))
     }
 
     fn run(
         &self,
         h: &mut Harness,
         args: &Value,
-        (target, plan): Self::Plan,
+        (target, plan, pixel): Self::Plan,
     ) -> Result<Feedback, HarnessError> {
         let tool = ToolName::NavigateTo.as_str();
         let faults = h.take_faults(tool);
@@ -75,6 +97,9 @@ impl Builtin for NavigateTo {
             .with("kind", target.kind)
             .with("target_xy", json!(target.goal_xy))
             .with("requested_xy", json!(target.requested_xy));
+        if let Some(p) = &pixel {
+            fb = p.describe(fb);
+        }
         if let Some(e) = &target.entity_id {
             fb = fb.with("entity_id", e.clone());
         }

@@ -53,6 +53,26 @@ fn observe_offer(h: &Harness) -> OfferedAction {
     }
 }
 
+/// The pixel-target form, with the first current view that has its depth: an id alone names
+/// no pixel, so the planner completes it as an explicit call (engine/tools/pixel_target.rs).
+fn pixel_offer(h: &Harness) -> Option<OfferedAction> {
+    let (ob, frame) = h
+        .views()
+        .latest()
+        .iter()
+        .find_map(|id| h.views().frame(id).map(|f| (id, f)))?;
+    let (w, ht) = (frame.width, frame.height);
+    let (sw, sh) = crate::jpeg::fit_within(w, ht, h.cfg().context.image_max_side_px);
+    Some(offer(
+        "navigate to pixel",
+        ToolName::NavigateTo,
+        json!({"observation_id": ob}),
+        format!(
+            "walk to the floor point under a pixel of a current view: answer \"action\": {{\"tool\": \"navigate_to\", \"args\": {{\"observation_id\": \"{ob}\", \"pixel\": [u, v]}}}} with u right, v down in the view's {w} x {ht} pixels (its picture is sent at {sw} x {sh}); a pixel on a wall, without depth or outside the image is refused with what was measured"
+        ),
+    ))
+}
+
 pub fn offered_actions(h: &Harness, registry: &ToolRegistry) -> Vec<OfferedAction> {
     let mut out = vec![
         observe_offer(h),
@@ -78,6 +98,9 @@ pub fn offered_actions(h: &Harness, registry: &ToolRegistry) -> Vec<OfferedActio
             json!({"direction": dir}),
             format!("walk about 2 m {dir} along free space"),
         ));
+    }
+    if let Some(pixel) = pixel_offer(h) {
+        out.push(pixel);
     }
     let pose = h.pose();
     for (i, f) in h.frontiers().iter().enumerate().take(OFFERED_FRONTIERS) {

@@ -32,15 +32,15 @@ pub fn validate(h: &mut Harness, registry: &ToolRegistry, proposal: &Value) -> C
         Ok(call) => call,
         Err(rejection) => return reject(h, "?", json!({}), rejection),
     };
-    let verdict = registry
+    let shared = registry
         .check_args(&tool, &args)
         .and_then(|()| check_provenance(h, &tool, &args))
         .and_then(|()| check_subgoal(h, &tool, &args))
-        .and_then(|()| check_failure_history(h, &tool, &args))
-        .and_then(|()| match registry.get(&tool) {
-            Some(t) => t.tool().check(h, &args),
-            None => unreachable_tool(&tool),
-        });
+        .and_then(|()| check_failure_history(h, &tool, &args));
+    let verdict = shared.and_then(|()| match registry.get(&tool) {
+        Some(t) => t.tool().check_sensing(h, &args),
+        None => unreachable_tool(&tool),
+    });
     match verdict {
         Ok(plan) => {
             h.record_mut().validation = Some(Validation {

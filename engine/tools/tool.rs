@@ -15,6 +15,12 @@ pub trait Tool {
     /// Tool-specific checks after the shared ones (arguments, provenance, subgoal, failure
     /// history) passed; the returned plan is what `run` gets.
     fn check(&self, h: &Harness, args: &Value) -> Result<Plan, Rejection>;
+    /// The check as validation calls it. A tool whose check must read a sensor first (a
+    /// pixel target reads the depth under its pixel) overrides this; the harness is mutable
+    /// for that reading only, which changes nothing a token is stamped with.
+    fn check_sensing(&self, h: &mut Harness, args: &Value) -> Result<Plan, Rejection> {
+        self.check(h, args)
+    }
     fn run(&self, h: &mut Harness, args: &Value, plan: Plan) -> Result<Feedback, HarnessError>;
 }
 
@@ -24,6 +30,10 @@ pub trait Builtin {
     type Plan: Any;
     fn spec(&self) -> ToolSpec;
     fn check(&self, h: &Harness, args: &Value) -> Result<Self::Plan, Rejection>;
+    /// See [`Tool::check_sensing`].
+    fn check_sensing(&self, h: &mut Harness, args: &Value) -> Result<Self::Plan, Rejection> {
+        Builtin::check(self, h, args)
+    }
     fn run(
         &self,
         h: &mut Harness,
@@ -39,6 +49,10 @@ impl<T: Builtin> Tool for T {
 
     fn check(&self, h: &Harness, args: &Value) -> Result<Plan, Rejection> {
         Builtin::check(self, h, args).map(|p| Box::new(p) as Plan)
+    }
+
+    fn check_sensing(&self, h: &mut Harness, args: &Value) -> Result<Plan, Rejection> {
+        Builtin::check_sensing(self, h, args).map(|p| Box::new(p) as Plan)
     }
 
     fn run(&self, h: &mut Harness, args: &Value, plan: Plan) -> Result<Feedback, HarnessError> {

@@ -39,6 +39,15 @@ pub enum RejectReason {
     StaleProposal,
     /// This checked proposal was already dispatched once.
     AlreadyDispatched,
+    /// A pixel target's pixel lies outside its view's image.
+    PixelOutsideImage,
+    /// A pixel target's depth patch has no valid return, or reads at the sensor's range limit.
+    PixelBeyondDepth,
+    /// A pixel target's point is not free floor: a vertical surface (above the floor band),
+    /// or closer to an occupied cell than the agent disk and inflation allow.
+    PixelOnWall,
+    /// The depth sensor failed while a check read it.
+    DepthUnavailable,
 }
 
 impl RejectReason {
@@ -63,6 +72,10 @@ impl RejectReason {
             RejectReason::NoFreeSpace => "no_free_space",
             RejectReason::StaleProposal => "stale_proposal",
             RejectReason::AlreadyDispatched => "already_dispatched",
+            RejectReason::PixelOutsideImage => "pixel_outside_image",
+            RejectReason::PixelBeyondDepth => "pixel_beyond_depth",
+            RejectReason::PixelOnWall => "pixel_on_wall",
+            RejectReason::DepthUnavailable => "depth_unavailable",
         }
     }
 }
@@ -120,6 +133,10 @@ mod tests {
             RejectReason::NoFreeSpace,
             RejectReason::StaleProposal,
             RejectReason::AlreadyDispatched,
+            RejectReason::PixelOutsideImage,
+            RejectReason::PixelBeyondDepth,
+            RejectReason::PixelOnWall,
+            RejectReason::DepthUnavailable,
         ] {
             assert_eq!(serde_json::to_value(r).unwrap(), r.as_str());
         }
