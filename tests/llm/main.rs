@@ -12,6 +12,7 @@ mod no_ground_truth;
 mod one_copy;
 mod openai_types;
 mod ordered_json;
+mod pixel_target;
 mod planner_config;
 mod protocol;
 mod provider_options;
