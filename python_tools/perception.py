@@ -23,7 +23,8 @@ Which detector answers is a separate choice, `detector` (a constructor argument,
 `detector` key of the `perception:` dict, which resolve_profile accepts and leaves out of
 the numeric parameters): `sensor-model` (default, the model above) or `nanodet`, a real
 COCO-80 detector (python_tools/detector, set up by `make detector`) run on the RGB frame for
-queries a COCO class answers, with a real verifier (NanoDet again on a close-up of the box);
+queries a COCO class answers, with a real verifier (NanoDet again on a close-up of the box,
+then the object's metric size from depth against the furniture catalog's, size_check.py);
 queries outside COCO are still answered by the sensor model, and every box says which one
 answered it.
 """
@@ -496,9 +497,12 @@ class Detector:
         raised = float((height[fg] > NANODET_FLOOR_BAND_M).mean())
         return int(fg.sum()), [x1 + int(u), y1 + int(v)], raised
 
-    def _nanodet_verify(self, rgb_arr, box, query):
+    def _nanodet_verify(self, rgb_arr, depth, box, query):
         """NanoDet on a square close-up of the box: is a detection of a class answering the
-        query, covering the close-up's centre, at least NANODET_VERIFY_SCORE?"""
+        query, covering the close-up's centre, at least NANODET_VERIFY_SCORE? And, what the
+        net cannot see, is the object's metric size (from depth over the box) one that
+        the catalog's models of the query have (size_check.py)? A confirmed box of the wrong
+        size is refused with the measured size and the catalog's range."""
         h, w = rgb_arr.shape[:2]
         x1, y1, x2, y2 = box
         bw, bh = x2 - x1, y2 - y1
@@ -532,11 +536,28 @@ class Detector:
                 reason = f"the close-up shows {_article(q)} only faintly ({best['score']:.2f} < {NANODET_VERIFY_SCORE})"
             else:
                 reason = f"the close-up shows nothing the detector knows: no {q}"
-        return {
+        out = {
             "is_target": is_target, "confidence": round(float(confidence), 4), "reason": reason,
             "answered_by": "nanodet", "latency_ms": latency,
             "seen": [{"label": d["label"], "score": d["score"]} for d in covering[:5]],
         }
+        if is_target:
+            out.update(self._size_verdict(depth, box, q, reason))
+        return out
+
+    def _size_verdict(self, depth, box, q, reason):
+        """The size check's part of a confirmed verdict: {size} when it passes, {is_target:
+        False, reason, size} when the size is no catalog model's; without the furniture
+        library the check is skipped and `size_check` says why."""
+        import size_check
+
+        try:
+            got = size_check.check(depth, box, q, self.hfov_deg, self.sensor_height_m, self.depth_range)
+        except RuntimeError as err:  # the furniture library is not set up: no ranges
+            return {"size_check": f"skipped: {err}"}
+        if got["refused"] is None:
+            return {"size": got["size"], "size_check": "passed"}
+        return {"is_target": False, "reason": f"{got['refused']} (though {reason})", "size": got["size"], "size_check": "refused"}
 
     def _score(self, area_px, frame_px):
         # Bigger visible extent -> more confident, as with real detectors; saturates at
@@ -692,7 +713,7 @@ class Detector:
         x1, y1, x2, y2 = _box_pixels(box, w, h)
         if self._net is not None:
             if coco_classes(query):
-                return self._nanodet_verify(_frame(rgb, np.uint8, (h, w, 3), "rgb"), (x1, y1, x2, y2), query)
+                return self._nanodet_verify(_frame(rgb, np.uint8, (h, w, 3), "rgb"), depth, (x1, y1, x2, y2), query)
             return dict(self._sensor_verify(seg, depth, depth_buf, w, h, x1, y1, x2, y2, query), answered_by="sensor-model")
         return self._sensor_verify(seg, depth, depth_buf, w, h, x1, y1, x2, y2, query)
 

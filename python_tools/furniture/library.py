@@ -156,3 +156,25 @@ def attribution_file():
     """Path of the generated attribution markdown in the cache."""
     _index()
     return os.path.join(cache_dir(), index_mod.ATTRIBUTION_FILE)
+
+
+def size_ranges(categories_wanted=None):
+    """{category: {width_m: [lo, hi], height_m: [lo, hi], models: n}} from the catalog's own
+    dimensions (the index's `dimensions_m` [width, depth, height]): how wide a model of the
+    category can look from some side (from min(width, depth), seen edge-on, to
+    hypot(width, depth), seen across the diagonal) and how tall it is, over its models.
+    Used by size_check.py to refuse a detection whose measured size no model has."""
+    out = {}
+    for m in _index()["models"]:
+        cat = m["category"]
+        if not cat or (categories_wanted is not None and cat not in categories_wanted):
+            continue
+        w, d, h = (float(x) for x in m["dimensions_m"])
+        r = out.setdefault(cat, {"width_m": [math.inf, 0.0], "height_m": [math.inf, 0.0], "models": 0})
+        r["width_m"] = [min(r["width_m"][0], min(w, d)), max(r["width_m"][1], math.hypot(w, d))]
+        r["height_m"] = [min(r["height_m"][0], h), max(r["height_m"][1], h)]
+        r["models"] += 1
+    for r in out.values():
+        r["width_m"] = [round(x, 3) for x in r["width_m"]]
+        r["height_m"] = [round(x, 3) for x in r["height_m"]]
+    return dict(sorted(out.items()))

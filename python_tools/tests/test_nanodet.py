@@ -330,3 +330,54 @@ def test_a_box_on_the_parquet_floor_is_not_an_object(model_dir):
         assert toilet["answered_by"] == "nanodet"
     finally:
         w.close()
+
+
+# ---- the size check in the verifier (size_check.py) ------------------------------------------
+
+
+def _library_room(model_id, distance_m):
+    """A world with one library model, the camera `distance_m` in front of its front face."""
+    import world as world_mod
+    from furniture import library
+
+    if not library.status()["ready"]:
+        pytest.fail(library.status()["message"], pytrace=False)
+    e = library.entry(model_id)
+    spec = {
+        "rooms": [{"name": "r", "type": "living_room", "min": [0, 0], "max": [6, 6]}],
+        "objects": [{"category": e["category"], "model": e["id"], "at": [3.0, 4.0], "yaw": 0.0}],
+        "furniture": "library",
+    }
+    return e, world_mod.World(spec, {"at": [3.0, 4.0 - e["dimensions_m"][1] / 2 - distance_m], "yaw": 90.0}, {"renderer": "tiny"})
+
+
+def test_verifier_refuses_a_sofa_that_reads_as_a_chair_by_its_size(model_dir):
+    """NanoDet reads this 1.80 m sofa as a chair (0.42) and its close-up confirms the chair;
+    depth says the object is about 1.7 m wide, wider than any catalog chair, so it is refused
+    and the reason says so."""
+    e, w = _library_room("Scopia/simple_sofa", 1.5)
+    try:
+        f = w.render()
+        det = Detector(w.labels(), {"profile": "clean"}, 0, world=w, detector="nanodet")
+        args = (f["seg"], f["rgb"], f["depth"], f["width"], f["height"])
+        chair = det.detect(*args, "chair")
+        assert chair, "NanoDet no longer reads this sofa as a chair: this test lost its subject"
+        v = det.verify(*args, chair[0]["box"], "chair")
+        assert not v["is_target"] and v["size_check"] == "refused", v
+        assert "though the close-up shows a chair" in v["reason"], v  # the net alone would pass it
+        assert abs(v["size"]["width_m"] - e["dimensions_m"][0]) < 0.2, v
+        assert v["reason"].startswith(f"the object is {v['size']['width_m']:.2f} m wide; chairs in the catalog are "), v
+        # The sofa query on the same box is not refused by size.
+        s = det.verify(*args, chair[0]["box"], "sofa")
+        assert s.get("size_check") != "refused", s
+    finally:
+        w.close()
+
+
+def test_verifier_passes_a_true_chair_by_its_size(model_dir, renders):
+    rgb, depth, seg = renders("chair", 2.5)
+    det = Detector({furniture.OBJECT_ID: "chair"}, {"profile": "clean"}, 0, detector="nanodet")
+    v = det.verify(*frame_args(rgb, depth, seg), mask_box(seg), "chair")
+    assert v["is_target"] and v["size_check"] == "passed", v
+    # The render's chair is 0.9 m tall, stood 2.5 m away.
+    assert 0.4 < v["size"]["width_m"] < 0.9 and abs(v["size"]["height_m"] - 0.9) < 0.1, v
