@@ -542,10 +542,10 @@ class Detector:
             "seen": [{"label": d["label"], "score": d["score"]} for d in covering[:5]],
         }
         if is_target:
-            out.update(self._size_verdict(depth, box, q, reason))
+            out.update(self._size_verdict(depth, box, q, reason, confidence))
         return out
 
-    def _size_verdict(self, depth, box, q, reason):
+    def _size_verdict(self, depth, box, q, reason, confidence):
         """The size check's part of a confirmed verdict: {size} when it passes, {is_target:
         False, reason, size} when the size is no catalog model's; without the furniture
         library the check is skipped and `size_check` says why."""
@@ -557,7 +557,11 @@ class Detector:
             return {"size_check": f"skipped: {err}"}
         if got["refused"] is None:
             return {"size": got["size"], "size_check": "passed"}
-        return {"is_target": False, "reason": f"{got['refused']} (though {reason})", "size": got["size"], "size_check": "refused"}
+        # Stated like the net's own refusals: 1 - the query's close-up score.
+        return {
+            "is_target": False, "confidence": round(1.0 - float(confidence), 4), "reason": f"{got['refused']} (though {reason})",
+            "size": got["size"], "size_check": "refused",
+        }
 
     def _score(self, area_px, frame_px):
         # Bigger visible extent -> more confident, as with real detectors; saturates at

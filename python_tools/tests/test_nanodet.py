@@ -381,3 +381,15 @@ def test_verifier_passes_a_true_chair_by_its_size(model_dir, renders):
     assert v["is_target"] and v["size_check"] == "passed", v
     # The render's chair is 0.9 m tall, stood 2.5 m away.
     assert 0.4 < v["size"]["width_m"] < 0.9 and abs(v["size"]["height_m"] - 0.9) < 0.1, v
+
+
+def test_verifier_without_the_furniture_library_skips_the_size_check_and_says_so(model_dir, renders, monkeypatch, tmp_path):
+    import size_check
+
+    monkeypatch.setenv("HARNESSVLN_FURNITURE_CACHE", str(tmp_path))
+    monkeypatch.setattr(size_check, "_RANGES", {})
+    rgb, depth, seg = renders("chair", 2.5)
+    det = Detector({furniture.OBJECT_ID: "chair"}, {"profile": "clean"}, 0, detector="nanodet")
+    v = det.verify(*frame_args(rgb, depth, seg), mask_box(seg), "chair")
+    assert v["is_target"] and v["size_check"].startswith("skipped: furniture library not set up"), v
+    assert "make furniture" in v["size_check"] and "size" not in v
