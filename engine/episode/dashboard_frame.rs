@@ -27,6 +27,28 @@ fn fmt_m(v: Option<&Value>) -> String {
         .unwrap_or_else(|| "-".into())
 }
 
+/// The agent's map as the dashboard (and the planner's map image) draws it: its own
+/// occupancy grid, trajectory, targets, planned path, frontiers and pose.
+pub(super) fn nav_map_view(h: &Harness) -> NavMapView {
+    let spec = h.map().spec();
+    let grid = MapGrid {
+        width: spec.width as u32,
+        height: spec.height as u32,
+        cell_m: spec.cell_m,
+        origin: spec.min_xy(),
+        cells: h.map().cells().iter().map(|c| *c as u8).collect(),
+    };
+    NavMapView {
+        grid,
+        trajectory: h.body().trajectory().iter().map(|p| [p[0], p[1]]).collect(),
+        current_target: h.targets().nav_target(),
+        past_targets: h.targets().past_targets().to_vec(),
+        path: h.targets().planned_path().to_vec(),
+        frontiers: h.frontiers().into_iter().map(|f| f.0).collect(),
+        agent: Some(h.pose()),
+    }
+}
+
 /// Fill the dashboard from the harness after a decision (the goal distance comes from the
 /// evaluator and is drawn as a diagnostic).
 pub fn dashboard_input(h: &Harness, oracle: &Oracle) -> DashboardInput {
@@ -66,14 +88,6 @@ pub fn dashboard_input(h: &Harness, oracle: &Oracle) -> DashboardInput {
                 .map(|g| g.query.clone())
                 .unwrap_or_default(),
         });
-    let spec = h.map().spec();
-    let grid = MapGrid {
-        width: spec.width as u32,
-        height: spec.height as u32,
-        cell_m: spec.cell_m,
-        origin: spec.min_xy(),
-        cells: h.map().cells().iter().map(|c| *c as u8).collect(),
-    };
     let stop = line.and_then(|l| l.stop_checks.as_ref());
     let stop_checks = match stop {
         Some(s) if s.is_object() => vec![
@@ -122,15 +136,7 @@ pub fn dashboard_input(h: &Harness, oracle: &Oracle) -> DashboardInput {
             goal_distance_m: Some(oracle.goal_distance(h.pose())),
         },
         rgb: rgb.unwrap_or_default(),
-        map: NavMapView {
-            grid,
-            trajectory: h.body().trajectory().iter().map(|p| [p[0], p[1]]).collect(),
-            current_target: h.targets().nav_target(),
-            past_targets: h.targets().past_targets().to_vec(),
-            path: h.targets().planned_path().to_vec(),
-            frontiers: h.frontiers().into_iter().map(|f| f.0).collect(),
-            agent: Some(h.pose()),
-        },
+        map: nav_map_view(h),
         harness: HarnessView {
             decision: format!("{tool} -> {feedback}"),
             validation,

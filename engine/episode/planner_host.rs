@@ -95,6 +95,9 @@ pub enum PlanError {
     Reply(Box<rhai::EvalAltResult>),
     #[error("{0}")]
     Image(#[from] ImageError),
+    /// A map or recalled view named in the prompt's images could not be read back.
+    #[error("image {id}: {cause}")]
+    Picture { id: String, cause: String },
     #[error("request over budget: {0}")]
     OverBudget(BudgetError),
     #[error("chat planner expected")]
@@ -124,9 +127,33 @@ fn to_json(what: &'static str, v: &impl serde::Serialize) -> Result<Value, PlanE
     serde_json::to_value(v).map_err(|cause| PlanError::Serialize { what, cause })
 }
 
-/// Prompt context as the prompt flows build it: `#{system, text, tail, images: [ob ids],
-/// state}`. `text` is the stable part (task, instructions), `tail` what changes each step.
-fn context_parts(context: &Value) -> (String, String, String, Vec<String>) {
+/// One image a prompt flow asks for: an observation id, labelled by the host (a current
+/// or past view), or `#{observation_id, caption}` labelled by the flow (a map image, a
+/// recalled view), which the budget keeps like a current view.
+#[derive(Debug, Clone, PartialEq)]
+struct ImageRef {
+    id: String,
+    caption: Option<String>,
+}
+
+fn image_ref(v: &Value) -> Option<ImageRef> {
+    match v {
+        Value::String(id) => Some(ImageRef {
+            id: id.clone(),
+            caption: None,
+        }),
+        Value::Object(m) => Some(ImageRef {
+            id: m.get("observation_id")?.as_str()?.to_string(),
+            caption: m.get("caption").and_then(Value::as_str).map(str::to_string),
+        }),
+        _ => None,
+    }
+}
+
+/// Prompt context as the prompt flows build it: `#{system, text, tail, images: [ob ids or
+/// #{observation_id, caption}], state}`. `text` is the stable part (task, instructions),
+/// `tail` what changes each step.
+fn context_parts(context: &Value) -> (String, String, String, Vec<ImageRef>) {
     let field = |key: &str| {
         context
             .get(key)
@@ -138,17 +165,13 @@ fn context_parts(context: &Value) -> (String, String, String, Vec<String>) {
     let images = context
         .get("images")
         .and_then(Value::as_array)
-        .map(|a| {
-            a.iter()
-                .filter_map(|v| v.as_str().map(str::to_string))
-                .collect()
-        })
+        .map(|a| a.iter().filter_map(image_ref).collect())
         .unwrap_or_default();
     (system, text, tail, images)
 }
 
 /// The prompt text as one string, for records (`text` then `tail`).
-fn context_text(context: &Value) -> (String, String, Vec<String>) {
+fn context_text(context: &Value) -> (String, String, Vec<ImageRef>) {
     let (system, text, tail, images) = context_parts(context);
     let joined = if tail.is_empty() {
         text
@@ -304,7 +327,7 @@ impl PlannerHost {
                 let mut waypoint: Option<crate::state::Pose2> = None;
                 let mut waypoints = 0;
                 for (step, img) in store.select(h.steps(), cap) {
-                    if image_ids.contains(&img.observation_id) {
+                    if image_ids.iter().any(|r| r.id == img.observation_id) {
                         continue;
                     }
                     let pose = h.views().meta(&img.observation_id).map(|m| m.agent_pose);
@@ -330,7 +353,26 @@ impl PlannerHost {
             if !tail.is_empty() {
                 parts.push(ContentPart::Text { text: tail });
             }
-            for id in &image_ids {
+            for ImageRef { id, caption } in &image_ids {
+                let labelled = caption
+                    .clone()
+                    .or_else(|| h.rendered_image(id).map(|r| r.caption.clone()));
+                if let Some(caption) = labelled {
+                    let url = h
+                        .picture_data_url(id, h.cfg().context.image_max_side_px)
+                        .map_err(|e| PlanError::Picture {
+                            id: id.clone(),
+                            cause: e.to_string(),
+                        })?;
+                    if let Some(data_url) = url {
+                        parts.push(ContentPart::Image {
+                            data_url,
+                            caption: Some(caption),
+                            slot: ImageSlot::Current,
+                        });
+                    }
+                    continue;
+                }
                 let Some(frame) = h.views().frame(id) else {
                     continue;
                 };

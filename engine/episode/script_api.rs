@@ -93,6 +93,9 @@ pub const API_FUNCTIONS: &[&str] = &[
     "tools",
     "log",
     "state",
+    "map_image",
+    "map_image_mode",
+    "recalled_views",
 ];
 
 /// The checked proposal and the dispatched result as scripts see them: readable, but only
@@ -429,6 +432,44 @@ pub fn register_api(engine: &mut Engine) {
     );
     engine.register_fn("tools", |h: &mut HarnessHandle| {
         to_dyn(&h.tools.openai_tools())
+    });
+    // The map image when this prompt should carry one (the run's `map_image` mode, or a
+    // `show_map` last decision), as `#{observation_id, caption, width, height, sha256,
+    // labels}`; `()` otherwise. Each call that returns one renders and records a new image.
+    engine.register_fn("map_image", |h: &mut HarnessHandle| -> Fallible<Dynamic> {
+        let mut hb = h.harness.borrow_mut();
+        if !hb.take_map_due() {
+            return Ok(Dynamic::UNIT);
+        }
+        let map = super::map_image::render_map_image(&mut hb).map_err(harness_err)?;
+        script_value("map_image", &map)
+    });
+    // "off" | "every_decision" | "on_request" (the planner block's `map_image`).
+    engine.register_fn("map_image_mode", |h: &mut HarnessHandle| {
+        h.harness.borrow().map_image_mode().as_str().to_string()
+    });
+    // The views `recall` asked for since the last prompt, as `#{observation_id, asked_for,
+    // view, step, caption}`; each is handed out once.
+    engine.register_fn("recalled_views", |h: &mut HarnessHandle| -> Fallible<Dynamic> {
+        let recalled = h.harness.borrow_mut().take_recalls();
+        let list: Vec<Value> = recalled
+            .iter()
+            .map(|r| {
+                let named = if r.asked_for == r.observation_id {
+                    String::new()
+                } else {
+                    format!(", the best view of {}", r.asked_for)
+                };
+                json!({
+                    "observation_id": r.observation_id,
+                    "asked_for": r.asked_for,
+                    "view": r.view,
+                    "step": r.step,
+                    "caption": format!("Recalled {} view from step {}{named} [{}]", r.view, r.step, r.observation_id),
+                })
+            })
+            .collect();
+        script_value("recalled_views", &list)
     });
     engine.register_fn("log", |h: &mut HarnessHandle, text: &str| {
         let mut harness = h.harness.borrow_mut();

@@ -87,7 +87,7 @@ pub(super) fn start_harness(
         perception,
         scenario.perception.seed.unwrap_or(scenario.seed),
     )?;
-    let harness = Harness::new(HarnessInit {
+    let mut harness = Harness::new(HarnessInit {
         cfg: cfg.clone(),
         switches: Switches {
             memory: scenario.harness.memory,
@@ -101,6 +101,7 @@ pub(super) fn start_harness(
         run_dir: Some(run_dir.clone()),
         stop_verifier,
     })?;
+    harness.set_map_image_mode(scenario.planner.map_image_mode());
     Ok((harness, oracle))
 }
 

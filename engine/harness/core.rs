@@ -95,6 +95,8 @@ pub struct Harness {
     /// is its own double-check.
     pub(super) stop_verifier: bool,
     pub(super) stops: StopLedger,
+    /// The map image and recalled views the next plan prompt carries.
+    pub(super) planner_images: super::planner_images::PlannerImages,
 }
 
 pub struct HarnessInit {
@@ -180,6 +182,7 @@ impl Harness {
             executor_counters: ExecutorCounters::default(),
             stop_verifier,
             stops: StopLedger::default(),
+            planner_images: Default::default(),
         };
         h.map.clear_footprint(pose)?;
         Ok(h)

@@ -12,6 +12,7 @@ mod graph_ops;
 mod history;
 mod line;
 mod memory_ops;
+mod planner_images;
 mod sensing;
 mod stop_ledger;
 mod targets;
@@ -25,6 +26,7 @@ pub use core::{FrontierSummary, Harness, HarnessError, HarnessInit, Switches, Te
 pub use decision_record::DecisionRecord;
 pub use faults::{FaultPlan, FaultRule, injects, magnitude};
 pub use history::{HistoryImage, HistoryStore};
+pub use planner_images::{MAP_VIEW, PlannerImages, Recalled, RenderedImage};
 pub use stop_ledger::{NotTarget, StopCounts, StopLedger};
 pub use targets::{Grounding, Targets, Vanished};
 pub use task::TaskView;

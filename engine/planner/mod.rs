@@ -14,6 +14,7 @@ pub mod call;
 pub mod gate;
 pub mod lean;
 pub mod llm;
+pub mod map_mode;
 pub mod options;
 pub mod provider_error;
 pub mod reask;
@@ -37,6 +38,7 @@ pub use call::{
 };
 pub use gate::{GateConfig, GateError, RequestGate};
 pub use llm::{DEFAULT_CALL_TIMEOUT_S, LlmClient, LlmConfig, USER_AGENT};
+pub use map_mode::MapImageMode;
 pub use options::{BboxScale, MaxTokensField, ReasoningEffort, RequestOptions, ResponseFormat};
 pub use reask::{PlannerOutcome, plan_with_reask};
 pub use replay::ReplayPlanner;

@@ -8,27 +8,27 @@ use super::draw::{Color, blit, fill_circle, fill_rect, fill_triangle, line, ring
 use super::layout::{INK, MUTED, Rect, frame};
 use super::text::{Style, draw_line};
 
-const UNKNOWN: Color = Rgb([206, 209, 214]);
-const FREE: Color = Rgb([252, 252, 250]);
-const OCCUPIED: Color = Rgb([52, 56, 64]);
-const TRAJECTORY: Color = Rgb([30, 110, 230]);
+pub(super) const UNKNOWN: Color = Rgb([206, 209, 214]);
+pub(super) const FREE: Color = Rgb([252, 252, 250]);
+pub(super) const OCCUPIED: Color = Rgb([52, 56, 64]);
+pub(super) const TRAJECTORY: Color = Rgb([30, 110, 230]);
 const PLAN: Color = Rgb([245, 140, 0]);
-const FRONTIER: Color = Rgb([20, 170, 90]);
+pub(super) const FRONTIER: Color = Rgb([20, 170, 90]);
 const PAST_TARGET: Color = Rgb([150, 60, 190]);
 const TARGET: Color = Rgb([220, 20, 60]);
 const AGENT: Color = Rgb([20, 24, 30]);
 const AGENT_EDGE: Color = Rgb([255, 220, 0]);
 
 /// World-to-pixel transform of the map body.
-struct View {
-    min: [f64; 2],
-    scale: f64,
-    body: Rect,
-    offset: [f64; 2],
+pub(super) struct View {
+    pub(super) min: [f64; 2],
+    pub(super) scale: f64,
+    pub(super) body: Rect,
+    pub(super) offset: [f64; 2],
 }
 
 impl View {
-    fn px(&self, p: [f64; 2]) -> [f64; 2] {
+    pub(super) fn px(&self, p: [f64; 2]) -> [f64; 2] {
         [
             self.body.x as f64 + self.offset[0] + (p[0] - self.min[0]) * self.scale,
             (self.body.y + self.body.h) as f64 - self.offset[1] - (p[1] - self.min[1]) * self.scale,
@@ -100,6 +100,11 @@ fn explored_extent(g: &MapGrid) -> Option<([f64; 2], [f64; 2])> {
 /// The world rectangle to show: the explored part of the grid and every drawn point, with
 /// a margin. The unexplored rest of the grid is left out, so the house fills the panel.
 fn bounds(m: &NavMapView) -> Option<([f64; 2], [f64; 2])> {
+    bounds_with(m, &[])
+}
+
+/// `bounds` with `extra` points that must be in view too (labelled places and entities).
+pub(super) fn bounds_with(m: &NavMapView, extra: &[[f64; 2]]) -> Option<([f64; 2], [f64; 2])> {
     let mut lo = [f64::INFINITY; 2];
     let mut hi = [f64::NEG_INFINITY; 2];
     let mut add = |p: [f64; 2]| {
@@ -120,7 +125,7 @@ fn bounds(m: &NavMapView) -> Option<([f64; 2], [f64; 2])> {
         .chain(&m.past_targets)
         .chain(&m.path)
         .chain(&m.frontiers);
-    for p in points.chain(m.current_target.iter()) {
+    for p in points.chain(m.current_target.iter()).chain(extra) {
         add(*p);
     }
     if let Some(a) = m.agent {
@@ -224,7 +229,7 @@ pub fn map(img: &mut RgbImage, r: Rect, m: &NavMapView) {
     stroke_rect(img, body.x, body.y, body.w, body.h, 1, MUTED);
 }
 
-fn draw_grid(img: &mut RgbImage, v: &View, g: &MapGrid) {
+pub(super) fn draw_grid(img: &mut RgbImage, v: &View, g: &MapGrid) {
     if !grid_valid(g) {
         return;
     }
@@ -279,7 +284,7 @@ fn target_marker(img: &mut RgbImage, p: [f64; 2]) {
 }
 
 /// The agent as an arrow pointing along its heading (yaw CCW from +x; screen y is flipped).
-fn agent_arrow(img: &mut RgbImage, p: [f64; 2], yaw: f64) {
+pub(super) fn agent_arrow(img: &mut RgbImage, p: [f64; 2], yaw: f64) {
     let yaw = if yaw.is_finite() { yaw } else { 0.0 };
     let (s, c) = yaw.sin_cos();
     let dir = [c, -s];
@@ -305,7 +310,7 @@ fn agent_arrow(img: &mut RgbImage, p: [f64; 2], yaw: f64) {
 }
 
 /// A bar of a round length (0.5, 1, 2, 5 ... m) about 80 px long.
-fn scale_bar(img: &mut RgbImage, v: &View) {
+pub(super) fn scale_bar(img: &mut RgbImage, v: &View) {
     let want_m = 80.0 / v.scale;
     let mut len_m = 0.5;
     for cand in [

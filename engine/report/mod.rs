@@ -19,6 +19,7 @@ mod layout;
 mod map_panel;
 mod page;
 mod panels;
+mod planner_map;
 mod provenance_view;
 mod run_folder;
 mod svg;
@@ -38,4 +39,7 @@ pub use gif::{GIF_MAX_WIDTH, write_gif};
 pub use html::{escape as escape_html, json_for_script};
 pub use human::action_line;
 pub use layout::{HEIGHT as DASHBOARD_HEIGHT, WIDTH as DASHBOARD_WIDTH};
+pub use planner_map::{
+    LabelKind, MapLabel, PlacedLabel, PlannerMap, PlannerMapInput, render_planner_map,
+};
 pub use viewer::write_episode_viewer;

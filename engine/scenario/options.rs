@@ -4,7 +4,7 @@
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
-use crate::planner::{LlmConfig, RequestOptions, Role};
+use crate::planner::{LlmConfig, MapImageMode, RequestOptions, Role};
 
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "lowercase")]
@@ -72,6 +72,12 @@ pub struct PlannerSpec {
     /// (default 3; `--llm-max-failures`). 401, 403 and 404 end it at once.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub max_consecutive_failures: Option<u32>,
+    /// The map image in the plan prompt: `off` | `every_decision` | `on_request` (the
+    /// planner's `show_map` asks for it). Default: `off` for the heuristic planner, which
+    /// reads no image; `on_request` for an MLLM, so a request grows by the map only when
+    /// the model wants it (see `map_image_mode`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub map_image: Option<MapImageMode>,
     // llm: the request options of every role (`response_format`, `reasoning_effort`,
     // `enable_thinking`, `max_tokens_field`, `bbox_scale`), keys of this block.
     #[serde(flatten)]
@@ -170,6 +176,17 @@ impl PlannerSpec {
         }
     }
 
+    /// The map image mode the run uses: the block's, else by planner kind. An MLLM gets
+    /// `on_request`: one more image in every call costs about as much as a current view,
+    /// and the model can ask for the map when it needs its bearings (`every_decision` is
+    /// one line away). A replay uses the recorded run's default, so its requests match.
+    pub fn map_image_mode(&self) -> MapImageMode {
+        self.map_image.unwrap_or(match self.kind {
+            PlannerKind::Heuristic => MapImageMode::Off,
+            PlannerKind::Llm | PlannerKind::Replay => MapImageMode::OnRequest,
+        })
+    }
+
     /// `role`'s settings: its own, then the block's.
     pub fn role(&self, role: Role) -> RolePlannerSpec {
         let top = self.model_wide();
@@ -197,7 +214,8 @@ impl PlannerSpec {
             timeout_s,
             max_retries,
             call_timeout_s,
-            max_consecutive_failures
+            max_consecutive_failures,
+            map_image
         );
         self.options = file.options.or(self.options);
         for (role, spec) in file.roles.iter() {
@@ -354,6 +372,7 @@ mod read {
             "max_retries",
             "call_timeout_s",
             "max_consecutive_failures",
+            "map_image",
             // RequestOptions::FIELDS
             "response_format",
             "reasoning_effort",
@@ -381,6 +400,7 @@ mod read {
                 "max_retries" => self.max_retries = map.next_value()?,
                 "call_timeout_s" => self.call_timeout_s = map.next_value()?,
                 "max_consecutive_failures" => self.max_consecutive_failures = map.next_value()?,
+                "map_image" => self.map_image = map.next_value()?,
                 "roles" => self.roles = map.next_value()?,
                 other => {
                     self.options.read_field(other, map)?;

@@ -1,5 +1,6 @@
-/// The eight built-in tools of the paper's Table 1. User tools are named by their files'
-/// specs; these names are reserved.
+/// The eight built-in tools of the paper's Table 1, then the two that bring pictures into
+/// the next plan prompt (`recall`, `show_map`). User tools are named by their files' specs;
+/// these names are reserved.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum ToolName {
     Observe,
@@ -10,10 +11,12 @@ pub enum ToolName {
     NavigateTo,
     Backtrack,
     RequestStop,
+    Recall,
+    ShowMap,
 }
 
 impl ToolName {
-    pub const ALL: [ToolName; 8] = [
+    pub const ALL: [ToolName; 10] = [
         ToolName::Observe,
         ToolName::ObservePanorama,
         ToolName::RetrieveMemory,
@@ -22,6 +25,8 @@ impl ToolName {
         ToolName::NavigateTo,
         ToolName::Backtrack,
         ToolName::RequestStop,
+        ToolName::Recall,
+        ToolName::ShowMap,
     ];
 
     pub fn as_str(self) -> &'static str {
@@ -34,6 +39,8 @@ impl ToolName {
             ToolName::NavigateTo => "navigate_to",
             ToolName::Backtrack => "backtrack",
             ToolName::RequestStop => "request_stop",
+            ToolName::Recall => "recall",
+            ToolName::ShowMap => "show_map",
         }
     }
 

@@ -1,5 +1,5 @@
-//! The tools and their registry: the eight built-ins of the paper's Table 1 (one file each,
-//! behind the one `Tool` interface), Python and Rhai user tools registered the same way,
+//! The tools and their registry: the eight built-ins of the paper's Table 1 and the two
+//! picture tools `recall` and `show_map` (one file each, behind the one `Tool` interface), Python and Rhai user tools registered the same way,
 //! the actions offered to the planner, and the validate -> dispatch -> update pipeline.
 
 mod backtrack;
@@ -13,12 +13,16 @@ mod navigate_to;
 mod observe;
 mod observe_panorama;
 mod offered;
+#[cfg(test)]
+mod picture_tests;
 mod pipeline;
 mod python_faults;
 mod query_depth;
+mod recall;
 mod registry;
 mod request_stop;
 mod retrieve_memory;
+mod show_map;
 mod tool;
 mod update;
 mod user_load;
@@ -29,7 +33,7 @@ mod views;
 use std::rc::Rc;
 
 pub use depth::{anchor, to_normalized, to_pixels};
-pub use offered::offered_actions;
+pub use offered::{OFFERED_FRONTIERS, offered_actions};
 pub use pipeline::{Dispatched, dispatch, validate};
 pub use registry::{RegisterError, RegisteredTool, ToolRegistry};
 pub use tool::{Builtin, Tool};
@@ -39,7 +43,7 @@ pub use views::{ViewSet, observe_views};
 
 use crate::tool_api::{ToolOrigin, ToolSpec};
 
-/// The eight built-in tools, in the order of the paper's Table 1.
+/// The built-in tools: the paper's Table 1 in its order, then the picture tools.
 fn builtins() -> Vec<Rc<dyn Tool>> {
     vec![
         Rc::new(observe::Observe),
@@ -50,6 +54,8 @@ fn builtins() -> Vec<Rc<dyn Tool>> {
         Rc::new(navigate_to::NavigateTo),
         Rc::new(backtrack::Backtrack),
         Rc::new(request_stop::RequestStop),
+        Rc::new(recall::Recall),
+        Rc::new(show_map::ShowMap),
     ]
 }
 
@@ -58,7 +64,7 @@ pub fn builtin_tools() -> Vec<ToolSpec> {
     builtins().iter().map(|t| t.spec()).collect()
 }
 
-/// A registry holding the eight built-ins; user tools are added by `load_user_tools`.
+/// A registry holding the built-ins; user tools are added by `load_user_tools`.
 pub fn builtin_registry() -> ToolRegistry {
     let mut registry = ToolRegistry::default();
     for tool in builtins() {
@@ -78,7 +84,7 @@ mod tests {
     use serde_json::json;
 
     #[test]
-    fn the_registry_exports_all_eight_tools_as_openai_functions() {
+    fn the_registry_exports_every_builtin_as_an_openai_function() {
         let tools = builtin_registry().openai_tools();
         let names: Vec<&str> = tools
             .as_array()
@@ -88,7 +94,7 @@ mod tests {
             .collect();
         let expected: Vec<&str> = ToolName::ALL.iter().map(|t| t.as_str()).collect();
         assert_eq!(names, expected);
-        assert_eq!(names.len(), 8);
+        assert_eq!(names.len(), 10);
         assert_eq!(tools[0]["type"], "function");
     }
 

@@ -10,7 +10,7 @@ use crate::tool_api::ToolName;
 use crate::validate::OfferedAction;
 
 /// Most frontiers and graph neighbours offered by id.
-const OFFERED_FRONTIERS: usize = 6;
+pub const OFFERED_FRONTIERS: usize = 6;
 const OFFERED_NEIGHBOURS: usize = 4;
 
 fn offer(
@@ -135,6 +135,14 @@ pub fn offered_actions(h: &Harness, registry: &ToolRegistry) -> Vec<OfferedActio
                 description: t.spec.description.clone(),
             });
         }
+    }
+    if h.map_image_mode() == crate::planner::MapImageMode::OnRequest {
+        out.push(offer(
+            "show_map",
+            ToolName::ShowMap,
+            json!({}),
+            "show a labelled top-down map of the explored area in the next prompt (no steps)",
+        ));
     }
     out.push(offer(
         "request_stop",

@@ -39,6 +39,12 @@ pub enum RejectReason {
     StaleProposal,
     /// This checked proposal was already dispatched once.
     AlreadyDispatched,
+    /// `recall` of an observation with no picture to show (a navigation view: depth only).
+    NoPicture,
+    /// `recall` would take the next prompt over its image budget.
+    ImageBudget,
+    /// `show_map` while the run's map image mode is `off`.
+    MapImageOff,
 }
 
 impl RejectReason {
@@ -63,6 +69,9 @@ impl RejectReason {
             RejectReason::NoFreeSpace => "no_free_space",
             RejectReason::StaleProposal => "stale_proposal",
             RejectReason::AlreadyDispatched => "already_dispatched",
+            RejectReason::NoPicture => "no_picture",
+            RejectReason::ImageBudget => "image_budget",
+            RejectReason::MapImageOff => "map_image_off",
         }
     }
 }

@@ -25,6 +25,12 @@ fn build(h, memory) {
         "\"result\": \"...\", \"evidence_ids\": [\"ob-000001\"]}], \"reasoning_todo\": \"why these updates\", " +
         "\"place_summary\": \"one line describing this place\", \"reasoning_action\": \"why this action\", " +
         "\"action\": \"<offered action id>\", \"stop\": false}\n";
+    // Pictures beyond the current views; the offline planner reads none (map mode off).
+    if h.map_image_mode() != "off" {
+        text += "To see a past view again, call recall as the action: {\"action\": {\"tool\": \"recall\", " +
+            "\"args\": {\"observation_id\": \"ob-000001\"}}} (or {\"place_id\": ...} / {\"entity_id\": ...} for " +
+            "the best view of a place or entity); it comes back as an image in the next prompt.\n";
+    }
 
     let tail = "Step " + s.steps + " of " + h.max_steps() + ".\n";
     tail += "\nTODO list (address items by todo_id, not position):\n";
@@ -73,6 +79,15 @@ fn build(h, memory) {
 
     let images = [];
     for v in s.views { images.push(v.observation_id); }
+    let map = h.map_image();
+    if map != () {
+        tail += "\nMap image [" + map.observation_id + "] (labelled ids: " + map.labels.len() + ") follows the views.\n";
+        images.push(#{ observation_id: map.observation_id, caption: map.caption });
+    }
+    for r in h.recalled_views() {
+        tail += "Recalled view [" + r.observation_id + "] (" + r.view + ", step " + r.step + ") follows.\n";
+        images.push(#{ observation_id: r.observation_id, caption: r.caption });
+    }
 
     #{
         role: "plan",

@@ -49,6 +49,9 @@ fn probe(h) {
     seen.push(h.prompt("recover", #{}));
     seen.push(h.state());
     seen.push(h.state(h.retrieve("chair")));
+    seen.push(h.map_image());
+    seen.push(h.map_image_mode());
+    seen.push(h.recalled_views());
     h.log(#{ seen: seen }.to_json());
 }
 
