@@ -8,6 +8,7 @@ mod context;
 mod episode;
 mod eval_llm;
 mod guard;
+mod map_recall;
 mod planner_config;
 mod protocol;
 mod provider_options;
