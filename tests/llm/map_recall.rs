@@ -13,6 +13,9 @@ use crate::common::fake_openai::{Captured, FakeOpenAi, Scripted, temp_dir};
 use base64::Engine;
 use serde_json::{Value, json};
 
+/// One scripted plan reply, from the plan prompt's text.
+type Reply = Box<dyn Fn(&str) -> String + Send + Sync>;
+
 const SMOKE: &str = "scenarios/smoke/objectnav-in-view.yaml";
 
 fn planner_block(base_url: &str, map_image: Option<&str>) -> Value {
@@ -54,7 +57,7 @@ fn decode(url: &str) -> image::DynamicImage {
 fn episode(
     tag: &str,
     map_image: Option<&str>,
-    plans: Vec<Box<dyn Fn(&str) -> String + Send + Sync>>,
+    plans: Vec<Reply>,
 ) -> (std::path::PathBuf, Vec<Captured>) {
     let queue = Mutex::new(plans.into_iter().collect::<std::collections::VecDeque<_>>());
     let server = FakeOpenAi::start_responder(move |req| match role_of(req) {
@@ -86,11 +89,11 @@ fn episode(
     (out, plans)
 }
 
-fn say(action: &'static str) -> Box<dyn Fn(&str) -> String + Send + Sync> {
+fn say(action: &'static str) -> Reply {
     Box::new(move |_| plan_reply(action, false))
 }
 
-fn call(tool: &'static str, args: Value) -> Box<dyn Fn(&str) -> String + Send + Sync> {
+fn call(tool: &'static str, args: Value) -> Reply {
     Box::new(move |_| {
         json!({"todo_updates": [], "action": {"tool": tool, "args": args}, "stop": false})
             .to_string()
@@ -143,7 +146,7 @@ fn every_decision_the_plan_request_carries_a_labelled_map_image() {
 fn recall_of_a_past_id_shows_its_view_and_an_unknown_id_is_refused() {
     let first = std::sync::Arc::new(Mutex::new(String::new()));
     let keep = first.clone();
-    let remember: Box<dyn Fn(&str) -> String + Send + Sync> = Box::new(move |text: &str| {
+    let remember: Reply = Box::new(move |text: &str| {
         let id = text
             .lines()
             .find(|l| l.starts_with("- ob-") && l.ends_with("(forward)"))
@@ -154,7 +157,7 @@ fn recall_of_a_past_id_shows_its_view_and_an_unknown_id_is_refused() {
         plan_reply("ground_target", false)
     });
     let asked = first.clone();
-    let recall: Box<dyn Fn(&str) -> String + Send + Sync> = Box::new(move |_| {
+    let recall: Reply = Box::new(move |_| {
         let id = asked.lock().unwrap().clone();
         json!({"todo_updates": [], "action": {"tool": "recall", "args": {"observation_id": id}}, "stop": false})
             .to_string()
