@@ -48,6 +48,12 @@ pub enum RejectReason {
     PixelOnWall,
     /// The depth sensor failed while a check read it.
     DepthUnavailable,
+    /// `recall` of an observation with no picture to show (a navigation view: depth only).
+    NoPicture,
+    /// `recall` would take the next prompt over its image budget.
+    ImageBudget,
+    /// `show_map` while the run's map image mode is `off`.
+    MapImageOff,
 }
 
 impl RejectReason {
@@ -76,6 +82,9 @@ impl RejectReason {
             RejectReason::PixelBeyondDepth => "pixel_beyond_depth",
             RejectReason::PixelOnWall => "pixel_on_wall",
             RejectReason::DepthUnavailable => "depth_unavailable",
+            RejectReason::NoPicture => "no_picture",
+            RejectReason::ImageBudget => "image_budget",
+            RejectReason::MapImageOff => "map_image_off",
         }
     }
 }

@@ -8,6 +8,7 @@ mod context;
 mod episode;
 mod eval_llm;
 mod guard;
+mod map_recall;
 mod no_ground_truth;
 mod one_copy;
 mod openai_types;
