@@ -45,6 +45,9 @@ pub type FrontierSummary = ([f64; 2], usize);
 /// Smallest frontier worth offering, in cells (5 cm cells: 8 cells = 40 cm of boundary).
 const MIN_FRONTIER_CELLS: usize = 8;
 
+/// What the reachable frontiers depend on: the map's revision and the agent's map cell.
+type FrontierKey = (u64, [i64; 2]);
+
 /// S_t of the paper: task, observation, pose, progress, event memory, ST graph — plus the
 /// sensors, the agent's map and the run's records. It holds state; the tools (engine/tools)
 /// and the checks (engine/validate) act on it through its methods; its fields are
@@ -79,7 +82,7 @@ pub struct Harness {
     /// Frontiers keyed by the map revision they were computed for (asked several times per
     /// decision, the map changes once per step).
     /// Frontiers keyed by (map revision, the agent's map cell): reachability depends on both.
-    pub(super) frontier_cache: RefCell<Option<((u64, [i64; 2]), Vec<FrontierSummary>)>>,
+    pub(super) frontier_cache: RefCell<Option<(FrontierKey, Vec<FrontierSummary>)>>,
     pub(super) tool_calls: BTreeMap<String, u32>,
     pub(super) faults: FaultPlan,
     pub(super) terminal: Option<Terminal>,
