@@ -14,6 +14,7 @@ mod one_copy;
 mod openai_types;
 mod ordered_json;
 mod pixel_target;
+mod plan_request_picture;
 mod planner_config;
 mod protocol;
 mod provider_options;

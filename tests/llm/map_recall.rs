@@ -14,7 +14,7 @@ use base64::Engine;
 use serde_json::{Value, json};
 
 /// One scripted plan reply, from the plan prompt's text.
-type Reply = Box<dyn Fn(&str) -> String + Send + Sync>;
+pub(super) type Reply = Box<dyn Fn(&str) -> String + Send + Sync>;
 
 const SMOKE: &str = "scenarios/smoke/objectnav-in-view.yaml";
 
@@ -36,7 +36,7 @@ fn parts(req: &Captured) -> Vec<Value> {
 }
 
 /// The image that follows the text part starting with `label`, as (caption, data URL).
-fn image_after(req: &Captured, label: &str) -> Option<(String, String)> {
+pub(super) fn image_after(req: &Captured, label: &str) -> Option<(String, String)> {
     let p = parts(req);
     let i = p
         .iter()
@@ -45,12 +45,17 @@ fn image_after(req: &Captured, label: &str) -> Option<(String, String)> {
     Some((p[i]["text"].as_str()?.to_string(), url))
 }
 
-fn decode(url: &str) -> image::DynamicImage {
+pub(super) fn decode(url: &str) -> image::DynamicImage {
     let b64 = url.split_once(',').expect("a data URL").1;
     let bytes = base64::engine::general_purpose::STANDARD
         .decode(b64)
         .unwrap();
     image::load_from_memory(&bytes).expect("the image decodes")
+}
+
+/// The plan requests of an episode with the map image in `mode`.
+pub(super) fn episode_with_map(tag: &str, mode: &str, plans: Vec<Reply>) -> Vec<Captured> {
+    episode(tag, Some(mode), plans).1
 }
 
 /// Plans answered in order by `plans` (then a stop); the rest by role.
@@ -87,6 +92,29 @@ fn episode(
         .filter(|r| role_of(r) == "plan")
         .collect();
     (out, plans)
+}
+
+/// A plan reply that grounds the target and keeps the id of the prompt's forward view.
+pub(super) fn remember_first_forward(slot: std::sync::Arc<Mutex<String>>) -> Reply {
+    Box::new(move |text: &str| {
+        let id = text
+            .lines()
+            .find(|l| l.starts_with("- ob-") && l.ends_with("(forward)"))
+            .and_then(|l| l.split_whitespace().nth(1))
+            .unwrap_or_default()
+            .to_string();
+        *slot.lock().unwrap() = id;
+        plan_reply("ground_target", false)
+    })
+}
+
+/// A plan reply that recalls the id `remember_first_forward` kept.
+pub(super) fn recall_remembered(slot: std::sync::Arc<Mutex<String>>) -> Reply {
+    Box::new(move |_| {
+        let id = slot.lock().unwrap().clone();
+        json!({"todo_updates": [], "action": {"tool": "recall", "args": {"observation_id": id}}, "stop": false})
+            .to_string()
+    })
 }
 
 fn say(action: &'static str) -> Reply {
@@ -145,23 +173,8 @@ fn every_decision_the_plan_request_carries_a_labelled_map_image() {
 #[test]
 fn recall_of_a_past_id_shows_its_view_and_an_unknown_id_is_refused() {
     let first = std::sync::Arc::new(Mutex::new(String::new()));
-    let keep = first.clone();
-    let remember: Reply = Box::new(move |text: &str| {
-        let id = text
-            .lines()
-            .find(|l| l.starts_with("- ob-") && l.ends_with("(forward)"))
-            .and_then(|l| l.split_whitespace().nth(1))
-            .unwrap_or_default()
-            .to_string();
-        *keep.lock().unwrap() = id;
-        plan_reply("ground_target", false)
-    });
-    let asked = first.clone();
-    let recall: Reply = Box::new(move |_| {
-        let id = asked.lock().unwrap().clone();
-        json!({"todo_updates": [], "action": {"tool": "recall", "args": {"observation_id": id}}, "stop": false})
-            .to_string()
-    });
+    let remember = remember_first_forward(first.clone());
+    let recall = recall_remembered(first.clone());
     let (out, plans) = episode(
         "recall",
         None,
