@@ -289,15 +289,15 @@ fn the_openai_export_lists_the_user_tools_after_the_built_ins() {
         .iter()
         .map(|t| t["function"]["name"].as_str().unwrap())
         .collect();
-    assert_eq!(names.len(), 10, "{names:?}");
-    assert_eq!(names[8..], ["free_space_ahead", "bearing_to"]);
-    let fsa = &tools[8];
+    assert_eq!(names.len(), 12, "{names:?}");
+    assert_eq!(names[10..], ["free_space_ahead", "bearing_to"]);
+    let fsa = &tools[10];
     assert_eq!(fsa["type"], "function");
     assert_eq!(
         fsa["function"]["parameters"]["properties"]["within_m"]["type"],
         "number"
     );
-    assert_eq!(tools[9]["function"]["parameters"]["required"][0], "target");
+    assert_eq!(tools[11]["function"]["parameters"]["required"][0], "target");
 }
 
 /// Each broken file is refused before the episode starts, with the file named.
