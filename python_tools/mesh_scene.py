@@ -392,6 +392,10 @@ def _converted(path, up, floor, labels):
         return folder, json.load(f)
 
 
+# Far enough to find what a blocked move touched (agent radius plus one sweep step).
+CONTACT_SEARCH_M = 0.5
+
+
 class FreeSpace:
     """The blocked cells of the floor as a footprint: the agent's disk collides with them and
     `footprint.rasterize` reads them (same interface as footprint.Rect)."""
@@ -422,7 +426,9 @@ class FreeSpace:
         j = np.floor(((y0 + y1) / 2.0 - self.origin[1]) / self.cell).astype(np.int64)
         return self._lookup(i, j)
 
-    def disk_hits(self, x, y, r):
+    def _blocked_near(self, x, y, r):
+        """Offsets (qx, qy) from (x, y) to the nearest point of each cell within r of it, and
+        which of those cells are blocked."""
         c = self.cell
         i0, i1 = math.floor((x - r - self.origin[0]) / c), math.floor((x + r - self.origin[0]) / c)
         j0, j1 = math.floor((y - r - self.origin[1]) / c), math.floor((y + r - self.origin[1]) / c)
@@ -430,8 +436,20 @@ class FreeSpace:
         cx0, cy0 = self.origin[0] + ii * c, self.origin[1] + jj * c
         qx = np.clip(x, cx0, cx0 + c) - x
         qy = np.clip(y, cy0, cy0 + c) - y
-        near = qx * qx + qy * qy < r * r
-        return bool(np.any(near & self._lookup(ii, jj)))
+        return qx, qy, (qx * qx + qy * qy < r * r) & self._lookup(ii, jj)
+
+    def disk_hits(self, x, y, r):
+        return bool(np.any(self._blocked_near(x, y, r)[2]))
+
+    def closest_point(self, x, y):
+        """The nearest point of a blocked cell within CONTACT_SEARCH_M of (x, y) (a bump is
+        always that close), else (x, y)."""
+        qx, qy, hit = self._blocked_near(x, y, CONTACT_SEARCH_M)
+        if not np.any(hit):
+            return (x, y)
+        d = np.where(hit, qx * qx + qy * qy, np.inf)
+        k = np.unravel_index(int(np.argmin(d)), d.shape)
+        return (float(x + qx[k]), float(y + qy[k]))
 
 
 def _segment_cells(segments, origin, cell, shape):

@@ -81,10 +81,14 @@ def test_the_agent_walks_through_doors_and_stops_at_walls(make_world, house):
         out = w.step("MOVE_FORWARD")
     assert not out["collided"] and out["pose"][0] == pytest.approx(6.5)  # through the door
     w = make_world(mesh_spec(house["y"]), [1.5, 1.5], yaw=0)
-    hits = [w.step("MOVE_FORWARD")["collided"] for _ in range(25)]
-    assert any(hits)
+    outs = [w.step("MOVE_FORWARD") for _ in range(25)]
+    assert any(o["collided"] for o in outs)
     x = w.pose()[0]
     assert 5.7 < x < 5.95  # stopped short of the wall's face at 5.95, radius 0.1
+    # The bump is located on the wall straight ahead, within one 5 cm cell of its face (the
+    # blocked grid rounds the face outwards).
+    cx, cy = next(o["contact"] for o in outs if o["collided"])
+    assert 5.95 - 0.051 <= cx <= 5.95 and cy == pytest.approx(1.5, abs=0.05)
 
 
 def test_a_start_in_furniture_is_refused(make_world, house):
