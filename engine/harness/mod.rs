@@ -12,6 +12,7 @@ mod graph_ops;
 mod history;
 mod line;
 mod memory_ops;
+mod planner_image_ops;
 mod planner_images;
 mod sensing;
 mod stop_ledger;
