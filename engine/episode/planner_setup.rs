@@ -100,11 +100,7 @@ pub fn check_replay_target(from: Option<&Path>, out: Option<&Path>) -> Result<()
     let (Some(from), Some(out)) = (from, out) else {
         return Ok(());
     };
-    let same = std::fs::canonicalize(from)
-        .ok()
-        .zip(std::fs::canonicalize(out).ok())
-        .is_some_and(|(a, b)| a == b);
-    if same {
+    if crate::record::same_folder(from, out) {
         return Err(RunError::ReplayIntoSource {
             from: from.to_path_buf(),
         });

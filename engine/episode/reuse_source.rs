@@ -63,11 +63,7 @@ pub fn check_reuse_target(from: Option<&Path>, out: Option<&Path>) -> Result<(),
     let (Some(from), Some(out)) = (from, out) else {
         return Ok(());
     };
-    let same = std::fs::canonicalize(from)
-        .ok()
-        .zip(std::fs::canonicalize(out).ok())
-        .is_some_and(|(a, b)| a == b);
-    if same {
+    if crate::record::same_folder(from, out) {
         return Err(ReuseError::IntoSource {
             path: from.to_path_buf(),
         });

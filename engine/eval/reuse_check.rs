@@ -26,11 +26,7 @@ pub fn check_reuse(opts: &EvalOptions, entries: &[SuiteEntry]) -> Result<()> {
             from.display()
         )));
     }
-    let same = std::fs::canonicalize(from)
-        .ok()
-        .zip(std::fs::canonicalize(&opts.out).ok())
-        .is_some_and(|(a, b)| a == b);
-    if same {
+    if crate::record::same_folder(from, &opts.out) {
         return Err(EvalError::Invalid(format!(
             "eval: the reused evaluation and --out must be different folders ({})",
             from.display()

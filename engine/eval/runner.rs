@@ -292,11 +292,7 @@ fn check_replay(opts: &EvalOptions, entries: &[SuiteEntry]) -> Result<()> {
         }
         (Some(from), true) => from,
     };
-    let same = std::fs::canonicalize(from)
-        .ok()
-        .zip(std::fs::canonicalize(&opts.out).ok())
-        .is_some_and(|(a, b)| a == b);
-    if same {
+    if crate::record::same_folder(from, &opts.out) {
         return Err(EvalError::Invalid(format!(
             "eval: the replayed evaluation {} and --out must be different folders",
             from.display()

@@ -12,5 +12,5 @@ pub use decision_line::{DecisionLine, EventNote, MapCounts, Validation, read_dec
 pub use event_log::{JsonlWriter, bounded_line};
 pub use run_dir::{
     Claimed, MAP_FILE, MAP_IMAGE, METRICS_FILE, RUN_FILE, RunDir, RunDirError, git_revision,
-    is_run_folder, sha256_hex,
+    is_run_folder, same_folder, sha256_hex,
 };

@@ -218,6 +218,15 @@ impl RunDir {
     }
 }
 
+/// Do `a` and `b` name one existing folder (after symlinks)? A run reading one folder and
+/// writing another must not be pointed at the same one twice.
+pub fn same_folder(a: &Path, b: &Path) -> bool {
+    std::fs::canonicalize(a)
+        .ok()
+        .zip(std::fs::canonicalize(b).ok())
+        .is_some_and(|(x, y)| x == y)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
