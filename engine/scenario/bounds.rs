@@ -279,6 +279,24 @@ pub const CONFIG: &[FieldBound] = &[
         "an indoor robot fits through a door",
     ),
     bound(
+        "config.sim.agent_height_m",
+        Range::closed(0.2, 3.0),
+        "m",
+        "a robot or a person indoors",
+    ),
+    bound(
+        "config.sim.max_climb_m",
+        Range::closed(0.0, 0.5),
+        "m",
+        "a step, not a wall",
+    ),
+    bound(
+        "config.sim.max_slope_deg",
+        Range::closed(0.0, 60.0),
+        "deg",
+        "a ramp, not a wall",
+    ),
+    bound(
         "config.sim.image_width",
         Range::closed(32.0, 1024.0),
         "px",

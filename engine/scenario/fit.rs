@@ -155,7 +155,11 @@ impl Checker {
             return;
         };
         let centre = footprint.centre();
-        let Some(room) = world.rooms.iter().find(|r| r.contains(centre)) else {
+        let Some(room) = world
+            .rooms
+            .iter()
+            .find(|r| r.storey == object.storey && r.contains(centre))
+        else {
             return;
         };
         let half_wall = if bounds::WALL_THICKNESS_M.contains(world.wall.thickness) {
@@ -199,7 +203,11 @@ impl Checker {
         if !valid_radius || !at.iter().all(|v| bounds::COORD_M.contains(*v)) {
             return;
         }
+        let storey = s.world.storey_at(s.agent.start.z);
         for (i, object) in s.world.objects.iter().enumerate() {
+            if Some(object.storey) != storey {
+                continue;
+            }
             if let Some(footprint) = Footprint::of(object)
                 && footprint.hits_disk(at, radius)
             {

@@ -17,6 +17,8 @@ mod options;
 mod planner_file;
 mod schema;
 mod spec;
+mod stairs;
+mod storeys_check;
 mod task;
 mod validate;
 mod world;
@@ -33,9 +35,10 @@ pub use options::{
 pub use planner_file::{PlannerFile, load_planner_file};
 pub use schema::json_schema;
 pub use spec::{Scenario, default_success_distance_m};
+pub use stairs::StairBlock;
 pub use task::{AgentSpec, LimitsSpec, StartSpec, TaskKind, TaskSpec};
 pub use validate::{Issue, known_tools};
 pub use world::{
-    DoorSpec, Furniture, MeshLabel, MeshSpec, MeshUp, ObjectSpec, RoomSpec, Shape, WallSpec,
-    WorldSpec,
+    DoorSpec, Furniture, MeshLabel, MeshSpec, MeshUp, ObjectSpec, RoomSpec, Shape, StairShape,
+    StairSpec, StairTurn, StoreySpec, WallSpec, WorldSpec,
 };

@@ -19,6 +19,13 @@ pub struct StartSpec {
     /// Degrees, CCW from +x.
     #[serde(default)]
     pub yaw: f64,
+    /// Height of the floor the agent starts on, metres (a storey's `z`; 0 when absent).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub z: f64,
+}
+
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
@@ -55,6 +62,9 @@ pub struct TaskSpec {
     /// Endpoint of the instruction `[x, y]`, metres (instruction, combined).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub goal: Option<[f64; 2]>,
+    /// Height of the floor under `goal`, metres (a storey's `z`); absent: the start's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub goal_z: Option<f64>,
     /// Reference route for nDTW; when absent the evaluator uses the shortest path.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub reference_path: Option<Vec<[f64; 2]>>,

@@ -115,7 +115,7 @@ impl Checker {
     }
 
     /// A point must be finite and within the coordinate bounds.
-    fn point(&mut self, path: &str, p: [f64; 2]) -> bool {
+    pub(super) fn point(&mut self, path: &str, p: [f64; 2]) -> bool {
         let ok = p.iter().all(|v| bounds::COORD_M.contains(*v));
         if !ok {
             self.issue(
@@ -213,6 +213,7 @@ impl Checker {
                 self.door(i, door, &world.rooms);
             }
         }
+        self.storeys(world);
         if self.at_most("world.objects", world.objects.len(), bounds::OBJECTS_MAX) {
             for (i, object) in world.objects.iter().enumerate() {
                 self.object(i, object, &world.rooms);
@@ -296,7 +297,7 @@ impl Checker {
                 );
                 continue;
             }
-            for other in &rooms[..i] {
+            for other in rooms[..i].iter().filter(|o| o.storey == room.storey) {
                 let dx = room.max[0].min(other.max[0]) - room.min[0].max(other.min[0]);
                 let dy = room.max[1].min(other.max[1]) - room.min[1].max(other.min[1]);
                 if dx > EDGE_TOL_M && dy > EDGE_TOL_M {
@@ -335,6 +336,16 @@ impl Checker {
             self.issue(
                 format!("{path}.between"),
                 "a door connects two different rooms",
+            );
+            return;
+        }
+        if a.storey != b.storey {
+            self.issue(
+                format!("{path}.between"),
+                format!(
+                    "rooms `{}` (storey {}) and `{}` (storey {}) are on different storeys; stairs join storeys",
+                    a.name, a.storey, b.name, b.storey
+                ),
             );
             return;
         }
@@ -404,7 +415,12 @@ impl Checker {
         if let Some(rgb) = object.color {
             self.color(&format!("{path}.color"), rgb);
         }
-        self.inside_rooms(&format!("{path}.at"), object.at, rooms, "object");
+        let on_storey: Vec<RoomSpec> = rooms
+            .iter()
+            .filter(|r| r.storey == object.storey)
+            .cloned()
+            .collect();
+        self.inside_rooms(&format!("{path}.at"), object.at, &on_storey, "object");
     }
 
     /// `model: <catalog id>`: alone (no shape or mesh), optionally sized by `size`.
@@ -522,7 +538,8 @@ impl Checker {
     }
 
     fn agent_and_task(&mut self, s: &Scenario) {
-        let rooms = &s.world.rooms;
+        let start_rooms = self.rooms_at_height("agent.start.z", &s.world, s.agent.start.z);
+        let rooms = &start_rooms;
         self.inside_rooms("agent.start.at", s.agent.start.at, rooms, "the start");
         self.start_is_clear(s);
         self.within("agent.start.yaw", s.agent.start.yaw, bounds::YAW_DEG, "deg");
@@ -593,8 +610,15 @@ impl Checker {
             (Some(_), false) => {
                 self.issue("task.goal", "applies to kinds instruction and combined")
             }
-            (Some(goal), true) => self.inside_rooms("task.goal", goal, rooms, "the goal"),
+            (Some(goal), true) => {
+                let z = task.goal_z.unwrap_or(s.agent.start.z);
+                let goal_rooms = self.rooms_at_height("task.goal_z", &s.world, z);
+                self.inside_rooms("task.goal", goal, &goal_rooms, "the goal")
+            }
             (None, false) => {}
+        }
+        if task.goal_z.is_some() && task.goal.is_none() {
+            self.issue("task.goal_z", "is the height of task.goal, which is absent");
         }
         if let Some(route) = &task.reference_path {
             if route.len() < 2 {

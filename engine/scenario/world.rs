@@ -28,6 +28,96 @@ pub struct WorldSpec {
     /// A scene mesh that is the whole world (instead of rooms, doors and objects).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub mesh: Option<MeshSpec>,
+    /// Floor heights of a house with more than one storey, lowest first; absent: one
+    /// storey with its floor at z = 0. Rooms, objects and stairs name theirs by index.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub storeys: Vec<StoreySpec>,
+    /// Staircases, each from its `storey` up to the next.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub stairs: Vec<StairSpec>,
+}
+
+impl WorldSpec {
+    /// Floor height of storey `index` (z = 0 for the single storey of a world without
+    /// `storeys`), metres; `None` past the last storey.
+    pub fn storey_z(&self, index: usize) -> Option<f64> {
+        match (self.storeys.get(index), index) {
+            (Some(s), _) => Some(s.z),
+            (None, 0) if self.storeys.is_empty() => Some(0.0),
+            _ => None,
+        }
+    }
+
+    /// The storey whose floor is at height `z` (within a millimetre).
+    pub fn storey_at(&self, z: f64) -> Option<usize> {
+        if self.storeys.is_empty() {
+            return (z.abs() < 1e-3).then_some(0);
+        }
+        self.storeys.iter().position(|s| (s.z - z).abs() < 1e-3)
+    }
+
+    /// Whether the house has more than one storey.
+    pub fn is_multi_storey(&self) -> bool {
+        self.storeys.len() > 1
+    }
+}
+
+/// One storey of a house: the height of its floor.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct StoreySpec {
+    /// Height of the walkable floor above the lowest storey's, metres (the first is 0).
+    pub z: f64,
+}
+
+/// Plan shape of a staircase.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "lowercase")]
+pub enum StairShape {
+    /// One flight.
+    #[default]
+    Straight,
+    /// Two flights at a right angle with a square landing between them.
+    L,
+}
+
+/// Which way an L-shaped staircase turns at its landing, seen climbing.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "lowercase")]
+pub enum StairTurn {
+    #[default]
+    Left,
+    Right,
+}
+
+/// A staircase from `storey` up to `storey + 1`: `steps` equal risers of
+/// (rise of the storeys) / `steps` each, treads `tread` deep and `width` wide, climbing
+/// along `yaw` from the front edge of its first step centred at `at`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct StairSpec {
+    /// The storey its foot stands on.
+    #[serde(default)]
+    pub storey: usize,
+    #[serde(default)]
+    pub shape: StairShape,
+    /// Centre of the first step's front edge `[x, y]`, metres.
+    pub at: [f64; 2],
+    /// Direction of climb, degrees CCW from +x (axis-aligned: 0, 90, 180 or 270).
+    #[serde(default)]
+    pub yaw: f64,
+    /// Metres.
+    pub width: f64,
+    /// Number of risers (the last one lands on the upper storey's floor).
+    pub steps: u32,
+    /// Depth of one tread, metres.
+    pub tread: f64,
+    /// L shape: risers before the landing (the rest climb after the turn).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub landing_after: Option<u32>,
+    /// L shape: the side the second flight turns to.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub turn: Option<StairTurn>,
 }
 
 /// How the test world draws box and cylinder objects.
@@ -147,6 +237,9 @@ pub struct RoomSpec {
     pub min: [f64; 2],
     /// Upper-right corner `[x, y]`, metres.
     pub max: [f64; 2],
+    /// Index into `world.storeys` (0, the ground floor, when absent).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub storey: usize,
 }
 
 impl RoomSpec {
@@ -217,10 +310,17 @@ pub struct ObjectSpec {
     /// Extra names this object also answers to (e.g. `armchair` for a `chair`).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub aliases: Vec<String>,
+    /// Index into `world.storeys` of the floor it stands on (0 when absent).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub storey: usize,
 }
 
 fn one() -> f64 {
     1.0
+}
+
+fn is_zero(v: &usize) -> bool {
+    *v == 0
 }
 
 impl ObjectSpec {

@@ -33,6 +33,14 @@ pub struct SimConfig {
     pub turn_deg: f64,
     pub sensor_height_m: f64,
     pub agent_radius_m: f64,
+    /// Body height, metres (habitat-sim's default agent): what must fit under a flight of
+    /// stairs or a slab for the agent to stand there.
+    pub agent_height_m: f64,
+    /// Highest step the agent climbs (or steps down), metres: habitat's navmesh
+    /// `agent_max_climb` as VLN-CE and OVON configure it.
+    pub max_climb_m: f64,
+    /// Steepest walkable slope, degrees (habitat's `agent_max_slope`).
+    pub max_slope_deg: f64,
     pub image_width: u32,
     pub image_height: u32,
     pub hfov_deg: f64,
@@ -90,6 +98,9 @@ impl Default for SimConfig {
             turn_deg: 30.0,
             sensor_height_m: 0.88,
             agent_radius_m: 0.10,
+            agent_height_m: 1.5,
+            max_climb_m: 0.2,
+            max_slope_deg: 45.0,
             image_width: 640,
             image_height: 480,
             hfov_deg: 79.0,

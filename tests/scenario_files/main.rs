@@ -6,3 +6,4 @@ mod common;
 mod bounds;
 mod fuzz;
 mod load;
+mod storeys;

@@ -100,6 +100,7 @@ fn scenario_yaml(e: &ImportedEpisode) -> Result<String> {
             target: None,
             instruction: Some(text.clone()),
             goal: Some(*goal),
+            goal_z: None,
             reference_path: Some(reference_path.clone()),
             aliases: Vec::new(),
         },
@@ -108,6 +109,7 @@ fn scenario_yaml(e: &ImportedEpisode) -> Result<String> {
             target: Some(target.clone()),
             instruction: None,
             goal: None,
+            goal_z: None,
             reference_path: None,
             aliases: aliases.clone(),
         },
@@ -128,6 +130,7 @@ fn scenario_yaml(e: &ImportedEpisode) -> Result<String> {
                 at: [mm(e.start.xy[0]), mm(e.start.xy[1])],
                 // + 0.0 turns a rounded -0.0 into 0.0.
                 yaw: (e.start.yaw_rad.to_degrees() * 1e4).round() / 1e4 + 0.0,
+                z: 0.0,
             },
         },
         task,
