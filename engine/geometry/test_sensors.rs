@@ -112,6 +112,7 @@ impl Sensors for BoxSensors {
             collided,
             pose: self.agent.pose,
             contact_xy: self.agent.last_contact,
+            z_m: 0.0,
         })
     }
 

@@ -6,6 +6,8 @@ use crate::state::Pose2;
 #[derive(Debug, Clone)]
 pub struct Body {
     pose: Pose2,
+    /// Feet height, metres.
+    z_m: f64,
     steps: u32,
     max_steps: u32,
     trajectory: Vec<[f64; 3]>,
@@ -14,12 +16,13 @@ pub struct Body {
 }
 
 impl Body {
-    pub(super) fn new(pose: Pose2, max_steps: u32) -> Self {
+    pub(super) fn new(pose: Pose2, z_m: f64, max_steps: u32) -> Self {
         Self {
             pose,
+            z_m,
             steps: 0,
             max_steps,
-            trajectory: vec![[pose.x_m, pose.y_m, 0.0]],
+            trajectory: vec![[pose.x_m, pose.y_m, z_m]],
             rotation_steps: 0,
             collisions: 0,
         }
@@ -27,6 +30,10 @@ impl Body {
 
     pub fn pose(&self) -> Pose2 {
         self.pose
+    }
+    /// Height of the feet: the floor or stair the agent stands on, metres.
+    pub fn z_m(&self) -> f64 {
+        self.z_m
     }
     pub fn steps(&self) -> u32 {
         self.steps
@@ -49,7 +56,7 @@ impl Body {
     }
 
     /// One world action happened: the step counts, the pose is where the world says.
-    pub(super) fn stepped(&mut self, pose: Pose2, rotation: bool, collided: bool) {
+    pub(super) fn stepped(&mut self, pose: Pose2, z_m: f64, rotation: bool, collided: bool) {
         self.steps += 1;
         if rotation {
             self.rotation_steps += 1;
@@ -58,6 +65,24 @@ impl Body {
             self.collisions += 1;
         }
         self.pose = pose;
-        self.trajectory.push([pose.x_m, pose.y_m, 0.0]);
+        self.z_m = z_m;
+        self.trajectory.push([pose.x_m, pose.y_m, z_m]);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_trajectory_follows_the_feet_up_a_step() {
+        let mut body = Body::new(Pose2::new(1.0, 2.0, 0.0), 0.0, 10);
+        body.stepped(Pose2::new(1.25, 2.0, 0.0), 0.175, false, false);
+        body.stepped(Pose2::new(1.25, 2.0, 0.5), 0.175, true, false);
+        assert_eq!(body.z_m(), 0.175);
+        assert_eq!(
+            body.trajectory(),
+            &[[1.0, 2.0, 0.0], [1.25, 2.0, 0.175], [1.25, 2.0, 0.175]]
+        );
     }
 }

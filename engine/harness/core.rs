@@ -144,6 +144,7 @@ impl Harness {
             stop_verifier,
         } = init;
         let pose = sensors.pose()?;
+        let z_m = sensors.height()?;
         let map = AgentMap::new(&cfg.map, &cfg.sim, pose.xy())?;
         let coverage = map.clone();
         let graph = StGraph::new(&cfg.graph)?;
@@ -152,7 +153,7 @@ impl Harness {
             None => None,
         };
         let mut h = Self {
-            body: Body::new(pose, cfg.sim.max_steps),
+            body: Body::new(pose, z_m, cfg.sim.max_steps),
             working: WorkingMemory::new(&cfg.memory),
             cfg,
             switches,

@@ -23,7 +23,8 @@ impl Harness {
     pub fn env_step(&mut self, action: Action, rotation: bool) -> Result<StepResult, SensorError> {
         let before = self.body.pose();
         let mut result = self.sensors.step(action)?;
-        self.body.stepped(result.pose, rotation, result.collided);
+        self.body
+            .stepped(result.pose, result.z_m, rotation, result.collided);
         result.contact_xy = match (result.collided, result.contact_xy) {
             (true, Some(c)) => self.mark_contact(before.xy(), c).then_some(c),
             _ => None,
@@ -50,8 +51,8 @@ impl Harness {
     /// An injected collision: the move is reported blocked and does not happen, but the
     /// step is spent.
     pub fn injected_blocked_move(&mut self) {
-        let pose = self.body.pose();
-        self.body.stepped(pose, false, true);
+        let (pose, z_m) = (self.body.pose(), self.body.z_m());
+        self.body.stepped(pose, z_m, false, true);
     }
 
     /// Render at the current pose and register it as an observation: it enters the map and

@@ -39,6 +39,10 @@ impl Sensors for PySensors {
         self.world.pose()
     }
 
+    fn height(&mut self) -> Result<f64, SensorError> {
+        self.world.height()
+    }
+
     fn render(&mut self) -> Result<Frame, SensorError> {
         self.world.render()
     }

@@ -95,16 +95,48 @@ impl PyWorld {
                     Ok(c) if !c.is_none() => Some(c.extract()?),
                     _ => None,
                 };
+                // Worlds that predate storeys report no height: they are all at z = 0.
+                let z_m: f64 = match out.get_item("z") {
+                    Ok(z) if !z.is_none() => z.extract()?,
+                    _ => 0.0,
+                };
+                if !z_m.is_finite() {
+                    return Err(pyo3::exceptions::PyValueError::new_err(format!(
+                        "world.step returned a height of {z_m}"
+                    )));
+                }
                 Ok(StepResult {
                     collided,
                     pose: Pose2::new(pose[0], pose[1], pose[2]),
                     contact_xy: contact_xy.filter(|c| c.iter().all(|v| v.is_finite())),
+                    z_m,
                 })
             };
             run().map_err(|e| py_error(py, e))
         });
         self.timers.other += started.elapsed();
         result
+    }
+
+    /// The feet height, from `height()` where the world has it (else 0: one storey).
+    pub fn height(&mut self) -> Result<f64, SensorError> {
+        Python::attach(|py| {
+            let world = self.world.bind(py);
+            let run = || -> PyResult<f64> {
+                if !world.hasattr("height")? {
+                    return Ok(0.0);
+                }
+                let z: f64 = world.call_method0("height")?.extract()?;
+                if z.is_finite() {
+                    Ok(z)
+                } else {
+                    Err(pyo3::exceptions::PyValueError::new_err(format!(
+                        "world.height returned {z}"
+                    )))
+                }
+            };
+            run().map_err(|e| py_error(py, e))
+        })
     }
 
     pub fn pose(&mut self) -> Result<Pose2, SensorError> {

@@ -27,6 +27,9 @@ pub struct StepResult {
     /// Where a blocked move touched the obstacle (world metres), when the world's bumper
     /// says; None when not blocked or not located.
     pub contact_xy: Option<[f64; 2]>,
+    /// Height of the agent's feet after the step (the floor or stair under it), metres;
+    /// 0 on the ground floor of every single-storey world.
+    pub z_m: f64,
 }
 
 /// Time spent inside the sensors, split so a run can report where the time goes, and the
@@ -99,6 +102,10 @@ pub trait Sensors {
     /// Send one action; the pose after it and whether the move was blocked.
     fn step(&mut self, action: Action) -> Result<StepResult, SensorError>;
     fn pose(&mut self) -> Result<Pose2, SensorError>;
+    /// Height of the agent's feet, metres (worlds with one storey: 0).
+    fn height(&mut self) -> Result<f64, SensorError> {
+        Ok(0.0)
+    }
     /// An observation frame: RGB, depth and segmentation at the configured size.
     fn render(&mut self) -> Result<Frame, SensorError>;
     /// A map depth frame, the image reduced by `scale` (which divides it).

@@ -31,7 +31,10 @@ fn the_two_storey_house_loads_with_its_storeys_and_stairs() {
     assert_eq!(blocks.len(), 16);
     assert!((blocks[15].top - 2.8).abs() < 1e-12);
     let top = stair.top();
-    assert!((top[0] - 4.5).abs() < 1e-9 && (top[1] - 0.65).abs() < 1e-9, "{top:?}");
+    assert!(
+        (top[0] - 4.5).abs() < 1e-9 && (top[1] - 0.65).abs() < 1e-9,
+        "{top:?}"
+    );
     // A single-storey file serializes without any of the new keys.
     let world = s.world_json().expect("world serializes");
     assert_eq!(world["rooms"][2]["storey"], 1);
