@@ -120,7 +120,8 @@ python-tests: setup test-deps
 test: build test-deps lint rust-tests python-tests
 
 # The README's pictures under docs/: the reports of two finished eval folders (a val-suite
-# eval and an --ablate one) shot in headless Chromium, and the demo's decision-6 dashboard.
+# eval and an --ablate one) shot in headless Chromium, and a furnished episode's stop-decision
+# dashboard and viewer.
 VAL ?= runs/val
 ABLATE ?= runs/ablate-small
 docs-images: build test-deps
