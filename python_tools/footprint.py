@@ -4,6 +4,10 @@ The agent is a disk moving on the floor, so a top-down footprint test is exact f
 prisms (walls, boxes, cylinders) and conservative for meshes (their collision AABB in the
 object's own frame, rotated with the object). Using the same footprints for collision and
 for `gt_occupancy` keeps what blocks the agent and what evaluation calls occupied identical.
+
+Each footprint also carries the z range [z0, z1] of the prism it is the floor plan of
+(unbounded unless given). A one-storey world never reads it (every footprint blocks); a house
+with storeys blocks the body only where the range meets its height band (terrain.py).
 """
 
 from __future__ import annotations
@@ -26,6 +30,8 @@ class Rect:
     hx: float
     hy: float
     yaw_rad: float = 0.0
+    z0: float = -math.inf
+    z1: float = math.inf
 
     def disk_hits(self, x, y, r):
         c, s = math.cos(self.yaw_rad), math.sin(self.yaw_rad)
@@ -33,6 +39,15 @@ class Rect:
         lx, ly = c * dx + s * dy, -s * dx + c * dy
         qx = lx - max(-self.hx, min(self.hx, lx))
         qy = ly - max(-self.hy, min(self.hy, ly))
+        return qx * qx + qy * qy < r * r
+
+    def disk_hits_grid(self, x, y, r):
+        """`disk_hits` over numpy arrays of centres (the same arithmetic, elementwise)."""
+        c, s = math.cos(self.yaw_rad), math.sin(self.yaw_rad)
+        dx, dy = x - self.cx, y - self.cy
+        lx, ly = c * dx + s * dy, -s * dx + c * dy
+        qx = lx - np.clip(lx, -self.hx, self.hx)
+        qy = ly - np.clip(ly, -self.hy, self.hy)
         return qx * qx + qy * qy < r * r
 
     def closest_point(self, x, y):
@@ -71,9 +86,14 @@ class Circle:
     cx: float
     cy: float
     r: float
+    z0: float = -math.inf
+    z1: float = math.inf
 
     def disk_hits(self, x, y, r):
         return math.hypot(x - self.cx, y - self.cy) < self.r + r
+
+    def disk_hits_grid(self, x, y, r):
+        return np.hypot(x - self.cx, y - self.cy) < self.r + r
 
     def closest_point(self, x, y):
         d = math.hypot(x - self.cx, y - self.cy)

@@ -186,28 +186,36 @@ def _obj_text(quads):
     return "\n".join(["# harnessvln surfaces.py", *v, *vt, *vn, *f, ""])
 
 
-def floor_quads(room, tile, origin):
+def floor_quads(room, tile, origin, pieces=None):
+    """The room's floor at its storey's height: one quad, or one per (x0, y0, x1, y1) of
+    `pieces` (an upper storey's floor is its slab, the stairwell cut out)."""
     (tw, th), (ox, oy) = tile, origin
+    z = room.z
 
     def uv(x, y):
         return ((x - ox) / tw, (y - oy) / th)
 
-    pts = [(room.x0, room.y0), (room.x1, room.y0), (room.x1, room.y1), (room.x0, room.y1)]
-    return [([(x, y, 0.0) for x, y in pts], [uv(x, y) for x, y in pts], (0.0, 0.0, 1.0))]
+    quads = []
+    for x0, y0, x1, y1 in pieces if pieces is not None else [(room.x0, room.y0, room.x1, room.y1)]:
+        pts = [(x0, y0), (x1, y0), (x1, y1), (x0, y1)]
+        quads.append(([(x, y, z) for x, y in pts], [uv(x, y) for x, y in pts], (0.0, 0.0, 1.0)))
+    return quads
 
 
 def wall_quads(w, height, tile, origin):
-    """The four sides and the top of the wall box [x0,x1] x [y0,y1] x [0,height]; sides
-    map u along the wall face (world metres from the layout's corner), v up."""
+    """The four sides and the top of the wall box [x0,x1] x [y0,y1] x [z, z + height] (z:
+    its storey's floor); sides map u along the wall face (world metres from the layout's
+    corner), v up."""
     (tw, th), (ox, oy) = tile, origin
     x0, y0, x1, y1, h = w.x0, w.y0, w.x1, w.y1, height
+    z = w.z
     quads = []
 
     def side(a, b, normal, along):  # a -> b along the bottom edge, counter-clockwise from outside
         (ax, ay), (bx, by) = a, b
         ua = (along(ax, ay)) / tw
         ub = (along(bx, by)) / tw
-        corners = [(ax, ay, 0.0), (bx, by, 0.0), (bx, by, h), (ax, ay, h)]
+        corners = [(ax, ay, z), (bx, by, z), (bx, by, z + h), (ax, ay, z + h)]
         uvs = [(ua, 0.0), (ub, 0.0), (ub, h / th), (ua, h / th)]
         quads.append((corners, uvs, normal))
 
@@ -217,7 +225,7 @@ def wall_quads(w, height, tile, origin):
     side((x1, y0), (x1, y1), (1.0, 0.0, 0.0), along_y)  # east face
     side((x1, y1), (x0, y1), (0.0, 1.0, 0.0), along_x)  # north face
     side((x0, y1), (x0, y0), (-1.0, 0.0, 0.0), along_y)  # west face
-    top = [(x0, y0, h), (x1, y0, h), (x1, y1, h), (x0, y1, h)]
+    top = [(x0, y0, z + h), (x1, y0, z + h), (x1, y1, z + h), (x0, y1, z + h)]
     quads.append((top, [((x - ox) / tw, (y - oy) / th) for x, y, _ in top], (0.0, 0.0, 1.0)))
     return quads
 
@@ -320,7 +328,15 @@ def build_surfaces(client, layout, seed=0, textures_dir=None, cache_dir=None, me
     def tile(tid):
         return tuple(index["by_id"][tid]["tile_m"])
 
-    floors = [body(floor_quads(room, tile(tid), origin), tid) for room, tid in zip(layout.rooms, floor_ids)]
+    # An upper storey's room is floored where its slab is (storeys: storey_layout.solids).
+    slabs = {}
+    for solid in getattr(layout, "solids", []):
+        if solid.kind == "slab":
+            slabs.setdefault(solid.room, []).append((solid.x0, solid.y0, solid.x1, solid.y1))
+    floors = [
+        body(floor_quads(room, tile(tid), origin, slabs.get(i, []) if room.storey else None), tid)
+        for i, (room, tid) in enumerate(zip(layout.rooms, floor_ids))
+    ]
     wtile = tile(wall_id)
     if merge_walls:
         quads = [q for w in layout.walls for q in wall_quads(w, layout.wall_height, wtile, origin)]

@@ -30,6 +30,7 @@ import pybullet as p
 import pybullet_data
 
 import renderer
+import storey_world
 import surfaces
 from footprint import Circle, Rect, rasterize
 from frame_id import frame_key
@@ -46,6 +47,9 @@ SIM_DEFAULTS = {
     "hfov_deg": 79.0,
     "depth_min_m": 0.1,
     "depth_max_m": 5.0,
+    # A house with storeys (habitat's navmesh settings, as config.sim gives them).
+    "agent_height_m": 1.5,
+    "max_climb_m": 0.2,
 }
 
 # Collision is sampled along a forward move at this spacing; with a 0.10 m agent radius and
@@ -95,24 +99,50 @@ class GroundTruth:
     """Evaluation only: the object list and the true occupancy of one world. Built by
     `open_world` from the same footprints that block the agent, then independent of it."""
 
-    def __init__(self, bounds, footprints, objects):
+    def __init__(self, bounds, footprints, objects, terrain=None, storeys=False):
         self._bounds = bounds
         self._footprints = footprints
         self._objects = objects
+        # terrain.Terrain for gt_walkable; with `storeys` it also decides gt_occupancy.
+        self._terrain = terrain
+        self._storeys = storeys
 
     def gt_objects(self):
-        return [dict(o, at=list(o["at"]), half_extents=list(o["half_extents"])) for o in self._objects]
+        return [dict(o, at=list(o["at"]), half_extents=list(o["half_extents"]), z=o.get("z", 0.0)) for o in self._objects]
 
-    def gt_occupancy(self, cell_m):
+    def _grid(self, cell_m, what):
         if isinstance(cell_m, bool) or not isinstance(cell_m, (int, float)) or not cell_m > 0:
-            raise ValueError(f"gt_occupancy: cell_m must be a positive number, got {cell_m!r}")
+            raise ValueError(f"{what}: cell_m must be a positive number, got {cell_m!r}")
         cell = float(cell_m)
         bx0, by0, bx1, by1 = self._bounds
         width = math.ceil((bx1 - bx0) / cell - EPS_M) + 2
         height = math.ceil((by1 - by0) / cell - EPS_M) + 2
-        origin = [bx0 - cell, by0 - cell]
-        grid = rasterize(self._footprints, origin, cell, width, height)
+        return cell, [bx0 - cell, by0 - cell], width, height
+
+    def gt_occupancy(self, cell_m, z=0.0):
+        """Cells an obstacle overlaps. In a house with storeys: the obstacles in the body band
+        over the floor at height `z` (the ground floor by default), and the cells with no floor
+        within a climb of z (the stairwell seen from above)."""
+        cell, origin, width, height = self._grid(cell_m, "gt_occupancy")
+        if self._storeys:
+            grid = self._terrain.occupancy(origin, cell, width, height, float(z))
+        else:
+            grid = rasterize(self._footprints, origin, cell, width, height)
         return {"width": width, "height": height, "origin": origin, "cell_m": cell, "data": grid.tobytes()}
+
+    def gt_walkable(self, cell_m):
+        """The standable surfaces per cell centre, lowest first (contract "World contract"):
+        {width, height, origin, cell_m, layers: [{height, grade}]}, f32 little-endian bytes,
+        NaN where a layer has no surface; the grid of gt_occupancy."""
+        cell, origin, width, height = self._grid(cell_m, "gt_walkable")
+        layers = self._terrain.walkable(origin, cell, width, height)
+        return {
+            "width": width,
+            "height": height,
+            "origin": origin,
+            "cell_m": cell,
+            "layers": [{"height": h.astype("<f4").tobytes(), "grade": g.astype("<f4").tobytes()} for h, g in layers],
+        }
 
 
 class World:
@@ -136,6 +166,7 @@ class World:
         is_mesh = isinstance(spec, dict) and spec.get("mesh") is not None
         layout = MeshScene(spec, self.sim, start) if is_mesh else parse_layout(spec, pybullet_data.getDataPath())
         x, y, yaw_deg = self._parse_start(layout, start)
+        start_z = self._start_z(start)
 
         self._client = p.connect(p.DIRECT)
         self._camera_poses = None  # frame_key -> [x, y, z, yaw_rad], once a sensor asks
@@ -150,14 +181,39 @@ class World:
             self.close()
             raise
 
-        hit = self._collides(x, y)
-        if hit is not None:
-            self.close()
-            raise ValueError(f"agent.start: {[x, y]} collides with {hit}")
+        # A house with storeys moves the body over its terrain; other worlds keep the flat test.
+        self._terrain = None
+        self._z = 0.0
+        pairs = [o[:2] for o in self._obstacles]
+        if getattr(layout, "multi_storey", False):
+            self._terrain = storey_world.terrain(layout, self._obstacles, self.sim)
+            z, why = self._terrain.stand(x, y, start_z)
+            if why is not None:
+                self.close()
+                raise ValueError(f"agent.start: {[x, y]} at z {start_z}: {why[1]}")
+            self._z = z
+            truth_terrain = self._terrain
+        else:
+            hit = self._collides(x, y)
+            if hit is not None:
+                self.close()
+                raise ValueError(f"agent.start: {[x, y]} collides with {hit}")
+            truth_terrain = storey_world.flat_terrain(layout, pairs, self.sim)
+        self._obstacles = pairs
         self._x, self._y, self._yaw_deg = x, y, _wrap_deg(yaw_deg)
         if requested != "tiny":
             self._start_egl(layout)
-        return GroundTruth(layout.bounds(), [fp for fp, _ in self._obstacles], objects)
+        storeys = self._terrain is not None
+        return GroundTruth(layout.bounds(), [fp for fp, _ in self._obstacles], objects, truth_terrain, storeys)
+
+    @staticmethod
+    def _start_z(start):
+        z = start.get("z", 0.0) if isinstance(start, dict) else 0.0
+        if z is None:
+            return 0.0
+        if isinstance(z, bool) or not isinstance(z, (int, float)) or not math.isfinite(z):
+            raise ValueError(f"agent.start.z: expected a finite number, got {z!r}")
+        return float(z)
 
     def _start_egl(self, layout):
         """Build the scene again in an EGL client and keep it if it draws the start view as
@@ -198,7 +254,7 @@ class World:
         for key, value in s.items():
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
                 raise ValueError(f"sim.{key}: expected a finite number, got {value!r}")
-        for key in ("forward_step_m", "agent_radius_m", "sensor_height_m", "hfov_deg", "depth_max_m"):
+        for key in ("forward_step_m", "agent_radius_m", "sensor_height_m", "hfov_deg", "depth_max_m", "agent_height_m"):
             if not isinstance(s[key], (int, float)) or s[key] <= 0:
                 raise ValueError(f"sim.{key}: must be a positive number, got {s[key]!r}")
         for key in ("image_width", "image_height"):
@@ -206,6 +262,8 @@ class World:
                 raise ValueError(f"sim.{key}: must be a positive integer, got {s[key]!r}")
         if not 0.0 < s["hfov_deg"] < 180.0:
             raise ValueError(f"sim.hfov_deg: must be in (0, 180), got {s['hfov_deg']}")
+        if s["max_climb_m"] < 0:
+            raise ValueError(f"sim.max_climb_m: must be >= 0, got {s['max_climb_m']}")
         if not 0.0 <= s["depth_min_m"] < s["depth_max_m"]:
             raise ValueError(
                 f"sim.depth_min_m/depth_max_m: need 0 <= min < max, got {s['depth_min_m']}, {s['depth_max_m']}"
@@ -257,7 +315,8 @@ class World:
                 raise ValueError(f"world.furniture: library: the wall and floor textures are not set up: {surfaces.FIX}")
             surfaces.build_surfaces(c, lay, seed=lay.furniture_seed)
         else:
-            for room in lay.rooms:
+            # Upper storeys stand on their slabs (storey_world.build_solids draws those).
+            for room in (r for r in lay.rooms if r.storey == 0):
                 hx, hy = (room.x1 - room.x0) / 2.0, (room.y1 - room.y0) / 2.0
                 centre = [room.x0 + hx, room.y0 + hy, -FLOOR_SLAB_M / 2.0]
                 self._box(c, [hx, hy, FLOOR_SLAB_M / 2.0], room.floor_color, centre)
@@ -265,8 +324,12 @@ class World:
         for w in lay.walls:
             hx, hy = (w.x1 - w.x0) / 2.0, (w.y1 - w.y0) / 2.0
             if not textured:
-                self._box(c, [hx, hy, h / 2.0], lay.wall_color, [w.x0 + hx, w.y0 + hy, h / 2.0])
-            obstacles.append((Rect(w.x0 + hx, w.y0 + hy, hx, hy), f"a wall at x {w.x0:.2f}..{w.x1:.2f}, y {w.y0:.2f}..{w.y1:.2f}"))
+                self._box(c, [hx, hy, h / 2.0], lay.wall_color, [w.x0 + hx, w.y0 + hy, w.z + h / 2.0])
+            where = f" of storey {w.storey}" if lay.multi_storey else ""
+            obstacles.append(
+                (Rect(w.x0 + hx, w.y0 + hy, hx, hy, 0.0, w.z, w.z + h), f"a wall{where} at x {w.x0:.2f}..{w.x1:.2f}, y {w.y0:.2f}..{w.y1:.2f}")
+            )
+        obstacles += storey_world.build_solids(lambda half, rgb, pos: self._box(c, half, rgb, pos), lay, textured)
         for obj in lay.objects:
             bodies, footprint = self._object(c, obj, lay)
             for b in bodies:
@@ -275,7 +338,7 @@ class World:
             obstacles.append((footprint, f"object '{obj.category}' (world.objects[{obj.index}])"))
             ex, ey = footprint.world_half_extents()
             objects.append(
-                {"id": body, "category": obj.category, "at": [footprint.cx, footprint.cy], "half_extents": [ex, ey]}
+                {"id": body, "category": obj.category, "at": [footprint.cx, footprint.cy], "half_extents": [ex, ey], "z": obj.z}
             )
         return labels, obstacles, objects
 
@@ -320,24 +383,29 @@ class World:
         if size is None:
             size = [d * obj.scale for d in entry["dimensions_m"]]
         loaded = load_model(c, entry, obj.x, obj.y, obj.yaw_rad, size=size)
+        if obj.z != 0.0:  # load_model stands it at z = 0; lift it onto its storey's floor
+            for b in loaded.bodies:
+                pos, orn = p.getBasePositionAndOrientation(b, physicsClientId=c)
+                p.resetBasePositionAndOrientation(b, [pos[0], pos[1], pos[2] + obj.z], orn, physicsClientId=c)
         if obj.color and obj.kind == "model":
             for b in loaded.bodies:
                 for link in range(-1, p.getNumJoints(b, physicsClientId=c)):
                     p.changeVisualShape(b, link, rgbaColor=[*obj.color, 1.0], physicsClientId=c)
-        return tuple(loaded.bodies), loaded.footprint
+        fp = loaded.footprint
+        return tuple(loaded.bodies), Rect(fp.cx, fp.cy, fp.hx, fp.hy, fp.yaw_rad, obj.z, obj.z + float(loaded.size_m[2]))
 
     def _primitive_or_mesh(self, c, obj):
         if obj.kind == "box":
             sx, sy, sz = obj.size
-            body = self._box(c, [sx / 2.0, sy / 2.0, sz / 2.0], obj.color, [obj.x, obj.y, sz / 2.0], obj.yaw_rad)
-            return body, Rect(obj.x, obj.y, sx / 2.0, sy / 2.0, obj.yaw_rad)
+            body = self._box(c, [sx / 2.0, sy / 2.0, sz / 2.0], obj.color, [obj.x, obj.y, obj.z + sz / 2.0], obj.yaw_rad)
+            return body, Rect(obj.x, obj.y, sx / 2.0, sy / 2.0, obj.yaw_rad, obj.z, obj.z + sz)
         if obj.kind == "cylinder":
             col = p.createCollisionShape(p.GEOM_CYLINDER, radius=obj.radius, height=obj.height, physicsClientId=c)
             vis = p.createVisualShape(
                 p.GEOM_CYLINDER, radius=obj.radius, length=obj.height, rgbaColor=[*obj.color, 1.0], physicsClientId=c
             )
-            body = self._body(c, col, vis, [obj.x, obj.y, obj.height / 2.0])
-            return body, Circle(obj.x, obj.y, obj.radius)
+            body = self._body(c, col, vis, [obj.x, obj.y, obj.z + obj.height / 2.0])
+            return body, Circle(obj.x, obj.y, obj.radius, obj.z, obj.z + obj.height)
         return self._mesh(c, obj)
 
     def _mesh(self, c, obj):
@@ -367,12 +435,13 @@ class World:
         if obj.color and obj.mesh_path.endswith(".urdf"):
             for link in links:
                 p.changeVisualShape(body, link, rgbaColor=[*obj.color, 1.0], physicsClientId=c)
-        p.resetBasePositionAndOrientation(body, [obj.x, obj.y, lift], _quat(obj.yaw_rad), physicsClientId=c)
+        p.resetBasePositionAndOrientation(body, [obj.x, obj.y, obj.z + lift], _quat(obj.yaw_rad), physicsClientId=c)
         lcx, lcy = (lo[0] + hi[0]) / 2.0, (lo[1] + hi[1]) / 2.0
         cs, sn = math.cos(obj.yaw_rad), math.sin(obj.yaw_rad)
         cx, cy = obj.x + cs * lcx - sn * lcy, obj.y + sn * lcx + cs * lcy
         hx, hy = float(hi[0] - lo[0]) / 2.0, float(hi[1] - lo[1]) / 2.0
-        return body, Rect(float(cx), float(cy), hx, hy, obj.yaw_rad)
+        z0, z1 = obj.z + lift + float(lo[2]), obj.z + lift + float(hi[2])
+        return body, Rect(float(cx), float(cy), hx, hy, obj.yaw_rad, z0, z1)
 
     # ---- agent --------------------------------------------------------------------------
 
@@ -397,15 +466,23 @@ class World:
         self._alive()
         return [self._x, self._y, math.radians(self._yaw_deg)]
 
+    def height(self):
+        """Feet height z of the body (0 in a one-storey world)."""
+        self._alive()
+        return self._z
+
     def step(self, action):
         self._alive()
         if action not in ACTIONS:
             raise ValueError(f"unknown action {action!r} (expected one of {', '.join(ACTIONS)})")
         collided = False
+        blocked_by = None
         if action == "TURN_LEFT":
             self._yaw_deg = _wrap_deg(self._yaw_deg + float(self.sim["turn_deg"]))
         elif action == "TURN_RIGHT":
             self._yaw_deg = _wrap_deg(self._yaw_deg - float(self.sim["turn_deg"]))
+        elif action == "MOVE_FORWARD" and self._terrain is not None:
+            collided, contact, blocked_by = self._climb_forward()
         elif action == "MOVE_FORWARD":
             yaw = math.radians(self._yaw_deg)
             step = float(self.sim["forward_step_m"])
@@ -420,16 +497,40 @@ class World:
                     break
             if not collided:
                 self._x, self._y = self._x + dx, self._y + dy
-        out = {"collided": collided, "pose": self.pose()}
+        out = {"collided": collided, "pose": self.pose(), "z": self._z}
         if collided:
             out["contact"] = contact
+        if blocked_by is not None:
+            out["blocked_by"] = blocked_by
         return out
 
-    def place_agent(self, x, y, yaw_deg):
+    def _climb_forward(self):
+        """MOVE_FORWARD over a house's terrain: each sub-step of the sweep stands on the
+        support under it (terrain.Terrain.stand); the first refused one stops the move.
+        Returns (collided, contact, reason)."""
+        yaw = math.radians(self._yaw_deg)
+        step = float(self.sim["forward_step_m"])
+        dx, dy = step * math.cos(yaw), step * math.sin(yaw)
+        n = max(1, math.ceil(step / SWEEP_STEP_M))
+        z = self._z
+        for k in range(1, n + 1):
+            z, why = self._terrain.stand(self._x + dx * k / n, self._y + dy * k / n, z)
+            if why is not None:
+                return True, [float(why[0][0]), float(why[0][1])], why[1]
+        self._x, self._y, self._z = self._x + dx, self._y + dy, z
+        return False, None, None
+
+    def place_agent(self, x, y, yaw_deg, z=None):
         """Put the agent at (x, y) facing `yaw_deg` if its disk is free there; returns what it
         would collide with (and stays put) otherwise. For tools that sample views of a world
-        (`bench detector`); an episode only ever moves by `step`."""
+        (`bench detector`); an episode only ever moves by `step`. In a house with storeys the
+        body stands on the floor within a climb of `z` (default: where it is now)."""
         self._alive()
+        if self._terrain is not None:
+            top, why = self._terrain.stand(float(x), float(y), self._z if z is None else float(z))
+            if why is None:
+                self._x, self._y, self._z, self._yaw_deg = float(x), float(y), top, _wrap_deg(float(yaw_deg))
+            return None if why is None else why[1]
         hit = self._collides(float(x), float(y))
         if hit is None:
             self._x, self._y, self._yaw_deg = float(x), float(y), _wrap_deg(float(yaw_deg))
@@ -447,7 +548,7 @@ class World:
         # edge-on (its near-plane clip divides by zero). Agent poses and generated furniture
         # sit on the same 2.5 cm lattice, so that happens; a sub-millimetre offset off the
         # lattice avoids it and is far below the depth noise and the 5 cm map cells.
-        eye = [self._x + EYE_NUDGE_M[0], self._y + EYE_NUDGE_M[1], float(s["sensor_height_m"])]
+        eye = [self._x + EYE_NUDGE_M[0], self._y + EYE_NUDGE_M[1], self._z + float(s["sensor_height_m"])]
         target = [eye[0] + math.cos(yaw), eye[1] + math.sin(yaw), eye[2]]
         view = p.computeViewMatrix(eye, target, [0, 0, 1], physicsClientId=client)
         # pybullet takes the *vertical* fov; square pixels fix it from the horizontal one.
@@ -513,7 +614,7 @@ class World:
         w, h = s["image_width"], s["image_height"]
         depth_bytes = depth.astype("<f4", copy=False).tobytes()
         if self._camera_poses is not None:
-            eye = [self._x + EYE_NUDGE_M[0], self._y + EYE_NUDGE_M[1], float(s["sensor_height_m"])]
+            eye = [self._x + EYE_NUDGE_M[0], self._y + EYE_NUDGE_M[1], self._z + float(s["sensor_height_m"])]
             self._camera_poses[frame_key(depth_bytes)] = [*eye, math.radians(self._yaw_deg)]
             while len(self._camera_poses) > CAMERA_POSE_LOG:
                 self._camera_poses.popitem(last=False)

@@ -11,6 +11,9 @@ import math
 import os
 from dataclasses import dataclass, field
 
+from stairs import parse_stair
+from storey_layout import parse_storeys, solids
+
 # Tolerance for "this point lies on that line" and interval arithmetic, in metres. Scenario
 # coordinates are hand-written decimals, so anything tighter would reject 0.1 + 0.2.
 EPS_M = 1e-6
@@ -40,16 +43,21 @@ class Room:
     x1: float
     y1: float
     floor_color: tuple
+    storey: int = 0
+    z: float = 0.0  # its storey's floor height
 
 
 @dataclass(frozen=True)
 class WallSegment:
-    """An axis-aligned wall box: [x0,x1] x [y0,y1] on the floor, `height` tall."""
+    """An axis-aligned wall box: [x0,x1] x [y0,y1] on the floor of its storey (at z),
+    `height` tall."""
 
     x0: float
     y0: float
     x1: float
     y1: float
+    storey: int = 0
+    z: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -67,6 +75,8 @@ class ObjectSpec:
     mesh_path: str = ""  # mesh: absolute path
     scale: float = 1.0  # mesh, model
     model_id: str = ""  # model: catalog id in the furniture library
+    storey: int = 0
+    z: float = 0.0  # its storey's floor height, where it stands
 
     def extents(self):
         """Full extents (sx, sy, sz) of a box or cylinder (what a library model standing in
@@ -88,6 +98,15 @@ class Layout:
     objects: list = field(default_factory=list)
     furniture: str = "primitives"  # | "library": boxes and cylinders drawn as library models
     furniture_seed: int = 0  # draws the library models (the scenario seed)
+    storeys: tuple = (0.0,)  # floor heights, lowest first
+    stairs: list = field(default_factory=list)  # stairs.StairSpec
+    solids: list = field(default_factory=list)  # storey_layout.Solid: slabs, stair blocks, railings
+
+    @property
+    def multi_storey(self):
+        """More than one storey: motion and sensors follow the floor height. A world without
+        `storeys` keeps the flat model, unchanged."""
+        return len(self.storeys) > 1
 
     def bounds(self):
         """(x0, y0, x1, y1) of the rooms' union, including the outer walls' thickness."""
@@ -144,7 +163,15 @@ def _require(d, key, where):
     return d[key]
 
 
-def _parse_rooms(raw):
+def _storey(d, where, storeys):
+    """The storey index `d` names (0 when absent) and its floor height."""
+    k = d.get("storey", 0)
+    if isinstance(k, bool) or not isinstance(k, int) or not 0 <= k < len(storeys):
+        raise ValueError(f"{where}.storey: storey {k!r} does not exist (world.storeys has {len(storeys)})")
+    return k, storeys[k]
+
+
+def _parse_rooms(raw, storeys=(0.0,)):
     if not isinstance(raw, list) or not raw:
         raise ValueError("world.rooms: expected a non-empty list of rooms")
     rooms = []
@@ -165,8 +192,11 @@ def _parse_rooms(raw):
             tint = _color(r["floor_color"], f"{where}.floor_color")
         else:
             tint = tuple(FLOOR_TINTS.get(rtype, FLOOR_PALETTE[i % len(FLOOR_PALETTE)]))
-        room = Room(name, rtype, x0, y0, x1, y1, tint)
+        storey, z = _storey(r, where, storeys)
+        room = Room(name, rtype, x0, y0, x1, y1, tint, storey, z)
         for o in rooms:
+            if o.storey != storey:
+                continue  # rooms of different storeys stack
             overlap_x = min(x1, o.x1) - max(x0, o.x0)
             overlap_y = min(y1, o.y1) - max(y0, o.y0)
             if overlap_x > EPS_M and overlap_y > EPS_M:
@@ -226,7 +256,7 @@ def _key(v):
 
 
 def _parse_doors(raw, rooms, thickness):
-    """Door cuts as {(axis, line_key): [(lo, hi), ...]} along the wall line."""
+    """Door cuts as {storey: {(axis, line_key): [(lo, hi), ...]}} along the wall line."""
     if raw is None:
         return {}
     if not isinstance(raw, list):
@@ -246,6 +276,8 @@ def _parse_doors(raw, rooms, thickness):
         a, b = by_name[between[0]], by_name[between[1]]
         if a is b:
             raise ValueError(f"{where}.between: a door needs two different rooms, got '{a.name}' twice")
+        if a.storey != b.storey:
+            raise ValueError(f"{where}.between: '{a.name}' and '{b.name}' are on different storeys ({a.storey}, {b.storey})")
         ax, ay = _vec(_require(d, "at", where), 2, f"{where}.at")
         width = _positive(_require(d, "width", where), f"{where}.width")
         edge = _shared_edge(a, b)
@@ -263,11 +295,11 @@ def _parse_doors(raw, rooms, thickness):
             raise ValueError(
                 f"{where}: opening {c0:.3f}..{c1:.3f} does not fit the shared wall {lo:.3f}..{hi:.3f}"
             )
-        cuts.setdefault((axis, _key(const)), []).append((c0, c1))
+        cuts.setdefault(a.storey, {}).setdefault((axis, _key(const)), []).append((c0, c1))
     return cuts
 
 
-def _walls(rooms, thickness, cuts):
+def _walls(rooms, thickness, cuts, storey=0, z=0.0):
     """One wall per maximal collinear run of room edges, so shared edges are never doubled."""
     lines = {}
     for r in rooms:
@@ -283,9 +315,9 @@ def _walls(rooms, thickness, cuts):
         runs = [(a - t, b + t) for a, b in _union(spans)]
         for lo, hi in _subtract(runs, cuts.get((axis, const), [])):
             if axis == "x":
-                walls.append(WallSegment(const - t, lo, const + t, hi))
+                walls.append(WallSegment(const - t, lo, const + t, hi, storey, z))
             else:
-                walls.append(WallSegment(lo, const - t, hi, const + t))
+                walls.append(WallSegment(lo, const - t, hi, const + t, storey, z))
     return walls
 
 
@@ -300,7 +332,7 @@ def _resolve_mesh(path, where, data_dir):
     return full
 
 
-def _parse_objects(raw, data_dir):
+def _parse_objects(raw, data_dir, storeys=(0.0,)):
     if raw is None:
         return []
     if not isinstance(raw, list):
@@ -315,7 +347,8 @@ def _parse_objects(raw, data_dir):
         x, y = _vec(_require(o, "at", where), 2, f"{where}.at")
         yaw = math.radians(_number(o.get("yaw", 0.0), f"{where}.yaw"))
         color = _color(o["color"], f"{where}.color") if "color" in o else None
-        common = dict(index=i, category=category.strip(), x=x, y=y, yaw_rad=yaw)
+        storey, z = _storey(o, where, storeys)
+        common = dict(index=i, category=category.strip(), x=x, y=y, yaw_rad=yaw, storey=storey, z=z)
         if "mesh" in o:
             if o.get("shape", "mesh") != "mesh":
                 raise ValueError(f"{where}: give either shape: {o['shape']} or mesh: {o['mesh']}, not both")
@@ -373,8 +406,16 @@ def parse_layout(spec, data_dir):
     height = _positive(wall["height"], "world.wall.height")
     thickness = _positive(wall["thickness"], "world.wall.thickness")
     color = _color(wall["color"], "world.wall.color")
-    rooms = _parse_rooms(spec.get("rooms"))
+    storeys = parse_storeys(spec.get("storeys"), height)
+    rooms = _parse_rooms(spec.get("rooms"), storeys)
     cuts = _parse_doors(spec.get("doors"), rooms, thickness)
+    raw_stairs = spec.get("stairs") or []
+    if not isinstance(raw_stairs, list):
+        raise ValueError("world.stairs: expected a list")
+    stairs = [parse_stair(s, i, len(storeys)) for i, s in enumerate(raw_stairs)]
+    walls = []
+    for k, z in enumerate(storeys):
+        walls += _walls([r for r in rooms if r.storey == k], thickness, cuts.get(k, {}), k, z)
     furniture = spec.get("furniture", "primitives")
     if furniture not in ("primitives", "library"):
         raise ValueError(f"world.furniture: expected primitives | library, got {furniture!r}")
@@ -388,6 +429,9 @@ def parse_layout(spec, data_dir):
         wall_thickness=thickness,
         wall_color=color,
         rooms=rooms,
-        walls=_walls(rooms, thickness, cuts),
-        objects=_parse_objects(spec.get("objects"), data_dir),
+        walls=walls,
+        objects=_parse_objects(spec.get("objects"), data_dir, storeys),
+        storeys=storeys,
+        stairs=stairs,
+        solids=solids(rooms, storeys, stairs, height),
     )

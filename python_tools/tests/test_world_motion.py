@@ -63,7 +63,7 @@ def test_turn_directions(make_world):
     assert w.step("TURN_LEFT")["pose"][2] == pytest.approx(math.radians(30))  # CCW
     w.step("TURN_RIGHT")
     assert w.step("TURN_RIGHT")["pose"][2] == pytest.approx(math.radians(-30))
-    assert w.step("STOP") == {"collided": False, "pose": w.pose()}
+    assert w.step("STOP") == {"collided": False, "pose": w.pose(), "z": 0.0}
 
 
 def walk(w, n):
