@@ -98,7 +98,7 @@ def rect_minus(rect, holes):
     for ry0, ry1, spans in rows:
         nxt = {}
         for s in spans:
-            nxt[s] = (open_.pop(s, ry0), ry1)
+            nxt[s] = (open_.pop(s, (ry0,))[0], ry1)  # a span open since the row below grows
         out.extend((s[0], a, s[1], b) for s, (a, b) in open_.items())
         open_ = nxt
     out.extend((s[0], a, s[1], b) for s, (a, b) in open_.items())

@@ -190,7 +190,7 @@ def floor_quads(room, tile, origin, pieces=None):
     """The room's floor at its storey's height: one quad, or one per (x0, y0, x1, y1) of
     `pieces` (an upper storey's floor is its slab, the stairwell cut out)."""
     (tw, th), (ox, oy) = tile, origin
-    z = room.z
+    z = getattr(room, "z", 0.0)
 
     def uv(x, y):
         return ((x - ox) / tw, (y - oy) / th)
@@ -208,7 +208,7 @@ def wall_quads(w, height, tile, origin):
     corner), v up."""
     (tw, th), (ox, oy) = tile, origin
     x0, y0, x1, y1, h = w.x0, w.y0, w.x1, w.y1, height
-    z = w.z
+    z = getattr(w, "z", 0.0)
     quads = []
 
     def side(a, b, normal, along):  # a -> b along the bottom edge, counter-clockwise from outside
@@ -334,7 +334,7 @@ def build_surfaces(client, layout, seed=0, textures_dir=None, cache_dir=None, me
         if solid.kind == "slab":
             slabs.setdefault(solid.room, []).append((solid.x0, solid.y0, solid.x1, solid.y1))
     floors = [
-        body(floor_quads(room, tile(tid), origin, slabs.get(i, []) if room.storey else None), tid)
+        body(floor_quads(room, tile(tid), origin, slabs.get(i, []) if getattr(room, "storey", 0) else None), tid)
         for i, (room, tid) in enumerate(zip(layout.rooms, floor_ids))
     ]
     wtile = tile(wall_id)
