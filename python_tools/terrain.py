@@ -115,7 +115,9 @@ class Terrain:
             x, y = X[win], Y[win]
             if hasattr(fp, "disk_hits_grid"):
                 m = fp.disk_hits_grid(x, y, self.r)
-            else:  # a footprint without a grid form (a mesh scene's free space)
+            elif hasattr(fp, "blocked"):  # a mesh scene's free space: a grid of blocked cells
+                m = _cells_hit(fp, x, y, self.r)
+            else:
                 m = np.vectorize(lambda a, b: fp.disk_hits(a, b, self.r), otypes=[bool])(x, y)
             hits.append((fp, win, m))
         values, grades = [], []
@@ -168,3 +170,26 @@ class Terrain:
                 sup = np.where(m, np.maximum(sup, s.top), sup)
         grid[sup < z - self.climb - Z_EPS] = 1
         return grid
+
+
+def _cells_hit(free, x, y, r):
+    """mesh_scene.FreeSpace.disk_hits over arrays of centres: a blocked cell (off its grid
+    counts as blocked) whose nearest point lies closer than r, the same arithmetic."""
+    c, (ox, oy) = free.cell, free.origin
+    h, w = free.blocked.shape
+    i0 = np.floor((x - ox) / c).astype(np.int64)
+    j0 = np.floor((y - oy) / c).astype(np.int64)
+    k = int(math.ceil(r / c)) + 1
+    hit = np.zeros(np.shape(x), dtype=bool)
+    for dj in range(-k, k + 1):
+        for di in range(-k, k + 1):
+            i, j = i0 + di, j0 + dj
+            cx0, cy0 = ox + i * c, oy + j * c
+            qx = np.clip(x, cx0, cx0 + c) - x
+            qy = np.clip(y, cy0, cy0 + c) - y
+            near = qx * qx + qy * qy < r * r
+            inside = (i >= 0) & (i < w) & (j >= 0) & (j < h)
+            blocked = np.ones(np.shape(x), dtype=bool)
+            blocked[inside] = free.blocked[j[inside], i[inside]]
+            hit |= near & blocked
+    return hit

@@ -3,7 +3,7 @@ a kinematic disk agent, and an RGB-D + segmentation camera.
 
 Contract (ARCH.md "Python world"): `open_world(spec, start, sim)` returns two objects, the
 agent's `World` (step/render/pose/labels/close: sensors and motion only) and the evaluator's
-`GroundTruth` (gt_objects/gt_occupancy). The World keeps no ground truth at all, so code that
+`GroundTruth` (ground_truth.py: gt_objects/gt_occupancy/gt_walkable). The World keeps no ground truth at all, so code that
 holds it cannot reach the object list even by mistake; `World(spec, start, sim)` builds the
 same world and drops the ground truth. Each World owns its own p.DIRECT client(s), so several
 worlds can live in one interpreter.
@@ -32,10 +32,11 @@ import pybullet_data
 import renderer
 import storey_world
 import surfaces
-from footprint import Circle, Rect, rasterize
+from footprint import Circle, Rect
+from ground_truth import GroundTruth
 from frame_id import frame_key
 from mesh_scene import MeshScene
-from world_layout import EPS_M, parse_layout
+from world_layout import parse_layout
 
 SIM_DEFAULTS = {
     "forward_step_m": 0.25,
@@ -93,56 +94,6 @@ def open_world(spec, start, sim):
     world = World.__new__(World)
     truth = world._open(spec, start, sim)
     return world, truth
-
-
-class GroundTruth:
-    """Evaluation only: the object list and the true occupancy of one world. Built by
-    `open_world` from the same footprints that block the agent, then independent of it."""
-
-    def __init__(self, bounds, footprints, objects, terrain=None, storeys=False):
-        self._bounds = bounds
-        self._footprints = footprints
-        self._objects = objects
-        # terrain.Terrain for gt_walkable; with `storeys` it also decides gt_occupancy.
-        self._terrain = terrain
-        self._storeys = storeys
-
-    def gt_objects(self):
-        return [dict(o, at=list(o["at"]), half_extents=list(o["half_extents"]), z=o.get("z", 0.0)) for o in self._objects]
-
-    def _grid(self, cell_m, what):
-        if isinstance(cell_m, bool) or not isinstance(cell_m, (int, float)) or not cell_m > 0:
-            raise ValueError(f"{what}: cell_m must be a positive number, got {cell_m!r}")
-        cell = float(cell_m)
-        bx0, by0, bx1, by1 = self._bounds
-        width = math.ceil((bx1 - bx0) / cell - EPS_M) + 2
-        height = math.ceil((by1 - by0) / cell - EPS_M) + 2
-        return cell, [bx0 - cell, by0 - cell], width, height
-
-    def gt_occupancy(self, cell_m, z=0.0):
-        """Cells an obstacle overlaps. In a house with storeys: the obstacles in the body band
-        over the floor at height `z` (the ground floor by default), and the cells with no floor
-        within a climb of z (the stairwell seen from above)."""
-        cell, origin, width, height = self._grid(cell_m, "gt_occupancy")
-        if self._storeys:
-            grid = self._terrain.occupancy(origin, cell, width, height, float(z))
-        else:
-            grid = rasterize(self._footprints, origin, cell, width, height)
-        return {"width": width, "height": height, "origin": origin, "cell_m": cell, "data": grid.tobytes()}
-
-    def gt_walkable(self, cell_m):
-        """The standable surfaces per cell centre, lowest first (contract "World contract"):
-        {width, height, origin, cell_m, layers: [{height, grade}]}, f32 little-endian bytes,
-        NaN where a layer has no surface; the grid of gt_occupancy."""
-        cell, origin, width, height = self._grid(cell_m, "gt_walkable")
-        layers = self._terrain.walkable(origin, cell, width, height)
-        return {
-            "width": width,
-            "height": height,
-            "origin": origin,
-            "cell_m": cell,
-            "layers": [{"height": h.astype("<f4").tobytes(), "grade": g.astype("<f4").tobytes()} for h, g in layers],
-        }
 
 
 class World:

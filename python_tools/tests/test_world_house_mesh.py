@@ -67,3 +67,20 @@ def test_objects_without_a_box_are_refused(tmp_path):
         house_mesh.export(EXAMPLE_WORLD, str(tmp_path / "x.glb"))
     with pytest.raises(ValueError, match="already a mesh"):
         house_mesh.export({"mesh": {"file": "/x.glb"}}, str(tmp_path / "y.glb"))
+
+
+def test_a_mesh_worlds_walkable_layer_is_its_free_space(exported, open_world):
+    path, out = exported
+    w, truth = open_world({"mesh": house_mesh.mesh_spec(path, out["labels"], 0.0)}, [1.0, 3.0], **SIM)
+    g = truth.gt_walkable(0.05)
+    assert len(g["layers"]) == 1
+    h = np.frombuffer(g["layers"][0]["height"], "<f4").reshape(g["height"], g["width"])
+    cell, (ox, oy) = g["cell_m"], g["origin"]
+    samples = 0
+    for j in range(1, g["height"] - 1, 3):
+        for i in range(1, g["width"] - 1, 3):
+            x, y = ox + (i + 0.5) * cell, oy + (j + 0.5) * cell
+            free = w.place_agent(x, y, 0.0) is None
+            assert free == (not np.isnan(h[j, i])), (x, y)
+            samples += free
+    assert samples > 300 and h[int((3.0 - oy) // cell), int((3.0 - ox) // cell)] == 0.0
