@@ -67,7 +67,12 @@ impl Scenario {
     /// The start as `{"at": [x, y], "yaw": deg}` for `World(spec, start, sim)`.
     pub fn start_json(&self) -> Value {
         let start = &self.agent.start;
-        json!({ "at": [start.at[0], start.at[1]], "yaw": start.yaw })
+        let mut out = json!({ "at": [start.at[0], start.at[1]], "yaw": start.yaw });
+        // Only a start upstairs names its floor: one-storey worlds see the same start as ever.
+        if start.z != 0.0 {
+            out["z"] = json!(start.z);
+        }
+        out
     }
 
     /// The start pose inside the engine (radians).
