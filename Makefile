@@ -126,5 +126,6 @@ VAL ?= runs/val
 ABLATE ?= runs/ablate-small
 docs-images: build test-deps
 	cargo run $(CARGO_FLAGS) --example docs_images -- --val $(VAL) --ablate $(ABLATE) --out docs
+	cd python_tools && ../$(VENV)/bin/python docs_mesh_frame.py ../docs/mesh-textured.png
 	# A plan request's images (the map image and a recalled view) from a loopback-server episode.
 	HARNESSVLN_DOCS_OUT=docs cargo nextest run $(CARGO_FLAGS) --test llm -E 'test(a_plan_request_carries_the_map_image_and_a_recalled_view)'
