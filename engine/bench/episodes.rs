@@ -31,6 +31,8 @@ pub struct Episode {
     pub geodesic_m: f64,
     pub lookalikes_present: Vec<String>,
     pub description: String,
+    /// Storeys of the start and of the goal (0 in a one-storey house).
+    pub floors: [usize; 2],
 }
 
 /// An instruction route: the landmark it ends at, the standing cell next to it, the start,
@@ -53,22 +55,22 @@ pub struct EpisodeContext<'a> {
     pub colour_words: bool,
 }
 
-fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
+pub(super) fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
     (a[0] - b[0]).hypot(a[1] - b[1])
 }
 
-fn snap5(p: [f64; 2]) -> [f64; 2] {
+pub(super) fn snap5(p: [f64; 2]) -> [f64; 2] {
     [(p[0] * 20.0).round() / 20.0, (p[1] * 20.0).round() / 20.0]
 }
 
 impl EpisodeContext<'_> {
-    fn free_cells(&self) -> impl Iterator<Item = usize> + '_ {
+    pub(super) fn free_cells(&self) -> impl Iterator<Item = usize> + '_ {
         (0..self.grid.len()).filter(|&i| self.grid.is_free(i))
     }
 
     /// A start far from the goal field: among reachable cells outside `avoid_room`, pick one
     /// at least `min_geodesic_m` away, else among the farthest fifth.
-    fn pick_start(
+    pub(super) fn pick_start(
         &self,
         rng: &mut SplitMix64,
         field: &[f64],
@@ -98,7 +100,7 @@ impl EpisodeContext<'_> {
         rng.pick(top).copied()
     }
 
-    fn yaw(rng: &mut SplitMix64) -> f64 {
+    pub(super) fn yaw(rng: &mut SplitMix64) -> f64 {
         (rng.index(12) as f64) * 30.0 - 180.0
     }
 
@@ -182,6 +184,7 @@ impl EpisodeContext<'_> {
             geodesic_m,
             lookalikes_present,
             description,
+            floors: [0, 0],
         })
     }
 
@@ -210,7 +213,7 @@ impl EpisodeContext<'_> {
     }
 
     /// Shortest route from `from` to `to` as simplified waypoints.
-    fn route(&self, from: [f64; 2], to: usize) -> Option<Vec<[f64; 2]>> {
+    pub(super) fn route(&self, from: [f64; 2], to: usize) -> Option<Vec<[f64; 2]>> {
         let field = self.grid.distance_field(&[to]);
         let start = self.grid.index_of(from)?;
         let cells = self.grid.descend(&field, start)?;
@@ -223,7 +226,7 @@ impl EpisodeContext<'_> {
 
     /// A free cell in `room` about 0.5-0.9 m from object `obj`'s footprint: where an
     /// instruction says "stop next to the ...".
-    fn stand_next_to(&self, obj: usize) -> Option<usize> {
+    pub(super) fn stand_next_to(&self, obj: usize) -> Option<usize> {
         let o = &self.house.objects[obj];
         let fp = o.footprint();
         self.free_cells()
@@ -234,7 +237,7 @@ impl EpisodeContext<'_> {
             .map(|(i, _)| i)
     }
 
-    fn phrase(&self, obj: usize) -> String {
+    pub(super) fn phrase(&self, obj: usize) -> String {
         let o = &self.house.objects[obj];
         if self.colour_words {
             format!("the {} {}", colour_word(o.color), o.category)
@@ -244,7 +247,7 @@ impl EpisodeContext<'_> {
     }
 
     /// Rooms visited along a densified path, with the index where each is entered.
-    fn room_sequence(&self, dense: &[[f64; 2]]) -> Vec<(usize, usize)> {
+    pub(super) fn room_sequence(&self, dense: &[[f64; 2]]) -> Vec<(usize, usize)> {
         let mut seq: Vec<(usize, usize)> = Vec::new();
         for (k, p) in dense.iter().enumerate() {
             if let Some(r) = self.house.room_at(*p)
@@ -257,7 +260,7 @@ impl EpisodeContext<'_> {
     }
 
     /// A landmark near the path inside `room` (not `except`), and whether it is on the left.
-    fn passing_landmark(
+    pub(super) fn passing_landmark(
         &self,
         room: usize,
         dense: &[[f64; 2]],
@@ -295,7 +298,7 @@ impl EpisodeContext<'_> {
         }
     }
 
-    fn initial_turn(yaw_deg: f64, from: [f64; 2], to: [f64; 2]) -> &'static str {
+    pub(super) fn initial_turn(yaw_deg: f64, from: [f64; 2], to: [f64; 2]) -> &'static str {
         let heading = (to[1] - from[1]).atan2(to[0] - from[0]).to_degrees();
         let mut rel = heading - yaw_deg;
         while rel > 180.0 {
@@ -316,7 +319,12 @@ impl EpisodeContext<'_> {
     }
 
     /// Segment sentences for a route: one per room entered after the first.
-    fn describe_route(&self, dense: &[[f64; 2]], goal_obj: usize, verbose: bool) -> Vec<String> {
+    pub(super) fn describe_route(
+        &self,
+        dense: &[[f64; 2]],
+        goal_obj: usize,
+        verbose: bool,
+    ) -> Vec<String> {
         let seq = self.room_sequence(dense);
         let mut out = Vec::new();
         for w in seq.windows(2) {
@@ -520,6 +528,7 @@ impl EpisodeContext<'_> {
             geodesic_m,
             lookalikes_present: Vec::new(),
             description,
+            floors: [0, 0],
         })
     }
 }
@@ -528,7 +537,7 @@ fn round2(v: f64) -> f64 {
     (v * 100.0).round() / 100.0
 }
 
-fn capitalise(s: &str) -> String {
+pub(super) fn capitalise(s: &str) -> String {
     let mut c = s.chars();
     match c.next() {
         Some(f) => f.to_uppercase().chain(c).collect(),

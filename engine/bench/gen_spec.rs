@@ -3,6 +3,8 @@
 
 use serde::Serialize;
 
+use crate::scenario::StairSpec;
+
 #[derive(Debug, Clone, Serialize)]
 pub struct GenScenario {
     pub name: String,
@@ -24,12 +26,22 @@ pub struct GenPerception {
 #[derive(Debug, Clone, Serialize)]
 pub struct GenWorld {
     pub wall: GenWall,
+    /// Floor heights of a two-storey house (absent for one storey).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub storeys: Vec<GenStorey>,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub stairs: Vec<StairSpec>,
     pub rooms: Vec<GenRoom>,
     pub doors: Vec<GenDoor>,
     pub objects: Vec<GenObject>,
     /// `library` when the house is furnished from the furniture library.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub furniture: Option<&'static str>,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct GenStorey {
+    pub z: f64,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -46,6 +58,8 @@ pub struct GenRoom {
     pub room_type: String,
     pub min: [f64; 2],
     pub max: [f64; 2],
+    #[serde(skip_serializing_if = "is_ground")]
+    pub storey: usize,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -74,6 +88,8 @@ pub struct GenObject {
     pub scale: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub color: Option<[f64; 3]>,
+    #[serde(skip_serializing_if = "is_ground")]
+    pub storey: usize,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -85,6 +101,9 @@ pub struct GenAgent {
 pub struct GenStart {
     pub at: [f64; 2],
     pub yaw: f64,
+    /// Floor height of the start's storey (absent on the ground floor).
+    #[serde(skip_serializing_if = "is_zero")]
+    pub z: f64,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -100,6 +119,9 @@ pub struct GenTask {
     pub instruction: Option<String>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub goal: Option<[f64; 2]>,
+    /// Floor height under `goal` when it differs from the start's.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub goal_z: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub reference_path: Option<Vec<[f64; 2]>>,
 }
@@ -114,4 +136,12 @@ pub struct GenLimits {
 pub fn r2(v: f64) -> f64 {
     let r = (v * 100.0).round() / 100.0;
     if r == 0.0 { 0.0 } else { r }
+}
+
+fn is_ground(storey: &usize) -> bool {
+    *storey == 0
+}
+
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
 }

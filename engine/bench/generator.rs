@@ -13,6 +13,7 @@ use super::gen_spec::{GenAgent, GenLimits, GenPerception, GenScenario, GenStart,
 use super::grid::NavGrid;
 use super::house::{House, all_rooms_connected, generate_house};
 use super::rng::SplitMix64;
+use super::storey_generate::storeyed_episodes;
 use crate::scenario::{DetectorKind, Furniture};
 use crate::state::HarnessConfig;
 
@@ -33,6 +34,9 @@ pub struct GeneratedEpisode {
     /// ObjectNav: categories in the house a detector confuses with the target.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub lookalikes: Vec<String>,
+    /// Two-storey houses: the storeys of the start and of the goal.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub floors: Option<[usize; 2]>,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -56,10 +60,12 @@ struct SuiteFileOut<'a> {
     generator: &'static str,
     seed: u64,
     houses: usize,
+    #[serde(skip_serializing_if = "Storeys::is_one")]
+    storeys: usize,
     episodes: &'a [GeneratedEpisode],
 }
 
-fn family_prefix(family: &str) -> &str {
+pub(super) fn family_prefix(family: &str) -> &str {
     if family == "objectnav" {
         "objnav"
     } else {
@@ -82,6 +88,41 @@ fn episode_id(seed: u64, house: usize, ep: &Episode) -> String {
 pub struct GenerateOptions {
     pub furniture: Furniture,
     pub detector: DetectorKind,
+    pub storeys: Storeys,
+}
+
+/// How many storeys the generated houses have.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub enum Storeys {
+    /// Today's one-storey houses.
+    #[default]
+    One,
+    /// Two storeys joined by a staircase (engine/bench/storeys.rs).
+    Two,
+}
+
+impl Storeys {
+    /// `--storeys N`: 1 or 2.
+    pub fn from_count(n: usize) -> Result<Self> {
+        match n {
+            1 => Ok(Storeys::One),
+            2 => Ok(Storeys::Two),
+            _ => Err(BenchError::Invalid(format!(
+                "generate: --storeys must be 1 or 2, got {n}"
+            ))),
+        }
+    }
+
+    pub fn count(self) -> usize {
+        match self {
+            Storeys::One => 1,
+            Storeys::Two => 2,
+        }
+    }
+
+    fn is_one(n: &usize) -> bool {
+        *n == 1
+    }
 }
 
 fn scenario(
@@ -105,6 +146,7 @@ fn scenario(
             start: GenStart {
                 at: ep.start.map(r2),
                 yaw: ep.start_yaw_deg,
+                z: 0.0,
             },
         },
         task: GenTask {
@@ -113,6 +155,7 @@ fn scenario(
             aliases: ep.aliases.clone(),
             instruction: ep.instruction.clone(),
             goal: ep.goal,
+            goal_z: None,
             reference_path: ep.reference_path.clone(),
         },
         limits: GenLimits { max_steps },
@@ -122,7 +165,7 @@ fn scenario(
     }
 }
 
-fn write_atomic(path: &Path, text: &str) -> Result<()> {
+pub(super) fn write_atomic(path: &Path, text: &str) -> Result<()> {
     let tmp = path.with_extension("tmp");
     std::fs::write(&tmp, text).map_err(io("write", &tmp))?;
     std::fs::rename(&tmp, path).map_err(io("rename", path))
@@ -154,6 +197,11 @@ pub fn generate_with(
     std::fs::create_dir_all(out).map_err(io("create directory", out))?;
     let mut episodes = Vec::new();
     for h in 0..houses {
+        if options.storeys == Storeys::Two {
+            let made = storeyed_episodes(seed, h, out, options, &config)?;
+            episodes.extend(made);
+            continue;
+        }
         let mut rng = SplitMix64::fork(seed, h as u64);
         let house = generate_house(&mut rng, clearance).ok_or_else(|| {
             BenchError::Generate(format!(
@@ -191,18 +239,24 @@ pub fn generate_with(
                 task_kind: ep.kind.to_string(),
                 geodesic_m: r2(ep.geodesic_m),
                 lookalikes: ep.lookalikes_present.clone(),
+                floors: None,
             });
         }
     }
     let suite_file = out.join(SUITE_FILE);
+    let storeys = match options.storeys {
+        Storeys::One => "",
+        Storeys::Two => "-2f",
+    };
     let suite = SuiteFileOut {
         name: match options.furniture {
-            Furniture::Primitives => format!("gen-s{seed}"),
-            Furniture::Library => format!("gen-s{seed}-furnished"),
+            Furniture::Primitives => format!("gen-s{seed}{storeys}"),
+            Furniture::Library => format!("gen-s{seed}{storeys}-furnished"),
         },
         generator: "harnessvln-generate-1",
         seed,
         houses,
+        storeys: options.storeys.count(),
         episodes: &episodes,
     };
     let text = serde_yaml::to_string(&suite).map_err(|cause| BenchError::Yaml {

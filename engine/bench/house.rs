@@ -10,13 +10,13 @@ use super::rng::SplitMix64;
 
 pub const WALL_THICKNESS_M: f64 = 0.1;
 pub const DOOR_WIDTH_M: f64 = 0.9;
-const MIN_ROOM_SIDE_M: f64 = 2.6;
+pub(super) const MIN_ROOM_SIDE_M: f64 = 2.6;
 /// Minimum shared wall for a door (door plus frame on both sides).
 const MIN_SHARED_M: f64 = 1.5;
 /// Furniture keeps this clear of door centres so doorways stay passable.
-const DOOR_KEEPOUT_M: f64 = 1.1;
+pub(super) const DOOR_KEEPOUT_M: f64 = 1.1;
 /// Gap between pieces of furniture.
-const FURNITURE_GAP_M: f64 = 0.3;
+pub(super) const FURNITURE_GAP_M: f64 = 0.3;
 
 #[derive(Debug, Clone)]
 pub struct Room {
@@ -24,22 +24,27 @@ pub struct Room {
     pub room_type: String,
     /// [x0, y0, x1, y1]
     pub rect: [f64; 4],
+    /// What instructions call it when not its type ("landing" for an upper hallway).
+    pub called: Option<&'static str>,
 }
 
 impl Room {
     pub fn contains(&self, p: [f64; 2]) -> bool {
         p[0] > self.rect[0] && p[0] < self.rect[2] && p[1] > self.rect[1] && p[1] < self.rect[3]
     }
-    fn area(&self) -> f64 {
+    pub(super) fn area(&self) -> f64 {
         (self.rect[2] - self.rect[0]) * (self.rect[3] - self.rect[1])
     }
-    fn aspect(&self) -> f64 {
+    pub(super) fn aspect(&self) -> f64 {
         let (w, h) = (self.rect[2] - self.rect[0], self.rect[3] - self.rect[1]);
         w.max(h) / w.min(h)
     }
     /// Words for instructions: "living room".
     pub fn words(&self) -> String {
-        self.room_type.replace('_', " ")
+        match self.called {
+            Some(words) => words.to_string(),
+            None => self.room_type.replace('_', " "),
+        }
     }
 }
 
@@ -87,7 +92,7 @@ impl Furniture {
 
     /// The scenario object; `furnished`: a mesh (pybullet_data's table) becomes a box of its
     /// footprint, which the library then draws as a model of its category.
-    fn to_spec(&self, furnished: bool) -> GenObject {
+    pub(super) fn to_spec(&self, furnished: bool) -> GenObject {
         let color = Some(self.color.map(r2));
         let base = GenObject {
             category: self.category.clone(),
@@ -100,6 +105,7 @@ impl Furniture {
             yaw: self.yaw_deg,
             scale: None,
             color,
+            storey: 0,
         };
         match self.body {
             Body::Box {
@@ -163,6 +169,8 @@ impl House {
                 thickness: WALL_THICKNESS_M,
                 color: [0.85, 0.85, 0.8],
             },
+            storeys: Vec::new(),
+            stairs: Vec::new(),
             rooms: self
                 .rooms
                 .iter()
@@ -171,6 +179,7 @@ impl House {
                     room_type: r.room_type.clone(),
                     min: [r2(r.rect[0]), r2(r.rect[1])],
                     max: [r2(r.rect[2]), r2(r.rect[3])],
+                    storey: 0,
                 })
                 .collect(),
             doors: self
@@ -192,7 +201,7 @@ impl House {
 }
 
 /// 0.1 m snapping keeps room corners and doors on short decimals.
-fn snap(v: f64) -> f64 {
+pub(super) fn snap(v: f64) -> f64 {
     (v * 10.0).round() / 10.0
 }
 
@@ -239,6 +248,7 @@ fn assign_types(rng: &mut SplitMix64, rects: &[[f64; 4]]) -> Vec<Room> {
             name: String::new(),
             room_type: String::new(),
             rect: *r,
+            called: None,
         })
         .collect();
     let mut order: Vec<usize> = (0..k).collect();
@@ -302,7 +312,7 @@ fn shared_edge(a: &[f64; 4], b: &[f64; 4]) -> Option<(bool, f64, f64, f64)> {
     None
 }
 
-fn place_doors(rng: &mut SplitMix64, rooms: &[Room]) -> Option<Vec<Door>> {
+pub(super) fn place_doors(rng: &mut SplitMix64, rooms: &[Room]) -> Option<Vec<Door>> {
     let mut edges = Vec::new();
     for a in 0..rooms.len() {
         for b in a + 1..rooms.len() {
@@ -360,12 +370,12 @@ fn place_doors(rng: &mut SplitMix64, rooms: &[Room]) -> Option<Vec<Door>> {
         .then_some(doors)
 }
 
-fn jitter(rng: &mut SplitMix64, c: [f64; 3]) -> [f64; 3] {
+pub(super) fn jitter(rng: &mut SplitMix64, c: [f64; 3]) -> [f64; 3] {
     c.map(|v| r2((v + rng.range(-0.05, 0.05)).clamp(0.0, 1.0)))
 }
 
 /// Candidate pose for `item` in `room`: centre and yaw (degrees).
-fn propose(rng: &mut SplitMix64, item: &Item, room: &Room) -> ([f64; 2], f64) {
+pub(super) fn propose(rng: &mut SplitMix64, item: &Item, room: &Room) -> ([f64; 2], f64) {
     let t = WALL_THICKNESS_M / 2.0 + 0.03;
     let [x0, y0, x1, y1] = room.rect;
     let (along, depth) = match item.body {
@@ -404,7 +414,7 @@ fn propose(rng: &mut SplitMix64, item: &Item, room: &Room) -> ([f64; 2], f64) {
     }
 }
 
-fn fits(house: &House, cand: &Furniture) -> bool {
+pub(super) fn fits(house: &House, cand: &Furniture) -> bool {
     let room = &house.rooms[cand.room];
     let fp = cand.footprint();
     // Inside the room: every corner of the inflated footprint's bounding box.
@@ -444,7 +454,7 @@ fn fits(house: &House, cand: &Furniture) -> bool {
 
 /// Whether two footprints are at least `gap` apart (sampled on a 5 cm lattice over the
 /// smaller one's bounding square; exact enough for furniture spacing).
-fn footprints_apart(a: &Footprint, b: &Footprint, gap: f64) -> bool {
+pub(super) fn footprints_apart(a: &Footprint, b: &Footprint, gap: f64) -> bool {
     let reach = |f: &Footprint| match *f {
         Footprint::Rect { hx, hy, .. } => hx.hypot(hy),
         Footprint::Circle { r, .. } => r,

@@ -37,6 +37,10 @@ pub struct GenerateArgs {
     /// still overrides it).
     #[arg(long, default_value = "sensor-model")]
     pub detector: crate::scenario::DetectorKind,
+    /// 1 (one-storey houses) | 2 (two storeys joined by a straight or L-shaped staircase,
+    /// episodes on both floors, about half of each family crossing them).
+    #[arg(long, default_value_t = 1)]
+    pub storeys: usize,
 }
 
 #[derive(Debug, Args)]
@@ -140,6 +144,7 @@ pub fn run_generate(a: &GenerateArgs) -> Result<()> {
     let options = crate::bench::GenerateOptions {
         furniture: a.furniture,
         detector: a.detector,
+        storeys: crate::bench::Storeys::from_count(a.storeys)?,
     };
     let report = generate_with(a.seed, a.houses, &a.out, options)?;
     say(&format!(

@@ -225,6 +225,7 @@ fn committed_furnished_val_suite_is_current() {
     let options = GenerateOptions {
         furniture: Furniture::Library,
         detector: DetectorKind::Nanodet,
+        ..Default::default()
     };
     let committed = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/suites/val-furnished");
     if std::env::var_os("HARNESSVLN_UPDATE_SUITES").is_some() {
@@ -253,6 +254,7 @@ fn a_furnished_suite_is_the_box_suite_with_library_furniture_and_its_detector() 
     let options = GenerateOptions {
         furniture: Furniture::Library,
         detector: DetectorKind::Nanodet,
+        ..Default::default()
     };
     let report = generate_with(5, 2, &furnished, options).unwrap();
     assert_eq!(report.episodes.len(), 8);

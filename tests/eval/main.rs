@@ -11,6 +11,7 @@ mod generate;
 mod metrics;
 mod rescore;
 mod runner;
+mod storeys_generate;
 mod submit_checks;
 mod tables;
 mod uncertainty;
