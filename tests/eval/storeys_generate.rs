@@ -39,6 +39,20 @@ fn two_storey_episodes_load_and_every_family_crosses_floors_and_stays() {
         let description = doc["description"].as_str().unwrap();
         assert!(description.contains("floor 0") || description.contains("floor 1"));
         let cross = from != to;
+        // Starts and goals stand on floor: not on a step below, not over the stairwell above.
+        let blocks = s.world.stairs[0].blocks(2.8);
+        let on_stair = |p: [f64; 2]| {
+            blocks.iter().any(|b| {
+                p[0] > b.min[0] - 0.1
+                    && p[0] < b.max[0] + 0.1
+                    && p[1] > b.min[1] - 0.1
+                    && p[1] < b.max[1] + 0.1
+            })
+        };
+        assert!(!on_stair(s.agent.start.at), "{}: start on the stairs", e.id);
+        if let Some(goal) = s.task.goal {
+            assert!(!on_stair(goal), "{}: goal on the stairs", e.id);
+        }
         if e.task_kind == "instruction" {
             assert_eq!(
                 s.task.goal_z.and_then(|z| s.world.storey_at(z)),
