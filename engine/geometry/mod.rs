@@ -12,8 +12,14 @@ mod novelty;
 mod occupancy;
 mod path;
 mod raster;
+mod span_field;
+#[cfg(test)]
+mod span_field_tests;
+mod span_march;
 #[cfg(test)]
 pub(crate) mod test_sensors;
+#[cfg(test)]
+pub(crate) mod test_storeys;
 #[cfg(test)]
 pub(crate) mod testworld;
 
@@ -33,3 +39,4 @@ pub use occupancy::{
 };
 pub use path::{descend, path_length};
 pub use raster::{bresenham, disk_kernel};
+pub use span_field::{SpanField, SpanId, SpanLayer};
