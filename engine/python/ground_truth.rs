@@ -7,7 +7,9 @@ use pyo3::types::PyBytes;
 use serde_json::Value;
 
 use super::py_error;
+use super::walkable::{WalkableBytes, parse_walkable};
 use super::world::py_to_json;
+use crate::geometry::SpanField;
 use crate::state::SensorError;
 
 /// Ground-truth occupancy from the world (evaluation only).
@@ -67,6 +69,34 @@ impl PyGroundTruth {
                     cell_m: cell,
                     occupied: data.as_bytes().iter().map(|&b| b != 0).collect(),
                 })
+            };
+            run().map_err(|e| py_error(py, e))
+        })
+    }
+
+    /// The standable surfaces as a layered height field (multi-storey worlds).
+    pub fn gt_walkable(&self, cell_m: f64) -> Result<SpanField, SensorError> {
+        Python::attach(|py| {
+            let run = || -> PyResult<SpanField> {
+                let out = self.truth.bind(py).call_method1("gt_walkable", (cell_m,))?;
+                let mut layers = Vec::new();
+                for layer in out.get_item("layers")?.try_iter()? {
+                    let layer = layer?;
+                    let height = layer.get_item("height")?.cast_into::<PyBytes>()?;
+                    let grade = layer.get_item("grade")?.cast_into::<PyBytes>()?;
+                    layers.push((height, grade));
+                }
+                let raw = WalkableBytes {
+                    width: out.get_item("width")?.extract()?,
+                    height: out.get_item("height")?.extract()?,
+                    origin: out.get_item("origin")?.extract()?,
+                    cell_m: out.get_item("cell_m")?.extract()?,
+                    layers: layers
+                        .iter()
+                        .map(|(h, g)| (h.as_bytes(), g.as_bytes()))
+                        .collect(),
+                };
+                parse_walkable(&raw).map_err(pyo3::exceptions::PyValueError::new_err)
             };
             run().map_err(|e| py_error(py, e))
         })

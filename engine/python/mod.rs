@@ -8,6 +8,7 @@ mod profiles;
 mod runtime;
 mod sensors;
 mod user_tool;
+mod walkable;
 mod world;
 
 pub use assets::{AssetStatus, asset_status, detector_provenance, texture_status};
