@@ -7,6 +7,9 @@ mod goal_field;
 pub mod metrics;
 mod oracle;
 pub mod protocol;
+mod span_goal_field;
+#[cfg(test)]
+mod span_goal_field_tests;
 
 pub use expect::{check_expectations, read_events};
 pub use metrics::metrics_file_json;

@@ -6,6 +6,7 @@ use serde_json::{Value, json};
 use super::goal_field::{GoalBox, GoalField};
 use super::metrics::{EpisodeInput, GoalDistance, MetricsParams, episode_metrics_with};
 use super::protocol::{ProtocolScorer, metrics_json};
+use super::span_goal_field::SpanGoalField;
 use crate::python::PyGroundTruth;
 use crate::scenario::{Scenario, TaskKind};
 use crate::state::{HarnessConfig, Pose2};
@@ -16,7 +17,13 @@ pub struct Oracle {
     kind: TaskKind,
     goals: Vec<[f64; 2]>,
     field: Option<GoalField>,
-    reference_path: Vec<[f64; 2]>,
+    /// Multi-storey worlds: the field over the walkable spans (then `field` is `None`).
+    spans: Option<SpanGoalField>,
+    /// Floor height of each goal (0 in a single-storey world).
+    goal_heights: Vec<f64>,
+    /// Feet height at the start, metres.
+    start_z: f64,
+    reference_path: Vec<[f64; 3]>,
     shortest_path_length: f64,
     success_distance: f64,
     /// Objects near which a stop counts as "stopped at a look-alike".
@@ -29,7 +36,7 @@ struct FieldDistance<'a>(&'a Oracle);
 
 impl GoalDistance for FieldDistance<'_> {
     fn distance(&self, p: [f64; 3]) -> f64 {
-        self.0.default_goal_distance(Pose2::new(p[0], p[1], 0.0))
+        self.0.default_goal_distance_at(p)
     }
 }
 
@@ -63,20 +70,30 @@ impl Oracle {
             let he: [f64; 2] = serde_json::from_value(o.get("half_extents")?.clone()).ok()?;
             Some((at, he))
         };
-        let goal_boxes: Vec<GoalBox> = match scenario.task.kind {
+        let multi = scenario.world.is_multi_storey();
+        let start_z = scenario.agent.start.z;
+        // Each goal with the floor height it stands on (the object's storey, gt_objects' z).
+        let goal_z = scenario.task.goal_z.unwrap_or(start_z);
+        let floor = |o: &Value| o.get("z").and_then(Value::as_f64).unwrap_or(0.0);
+        let placed: Vec<(GoalBox, f64)> = match scenario.task.kind {
             TaskKind::Instruction => scenario
                 .task
                 .goal
                 .iter()
-                .map(|g| (*g, [0.0, 0.0]))
+                .map(|g| ((*g, [0.0, 0.0]), goal_z))
                 .collect(),
             _ => object_list
                 .iter()
                 .filter(|o| is_goal(o))
-                .filter_map(|o| footprint(o))
+                .filter_map(|o| footprint(o).map(|b| (b, floor(o))))
                 .collect(),
         };
+        let goal_boxes: Vec<GoalBox> = placed.iter().map(|(b, _)| *b).collect();
         let goals: Vec<[f64; 2]> = goal_boxes.iter().map(|(at, _)| *at).collect();
+        let goal_heights = placed
+            .iter()
+            .map(|(_, z)| if multi { *z } else { 0.0 })
+            .collect();
         let lookalikes = object_list
             .iter()
             .filter(|o| !is_goal(o))
@@ -84,7 +101,13 @@ impl Oracle {
             .collect();
 
         // Passable: free cells at least an agent radius from any obstacle that is not a goal.
-        let field = GoalField::build(&occ, cfg.sim.agent_radius_m, &goal_boxes);
+        // Across storeys the walkable spans replace the flat map (single storey: untouched).
+        let (field, spans) = if multi {
+            (None, storey_field(truth, scenario, cfg, &placed)?)
+        } else {
+            let field = GoalField::build(&occ, cfg.sim.agent_radius_m, &goal_boxes);
+            (field, None)
+        };
         let protocols = scenario
             .protocols
             .iter()
@@ -97,21 +120,26 @@ impl Oracle {
             kind: scenario.task.kind,
             goals,
             field,
+            spans,
+            goal_heights,
+            start_z,
             reference_path: Vec::new(),
             shortest_path_length: 0.0,
             success_distance: scenario.success_distance_m(),
             lookalikes,
             protocols,
         };
-        oracle.shortest_path_length =
-            oracle.default_goal_distance(Pose2::new(start[0], start[1], 0.0));
-        oracle.reference_path = match scenario.reference_path() {
-            Some(p) => p.to_vec(),
-            None => oracle
+        let start3 = [start[0], start[1], start_z];
+        oracle.shortest_path_length = oracle.default_goal_distance_at(start3);
+        let flat = |p: &[[f64; 2]]| p.iter().map(|q| [q[0], q[1], 0.0]).collect::<Vec<_>>();
+        oracle.reference_path = match (scenario.reference_path(), &oracle.spans) {
+            (Some(p), _) => flat(p),
+            (None, Some(spans)) => spans.descend(start3),
+            (None, None) => oracle
                 .field
                 .as_ref()
-                .map(|f| f.descend(start))
-                .unwrap_or_else(|| vec![start]),
+                .map(|f| flat(&f.descend(start)))
+                .unwrap_or_else(|| vec![[start[0], start[1], 0.0]]),
         };
         Ok(oracle)
     }
@@ -125,9 +153,40 @@ impl Oracle {
         }
     }
 
+    /// [`Self::goal_distance`] from a position `[x, y, z]` (z the feet height): the primary
+    /// protocol's (flat) distance when the scenario names one, else the default.
+    pub fn goal_distance_at(&self, p: [f64; 3]) -> f64 {
+        match self.protocols.first() {
+            Some(rule) => rule.distance([p[0], p[1]]),
+            None => self.default_goal_distance_at(p),
+        }
+    }
+
+    /// [`Self::default_goal_distance`] from `[x, y, z]`: across storeys over the walkable
+    /// spans (the surface of that column nearest z), Euclidean in 3D off them.
+    pub fn default_goal_distance_at(&self, p: [f64; 3]) -> f64 {
+        let Some(spans) = &self.spans else {
+            return self.default_goal_distance(Pose2::new(p[0], p[1], 0.0));
+        };
+        if let Some(d) = spans.at(p) {
+            return d;
+        }
+        self.goals
+            .iter()
+            .zip(&self.goal_heights)
+            .map(|(g, z)| {
+                ((g[0] - p[0]).powi(2) + (g[1] - p[1]).powi(2) + (z - p[2]).powi(2)).sqrt()
+            })
+            .fold(f64::INFINITY, f64::min)
+    }
+
     /// Geodesic distance to the nearest goal; Euclidean where the true map has no path
-    /// (e.g. a position inside an inflated obstacle).
+    /// (e.g. a position inside an inflated obstacle). A `Pose2` has no height: across
+    /// storeys it is taken on the start's floor (callers that know z use the `_at` form).
     pub fn default_goal_distance(&self, pose: Pose2) -> f64 {
+        if self.spans.is_some() {
+            return self.default_goal_distance_at([pose.x_m, pose.y_m, self.start_z]);
+        }
         let xy = pose.xy();
         if let Some(d) = self.field.as_ref().and_then(|f| f.at(xy)) {
             return d;
@@ -144,12 +203,13 @@ impl Oracle {
         let input = EpisodeInput {
             episode_id: scenario.name.clone(),
             trajectory: t.trajectory.clone(),
-            reference_path: self
-                .reference_path
+            reference_path: self.reference_path.clone(),
+            goals: self
+                .goals
                 .iter()
-                .map(|p| [p[0], p[1], 0.0])
+                .zip(&self.goal_heights)
+                .map(|(g, z)| [g[0], g[1], *z])
                 .collect(),
-            goals: self.goals.iter().map(|g| [g[0], g[1], 0.0]).collect(),
             shortest_path_length: self.shortest_path_length,
             success_distance: self.success_distance,
             stopped,
@@ -255,6 +315,25 @@ impl Oracle {
         }
         "never_stopped"
     }
+}
+
+/// The multi-storey goal field: over `gt_walkable` at the map's cell size, to the goal
+/// objects on their floors or to the instruction's endpoint at its height.
+fn storey_field(
+    truth: &PyGroundTruth,
+    scenario: &Scenario,
+    cfg: &HarnessConfig,
+    placed: &[(GoalBox, f64)],
+) -> Result<Option<SpanGoalField>, SensorError> {
+    let walkable = truth.gt_walkable(cfg.map.cell_m)?;
+    let climb = cfg.sim.max_climb_m;
+    Ok(match scenario.task.kind {
+        TaskKind::Instruction => {
+            let points: Vec<[f64; 3]> = placed.iter().map(|((g, _), z)| [g[0], g[1], *z]).collect();
+            SpanGoalField::build_points(walkable, climb, &points)
+        }
+        _ => SpanGoalField::build_objects(walkable, climb, cfg.sim.agent_radius_m, placed),
+    })
 }
 
 /// What the episode runner hands the oracle once an episode ends: the agent's trajectory and
