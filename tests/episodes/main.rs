@@ -14,6 +14,7 @@ mod renderers;
 mod run_folders;
 mod scenarios;
 mod script_safety;
+mod storeys_geodesic;
 mod supervision;
 mod tokens;
 mod user_tools;
