@@ -72,6 +72,17 @@ def parse_storeys(raw, wall_height):
     return tuple(zs)
 
 
+def _distinct(values, tol=1e-6):
+    """Sorted values with those within `tol` of the previous kept one dropped."""
+    out = []
+    for v in values:
+        if not out or v - out[-1] > tol:
+            out.append(v)
+        elif v == values[-1]:
+            out[-1] = v  # keep the outer edge exact
+    return out
+
+
 def rect_minus(rect, holes):
     """(x0, y0, x1, y1) minus the union of `holes` as disjoint rectangles: cut on every hole
     edge, keep the cells no hole covers, merge cells along x, then rows with equal spans."""
@@ -79,15 +90,18 @@ def rect_minus(rect, holes):
     cut = [h for h in holes if h[0] < x1 - EPS and h[2] > x0 + EPS and h[1] < y1 - EPS and h[3] > y0 + EPS]
     if not cut:
         return [tuple(rect)]
-    xs = sorted({x0, x1, *(min(max(v, x0), x1) for h in cut for v in (h[0], h[2]))})
-    ys = sorted({y0, y1, *(min(max(v, y0), y1) for h in cut for v in (h[1], h[3]))})
+    # Edges a float rounding apart are one edge: adjacent stair blocks meet at 2.7699999999999996
+    # and 2.7700000000000005, and the zero-width cell between them would be a slab sliver
+    # across the stairwell that blocks the agent's head.
+    xs = _distinct(sorted({x0, x1, *(min(max(v, x0), x1) for h in cut for v in (h[0], h[2]))}))
+    ys = _distinct(sorted({y0, y1, *(min(max(v, y0), y1) for h in cut for v in (h[1], h[3]))}))
     rows = []
     for j in range(len(ys) - 1):
         my = (ys[j] + ys[j + 1]) / 2.0
         spans = []
         for i in range(len(xs) - 1):
             mx = (xs[i] + xs[i + 1]) / 2.0
-            if any(h[0] < mx < h[2] and h[1] < my < h[3] for h in cut):
+            if any(h[0] - 1e-6 < mx < h[2] + 1e-6 and h[1] - 1e-6 < my < h[3] + 1e-6 for h in cut):
                 continue
             if spans and abs(spans[-1][1] - xs[i]) <= EPS:
                 spans[-1][1] = xs[i + 1]

@@ -97,3 +97,19 @@ def test_rooms_of_one_storey_still_may_not_overlap():
     spec["rooms"].append({"name": "attic", "min": [5, 0], "max": [7, 2], "storey": 1})
     with pytest.raises(ValueError, match="overlaps room 'landing'"):
         layout(spec)
+
+
+def test_blocks_meeting_a_rounding_apart_leave_no_slab_sliver_over_the_well():
+    # An L stair of the storeys suite (house 0): its first flight's treads meet at edges like
+    # 2.7699999999999996 / 2.7700000000000005; a zero-width slab piece there blocked the head
+    # of an agent climbing the stairs, so the upper floor was unreachable.
+    from storey_layout import rect_minus
+    from stairs import parse_stair
+
+    stair = parse_stair({"storey": 0, "shape": "l", "at": [4.66, 0.65], "yaw": 180.0, "width": 1.0,
+                         "steps": 18, "tread": 0.27, "landing_after": 13, "turn": "right"}, 0, 2)
+    holes = [(b.min[0], b.min[1], b.max[0], b.max[1]) for b in stair.blocks(2.8)]
+    pieces = rect_minus((0.0, 0.0, 5.6, 3.6), holes)
+    over = [p for p in pieces if p[0] < 4.66 - 1e-6 and p[2] > 1.15 + 1e-6 and p[1] < 1.15 - 1e-6 and p[3] > 0.15 + 1e-6]
+    assert over == []
+    assert min(min(p[2] - p[0], p[3] - p[1]) for p in pieces) > 1e-3
