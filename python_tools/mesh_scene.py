@@ -28,6 +28,10 @@ slices of the mesh between CLIMB_M and the top of the agent find the walls that 
 run along (and start inside of). The agent's disk collides with the blocked cells, and
 `gt_occupancy` reads the same grid, so what blocks the agent and what evaluation calls
 occupied stay identical, as for the box worlds.
+A scan with more than one floor (a stair to an upper floor; mesh_floors.py finds the floors from
+its walkable surfaces) is not sliced at one height: the body moves over mesh_floors.Field (the
+support within a climb of the feet, the body band clear), which also gives gt_walkable's layers
+and the per-floor gt_occupancy. A scan with one floor keeps the path above unchanged.
 """
 
 from __future__ import annotations
@@ -44,6 +48,7 @@ import numpy as np
 import pybullet as p
 
 import gltf_textures
+import mesh_floors
 from gltf_textures import texture_status  # noqa: F401  (the scene's texture report, for import/doctor)
 
 # trimesh is imported where a scene is read, so box worlds do not need it.
@@ -481,6 +486,10 @@ class MeshScene:
         lo, hi = self.meta["bounds_min"], self.meta["bounds_max"]
         self._bounds = (float(lo[0]), float(lo[1]), float(hi[0]), float(hi[1]))
         self.free = None
+        # A scan whose walkable surfaces show more than one floor moves the body over them
+        # (mesh_floors.Field, world.py's terrain path); one floor keeps the free-space slices.
+        self.multi_storey = False
+        self.field = None
 
     @property
     def triangles(self):
@@ -544,10 +553,35 @@ class MeshScene:
                         "category": label["category"],
                         "at": [(lo[0] + hi[0]) / 2.0, (lo[1] + hi[1]) / 2.0],
                         "half_extents": [(hi[0] - lo[0]) / 2.0, (hi[1] - lo[1]) / 2.0],
+                        "bottom": lo[2] - self.floor,
                     }
                 )
+        self.field = self._walkable_field()
+        if len(self.field.floors) > 1:
+            self.multi_storey = True
+            for o in gt:  # an object stands on the highest floor below it
+                bottom = o.pop("bottom")
+                o["z"] = max([f for f in self.field.floors if f <= bottom + mesh_floors.FLOOR_BIN_M], default=self.field.floors[0])
+            return labels, gt, []
+        for o in gt:
+            del o["bottom"]
         self.free = self._reachable(self._free_space(client))
         return labels, gt, [(self.free, "the scene mesh (an obstacle below the camera, or no floor)")]
+
+    def terrain(self):
+        """The body's terrain on a multi-floor scan (storey_world.terrain asks for it)."""
+        return self.field
+
+    def _triangles(self):
+        with np.load(os.path.join(self.folder, "triangles.npz")) as saved:
+            vertices = saved["vertices"].astype(np.float64)
+            faces = saved["faces"].astype(np.int64)
+        vertices[:, 2] -= self.floor
+        return vertices, faces
+
+    def _walkable_field(self):
+        origin, width, height = self._grid()
+        return mesh_floors.cached_field(self.folder, self._triangles, self.floor, origin, width, height, self.sim)
 
     def _grid(self):
         x0, y0, x1, y1 = self._bounds

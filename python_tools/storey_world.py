@@ -48,7 +48,10 @@ def surfaces_of(lay):
 
 def terrain(lay, obstacles, sim):
     """The Terrain of a house with storeys; `obstacles` are world.py's (footprint,
-    description) pairs of walls and objects plus build_solids' triples."""
+    description) pairs of walls and objects plus build_solids' triples. A multi-floor scan
+    brings its own (mesh_scene.MeshScene.terrain)."""
+    if hasattr(lay, "terrain"):
+        return lay.terrain()
     triples = [o if len(o) == 3 else (o[0], o[1], False) for o in obstacles]
     return Terrain(surfaces_of(lay), triples, sim["agent_radius_m"], sim["max_climb_m"], sim["agent_height_m"])
 

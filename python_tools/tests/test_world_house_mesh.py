@@ -69,18 +69,22 @@ def test_objects_without_a_box_are_refused(tmp_path):
         house_mesh.export({"mesh": {"file": "/x.glb"}}, str(tmp_path / "y.glb"))
 
 
-def test_a_mesh_worlds_walkable_layer_is_its_free_space(exported, open_world):
+def test_a_mesh_worlds_lowest_walkable_layer_is_where_it_stands_on_the_ground_floor(exported, open_world):
+    # Two floors found, so the ground floor's layer is the field's (test_mesh_floors.py has
+    # the upper one); each sampled cell agrees with the agent's own test at z 0.
     path, out = exported
     w, truth = open_world({"mesh": house_mesh.mesh_spec(path, out["labels"], 0.0)}, [1.0, 3.0], **SIM)
     g = truth.gt_walkable(0.05)
-    assert len(g["layers"]) == 1
+    assert len(g["layers"]) == 2
     h = np.frombuffer(g["layers"][0]["height"], "<f4").reshape(g["height"], g["width"])
     cell, (ox, oy) = g["cell_m"], g["origin"]
     samples = 0
     for j in range(1, g["height"] - 1, 3):
         for i in range(1, g["width"] - 1, 3):
             x, y = ox + (i + 0.5) * cell, oy + (j + 0.5) * cell
-            free = w.place_agent(x, y, 0.0) is None
+            if not np.isnan(h[j, i]) and h[j, i] > 0.2:
+                continue  # a stair step: the body reaches it from the step below, not from z 0
+            free = w.place_agent(x, y, 0.0, z=0.0) is None
             assert free == (not np.isnan(h[j, i])), (x, y)
             samples += free
     assert samples > 300 and h[int((3.0 - oy) // cell), int((3.0 - ox) // cell)] == 0.0
