@@ -424,3 +424,62 @@ class Field:
         floor[self.surf_cell[near]] = True
         free = (fc >= 0) & floor[np.maximum(fc, 0)] & ~band[np.maximum(fc, 0)]
         return (~free).astype(np.uint8).reshape(height, width)
+
+
+# ---- import: are the episodes' starts on a walkable floor? --------------------------------
+
+# What a refused start is, by the motion test's reason.
+START_KINDS = (
+    ("no floor under", "no walkable floor under the start"),
+    ("a drop of", "the start is more than a climb above the floor under it"),
+    ("a step", "a step in the agent's body at the start"),
+    ("the scene mesh", "the scene mesh in the agent's body at the start"),
+)
+
+
+def check_starts(scenes, sim):
+    """[{file, checked, reason?, starts: [{id, walkable, kind?, reason?}]}] for
+    [{file, up, starts: [{id, at: [x, y], z}]}] (our frame, z the start's feet height in the
+    file): each start put through the motion test (Field.stand) on the scene's field."""
+    import mesh_scene
+
+    out = []
+    for scene in scenes:
+        path, up = scene["file"], scene.get("up", "y")
+        entry = {"file": path, "checked": False, "starts": []}
+        try:
+            folder, meta = mesh_scene._converted(path, up, 0.0, [])
+        except Exception as err:  # an unreadable scene is reported, not fatal to the import
+            entry["reason"] = f"{type(err).__name__}: {err}"
+            out.append(entry)
+            continue
+        x0, y0, x1, y1 = meta["bounds_min"][0], meta["bounds_min"][1], meta["bounds_max"][0], meta["bounds_max"][1]
+        origin = (x0 - CELL_M, y0 - CELL_M)
+        width = math.ceil((x1 - x0) / CELL_M - 1e-6) + 2
+        height = math.ceil((y1 - y0) / CELL_M - 1e-6) + 2
+
+        def triangles():
+            with np.load(os.path.join(folder, "triangles.npz")) as saved:
+                return saved["vertices"].astype(np.float64), saved["faces"].astype(np.int64)
+
+        field = cached_field(folder, triangles, 0.0, origin, width, height, sim)
+        entry["checked"] = True
+        entry["floors"] = field.floors
+        for start in scene["starts"]:
+            x, y = float(start["at"][0]), float(start["at"][1])
+            _, why = field.stand(x, y, float(start["z"]))
+            row = {"id": start["id"], "walkable": why is None}
+            if why is not None:
+                row["reason"] = why[1]
+                row["kind"] = next((k for p, k in START_KINDS if why[1].startswith(p)), why[1])
+            entry["starts"].append(row)
+        out.append(entry)
+    return out
+
+
+def check_starts_json(text):
+    """check_starts over JSON {scenes, sim} (the importer calls this)."""
+    request = json.loads(text)
+    sim = {"max_climb_m": 0.2, "agent_height_m": 1.5, "agent_radius_m": 0.1, "max_slope_deg": 45.0}
+    sim.update(request.get("sim") or {})
+    return json.dumps(check_starts(request["scenes"], sim))

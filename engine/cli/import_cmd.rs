@@ -1,12 +1,14 @@
 //! `harnessvln import vlnce|objectnav`: benchmark episode files into a suite (the library
 //! side is `harnessvln::bench::import`).
 
+use std::collections::BTreeMap;
 use std::path::PathBuf;
 
 use anyhow::Result;
 use clap::{Args, Subcommand, ValueEnum};
+use serde_json::{Value, json};
 
-use crate::bench::import::{ImportKind, ImportRequest, import};
+use crate::bench::import::{ImportKind, ImportRequest, StartOnScene, import};
 use crate::scenario::MeshUp;
 
 #[derive(Debug, Subcommand)]
@@ -108,6 +110,95 @@ fn say_untextured_scenes(scenes: &[PathBuf]) {
     }
 }
 
+/// How many starts are not on a walkable floor of their scene, with the reasons (the mesh
+/// world's own motion test); scenes that are absent or unreadable are named as not checked.
+fn walkability_lines(starts: &[StartOnScene]) -> Vec<String> {
+    let mut scenes: Vec<Value> = Vec::new();
+    let mut absent: BTreeMap<String, usize> = BTreeMap::new();
+    let mut by_scene: BTreeMap<&PathBuf, Vec<&StartOnScene>> = BTreeMap::new();
+    for s in starts {
+        by_scene.entry(&s.scene_file).or_default().push(s);
+    }
+    for (file, list) in &by_scene {
+        if !file.is_file() {
+            *absent.entry(file.display().to_string()).or_default() += list.len();
+            continue;
+        }
+        let up = if list[0].up == MeshUp::Z { "z" } else { "y" };
+        let rows: Vec<Value> = list
+            .iter()
+            .map(|s| json!({"id": s.id, "at": s.at, "z": s.z}))
+            .collect();
+        scenes.push(json!({"file": file.display().to_string(), "up": up, "starts": rows}));
+    }
+    let mut lines: Vec<String> = absent
+        .iter()
+        .map(|(f, n)| {
+            format!("note: walkability was not checked for {n} episode(s): scene {f} is absent")
+        })
+        .collect();
+    if scenes.is_empty() {
+        return lines;
+    }
+    let checked = match crate::python::check_starts(&json!({ "scenes": scenes })) {
+        Ok(v) => v,
+        Err(e) => {
+            lines.push(format!("note: walkability was not checked: {e}"));
+            return lines;
+        }
+    };
+    let (mut total, mut off) = (0usize, Vec::new());
+    let mut kinds: BTreeMap<String, usize> = BTreeMap::new();
+    for scene in checked.as_array().into_iter().flatten() {
+        let n = scene["starts"].as_array().map_or(0, Vec::len);
+        if scene["checked"] != true {
+            let count = by_scene
+                .iter()
+                .find(|(f, _)| f.display().to_string() == scene["file"].as_str().unwrap_or(""))
+                .map_or(0, |(_, l)| l.len());
+            lines.push(format!(
+                "note: walkability was not checked for {count} episode(s): scene {} could not be read ({})",
+                scene["file"].as_str().unwrap_or("?"),
+                scene["reason"].as_str().unwrap_or("no reason given")
+            ));
+            continue;
+        }
+        total += n;
+        for row in scene["starts"].as_array().into_iter().flatten() {
+            if row["walkable"] != true {
+                *kinds
+                    .entry(row["kind"].as_str().unwrap_or("?").to_string())
+                    .or_default() += 1;
+                off.push(format!(
+                    "{}: {}",
+                    row["id"].as_str().unwrap_or("?"),
+                    row["reason"].as_str().unwrap_or("?")
+                ));
+            }
+        }
+    }
+    if total > 0 {
+        let reasons: Vec<String> = kinds.iter().map(|(k, n)| format!("{n} {k}")).collect();
+        lines.push(format!(
+            "walkability: {} of {total} checked start(s) not on a walkable floor{}",
+            off.len(),
+            if reasons.is_empty() {
+                String::new()
+            } else {
+                format!(" ({})", reasons.join("; "))
+            }
+        ));
+        lines.extend(off.iter().take(SHOWN_OFF_STARTS).map(|l| format!("  {l}")));
+        if off.len() > SHOWN_OFF_STARTS {
+            lines.push(format!("  ... and {} more", off.len() - SHOWN_OFF_STARTS));
+        }
+    }
+    lines
+}
+
+/// Refused starts listed one by one, up to this many.
+const SHOWN_OFF_STARTS: usize = 10;
+
 pub fn run_import(cmd: &ImportCommand) -> Result<()> {
     let req = match cmd {
         ImportCommand::Vlnce(a) => request(
@@ -130,11 +221,14 @@ pub fn run_import(cmd: &ImportCommand) -> Result<()> {
     for note in &report.notes {
         println!("note: {note}");
     }
-    if report.multi_floor > 0 {
+    if report.cross_floor > 0 {
         println!(
-            "warning: {} episode(s) have their goal on another floor than the start (multi_floor: true in suite.yaml); the world is the start's floor, so they cannot succeed",
-            report.multi_floor
+            "note: {} episode(s) cross floors (their goal, a route point or every view point on another floor than the start; cross_floor: true in suite.yaml); the mesh world finds the scan's floors and climbs its stairs",
+            report.cross_floor
         );
+    }
+    for line in walkability_lines(&report.starts) {
+        println!("{line}");
     }
     say_untextured_scenes(&report.scene_files);
     if let Some((path, sample)) = &report.sample {

@@ -58,3 +58,19 @@ pub fn detector_provenance(kind: &str) -> Result<Value, SensorError> {
 pub fn texture_status(path: &std::path::Path) -> Result<Value, SensorError> {
     call_json("texture_status_json", (path.display().to_string(),))
 }
+
+/// Whether imported episodes' starts stand on a walkable floor of their scene
+/// (`python_tools/mesh_floors.py` `check_starts_json`: the mesh world's own motion test).
+/// `request` is `{scenes: [{file, up, starts: [{id, at, z}]}]}`.
+pub fn check_starts(request: &Value) -> Result<Value, SensorError> {
+    ensure_initialized()?;
+    let function = "check_starts_json";
+    Python::attach(|py| {
+        let text: String = py
+            .import("mesh_floors")
+            .and_then(|m| m.call_method1(function, (request.to_string(),)))
+            .and_then(|v| v.extract())
+            .map_err(|e| py_error(py, e))?;
+        serde_json::from_str(&text).map_err(|e| protocol(function, format!("not JSON: {e}")))
+    })
+}

@@ -10,7 +10,7 @@ mod sensors;
 mod user_tool;
 mod world;
 
-pub use assets::{AssetStatus, asset_status, detector_provenance, texture_status};
+pub use assets::{AssetStatus, asset_status, check_starts, detector_provenance, texture_status};
 pub use error::py_error;
 pub use ground_truth::{GtOccupancy, PyGroundTruth};
 pub use perception::PyDetector;

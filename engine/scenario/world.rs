@@ -193,6 +193,11 @@ pub struct MeshLabel {
     /// protocols, which measure the distance to these).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub view_points: Vec<[f64; 2]>,
+    /// Height of each view point's floor above the episode's floor, metres, one per entry
+    /// of `view_points`; absent when all are on the episode's floor (a multi-floor scan's
+    /// view points from another storey keep theirs).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub view_points_z: Vec<f64>,
 }
 
 impl MeshLabel {

@@ -146,7 +146,6 @@ def test_the_field_of_a_ten_metre_scan_is_quick_and_cached(tmp_path, open_world)
     first = time.perf_counter() - t
     # The single-floor scan keeps its free-space path; the field only said "one floor".
     assert w._terrain is None
-    folder = w  # noqa: F841  (the world stays open until the fixture closes it)
     t0 = time.perf_counter()
     open_world(copy.deepcopy(spec), [2.0, 2.5], **SIM)
     assert time.perf_counter() - t0 < first

@@ -7,6 +7,7 @@ mod common;
 
 mod e2e;
 mod fixtures;
+mod floors;
 mod hostile;
 mod malformed;
 mod readers;

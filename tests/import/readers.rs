@@ -243,7 +243,8 @@ fn objectnav_import_labels_every_object_and_keeps_goal_view_points() {
         report
             .notes
             .iter()
-            .any(|n| n.starts_with("1 view point(s) left out")),
+            .any(|n| n
+                .starts_with("1 view point(s) on another floor than their episode's start, kept")),
         "{:?}",
         report.notes
     );
@@ -266,8 +267,9 @@ fn objectnav_import_labels_every_object_and_keeps_goal_view_points() {
         .unwrap();
     assert_eq!(chair.at, [8.0, 1.5]);
     assert_eq!(chair.z, 0.45);
-    // The view point on the floor above is left out.
-    assert_eq!(chair.view_points, vec![[7.4, 1.5], [8.0, 0.9]]);
+    // The view point on the floor above is kept, with its floor's height above the start's.
+    assert_eq!(chair.view_points, vec![[7.4, 1.5], [8.0, 0.9], [8.0, 0.9]]);
+    assert_eq!(chair.view_points_z, vec![0.0, 0.0, 2.9]);
     assert!(
         labels
             .iter()

@@ -18,6 +18,8 @@ pub enum ImportedTask {
     Instruction {
         text: String,
         goal: [f64; 2],
+        /// The goal's floor above the start's, when it is on another floor.
+        goal_z: Option<f64>,
         reference_path: Vec<[f64; 2]>,
     },
     Objectnav {
@@ -45,9 +47,9 @@ pub struct ImportedEpisode {
     pub protocols: Vec<ProtocolName>,
     /// Extra facts for the suite listing (trajectory id, language, geodesic distance, ...).
     pub meta: BTreeMap<String, Value>,
-    /// The goal (or every view point of it) is not on the start's floor; the single-floor
-    /// world cannot reach it.
-    pub multi_floor: bool,
+    /// The goal (or every view point of it) is on another floor than the start: the episode
+    /// crosses floors (the mesh world climbs its stairs; VLN-CE carries it as task.goal_z).
+    pub cross_floor: bool,
 }
 
 /// `[A-Za-z0-9_.-]` only, so an id can name a file and a run folder.

@@ -67,12 +67,27 @@ pub struct ImportReport {
     pub format: String,
     pub in_file: usize,
     pub written: Vec<(String, String)>,
-    pub multi_floor: usize,
+    /// Episodes whose goal, a route point or every view point is on another floor than
+    /// their start (they climb or descend).
+    pub cross_floor: usize,
     /// The scene files the episodes use, each once, in order.
     pub scene_files: Vec<PathBuf>,
+    /// Every written episode's start on its scene, for the walkability check.
+    pub starts: Vec<StartOnScene>,
     /// Lines worth telling the user (episodes filtered out, view points dropped).
     pub notes: Vec<String>,
     pub sample: Option<(PathBuf, SampleFile)>,
+}
+
+/// Where an imported episode starts: its scene file and the start in our frame (`z` the
+/// feet's height in the file, which is also the scenario's `world.mesh.floor`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct StartOnScene {
+    pub id: String,
+    pub scene_file: PathBuf,
+    pub up: MeshUp,
+    pub at: [f64; 2],
+    pub z: f64,
 }
 
 fn file_sha(path: &Path) -> Result<String> {
@@ -125,7 +140,7 @@ pub fn import(req: &ImportRequest) -> Result<ImportReport> {
             })?;
             if counts.view_points_off_floor > 0 {
                 notes.push(format!(
-                    "{} view point(s) left out: on another floor than their episode's start",
+                    "{} view point(s) on another floor than their episode's start, kept with their floor's height (view_points_z)",
                     counts.view_points_off_floor
                 ));
             }
@@ -201,7 +216,7 @@ pub fn import(req: &ImportRequest) -> Result<ImportReport> {
     }
     let suite_file = write::write_suite(&req.out, &episodes, &source, &selection, &extra)?;
     let sample = sample.map(|file| (req.out.join("sample.json"), file));
-    let multi_floor = episodes.iter().filter(|e| e.multi_floor).count();
+    let cross_floor = episodes.iter().filter(|e| e.cross_floor).count();
     let mut written: Vec<(String, String)> = episodes
         .iter()
         .map(|e| (e.id.clone(), e.family.to_string()))
@@ -214,8 +229,18 @@ pub fn import(req: &ImportRequest) -> Result<ImportReport> {
         format,
         in_file,
         written,
-        multi_floor,
+        cross_floor,
         scene_files: scene_files.into_iter().collect(),
+        starts: episodes
+            .iter()
+            .map(|e| StartOnScene {
+                id: e.id.clone(),
+                scene_file: e.scene_file.clone(),
+                up: e.up,
+                at: e.start.xy,
+                z: e.start.z,
+            })
+            .collect(),
         notes,
         sample,
     })

@@ -191,7 +191,7 @@ pub struct ObjectnavRequest<'a> {
 pub struct ObjectnavCounts {
     pub files: usize,
     pub in_files: usize,
-    /// View points left out because they are on another floor than the episode's start.
+    /// View points on another floor than the episode's start (kept, with their height).
     pub view_points_off_floor: usize,
 }
 
@@ -293,16 +293,24 @@ fn episode(
             .unwrap_or_else(|| key_category.clone());
         let is_goal = wanted.contains(&key_category.as_str());
         let mut view_points = Vec::new();
+        let mut view_points_z = Vec::new();
         if is_goal {
             for vp in &goal.view_points {
                 let p = point_from_habitat(vp.agent_state.position);
-                if (p[2] - start.z).abs() > FLOOR_TOLERANCE_M {
+                let dz = p[2] - start.z;
+                if dz.abs() > FLOOR_TOLERANCE_M {
                     off_floor += 1;
                 } else {
-                    view_points.push(mm2([p[0], p[1]]));
+                    on_floor_view_points += 1;
                 }
+                view_points.push(mm2([p[0], p[1]]));
+                // The floor's height: 0 for the start's floor, else the view point's own.
+                view_points_z.push(if dz.abs() > FLOOR_TOLERANCE_M {
+                    mm(dz)
+                } else {
+                    0.0
+                });
             }
-            on_floor_view_points += view_points.len();
         }
         let centre = point_from_habitat(goal.position);
         if is_goal {
@@ -320,6 +328,7 @@ fn episode(
                     }
                 }
                 existing.view_points.extend(view_points);
+                existing.view_points_z.extend(view_points_z);
             }
             None => labels.push(MeshLabel {
                 aliases: if key_category != &category {
@@ -333,7 +342,15 @@ fn episode(
                 z: mm(centre[2] - start.z),
                 half_extents: None,
                 view_points,
+                view_points_z,
             }),
+        }
+    }
+    // Heights are written only for an object seen from another floor: a one-floor
+    // episode's file is as before.
+    for label in &mut labels {
+        if label.view_points_z.iter().all(|z| *z == 0.0) {
+            label.view_points_z.clear();
         }
     }
     let family = if e.children_object_categories.is_some() {
@@ -390,7 +407,7 @@ fn episode(
             labels,
             protocols: vec![ProtocolName::ObjectnavPaper, ProtocolName::ObjectnavHabitat],
             meta,
-            multi_floor: if off_floor + on_floor_view_points > 0 {
+            cross_floor: if off_floor + on_floor_view_points > 0 {
                 on_floor_view_points == 0
             } else {
                 !goal_centre_on_floor

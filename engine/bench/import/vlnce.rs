@@ -272,7 +272,10 @@ pub fn import_vln(req: &VlnRequest<'_>) -> Result<(VlnFormat, Vec<ImportedEpisod
             route = vec![[start.xy[0], start.xy[1], start.z], goal3];
         }
         let off_floor = |p: &[f64; 3]| (p[2] - start.z).abs() > FLOOR_TOLERANCE_M;
-        let multi_floor = off_floor(&goal3) || route.iter().any(off_floor);
+        let cross_floor = off_floor(&goal3) || route.iter().any(off_floor);
+        // A goal on another floor: the height of its floor above the start's (habitat's
+        // positions are on the navmesh, so the goal's own height is that floor's).
+        let goal_z = off_floor(&goal3).then(|| mm(goal3[2] - start.z));
         let family = file.format.family();
         let mut meta = BTreeMap::new();
         if let Some(t) = &e.trajectory_id {
@@ -338,12 +341,13 @@ pub fn import_vln(req: &VlnRequest<'_>) -> Result<(VlnFormat, Vec<ImportedEpisod
             task: ImportedTask::Instruction {
                 text: ins.instruction_text.trim().to_string(),
                 goal: mm2([goal3[0], goal3[1]]),
+                goal_z,
                 reference_path: route.iter().map(|p| mm2([p[0], p[1]])).collect(),
             },
             labels: Vec::new(),
             protocols: vec![ProtocolName::Vlnce, ProtocolName::VlnceNostop],
             meta,
-            multi_floor,
+            cross_floor,
         });
     }
     Ok((file.format, out, counts))

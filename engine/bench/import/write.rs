@@ -40,7 +40,7 @@ struct OutEntry<'a> {
     scene: &'a str,
     source_episode_id: &'a str,
     #[serde(skip_serializing_if = "std::ops::Not::not")]
-    multi_floor: bool,
+    cross_floor: bool,
     #[serde(flatten)]
     meta: &'a BTreeMap<String, Value>,
 }
@@ -94,13 +94,14 @@ fn scenario_yaml(e: &ImportedEpisode) -> Result<String> {
         ImportedTask::Instruction {
             text,
             goal,
+            goal_z,
             reference_path,
         } => TaskSpec {
             kind: TaskKind::Instruction,
             target: None,
             instruction: Some(text.clone()),
             goal: Some(*goal),
-            goal_z: None,
+            goal_z: *goal_z,
             reference_path: Some(reference_path.clone()),
             aliases: Vec::new(),
         },
@@ -329,7 +330,7 @@ pub fn write_suite(
             task_kind: task_kind(e).as_str(),
             scene: &e.scene_id,
             source_episode_id: &e.source_id,
-            multi_floor: e.multi_floor,
+            cross_floor: e.cross_floor,
             meta: &e.meta,
         });
     }
