@@ -11,7 +11,7 @@ mod user_tool;
 mod walkable;
 mod world;
 
-pub use assets::{AssetStatus, asset_status, detector_provenance, texture_status};
+pub use assets::{AssetStatus, asset_status, check_starts, detector_provenance, texture_status};
 pub use error::py_error;
 pub use ground_truth::{GtOccupancy, PyGroundTruth};
 pub use perception::PyDetector;
