@@ -2,7 +2,9 @@
 //! map, fast marching distance fields, frontiers, collision queries and view novelty.
 
 mod camera;
+mod climb;
 mod collision;
+mod elevation;
 mod error;
 mod fmm;
 mod frontier;
@@ -18,6 +20,7 @@ pub(crate) mod test_sensors;
 pub(crate) mod testworld;
 
 pub use camera::{Camera, PixelDepth};
+pub use climb::{BRIDGE_M, CellHeights, ClimbInput, climbable};
 pub use collision::{OccupancyView, disk_free, line_of_sight, sweep_free};
 pub use error::GeometryError;
 pub use fmm::{

@@ -8,6 +8,8 @@ use serde::Serialize;
 
 use super::GeometryError;
 use super::camera::Camera;
+use super::climb::CellHeights;
+use super::elevation::ElevationLayer;
 use super::grid::GridSpec;
 use super::raster::bresenham;
 use crate::state::{DepthFrame, Frame, MapConfig, Observation, Pose2, SimConfig};
@@ -49,6 +51,12 @@ pub struct AgentMap {
     known: usize,
     occupied: usize,
     revision: u64,
+    /// Height of the floor this map is of (its obstacle band is relative to it), metres.
+    floor_z_m: f64,
+    /// Height of the agent's feet, so the camera's height above this map's floor is known.
+    body_z_m: f64,
+    /// Hit heights and the climbable-step view, with `map.climb_steps` only.
+    elevation: Option<ElevationLayer>,
 }
 
 /// Depth samples of one frame: full size (`scale` 1) or reduced.
@@ -61,13 +69,16 @@ struct DepthSamples<'a> {
 
 /// One ray's 2-D trace, in global cells: free from the camera cell to `end`, with `end`
 /// itself free (`end_free`) or an obstacle (`hit`), or neither (the ray was cut short).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 struct Ray {
     /// Image column: all of a column's pixels share one horizontal bearing.
     column: u32,
     end: [i64; 2],
     end_free: bool,
     hit: bool,
+    /// Height of the return above the map's floor; NaN when there was none (or it was
+    /// above the obstacle band), so it does not enter the elevation layer.
+    z: f32,
 }
 
 impl AgentMap {
@@ -122,7 +133,10 @@ impl AgentMap {
         }
         let known = cells.iter().filter(|c| **c != CellState::Unknown).count();
         let occupied = cells.iter().filter(|c| **c == CellState::Occupied).count();
-        Ok(Self {
+        let elevation = map.climb_steps.then(|| {
+            ElevationLayer::new(spec.len(), sim.max_climb_m, sim.max_slope_deg, spec.cell_m)
+        });
+        let mut m = Self {
             spec,
             cells,
             camera: Camera::from_sim(sim)?,
@@ -132,7 +146,73 @@ impl AgentMap {
             known,
             occupied,
             revision: 0,
-        })
+            floor_z_m: 0.0,
+            body_z_m: 0.0,
+            elevation,
+        };
+        m.refresh_elevation();
+        Ok(m)
+    }
+
+    /// An all-unknown map of the floor at height `floor_z_m`, the agent's feet at `body_z_m`.
+    pub fn on_floor(
+        map: &MapConfig,
+        sim: &SimConfig,
+        center_xy: [f64; 2],
+        floor_z_m: f64,
+        body_z_m: f64,
+    ) -> Result<Self, GeometryError> {
+        let mut m = Self::new(map, sim, center_xy)?;
+        m.floor_z_m = floor_z_m;
+        m.body_z_m = body_z_m;
+        Ok(m)
+    }
+
+    /// Height of the floor this map is of, metres.
+    pub fn floor_z_m(&self) -> f64 {
+        self.floor_z_m
+    }
+
+    /// The agent's feet are at `z_m` now: depth integrates from its camera there.
+    pub fn set_body_z(&mut self, z_m: f64) {
+        self.body_z_m = z_m;
+    }
+
+    /// The camera's height above this map's floor.
+    pub fn eye_height_m(&self) -> f64 {
+        self.camera.height_m + (self.body_z_m - self.floor_z_m)
+    }
+
+    /// Climbable steps read as free (`map.climb_steps`).
+    pub fn climbs_steps(&self) -> bool {
+        self.elevation.is_some()
+    }
+
+    /// The lowest and highest return recorded at `xy` (NaN: none, or no elevation layer).
+    pub fn heights_at(&self, xy: [f64; 2]) -> CellHeights {
+        match (self.spec.cell_of(xy), &self.elevation) {
+            (Some(c), Some(e)) => e.heights(self.spec.index(c)),
+            _ => CellHeights {
+                lo: f32::NAN,
+                hi: f32::NAN,
+            },
+        }
+    }
+
+    /// The cells as sensed, climbable steps still occupied.
+    pub fn sensed_cells(&self) -> &[CellState] {
+        &self.cells
+    }
+
+    fn refresh_elevation(&mut self) {
+        if let Some(e) = &mut self.elevation {
+            e.refresh(
+                self.spec.width,
+                self.spec.height,
+                &self.cells,
+                self.revision,
+            );
+        }
     }
 
     pub fn set_pixel_stride(&mut self, stride: u32) {
@@ -160,8 +240,12 @@ impl AgentMap {
         self.agent_radius_m
     }
 
+    /// The cells as planners read them: with `map.climb_steps`, climbable steps are free.
     pub fn cells(&self) -> &[CellState] {
-        &self.cells
+        match &self.elevation {
+            Some(e) => e.view(),
+            None => &self.cells,
+        }
     }
 
     /// Bumped on every change, so consumers can skip re-checks when nothing changed.
@@ -179,13 +263,13 @@ impl AgentMap {
     }
 
     pub fn state(&self, cell: [usize; 2]) -> CellState {
-        self.cells[self.spec.index(cell)]
+        self.cells()[self.spec.index(cell)]
     }
 
     /// State of a global cell; everything outside the map is unknown.
     pub fn state_global(&self, g: [i64; 2]) -> CellState {
         match self.spec.local_of_global(g) {
-            Some(c) => self.cells[self.spec.index(c)],
+            Some(c) => self.cells()[self.spec.index(c)],
             None => CellState::Unknown,
         }
     }
@@ -255,9 +339,19 @@ impl AgentMap {
             let start = (row + down as usize) * width + left as usize;
             data[start..start + self.spec.width].copy_from_slice(src);
         }
+        if let Some(e) = &mut self.elevation {
+            e.grow(
+                self.spec.width,
+                width,
+                spec.len(),
+                left as usize,
+                down as usize,
+            );
+        }
         self.spec = spec;
         self.cells = data;
         self.revision += 1;
+        self.refresh_elevation();
         Ok(())
     }
 
@@ -290,6 +384,7 @@ impl AgentMap {
         if self.set_global(g, CellState::Occupied) {
             self.revision += 1;
         }
+        self.refresh_elevation();
         Ok(())
     }
 
@@ -307,12 +402,21 @@ impl AgentMap {
                 let cy = (gy as f64 + 0.5) * self.spec.cell_m;
                 if (cx - x).hypot(cy - y) <= r {
                     changed |= self.set_global([gx, gy], CellState::Free);
+                    // The agent stands there: a surface at its feet (the chain of climbable
+                    // steps starts from it, on a tread as on the floor).
+                    if let (Some(e), Some(c)) =
+                        (&mut self.elevation, self.spec.local_of_global([gx, gy]))
+                    {
+                        e.record(self.spec.index(c), (self.body_z_m - self.floor_z_m) as f32);
+                        changed = true;
+                    }
                 }
             }
         }
         if changed {
             self.revision += 1;
         }
+        self.refresh_elevation();
         Ok(())
     }
 
@@ -467,10 +571,19 @@ impl AgentMap {
             stats.obstacle_hits += 1;
             changed |= self.set_global(ray.end, CellState::Occupied);
         }
+        if let Some(e) = &mut self.elevation {
+            for ray in rays.iter().filter(|r| !r.z.is_nan()) {
+                if let Some(c) = self.spec.local_of_global(ray.end) {
+                    e.record(self.spec.index(c), ray.z);
+                    changed = true;
+                }
+            }
+        }
         stats.newly_known = self.known - known_before;
         if changed {
             self.revision += 1;
         }
+        self.refresh_elevation();
         Ok(stats)
     }
 
@@ -480,7 +593,8 @@ impl AgentMap {
         let cam = &self.camera;
         let (s, c) = pose.yaw_rad.sin_cos();
         let (fwd, right) = ([c, s], [s, -c]);
-        let h0 = cam.height_m;
+        // Adding 0 for a map of the floor the agent stands on keeps the height exact.
+        let h0 = cam.height_m + (self.body_z_m - self.floor_z_m);
         let (zmin, zmax) = (
             self.cfg.obstacle_min_height_m,
             self.cfg.obstacle_max_height_m,
@@ -536,6 +650,11 @@ impl AgentMap {
                     end: global(ex, ey),
                     end_free,
                     hit,
+                    z: if no_return || z > zmax {
+                        f32::NAN
+                    } else {
+                        z as f32
+                    },
                 });
             }
         }

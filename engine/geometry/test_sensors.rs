@@ -30,6 +30,8 @@ pub struct BoxSensors {
     cam: Camera,
     sim: SimConfig,
     timers: SensorTimers,
+    /// The feet height at a point (a staircase in a harness test); the floor at 0 else.
+    ground: Option<fn([f64; 2]) -> f64>,
 }
 
 impl BoxSensors {
@@ -43,7 +45,19 @@ impl BoxSensors {
             cam: Camera::from_sim(sim).expect("test camera"),
             sim: sim.clone(),
             timers: SensorTimers::default(),
+            ground: None,
         }
+    }
+
+    /// The body's height follows `ground` (frames are still rendered from the floor: the
+    /// harness's floor tracking is tested, not the picture).
+    pub fn with_ground(mut self, ground: fn([f64; 2]) -> f64) -> Self {
+        self.ground = Some(ground);
+        self
+    }
+
+    fn z_m(&self) -> f64 {
+        self.ground.map_or(0.0, |g| g(self.agent.pose.xy()))
     }
 
     /// Place an object: a labelled full-height box over `[min, max]`.
@@ -112,12 +126,16 @@ impl Sensors for BoxSensors {
             collided,
             pose: self.agent.pose,
             contact_xy: self.agent.last_contact,
-            z_m: 0.0,
+            z_m: self.z_m(),
         })
     }
 
     fn pose(&mut self) -> Result<Pose2, SensorError> {
         Ok(self.agent.pose)
+    }
+
+    fn height(&mut self) -> Result<f64, SensorError> {
+        Ok(self.z_m())
     }
 
     fn render(&mut self) -> Result<Frame, SensorError> {

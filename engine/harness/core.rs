@@ -79,6 +79,9 @@ pub struct Harness {
     /// The cells observation frames have reached (what perception has looked at), as
     /// opposed to `map`, which navigation depth frames update too.
     pub(super) coverage: AgentMap,
+    /// The maps of the floors the agent is not on (with `map` and `coverage` of the one it
+    /// is on).
+    pub(super) floors: super::floors::Floors,
     /// Frontiers keyed by the map revision they were computed for (asked several times per
     /// decision, the map changes once per step).
     /// Frontiers keyed by (map revision, the agent's map cell): reachability depends on both.
@@ -145,7 +148,7 @@ impl Harness {
         } = init;
         let pose = sensors.pose()?;
         let z_m = sensors.height()?;
-        let map = AgentMap::new(&cfg.map, &cfg.sim, pose.xy())?;
+        let map = AgentMap::on_floor(&cfg.map, &cfg.sim, pose.xy(), z_m, z_m)?;
         let coverage = map.clone();
         let graph = StGraph::new(&cfg.graph)?;
         let events_log = match &run_dir {
@@ -173,6 +176,7 @@ impl Harness {
             last_subgoal_key: None,
             map,
             coverage,
+            floors: super::floors::Floors::new(z_m),
             frontier_cache: RefCell::new(None),
             tool_calls: BTreeMap::new(),
             faults,

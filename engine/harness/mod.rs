@@ -8,6 +8,9 @@ mod body;
 mod core;
 mod decision_record;
 mod faults;
+#[cfg(test)]
+mod floor_tests;
+mod floors;
 mod graph_ops;
 mod history;
 mod line;
@@ -26,6 +29,7 @@ pub use body::Body;
 pub use core::{FrontierSummary, Harness, HarnessError, HarnessInit, Switches, Terminal, Timing};
 pub use decision_record::DecisionRecord;
 pub use faults::{FaultPlan, FaultRule, injects, magnitude};
+pub use floors::{FloorInfo, FloorMove, Floors, SAME_FLOOR_M, SWITCH_M, floor_move};
 pub use history::{HistoryImage, HistoryStore};
 pub use planner_images::{MAP_VIEW, PlannerImages, Recalled, RenderedImage};
 pub use stop_ledger::{NotTarget, StopCounts, StopLedger};

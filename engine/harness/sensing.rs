@@ -22,6 +22,7 @@ impl Harness {
     /// is None when it was not located (or could not be marked).
     pub fn env_step(&mut self, action: Action, rotation: bool) -> Result<StepResult, SensorError> {
         let before = self.body.pose();
+        let z_before = self.body.z_m();
         let mut result = self.sensors.step(action)?;
         self.body
             .stepped(result.pose, result.z_m, rotation, result.collided);
@@ -29,6 +30,12 @@ impl Harness {
             (true, Some(c)) => self.mark_contact(before.xy(), c).then_some(c),
             _ => None,
         };
+        let forward = action == Action::MoveForward;
+        self.track_floor((before, z_before), forward, result.collided)
+            .map_err(|e| SensorError {
+                message: format!("agent map of the new floor: {e}"),
+                traceback: String::new(),
+            })?;
         if self.body.steps() >= self.body.max_steps() && action != Action::Stop {
             self.end(false, "step_budget");
         }

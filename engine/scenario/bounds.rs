@@ -871,7 +871,7 @@ mod tests {
                 }
             }
             // Named choices (sim.renderer) are enums, checked when the YAML is parsed.
-            serde_json::Value::String(_) => {}
+            serde_json::Value::String(_) | serde_json::Value::Bool(_) => {}
             other => out.push((path, other.as_f64().unwrap_or(f64::NAN))),
         }
     }

@@ -31,8 +31,9 @@ impl Checker {
                     self.config_leaves(v, &format!("{path}.{key}"), all_in_range);
                 }
             }
-            // Named choices (sim.renderer) are enums, checked when the YAML is parsed.
-            Value::String(_) => {}
+            // Named choices (sim.renderer) are enums and switches (map.climb_steps) booleans,
+            // both checked when the YAML is parsed.
+            Value::String(_) | Value::Bool(_) => {}
             leaf => {
                 let Some(bound) = bounds::config_bound(path) else {
                     self.issue(path, "has no bound defined (engine/scenario/bounds.rs)");

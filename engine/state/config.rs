@@ -158,6 +158,10 @@ pub struct MapConfig {
     /// Depth points between these heights above the floor count as obstacles.
     pub obstacle_min_height_m: f64,
     pub obstacle_max_height_m: f64,
+    /// Stairs: occupied cells whose depth hits form a surface joined to the free floor by
+    /// steps of at most `sim.max_climb_m` are planned through as free, and the harness keeps
+    /// one map per floor. Off by default: one-storey worlds plan exactly as before.
+    pub climb_steps: bool,
 }
 
 impl Default for MapConfig {
@@ -167,6 +171,7 @@ impl Default for MapConfig {
             inflation_margin_m: 0.05,
             obstacle_min_height_m: 0.1,
             obstacle_max_height_m: 1.8,
+            climb_steps: false,
         }
     }
 }

@@ -75,6 +75,10 @@ pub fn drive(
     if let Some(s) = plan.snapped_m {
         fb = fb.with("snapped_m", s);
     }
+    // Once a second floor was reached the feedback says which one the agent is on.
+    if h.floors().several() {
+        fb = fb.with("floor", h.floors().label());
+    }
     Ok(fb)
 }
 
