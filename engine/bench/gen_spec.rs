@@ -15,6 +15,20 @@ pub struct GenScenario {
     pub limits: GenLimits,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub perception: Option<GenPerception>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub config: Option<GenConfig>,
+}
+
+/// Harness settings a suite is meant to be run with: a two-storey house is for an agent
+/// that climbs steps (`config.map.climb_steps`).
+#[derive(Debug, Clone, Serialize)]
+pub struct GenConfig {
+    pub map: GenMapConfig,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct GenMapConfig {
+    pub climb_steps: bool,
 }
 
 /// The detector a furnished suite is meant to be run with (`perception.detector`).

@@ -162,6 +162,7 @@ fn scenario(
         perception: (options.detector != DetectorKind::SensorModel).then(|| GenPerception {
             detector: options.detector.as_str(),
         }),
+        config: None,
     }
 }
 

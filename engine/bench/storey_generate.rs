@@ -7,7 +7,9 @@ use std::path::Path;
 
 use super::episodes::Episode;
 use super::error::{BenchError, Result};
-use super::gen_spec::{GenAgent, GenLimits, GenPerception, GenScenario, GenStart, GenTask, r2};
+use super::gen_spec::{
+    GenAgent, GenConfig, GenLimits, GenMapConfig, GenPerception, GenScenario, GenStart, GenTask, r2,
+};
 use super::generator::{
     GenerateOptions, GeneratedEpisode, MIN_START_GOAL_GEODESIC_M, family_prefix, write_atomic,
 };
@@ -128,6 +130,9 @@ fn scenario(
         limits: GenLimits { max_steps },
         perception: (options.detector != DetectorKind::SensorModel).then(|| GenPerception {
             detector: options.detector.as_str(),
+        }),
+        config: Some(GenConfig {
+            map: GenMapConfig { climb_steps: true },
         }),
     }
 }

@@ -479,3 +479,6 @@ task:
   - tv
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

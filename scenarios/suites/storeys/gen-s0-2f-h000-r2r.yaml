@@ -550,3 +550,6 @@ task:
     - 5.0
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

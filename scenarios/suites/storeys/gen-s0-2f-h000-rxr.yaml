@@ -530,3 +530,6 @@ task:
     - 3.85
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

@@ -342,3 +342,6 @@ task:
   - chair
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

@@ -377,3 +377,6 @@ task:
     - 0.55
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

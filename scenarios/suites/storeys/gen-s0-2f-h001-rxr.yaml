@@ -403,3 +403,6 @@ task:
     - 3.6
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

@@ -434,3 +434,6 @@ task:
   target: toilet
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

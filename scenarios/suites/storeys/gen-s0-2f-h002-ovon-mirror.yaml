@@ -435,3 +435,6 @@ task:
   target: mirror
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

@@ -502,3 +502,6 @@ task:
     - 5.8
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

@@ -375,3 +375,6 @@ task:
   target: plant
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

@@ -377,3 +377,6 @@ task:
   - toilet
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

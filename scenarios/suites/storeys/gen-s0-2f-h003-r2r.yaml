@@ -413,3 +413,6 @@ task:
     - 5.25
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

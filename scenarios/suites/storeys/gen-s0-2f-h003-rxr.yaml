@@ -450,3 +450,6 @@ task:
     - 4.25
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

@@ -460,3 +460,6 @@ task:
   target: bed
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

@@ -463,3 +463,6 @@ task:
   - lamp
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

@@ -529,3 +529,6 @@ task:
     - 6.7
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

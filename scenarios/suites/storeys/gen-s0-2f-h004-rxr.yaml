@@ -514,3 +514,6 @@ task:
     - 5.5
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

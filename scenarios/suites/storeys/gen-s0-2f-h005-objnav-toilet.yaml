@@ -540,3 +540,6 @@ task:
   target: toilet
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

@@ -580,3 +580,6 @@ task:
     - 0.45
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

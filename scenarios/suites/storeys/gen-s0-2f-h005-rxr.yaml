@@ -612,3 +612,6 @@ task:
     - 3.45
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

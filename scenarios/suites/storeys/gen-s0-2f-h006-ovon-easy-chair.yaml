@@ -641,3 +641,6 @@ task:
   - armchair
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

@@ -716,3 +716,6 @@ task:
     - 1.9
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

@@ -683,3 +683,6 @@ task:
     - 1.0
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

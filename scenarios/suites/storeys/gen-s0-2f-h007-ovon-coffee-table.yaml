@@ -434,3 +434,6 @@ task:
   - table
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

@@ -464,3 +464,6 @@ task:
     - 0.65
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

@@ -500,3 +500,6 @@ task:
     - 2.0
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

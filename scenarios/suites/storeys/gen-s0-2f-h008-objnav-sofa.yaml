@@ -501,3 +501,6 @@ task:
   target: sofa
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

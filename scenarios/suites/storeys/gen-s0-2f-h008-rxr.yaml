@@ -551,3 +551,6 @@ task:
     - 2.8
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

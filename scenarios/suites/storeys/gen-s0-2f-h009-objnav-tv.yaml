@@ -473,3 +473,6 @@ task:
   target: tv
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

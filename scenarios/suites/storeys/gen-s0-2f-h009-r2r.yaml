@@ -498,3 +498,6 @@ task:
     - 4.95
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

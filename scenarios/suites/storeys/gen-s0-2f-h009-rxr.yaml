@@ -537,3 +537,6 @@ task:
     - 6.05
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

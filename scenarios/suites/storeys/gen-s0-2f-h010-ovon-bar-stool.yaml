@@ -504,3 +504,6 @@ task:
   - stool
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

@@ -573,3 +573,6 @@ task:
     - 4.75
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

@@ -561,3 +561,6 @@ task:
     - 3.4
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

@@ -396,3 +396,6 @@ task:
   - armchair
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

@@ -429,3 +429,6 @@ task:
     - 6.95
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true

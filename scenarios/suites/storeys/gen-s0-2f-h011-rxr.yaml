@@ -461,3 +461,6 @@ task:
     - 6.65
 limits:
   max_steps: 500
+config:
+  map:
+    climb_steps: true
