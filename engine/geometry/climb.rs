@@ -13,7 +13,7 @@
 
 use std::collections::{HashMap, VecDeque};
 
-use super::occupancy::CellState;
+use super::cell_state::CellState;
 
 /// How far (metres of hitless free cells) a surface's height carries: a little more than a
 /// tread, so one unseen tread does not break a staircase.

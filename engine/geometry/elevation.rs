@@ -3,8 +3,8 @@
 //! and the planning view in which occupied cells that are climbable steps read as free
 //! (engine/geometry/climb.rs decides which).
 
+use super::cell_state::CellState;
 use super::climb::{BRIDGE_M, CellHeights, ClimbInput, climbable};
-use super::occupancy::CellState;
 
 #[derive(Debug, Clone)]
 pub(super) struct ElevationLayer {

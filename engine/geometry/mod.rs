@@ -2,6 +2,7 @@
 //! map, fast marching distance fields, frontiers, collision queries and view novelty.
 
 mod camera;
+mod cell_state;
 mod climb;
 mod collision;
 mod elevation;

@@ -14,13 +14,7 @@ use super::grid::GridSpec;
 use super::raster::bresenham;
 use crate::state::{DepthFrame, Frame, MapConfig, Observation, Pose2, SimConfig};
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
-#[repr(u8)]
-pub enum CellState {
-    Unknown = 0,
-    Free = 1,
-    Occupied = 2,
-}
+pub use super::cell_state::CellState;
 
 /// Side of the square the map starts with, around the first pose.
 pub const INITIAL_SIDE_M: f64 = 20.0;

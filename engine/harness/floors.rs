@@ -9,16 +9,14 @@
 //! flat move then lands on a known floor within `SAME_FLOOR_M` or founds a new one, and the
 //! provisional map is dropped.
 
-use super::core::Harness;
-use crate::geometry::{AgentMap, GeometryError};
-use crate::record::EventNote;
+use crate::geometry::AgentMap;
 
 /// Distance from the active floor at which the body is on another one, metres.
 pub const SWITCH_M: f64 = 1.8;
 /// A known floor this close to the body's height is the floor it stands on, metres.
 pub const SAME_FLOOR_M: f64 = 0.5;
 /// Heights closer than this are the same (the world reports the support's top exactly).
-const FLAT_M: f64 = 1e-6;
+pub(super) const FLAT_M: f64 = 1e-6;
 
 /// A floor as the switching rule sees it.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -74,21 +72,21 @@ pub fn floor_move(active: FloorInfo, parked: &[FloorInfo], body_z_m: f64, flat: 
 
 /// A floor's maps while the agent is elsewhere.
 #[derive(Debug, Clone)]
-struct Parked {
-    info: FloorInfo,
-    number: usize,
-    map: AgentMap,
-    coverage: AgentMap,
+pub(super) struct Parked {
+    pub(super) info: FloorInfo,
+    pub(super) number: usize,
+    pub(super) map: AgentMap,
+    pub(super) coverage: AgentMap,
 }
 
 /// The floors other than the active one, and how the active one is labelled.
 #[derive(Debug, Clone)]
 pub struct Floors {
-    parked: Vec<Parked>,
-    active: FloorInfo,
+    pub(super) parked: Vec<Parked>,
+    pub(super) active: FloorInfo,
     /// Known floors are numbered in the order they were found (the start's is 0).
-    active_number: Option<usize>,
-    found: usize,
+    pub(super) active_number: Option<usize>,
+    pub(super) found: usize,
 }
 
 impl Floors {
@@ -119,81 +117,6 @@ fn label(number: Option<usize>, z_m: f64) -> String {
     match number {
         Some(n) => format!("floor {n} (z {z_m:.2} m)"),
         None => format!("stairs (z {z_m:.2} m)"),
-    }
-}
-
-impl Harness {
-    pub fn floors(&self) -> &Floors {
-        &self.floors
-    }
-
-    /// After a world action: the maps learn the body's height, and after a forward move the
-    /// active map may change (see the module comment). A change is noted as `floor_changed`.
-    pub(super) fn track_floor(
-        &mut self,
-        before: (crate::state::Pose2, f64),
-        forward: bool,
-        collided: bool,
-    ) -> Result<(), GeometryError> {
-        let (pose, z) = (self.body.pose(), self.body.z_m());
-        self.map.set_body_z(z);
-        self.coverage.set_body_z(z);
-        if !forward || collided {
-            return Ok(());
-        }
-        let moved = before.0.dist_to(pose.xy()) > FLAT_M;
-        let flat = moved && (z - before.1).abs() < FLAT_M;
-        let infos: Vec<FloorInfo> = self.floors.parked.iter().map(|p| p.info).collect();
-        let from = self.floors.label();
-        let step = floor_move(self.floors.active, &infos, z, flat);
-        let (map, coverage, info, number) = match step {
-            FloorMove::Stay => return Ok(()),
-            FloorMove::Confirm => {
-                self.floors.active.known = true;
-                self.floors.active_number = Some(self.floors.found);
-                self.floors.found += 1;
-                self.note_floor(&from, z);
-                return Ok(());
-            }
-            FloorMove::Return(i) => {
-                let p = self.floors.parked.remove(i);
-                (p.map, p.coverage, p.info, Some(p.number))
-            }
-            FloorMove::Found { known } => {
-                let map = AgentMap::on_floor(&self.cfg.map, &self.cfg.sim, pose.xy(), z, z)?;
-                let number = known.then(|| {
-                    self.floors.found += 1;
-                    self.floors.found - 1
-                });
-                (map.clone(), map, FloorInfo { z_m: z, known }, number)
-            }
-        };
-        let old_map = std::mem::replace(&mut self.map, map);
-        let old_coverage = std::mem::replace(&mut self.coverage, coverage);
-        // A provisional map of the stairs is not kept: the floors at its ends are.
-        if let (true, Some(n)) = (self.floors.active.known, self.floors.active_number) {
-            self.floors.parked.push(Parked {
-                info: self.floors.active,
-                number: n,
-                map: old_map,
-                coverage: old_coverage,
-            });
-        }
-        self.floors.active = info;
-        self.floors.active_number = number;
-        self.map.set_body_z(z);
-        self.coverage.set_body_z(z);
-        self.map.clear_footprint(pose)?;
-        *self.frontier_cache.borrow_mut() = None;
-        self.note_floor(&from, z);
-        Ok(())
-    }
-
-    fn note_floor(&mut self, from: &str, z: f64) {
-        let to = self.floors.label();
-        self.record.note(
-            EventNote::new("floor_changed").detail(format!("from {from} to {to} at z {z:.2} m")),
-        );
     }
 }
 

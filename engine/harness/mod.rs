@@ -8,6 +8,7 @@ mod body;
 mod core;
 mod decision_record;
 mod faults;
+mod floor_ops;
 #[cfg(test)]
 mod floor_tests;
 mod floors;
