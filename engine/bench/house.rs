@@ -498,6 +498,23 @@ pub fn all_rooms_connected(house: &House, clearance_m: f64, cell_m: f64) -> bool
 }
 
 fn furnish(rng: &mut SplitMix64, house: &mut House, clearance_m: f64) {
+    // A coarse check keeps placement fast; the final 5 cm check happens in generate.
+    furnish_with(
+        rng,
+        house,
+        |_| true,
+        |h| all_rooms_connected(h, clearance_m, 0.1),
+    );
+}
+
+/// Furniture by room type: each item by its chance, up to 25 proposals, the first that
+/// fits its room, passes `allowed` and leaves the house `connected` stays.
+pub(super) fn furnish_with(
+    rng: &mut SplitMix64,
+    house: &mut House,
+    allowed: impl Fn(&Furniture) -> bool,
+    connected: impl Fn(&House) -> bool,
+) {
     for room_idx in 0..house.rooms.len() {
         let room_type = house.rooms[room_idx].room_type.clone();
         for item in items_for(&room_type) {
@@ -514,13 +531,12 @@ fn furnish(rng: &mut SplitMix64, house: &mut House, clearance_m: f64) {
                     color: item.color,
                     room: room_idx,
                 };
-                if !fits(house, &cand) {
+                if !fits(house, &cand) || !allowed(&cand) {
                     continue;
                 }
                 let color = jitter(rng, cand.color);
                 house.objects.push(Furniture { color, ..cand });
-                // A coarse check keeps placement fast; the final 5 cm check happens in generate.
-                if all_rooms_connected(house, clearance_m, 0.1) {
+                if connected(house) {
                     break;
                 }
                 house.objects.pop();

@@ -4,12 +4,11 @@
 //! own (a landing holding the stairwell and the top of the stairs, bedrooms, a bathroom).
 //! Doors per storey, furniture off the steps, the stairwell and both strips.
 
-use super::catalog::items_for;
 use super::gen_spec::{GenStorey, GenWorld, r2};
 use super::grid::{FloorPlan, Footprint, NavGrid};
 use super::house::{
-    DOOR_KEEPOUT_M, FURNITURE_GAP_M, Furniture, House, Room, fits, footprints_apart, jitter,
-    place_doors, propose, snap,
+    DOOR_KEEPOUT_M, FURNITURE_GAP_M, Furniture, House, Room, footprints_apart, furnish_with,
+    place_doors, snap,
 };
 use super::rng::SplitMix64;
 use super::stairs_place::{Band, Rect, StairPlan, place_stair, rect_footprint};
@@ -214,41 +213,17 @@ fn furnish_floor(
     clearance_m: f64,
 ) {
     let keep: Vec<Footprint> = keep_out.iter().map(|r| rect_footprint(*r)).collect();
-    for room_idx in 0..house.rooms.len() {
-        let room_type = house.rooms[room_idx].room_type.clone();
-        for item in items_for(&room_type) {
-            if !rng.chance(item.p) {
-                continue;
-            }
-            for _attempt in 0..25 {
-                let (at, yaw_deg) = propose(rng, item, &house.rooms[room_idx]);
-                let cand = Furniture {
-                    category: item.category.to_string(),
-                    body: item.body,
-                    at: [(at[0] * 20.0).round() / 20.0, (at[1] * 20.0).round() / 20.0],
-                    yaw_deg,
-                    color: item.color,
-                    room: room_idx,
-                };
-                let fp = cand.footprint();
-                if !fits(house, &cand)
-                    || !keep
-                        .iter()
-                        .all(|k| footprints_apart(&fp, k, FURNITURE_GAP_M))
-                {
-                    continue;
-                }
-                let color = jitter(rng, cand.color);
-                house.objects.push(Furniture { color, ..cand });
-                let mut plan = house.floor_plan();
-                plan.obstacles.extend_from_slice(stair_obstacles);
-                if floor_connected(&plan, &house.rooms, stair_end, clearance_m, 0.1) {
-                    break;
-                }
-                house.objects.pop();
-            }
-        }
-    }
+    let off_the_stairs = |cand: &Furniture| {
+        let fp = cand.footprint();
+        keep.iter()
+            .all(|k| footprints_apart(&fp, k, FURNITURE_GAP_M))
+    };
+    let floor_stays_connected = |house: &House| {
+        let mut plan = house.floor_plan();
+        plan.obstacles.extend_from_slice(stair_obstacles);
+        floor_connected(&plan, &house.rooms, stair_end, clearance_m, 0.1)
+    };
+    furnish_with(rng, house, off_the_stairs, floor_stays_connected);
 }
 
 /// The hall band along the south or north wall, climbing east or west, by the seed.
