@@ -7,7 +7,9 @@ Heights (contract "World contract", docs of issue 25): the slab of storey k >= 1
 [z_{k-1} + wall height, z_k] under the rooms of storey k minus the footprint of every block of
 the stairs arriving at storey k; a stair block is solid from its lower floor to its top; a
 railing is RAILING_HEIGHT_M tall on the upper floor, RAILING_THICKNESS_M thick, just outside
-the stairwell.
+the stairwell: a handrail RAIL_DEPTH_M deep on posts at most POST_SPACING_M apart, so a camera
+below the handrail sees down the stairwell between the posts, as through a real balustrade
+(a solid box hid the stairs down from everywhere but the arrival edge).
 """
 
 from __future__ import annotations
@@ -17,6 +19,8 @@ from dataclasses import dataclass
 
 RAILING_HEIGHT_M = 0.9
 RAILING_THICKNESS_M = 0.05
+RAIL_DEPTH_M = 0.05
+POST_SPACING_M = 0.5
 # The least slab between a storey's walls and the floor above (engine/scenario/storeys_check.rs).
 SLAB_MIN_M = 0.05
 STOREYS_MAX = 8
@@ -169,9 +173,17 @@ def _railings(stair, blocks, z_upper, storey):
             return end if on_arrival or _inside(well, *pt) else end + sign * t
 
         a, b = extend(lo, -1.0), extend(hi, 1.0)
-        box = (band[0], a, band[1], b) if axis == "x" else (a, band[0], b, band[1])
         what = f"the railing round the stairwell of world.stairs[{stair.index}]"
-        out.append(Solid("railing", *box, z_upper, z_upper + RAILING_HEIGHT_M, storey, what))
+        top = z_upper + RAILING_HEIGHT_M
+
+        def box(u0, u1):
+            return (band[0], u0, band[1], u1) if axis == "x" else (u0, band[0], u1, band[1])
+
+        out.append(Solid("railing", *box(a, b), top - RAIL_DEPTH_M, top, storey, what))
+        n = max(1, math.ceil((b - a) / POST_SPACING_M - EPS))
+        for i in range(n + 1):
+            u = min(max(a + i * (b - a) / n - t / 2.0, a), b - t)
+            out.append(Solid("railing", *box(u, u + t), z_upper, top - RAIL_DEPTH_M, storey, what))
     return out
 
 

@@ -7,7 +7,7 @@ import pybullet_data
 import pytest
 import yaml
 
-from storey_layout import RAILING_HEIGHT_M, rect_minus
+from storey_layout import POST_SPACING_M, RAIL_DEPTH_M, RAILING_HEIGHT_M, RAILING_THICKNESS_M, rect_minus
 from world_layout import parse_layout
 
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -51,10 +51,18 @@ def test_the_fixture_has_walls_per_storey_slabs_under_the_upper_rooms_and_a_rail
     steps = [s for s in lay.solids if s.kind == "step"]
     assert len(steps) == 16 and steps[0].z0 == 0.0 and steps[-1].z1 == pytest.approx(2.8)
     assert steps[0].grade == pytest.approx(0.7)
-    rails = sorted((round(s.x0, 3), round(s.y0, 3), round(s.x1, 3), round(s.y1, 3)) for s in lay.solids if s.kind == "railing")
-    # West (the stair's foot), south and north of the well; none on its arrival edge x = 4.5.
+    top = 2.8 + RAILING_HEIGHT_M
+    rails = sorted((round(s.x0, 3), round(s.y0, 3), round(s.x1, 3), round(s.y1, 3)) for s in lay.solids
+                   if s.kind == "railing" and s.z1 == top and s.z0 == pytest.approx(top - RAIL_DEPTH_M))
+    # Handrails west (the stair's foot), south and north of the well; none on its arrival
+    # edge x = 4.5.
     assert rails == [(0.45, 0.1, 0.5, 1.2), (0.45, 0.1, 4.5, 0.15), (0.45, 1.15, 4.5, 1.2)]
-    assert all((s.z0, s.z1) == (2.8, 2.8 + RAILING_HEIGHT_M) for s in lay.solids if s.kind == "railing")
+    posts = [s for s in lay.solids if s.kind == "railing" and s.z0 == 2.8]
+    assert all(s.z1 == pytest.approx(top - RAIL_DEPTH_M) for s in posts)
+    # Posts at most POST_SPACING_M apart along the 4.05 m south rail, both ends included.
+    south = sorted(s.x0 for s in posts if s.y1 == pytest.approx(0.15))
+    assert south[0] == pytest.approx(0.45) and south[-1] == pytest.approx(4.5 - RAILING_THICKNESS_M)
+    assert max(b - a for a, b in zip(south, south[1:])) <= POST_SPACING_M + 1e-9
     assert [o.z for o in lay.objects] == [0.0, 2.8, 2.8]
 
 
@@ -65,7 +73,8 @@ def test_an_l_stairs_railing_follows_its_outline_and_stays_out_of_the_well():
     lay = layout(spec)
     well = [(s.x0, s.y0, s.x1, s.y1) for s in lay.solids if s.kind in ("step", "landing")]
     rails = [(s.x0, s.y0, s.x1, s.y1) for s in lay.solids if s.kind == "railing"]
-    assert len(rails) == 6 - 1  # an L outline has six edges; the arrival one (y = 3.15) is open
+    handrails = [s for s in lay.solids if s.kind == "railing" and s.z0 > 2.8]
+    assert len(handrails) == 6 - 1  # an L outline has six edges; the arrival one (y = 3.15) is open
     for r in rails:
         for wr in well:
             assert min(r[2], wr[2]) - max(r[0], wr[0]) <= 1e-9 or min(r[3], wr[3]) - max(r[1], wr[1]) <= 1e-9, (r, wr)
