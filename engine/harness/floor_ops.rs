@@ -27,7 +27,9 @@ impl Harness {
             return Ok(());
         }
         let moved = before.0.dist_to(pose.xy()) > FLAT_M;
-        let flat = moved && (z - before.1).abs() < FLAT_M;
+        let flat = self
+            .floors
+            .settled_after(moved && (z - before.1).abs() < FLAT_M, z);
         let infos: Vec<FloorInfo> = self.floors.parked.iter().map(|p| p.info).collect();
         let from = self.floors.label();
         let step = floor_move(self.floors.active, &infos, z, flat);
@@ -75,6 +77,7 @@ impl Harness {
     }
 
     fn note_floor(&mut self, from: &str, z: f64) {
+        self.floors.changes += 1;
         let to = self.floors.label();
         self.record.note(
             EventNote::new("floor_changed").detail(format!("from {from} to {to} at z {z:.2} m")),

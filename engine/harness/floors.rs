@@ -2,8 +2,8 @@
 //! floor, so a map built downstairs cannot describe the floor above: after a forward move
 //! the harness decides whether the body has reached another floor and swaps maps.
 //!
-//! A floor is known once the body walked flat ground there (a forward move that kept its
-//! height). On the way up or down a staircase, once the body is `SWITCH_M` or more from the
+//! A floor is known once the body walked flat ground there: `SETTLE_MOVES` forward moves in
+//! a row that kept its height (one or two fit on a stair's tread or a landing, sideways). On the way up or down a staircase, once the body is `SWITCH_M` or more from the
 //! active floor, a provisional map of the stairs at the body's height takes over (the map
 //! of the floor left behind would put everything ahead above its obstacle band); the first
 //! flat move then lands on a known floor within `SAME_FLOOR_M` or founds a new one, and the
@@ -13,10 +13,29 @@ use crate::geometry::AgentMap;
 
 /// Distance from the active floor at which the body is on another one, metres.
 pub const SWITCH_M: f64 = 1.8;
+/// On a provisional map of the stairs, the body this far from its height gets a new one:
+/// the old map's obstacle band, fixed to the height it began at, would take the ceiling
+/// over the flight's foot for a wall, metres.
+pub const STAIRS_SWITCH_M: f64 = 0.6;
 /// A known floor this close to the body's height is the floor it stands on, metres.
 pub const SAME_FLOOR_M: f64 = 0.5;
 /// Heights closer than this are the same (the world reports the support's top exactly).
 pub(super) const FLAT_M: f64 = 1e-6;
+/// Flat forward moves in a row that make the ground a floor (0.75 m of 0.25 m moves: more
+/// than a 1 m wide tread leaves a 0.36 m body).
+pub const SETTLE_MOVES: u32 = 3;
+/// A frontier whose surfaces reach this far above or below its map's floor is up or down
+/// a staircase (two risers; a rug or a threshold is far less), metres.
+pub const STAIRS_RISE_M: f64 = 0.3;
+
+/// "up" or "down" for a frontier on a staircase (see [`STAIRS_RISE_M`]), from its rise.
+pub fn stairs_direction(rise_m: Option<f64>) -> Option<&'static str> {
+    match rise_m {
+        Some(r) if r >= STAIRS_RISE_M => Some("up"),
+        Some(r) if r <= -STAIRS_RISE_M => Some("down"),
+        _ => None,
+    }
+}
 
 /// A floor as the switching rule sees it.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -40,8 +59,8 @@ pub enum FloorMove {
     },
 }
 
-/// The switching rule of the module comment. `flat`: the move went somewhere and kept the
-/// body's height.
+/// The switching rule of the module comment. `flat`: the body has settled on flat ground
+/// (`SETTLE_MOVES` flat moves in a row).
 pub fn floor_move(active: FloorInfo, parked: &[FloorInfo], body_z_m: f64, flat: bool) -> FloorMove {
     let dz = (body_z_m - active.z_m).abs();
     let known_near = || {
@@ -64,7 +83,12 @@ pub fn floor_move(active: FloorInfo, parked: &[FloorInfo], body_z_m: f64, flat: 
         }
         return known_near().map_or(FloorMove::Found { known: true }, FloorMove::Return);
     }
-    if dz >= SWITCH_M {
+    let switch = if active.known {
+        SWITCH_M
+    } else {
+        STAIRS_SWITCH_M
+    };
+    if dz >= switch {
         return known_near().map_or(FloorMove::Found { known: false }, FloorMove::Return);
     }
     FloorMove::Stay
@@ -87,6 +111,13 @@ pub struct Floors {
     /// Known floors are numbered in the order they were found (the start's is 0).
     pub(super) active_number: Option<usize>,
     pub(super) found: usize,
+    /// The start's floor height, metres.
+    pub(super) start_z_m: f64,
+    /// Map swaps so far (`floor_changed` events).
+    pub(super) changes: u32,
+    /// Flat forward moves in a row, and the height they kept.
+    pub(super) flat_run: u32,
+    pub(super) flat_z_m: f64,
 }
 
 impl Floors {
@@ -99,7 +130,56 @@ impl Floors {
             },
             active_number: Some(0),
             found: 1,
+            start_z_m,
+            changes: 0,
+            flat_run: 0,
+            flat_z_m: start_z_m,
         }
+    }
+
+    /// Count a forward move; true once the ground has been flat for `SETTLE_MOVES` of them.
+    pub(super) fn settled_after(&mut self, flat: bool, z_m: f64) -> bool {
+        if !flat {
+            self.flat_run = 0;
+        } else if self.flat_run > 0 && (z_m - self.flat_z_m).abs() < FLAT_M {
+            self.flat_run += 1;
+        } else {
+            self.flat_run = 1;
+            self.flat_z_m = z_m;
+        }
+        self.flat_run >= SETTLE_MOVES
+    }
+
+    /// The active map is a provisional one of the stairs, not of a floor.
+    pub fn on_stairs(&self) -> bool {
+        !self.active.known
+    }
+
+    /// Height of the active map's floor (a provisional map's: the body's when it began).
+    pub fn z_m(&self) -> f64 {
+        self.active.z_m
+    }
+
+    pub fn start_z_m(&self) -> f64 {
+        self.start_z_m
+    }
+
+    pub fn changes(&self) -> u32 {
+        self.changes
+    }
+
+    /// Heights of the floors walked so far (known ones), lowest first.
+    pub fn known_z_m(&self) -> Vec<f64> {
+        let mut z: Vec<f64> = self
+            .parked
+            .iter()
+            .map(|p| p.info)
+            .chain(std::iter::once(self.active))
+            .filter(|f| f.known)
+            .map(|f| f.z_m)
+            .collect();
+        z.sort_by(f64::total_cmp);
+        z
     }
 
     /// More than one floor has been visited (the text the planner sees names the floor).
@@ -149,6 +229,11 @@ mod tests {
         };
         // Still climbing: the provisional map stays.
         assert_eq!(floor_move(stairs, &[GROUND], 2.1, false), FloorMove::Stay);
+        // 0.6 m on, the stairs get a fresh provisional map at the body's height.
+        assert_eq!(
+            floor_move(stairs, &[GROUND], 2.55, false),
+            FloorMove::Found { known: false }
+        );
         // Flat at 2.8 m: a new floor; flat at the provisional height: that is the floor.
         assert_eq!(
             floor_move(stairs, &[GROUND], 2.8, true),
