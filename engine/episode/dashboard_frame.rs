@@ -44,7 +44,7 @@ pub(super) fn nav_map_view(h: &Harness) -> NavMapView {
         current_target: h.targets().nav_target(),
         past_targets: h.targets().past_targets().to_vec(),
         path: h.targets().planned_path().to_vec(),
-        frontiers: h.frontiers().into_iter().map(|f| f.0).collect(),
+        frontiers: h.frontiers().into_iter().map(|f| f.xy).collect(),
         agent: Some(h.pose()),
     }
 }

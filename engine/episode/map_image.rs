@@ -74,12 +74,12 @@ fn labels(h: &Harness) -> Vec<(MapLabel, String)> {
             MapLabel {
                 kind: LabelKind::Frontier,
                 text: format!("frontier-{i}"),
-                xy: f.0,
+                xy: f.xy,
             },
             format!(
                 "frontier-{i} ({}, {}), action \"explore frontier-{i}\"",
-                round(f.0[0]),
-                round(f.0[1])
+                round(f.xy[0]),
+                round(f.xy[1])
             ),
         ));
     }

@@ -17,7 +17,7 @@ use serde::Serialize;
 use serde_json::Value;
 
 use crate::harness::TaskView;
-use crate::harness::{Grounding, Harness, NotTarget, Vanished};
+use crate::harness::{Grounding, Harness, NotTarget, Vanished, stairs_direction};
 use crate::memory::{FeedbackRecord, TargetHypothesis, TodoItem};
 use crate::tools::{ToolRegistry, offered_actions};
 use crate::validate::OfferedAction;
@@ -36,6 +36,11 @@ pub struct PlannerState<'a> {
     pub active: ActiveSubgoal<'a>,
     pub offered: Vec<OfferedAction>,
     pub frontiers: Vec<FrontierView>,
+    /// Which floor the agent is on; null unless the map climbs steps (`map.climb_steps`).
+    pub floor: Option<FloorView>,
+    /// Staircases seen, by their far ends (absent when none: maps that climb steps only).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub stairs: Vec<StairsView>,
     pub grounding: Option<GroundingView<'a>>,
     /// The target hypothesis of working memory.
     pub target: Option<&'a TargetHypothesis>,
@@ -138,6 +143,9 @@ pub struct FrontierView {
     pub y: f64,
     pub cells: usize,
     pub dist_m: f64,
+    /// "up" or "down" on a staircase (maps that climb steps only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stairs: Option<&'static str>,
 }
 
 impl FrontierView {
@@ -146,14 +154,79 @@ impl FrontierView {
         h.frontiers()
             .iter()
             .enumerate()
-            .map(|(index, (xy, cells))| Self {
+            .map(|(index, f)| Self {
                 index,
-                x: xy[0],
-                y: xy[1],
-                cells: *cells,
-                dist_m: pose.dist_to(*xy),
+                x: f.xy[0],
+                y: f.xy[1],
+                cells: f.cells,
+                dist_m: pose.dist_to(f.xy),
+                stairs: stairs_direction(f.rise_m),
             })
             .collect()
+    }
+}
+
+/// One staircase of `s.stairs`: `navigate_to {stairs: index}` walks to its far end.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct StairsView {
+    pub index: usize,
+    pub x: f64,
+    pub y: f64,
+    /// "up" or "down".
+    pub direction: &'static str,
+    /// How far the far end seen is above or below this floor, metres (positive).
+    pub height_m: f64,
+    pub dist_m: f64,
+}
+
+impl StairsView {
+    pub fn list(h: &Harness) -> Vec<Self> {
+        let pose = h.pose();
+        h.stairs()
+            .iter()
+            .enumerate()
+            .map(|(index, s)| Self {
+                index,
+                x: s.xy[0],
+                y: s.xy[1],
+                direction: if s.rise_m > 0.0 { "up" } else { "down" },
+                height_m: s.rise_m.abs(),
+                dist_m: pose.dist_to(s.xy),
+            })
+            .collect()
+    }
+}
+
+/// `s.floor`: the floor the agent's active map is of, and the floors walked so far.
+#[derive(Debug, Clone, Serialize)]
+pub struct FloorView {
+    /// "floor 1 (z 2.80 m)", or "stairs (z 1.93 m)" on the way between floors.
+    pub label: String,
+    /// On a provisional map of the stairs, between floors.
+    pub on_stairs: bool,
+    /// The active map's floor height and the start's, metres.
+    pub z_m: f64,
+    pub start_z_m: f64,
+    /// Heights of the floors walked, lowest first.
+    pub known_z_m: Vec<f64>,
+    /// Floor changes so far.
+    pub changes: u32,
+}
+
+impl FloorView {
+    pub fn of(h: &Harness) -> Option<Self> {
+        if !h.map().climbs_steps() {
+            return None;
+        }
+        let f = h.floors();
+        Some(Self {
+            label: f.label(),
+            on_stairs: f.on_stairs(),
+            z_m: f.z_m(),
+            start_z_m: f.start_z_m(),
+            known_z_m: f.known_z_m(),
+            changes: f.changes(),
+        })
     }
 }
 
@@ -267,6 +340,8 @@ impl<'a> PlannerState<'a> {
             active: ActiveSubgoal::of(h),
             offered: offered_actions(h, tools),
             frontiers: FrontierView::list(h),
+            floor: FloorView::of(h),
+            stairs: StairsView::list(h),
             grounding: GroundingView::of(h),
             target: working.target(),
             last_feedback: working.last_feedback().map(|f| &f.feedback),

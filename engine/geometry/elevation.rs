@@ -5,6 +5,8 @@
 
 use super::cell_state::CellState;
 use super::climb::{BRIDGE_M, CellHeights, ClimbInput, climbable};
+use super::grid::GridSpec;
+use super::stair_ends::{StairEnd, StairInput, stair_ends};
 
 #[derive(Debug, Clone)]
 pub(super) struct ElevationLayer {
@@ -100,5 +102,26 @@ impl ElevationLayer {
 
     pub(super) fn view(&self) -> &[CellState] {
         &self.view
+    }
+
+    /// The far ends of the staircases in the planning view (refresh first).
+    pub(super) fn stair_ends(
+        &self,
+        spec: &GridSpec,
+        rise_m: f32,
+        min_cells: usize,
+        body: Option<(usize, f32)>,
+    ) -> Vec<StairEnd> {
+        stair_ends(&StairInput {
+            spec,
+            cells: &self.view,
+            hi: &self.hi,
+            max_climb_m: self.max_climb_m,
+            bridge_cells: self.bridge_cells,
+            rise_per_bridged_cell_m: self.rise_per_bridged_cell_m,
+            rise_m,
+            min_cells,
+            body,
+        })
     }
 }

@@ -19,6 +19,7 @@ mod span_field;
 #[cfg(test)]
 mod span_field_tests;
 mod span_march;
+mod stair_ends;
 #[cfg(test)]
 pub(crate) mod test_sensors;
 #[cfg(test)]
@@ -44,3 +45,4 @@ pub use occupancy::{
 pub use path::{descend, path_length};
 pub use raster::{bresenham, disk_kernel};
 pub use span_field::{SpanField, SpanId, SpanLayer};
+pub use stair_ends::{StairEnd, StairInput, stair_ends};

@@ -12,6 +12,7 @@ use super::climb::CellHeights;
 use super::elevation::ElevationLayer;
 use super::grid::GridSpec;
 use super::raster::bresenham;
+use super::stair_ends::StairEnd;
 use crate::state::{DepthFrame, Frame, MapConfig, Observation, Pose2, SimConfig};
 
 pub use super::cell_state::CellState;
@@ -190,6 +191,37 @@ impl AgentMap {
                 lo: f32::NAN,
                 hi: f32::NAN,
             },
+        }
+    }
+
+    /// How far above (positive) or below the map's floor the surfaces seen in `cells`
+    /// (local cells) reach: the recorded height of the largest magnitude, 0 where nothing
+    /// was hit. None without an elevation layer. A frontier up or down a staircase reads
+    /// its last seen tread here.
+    pub fn surface_rise_m(&self, cells: &[[usize; 2]]) -> Option<f64> {
+        let e = self.elevation.as_ref()?;
+        let extreme = cells
+            .iter()
+            .map(|c| e.heights(self.spec.index(*c)).hi)
+            .filter(|h| h.is_finite())
+            .fold(
+                0.0f32,
+                |best, h| if h.abs() > best.abs() { h } else { best },
+            );
+        Some(f64::from(extreme))
+    }
+
+    /// Where the staircases seen lead (see stair_ends.rs): ends `rise_m` or more from the
+    /// floor, of at least `min_cells` cells, reached from the floor or from the agent's feet
+    /// at `body_xy`. Empty without an elevation layer.
+    pub fn stair_ends(&self, rise_m: f64, min_cells: usize, body_xy: [f64; 2]) -> Vec<StairEnd> {
+        let body = self
+            .spec
+            .cell_of(body_xy)
+            .map(|c| (self.spec.index(c), (self.body_z_m - self.floor_z_m) as f32));
+        match &self.elevation {
+            Some(e) => e.stair_ends(&self.spec, rise_m as f32, min_cells, body),
+            None => Vec::new(),
         }
     }
 

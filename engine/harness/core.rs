@@ -39,8 +39,15 @@ pub struct Timing {
     pub script: Duration,
 }
 
-/// A frontier as the planner sees it: centroid and size in cells.
-pub type FrontierSummary = ([f64; 2], usize);
+/// A frontier as the planner sees it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FrontierSummary {
+    pub xy: [f64; 2],
+    pub cells: usize,
+    /// With `map.climb_steps`: how far above (+) or below (-) the floor the surfaces at the
+    /// frontier are, metres (a staircase's last seen tread); None otherwise.
+    pub rise_m: Option<f64>,
+}
 
 /// Smallest frontier worth offering, in cells (5 cm cells: 8 cells = 40 cm of boundary).
 const MIN_FRONTIER_CELLS: usize = 8;
@@ -366,7 +373,11 @@ impl Harness {
         let list: Vec<FrontierSummary> = frontiers(&self.map, MIN_FRONTIER_CELLS)
             .into_iter()
             .filter(|f| self.reachable_on_map(pose, f.centroid_xy))
-            .map(|f| (f.centroid_xy, f.size_cells))
+            .map(|f| FrontierSummary {
+                xy: f.centroid_xy,
+                cells: f.size_cells,
+                rise_m: self.map.surface_rise_m(&f.cells),
+            })
             .collect();
         *self.frontier_cache.borrow_mut() = Some((key, list.clone()));
         list
@@ -374,7 +385,7 @@ impl Harness {
 
     /// Would the executor plan from `pose` to `xy`, and does the agent fit where it ends?
     /// (What the validator's reachability check asks of a navigation target.)
-    fn reachable_on_map(&self, pose: Pose2, xy: [f64; 2]) -> bool {
+    pub(super) fn reachable_on_map(&self, pose: Pose2, xy: [f64; 2]) -> bool {
         let mut executor = FmmExecutor::new(&self.cfg);
         executor
             .begin(&self.map, pose, xy)

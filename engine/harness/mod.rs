@@ -19,6 +19,7 @@ mod memory_ops;
 mod planner_image_ops;
 mod planner_images;
 mod sensing;
+mod stairs_view;
 mod stop_ledger;
 mod targets;
 mod task;
@@ -30,7 +31,10 @@ pub use body::Body;
 pub use core::{FrontierSummary, Harness, HarnessError, HarnessInit, Switches, Terminal, Timing};
 pub use decision_record::DecisionRecord;
 pub use faults::{FaultPlan, FaultRule, injects, magnitude};
-pub use floors::{FloorInfo, FloorMove, Floors, SAME_FLOOR_M, SWITCH_M, floor_move};
+pub use floors::{
+    FloorInfo, FloorMove, Floors, SAME_FLOOR_M, STAIRS_RISE_M, SWITCH_M, floor_move,
+    stairs_direction,
+};
 pub use history::{HistoryImage, HistoryStore};
 pub use planner_images::{MAP_VIEW, PlannerImages, Recalled, RenderedImage};
 pub use stop_ledger::{NotTarget, StopCounts, StopLedger};

@@ -45,7 +45,16 @@ pub fn resolve_target(
                 format!("frontier {i} does not exist ({} known)", list.len()),
             )
         })?;
-        (f.0, "frontier", None, None)
+        (f.xy, "frontier", None, None)
+    } else if let Some(i) = args.get("stairs").and_then(Value::as_u64) {
+        let list = h.stairs();
+        let s = list.get(i as usize).ok_or_else(|| {
+            Rejection::new(
+                RejectReason::UnknownStairs,
+                format!("stairs {i} do not exist ({} seen)", list.len()),
+            )
+        })?;
+        (s.xy, "stairs", None, None)
     } else if let Some(p) = args.get("place_id").and_then(Value::as_str) {
         let place = h
             .graph()

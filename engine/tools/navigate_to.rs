@@ -25,13 +25,14 @@ impl Builtin for NavigateTo {
         let evidence = json!({"type": "array", "items": {"type": "string"}});
         spec(
             ToolName::NavigateTo.as_str(),
-            "Invoke the Navigation Executor for a validated target: a world point, a grounded entity, a frontier, a map direction, a graph place, or the floor point under a pixel of a recorded view (observation_id with pixel [u, v] in that view's full-size pixels, u right, v down; refused with the measured reason when the pixel is outside the image, has no valid depth or shows a wall).",
+            "Invoke the Navigation Executor for a validated target: a world point, a grounded entity, a frontier, the far end of a staircase seen (stairs, on maps that climb steps), a map direction, a graph place, or the floor point under a pixel of a recorded view (observation_id with pixel [u, v] in that view's full-size pixels, u right, v down; refused with the measured reason when the pixel is outside the image, has no valid depth or shows a wall).",
             json!({"type": "object", "properties": {
                 "target": {"type": "array", "items": {"type": "number"}, "minItems": 2, "maxItems": 2},
                 "observation_id": {"type": "string", "pattern": "^ob-[0-9]{6}$"},
                 "pixel": {"type": "array", "items": {"type": "integer"}, "minItems": 2, "maxItems": 2},
                 "entity_id": {"type": "string", "pattern": "^en-[0-9]+$"},
                 "frontier": {"type": "integer", "minimum": 0},
+                "stairs": {"type": "integer", "minimum": 0},
                 "direction": {"enum": ["forward", "left", "right", "behind"]},
                 "place_id": {"type": "string", "pattern": "^pl-[0-9]+$"},
                 "distance_m": {"type": "number", "exclusiveMinimum": 0, "maximum": 20},

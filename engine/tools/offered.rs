@@ -4,7 +4,7 @@
 use serde_json::json;
 
 use super::registry::ToolRegistry;
-use crate::harness::Harness;
+use crate::harness::{Harness, stairs_direction};
 use crate::state::ObserveViews;
 use crate::tool_api::ToolName;
 use crate::validate::OfferedAction;
@@ -109,11 +109,28 @@ pub fn offered_actions(h: &Harness, registry: &ToolRegistry) -> Vec<OfferedActio
             ToolName::NavigateTo,
             json!({"frontier": i}),
             format!(
-                "explore the frontier at ({:.1}, {:.1}), {} cells, {:.1} m away",
-                f.0[0],
-                f.0[1],
-                f.1,
-                pose.dist_to(f.0)
+                "explore the frontier at ({:.1}, {:.1}), {} cells, {:.1} m away{}",
+                f.xy[0],
+                f.xy[1],
+                f.cells,
+                pose.dist_to(f.xy),
+                stairs_note(f.rise_m)
+            ),
+        ));
+    }
+    for (i, s) in h.stairs().iter().enumerate().take(OFFERED_FRONTIERS) {
+        let dir = if s.rise_m > 0.0 { "up" } else { "down" };
+        out.push(offer(
+            format!("take stairs-{i}"),
+            ToolName::NavigateTo,
+            json!({"stairs": i}),
+            format!(
+                "take the stairs {dir} to their far end seen at ({:.1}, {:.1}), {:.1} m {}, {:.1} m away",
+                s.xy[0],
+                s.xy[1],
+                s.rise_m.abs(),
+                if s.rise_m > 0.0 { "above this floor" } else { "below this floor" },
+                pose.dist_to(s.xy)
             ),
         ));
     }
@@ -174,4 +191,12 @@ pub fn offered_actions(h: &Harness, registry: &ToolRegistry) -> Vec<OfferedActio
         "ask the harness to stop here (validated)",
     ));
     out
+}
+
+/// A frontier up or down a staircase says so (only maps that climb steps measure it).
+fn stairs_note(rise_m: Option<f64>) -> String {
+    match (stairs_direction(rise_m), rise_m) {
+        (Some(dir), Some(r)) => format!(", {dir} stairs ({:.1} m from this floor)", r.abs()),
+        _ => String::new(),
+    }
 }

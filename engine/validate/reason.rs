@@ -21,6 +21,8 @@ pub enum RejectReason {
     UnknownEntity,
     UnknownPlace,
     UnknownFrontier,
+    /// A `stairs` index the map does not offer.
+    UnknownStairs,
     /// A measurement with nothing to measure (no view named, nothing grounded).
     MissingEvidence,
     /// The proposal serves another subgoal, or its target is not what the subgoal seeks.
@@ -69,6 +71,7 @@ impl RejectReason {
             RejectReason::UnknownEntity => "unknown_entity",
             RejectReason::UnknownPlace => "unknown_place",
             RejectReason::UnknownFrontier => "unknown_frontier",
+            RejectReason::UnknownStairs => "unknown_stairs",
             RejectReason::MissingEvidence => "missing_evidence",
             RejectReason::SubgoalMismatch => "subgoal_mismatch",
             RejectReason::FailureHistory => "failure_history",
@@ -133,6 +136,7 @@ mod tests {
             RejectReason::UnknownEntity,
             RejectReason::UnknownPlace,
             RejectReason::UnknownFrontier,
+            RejectReason::UnknownStairs,
             RejectReason::MissingEvidence,
             RejectReason::SubgoalMismatch,
             RejectReason::FailureHistory,
