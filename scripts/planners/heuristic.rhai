@@ -51,7 +51,7 @@ fn split_instruction(text, landmarks) {
 // Long (RxR-style) instructions narrate: "you are starting in the kitchen", "that is the end
 // of the route", "stand there for a moment". Only segments that ask for motion become TODOs.
 fn asks_to_move(seg, landmarks) {
-    if landmark_of(seg, landmarks) != "" { return true; }
+    if landmark_of(seg, landmarks) != "" || stairs_of(seg) != "" { return true; }
     // "..., then stop right next to it": the stop belongs to the previous segment.
     if seg.starts_with("stop") { return false; }
     for verb in ["walk", "go ", "head", "turn", "continue", "keep", "move", "enter", "exit",
@@ -372,6 +372,10 @@ fn distance(pose, xy) {
     (dx * dx + dy * dy).sqrt()
 }
 
+// What stairs to an unvisited floor are worth to an object search, in frontier cells (a
+// room's frontier is 100-300 cells).
+fn stairs_cells() { 150.0 }
+
 // Frontier exploration: the largest frontier not too close, weighted by distance.
 // After failed navigations the next-ranked frontier is tried, so an unreachable one is not
 // proposed again and again.
@@ -380,18 +384,31 @@ fn explore(s, updates) {
     if back != () {
         return reply(updates, action("backtrack", #{ place_id: back }));
     }
+    // Looking for an object, stairs to a floor not walked yet lead to a whole floor of
+    // unexplored space: they rank as a frontier of at least STAIRS_CELLS cells.
+    let object_search = s.task.target != () && s.active.kind != "route";
     let ranked = [];
     for f in s.frontiers {
         if f.dist_m < 0.6 { continue; }
-        ranked.push(#{ index: f.index, score: f.cells.to_float() / (1.0 + f.dist_m) });
+        let cells = f.cells.to_float();
+        if object_search && f.stairs != () && leads_to_new_floor(s, f.stairs) && cells < stairs_cells() {
+            cells = stairs_cells();
+        }
+        ranked.push(#{ args: #{ frontier: f.index }, score: cells / (1.0 + f.dist_m) });
+    }
+    if object_search {
+        for o in stair_options(s, "") {
+            if leads_to_new_floor(s, o.direction) {
+                ranked.push(#{ args: o.args, score: stairs_cells() / (1.0 + o.dist_m) });
+            }
+        }
     }
     ranked.sort(|a, b| if a.score > b.score { -1 } else if a.score < b.score { 1 } else { 0 });
     // Each frontier is tried once since the agent last moved; when all failed, they are
     // out of reach from here.
     let fails = failed_navs_since_a_move(s);
     if ranked.len() > 0 && fails < ranked.len() {
-        let pick = ranked[fails];
-        return reply(updates, action("navigate_to", #{ frontier: pick.index }));
+        return reply(updates, action("navigate_to", ranked[fails].args));
     }
     // No frontier: walk along the widest free direction, turning away from repeated failures;
     // boxed in (the walks fail), look all around again instead of asking for free moves.
@@ -417,6 +434,12 @@ fn route_step(s, active) {
     let fb = s.last_feedback;
     let last = feedback_tool(s);
     let final_segment = is_last_route(s, active);
+
+    // "Go up the stairs": only a map that climbs steps (s.floor) knows stairs and floors.
+    let stairs = stairs_of(seg);
+    if stairs != "" && s.floor != () {
+        return stairs_step(s, active, stairs, updates, final_segment);
+    }
 
     // Landmark segments: ground the landmark, approach it, complete with the observation.
     // The final one stays active until the stop is accepted: a refused stop (a look-alike,
@@ -556,4 +579,100 @@ fn landmark_of(seg, words) {
         if i >= 0 && (i > pos || (i == pos && w.len() > found.len())) { found = w; pos = i; }
     }
     found
+}
+
+// ---------------------------------------------------------------- stairs
+
+// "up", "down" or "any" when a route segment takes the stairs ("go up the stairs", "climb
+// the 18 steps of the staircase"); "" otherwise.
+fn stairs_of(seg) {
+    if !seg.contains("stair") { return ""; }
+    if seg.contains("down") || seg.contains("descend") { return "down"; }
+    if seg.contains(" up") || seg.contains("upstairs") || seg.contains("climb")
+       || seg.contains("ascend") { return "up"; }
+    "any"
+}
+
+// A floor's rank among the floors walked (0 = lowest).
+fn floor_level(floor, z) {
+    let n = 0;
+    for k in floor.known_z_m { if k < z - 0.5 { n += 1; } }
+    n
+}
+
+// Floors up (+) or down (-) from the start once the route's stair segments up to and
+// including `todo_id` are done.
+fn floors_wanted(s, todo_id) {
+    let off = 0;
+    for t in s.todos {
+        if t.kind != "route" { continue; }
+        let d = stairs_of(t.text);
+        if d == "up" { off += 1; }
+        if d == "down" { off -= 1; }
+        if t.todo_id == todo_id { break; }
+    }
+    off
+}
+
+// Stairs up or down (`dir`) from here lead to a floor not walked yet.
+fn leads_to_new_floor(s, dir) {
+    if s.floor == () { return false; }
+    for k in s.floor.known_z_m {
+        if dir == "up" && k > s.floor.z_m + 1.0 { return false; }
+        if dir == "down" && k < s.floor.z_m - 1.0 { return false; }
+    }
+    true
+}
+
+// Ways onto stairs going `want` ("up", "down"; "" either), nearest first: a staircase's far
+// end seen (s.stairs) or a frontier on one.
+fn stair_options(s, want) {
+    let out = [];
+    if s.stairs != () {
+        for st in s.stairs {
+            if (want != "" && st.direction != want) || st.dist_m < 0.5 { continue; }
+            out.push(#{ args: #{ stairs: st.index }, dist_m: st.dist_m, direction: st.direction });
+        }
+    }
+    for fr in s.frontiers {
+        if fr.stairs == () || (want != "" && fr.stairs != want) || fr.dist_m < 0.5 { continue; }
+        out.push(#{ args: #{ frontier: fr.index }, dist_m: fr.dist_m, direction: fr.stairs });
+    }
+    out.sort(|a, b| if a.dist_m < b.dist_m { -1 } else if a.dist_m > b.dist_m { 1 } else { 0 });
+    out
+}
+
+// A stair segment: walk to the stairs' frontier in the wanted direction and on up (or down)
+// until the body stands on the floor the route wants; complete it with the view from there.
+fn stairs_step(s, active, dir, updates, final_segment) {
+    let f = s.floor;
+    let level = floor_level(f, f.z_m) - floor_level(f, f.start_z_m);
+    let wanted = floors_wanted(s, active.todo_id);
+    let arrived = if dir == "any" { f.changes > 0 && level != 0 } else { level == wanted };
+    if !f.on_stairs && arrived {
+        if s.views.len() == 0 { return reply(updates, "observe"); }
+        updates.push(#{ todo_id: active.todo_id, status: "completed",
+                        result: "took the stairs " + dir + " to " + f.label,
+                        evidence_ids: [s.views[0].observation_id] });
+        if final_segment { return #{ todo_updates: updates, action: "request_stop", stop: true }; }
+        return reply(updates, "observe");
+    }
+    // On the stairs the way on is whichever stair frontier continues the climb; below the
+    // wanted floor it is up, above it down.
+    let want = if dir == "any" { "" } else if level < wanted { "up" } else { "down" };
+    let ranked = stair_options(s, want);
+    let fails = failed_navs_since_a_move(s);
+    if fails < ranked.len() {
+        let args = ranked[fails].args;
+        if active.todo_id != "task" { args.todo_id = active.todo_id; }
+        return reply(updates, action("navigate_to", args));
+    }
+    if ranked.len() > 0 && fails >= 3 {
+        updates.push(#{ todo_id: active.todo_id, status: "blocked",
+                        reason: "could not reach the stairs " + dir });
+        return reply(updates, "observe");
+    }
+    // No stairs in sight: look all around once, then explore for them.
+    if feedback_tool(s) != "observe" { return reply(updates, action("observe", #{ views: "four" })); }
+    explore(s, updates)
 }

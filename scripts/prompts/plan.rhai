@@ -33,6 +33,12 @@ fn build(h, memory) {
     }
 
     let tail = "Step " + s.steps + " of " + h.max_steps() + ".\n";
+    // Maps that climb steps keep one map per floor: say which one this is.
+    if s.floor != () && (s.floor.changes > 0 || s.stairs != ()) {
+        tail += "You are on " + s.floor.label + "; floors walked: " + s.floor.known_z_m.len() +
+            ". Stairs seen: " + (if s.stairs == () { 0 } else { s.stairs.len() }) +
+            " (offered as take stairs-i).\n";
+    }
     tail += "\nTODO list (address items by todo_id, not position):\n";
     for t in s.todos {
         tail += "- " + t.todo_id + " [" + t.status + "] " + t.text;
