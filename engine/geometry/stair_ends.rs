@@ -6,7 +6,11 @@
 //! Heights spread from the floor's cells like the climb chain of climb.rs: a free neighbour
 //! with hits joins when its surface is within one climb (plus the slope allowance across
 //! hitless cells) of the last; a hitless free cell carries the height for a short bridge.
-//! A drop, or a table top, is never reached, so it is no stair.
+//! A drop, or a table top, is never reached, so it is no stair. A bed's top can be: rays
+//! passing over it carve hitless free cells the chain bridges at the steepest slope. So a
+//! staircase up must show its treads: the surfaces seen past the rise span at least
+//! `MIN_FLIGHT_SPAN_M` (a bed's or a sofa's top is one level). Going down, the floor below is
+//! often all the camera sees, so the rule is for stairs up only.
 
 use std::collections::{HashMap, VecDeque};
 
@@ -47,6 +51,8 @@ pub struct StairInput<'a> {
     pub body: Option<(usize, f32)>,
 }
 
+/// Seen surfaces of a staircase up span at least this (under one riser), metres.
+const MIN_FLIGHT_SPAN_M: f32 = 0.1;
 /// Cells within this of a staircase's most extreme height are its end, metres.
 const END_BAND_M: f32 = 0.2;
 /// A hitless cell reached twice at heights closer than this is reached once.
@@ -92,6 +98,9 @@ pub fn stair_ends(input: &StairInput<'_>) -> Vec<StairEnd> {
                 0.0f32,
                 |best, z| if z.abs() > best.abs() { z } else { best },
             );
+        if extreme > 0.0 && seen_span(&members, input.hi, height) < MIN_FLIGHT_SPAN_M {
+            continue;
+        }
         let band: Vec<&usize> = members
             .iter()
             .filter(|i| (height(i) - extreme).abs() <= END_BAND_M)
@@ -114,6 +123,15 @@ pub fn stair_ends(input: &StairInput<'_>) -> Vec<StairEnd> {
     }
     out.sort_by_key(|e| std::cmp::Reverse(e.size_cells));
     out
+}
+
+/// Height range of the members that were hit (hitless ones carry a chain's height).
+fn seen_span(members: &[usize], hi: &[f32], height: impl Fn(&usize) -> f32) -> f32 {
+    let seen = members.iter().filter(|i| !hi[**i].is_nan()).map(height);
+    let (lo, top) = seen.fold((f32::INFINITY, f32::NEG_INFINITY), |(lo, top), z| {
+        (lo.min(z), top.max(z))
+    });
+    (top - lo).max(0.0)
 }
 
 /// Each free cell's surface height as reached from the floor (None: not reached). A cell
@@ -213,6 +231,14 @@ mod tests {
     }
 
     fn corridor_sloped(columns: &[(CellState, f32)], rise_per_cell: f32) -> Vec<StairEnd> {
+        corridor_bridged(columns, rise_per_cell, 2)
+    }
+
+    fn corridor_bridged(
+        columns: &[(CellState, f32)],
+        rise_per_cell: f32,
+        bridge_cells: u16,
+    ) -> Vec<StairEnd> {
         let spec = GridSpec::new(0.05, [0, 0], columns.len(), 3).unwrap();
         let mut cells = Vec::new();
         let mut hi = Vec::new();
@@ -227,7 +253,7 @@ mod tests {
             cells: &cells,
             hi: &hi,
             max_climb_m: 0.2,
-            bridge_cells: 2,
+            bridge_cells,
             rise_per_bridged_cell_m: rise_per_cell,
             rise_m: 0.3,
             min_cells: 6,
@@ -249,6 +275,25 @@ mod tests {
         let up: Vec<_> = (0..8).map(|k| (Free, 0.15 * k as f32)).collect();
         let ends = corridor(&up);
         assert!((ends[0].rise_m - 1.05).abs() < 1e-6, "{ends:?}");
+    }
+
+    #[test]
+    fn a_beds_top_is_no_stairs_up_but_the_floor_below_a_flight_is_stairs_down() {
+        // Floor, seven hitless cells (rays passing over the bed), then its 0.55 m top: the
+        // bridge reaches it (0.2 + 7 x 0.05 m), but one seen level is no flight.
+        let over = |top: &[f32]| {
+            let mut c = vec![(Free, 0.0)];
+            c.extend([(Free, NAN); 7]);
+            c.extend(top.iter().flat_map(|&z| [(Free, z); 5]));
+            c
+        };
+        assert!(corridor_bridged(&over(&[0.55, 0.55]), 0.05, 7).is_empty());
+        // Treads seen past the bridge are a flight.
+        let ends = corridor_bridged(&over(&[0.55, 0.7]), 0.05, 7);
+        assert_eq!(ends.len(), 1, "{ends:?}");
+        // Down, the floor at the flight's foot may be the one level seen.
+        let ends = corridor_bridged(&over(&[-0.55, -0.55]), 0.05, 7);
+        assert_eq!(ends.len(), 1, "{ends:?}");
     }
 
     #[test]
