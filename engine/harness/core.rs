@@ -53,7 +53,7 @@ pub struct FrontierSummary {
 const MIN_FRONTIER_CELLS: usize = 8;
 
 /// What the reachable frontiers depend on: the map's revision and the agent's map cell.
-type FrontierKey = (u64, [i64; 2]);
+pub(super) type FrontierKey = (u64, [i64; 2]);
 
 /// S_t of the paper: task, observation, pose, progress, event memory, ST graph — plus the
 /// sensors, the agent's map and the run's records. It holds state; the tools (engine/tools)
@@ -89,10 +89,11 @@ pub struct Harness {
     /// The maps of the floors the agent is not on (with `map` and `coverage` of the one it
     /// is on).
     pub(super) floors: super::floors::Floors,
-    /// Frontiers keyed by the map revision they were computed for (asked several times per
-    /// decision, the map changes once per step).
-    /// Frontiers keyed by (map revision, the agent's map cell): reachability depends on both.
+    /// Frontiers keyed by (map revision, the agent's map cell): asked several times per
+    /// decision, while the map changes once per step, and reachability depends on both.
     pub(super) frontier_cache: RefCell<Option<(FrontierKey, Vec<FrontierSummary>)>>,
+    /// Staircase ends, keyed and asked like the frontiers (stairs_view.rs).
+    pub(super) stairs_cache: RefCell<Option<(FrontierKey, Vec<crate::geometry::StairEnd>)>>,
     pub(super) tool_calls: BTreeMap<String, u32>,
     pub(super) faults: FaultPlan,
     pub(super) terminal: Option<Terminal>,
@@ -185,6 +186,7 @@ impl Harness {
             coverage,
             floors: super::floors::Floors::new(z_m),
             frontier_cache: RefCell::new(None),
+            stairs_cache: RefCell::new(None),
             tool_calls: BTreeMap::new(),
             faults,
             terminal: None,

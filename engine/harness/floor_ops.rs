@@ -71,7 +71,9 @@ impl Harness {
         self.map.set_body_z(z);
         self.coverage.set_body_z(z);
         self.map.clear_footprint(pose)?;
+        // The new active map may share the old one's revision number.
         *self.frontier_cache.borrow_mut() = None;
+        *self.stairs_cache.borrow_mut() = None;
         self.note_floor(&from, z);
         Ok(())
     }

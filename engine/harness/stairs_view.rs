@@ -17,6 +17,16 @@ impl Harness {
     /// flight the camera cannot see, and its far point is where the next view comes from.
     pub fn stairs(&self) -> Vec<StairEnd> {
         let pose = self.pose();
+        // Asked by the planner state, the offered actions and the target check each decision.
+        let key = (
+            self.map().revision(),
+            self.map().spec().global_cell(pose.xy()),
+        );
+        if let Some((k, list)) = self.stairs_cache.borrow().as_ref()
+            && *k == key
+        {
+            return list.clone();
+        }
         let radius = self.cfg().sim.agent_radius_m;
         let mut out = Vec::new();
         for mut end in self
@@ -35,6 +45,7 @@ impl Harness {
                 out.push(end);
             }
         }
+        *self.stairs_cache.borrow_mut() = Some((key, out.clone()));
         out
     }
 }
