@@ -127,6 +127,7 @@ impl Sensors for BoxSensors {
             pose: self.agent.pose,
             contact_xy: self.agent.last_contact,
             z_m: self.z_m(),
+            blocked_by: None,
         })
     }
 

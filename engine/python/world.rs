@@ -100,6 +100,10 @@ impl PyWorld {
                     Ok(z) if !z.is_none() => z.extract()?,
                     _ => 0.0,
                 };
+                let blocked_by: Option<String> = match out.get_item("blocked_by") {
+                    Ok(b) if !b.is_none() => Some(b.extract()?),
+                    _ => None,
+                };
                 if !z_m.is_finite() {
                     return Err(pyo3::exceptions::PyValueError::new_err(format!(
                         "world.step returned a height of {z_m}"
@@ -110,6 +114,7 @@ impl PyWorld {
                     pose: Pose2::new(pose[0], pose[1], pose[2]),
                     contact_xy: contact_xy.filter(|c| c.iter().all(|v| v.is_finite())),
                     z_m,
+                    blocked_by,
                 })
             };
             run().map_err(|e| py_error(py, e))

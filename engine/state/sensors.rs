@@ -20,7 +20,7 @@ pub struct SensorError {
 }
 
 /// Result of one environment action.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub struct StepResult {
     pub collided: bool,
     pub pose: Pose2,
@@ -30,6 +30,9 @@ pub struct StepResult {
     /// Height of the agent's feet after the step (the floor or stair under it), metres;
     /// 0 on the ground floor of every single-storey world.
     pub z_m: f64,
+    /// Why a blocked move was refused, when the world says ("a step 0.31 m high; the agent
+    /// climbs at most 0.20 m"): worlds with terrain do, flat ones only report the contact.
+    pub blocked_by: Option<String>,
 }
 
 /// Time spent inside the sensors, split so a run can report where the time goes, and the

@@ -3,7 +3,7 @@
 
 use serde_json::{Value, json};
 
-use super::drive::drive;
+use super::drive::{DriveEnd, drive};
 use super::tool::{Builtin, spec};
 use super::views::{ViewSet, observe_views};
 use crate::graph::FailureTarget;
@@ -53,7 +53,7 @@ impl Builtin for Backtrack {
         let tool = ToolName::Backtrack.as_str();
         h.stops_mut().backtracked(&place_id);
         h.targets_mut().moved_away();
-        let driven = drive(h, tool, position, plan, 0)?;
+        let driven = drive(h, tool, position, plan, 0, DriveEnd::Outcome)?;
         let dist = h.pose().dist_to(position);
         let observed = observe_views(h, ViewSet::Forward)?;
         let fresh = observed.evidence_ids.first().cloned();

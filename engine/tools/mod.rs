@@ -26,6 +26,7 @@ mod registry;
 mod request_stop;
 mod retrieve_memory;
 mod show_map;
+mod stairs_walk;
 mod tool;
 mod update;
 mod user_load;

@@ -4,10 +4,11 @@
 
 use serde_json::{Value, json};
 
-use super::drive::drive;
+use super::drive::{DriveEnd, drive};
 use super::nav_target::resolve_target;
 use super::pixel_target::{PixelPoint, is_pixel_target, resolve_pixel};
 use super::python_faults::python_fault;
+use super::stairs_walk::walk_stairs;
 use super::tool::{Builtin, spec};
 use crate::geometry::line_of_sight;
 use crate::graph::FailureTarget;
@@ -25,7 +26,7 @@ impl Builtin for NavigateTo {
         let evidence = json!({"type": "array", "items": {"type": "string"}});
         spec(
             ToolName::NavigateTo.as_str(),
-            "Invoke the Navigation Executor for a validated target: a world point, a grounded entity, a frontier, the far end of a staircase seen (stairs, on maps that climb steps), a map direction, a graph place, or the floor point under a pixel of a recorded view (observation_id with pixel [u, v] in that view's full-size pixels, u right, v down; refused with the measured reason when the pixel is outside the image, has no valid depth or shows a wall).",
+            "Invoke the Navigation Executor for a validated target: a world point, a grounded entity, a frontier, a staircase seen (stairs, on maps that climb steps: walked on past the end seen, leg by leg, until another floor), a map direction, a graph place, or the floor point under a pixel of a recorded view (observation_id with pixel [u, v] in that view's full-size pixels, u right, v down; refused with the measured reason when the pixel is outside the image, has no valid depth or shows a wall).",
             json!({"type": "object", "properties": {
                 "target": {"type": "array", "items": {"type": "number"}, "minItems": 2, "maxItems": 2},
                 "observation_id": {"type": "string", "pattern": "^ob-[0-9]{6}$"},
@@ -92,7 +93,14 @@ impl Builtin for NavigateTo {
                 .filter(|f| f.inject == FaultKind::Collision)
                 .map(|f| f.magnitude.unwrap_or(1.0).max(1.0) as u32)
                 .sum();
-            drive(h, tool, target.goal_xy, plan, collide)?
+            let stairs_rise = args
+                .get("stairs")
+                .and_then(Value::as_u64)
+                .and_then(|i| h.stairs().get(i as usize).map(|e| e.rise_m));
+            match stairs_rise {
+                Some(rise) => walk_stairs(h, tool, (target.goal_xy, plan), rise, collide)?,
+                None => drive(h, tool, target.goal_xy, plan, collide, DriveEnd::Outcome)?,
+            }
         };
         fb = fb
             .with("kind", target.kind)

@@ -125,7 +125,7 @@ pub fn offered_actions(h: &Harness, registry: &ToolRegistry) -> Vec<OfferedActio
             ToolName::NavigateTo,
             json!({"stairs": i}),
             format!(
-                "take the stairs {dir} to their far end seen at ({:.1}, {:.1}), {:.1} m {}, {:.1} m away",
+                "take the stairs {dir}, on to the next floor (their end seen at ({:.1}, {:.1}), {:.1} m {}, {:.1} m away)",
                 s.xy[0],
                 s.xy[1],
                 s.rise_m.abs(),
