@@ -55,13 +55,13 @@ fn up_the_stairs_the_upper_floor_gets_its_own_map_and_down_again_the_first_retur
     assert_eq!(h.floors().label(), "stairs (z 1.96 m)");
     assert!((h.map().floor_z_m() - 1.96).abs() < 1e-9);
     // Up to the top step (x 4.5, 2.8 m), 0.84 m above the provisional map's height: a fresh
-    // one at the body's. One or two flat steps could still be a tread walked sideways; the
-    // third (x 5.25) settles the body on the floor above.
+    // one at the body's. Up to four flat steps could still be a tread walked sideways or a
+    // landing crossed; the fifth (x 5.75) settles the body on the floor above.
     forward(&mut h, 2);
     assert_eq!(h.floors().label(), "stairs (z 1.96 m)");
     forward(&mut h, 1);
     assert_eq!(h.floors().label(), "stairs (z 2.80 m)");
-    forward(&mut h, 2);
+    forward(&mut h, 4);
     assert_eq!(h.floors().label(), "stairs (z 2.80 m)");
     forward(&mut h, 1);
     assert_eq!(h.floors().label(), "floor 1 (z 2.80 m)");
@@ -75,13 +75,13 @@ fn up_the_stairs_the_upper_floor_gets_its_own_map_and_down_again_the_first_retur
             "from stairs (z 2.80 m) to floor 1 (z 2.80 m) at z 2.80 m"
         ]
     );
-    // Turn around (six 30 degree turns) and walk down: at x 2.75 (0.84 m) the body is
+    // Turn around (six 30 degree turns) and walk back: at x 2.75 (0.84 m) the body is
     // 1.96 m below floor 1, a provisional map again; at x 2.0 it is 0.84 m below that and
     // within 0.5 m of floor 0, whose map (with everything it had seen) comes back.
     for _ in 0..6 {
         h.env_step(Action::TurnLeft, true).expect("turn");
     }
-    forward(&mut h, 10);
+    forward(&mut h, 12);
     assert_eq!(h.floors().label(), "stairs (z 0.84 m)");
     forward(&mut h, 2);
     assert_eq!(h.floors().label(), "stairs (z 0.84 m)");

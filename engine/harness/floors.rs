@@ -3,7 +3,8 @@
 //! the harness decides whether the body has reached another floor and swaps maps.
 //!
 //! A floor is known once the body walked flat ground there: `SETTLE_MOVES` forward moves in
-//! a row that kept its height (one or two fit on a stair's tread or a landing, sideways). On the way up or down a staircase, once the body is `SWITCH_M` or more from the
+//! a row that kept its height (fewer fit on a stair's tread sideways, or across a landing).
+//! On the way up or down a staircase, once the body is `SWITCH_M` or more from the
 //! active floor, a provisional map of the stairs at the body's height takes over (the map
 //! of the floor left behind would put everything ahead above its obstacle band); the first
 //! flat move then lands on a known floor within `SAME_FLOOR_M` or founds a new one, and the
@@ -21,9 +22,11 @@ pub const STAIRS_SWITCH_M: f64 = 0.6;
 pub const SAME_FLOOR_M: f64 = 0.5;
 /// Heights closer than this are the same (the world reports the support's top exactly).
 pub(super) const FLAT_M: f64 = 1e-6;
-/// Flat forward moves in a row that make the ground a floor (0.75 m of 0.25 m moves: more
-/// than a 1 m wide tread leaves a 0.36 m body).
-pub const SETTLE_MOVES: u32 = 3;
+/// Flat forward moves in a row that make the ground a floor (1.25 m of 0.25 m moves). Three
+/// (0.75 m) fit across an L stair's landing, a square of the stair's width walked corner to
+/// corner, and founded the landing of an 18-step stair as a floor at 2.02 m; a path that
+/// wanders on a landing can still take five (docs/storeys.md).
+pub const SETTLE_MOVES: u32 = 5;
 /// A frontier whose surfaces reach this far above or below its map's floor is up or down
 /// a staircase (two risers; a rug or a threshold is far less), metres.
 pub const STAIRS_RISE_M: f64 = 0.3;
@@ -101,6 +104,16 @@ pub(super) struct Parked {
     pub(super) number: usize,
     pub(super) map: AgentMap,
     pub(super) coverage: AgentMap,
+    /// Frontier cells its map had when the agent left (the map does not change while
+    /// parked), counted once there.
+    pub(super) frontier_cells: usize,
+}
+
+/// A floor the agent is not on, as the planner sees it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ParkedFloor {
+    pub z_m: f64,
+    pub frontier_cells: usize,
 }
 
 /// The floors other than the active one, and how the active one is labelled.
@@ -180,6 +193,18 @@ impl Floors {
             .collect();
         z.sort_by(f64::total_cmp);
         z
+    }
+
+    /// The known floors the agent is not on, with the frontier cells each has left.
+    pub fn parked(&self) -> Vec<ParkedFloor> {
+        self.parked
+            .iter()
+            .filter(|p| p.info.known)
+            .map(|p| ParkedFloor {
+                z_m: p.info.z_m,
+                frontier_cells: p.frontier_cells,
+            })
+            .collect()
     }
 
     /// More than one floor has been visited (the text the planner sees names the floor).
