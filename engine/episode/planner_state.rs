@@ -211,6 +211,16 @@ pub struct FloorView {
     pub known_z_m: Vec<f64>,
     /// Floor changes so far.
     pub changes: u32,
+    /// The floors walked that the agent is not on, with the frontier cells each has left
+    /// (a search that has used up this floor goes back to one).
+    pub parked: Vec<ParkedFloorView>,
+}
+
+/// One entry of `s.floor.parked`.
+#[derive(Debug, Clone, Serialize)]
+pub struct ParkedFloorView {
+    pub z_m: f64,
+    pub frontier_cells: usize,
 }
 
 impl FloorView {
@@ -226,6 +236,14 @@ impl FloorView {
             start_z_m: f.start_z_m(),
             known_z_m: f.known_z_m(),
             changes: f.changes(),
+            parked: f
+                .parked()
+                .into_iter()
+                .map(|p| ParkedFloorView {
+                    z_m: p.z_m,
+                    frontier_cells: p.frontier_cells,
+                })
+                .collect(),
         })
     }
 }

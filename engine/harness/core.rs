@@ -50,7 +50,7 @@ pub struct FrontierSummary {
 }
 
 /// Smallest frontier worth offering, in cells (5 cm cells: 8 cells = 40 cm of boundary).
-const MIN_FRONTIER_CELLS: usize = 8;
+pub(super) const MIN_FRONTIER_CELLS: usize = 8;
 
 /// What the reachable frontiers depend on: the map's revision and the agent's map cell.
 pub(super) type FrontierKey = (u64, [i64; 2]);

@@ -2,9 +2,9 @@
 //! maps learn the body's height, and a forward move may swap the active map for another
 //! floor's.
 
-use super::core::Harness;
+use super::core::{Harness, MIN_FRONTIER_CELLS};
 use super::floors::{FLAT_M, FloorInfo, FloorMove, Floors, Parked, floor_move};
-use crate::geometry::{AgentMap, GeometryError};
+use crate::geometry::{AgentMap, GeometryError, frontiers};
 use crate::record::EventNote;
 
 impl Harness {
@@ -59,11 +59,16 @@ impl Harness {
         let old_coverage = std::mem::replace(&mut self.coverage, coverage);
         // A provisional map of the stairs is not kept: the floors at its ends are.
         if let (true, Some(n)) = (self.floors.active.known, self.floors.active_number) {
+            let frontier_cells = frontiers(&old_map, MIN_FRONTIER_CELLS)
+                .iter()
+                .map(|f| f.size_cells)
+                .sum();
             self.floors.parked.push(Parked {
                 info: self.floors.active,
                 number: n,
                 map: old_map,
                 coverage: old_coverage,
+                frontier_cells,
             });
         }
         self.floors.active = info;

@@ -32,7 +32,7 @@ pub use core::{FrontierSummary, Harness, HarnessError, HarnessInit, Switches, Te
 pub use decision_record::DecisionRecord;
 pub use faults::{FaultPlan, FaultRule, injects, magnitude};
 pub use floors::{
-    FloorInfo, FloorMove, Floors, SAME_FLOOR_M, STAIRS_RISE_M, SWITCH_M, floor_move,
+    FloorInfo, FloorMove, Floors, ParkedFloor, SAME_FLOOR_M, STAIRS_RISE_M, SWITCH_M, floor_move,
     stairs_direction,
 };
 pub use history::{HistoryImage, HistoryStore};

@@ -402,6 +402,14 @@ fn explore(s, updates) {
                 ranked.push(#{ args: o.args, score: stairs_cells() / (1.0 + o.dist_m) });
             }
         }
+        // A floor walked before with frontiers left ranks like one frontier of them, as far
+        // away as the stairs plus the flight and back out.
+        let back = unfinished_floor(s);
+        if back != () {
+            let cells = if back.cells > 300 { 300.0 } else { back.cells.to_float() };
+            let way = back.ways[0];
+            ranked.push(#{ args: way.args, score: cells / (1.0 + way.dist_m + flight_m()) });
+        }
     }
     ranked.sort(|a, b| if a.score > b.score { -1 } else if a.score < b.score { 1 } else { 0 });
     // Each frontier is tried once since the agent last moved; when all failed, they are
@@ -410,6 +418,7 @@ fn explore(s, updates) {
     if ranked.len() > 0 && fails < ranked.len() {
         return reply(updates, action("navigate_to", ranked[fails].args));
     }
+
     // No frontier: walk along the widest free direction, turning away from repeated failures;
     // boxed in (the walks fail), look all around again instead of asking for free moves.
     if failed_navs_since_a_move(s) >= 2 && feedback_tool(s) != "observe" {
@@ -622,6 +631,33 @@ fn leads_to_new_floor(s, dir) {
         if dir == "down" && k < s.floor.z_m - 1.0 { return false; }
     }
     true
+}
+
+// Frontier cells a floor left behind needs for a search to go back to it (a corner's
+// leftovers are not worth a flight of stairs).
+fn unfinished_floor_cells() { 60 }
+
+// What taking a flight and walking out of the stairwell costs a search, metres.
+fn flight_m() { 10.0 }
+
+// The floor walked before with the most frontier cells left (at least
+// unfinished_floor_cells(), and twice this floor's), and the ways onto stairs towards it,
+// nearest first; () on maps that do not climb, on the stairs, when no floor has that many
+// left or no stairs lead there.
+fn unfinished_floor(s) {
+    if s.floor == () || s.floor.on_stairs { return (); }
+    let best = ();
+    for p in s.floor.parked {
+        if p.frontier_cells >= unfinished_floor_cells()
+           && (best == () || p.frontier_cells > best.frontier_cells) { best = p; }
+    }
+    // Not while this floor has half as many left: a search would go back and forth.
+    let here = 0;
+    for f in s.frontiers { here += f.cells; }
+    if best == () || best.frontier_cells < 2 * here { return (); }
+    let ways = stair_options(s, if best.z_m > s.floor.z_m { "up" } else { "down" });
+    if ways.len() == 0 { return (); }
+    #{ cells: best.frontier_cells, ways: ways }
 }
 
 // Ways onto stairs going `want` ("up", "down"; "" either), nearest first: a staircase's far
