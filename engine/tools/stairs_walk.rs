@@ -24,9 +24,9 @@ const MAX_LEGS: u32 = 8;
 /// A leg that moves the body less than this (and changes no map) ends the walk, metres.
 const MIN_LEG_MOVE_M: f64 = 0.25;
 /// With no stairs end seen on a provisional map, the walk goes on this far along the
-/// heading (the heading a leg up or down the flight ends with), metres.
+/// flight's heading (the body's at the last map swap), metres.
 const STRAIGHT_ON_M: f64 = 1.0;
-/// Forward moves of one leg that feels its way (three treads of 0.27 m at 0.25 m a move).
+/// Forward moves of one leg that feels its way (0.75 m: about three 0.27 m treads).
 const FEEL_MOVES: u32 = 3;
 
 /// Walk the stairs whose seen end is `goal` (planned as `plan`); `rise_m` says up (+) or
