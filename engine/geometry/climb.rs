@@ -14,6 +14,7 @@
 use std::collections::{HashMap, VecDeque};
 
 use super::cell_state::CellState;
+use super::grid::four_neighbours;
 
 /// How far (metres of hitless free cells) a surface's height carries: a little more than a
 /// tread, so one unseen tread does not break a staircase.
@@ -79,16 +80,8 @@ pub fn climbable(input: &ClimbInput<'_>) -> Vec<bool> {
             queue.push_back((i, h, input.bridge_cells));
         }
     }
-    let (w, hgt) = (input.width, input.height);
     while let Some((i, h, left)) = queue.pop_front() {
-        let (x, y) = (i % w, i / w);
-        let neighbours = [
-            (x > 0).then(|| i - 1),
-            (x + 1 < w).then(|| i + 1),
-            (y > 0).then(|| i - w),
-            (y + 1 < hgt).then(|| i + w),
-        ];
-        for j in neighbours.into_iter().flatten() {
+        for j in four_neighbours(i, input.width, n).into_iter().flatten() {
             let next = match (input.cells[j], input.surface(j)) {
                 (CellState::Unknown, _) => None,
                 (CellState::Occupied, Some(top)) | (CellState::Free, Some(top)) => {

@@ -145,6 +145,19 @@ fn global_index(x: f64, cell_m: f64) -> i64 {
     (x / cell_m).floor() as i64
 }
 
+/// The 4-neighbours of row-major cell `i` in a grid `width` cells wide holding `len` cells:
+/// left, right, the row before, the row after (None past an edge). Flood fills walk them in
+/// this order.
+pub fn four_neighbours(i: usize, width: usize, len: usize) -> [Option<usize>; 4] {
+    let x = i % width;
+    [
+        (x > 0).then(|| i - 1),
+        (x + 1 < width).then(|| i + 1),
+        (i >= width).then(|| i - width),
+        (i + width < len).then(|| i + width),
+    ]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -15,7 +15,7 @@
 use std::collections::{HashMap, VecDeque};
 
 use super::cell_state::CellState;
-use super::grid::GridSpec;
+use super::grid::{GridSpec, four_neighbours};
 
 /// One staircase's far end as seen: the band of cells within `END_BAND_M` of its most
 /// extreme height.
@@ -63,7 +63,7 @@ const DOWN_BRIDGE_MAX_M: f64 = 5.0;
 /// The staircases' far ends, largest first.
 pub fn stair_ends(input: &StairInput<'_>) -> Vec<StairEnd> {
     let heights = spread_heights(input);
-    let (w, h) = (input.spec.width, input.spec.height);
+    let w = input.spec.width;
     let on_stairs = |i: usize| heights[i].is_some_and(|z| z.abs() >= input.rise_m);
     let mut seen = vec![false; heights.len()];
     let mut out = Vec::new();
@@ -76,13 +76,7 @@ pub fn stair_ends(input: &StairInput<'_>) -> Vec<StairEnd> {
         let mut members = Vec::new();
         while let Some(i) = queue.pop_front() {
             members.push(i);
-            let (x, y) = ((i % w) as i64, (i / w) as i64);
-            for (dx, dy) in [(1, 0), (-1, 0), (0, 1), (0, -1)] {
-                let (nx, ny) = (x + dx, y + dy);
-                if nx < 0 || ny < 0 || nx >= w as i64 || ny >= h as i64 {
-                    continue;
-                }
-                let j = ny as usize * w + nx as usize;
+            for j in four_neighbours(i, w, heights.len()).into_iter().flatten() {
                 if !seen[j] && on_stairs(j) {
                     seen[j] = true;
                     queue.push_back(j);
@@ -170,16 +164,11 @@ fn spread_heights(input: &StairInput<'_>) -> Vec<Option<f32>> {
         height[i] = Some(z);
         queue.push_back((i, z, 0));
     }
-    let w = input.spec.width;
     while let Some((i, z, bridged)) = queue.pop_front() {
-        let (x, y) = (i % w, i / w);
-        let neighbours = [
-            (x > 0).then(|| i - 1),
-            (x + 1 < w).then(|| i + 1),
-            (y > 0).then(|| i - w),
-            (i + w < n).then(|| i + w),
-        ];
-        for j in neighbours.into_iter().flatten() {
+        for j in four_neighbours(i, input.spec.width, n)
+            .into_iter()
+            .flatten()
+        {
             if !free(j) {
                 continue;
             }
