@@ -602,6 +602,11 @@ class World:
         """What draws observation frames: {requested, active, reason}."""
         return dict(self._renderer)
 
+    def has_storeys(self):
+        """The body moves over more than one floor (a house with storeys, a scan whose
+        walkable surfaces show several)."""
+        return self._terrain is not None
+
     def labels(self):
         self._alive()
         return dict(self._labels)

@@ -20,13 +20,15 @@ use super::script_api::HarnessHandle;
 use super::startup::{open_world, perception_json, perception_record, start_harness};
 use crate::harness::{Harness, HistoryStore};
 use crate::planner::{Transcript, Unavailable};
+use crate::python::PyWorld;
 use crate::python::project_root;
 use crate::record::names::{terminal_name, terminal_text};
 use crate::record::provenance::{RunProvenance, file_hashes, planner_provenance, unix_now};
 use crate::record::{EventNote, RUN_FILE, RunDir, git_revision, sha256_hex};
-use crate::scenario::PlannerKind;
+use crate::scenario::{PlannerKind, Scenario};
 use crate::score::Oracle;
 use crate::script::describe_eval_error;
+use crate::state::HarnessConfig;
 
 /// What a finished episode reports.
 #[derive(Debug, Clone)]
@@ -130,6 +132,14 @@ pub fn run_episode(
     let (world, truth, renderer) = open_world(&scenario, &cfg)?;
     provenance.renderer = Some(renderer.clone());
     write_provenance(&provenance)?;
+    if climbs_a_scan(&scenario, &cfg, &world) {
+        // A scan's floors are joined only by its stairs: its map climbs them (config.json
+        // records the map as it runs).
+        cfg.map.climb_steps = true;
+        run_dir
+            .write_json("config.json", &cfg)
+            .map_err(io_err(&run_root))?;
+    }
     // Recorded and replayed MLLM runs verify with the verify prompt.
     let stop_verifier = kind == PlannerKind::Heuristic;
     let (mut harness, oracle) = start_harness(
@@ -345,4 +355,11 @@ fn end_episode_planner_unavailable(h: &mut Harness, u: &Unavailable, progress: &
     note.failed_calls = Some(u.failed_calls);
     note.final_failure = Some(u.final_failure);
     let _ = h.end_for("planner_unavailable", note);
+}
+
+/// A scene mesh whose walkable surfaces show more than one floor turns on `map.climb_steps`
+/// (a generated house says it in its scenario; an imported scan cannot know its floors
+/// before the mesh world has read it).
+fn climbs_a_scan(scenario: &Scenario, cfg: &HarnessConfig, world: &PyWorld) -> bool {
+    scenario.world.mesh.is_some() && world.has_storeys() && !cfg.map.climb_steps
 }

@@ -24,6 +24,7 @@ pub struct PyWorld {
     world: Py<PyAny>,
     pub timers: SensorTimers,
     renderer: RendererStatus,
+    storeys: bool,
 }
 
 pub(super) fn json_to_py<'py>(py: Python<'py>, value: &Value) -> PyResult<Bound<'py, PyAny>> {
@@ -51,7 +52,7 @@ impl PyWorld {
         let started = Instant::now();
         ensure_initialized()?;
         Python::attach(|py| {
-            let build = || -> PyResult<(Py<PyAny>, Py<PyAny>, RendererStatus)> {
+            let build = || -> PyResult<(Py<PyAny>, Py<PyAny>, RendererStatus, bool)> {
                 let module = py.import("world")?;
                 let pair = module.getattr("open_world")?.call1((
                     json_to_py(py, spec)?,
@@ -63,10 +64,11 @@ impl PyWorld {
                 let status = serde_json::from_value(status).map_err(|e| {
                     pyo3::exceptions::PyValueError::new_err(format!("renderer_status: {e}"))
                 })?;
-                Ok((world.unbind(), truth.unbind(), status))
+                let storeys: bool = world.call_method0("has_storeys")?.extract()?;
+                Ok((world.unbind(), truth.unbind(), status, storeys))
             };
             build()
-                .map(|(world, truth, renderer)| {
+                .map(|(world, truth, renderer, storeys)| {
                     let sensors = Self {
                         world,
                         timers: SensorTimers {
@@ -74,6 +76,7 @@ impl PyWorld {
                             ..SensorTimers::default()
                         },
                         renderer,
+                        storeys,
                     };
                     (sensors, PyGroundTruth::from_python(truth))
                 })
@@ -259,6 +262,11 @@ impl PyWorld {
     /// What draws observation frames and why (`sim.renderer`, the EGL self-check).
     pub fn renderer_status(&self) -> &RendererStatus {
         &self.renderer
+    }
+
+    /// The body moves over more than one floor (`World.has_storeys`).
+    pub fn has_storeys(&self) -> bool {
+        self.storeys
     }
 
     /// Observation frames come from EGL (so they are not TinyRenderer's, which the map uses).

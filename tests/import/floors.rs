@@ -1,8 +1,8 @@
 //! Episodes across floors: the two-storey fixture's house exported as a scene mesh
 //! (`python_tools/house_mesh.py`), a hand-written R2R-CE file whose goal is upstairs, and a
 //! start inside the refrigerator. The goal upstairs is imported as `task.goal_z` (no episode
-//! is flagged as unable to succeed), and the import counts the start that is not on a
-//! walkable floor, with its reason.
+//! is flagged as unable to succeed), the import counts the start that is not on a walkable
+//! floor, with its reason, and the imported route up the stairs runs to success.
 
 use std::process::Command;
 
@@ -106,6 +106,26 @@ fn a_goal_upstairs_is_imported_with_its_floor_and_a_start_in_furniture_is_counte
     let suite = std::fs::read_to_string(out.join("suite.yaml")).unwrap();
     assert!(!suite.contains("multi_floor"), "{suite}");
     assert_eq!(suite.matches("cross_floor: true").count(), 2, "{suite}");
+
+    // The imported route runs on the exported mesh: the mesh world finds its two floors,
+    // the map climbs the stairs, and the agent stops in the bedroom upstairs.
+    let run = d.join("run-up");
+    let o = harnessvln(&["run", p(&out.join("r2r-1.yaml")), "--out", p(&run)]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let metrics: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(run.join("metrics.json")).unwrap()).unwrap();
+    assert_eq!(metrics["success"], 1, "{metrics}");
+    let config = std::fs::read_to_string(run.join("config.json")).unwrap();
+    let config: serde_json::Value = serde_json::from_str(&config).unwrap();
+    assert_eq!(
+        config["map"]["climb_steps"], true,
+        "a scan with two floors climbs"
+    );
+    let events = std::fs::read_to_string(run.join("events.jsonl")).unwrap();
+    assert!(
+        events.contains("\"floor_changed\"") && events.contains("to floor 1 (z 2.80 m)"),
+        "{events}"
+    );
 }
 
 #[test]
