@@ -202,6 +202,9 @@ impl StairsView {
 pub struct FloorView {
     /// "floor 1 (z 2.80 m)", or "stairs (z 1.93 m)" on the way between floors.
     pub label: String,
+    /// The floor number memory files places under (the start's is 0; on the stairs, the
+    /// floor left): `place.floor` of the retrieval set compares with it.
+    pub number: usize,
     /// On a provisional map of the stairs, between floors.
     pub on_stairs: bool,
     /// The active map's floor height and the start's, metres.
@@ -231,6 +234,7 @@ impl FloorView {
         let f = h.floors();
         Some(Self {
             label: f.label(),
+            number: f.number(),
             on_stairs: f.on_stairs(),
             z_m: f.z_m(),
             start_z_m: f.start_z_m(),

@@ -39,6 +39,8 @@ impl RetrievalSet {
     /// one line of the navigable links among the retrieved places.
     pub fn render_text(&self) -> String {
         let mut out = String::new();
+        // One-storey memory reads as it always did; once a place is upstairs, each names its floor.
+        let name_floors = self.places.iter().any(|p| p.floor != 0);
         push_line(
             &mut out,
             &format!(
@@ -69,6 +71,9 @@ impl RetrievalSet {
                 p.position[0],
                 p.position[1]
             );
+            if name_floors {
+                let _ = write!(line, " on floor {}", p.floor);
+            }
             if let Some(d) = p.distance_m {
                 let _ = write!(line, " {d:.1} m away");
             }

@@ -82,6 +82,9 @@ pub struct RetrievedPlace {
     /// For a neighbour: the seed it was reached from.
     pub via: Option<String>,
     pub position: [f64; 2],
+    /// The floor it is on (the start's is 0).
+    pub floor: usize,
+    /// Straight-line distance in the plane, whatever the floor.
     pub distance_m: Option<f64>,
     pub score: ScoreBreakdown,
     /// Subgoal words first, then the most distinctive; at most `retrieval_tokens_per_place`.
@@ -434,6 +437,7 @@ impl StGraph {
                 role,
                 via: via.map(|v| self.place(v).place_id.clone()),
                 position: p.position,
+                floor: p.floor,
                 distance_m: q
                     .agent_xy
                     .map(|a| (a[0] - p.position[0]).hypot(a[1] - p.position[1])),

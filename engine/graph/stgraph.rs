@@ -149,7 +149,7 @@ impl StGraph {
             finite("entity confidence", e.confidence)?;
         }
 
-        let (k, new_place) = match self.nearest_place(pos) {
+        let (k, new_place) = match self.nearest_place(pos, obs.floor) {
             Some(k) => {
                 self.merge_into_place(k, obs, pos);
                 (k, false)
@@ -193,10 +193,11 @@ impl StGraph {
         })
     }
 
-    fn nearest_place(&self, pos: [f64; 2]) -> Option<u32> {
+    fn nearest_place(&self, pos: [f64; 2], floor: usize) -> Option<u32> {
         let r = self.config.place_merge_m;
         self.place_grid
             .near((), pos)
+            .filter(|&k| self.place(k).floor == floor)
             .map(|k| (k, dist(self.place(k).position, pos)))
             .filter(|&(_, d)| d < r)
             .min_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)))
@@ -209,6 +210,7 @@ impl StGraph {
         let node = self.graph.add_node(StNode::Place(PlaceNode {
             place_id: place_id.clone(),
             position: pos,
+            floor: obs.floor,
             observation_ids: vec![obs.observation_id.clone()],
             waypoints: vec![pos],
             first_seen: obs.step,
@@ -292,6 +294,7 @@ impl StGraph {
         let nearest = self
             .entity_grid
             .near(cat, e.position)
+            .filter(|&ek| self.entity(ek).floor == e.floor)
             .map(|ek| (ek, dist(self.entity(ek).position, e.position)))
             .filter(|&(_, d)| d < r)
             .min_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)))
@@ -351,6 +354,7 @@ impl StGraph {
                     category,
                     aliases,
                     position: e.position,
+                    floor: e.floor,
                     confidence: conf,
                     supporting_views: vec![e.observation_id.clone()],
                     first_seen: step,

@@ -11,6 +11,7 @@ fn obs(id: &str, x: f64, y: f64, step: u32, tokens: &[&str]) -> PlaceObservation
         position: [x, y],
         step,
         tokens: tokens.iter().map(|s| s.to_string()).collect(),
+        floor: 0,
     }
 }
 
@@ -21,6 +22,7 @@ fn ent(category: &str, x: f64, y: f64, id: &str) -> EntityObservation {
         position: [x, y],
         confidence: 0.9,
         observation_id: id.into(),
+        floor: 0,
     }
 }
 
@@ -586,4 +588,49 @@ proptest! {
         let q = RetrievalQuery { subgoal_key: "g", text: "hall", now_step: xs.len() as u32, agent_xy: None, current_place: None };
         prop_assert!(g.retrieve(&q).places.len() <= 5);
     }
+}
+
+#[test]
+fn places_and_entities_on_different_floors_do_not_merge_and_the_text_names_the_floor() {
+    let mut g = graph();
+    g.consolidate(
+        &obs("ob-1", 2.0, 1.0, 1, &[]),
+        &[ent("bed", 3.0, 1.0, "ob-1")],
+    )
+    .expect("ground floor");
+    let text = |g: &mut StGraph| {
+        let q = RetrievalQuery {
+            subgoal_key: "todo-1",
+            text: "bed",
+            now_step: 3,
+            agent_xy: Some([2.0, 1.0]),
+            current_place: None,
+        };
+        g.retrieve(&q).render_text()
+    };
+    assert!(
+        !text(&mut g).contains("on floor"),
+        "one floor reads as before"
+    );
+    // Straight above, 0.1 m over: another place, and another bed.
+    let up = PlaceObservation {
+        floor: 1,
+        ..obs("ob-2", 2.1, 1.0, 2, &[])
+    };
+    let bed_up = EntityObservation {
+        floor: 1,
+        ..ent("bed", 3.0, 1.0, "ob-2")
+    };
+    let r = g.consolidate(&up, &[bed_up]).expect("upper floor");
+    assert!(r.new_place, "no merge across floors");
+    assert_eq!(r.new_entity_ids, vec!["en-0002".to_string()]);
+    assert_eq!(g.place_by_id("pl-0002").unwrap().floor, 1);
+    assert_eq!(g.entity_by_id("en-0002").unwrap().floor, 1);
+    let t = text(&mut g);
+    assert!(t.contains("on floor 1") && t.contains("on floor 0"), "{t}");
+    // Back downstairs at the first place: it merges there.
+    let again = g
+        .consolidate(&obs("ob-3", 2.0, 1.1, 3, &[]), &[])
+        .expect("back");
+    assert_eq!(again.place_id, "pl-0001");
 }

@@ -12,6 +12,10 @@ pub struct PlaceObservation {
     /// Optional landmark or room words (e.g. from the instruction or a captioner).
     #[serde(default)]
     pub tokens: Vec<String>,
+    /// The floor it was captured on (floors are numbered as the agent finds them; the
+    /// start's is 0). Places on different floors never merge.
+    #[serde(default)]
+    pub floor: usize,
 }
 
 /// A detection with a metric position hypothesis, from the observation it was seen in.
@@ -24,6 +28,9 @@ pub struct EntityObservation {
     /// In [0, 1]; values outside are clamped.
     pub confidence: f64,
     pub observation_id: String,
+    /// The floor of the view it was seen in; entities on different floors never merge.
+    #[serde(default)]
+    pub floor: usize,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -41,6 +48,8 @@ pub struct PlaceNode {
     pub place_id: String,
     /// Mean of the positions of the observations merged into it.
     pub position: [f64; 2],
+    /// The floor it is on (see [`PlaceObservation::floor`]).
+    pub floor: usize,
     pub observation_ids: Vec<String>,
     /// Traversable points: observation positions, at least `waypoint_spacing_m` apart,
     /// at most `max_waypoints_per_place`.
@@ -65,6 +74,8 @@ pub struct EntityNode {
     pub aliases: Vec<String>,
     /// Confidence-weighted mean of the merged detections' positions.
     pub position: [f64; 2],
+    /// The floor it was seen on.
+    pub floor: usize,
     /// Highest confidence of any supporting detection.
     pub confidence: f64,
     /// Observations it was seen in.

@@ -38,6 +38,7 @@ impl Harness {
             FloorMove::Confirm => {
                 self.floors.active.known = true;
                 self.floors.active_number = Some(self.floors.found);
+                self.floors.last_number = self.floors.found;
                 self.floors.found += 1;
                 self.note_floor(&from, z);
                 return Ok(());
@@ -73,6 +74,9 @@ impl Harness {
         }
         self.floors.active = info;
         self.floors.active_number = number;
+        if let Some(n) = number {
+            self.floors.last_number = n;
+        }
         self.map.set_body_z(z);
         self.coverage.set_body_z(z);
         self.map.clear_footprint(pose)?;

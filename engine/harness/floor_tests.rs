@@ -1,23 +1,10 @@
 //! The harness keeps a map per floor: up a staircase of the test world (the body's height
-//! follows the ground; 10 treads of 0.28 m from x = 2.1 to 4.6 m, the upper floor at 2.8 m;
-//! the agent's 0.25 m steps land mid-tread).
+//! follows the ground; `test_support::stair_room`: 10 treads of 0.28 m from x = 2.1 to
+//! 4.6 m, the upper floor at 2.8 m; the agent's 0.25 m steps land mid-tread).
 
-use crate::geometry::test_sensors::BoxSensors;
-use crate::geometry::testworld::BoxWorld;
 use crate::harness::Harness;
-use crate::harness::test_support::{harness, objectnav, test_config};
-use crate::state::{Action, Pose2};
-
-fn stairs(xy: [f64; 2]) -> f64 {
-    let x = xy[0];
-    if x < 2.1 {
-        0.0
-    } else if x < 4.6 {
-        (((x - 2.1) / 0.25).floor() + 1.0) * 0.28
-    } else {
-        2.8
-    }
-}
+use crate::harness::test_support::{harness, objectnav, stair_room, test_config};
+use crate::state::Action;
 
 fn floor_notes(h: &Harness) -> Vec<String> {
     h.record()
@@ -37,13 +24,7 @@ fn forward(h: &mut Harness, n: usize) {
 
 #[test]
 fn up_the_stairs_the_upper_floor_gets_its_own_map_and_down_again_the_first_returns() {
-    let sensors = BoxSensors::new(
-        BoxWorld::room([0.0, 0.0], [10.0, 4.0], 0.1),
-        &test_config().sim,
-        Pose2::new(1.0, 2.0, 0.0),
-    )
-    .with_ground(stairs);
-    let mut h = harness(sensors, objectnav("bed"));
+    let mut h = harness(stair_room(), objectnav("bed"));
     let ground_cells = h.map().explored_cells();
     assert_eq!(h.floors().label(), "floor 0 (z 0.00 m)");
     // x 1.0 -> 3.5: up to 1.68 m, still the ground floor's map.

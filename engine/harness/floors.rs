@@ -123,6 +123,8 @@ pub struct Floors {
     pub(super) active: FloorInfo,
     /// Known floors are numbered in the order they were found (the start's is 0).
     pub(super) active_number: Option<usize>,
+    /// The number of the known floor the agent was on last (on the stairs: the one it left).
+    pub(super) last_number: usize,
     pub(super) found: usize,
     /// The start's floor height, metres.
     pub(super) start_z_m: f64,
@@ -142,6 +144,7 @@ impl Floors {
                 known: true,
             },
             active_number: Some(0),
+            last_number: 0,
             found: 1,
             start_z_m,
             changes: 0,
@@ -181,6 +184,29 @@ impl Floors {
         self.changes
     }
 
+    /// The number of the floor memory files what the agent sees under: the active floor's,
+    /// or on the stairs the one it left.
+    pub fn number(&self) -> usize {
+        self.active_number.unwrap_or(self.last_number)
+    }
+
+    /// The floor with this number is not the one the agent stands on (on the stairs, every
+    /// floor is elsewhere).
+    pub fn elsewhere(&self, number: usize) -> bool {
+        self.active_number != Some(number)
+    }
+
+    /// Height of the known floor with this number, if it has been walked.
+    pub fn z_of(&self, number: usize) -> Option<f64> {
+        if self.active_number == Some(number) {
+            return Some(self.active.z_m);
+        }
+        self.parked
+            .iter()
+            .find(|p| p.info.known && p.number == number)
+            .map(|p| p.info.z_m)
+    }
+
     /// Heights of the floors walked so far (known ones), lowest first.
     pub fn known_z_m(&self) -> Vec<f64> {
         let mut z: Vec<f64> = self
@@ -205,6 +231,19 @@ impl Floors {
                 frontier_cells: p.frontier_cells,
             })
             .collect()
+    }
+
+    /// The maps of the known floors the agent is not on: (number, height, map).
+    pub fn parked_maps(&self) -> impl Iterator<Item = (usize, f64, &AgentMap)> {
+        self.parked
+            .iter()
+            .filter(|p| p.info.known)
+            .map(|p| (p.number, p.info.z_m, &p.map))
+    }
+
+    /// The active floor's number, unless the active map is a provisional one of the stairs.
+    pub fn active_number(&self) -> Option<usize> {
+        self.active_number
     }
 
     /// More than one floor has been visited (the text the planner sees names the floor).

@@ -31,6 +31,7 @@ impl Harness {
             position: self.pose().xy(),
             step: self.steps(),
             tokens,
+            floor: self.floors.number(),
         };
         let entities = std::mem::take(&mut self.pending_entities);
         let result = self.graph.consolidate(&place, &entities)?;

@@ -43,6 +43,29 @@ pub(crate) fn room() -> BoxSensors {
     )
 }
 
+/// A 10 x 4 m room with a staircase under the body (frames are still rendered from the
+/// floor, so no map sees treads): 10 treads of 0.28 m from x = 2.1 to 4.6 m, the upper
+/// floor at 2.8 m; the agent at (1, 2) facing +x, whose 0.25 m steps land mid-tread.
+pub(crate) fn stair_room() -> BoxSensors {
+    BoxSensors::new(
+        BoxWorld::room([0.0, 0.0], [10.0, 4.0], 0.1),
+        &test_config().sim,
+        Pose2::new(1.0, 2.0, 0.0),
+    )
+    .with_ground(stair_ground)
+}
+
+fn stair_ground(xy: [f64; 2]) -> f64 {
+    let x = xy[0];
+    if x < 2.1 {
+        0.0
+    } else if x < 4.6 {
+        (((x - 2.1) / 0.25).floor() + 1.0) * 0.28
+    } else {
+        2.8
+    }
+}
+
 /// Everything on: memory, graph, stop validation with the verifier sensor.
 pub(crate) fn harness(sensors: BoxSensors, task: TaskView) -> Harness {
     harness_with(sensors, task, FaultPlan::default())

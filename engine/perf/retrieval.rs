@@ -185,6 +185,7 @@ pub fn synthetic_graph(
                 position: [x + rng.unit() * 2.0 - 1.0, y + rng.unit() * 2.0 - 1.0],
                 confidence: 0.4 + 0.6 * rng.unit(),
                 observation_id: format!("ob-{:06}-{j}", step),
+                floor: 0,
             })
             .collect();
         step += 1;
@@ -193,6 +194,7 @@ pub fn synthetic_graph(
             position: [x, y],
             step,
             tokens: vec![room.to_string()],
+            floor: 0,
         };
         g.consolidate(&obs, &entities)?;
         calls += 1;
@@ -204,6 +206,7 @@ pub fn synthetic_graph(
                 position: [x + 0.3, y],
                 step,
                 tokens: Vec::new(),
+                floor: 0,
             };
             g.consolidate(&again, &[])?;
             calls += 1;

@@ -3,6 +3,7 @@
 
 use serde_json::{Value, json};
 
+use super::cross_floor::{Flight, climb_and_go, flight_for};
 use super::drive::{DriveEnd, drive};
 use super::tool::{Builtin, spec};
 use super::views::{ViewSet, observe_views};
@@ -15,8 +16,9 @@ use crate::validate::{NavPlan, NavTarget, RejectReason, Rejection, check_reachab
 pub struct Backtrack;
 
 impl Builtin for Backtrack {
-    /// The place and the route planned to it.
-    type Plan = (String, [f64; 2], NavPlan);
+    /// The place, the route planned to it (onto the stairs for a place on another floor)
+    /// and the flight for a place on another floor.
+    type Plan = (String, [f64; 2], NavPlan, Option<Flight>);
 
     fn spec(&self) -> ToolSpec {
         spec(
@@ -32,28 +34,31 @@ impl Builtin for Backtrack {
             .graph()
             .place_by_id(p)
             .ok_or_else(|| Rejection::new(RejectReason::UnknownPlace, format!("no place `{p}`")))?;
-        let target = NavTarget {
-            goal_xy: place.position,
-            requested_xy: place.position,
-            kind: "place",
-            entity_id: None,
-            place_id: Some(p.into()),
-            standoff_m: None,
-        };
+        let floor = Some(place.floor).filter(|&f| h.floors().elsewhere(f));
+        let target = place_target(p, place.position, floor);
+        if let Some((flight, plan)) = flight_for(h, &target)? {
+            return Ok((p.to_string(), place.position, plan, Some(flight)));
+        }
         let plan = check_reachable(h, &target)?;
-        Ok((p.to_string(), place.position, plan))
+        Ok((p.to_string(), place.position, plan, None))
     }
 
     fn run(
         &self,
         h: &mut Harness,
         _args: &Value,
-        (place_id, position, plan): Self::Plan,
+        (place_id, position, plan, flight): Self::Plan,
     ) -> Result<Feedback, HarnessError> {
         let tool = ToolName::Backtrack.as_str();
         h.stops_mut().backtracked(&place_id);
         h.targets_mut().moved_away();
-        let driven = drive(h, tool, position, plan, 0, DriveEnd::Outcome)?;
+        let driven = match flight {
+            Some(flight) => {
+                let replan = |_: &Harness| Ok(place_target(&place_id, position, None));
+                climb_and_go(h, tool, (flight, plan), 0, replan)?.0
+            }
+            None => drive(h, tool, position, plan, 0, DriveEnd::Outcome)?,
+        };
         let dist = h.pose().dist_to(position);
         let observed = observe_views(h, ViewSet::Forward)?;
         let fresh = observed.evidence_ids.first().cloned();
@@ -84,6 +89,9 @@ impl Builtin for Backtrack {
             .with("dist_m", dist)
         };
         fb.steps_used = driven.steps_used;
+        if let Some(walk) = driven.measurements.get("stairs") {
+            fb = fb.with("stairs", walk.clone());
+        }
         // An event, so a scenario can expect a return to a remembered place.
         h.record_mut().note(
             EventNote::new("backtracked")
@@ -94,5 +102,17 @@ impl Builtin for Backtrack {
             h.contradict_failures(&FailureTarget::Place { place_id });
         }
         Ok(fb)
+    }
+}
+
+fn place_target(place_id: &str, xy: [f64; 2], floor: Option<usize>) -> NavTarget {
+    NavTarget {
+        goal_xy: xy,
+        requested_xy: xy,
+        kind: "place",
+        entity_id: None,
+        place_id: Some(place_id.into()),
+        standoff_m: None,
+        floor,
     }
 }

@@ -196,6 +196,7 @@ fn ground(h: &mut Harness, args: &Value) -> Result<Feedback, HarnessError> {
             position: xy,
             confidence: det.score,
             observation_id: obs_id.clone(),
+            floor: h.floors().number(),
         });
     }
     h.targets_mut().set_grounding(grounding.clone());

@@ -5,6 +5,9 @@
 mod backtrack;
 #[cfg(test)]
 mod check_tests;
+mod cross_floor;
+#[cfg(test)]
+mod cross_floor_tests;
 mod depth;
 mod drive;
 mod ground_target;

@@ -20,6 +20,18 @@ pub fn resolve_target(
     pixel: Option<&PixelPoint>,
 ) -> Result<NavTarget, Rejection> {
     let standoff = args.get("standoff_m").and_then(Value::as_f64);
+    let floor_arg = args
+        .get("floor")
+        .and_then(Value::as_u64)
+        .map(|f| f as usize);
+    if floor_arg.is_some() && args.get("target").is_none() {
+        return Err(Rejection::new(
+            RejectReason::InvalidArguments,
+            "`floor` names the floor of a `target` point; places and entities know theirs",
+        ));
+    }
+    // The floor the target is filed under; the active one unless memory or `floor` says.
+    let mut floor = None;
     let (requested, kind, entity_id, place_id) = if let Some(p) = pixel {
         (p.xy(), "pixel", None, None)
     } else if args.get("pixel").is_some() {
@@ -31,11 +43,13 @@ pub fn resolve_target(
     } else if let Some(t) = args.get("target") {
         let xy: [f64; 2] = serde_json::from_value(t.clone())
             .map_err(|e| Rejection::new(RejectReason::InvalidArguments, e.to_string()))?;
+        floor = floor_arg;
         (xy, "point", None, None)
     } else if let Some(e) = args.get("entity_id").and_then(Value::as_str) {
         let entity = h.graph().entity_by_id(e).ok_or_else(|| {
             Rejection::new(RejectReason::UnknownEntity, format!("no entity `{e}`"))
         })?;
+        floor = Some(entity.floor);
         (entity.position, "entity", Some(e.to_string()), None)
     } else if let Some(i) = args.get("frontier").and_then(Value::as_u64) {
         let list = h.frontiers();
@@ -60,6 +74,7 @@ pub fn resolve_target(
             .graph()
             .place_by_id(p)
             .ok_or_else(|| Rejection::new(RejectReason::UnknownPlace, format!("no place `{p}`")))?;
+        floor = Some(place.floor);
         (place.position, "place", None, Some(p.to_string()))
     } else if let Some(d) = args.get("direction").and_then(Value::as_str) {
         let want = args
@@ -101,6 +116,7 @@ pub fn resolve_target(
         entity_id,
         place_id,
         standoff_m: standoff,
+        floor: floor.filter(|&f| h.floors().elsewhere(f)),
     })
 }
 

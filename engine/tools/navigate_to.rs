@@ -4,6 +4,7 @@
 
 use serde_json::{Value, json};
 
+use super::cross_floor::{Flight, climb_and_go, flight_for};
 use super::drive::{DriveEnd, drive};
 use super::nav_target::resolve_target;
 use super::pixel_target::{PixelPoint, is_pixel_target, resolve_pixel};
@@ -20,7 +21,9 @@ use crate::validate::{NavPlan, NavTarget, Rejection, check_reachable};
 pub struct NavigateTo;
 
 impl Builtin for NavigateTo {
-    type Plan = (NavTarget, NavPlan, Option<PixelPoint>);
+    /// The target, the route (onto the stairs for a target on another floor), the pixel
+    /// read for a pixel target, and the flight for a target on another floor.
+    type Plan = (NavTarget, NavPlan, Option<PixelPoint>, Option<Flight>);
 
     fn spec(&self) -> ToolSpec {
         let evidence = json!({"type": "array", "items": {"type": "string"}});
@@ -34,6 +37,7 @@ impl Builtin for NavigateTo {
                 "entity_id": {"type": "string", "pattern": "^en-[0-9]+$"},
                 "frontier": {"type": "integer", "minimum": 0},
                 "stairs": {"type": "integer", "minimum": 0},
+                "floor": {"type": "integer", "minimum": 0},
                 "direction": {"enum": ["forward", "left", "right", "behind"]},
                 "place_id": {"type": "string", "pattern": "^pl-[0-9]+$"},
                 "distance_m": {"type": "number", "exclusiveMinimum": 0, "maximum": 20},
@@ -46,8 +50,11 @@ impl Builtin for NavigateTo {
 
     fn check(&self, h: &Harness, args: &Value) -> Result<Self::Plan, Rejection> {
         let target = resolve_target(h, args, None)?;
+        if let Some((flight, plan)) = flight_for(h, &target)? {
+            return Ok((target, plan, None, Some(flight)));
+        }
         let plan = check_reachable(h, &target)?;
-        Ok((target, plan, None))
+        Ok((target, plan, None, None))
     }
 
     /// A pixel target reads its depth first; then the checks every target passes.
@@ -66,14 +73,14 @@ impl Builtin for NavigateTo {
             );
             Rejection::new(r.reason, detail)
         })?;
-        Ok((target, plan, Some(pixel)))
+        Ok((target, plan, Some(pixel), None))
     }
 
     fn run(
         &self,
         h: &mut Harness,
         args: &Value,
-        (target, plan, pixel): Self::Plan,
+        (mut target, plan, pixel, flight): Self::Plan,
     ) -> Result<Feedback, HarnessError> {
         let tool = ToolName::NavigateTo.as_str();
         let faults = h.take_faults(tool);
@@ -97,9 +104,16 @@ impl Builtin for NavigateTo {
                 .get("stairs")
                 .and_then(Value::as_u64)
                 .and_then(|i| h.stairs().get(i as usize).map(|e| e.rise_m));
-            match stairs_rise {
-                Some(rise) => walk_stairs(h, tool, (target.goal_xy, plan), rise, collide)?,
-                None => drive(h, tool, target.goal_xy, plan, collide, DriveEnd::Outcome)?,
+            match (flight, stairs_rise) {
+                (Some(flight), _) => {
+                    let replan = |h: &Harness| resolve_target(h, args, None);
+                    let (fb, upstairs) = climb_and_go(h, tool, (flight, plan), collide, replan)?;
+                    // Aimed and recorded as resolved on the target's floor.
+                    target = upstairs.unwrap_or(target);
+                    fb
+                }
+                (None, Some(rise)) => walk_stairs(h, tool, (target.goal_xy, plan), rise, collide)?,
+                (None, None) => drive(h, tool, target.goal_xy, plan, collide, DriveEnd::Outcome)?,
             }
         };
         fb = fb

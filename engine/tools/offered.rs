@@ -156,11 +156,16 @@ pub fn offered_actions(h: &Harness, registry: &ToolRegistry) -> Vec<OfferedActio
             .into_iter()
             .take(OFFERED_NEIGHBOURS)
         {
+            let floor = h.graph().place_by_id(p).map(|pl| pl.floor);
+            let text = match floor.filter(|&f| h.floors().elsewhere(f)) {
+                Some(f) => format!("return to place {p} on floor {f} (by the stairs)"),
+                None => format!("return to place {p}"),
+            };
             out.push(offer(
                 format!("backtrack {p}"),
                 ToolName::Backtrack,
                 json!({"place_id": p}),
-                format!("return to place {p}"),
+                text,
             ));
         }
     }

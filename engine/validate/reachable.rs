@@ -18,6 +18,9 @@ pub struct NavTarget {
     pub entity_id: Option<String>,
     pub place_id: Option<String>,
     pub standoff_m: Option<f64>,
+    /// The floor the target is on when it is not the active one (a place or entity filed
+    /// under another floor, a point given with `floor`): reached by the stairs first.
+    pub floor: Option<usize>,
 }
 
 /// The executor, already planned to the target from the pose it was checked at.
@@ -28,6 +31,47 @@ pub struct NavPlan {
 }
 
 pub fn check_reachable(h: &Harness, target: &NavTarget) -> Result<NavPlan, Rejection> {
+    plan_route(h, target).map_err(|r| match r.reason {
+        RejectReason::TargetInObstacle | RejectReason::UnreachableOnMap => {
+            step_too_high(h, target).unwrap_or(r)
+        }
+        _ => r,
+    })
+}
+
+/// Cells around a target whose surfaces tell what it stands on, metres.
+const SURFACE_SEARCH_M: f64 = 0.15;
+
+/// On a map that climbs steps, a target on a surface above the floor that no climbable
+/// step reaches (a flight of risers higher than `sim.max_climb_m`, a table top) is refused
+/// with the height that stops the agent, not as an obstacle or a missing route.
+fn step_too_high(h: &Harness, target: &NavTarget) -> Option<Rejection> {
+    let map = h.map();
+    if !map.climbs_steps() {
+        return None;
+    }
+    let max_climb = h.cfg().sim.max_climb_m;
+    let cell = map.spec().cell_m;
+    let n = (SURFACE_SEARCH_M / cell).round() as i32;
+    let [x, y] = target.requested_xy;
+    // The highest surface (hits within one step of each other; NaN: nothing seen) nearby.
+    let top = (-n..=n)
+        .flat_map(|i| (-n..=n).map(move |j| [x + f64::from(i) * cell, y + f64::from(j) * cell]))
+        .map(|p| map.heights_at(p))
+        .filter(|c| f64::from(c.hi - c.lo) <= max_climb)
+        .map(|c| f64::from(c.hi))
+        .fold(f64::NAN, f64::max);
+    (top > max_climb).then(|| {
+        Rejection::new(
+            RejectReason::StepTooHigh,
+            format!(
+                "({x:.2}, {y:.2}) is on a surface {top:.2} m above this floor that no step of at most {max_climb:.2} m (sim.max_climb_m) reaches; the agent cannot climb there"
+            ),
+        )
+    })
+}
+
+fn plan_route(h: &Harness, target: &NavTarget) -> Result<NavPlan, Rejection> {
     let map = h.map();
     if target.kind == "point" {
         let known = map.state_at(target.requested_xy) != CellState::Unknown

@@ -23,6 +23,13 @@ pub enum RejectReason {
     UnknownFrontier,
     /// A `stairs` index the map does not offer.
     UnknownStairs,
+    /// A `floor` number the agent has not walked.
+    UnknownFloor,
+    /// A target on another floor, with no stairs towards that floor on this floor's map.
+    NoStairsToFloor,
+    /// A target on a surface above the floor that no climbable step reaches (a riser
+    /// higher than `sim.max_climb_m`).
+    StepTooHigh,
     /// A measurement with nothing to measure (no view named, nothing grounded).
     MissingEvidence,
     /// The proposal serves another subgoal, or its target is not what the subgoal seeks.
@@ -72,6 +79,9 @@ impl RejectReason {
             RejectReason::UnknownPlace => "unknown_place",
             RejectReason::UnknownFrontier => "unknown_frontier",
             RejectReason::UnknownStairs => "unknown_stairs",
+            RejectReason::UnknownFloor => "unknown_floor",
+            RejectReason::NoStairsToFloor => "no_stairs_to_floor",
+            RejectReason::StepTooHigh => "step_too_high",
             RejectReason::MissingEvidence => "missing_evidence",
             RejectReason::SubgoalMismatch => "subgoal_mismatch",
             RejectReason::FailureHistory => "failure_history",
@@ -137,6 +147,9 @@ mod tests {
             RejectReason::UnknownPlace,
             RejectReason::UnknownFrontier,
             RejectReason::UnknownStairs,
+            RejectReason::UnknownFloor,
+            RejectReason::NoStairsToFloor,
+            RejectReason::StepTooHigh,
             RejectReason::MissingEvidence,
             RejectReason::SubgoalMismatch,
             RejectReason::FailureHistory,

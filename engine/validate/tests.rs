@@ -31,6 +31,7 @@ fn entity(h: &mut Harness, category: &str, xy: [f64; 2]) -> String {
         position: xy,
         confidence: 0.9,
         observation_id,
+        floor: h.floors().number(),
     });
     h.consolidate_graph().expect("consolidate");
     h.graph()
@@ -170,6 +171,7 @@ fn failure_history_refuses_a_target_with_an_applicable_failure() {
 
 fn point(xy: [f64; 2]) -> NavTarget {
     NavTarget {
+        floor: None,
         goal_xy: xy,
         requested_xy: xy,
         kind: "point",
