@@ -5,23 +5,62 @@
 //! `map.png`: one pixel per cell of the explored part of the grid (free light, occupied
 //! dark, unknown transparent), the top row the highest y. `map.json`: where it lies,
 //! `{"image": "map.png", "min_xy_m": [x, y], "cell_m": c, "width": w, "height": h}`.
+//! After a run that walked more than one floor, each floor's map is kept too, as
+//! `map-floor-N.png`, listed in map.json under `floors` (`[{number, z_m, min_xy_m, cell_m,
+//! width, height}]`) with the floor the run ended on as `floor`.
 
 use std::io::Cursor;
 
-use serde_json::json;
+use serde_json::{Value, json};
 
-use crate::geometry::CellState;
+use crate::geometry::{AgentMap, CellState};
 use crate::harness::Harness;
-use crate::record::{MAP_FILE, MAP_IMAGE, RunDir};
+use crate::record::{MAP_FILE, MAP_IMAGE, RunDir, floor_map_image};
 
 const FREE: [u8; 4] = [252, 252, 250, 255];
 const OCCUPIED: [u8; 4] = [52, 56, 64, 255];
 const UNKNOWN: [u8; 4] = [0, 0, 0, 0];
 
-/// Writes map.png and map.json for `h`'s map; nothing when no cell is known yet.
+/// Writes map.png and map.json for `h`'s map, and each floor's map after a run over several;
+/// nothing when no cell is known yet.
 pub(super) fn write_map(h: &Harness, run_dir: &RunDir) -> Result<(), String> {
-    let spec = h.map().spec();
-    let cells = h.map().cells();
+    let Some((png, mut meta)) = map_png(h.map())? else {
+        return Ok(());
+    };
+    run_dir
+        .write_atomic(MAP_IMAGE, &png)
+        .map_err(|e| format!("writing {MAP_IMAGE}: {e}"))?;
+    meta["image"] = json!(MAP_IMAGE);
+    let floors = h.floors();
+    if h.map().climbs_steps() && floors.several() {
+        let active = floors.active_number().map(|n| (n, floors.z_m(), h.map()));
+        let mut listed = Vec::new();
+        for (number, z_m, map) in floors.parked_maps().chain(active) {
+            let Some((png, mut entry)) = map_png(map)? else {
+                continue;
+            };
+            let file = floor_map_image(number);
+            run_dir
+                .write_atomic(&file, &png)
+                .map_err(|e| format!("writing {file}: {e}"))?;
+            entry["number"] = json!(number);
+            entry["z_m"] = json!(z_m);
+            listed.push(entry);
+        }
+        listed.sort_by_key(|e| e["number"].as_u64());
+        meta["floors"] = Value::Array(listed);
+        meta["floor"] = json!(floors.number());
+    }
+    run_dir
+        .write_json(MAP_FILE, &meta)
+        .map_err(|e| format!("writing {MAP_FILE}: {e}"))
+}
+
+/// The PNG of a map's explored part and where it lies (`min_xy_m`, `cell_m`, `width`,
+/// `height`); None when no cell is known.
+fn map_png(map: &AgentMap) -> Result<Option<(Vec<u8>, Value)>, String> {
+    let spec = map.spec();
+    let cells = map.cells();
     let w = spec.width;
     if w == 0 || cells.len() != w * spec.height {
         return Err(format!(
@@ -43,7 +82,7 @@ pub(super) fn write_map(h: &Harness, run_dir: &RunDir) -> Result<(), String> {
         }
     }
     if c0 > c1 {
-        return Ok(());
+        return Ok(None);
     }
     let (iw, ih) = (c1 - c0 + 1, r1 - r0 + 1);
     let mut img = image::RgbaImage::new(iw as u32, ih as u32);
@@ -60,19 +99,13 @@ pub(super) fn write_map(h: &Harness, run_dir: &RunDir) -> Result<(), String> {
     }
     let mut png = Vec::new();
     img.write_to(&mut Cursor::new(&mut png), image::ImageFormat::Png)
-        .map_err(|e| format!("encoding {MAP_IMAGE}: {e}"))?;
+        .map_err(|e| format!("encoding a map image: {e}"))?;
     let min = spec.min_xy();
     let meta = json!({
-        "image": MAP_IMAGE,
         "min_xy_m": [min[0] + c0 as f64 * spec.cell_m, min[1] + r0 as f64 * spec.cell_m],
         "cell_m": spec.cell_m,
         "width": iw,
         "height": ih,
     });
-    run_dir
-        .write_atomic(MAP_IMAGE, &png)
-        .map_err(|e| format!("writing {MAP_IMAGE}: {e}"))?;
-    run_dir
-        .write_json(MAP_FILE, &meta)
-        .map_err(|e| format!("writing {MAP_FILE}: {e}"))
+    Ok(Some((png, meta)))
 }

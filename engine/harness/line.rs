@@ -19,6 +19,7 @@ impl Harness {
             step: self.steps(),
             t_s: self.elapsed_s(),
             pose: self.pose(),
+            floor: self.map().climbs_steps().then(|| self.floors.number()),
             observation_ids: record.observation_ids,
             frame,
             subgoal: self.active_subgoal_ref(),

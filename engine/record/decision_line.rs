@@ -18,6 +18,10 @@ pub struct DecisionLine {
     pub step: u32,
     pub t_s: f64,
     pub pose: Pose2,
+    /// The floor number memory files the decision under, on maps that climb steps (the
+    /// viewer shows each decision on its floor's map).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub floor: Option<usize>,
     /// Observations taken during the decision, in order.
     #[serde(default)]
     pub observation_ids: Vec<String>,

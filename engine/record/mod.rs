@@ -11,6 +11,6 @@ pub mod untrusted;
 pub use decision_line::{DecisionLine, EventNote, MapCounts, Validation, read_decision_lines};
 pub use event_log::{JsonlWriter, bounded_line};
 pub use run_dir::{
-    Claimed, MAP_FILE, MAP_IMAGE, METRICS_FILE, RUN_FILE, RunDir, RunDirError, git_revision,
-    is_run_folder, same_folder, sha256_hex,
+    Claimed, MAP_FILE, MAP_IMAGE, MAX_FLOOR_MAPS, METRICS_FILE, RUN_FILE, RunDir, RunDirError,
+    floor_map_image, git_revision, is_run_folder, same_folder, sha256_hex,
 };

@@ -62,6 +62,13 @@ pub const RUN_FILE: &str = "run.json";
 /// sits in the world (written by the episode, drawn by the viewer).
 pub const MAP_IMAGE: &str = "map.png";
 pub const MAP_FILE: &str = "map.json";
+/// Most floors a run folder's map.json lists (the viewer reads no more).
+pub const MAX_FLOOR_MAPS: usize = 16;
+
+/// The image of floor `number`'s map in a run folder that walked several floors.
+pub fn floor_map_image(number: usize) -> String {
+    format!("map-floor-{number}.png")
+}
 /// The file a finished (or crashed, see `supervise`) run leaves.
 pub const METRICS_FILE: &str = "metrics.json";
 

@@ -134,21 +134,53 @@
     return p;
   }
 
+  // A run over several floors keeps one map per floor: "follow" shows the floor of the
+  // decision on the slider, a floor's button pins that one; poses are drawn on their floor.
+  var floorMaps = (data.map && data.map.floors) || [];
+  var floorChoice = "follow";
+  var floorButtons = [];
+  var floorShown = null;
+  if (floorMaps.length) {
+    var floorBar = add(mapCard, el("div", "floors"));
+    floorBar.id = "floors";
+    ["follow"].concat(floorMaps.map(function (f) { return f.number; })).forEach(function (n) {
+      var b = add(floorBar, el("button", null, n === "follow" ? "follow" : "floor " + n));
+      b.setAttribute("data-floor", String(n));
+      b.addEventListener("click", function () { floorChoice = n; drawTrajectory(current); });
+      floorButtons.push(b);
+    });
+    floorShown = add(floorBar, el("span", "label"));
+    floorShown.id = "floor-shown";
+  }
+
   function drawTrajectory(upTo) {
     while (svg.firstChild) svg.removeChild(svg.firstChild);
-    var pts = steps.map(function (s) { return s.event.pose; }).filter(function (p) {
-      return p && isFinite(p.x_m) && isFinite(p.y_m);
+    var m = data.map, shown = null;
+    if (floorMaps.length) {
+      var here = steps[upTo] && steps[upTo].event.floor;
+      shown = floorChoice !== "follow" ? floorChoice : (here != null ? here : data.map.floor);
+      m = floorMaps.filter(function (f) { return f.number === shown; })[0] || null;
+      floorButtons.forEach(function (b) {
+        b.className = b.getAttribute("data-floor") === String(floorChoice) ? "on" : "";
+      });
+      floorShown.textContent = "floor " + shown + (m ? " (z " + m.z_m.toFixed(2) + " m)" : " (no map)");
+    }
+    var onShown = function (s) { return shown === null || s.event.floor === shown; };
+    var pts = [];
+    steps.forEach(function (s, i) {
+      var p = s.event.pose;
+      if (p && isFinite(p.x_m) && isFinite(p.y_m) && onShown(s)) pts.push({ p: p, i: i });
     });
     var goals = [];
     ((data.metrics && data.metrics.goals) || []).forEach(function (g) {
       var p = Array.isArray(g) ? g : (g && (g.at || g.position));
       if (Array.isArray(p) && isFinite(p[0]) && isFinite(p[1])) goals.push(p);
     });
-    if (!pts.length) return;
-    var xs = pts.map(function (p) { return p.x_m; }).concat(goals.map(function (g) { return g[0]; }));
-    var ys = pts.map(function (p) { return p.y_m; }).concat(goals.map(function (g) { return g[1]; }));
+    var mapSrc = m && images[m.key];
+    if (!pts.length && !mapSrc) return;
+    var xs = pts.map(function (q) { return q.p.x_m; }).concat(goals.map(function (g) { return g[0]; }));
+    var ys = pts.map(function (q) { return q.p.y_m; }).concat(goals.map(function (g) { return g[1]; }));
     // The agent's recorded occupancy map under the poses (explored free space, obstacles).
-    var m = data.map, mapSrc = m && images[m.key];
     if (mapSrc) {
       var im = document.createElementNS(svgNS, "image");
       im.setAttribute("href", mapSrc);
@@ -177,8 +209,8 @@
       svg.appendChild(c);
     }
     goals.forEach(function (g) { dot(g[0], g[1], 0.25, "goal"); });
-    for (var i = 1; i < pts.length; i++) line(pts[i - 1], pts[i], i <= upTo ? "done" : "todo");
-    var cur = steps[upTo] && steps[upTo].event.pose;
+    for (var i = 1; i < pts.length; i++) line(pts[i - 1].p, pts[i].p, pts[i].i <= upTo ? "done" : "todo");
+    var cur = steps[upTo] && onShown(steps[upTo]) && steps[upTo].event.pose;
     if (cur && isFinite(cur.x_m)) {
       dot(cur.x_m, cur.y_m, 0.18, "agent");
       var yaw = cur.yaw_rad || 0;

@@ -15,7 +15,7 @@ use super::run_folder::{read_events, read_json_opt, resolve_inside};
 use crate::limits::REPORT_FRAME_BYTES;
 use crate::record::DecisionLine;
 use crate::record::untrusted::{UntrustedError, inside, read_image, read_regular, write_replacing};
-use crate::record::{MAP_FILE, MAP_IMAGE};
+use crate::record::{MAP_FILE, MAP_IMAGE, MAX_FLOOR_MAPS, floor_map_image};
 
 const CSS: &str = include_str!("viewer.css");
 const JS: &str = include_str!("viewer.js");
@@ -266,7 +266,9 @@ fn embed(
 
 /// The recorded occupancy map (map.json, map.png) the trajectory is drawn on: where the
 /// image lies in the world, or null when the run has none (an older run) or it is unusable
-/// (said in a note). The image is always `map.png`, whatever map.json names.
+/// (said in a note). The image is always `map.png`, whatever map.json names. A run over
+/// several floors also lists each floor's map (`floors`, images `map-floor-N.png` by the
+/// number, never by a name the file gives); an unusable entry is left out with a note.
 fn map_layer(
     run_dir: &Path,
     images: &mut BTreeMap<String, String>,
@@ -280,22 +282,7 @@ fn map_layer(
             return Value::Null;
         }
     };
-    let num = |v: &Value| v.as_f64().filter(|x| x.is_finite() && x.abs() < 1e6);
-    let cells = |key: &str| {
-        meta.get(key)
-            .and_then(Value::as_u64)
-            .filter(|n| (1..=16_384).contains(n))
-    };
-    let corner = meta.get("min_xy_m").and_then(Value::as_array);
-    let at = corner
-        .filter(|c| c.len() == 2)
-        .and_then(|c| Some([num(&c[0])?, num(&c[1])?]));
-    let cell_m = meta
-        .get("cell_m")
-        .and_then(num)
-        .filter(|c| *c > 0.0 && *c <= 10.0);
-    let (Some(at), Some(cell_m), Some(w), Some(h)) = (at, cell_m, cells("width"), cells("height"))
-    else {
+    let Some(place) = map_placement(&meta) else {
         notes.push(
             "map.json not used: it needs min_xy_m [x, y], cell_m in (0, 10] and width, height in 1..=16384"
                 .into(),
@@ -305,8 +292,66 @@ fn map_layer(
     let Some(key) = embed(run_dir, MAP_IMAGE, false, images, notes) else {
         return Value::Null;
     };
-    json!({"key": key, "x_m": at[0], "y_m": at[1],
-           "width_m": w as f64 * cell_m, "height_m": h as f64 * cell_m})
+    let mut layer = place;
+    layer["key"] = json!(key);
+    let listed = meta.get("floors").and_then(Value::as_array);
+    let mut floors = Vec::new();
+    for (i, entry) in listed.into_iter().flatten().enumerate() {
+        let number = entry
+            .get("number")
+            .and_then(Value::as_u64)
+            .filter(|n| (*n as usize) < MAX_FLOOR_MAPS);
+        let z_m = entry
+            .get("z_m")
+            .and_then(Value::as_f64)
+            .filter(|z| z.is_finite() && z.abs() < 1e4);
+        let (Some(number), Some(z_m), Some(mut floor)) = (number, z_m, map_placement(entry)) else {
+            notes.push(format!(
+                "map.json floors[{i}] not used: it needs number below {MAX_FLOOR_MAPS}, z_m and the map's placement"
+            ));
+            continue;
+        };
+        let Some(key) = embed(
+            run_dir,
+            &floor_map_image(number as usize),
+            false,
+            images,
+            notes,
+        ) else {
+            continue;
+        };
+        floor["key"] = json!(key);
+        floor["number"] = json!(number);
+        floor["z_m"] = json!(z_m);
+        floors.push(floor);
+    }
+    if !floors.is_empty() {
+        layer["floors"] = Value::Array(floors);
+        layer["floor"] = meta.get("floor").and_then(Value::as_u64).into();
+    }
+    layer
+}
+
+/// Where a map image lies: `{x_m, y_m, width_m, height_m}` from `min_xy_m`, `cell_m`,
+/// `width` and `height`, each bounded; None when one is missing or out of range.
+fn map_placement(meta: &Value) -> Option<Value> {
+    let num = |v: &Value| v.as_f64().filter(|x| x.is_finite() && x.abs() < 1e6);
+    let cells = |key: &str| {
+        meta.get(key)
+            .and_then(Value::as_u64)
+            .filter(|n| (1..=16_384).contains(n))
+    };
+    let corner = meta.get("min_xy_m").and_then(Value::as_array);
+    let at = corner
+        .filter(|c| c.len() == 2)
+        .and_then(|c| Some([num(&c[0])?, num(&c[1])?]))?;
+    let cell_m = meta
+        .get("cell_m")
+        .and_then(num)
+        .filter(|c| *c > 0.0 && *c <= 10.0)?;
+    let (w, h) = (cells("width")?, cells("height")?);
+    Some(json!({"x_m": at[0], "y_m": at[1],
+                "width_m": w as f64 * cell_m, "height_m": h as f64 * cell_m}))
 }
 
 fn untrusted(what: &'static str) -> impl FnOnce(UntrustedError) -> ReportError {

@@ -373,3 +373,48 @@ fn ablation_report_renders_its_table_and_charts() {
     drop(b);
     let _ = std::fs::remove_dir_all(&tmp);
 }
+
+/// Issue 25: a run over two floors keeps one map per floor; the viewer shows the floor of
+/// the decision on the slider ("follow"), a floor's button pins that floor's map, and each
+/// floor's poses are drawn on its own map. The run is real: up and down the stairs of
+/// scenarios/storeys/backtrack-across-floors.yaml.
+#[test]
+fn viewer_switches_floors_and_draws_each_floors_poses_on_its_map() {
+    let dir = temp_dir("browser-floors");
+    let run = dir.join("run");
+    let scenario = std::path::Path::new(crate::common::episode::PROJECT)
+        .join("scenarios/storeys/backtrack-across-floors.yaml");
+    crate::common::episode::assert_ok(&crate::common::episode::run(&scenario, &run, &[]));
+    let map: Value =
+        serde_json::from_str(&std::fs::read_to_string(run.join("map.json")).unwrap()).unwrap();
+    let numbers: Vec<u64> = map["floors"]
+        .as_array()
+        .expect("map.json lists the floors")
+        .iter()
+        .map(|f| f["number"].as_u64().unwrap())
+        .collect();
+    assert_eq!(numbers, [0, 1], "{map}");
+    assert!(run.join("map-floor-1.png").is_file());
+    let page = write_episode_viewer(&run).expect("write viewer");
+    let mut b = open(&dir, &page, "window.__viewerReady === true");
+    let shown = |b: &mut Browser| {
+        b.eval("(function(){var i=document.querySelector('svg.traj image.map'); return [document.getElementById('floor-shown').textContent, i ? i.getAttribute('width') : null, document.querySelectorAll('svg.traj line.done, svg.traj line.todo').length];})()")
+            .expect("floor shown")
+    };
+    // Decision 1 is on the start's floor (upstairs, z 2.8); the last is back there.
+    let first = shown(&mut b);
+    assert_eq!(first[0], json!("floor 0 (z 2.80 m)"), "{first}");
+    // The way downstairs is floor 1's: pinning it swaps the map and the poses drawn.
+    b.eval("document.querySelector('#floors button[data-floor=\"1\"]').click()")
+        .expect("click floor 1");
+    let lower = shown(&mut b);
+    assert_eq!(lower[0], json!("floor 1 (z 0.00 m)"), "{lower}");
+    assert_ne!(lower[1], first[1], "another map image: {lower} vs {first}");
+    assert_ne!(lower[2], first[2], "other poses: {lower} vs {first}");
+    // Back to following the slider.
+    b.eval("document.querySelector('#floors button[data-floor=\"follow\"]').click()")
+        .expect("click follow");
+    assert_eq!(shown(&mut b), first);
+    drop(b);
+    let _ = std::fs::remove_dir_all(&dir);
+}
