@@ -22,6 +22,10 @@ class GroundTruth:
         self._terrain = terrain
         self._storeys = storeys
 
+    def has_storeys(self):
+        """The world has more than one floor: score over gt_walkable, not the flat map."""
+        return bool(self._storeys)
+
     def gt_objects(self):
         return [dict(o, at=list(o["at"]), half_extents=list(o["half_extents"]), z=o.get("z", 0.0)) for o in self._objects]
 

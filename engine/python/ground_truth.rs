@@ -74,6 +74,16 @@ impl PyGroundTruth {
         })
     }
 
+    /// The world has more than one floor (a house with storeys, a scan whose walkable
+    /// surfaces show several): the oracle measures over its walkable field.
+    pub fn has_storeys(&self) -> Result<bool, SensorError> {
+        Python::attach(|py| {
+            let run =
+                || -> PyResult<bool> { self.truth.bind(py).call_method0("has_storeys")?.extract() };
+            run().map_err(|e| py_error(py, e))
+        })
+    }
+
     /// The standable surfaces as a layered height field (multi-storey worlds).
     pub fn gt_walkable(&self, cell_m: f64) -> Result<SpanField, SensorError> {
         Python::attach(|py| {

@@ -68,6 +68,11 @@ pub struct TaskSpec {
     /// Reference route for nDTW; when absent the evaluator uses the shortest path.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub reference_path: Option<Vec<[f64; 2]>>,
+    /// Height of the floor under each `reference_path` point above the start's, metres, one
+    /// per point (a route across floors); absent: a dense route climbs with the walkable
+    /// surfaces, a route on one floor stays on it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reference_path_z: Option<Vec<f64>>,
     /// Other categories that also count as the target (e.g. `sofa` for `couch`).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub aliases: Vec<String>,

@@ -637,6 +637,29 @@ impl Checker {
                 }
             }
         }
+        match (&task.reference_path, &task.reference_path_z) {
+            (Some(route), Some(z)) if z.len() != route.len() => self.issue(
+                "task.reference_path_z",
+                format!(
+                    "needs one height per task.reference_path point ({}), got {}",
+                    route.len(),
+                    z.len()
+                ),
+            ),
+            (None, Some(_)) => self.issue(
+                "task.reference_path_z",
+                "is the heights of task.reference_path, which is absent",
+            ),
+            (_, Some(z)) => {
+                if let Some(i) = z.iter().position(|h| !h.is_finite()) {
+                    self.issue(
+                        format!("task.reference_path_z[{i}]"),
+                        "must be a finite height in metres",
+                    );
+                }
+            }
+            _ => {}
+        }
     }
 
     fn limits(&mut self, s: &Scenario) {

@@ -7,6 +7,7 @@ use super::goal_field::{GoalBox, GoalField};
 use super::metrics::{EpisodeInput, GoalDistance, MetricsParams, episode_metrics_with};
 use super::protocol::{ProtocolScorer, metrics_json};
 use super::span_goal_field::SpanGoalField;
+use crate::geometry::SpanField;
 use crate::python::PyGroundTruth;
 use crate::scenario::{Scenario, TaskKind};
 use crate::state::{HarnessConfig, Pose2};
@@ -70,7 +71,8 @@ impl Oracle {
             let he: [f64; 2] = serde_json::from_value(o.get("half_extents")?.clone()).ok()?;
             Some((at, he))
         };
-        let multi = scenario.world.is_multi_storey();
+        // A built house says so in its scenario; a scan only once the world has read it.
+        let multi = scenario.world.is_multi_storey() || truth.has_storeys()?;
         let start_z = scenario.agent.start.z;
         // Each goal with the floor height it stands on (the object's storey, gt_objects' z).
         let goal_z = scenario.task.goal_z.unwrap_or(start_z);
@@ -102,17 +104,25 @@ impl Oracle {
 
         // Passable: free cells at least an agent radius from any obstacle that is not a goal.
         // Across storeys the walkable spans replace the flat map (single storey: untouched).
-        let (field, spans) = if multi {
-            (None, storey_field(truth, scenario, cfg, &placed)?)
+        // The benchmark rules measure over the same spans.
+        let walkable = if multi {
+            Some(truth.gt_walkable(cfg.map.cell_m)?)
         } else {
-            let field = GoalField::build(&occ, cfg.sim.agent_radius_m, &goal_boxes);
-            (field, None)
+            None
+        };
+        let (radius, climb) = (cfg.sim.agent_radius_m, cfg.sim.max_climb_m);
+        let (field, spans) = match &walkable {
+            Some(w) => (None, storey_field(w.clone(), scenario, cfg, &placed)),
+            None => (GoalField::build(&occ, radius, &goal_boxes), None),
         };
         let protocols = scenario
             .protocols
             .iter()
-            .map(|&name| {
-                ProtocolScorer::new(name, scenario, &occ, cfg.sim.agent_radius_m, &goal_boxes)
+            .map(|&name| match &walkable {
+                Some(w) => {
+                    ProtocolScorer::across_storeys(name, scenario, w, climb, radius, &placed)
+                }
+                None => ProtocolScorer::new(name, scenario, &occ, radius, &goal_boxes),
             })
             .collect();
         let start = [scenario.agent.start.at[0], scenario.agent.start.at[1]];
@@ -133,7 +143,17 @@ impl Oracle {
         oracle.shortest_path_length = oracle.default_goal_distance_at(start3);
         let flat = |p: &[[f64; 2]]| p.iter().map(|q| [q[0], q[1], 0.0]).collect::<Vec<_>>();
         oracle.reference_path = match (scenario.reference_path(), &oracle.spans) {
-            (Some(p), _) => flat(p),
+            // A route across floors gives its heights; else across storeys a 2-D route
+            // climbs with the spans.
+            (Some(p), Some(spans)) => match &scenario.task.reference_path_z {
+                Some(z) => p
+                    .iter()
+                    .zip(z)
+                    .map(|(q, z)| [q[0], q[1], start_z + z])
+                    .collect(),
+                None => spans.lift(p, start_z),
+            },
+            (Some(p), None) => flat(p),
             (None, Some(spans)) => spans.descend(start3),
             (None, None) => oracle
                 .field
@@ -148,16 +168,16 @@ impl Oracle {
     /// scenario names one, else [`Self::default_goal_distance`].
     pub fn goal_distance(&self, pose: Pose2) -> f64 {
         match self.protocols.first() {
-            Some(p) => p.distance(pose.xy()),
+            Some(p) => p.distance([pose.x_m, pose.y_m, self.start_z]),
             None => self.default_goal_distance(pose),
         }
     }
 
     /// [`Self::goal_distance`] from a position `[x, y, z]` (z the feet height): the primary
-    /// protocol's (flat) distance when the scenario names one, else the default.
+    /// protocol's distance when the scenario names one, else the default.
     pub fn goal_distance_at(&self, p: [f64; 3]) -> f64 {
         match self.protocols.first() {
-            Some(rule) => rule.distance([p[0], p[1]]),
+            Some(rule) => rule.distance(p),
             None => self.default_goal_distance_at(p),
         }
     }
@@ -219,7 +239,8 @@ impl Oracle {
         let mut shortest_path_length = self.shortest_path_length;
         let mut by_protocol = serde_json::Map::new();
         for (k, p) in self.protocols.iter().enumerate() {
-            let (pm, l) = p.score(&input, self.kind, scenario.agent.start.at);
+            let [x, y] = scenario.agent.start.at;
+            let (pm, l) = p.score(&input, self.kind, [x, y, self.start_z]);
             by_protocol.insert(p.name.as_str().into(), metrics_json(&pm, l));
             if k == 0 {
                 // The primary rule is what `success`, `spl` and `ne` report; nDTW stays the
@@ -320,20 +341,19 @@ impl Oracle {
 /// The multi-storey goal field: over `gt_walkable` at the map's cell size, to the goal
 /// objects on their floors or to the instruction's endpoint at its height.
 fn storey_field(
-    truth: &PyGroundTruth,
+    walkable: SpanField,
     scenario: &Scenario,
     cfg: &HarnessConfig,
     placed: &[(GoalBox, f64)],
-) -> Result<Option<SpanGoalField>, SensorError> {
-    let walkable = truth.gt_walkable(cfg.map.cell_m)?;
+) -> Option<SpanGoalField> {
     let climb = cfg.sim.max_climb_m;
-    Ok(match scenario.task.kind {
+    match scenario.task.kind {
         TaskKind::Instruction => {
             let points: Vec<[f64; 3]> = placed.iter().map(|((g, _), z)| [g[0], g[1], *z]).collect();
             SpanGoalField::build_points(walkable, climb, &points)
         }
         _ => SpanGoalField::build_objects(walkable, climb, cfg.sim.agent_radius_m, placed),
-    })
+    }
 }
 
 /// What the episode runner hands the oracle once an episode ends: the agent's trajectory and

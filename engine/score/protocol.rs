@@ -10,6 +10,8 @@ use super::goal_field::{GoalBox, GoalField};
 use super::metrics::{
     EpisodeInput, EpisodeMetrics, GoalDistance, MetricsParams, episode_metrics_with,
 };
+use super::span_goal_field::SpanGoalField;
+use crate::geometry::SpanField;
 use crate::python::GtOccupancy;
 use crate::scenario::{ProtocolName, Scenario, TaskKind};
 
@@ -99,7 +101,39 @@ pub fn rule(name: ProtocolName) -> ProtocolRule {
 pub struct ProtocolScorer {
     pub name: ProtocolName,
     pub rule: ProtocolRule,
-    field: Option<GoalField>,
+    field: RuleField,
+}
+
+/// Where a rule measures: the flat map, or across storeys the walkable spans.
+enum RuleField {
+    Flat(Option<GoalField>),
+    Storeys(Option<SpanGoalField>),
+}
+
+/// A rule's goal points with their floor heights across storeys: the instruction's
+/// endpoint at `task.goal_z`, each view point at the episode's floor plus its
+/// `view_points_z`; `None` means the goal objects' footprints.
+fn goal_points_3d(rule: &ProtocolRule, scenario: &Scenario) -> Option<Vec<[f64; 3]>> {
+    let start_z = scenario.agent.start.z;
+    match rule.goal {
+        GoalRule::InstructionGoal => {
+            let z = scenario.task.goal_z.unwrap_or(start_z);
+            Some(scenario.task.goal.iter().map(|g| [g[0], g[1], z]).collect())
+        }
+        GoalRule::ViewPoints => {
+            let points: Vec<[f64; 3]> = scenario
+                .goal_labels()
+                .iter()
+                .flat_map(|label| {
+                    label.view_points.iter().enumerate().map(|(i, v)| {
+                        let dz = label.view_points_z.get(i).copied().unwrap_or(0.0);
+                        [v[0], v[1], start_z + dz]
+                    })
+                })
+                .collect();
+            (!points.is_empty()).then_some(points)
+        }
+    }
 }
 
 /// The goal points of a rule in a scenario; `None` means the goal objects' footprints
@@ -122,7 +156,7 @@ struct Measured<'a>(&'a ProtocolScorer);
 
 impl GoalDistance for Measured<'_> {
     fn distance(&self, p: [f64; 3]) -> f64 {
-        self.0.distance([p[0], p[1]])
+        self.0.distance(p)
     }
 }
 
@@ -140,15 +174,48 @@ impl ProtocolScorer {
             Some(points) => GoalField::build_points(occ, radius, &points),
             None => GoalField::build(occ, radius, objects),
         };
-        ProtocolScorer { name, rule, field }
+        ProtocolScorer {
+            name,
+            rule,
+            field: RuleField::Flat(field),
+        }
     }
 
-    /// Geodesic metres to the nearest goal point; infinite when none can be reached.
-    pub fn distance(&self, xy: [f64; 2]) -> f64 {
-        self.field
-            .as_ref()
-            .and_then(|f| f.at_snapped(xy, SNAP_M))
-            .unwrap_or(f64::INFINITY)
+    /// The rule across storeys: geodesics over the world's walkable spans (the simulator's
+    /// body radius: the spans are the world's standable cells), goals on their floors
+    /// (`objects`: footprints with the height of the floor each stands on).
+    pub fn across_storeys(
+        name: ProtocolName,
+        scenario: &Scenario,
+        walkable: &SpanField,
+        max_climb_m: f64,
+        sim_radius_m: f64,
+        objects: &[(GoalBox, f64)],
+    ) -> ProtocolScorer {
+        let rule = rule(name);
+        let spans = walkable.clone();
+        let field = match goal_points_3d(&rule, scenario) {
+            Some(points) => SpanGoalField::build_points(spans, max_climb_m, &points),
+            None => SpanGoalField::build_objects(spans, max_climb_m, sim_radius_m, objects),
+        };
+        ProtocolScorer {
+            name,
+            rule,
+            field: RuleField::Storeys(field),
+        }
+    }
+
+    /// Geodesic metres from `[x, y, z]` (z the feet) to the nearest goal point, snapped onto
+    /// the walkable within `SNAP_M` as habitat snaps to its navmesh; infinite when none can
+    /// be reached. On the flat map z is ignored.
+    pub fn distance(&self, p: [f64; 3]) -> f64 {
+        match &self.field {
+            RuleField::Flat(field) => field
+                .as_ref()
+                .and_then(|f| f.at_snapped([p[0], p[1]], SNAP_M)),
+            RuleField::Storeys(field) => field.as_ref().and_then(|f| f.at_snapped(p, SNAP_M)),
+        }
+        .unwrap_or(f64::INFINITY)
     }
 
     /// The episode's metrics under this rule (`input` as the default scoring sees it) and
@@ -157,7 +224,7 @@ impl ProtocolScorer {
         &self,
         input: &EpisodeInput,
         task: TaskKind,
-        start: [f64; 2],
+        start: [f64; 3],
     ) -> (EpisodeMetrics, f64) {
         let l = self.distance(start);
         let scored = EpisodeInput {

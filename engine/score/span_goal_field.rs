@@ -79,6 +79,37 @@ impl SpanGoalField {
         Some(self.dist[s]).filter(|d| d.is_finite())
     }
 
+    /// [`Self::at`], or where `p` is off every surface (against a wall, in a doorway's
+    /// jamb) the least of the points on the cell grid within `snap_m` of it.
+    pub fn at_snapped(&self, p: [f64; 3], snap_m: f64) -> Option<f64> {
+        if let Some(d) = self.at(p) {
+            return Some(d);
+        }
+        let cell = self.spans.cell_m();
+        let n = (snap_m / cell).ceil() as i32;
+        let near = (-n..=n).flat_map(|i| (-n..=n).map(move |j| (i, j)));
+        near.map(|(i, j)| [f64::from(i) * cell, f64::from(j) * cell])
+            .filter(|o| o[0].hypot(o[1]) <= snap_m)
+            .filter_map(|o| self.at([p[0] + o[0], p[1] + o[1], p[2]]))
+            .min_by(f64::total_cmp)
+    }
+
+    /// A 2-D route (a scenario's reference path) on the walkable spans: each point at the
+    /// surface near its column nearest the previous point's height (the start's for the
+    /// first), as a walked route climbs continuously; a point near no surface keeps the
+    /// previous height.
+    pub fn lift(&self, path: &[[f64; 2]], start_z: f64) -> Vec<[f64; 3]> {
+        let mut z = start_z;
+        path.iter()
+            .map(|p| {
+                if let Some(s) = self.spans.span_nearest([p[0], p[1], z], POINT_SNAP_M) {
+                    z = self.spans.surface(s).unwrap_or(z);
+                }
+                [p[0], p[1], z]
+            })
+            .collect()
+    }
+
     /// Steepest descent from `start` to the goal, one `[x, y, z]` waypoint per span.
     pub fn descend(&self, start: [f64; 3]) -> Vec<[f64; 3]> {
         self.spans

@@ -21,6 +21,8 @@ pub enum ImportedTask {
         /// The goal's floor above the start's, when it is on another floor.
         goal_z: Option<f64>,
         reference_path: Vec<[f64; 2]>,
+        /// Each route point's floor above the start's, for a route across floors.
+        reference_path_z: Option<Vec<f64>>,
     },
     Objectnav {
         target: String,

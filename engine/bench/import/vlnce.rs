@@ -343,6 +343,8 @@ pub fn import_vln(req: &VlnRequest<'_>) -> Result<(VlnFormat, Vec<ImportedEpisod
                 goal: mm2([goal3[0], goal3[1]]),
                 goal_z,
                 reference_path: route.iter().map(|p| mm2([p[0], p[1]])).collect(),
+                reference_path_z: cross_floor
+                    .then(|| route.iter().map(|p| mm(p[2] - start.z)).collect()),
             },
             labels: Vec::new(),
             protocols: vec![ProtocolName::Vlnce, ProtocolName::VlnceNostop],

@@ -96,6 +96,7 @@ fn scenario_yaml(e: &ImportedEpisode) -> Result<String> {
             goal,
             goal_z,
             reference_path,
+            reference_path_z,
         } => TaskSpec {
             kind: TaskKind::Instruction,
             target: None,
@@ -103,6 +104,7 @@ fn scenario_yaml(e: &ImportedEpisode) -> Result<String> {
             goal: Some(*goal),
             goal_z: *goal_z,
             reference_path: Some(reference_path.clone()),
+            reference_path_z: reference_path_z.clone(),
             aliases: Vec::new(),
         },
         ImportedTask::Objectnav { target, aliases } => TaskSpec {
@@ -112,6 +114,7 @@ fn scenario_yaml(e: &ImportedEpisode) -> Result<String> {
             goal: None,
             goal_z: None,
             reference_path: None,
+            reference_path_z: None,
             aliases: aliases.clone(),
         },
     };
