@@ -115,6 +115,12 @@ fn a_goal_upstairs_is_imported_with_its_floor_and_a_start_in_furniture_is_counte
     let metrics: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(run.join("metrics.json")).unwrap()).unwrap();
     assert_eq!(metrics["success"], 1, "{metrics}");
+    // Scored over the scan's floors: the shortest path goes round by the stairs (9.6 m),
+    // not the 6.1 m straight line the flat map measured.
+    let shortest = metrics["protocols"]["vlnce"]["shortest_path_length"]
+        .as_f64()
+        .unwrap();
+    assert!((8.0..12.0).contains(&shortest), "{metrics}");
     let config = std::fs::read_to_string(run.join("config.json")).unwrap();
     let config: serde_json::Value = serde_json::from_str(&config).unwrap();
     assert_eq!(
