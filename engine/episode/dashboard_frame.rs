@@ -8,6 +8,10 @@ use crate::report::{
 };
 use crate::score::Oracle;
 
+/// Poses within this height of the active floor are drawn on its map (the flight's lower or
+/// upper half), metres.
+const TRAJECTORY_BAND_M: f64 = 0.9;
+
 fn check(name: &str, v: Option<&Value>, value: String) -> StopCheckView {
     let result = match v.and_then(Value::as_bool) {
         Some(true) => CheckResult::Pass,
@@ -28,7 +32,8 @@ fn fmt_m(v: Option<&Value>) -> String {
 }
 
 /// The agent's map as the dashboard (and the planner's map image) draws it: its own
-/// occupancy grid, trajectory, targets, planned path, frontiers and pose.
+/// occupancy grid, trajectory, targets, planned path, frontiers and pose. After several
+/// floors it is the active floor's map, titled with the floor, with the trajectory on it.
 pub(super) fn nav_map_view(h: &Harness) -> NavMapView {
     let spec = h.map().spec();
     let grid = MapGrid {
@@ -38,9 +43,20 @@ pub(super) fn nav_map_view(h: &Harness) -> NavMapView {
         origin: spec.min_xy(),
         cells: h.map().cells().iter().map(|c| *c as u8).collect(),
     };
+    let floors = h.floors();
+    let several = h.map().climbs_steps() && floors.several();
+    // Poses on another floor would be drawn over this floor's rooms.
+    let on_this_floor = |p: &&[f64; 3]| !several || (p[2] - floors.z_m()).abs() < TRAJECTORY_BAND_M;
     NavMapView {
         grid,
-        trajectory: h.body().trajectory().iter().map(|p| [p[0], p[1]]).collect(),
+        trajectory: h
+            .body()
+            .trajectory()
+            .iter()
+            .filter(on_this_floor)
+            .map(|p| [p[0], p[1]])
+            .collect(),
+        floor: several.then(|| floors.label()),
         current_target: h.targets().nav_target(),
         past_targets: h.targets().past_targets().to_vec(),
         path: h.targets().planned_path().to_vec(),
@@ -193,4 +209,38 @@ pub fn write_dashboard(
     }
     img.save(&path)
         .map_err(|cause| DashboardError::Save { path, cause })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::nav_map_view;
+    use crate::harness::FaultPlan;
+    use crate::harness::test_support::{harness_config, objectnav, stair_room, test_config};
+    use crate::state::Action;
+
+    #[test]
+    fn upstairs_the_map_panel_names_the_floor_and_draws_only_its_poses() {
+        let mut cfg = test_config();
+        cfg.map.climb_steps = true;
+        let mut h = harness_config(stair_room(), objectnav("bed"), FaultPlan::default(), cfg);
+        assert_eq!(
+            nav_map_view(&h).floor,
+            None,
+            "one floor: the title as before"
+        );
+        // Up the flight and five flat moves on (floor_tests.rs walks it move by move).
+        for _ in 0..19 {
+            h.env_step(Action::MoveForward, false).expect("step");
+        }
+        assert_eq!(h.floors().label(), "floor 1 (z 2.80 m)");
+        let view = nav_map_view(&h);
+        assert_eq!(view.floor.as_deref(), Some("floor 1 (z 2.80 m)"));
+        // The ground floor's poses (x below 2.1 m) and the flight's lower half are left out.
+        assert!(!view.trajectory.is_empty());
+        assert!(
+            view.trajectory.iter().all(|p| p[0] > 3.5),
+            "{:?}",
+            view.trajectory
+        );
+    }
 }

@@ -76,6 +76,8 @@ pub struct NavMapView {
     pub path: Vec<[f64; 2]>,
     pub frontiers: Vec<[f64; 2]>,
     pub agent: Option<Pose2>,
+    /// The floor the map is of ("floor 1 (z 2.80 m)"), once the agent has walked several.
+    pub floor: Option<String>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]

@@ -144,7 +144,11 @@ pub(super) fn bounds_with(m: &NavMapView, extra: &[[f64; 2]]) -> Option<([f64; 2
 }
 
 pub fn map(img: &mut RgbImage, r: Rect, m: &NavMapView) {
-    frame(img, r, 3, "Navigation map");
+    let title = match &m.floor {
+        Some(floor) => format!("Navigation map, {floor}"),
+        None => "Navigation map".to_string(),
+    };
+    frame(img, r, 3, &title);
     let body = r.body();
     fill_rect(img, body.x, body.y, body.w, body.h, UNKNOWN);
     let Some((lo, hi)) = bounds(m) else {
