@@ -160,6 +160,49 @@ def disk_hits(mask, origin, cell, x, y, r):
     return hit
 
 
+# Half the run over which a flight's rise is measured: a tread and a half of a house stair.
+STAIR_RUN_M = 0.3
+
+
+def _shifted(a, dy, dx):
+    """a[..., y + dy, x + dx] at [..., y, x] (NaN off the grid)."""
+    out = np.full_like(a, np.nan)
+    h, w = a.shape[-2:]
+    ys, yd = slice(max(0, dy), h + min(0, dy)), slice(max(0, -dy), h + min(0, -dy))
+    xs, xd = slice(max(0, dx), w + min(0, dx)), slice(max(0, -dx), w + min(0, -dx))
+    out[..., yd, xd] = a[..., ys, xs]
+    return out
+
+
+def run_grades(heights, cell, climb, max_grade):
+    """Per layer of `heights` (L, h, w; NaN: no surface), the grade of the walked surface
+    from the heights STAIR_RUN_M to either side along x and along y, each taken on the layer
+    nearest in height (within what a walkable slope and a step allow): a flight's treads are
+    flat, but walked it rises over its run, as habitat's navmesh slopes it. A floor gets 0."""
+    n = max(1, int(round(STAIR_RUN_M / cell)))
+    tol = n * cell * max_grade + climb
+    run = 2.0 * n * cell
+
+    def near(dy, dx):
+        cand = _shifted(heights, dy, dx)  # (L, h, w): every layer of the neighbour
+        diff = np.abs(cand[None, :, :, :] - heights[:, None, :, :])  # (L, L, h, w)
+        diff = np.where(np.isnan(diff), np.inf, diff)
+        pick = np.argmin(diff, axis=1)  # (L, h, w)
+        best = np.take_along_axis(cand[None].repeat(len(heights), 0), pick[:, None], axis=1)[:, 0]
+        return np.where(np.min(diff, axis=1) <= tol, best, np.nan)
+
+    grades = []
+    for (dy, dx) in ((0, n), (n, 0)):
+        plus, minus = near(dy, dx), near(-dy, -dx)
+        central = (plus - minus) / run
+        forward = (plus - heights) / (run / 2.0)
+        backward = (heights - minus) / (run / 2.0)
+        g = np.where(np.isnan(central), np.where(np.isnan(forward), backward, forward), central)
+        grades.append(np.nan_to_num(g, nan=0.0))
+    g = np.hypot(grades[0], grades[1])
+    return np.where(g <= max_grade, g, 0.0).astype(np.float32)
+
+
 def band_of(top, climb, height):
     zq = np.round(np.asarray(top) / BAND_ROUND_M) * BAND_ROUND_M
     return zq + climb, zq + height
@@ -304,6 +347,8 @@ class Field:
         self.cell, self.width, self.height = CELL_M, int(width), int(height)
         self.climb, self.body = float(sim["max_climb_m"]), float(sim["agent_height_m"])
         self.r = float(sim["agent_radius_m"])
+        # Steepest walkable grade (rise over run) of the slope limit.
+        self.max_grade = math.tan(math.radians(float(sim.get("max_slope_deg", 45.0))))
         self.floors = [float(f) for f in arrays["floors"]]
         self.surf_cell, self.surf_z = arrays["surf_cell"], arrays["surf_z"]
         self.surf_grade, self.surf_ok = arrays["surf_grade"], arrays["surf_ok"]
@@ -404,14 +449,19 @@ class Field:
         q, top, grade = q[ok], top[ok], self.surf_grade[s][ok]
         rank = np.arange(len(q)) - np.searchsorted(q, q)  # q is sorted, tops ascend within it
         layers = int(rank.max()) + 1 if len(rank) else 0
-        out = []
+        hs, gs = [], []
         for k in range(layers):
             hv = np.full(len(fc), np.nan, dtype=np.float32)
             gv = np.full(len(fc), np.nan, dtype=np.float32)
             m = rank == k
             hv[q[m]], gv[q[m]] = top[m], grade[m]
-            out.append((hv.reshape(height, width), gv.reshape(height, width)))
-        return out
+            hs.append(hv.reshape(height, width))
+            gs.append(gv.reshape(height, width))
+        if not hs:
+            return []
+        # A scan's treads are flat triangles: the flight's grade comes from its heights.
+        run = run_grades(np.stack(hs), cell, self.climb, self.max_grade)
+        return [(h, np.where(np.isnan(h), g, np.maximum(g, r))) for h, g, r in zip(hs, gs, run)]
 
     def occupancy(self, origin, cell, width, height, z):
         """u8 grid: cells with solid in the body band over the floor at `z`, or whose centre

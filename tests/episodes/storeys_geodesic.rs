@@ -63,3 +63,44 @@ fn a_goal_on_the_ground_floor_below_the_landing_is_not_measured_through_the_slab
         "geodesic {measured:.4} m, straight line {straight:.4} m"
     );
 }
+
+/// The same house exported as a scene mesh (python_tools/house_mesh.py) and scored as a scan:
+/// the mesh world finds its two floors and the oracle measures over the scan's walkable
+/// field, where a stair's treads are flat; their grade comes from the flight's rise over its
+/// run, so the geodesic still counts the flight's 3-D length.
+#[test]
+fn on_the_exported_mesh_the_geodesic_up_the_stairs_is_the_same_hand_computed_path() {
+    let dir = temp_dir("storeys-geodesic-mesh-scene");
+    let mesh = dir.join("two-storey.glb");
+    let out = std::process::Command::new(root().join(".venv/bin/python"))
+        .arg(root().join("python_tools/house_mesh.py"))
+        .arg(root().join("tests/fixtures/two-storey-objectnav.yaml"))
+        .arg(&mesh)
+        .output()
+        .expect("run house_mesh.py (make demo creates the venv)");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let file = temp_dir("storeys-geodesic-mesh-scenario").join("storeys-geodesic-mesh.yaml");
+    std::fs::write(
+        &file,
+        format!(
+            "name: storeys-geodesic-mesh\nworld:\n  mesh: {{file: {}, up: y, floor: 0.0}}\nagent:\n  start: {{at: [0.3, 0.65], yaw: 180}}\ntask:\n  kind: instruction\n  instruction: Go up the stairs and stop on the landing.\n  goal: [5.5, 0.65]\n  goal_z: 2.8\nlimits: {{max_steps: 1}}\nplanner: {{kind: heuristic}}\n",
+            mesh.display()
+        ),
+    )
+    .expect("write the scenario");
+    let run = run_scenario(&file.display().to_string(), &[]);
+    let measured = run.metrics["shortest_path_length"]
+        .as_f64()
+        .expect("a geodesic");
+    let by_hand = 0.2 + (4.0f64.powi(2) + 2.8f64.powi(2)).sqrt() + 1.0;
+    let error = (measured - by_hand).abs() / by_hand;
+    assert!(
+        error < 0.02,
+        "geodesic {measured:.4} m vs {by_hand:.4} m by hand ({:.2} %)",
+        100.0 * error
+    );
+}
