@@ -48,6 +48,8 @@ pub struct Targets {
     nav_target: Option<[f64; 2]>,
     /// The point the last navigation was aimed at (e.g. the grounded object), before standoff.
     nav_requested: Option<[f64; 2]>,
+    /// The height of the floor that point is on, metres.
+    nav_requested_z: f64,
     past_targets: Vec<[f64; 2]>,
     planned_path: Vec<[f64; 2]>,
     /// The point the last navigation approached and arrived at (until the agent moves again).
@@ -64,6 +66,10 @@ impl Targets {
     }
     pub fn nav_requested(&self) -> Option<[f64; 2]> {
         self.nav_requested
+    }
+    /// [`Self::nav_requested`] with the height of its floor.
+    pub fn nav_requested_at(&self) -> Option<([f64; 2], f64)> {
+        self.nav_requested.map(|xy| (xy, self.nav_requested_z))
     }
     pub fn past_targets(&self) -> &[[f64; 2]] {
         &self.past_targets
@@ -85,11 +91,13 @@ impl Targets {
         }
     }
 
-    /// A new navigation goal; the previous one joins the past targets (drawn on the map).
-    pub fn aim(&mut self, goal_xy: [f64; 2], requested_xy: [f64; 2]) {
+    /// A new navigation goal, on the floor at height `floor_z_m`; the previous one joins the
+    /// past targets (drawn on the map).
+    pub fn aim(&mut self, goal_xy: [f64; 2], requested_xy: [f64; 2], floor_z_m: f64) {
         self.past_targets.extend(self.nav_target.take());
         self.nav_target = Some(goal_xy);
         self.nav_requested = Some(requested_xy);
+        self.nav_requested_z = floor_z_m;
         self.approached = None;
     }
 
@@ -148,12 +156,12 @@ mod tests {
     #[test]
     fn an_approach_is_judged_by_the_first_grounding_after_it_and_forgotten_on_the_next_move() {
         let mut t = Targets::default();
-        t.aim([1.0, 0.0], [1.5, 0.0]);
+        t.aim([1.0, 0.0], [1.5, 0.0], 0.0);
         t.arrived_at([1.5, 0.0]);
         assert_eq!(t.take_approached(), Some([1.5, 0.0]));
         assert_eq!(t.take_approached(), None);
         t.arrived_at([1.5, 0.0]);
-        t.aim([3.0, 0.0], [3.0, 0.0]);
+        t.aim([3.0, 0.0], [3.0, 0.0], 0.0);
         assert_eq!(t.take_approached(), None);
         t.arrived_at([1.5, 0.0]);
         t.moved_away();

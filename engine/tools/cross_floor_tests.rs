@@ -1,13 +1,14 @@
 //! Targets on another floor, on the Rust test world with a staircase under the body
 //! (`test_support::stair_room`: its frames show no treads, so no staircase is ever seen on a
-//! map): memory files each place under its floor, and a place on the floor below is refused
-//! until stairs down are seen.
+//! map): memory files each place under its floor, a place on the floor below is refused
+//! until stairs down are seen, and a stop measures its target with the floors' height between.
 
 use serde_json::json;
 
-use super::check_tests::{call, observe, verdict};
-use crate::harness::test_support::{assert_no_python, harness, objectnav, stair_room};
+use super::check_tests::{call, observe, run, verdict};
+use crate::harness::test_support::{assert_no_python, harness, instruction, objectnav, stair_room};
 use crate::state::Action;
+use crate::tool_api::Status;
 use crate::tools::{builtin_registry, validate};
 
 #[test]
@@ -51,5 +52,42 @@ fn places_are_filed_under_their_floor_and_one_downstairs_needs_stairs_seen() {
     // A point given with this floor's number is an ordinary point.
     let same = call("navigate_to", json!({"target": [6.0, 2.0], "floor": 1}));
     assert_eq!(verdict(&mut h, same), "ok");
+    assert_no_python();
+}
+
+#[test]
+fn a_stop_measures_the_target_it_aimed_at_with_the_floors_height_between() {
+    let mut h = harness(
+        stair_room(),
+        instruction("Go up the stairs, then back down."),
+    );
+    for _ in 0..19 {
+        h.env_step(Action::MoveForward, false).expect("step");
+    }
+    assert_eq!(h.floors().label(), "floor 1 (z 2.80 m)");
+    observe(&mut h);
+    let fb = run(&mut h, call("navigate_to", json!({"target": [6.5, 2.0]})));
+    assert_eq!(fb.status, Status::Ok, "{fb:?}");
+    // Turn round and walk back down the flight to the ground floor.
+    for _ in 0..6 {
+        h.env_step(Action::TurnLeft, true).expect("turn");
+    }
+    while h.floors().label() != "floor 0 (z 0.00 m)" {
+        let r = h.env_step(Action::MoveForward, false).expect("step");
+        assert!(
+            !r.collided && h.pose().x_m > 0.5,
+            "never got down: {:?}",
+            h.pose()
+        );
+    }
+    let fb = run(&mut h, call("request_stop", json!({})));
+    let measured = fb.measurements["checks"]["projected_dist_m"]
+        .as_f64()
+        .expect("the projected distance was measured");
+    let flat = h.pose().dist_to([6.5, 2.0]);
+    assert!(
+        (measured - flat.hypot(2.8)).abs() < 1e-9,
+        "{measured} m, {flat} m in the plane"
+    );
     assert_no_python();
 }

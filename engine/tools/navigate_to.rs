@@ -139,7 +139,13 @@ impl Builtin for NavigateTo {
             "line_of_sight",
             line_of_sight(h.map(), h.pose().xy(), target.requested_xy),
         );
-        h.targets_mut().aim(target.goal_xy, target.requested_xy);
+        // A target left on another floor (the stairs walk did not get there) keeps its height.
+        let floor_z = target
+            .floor
+            .and_then(|f| h.floors().z_of(f))
+            .unwrap_or(h.floors().z_m());
+        h.targets_mut()
+            .aim(target.goal_xy, target.requested_xy, floor_z);
         if fb.is_ok() && target.standoff_m.is_some() {
             // An approach that arrived: the next grounding tells whether it is still there.
             h.targets_mut().arrived_at(target.requested_xy);

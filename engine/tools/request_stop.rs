@@ -274,13 +274,15 @@ fn fresh_grounding_depth(
 }
 
 /// Distance to the projected navigation target: the grounded point the agent last
-/// navigated toward (before standoff), else the current grounding's projection.
+/// navigated toward (before standoff), else the current grounding's projection. Heights
+/// count: a target on another floor is as far as the floors are apart, whatever the x, y.
 fn projected_distance(h: &Harness) -> Option<f64> {
-    let target = h
-        .targets()
-        .nav_requested()
-        .or_else(|| h.targets().grounding().and_then(|g| g.projected_xy))?;
-    Some(h.pose().dist_to(target))
+    let here_z = h.floors().z_m();
+    let (target, z) = h.targets().nav_requested_at().or_else(|| {
+        let g = h.targets().grounding()?;
+        g.projected_xy.map(|xy| (xy, here_z))
+    })?;
+    Some(h.pose().dist_to(target).hypot(here_z - z))
 }
 
 /// Steps since the target was last grounded.
