@@ -29,17 +29,7 @@ fn the_geodesic_up_the_stairs_is_the_floor_legs_plus_the_stairs_ramp() {
     // climbs 2.8 m over 16 treads of 0.25 m (x 0.5 to 4.5); the goal is 1.0 m beyond its top
     // on the landing: 0.2 + sqrt(4.0^2 + 2.8^2) + 1.0 = 0.2 + 4.88262 + 1.0 = 6.08262 m.
     let scenario = instruction_in_the_fixture("storeys-geodesic-up", [0.3, 0.65], [5.5, 0.65], 2.8);
-    let run = run_scenario(&scenario, &[]);
-    let measured = run.metrics["shortest_path_length"]
-        .as_f64()
-        .expect("a geodesic");
-    let by_hand = 0.2 + (4.0f64.powi(2) + 2.8f64.powi(2)).sqrt() + 1.0;
-    let error = (measured - by_hand).abs() / by_hand;
-    assert!(
-        error < 0.02,
-        "geodesic {measured:.4} m vs {by_hand:.4} m by hand ({:.2} %)",
-        100.0 * error
-    );
+    assert_up_the_stairs_by_hand(&scenario);
 }
 
 #[test]
@@ -92,7 +82,14 @@ fn on_the_exported_mesh_the_geodesic_up_the_stairs_is_the_same_hand_computed_pat
         ),
     )
     .expect("write the scenario");
-    let run = run_scenario(&file.display().to_string(), &[]);
+    assert_up_the_stairs_by_hand(&file.display().to_string());
+}
+
+/// The scenario's shortest path from 0.2 m before the fixture's first step to 1.0 m past its
+/// top is the flight's 3-D length plus those legs, within 2 %:
+/// 0.2 + sqrt(4.0^2 + 2.8^2) + 1.0 = 6.08262 m.
+fn assert_up_the_stairs_by_hand(scenario: &str) {
+    let run = run_scenario(scenario, &[]);
     let measured = run.metrics["shortest_path_length"]
         .as_f64()
         .expect("a geodesic");
