@@ -57,8 +57,8 @@ pub fn flight_for(h: &Harness, target: &NavTarget) -> Result<Option<(Flight, Nav
     let up = z > h.floors().z_m();
     let dir = if up { "up" } else { "down" };
     let pose = h.pose();
-    // Ways onto the flight: a staircase's far end seen, else a frontier on a staircase
-    // (its last tread seen), as the planner is offered them.
+    // Ways onto the flight, as the planner is offered them: a staircase's far end seen or a
+    // frontier on a staircase (its last tread seen); the nearest the executor reaches.
     let ends = h.stairs().into_iter().enumerate();
     let ends = ends
         .filter(|(_, e)| (e.rise_m > 0.0) == up)
@@ -115,6 +115,7 @@ pub fn climb_and_go(
     // A walk that stopped partway (its heading met the side of the flight) is taken up
     // again once from where it stands, when the map shows the stairs on (after a look, if
     // it does not yet).
+    let mut walks = 1;
     if h.floors().on_stairs()
         && let Ok(mut again) = replan(h)
     {
@@ -126,14 +127,17 @@ pub fn climb_and_go(
         }
         if let Some((flight, plan)) = on {
             walk = walk_stairs(h, tool, (flight.stairs_xy, plan), flight.rise_m, 0)?;
+            walks += 1;
         }
     }
+    // The last walk's legs and moves; the steps of all of them.
     let m = &walk.measurements;
     let stairs = json!({
+        "walks": walks,
         "legs": m.get("legs"),
         "felt_moves": m.get("felt_moves"),
         "floor_reached": m.get("floor_reached"),
-        "steps": walk.steps_used,
+        "steps": h.steps() - steps_before,
     });
     let (fb, target) = if h.floors().elsewhere(flight.floor) {
         let why = walk
